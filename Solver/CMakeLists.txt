@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The VTK-free solver: geometry, seeding, relaxation, triangulation (C++17, Eigen, CGAL, OpenMP).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(JointMeshSolver STATIC
+  # input and geometry
+  src/Types.cpp
+  src/Diagnostics.cpp
+  src/PlanarPolygon.cpp
+  src/Validation.cpp
+  src/NetworkCsv.cpp
+)
+add_library(JointMesh::Solver ALIAS JointMeshSolver)
+target_include_directories(JointMeshSolver PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(JointMeshSolver PUBLIC cxx_std_17)
+target_link_libraries(JointMeshSolver PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
+jointmesh_warnings(JointMeshSolver)

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file Mesher.h
+/// @brief The one entry point of the solver: a joint network and options in, nodes, triangles
+/// and a run report out.
+
+#include "jointmesh/Diagnostics.h"
+#include "jointmesh/Geometry.h"
+#include "jointmesh/Types.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace jointmesh {
+
+enum class Method {
+  Paper = 0,       ///< the paper's method: split faces, gap between faces that meet
+  Conforming = 1,  ///< shared nodes on every intersection (a later issue)
+};
+
+/// Every option with its default. The filter's C++ initialisers and the ParaView XML use the
+/// same defaults (Testing checks they agree).
+struct MeshOptions {
+  Method method = Method::Paper;
+  double particleRadius = 0.0;          ///< 0: automatic, E1 rounded down to one digit
+  std::uint32_t randomSeed = 1;         ///< fixes every random choice
+  int maximumNumberOfSteps = 20000;     ///< relaxation step limit (hitting it is reported)
+  double convergenceOverlap = 0.2;      ///< converged when max overlap / r is below this
+  int numberOfThreads = 0;              ///< 0: all cores
+  bool clipToDomain = false;            ///< clip joints to `domain` (or the network's domain)
+  std::optional<Box> domain;
+  bool removeSmallFaces = false;        ///< paper rule: drop faces with an edge < 4r (reported)
+  bool skipBadJoints = false;           ///< mesh the valid joints, report the invalid ones
+  double planarityTolerance = 1e-6;     ///< relative to the joint's diameter
+};
+
+/// Fraction done in [0, 1] and the current max overlap / r; return false to abort.
+using ProgressCallback = std::function<bool(double fraction, double maxOverlap)>;
+
+struct QualityStats {
+  double minQ = 0, p01Q = 0, meanQ = 0;  ///< radius ratio 2 r_in / r_circ
+  double minAngleDeg = 0;
+  std::size_t anglesUnder20 = 0, anglesUnder10 = 0;  ///< triangles with an angle below
+  double spacingMean = 0, spacingCV = 0;  ///< node nearest-neighbour distance
+};
+
+struct RunReport {
+  double radius = 0;
+  std::size_t particles = 0;
+  std::size_t faces = 0;
+  int steps = 0;
+  bool converged = false;
+  bool aborted = false;
+  double maxOverlap = 0;  ///< max overlap / r at the end
+  double secondsGeometry = 0, secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
+  QualityStats quality;
+  std::vector<RemovedFace> removedFaces;
+  std::vector<Diagnostic> diagnostics;
+};
+
+/// Structure of arrays: node i is (position[i], face[i], joint[i], ...).
+struct MeshResult {
+  std::vector<Vec3> nodes;
+  std::vector<int> nodeFace;      ///< face index
+  std::vector<int> nodeJointId;   ///< user joint id
+  std::vector<char> nodeBoundary; ///< 1 for a boundary particle
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> triangleFace;
+  std::vector<int> triangleJointId;
+  std::vector<int> triangleSetId;
+  std::vector<double> triangleQuality;  ///< radius ratio
+  RunReport report;
+};
+
+/// Meshes a network. Throws JointMeshError (naming the joint) on input it cannot mesh;
+/// an abort from `progress` returns the state reached with report.aborted set.
+MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
+                       const ProgressCallback& progress = {});
+
+/// E1: D_max / 60 rounded down to one significant digit (0.1273 -> 0.1).
+double AutomaticRadius(double dMax);
+
+}  // namespace jointmesh

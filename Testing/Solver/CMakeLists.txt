@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Solver unit tests (GoogleTest), label "solver".
+add_library(JointMeshTestSupport STATIC TestSupport.cpp)
+target_link_libraries(JointMeshTestSupport PUBLIC JointMesh::Solver GTest::gtest)
+target_compile_definitions(JointMeshTestSupport PUBLIC
+  JOINTMESH_CASES_DIR="${JOINTMESH_CASES_DIR}" JOINTMESH_TESTDATA_DIR="${JOINTMESH_TESTDATA_DIR}")
+
+function(jointmesh_solver_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE JointMeshTestSupport GTest::gtest_main)
+  jointmesh_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS solver DISCOVERY_TIMEOUT 60)
+endfunction()
+
+jointmesh_solver_test(TestValidation)

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "TestSupport.h"
+
+#include "jointmesh/NetworkCsv.h"
+
+#include <vector>
+
+namespace jointmesh::test {
+
+std::string CasePath(const std::string& file) { return std::string(JOINTMESH_CASES_DIR) + "/" + file; }
+std::string TestDataPath(const std::string& file) { return std::string(JOINTMESH_TESTDATA_DIR) + "/" + file; }
+
+JointNetwork LoadCase(const std::string& name) { return ReadNetworkCsv(CasePath(name + ".csv")); }
+
+Joint MakeJoint(int id, std::initializer_list<double> xyz, int setId) {
+  Joint j;
+  j.id = id;
+  j.setId = setId;
+  const std::vector<double> c(xyz);
+  for (std::size_t i = 0; i + 2 < c.size(); i += 3) j.vertices.emplace_back(c[i], c[i + 1], c[i + 2]);
+  return j;
+}
+
+}  // namespace jointmesh::test

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Shared helpers of the solver tests: loading the bundled cases.
+
+#include "jointmesh/Types.h"
+
+#include <string>
+
+namespace jointmesh::test {
+
+/// Path of a bundled benchmark case file, e.g. CasePath("two_joints.csv").
+std::string CasePath(const std::string& file);
+/// Path of a file in Testing/Data.
+std::string TestDataPath(const std::string& file);
+/// Loads Examples/Data/<name>.csv.
+JointNetwork LoadCase(const std::string& name);
+/// A joint from a flat coordinate list.
+Joint MakeJoint(int id, std::initializer_list<double> xyz, int setId = 0);
+
+}  // namespace jointmesh::test
