@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The VTK module JointMesh::Filters: thin vtkPolyDataAlgorithms over the solver.
+vtk_module_add_module(JointMesh::Filters
+  CLASSES
+    vtkJointParticleMesher
+    vtkJointSplitter
+  PRIVATE_CLASSES
+    vtkJointNetworkConversion)
+vtk_module_link(JointMesh::Filters PRIVATE JointMesh::Solver)
+# VTK macros end in a ";" of their own, so no -Wpedantic here.
+target_compile_options(Filters PRIVATE -Wall -Wextra -Wshadow=local)

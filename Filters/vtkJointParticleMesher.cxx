@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkJointParticleMesher.h"
+
+#include "vtkJointNetworkConversion.h"
+
+#include "jointmesh/Mesher.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <thread>
+
+vtkStandardNewMacro(vtkJointParticleMesher);
+
+namespace {
+
+using Self = vtkJointParticleMesher;
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values) {
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
+/// Mesh: triangles with their cell arrays and the run report as field data.
+void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* mesh) {
+  mesh->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(r.triangles.size()), 3 * r.triangles.size());
+  for (const auto& t : r.triangles) {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    polys->InsertNextCell(3, ids);
+  }
+  mesh->SetPolys(polys);
+  vtkCellData* cd = mesh->GetCellData();
+  cd->AddArray(IntArray(Self::JOINT_ID, r.triangleJointId));
+  cd->AddArray(IntArray(Self::SET_ID, r.triangleSetId));
+  cd->SetScalars(IntArray(Self::FACE_ID, r.triangleFace));
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName(Self::QUALITY);
+  quality->SetNumberOfValues(static_cast<vtkIdType>(r.triangleQuality.size()));
+  std::copy(r.triangleQuality.begin(), r.triangleQuality.end(), quality->GetPointer(0));
+  cd->AddArray(quality);
+}
+
+/// Nodes: one vertex cell per node with the node arrays.
+void FillNodes(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* nodes) {
+  nodes->SetPoints(points);
+  const auto n = static_cast<vtkIdType>(r.nodes.size());
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(n, n);
+  for (vtkIdType i = 0; i < n; ++i) verts->InsertNextCell(1, &i);
+  nodes->SetVerts(verts);
+  vtkPointData* pd = nodes->GetPointData();
+  pd->AddArray(IntArray(Self::JOINT_ID, r.nodeJointId));
+  pd->AddArray(IntArray(Self::FACE_ID, r.nodeFace));
+  vtkNew<vtkUnsignedCharArray> boundary;
+  boundary->SetName(Self::BOUNDARY);
+  boundary->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) boundary->SetValue(i, r.nodeBoundary[i] ? 1 : 0);
+  pd->AddArray(boundary);
+}
+
+void FillReport(const jointmesh::RunReport& rep, const std::vector<int>& skipped, int ranks,
+                vtkFieldData* fd) {
+  using jointmesh_vtk::AddFieldValue;
+  AddFieldValue(fd, Self::PARTICLE_RADIUS, rep.radius);
+  AddFieldValue(fd, Self::NUMBER_OF_PARTICLES, static_cast<int>(rep.particles));
+  AddFieldValue(fd, Self::NUMBER_OF_FACES, static_cast<int>(rep.faces));
+  AddFieldValue(fd, Self::NUMBER_OF_STEPS, rep.steps);
+  AddFieldValue(fd, Self::CONVERGED, rep.converged ? 1 : 0);
+  AddFieldValue(fd, Self::ABORTED, rep.aborted ? 1 : 0);
+  AddFieldValue(fd, Self::MAXIMUM_OVERLAP, rep.maxOverlap);
+  AddFieldValue(fd, Self::SECONDS_GEOMETRY, rep.secondsGeometry);
+  AddFieldValue(fd, Self::SECONDS_SEED, rep.secondsSeed);
+  AddFieldValue(fd, Self::SECONDS_RELAX, rep.secondsRelax);
+  AddFieldValue(fd, Self::SECONDS_TRIANGULATE, rep.secondsTriangulate);
+  AddFieldValue(fd, Self::QUALITY_MINIMUM, rep.quality.minQ);
+  AddFieldValue(fd, Self::QUALITY_MEAN, rep.quality.meanQ);
+  jointmesh_vtk::AddFieldValues(fd, Self::SKIPPED_JOINT_IDS, skipped);
+  std::vector<int> removed;
+  for (const auto& f : rep.removedFaces) removed.push_back(f.jointId);
+  jointmesh_vtk::AddFieldValues(fd, Self::REMOVED_FACE_JOINT_IDS, removed);
+  AddFieldValue(fd, Self::GATHERED_FROM_RANKS, ranks);
+}
+
+std::string JoinIds(const std::vector<int>& ids) {
+  std::string s;
+  for (std::size_t i = 0; i < ids.size(); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
+  return s;
+}
+
+}  // namespace
+
+vtkJointParticleMesher::vtkJointParticleMesher() {
+  this->SetNumberOfOutputPorts(2);
+  // One source of defaults: the solver's options.
+  const jointmesh::MeshOptions defaults;
+  this->Method = static_cast<int>(defaults.method);
+  this->ParticleRadius = defaults.particleRadius;
+  this->RandomSeed = static_cast<int>(defaults.randomSeed);
+  this->MaximumNumberOfSteps = defaults.maximumNumberOfSteps;
+  this->ConvergenceOverlap = defaults.convergenceOverlap;
+  this->NumberOfThreads = defaults.numberOfThreads;
+  // No domain by default: an empty box (min above max).
+  for (int i = 0; i < 3; ++i) {
+    this->DomainBounds[2 * i] = 0.0;
+    this->DomainBounds[2 * i + 1] = -1.0;
+  }
+  this->ClipToDomain = defaults.clipToDomain;
+  this->RemoveSmallFaces = defaults.removeSmallFaces;
+  this->SkipBadJoints = defaults.skipBadJoints;
+  this->PlanarityTolerance = defaults.planarityTolerance;
+}
+
+vtkJointParticleMesher::~vtkJointParticleMesher() = default;
+
+void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << (this->Method == PAPER ? "Paper" : "Unknown") << "\n";
+  os << indent << "ParticleRadius: " << this->ParticleRadius << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
+  os << indent << "ConvergenceOverlap: " << this->ConvergenceOverlap << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "DomainBounds: (" << this->DomainBounds[0] << ", " << this->DomainBounds[1] << ", "
+     << this->DomainBounds[2] << ", " << this->DomainBounds[3] << ", " << this->DomainBounds[4] << ", "
+     << this->DomainBounds[5] << ")\n";
+  os << indent << "ClipToDomain: " << (this->ClipToDomain ? "On" : "Off") << "\n";
+  os << indent << "RemoveSmallFaces: " << (this->RemoveSmallFaces ? "On" : "Off") << "\n";
+  os << indent << "SkipBadJoints: " << (this->SkipBadJoints ? "On" : "Off") << "\n";
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+}
+
+int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* info) {
+  if (port > 1) return 0;
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+  return 1;
+}
+
+int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                        vtkInformationVector* outputVector) {
+  vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* nodes = vtkPolyData::GetData(outputVector, 1);
+  if (!localInput || !mesh || !nodes) {
+    vtkErrorMacro("Missing input or output poly data.");
+    return 0;
+  }
+
+  bool isRoot = true;
+  int ranks = 0;
+  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
+  if (!isRoot || input->GetNumberOfCells() == 0) {
+    return 1;  // empty outputs
+  }
+
+  jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
+  if (!joints.errors.empty()) {
+    if (!this->SkipBadJoints) {
+      vtkErrorMacro("The input has cells that are not joints (turn SkipBadJoints on to mesh "
+                    "the others):\n"
+        << jointmesh_vtk::JoinMessages(joints.errors));
+      return 0;
+    }
+    vtkWarningMacro("Skipped cells that are not joints:\n" << jointmesh_vtk::JoinMessages(joints.errors));
+  }
+
+  jointmesh::MeshOptions options;
+  options.method = static_cast<jointmesh::Method>(this->Method);
+  options.particleRadius = this->ParticleRadius;
+  options.randomSeed = static_cast<std::uint32_t>(this->RandomSeed);
+  options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
+  options.convergenceOverlap = this->ConvergenceOverlap;
+  options.numberOfThreads = this->NumberOfThreads;
+  options.clipToDomain = this->ClipToDomain;
+  jointmesh::Box box;
+  box.lo = {this->DomainBounds[0], this->DomainBounds[2], this->DomainBounds[4]};
+  box.hi = {this->DomainBounds[1], this->DomainBounds[3], this->DomainBounds[5]};
+  if (box.IsValid()) options.domain = box;
+  if (this->ClipToDomain && !options.domain && !joints.network.domain) {
+    vtkWarningMacro("ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "
+                    "field array gives a domain: the joints are not clipped.");
+  }
+  options.removeSmallFaces = this->RemoveSmallFaces;
+  options.skipBadJoints = this->SkipBadJoints;
+  options.planarityTolerance = this->PlanarityTolerance;
+
+  // The solver may call back from its worker threads: only the calling thread touches the
+  // pipeline's progress; every thread may read the abort flag.
+  const std::thread::id caller = std::this_thread::get_id();
+  auto progress = [this, caller](double fraction, double) {
+    if (std::this_thread::get_id() == caller) this->UpdateProgress(std::clamp(fraction, 0.0, 1.0));
+    return !this->GetAbortExecute();
+  };
+
+  jointmesh::MeshResult result;
+  try {
+    result = jointmesh::MeshNetwork(joints.network, options, progress);
+  } catch (const jointmesh::JointMeshError& e) {
+    std::string text = e.what();
+    if (!e.Diagnostics.empty() && text.find(e.Diagnostics.front().message) == std::string::npos) {
+      text += "\n" + jointmesh_vtk::JoinMessages(e.Diagnostics);
+    }
+    vtkErrorMacro("Cannot mesh the network: " << text);
+    return 0;
+  } catch (const std::exception& e) {
+    vtkErrorMacro("Internal error of the solver: " << e.what());
+    return 0;
+  }
+
+  std::vector<int> skipped = joints.badJointIds;
+  for (const auto& d : result.report.diagnostics) {
+    if (d.severity == jointmesh::Severity::Error && d.jointId >= 0) skipped.push_back(d.jointId);
+  }
+  std::sort(skipped.begin(), skipped.end());
+  skipped.erase(std::unique(skipped.begin(), skipped.end()), skipped.end());
+  if (!skipped.empty()) {
+    vtkWarningMacro("Skipped " << skipped.size() << " bad joint(s): " << JoinIds(skipped) << "\n"
+                               << jointmesh_vtk::JoinMessages(result.report.diagnostics));
+  }
+  if (!result.report.removedFaces.empty()) {
+    vtkWarningMacro("Removed " << result.report.removedFaces.size()
+                               << " small face(s) (RemoveSmallFaces is on).");
+  }
+  if (result.report.aborted) {
+    vtkWarningMacro("Aborted after " << result.report.steps << " relaxation steps.");
+  } else if (!result.report.converged) {
+    vtkWarningMacro("The relaxation did not converge in " << result.report.steps
+                                                          << " steps (max overlap / r = "
+                                                          << result.report.maxOverlap << ").");
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
+  for (std::size_t i = 0; i < result.nodes.size(); ++i) {
+    const auto& p = result.nodes[i];
+    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
+  }
+  FillMesh(result, points, mesh);
+  FillNodes(result, points, nodes);
+  FillReport(result.report, skipped, ranks, mesh->GetFieldData());
+  mesh->Squeeze();
+  nodes->Squeeze();
+  this->UpdateProgress(1.0);
+  return 1;
+}

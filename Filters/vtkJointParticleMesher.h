@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkJointParticleMesher
+ * @brief   meshes a rock-joint (fracture) network with the balanced-particle method
+ *
+ * The input is a vtkPolyData whose polygon cells are the joints (planar polygons, convex or
+ * not, any orientation). The cell arrays `JointId` and `SetId` are carried to the output when
+ * present; otherwise a joint's id is its cell index and its set id 0. A field array
+ * `DomainBounds` (xmin, xmax, ymin, ymax, zmin, zmax) on the input gives the model domain used
+ * by ClipToDomain when the DomainBounds property is unset.
+ *
+ * The joints are split along their intersections (the paper's method), each face is filled with
+ * particles of one radius, the particles are relaxed until they balance, and the particle
+ * centres are triangulated per face (see docs/METHOD.md).
+ *
+ * Output port 0 ("Mesh"): the triangles, with cell arrays `JointId`, `SetId`, `FaceId` and
+ * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
+ * cell scalar. Its field data hold the run report: `ParticleRadius`, `NumberOfParticles`,
+ * `NumberOfFaces`, `NumberOfSteps`, `Converged`, `Aborted`, `MaximumOverlap` (max overlap / r),
+ * `SecondsGeometry`, `SecondsSeed`, `SecondsRelax`, `SecondsTriangulate`, `QualityMinimum`,
+ * `QualityMean`, `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
+ *
+ * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
+ * `JointId`, `FaceId` and `Boundary` (1 for a particle on its face's boundary).
+ *
+ * Progress is reported from the calling thread; SetAbortExecute(1) (ParaView's abort) stops the
+ * relaxation, and the state reached is output with `Aborted` = 1.
+ *
+ * @warning Under MPI the input of every rank is gathered to rank 0, which meshes the whole
+ * network (splitting needs every joint); the other ranks output empty meshes. Every rank must
+ * execute the filter together.
+ *
+ * @warning Input the solver cannot mesh (a non-planar or degenerate polygon, a cell that is not a
+ * polygon, a point id with no point) is an error naming the joint, and RequestData fails, unless
+ * SkipBadJoints is on: then the valid joints are meshed and the skipped ids are listed in a
+ * warning and in `SkippedJointIds`.
+ *
+ * @sa vtkJointSplitter
+ */
+#ifndef vtkJointParticleMesher_h
+#define vtkJointParticleMesher_h
+
+#include "JointMeshFiltersModule.h"  // for export macro
+
+#include <vtkPolyDataAlgorithm.h>
+
+class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkJointParticleMesher* New();
+  vtkTypeMacro(vtkJointParticleMesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The meshing methods (jointmesh::Method). The conforming method joins with its issue.
+  enum MethodType
+  {
+    PAPER = 0
+  };
+
+#if !defined(__VTK_WRAP__)
+  ///@{
+  /// Names of the output arrays, shared by C++, Python and the XML.
+  static constexpr const char* JOINT_ID = "JointId";
+  static constexpr const char* SET_ID = "SetId";
+  static constexpr const char* FACE_ID = "FaceId";
+  static constexpr const char* QUALITY = "Quality";
+  static constexpr const char* BOUNDARY = "Boundary";
+  static constexpr const char* PARTICLE_RADIUS = "ParticleRadius";
+  static constexpr const char* NUMBER_OF_PARTICLES = "NumberOfParticles";
+  static constexpr const char* NUMBER_OF_FACES = "NumberOfFaces";
+  static constexpr const char* NUMBER_OF_STEPS = "NumberOfSteps";
+  static constexpr const char* CONVERGED = "Converged";
+  static constexpr const char* ABORTED = "Aborted";
+  static constexpr const char* MAXIMUM_OVERLAP = "MaximumOverlap";
+  static constexpr const char* SECONDS_GEOMETRY = "SecondsGeometry";
+  static constexpr const char* SECONDS_SEED = "SecondsSeed";
+  static constexpr const char* SECONDS_RELAX = "SecondsRelax";
+  static constexpr const char* SECONDS_TRIANGULATE = "SecondsTriangulate";
+  static constexpr const char* QUALITY_MINIMUM = "QualityMinimum";
+  static constexpr const char* QUALITY_MEAN = "QualityMean";
+  static constexpr const char* SKIPPED_JOINT_IDS = "SkippedJointIds";
+  static constexpr const char* REMOVED_FACE_JOINT_IDS = "RemovedFaceJointIds";
+  static constexpr const char* GATHERED_FROM_RANKS = "GatheredFromRanks";
+  ///@}
+#endif
+
+  ///@{
+  /// The meshing method; only PAPER (0) for now. Default PAPER.
+  vtkSetClampMacro(Method, int, PAPER, PAPER);
+  vtkGetMacro(Method, int);
+  ///@}
+
+  ///@{
+  /// Particle radius r (mesh spacing about 2r); 0 picks it automatically from the largest joint
+  /// (E1: D_max / 60 rounded down to one significant digit). Default 0.
+  vtkSetClampMacro(ParticleRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ParticleRadius, double);
+  ///@}
+
+  ///@{
+  /// Seed of every random choice: the same seed gives the same mesh. Default 1.
+  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Relaxation step limit; reaching it is reported (Converged = 0). Default 20000.
+  vtkSetClampMacro(MaximumNumberOfSteps, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /// The relaxation has converged when the largest overlap divided by r is below this.
+  /// Default 0.2.
+  vtkSetClampMacro(ConvergenceOverlap, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceOverlap, double);
+  ///@}
+
+  ///@{
+  /// Threads of the solver; 0 uses every core. The result does not depend on it. Default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// The model domain (xmin, xmax, ymin, ymax, zmin, zmax) that ClipToDomain clips the joints
+  /// to. Unset (a min above its max, the default) uses the input's field array DomainBounds.
+  vtkSetVector6Macro(DomainBounds, double);
+  vtkGetVector6Macro(DomainBounds, double);
+  ///@}
+
+  ///@{
+  /// Clip the joints to the domain before meshing (the paper's boundary truncation).
+  /// Default off.
+  vtkSetMacro(ClipToDomain, bool);
+  vtkGetMacro(ClipToDomain, bool);
+  vtkBooleanMacro(ClipToDomain, bool);
+  ///@}
+
+  ///@{
+  /// The paper's rule: drop faces with an edge shorter than 4r (each one is reported).
+  /// Default off.
+  vtkSetMacro(RemoveSmallFaces, bool);
+  vtkGetMacro(RemoveSmallFaces, bool);
+  vtkBooleanMacro(RemoveSmallFaces, bool);
+  ///@}
+
+  ///@{
+  /// Mesh the valid joints and list the invalid ones instead of failing. Default off.
+  vtkSetMacro(SkipBadJoints, bool);
+  vtkGetMacro(SkipBadJoints, bool);
+  vtkBooleanMacro(SkipBadJoints, bool);
+  ///@}
+
+  ///@{
+  /// Largest distance of a joint's vertex from its plane, relative to the joint's diameter;
+  /// joints within it are flattened, joints beyond it rejected. Default 1e-6.
+  vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
+  vtkGetMacro(PlanarityTolerance, double);
+  ///@}
+
+protected:
+  vtkJointParticleMesher();
+  ~vtkJointParticleMesher() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  // Initialised from jointmesh::MeshOptions in the constructor: one default for all layers.
+  int Method;
+  double ParticleRadius;
+  int RandomSeed;
+  int MaximumNumberOfSteps;
+  double ConvergenceOverlap;
+  int NumberOfThreads;
+  double DomainBounds[6];
+  bool ClipToDomain;
+  bool RemoveSmallFaces;
+  bool SkipBadJoints;
+  double PlanarityTolerance;
+
+private:
+  vtkJointParticleMesher(const vtkJointParticleMesher&) = delete;
+  void operator=(const vtkJointParticleMesher&) = delete;
+};
+
+#endif

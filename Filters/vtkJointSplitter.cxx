@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkJointSplitter.h"
+
+#include "vtkJointNetworkConversion.h"
+
+#include "jointmesh/Geometry.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkJointSplitter);
+
+namespace {
+
+vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, vtkIdType n) {
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfValues(n);
+  return a;
+}
+
+void FillFaces(const jointmesh::NetworkGeometry& geometry, const jointmesh::SplitResult& split,
+               vtkPolyData* out) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  const auto n = static_cast<vtkIdType>(split.faces.size());
+  auto jointId = NamedIntArray(vtkJointSplitter::JOINT_ID, n);
+  auto setId = NamedIntArray(vtkJointSplitter::SET_ID, n);
+  auto faceId = NamedIntArray(vtkJointSplitter::FACE_ID, n);
+  std::vector<vtkIdType> ids;
+  for (vtkIdType f = 0; f < n; ++f) {
+    const jointmesh::Face& face = split.faces[f];
+    ids.clear();
+    for (const auto& p : face.polygon.vertices) ids.push_back(points->InsertNextPoint(p.x(), p.y(), p.z()));
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    const jointmesh::ValidJoint& joint = geometry.joints[face.joint];
+    jointId->SetValue(f, joint.id);
+    setId->SetValue(f, joint.setId);
+    faceId->SetValue(f, static_cast<int>(f));
+  }
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->GetCellData()->AddArray(jointId);
+  out->GetCellData()->AddArray(setId);
+  out->GetCellData()->SetScalars(faceId);
+}
+
+void FillSegments(const jointmesh::NetworkGeometry& geometry, vtkPolyData* out) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  const auto n = static_cast<vtkIdType>(geometry.segments.size());
+  auto jointA = NamedIntArray(vtkJointSplitter::JOINT_A, n);
+  auto jointB = NamedIntArray(vtkJointSplitter::JOINT_B, n);
+  auto kind = NamedIntArray(vtkJointSplitter::KIND, n);
+  for (vtkIdType s = 0; s < n; ++s) {
+    const jointmesh::IntersectionSegment& seg = geometry.segments[s];
+    const vtkIdType ids[2] = {points->InsertNextPoint(seg.p0.x(), seg.p0.y(), seg.p0.z()),
+                              points->InsertNextPoint(seg.p1.x(), seg.p1.y(), seg.p1.z())};
+    lines->InsertNextCell(2, ids);
+    jointA->SetValue(s, geometry.joints[seg.jointA].id);
+    jointB->SetValue(s, geometry.joints[seg.jointB].id);
+    kind->SetValue(s, static_cast<int>(seg.kind));
+  }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(jointA);
+  out->GetCellData()->AddArray(jointB);
+  out->GetCellData()->AddArray(kind);
+}
+
+}  // namespace
+
+vtkJointSplitter::vtkJointSplitter() {
+  this->SetNumberOfOutputPorts(2);
+  const jointmesh::GeometryOptions geometry;
+  this->SmallFaceEdgeLength = jointmesh::SplitOptions{}.smallFaceEdge;
+  for (int i = 0; i < 3; ++i) {
+    this->DomainBounds[2 * i] = 0.0;
+    this->DomainBounds[2 * i + 1] = -1.0;
+  }
+  this->ClipToDomain = geometry.clipToDomain;
+  this->SkipBadJoints = geometry.skipBadJoints;
+  this->PlanarityTolerance = geometry.validation.planarityTolerance;
+}
+
+vtkJointSplitter::~vtkJointSplitter() = default;
+
+void vtkJointSplitter::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SmallFaceEdgeLength: " << this->SmallFaceEdgeLength << "\n";
+  os << indent << "DomainBounds: (" << this->DomainBounds[0] << ", " << this->DomainBounds[1] << ", "
+     << this->DomainBounds[2] << ", " << this->DomainBounds[3] << ", " << this->DomainBounds[4] << ", "
+     << this->DomainBounds[5] << ")\n";
+  os << indent << "ClipToDomain: " << (this->ClipToDomain ? "On" : "Off") << "\n";
+  os << indent << "SkipBadJoints: " << (this->SkipBadJoints ? "On" : "Off") << "\n";
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+}
+
+int vtkJointSplitter::FillOutputPortInformation(int port, vtkInformation* info) {
+  if (port > 1) return 0;
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+  return 1;
+}
+
+int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                  vtkInformationVector* outputVector) {
+  vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* faces = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* segments = vtkPolyData::GetData(outputVector, 1);
+  if (!localInput || !faces || !segments) {
+    vtkErrorMacro("Missing input or output poly data.");
+    return 0;
+  }
+  bool isRoot = true;
+  int ranks = 0;
+  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
+  if (!isRoot || input->GetNumberOfCells() == 0) return 1;
+
+  jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
+  if (!joints.errors.empty()) {
+    if (!this->SkipBadJoints) {
+      vtkErrorMacro("The input has cells that are not joints (turn SkipBadJoints on to split "
+                    "the others):\n"
+        << jointmesh_vtk::JoinMessages(joints.errors));
+      return 0;
+    }
+    vtkWarningMacro("Skipped cells that are not joints:\n" << jointmesh_vtk::JoinMessages(joints.errors));
+  }
+
+  jointmesh::GeometryOptions options;
+  options.validation.planarityTolerance = this->PlanarityTolerance;
+  options.clipToDomain = this->ClipToDomain;
+  options.skipBadJoints = this->SkipBadJoints;
+  jointmesh::Box box;
+  box.lo = {this->DomainBounds[0], this->DomainBounds[2], this->DomainBounds[4]};
+  box.hi = {this->DomainBounds[1], this->DomainBounds[3], this->DomainBounds[5]};
+  if (box.IsValid()) options.domain = box;
+  jointmesh::SplitOptions splitOptions;
+  splitOptions.smallFaceEdge = this->SmallFaceEdgeLength;
+
+  try {
+    const jointmesh::NetworkGeometry geometry = jointmesh::PrepareNetwork(joints.network, options);
+    this->UpdateProgress(0.5);
+    const jointmesh::SplitResult split = jointmesh::SplitPaper(geometry, splitOptions);
+    if (!geometry.diagnostics.empty()) {
+      vtkWarningMacro(<< jointmesh_vtk::JoinMessages(geometry.diagnostics));
+    }
+    if (!split.removed.empty()) {
+      vtkWarningMacro("Removed " << split.removed.size() << " face(s) with an edge shorter than "
+                                 << this->SmallFaceEdgeLength << ".");
+    }
+    FillFaces(geometry, split, faces);
+    FillSegments(geometry, segments);
+  } catch (const jointmesh::JointMeshError& e) {
+    vtkErrorMacro("Cannot split the network: " << e.what());
+    return 0;
+  } catch (const std::exception& e) {
+    vtkErrorMacro("Internal error of the solver: " << e.what());
+    return 0;
+  }
+  faces->Squeeze();
+  segments->Squeeze();
+  return 1;
+}

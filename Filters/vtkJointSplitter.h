@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkJointSplitter
+ * @brief   splits a rock-joint network into faces along the joints' intersections
+ *
+ * The first step of vtkJointParticleMesher on its own, to look at the geometry: the input is the
+ * same (polygon cells are joints; cell arrays `JointId` and `SetId` when present).
+ *
+ * Output port 0 ("Faces"): one polygon per face after the paper's splitting, with cell arrays
+ * `JointId`, `SetId` and `FaceId` (the face's index in the split).
+ *
+ * Output port 1 ("Intersections"): one line per pair of joints that touch, the part of the line
+ * where their planes meet that lies in both, with cell arrays `JointA` and `JointB` (the two
+ * joints' ids) and `Kind` (jointmesh::ContactKind: 0 crossing, 1 T-junction, 2 shared edge,
+ * 3 point, 4 coplanar overlap). A point contact is a line of length zero.
+ *
+ * @warning Under MPI the joints are gathered to rank 0, which does the work (see
+ * vtkJointParticleMesher).
+ *
+ * @sa vtkJointParticleMesher
+ */
+#ifndef vtkJointSplitter_h
+#define vtkJointSplitter_h
+
+#include "JointMeshFiltersModule.h"  // for export macro
+
+#include <vtkPolyDataAlgorithm.h>
+
+class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkJointSplitter* New();
+  vtkTypeMacro(vtkJointSplitter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+#if !defined(__VTK_WRAP__)
+  ///@{
+  /// Names of the output arrays.
+  static constexpr const char* JOINT_ID = "JointId";
+  static constexpr const char* SET_ID = "SetId";
+  static constexpr const char* FACE_ID = "FaceId";
+  static constexpr const char* JOINT_A = "JointA";
+  static constexpr const char* JOINT_B = "JointB";
+  static constexpr const char* KIND = "Kind";
+  ///@}
+#endif
+
+  ///@{
+  /// Remove faces with an edge shorter than this (the paper's 4r); 0 keeps every face.
+  /// Default 0.
+  vtkSetClampMacro(SmallFaceEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SmallFaceEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// The domain (xmin, xmax, ymin, ymax, zmin, zmax) ClipToDomain clips to; unset (the default,
+  /// a min above its max) uses the input's field array DomainBounds.
+  vtkSetVector6Macro(DomainBounds, double);
+  vtkGetVector6Macro(DomainBounds, double);
+  ///@}
+
+  ///@{
+  /// Clip the joints to the domain first. Default off.
+  vtkSetMacro(ClipToDomain, bool);
+  vtkGetMacro(ClipToDomain, bool);
+  vtkBooleanMacro(ClipToDomain, bool);
+  ///@}
+
+  ///@{
+  /// Split the valid joints and list the invalid ones instead of failing. Default off.
+  vtkSetMacro(SkipBadJoints, bool);
+  vtkGetMacro(SkipBadJoints, bool);
+  vtkBooleanMacro(SkipBadJoints, bool);
+  ///@}
+
+  ///@{
+  /// Planarity tolerance relative to the joint's diameter. Default 1e-6.
+  vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
+  vtkGetMacro(PlanarityTolerance, double);
+  ///@}
+
+protected:
+  vtkJointSplitter();
+  ~vtkJointSplitter() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  double SmallFaceEdgeLength;
+  double DomainBounds[6];
+  bool ClipToDomain;
+  bool SkipBadJoints;
+  double PlanarityTolerance;
+
+private:
+  vtkJointSplitter(const vtkJointSplitter&) = delete;
+  void operator=(const vtkJointSplitter&) = delete;
+};
+
+#endif

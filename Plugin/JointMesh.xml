@@ -1,0 +1,243 @@
+<?xml version="1.0"?>
+<!-- SPDX-License-Identifier: GPL-3.0-or-later -->
+<!-- Server-manager proxies of the JointMesh plugin. Every default_values here equals the default
+     of jointmesh::MeshOptions (resp. GeometryOptions) and of the filter's constructor:
+     Testing/Filters/TestFilterDefaults checks it. -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <SourceProxy name="JointParticleMesher" class="vtkJointParticleMesher" label="Joint Particle Mesher">
+      <Documentation
+        short_help="Meshes a rock-joint network with the balanced-particle method."
+        long_help="Meshes a network of planar joint polygons (rock joints, fractures) with the balanced-particle method of Duan, Li and Feng.">
+        The polygon cells of the input are the joints; the cell arrays JointId and SetId are
+        carried to the output when present (otherwise a joint's id is its cell index). The joints
+        are split along their intersections, each face is filled with particles of one radius,
+        the particles are relaxed until they balance and their centres are triangulated per face.
+        Output "Mesh": triangles with cell arrays JointId, SetId, FaceId and Quality (radius ratio)
+        and the run report as field data. Output "Nodes": one vertex per node with point arrays
+        JointId, FaceId and Boundary. Under MPI the joints are gathered to rank 0, which meshes
+        the whole network.
+      </Documentation>
+      <OutputPort name="Mesh" index="0" id="port0" />
+      <OutputPort name="Nodes" index="1" id="port1" />
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>Poly data whose polygon cells are the joints.</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper" />
+        </EnumerationDomain>
+        <Documentation>
+          The meshing method. Paper: the paper's method, faces split along the intersections,
+          with a gap between faces that meet.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ParticleRadius" command="SetParticleRadius" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Particle radius r; the mesh spacing is about 2r. 0 picks it from the largest joint
+          (D_max / 60 rounded down to one significant digit).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ClipToDomain" command="SetClipToDomain" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Clip the joints to the domain box before meshing (the paper's boundary truncation).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="DomainBounds" command="SetDomainBounds" number_of_elements="6"
+                            default_values="0 -1 0 -1 0 -1">
+        <Documentation>
+          The domain box (xmin, xmax, ymin, ymax, zmin, zmax) ClipToDomain clips to. Left unset
+          (a min above its max, the default) the input's field array DomainBounds is used.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ClipToDomain"
+                                   value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="RemoveSmallFaces" command="SetRemoveSmallFaces" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The paper's rule: drop the faces that have an edge shorter than 4r. Every removed face
+          is reported.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="0" max="2147483647" />
+        <Documentation>
+          Seed of every random choice: the same seed gives the same mesh.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaximumNumberOfSteps" command="SetMaximumNumberOfSteps"
+                         number_of_elements="1" default_values="20000">
+        <IntRangeDomain name="range" min="1" max="2147483647" />
+        <Documentation>
+          Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConvergenceOverlap" command="SetConvergenceOverlap"
+                            number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          The relaxation has converged when the largest overlap of two particles divided by r is
+          below this.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>
+          Threads of the solver; 0 uses every core. The mesh does not depend on it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SkipBadJoints" command="SetSkipBadJoints" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Mesh the valid joints and list the invalid ones (in a warning and in the field array
+          SkippedJointIds) instead of failing.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PlanarityTolerance" command="SetPlanarityTolerance"
+                            number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Largest distance of a joint's vertex from its best-fit plane, relative to the joint's
+          diameter: joints within it are flattened, joints beyond it are rejected.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Meshing">
+        <Property name="Method" />
+        <Property name="ParticleRadius" />
+        <Property name="ClipToDomain" />
+        <Property name="DomainBounds" />
+        <Property name="RemoveSmallFaces" />
+      </PropertyGroup>
+      <PropertyGroup label="Relaxation">
+        <Property name="RandomSeed" />
+        <Property name="MaximumNumberOfSteps" />
+        <Property name="ConvergenceOverlap" />
+      </PropertyGroup>
+      <PropertyGroup label="Advanced" panel_visibility="advanced">
+        <Property name="NumberOfThreads" />
+        <Property name="SkipBadJoints" />
+        <Property name="PlanarityTolerance" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Joint Network" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+        <RepresentationType view="RenderView" type="Points" port="1" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="JointSplitter" class="vtkJointSplitter" label="Joint Splitter">
+      <Documentation
+        short_help="Splits a rock-joint network into faces along the intersections."
+        long_help="Splits a network of planar joint polygons along their intersections, as the mesher does first.">
+        The polygon cells of the input are the joints (cell arrays JointId and SetId when
+        present). Output "Faces": the faces after the paper's splitting, with cell arrays
+        JointId, SetId and FaceId. Output "Intersections": one line per pair of joints that
+        touch, with cell arrays JointA, JointB (the two joint ids) and Kind (0 crossing,
+        1 T-junction, 2 shared edge, 3 point, 4 coplanar overlap).
+      </Documentation>
+      <OutputPort name="Faces" index="0" id="port0" />
+      <OutputPort name="Intersections" index="1" id="port1" />
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>Poly data whose polygon cells are the joints.</Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="SmallFaceEdgeLength" command="SetSmallFaceEdgeLength"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Remove the faces with an edge shorter than this (the paper uses 4r); 0 keeps every face.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ClipToDomain" command="SetClipToDomain" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Clip the joints to the domain box first.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="DomainBounds" command="SetDomainBounds" number_of_elements="6"
+                            default_values="0 -1 0 -1 0 -1">
+        <Documentation>
+          The domain box (xmin, xmax, ymin, ymax, zmin, zmax); unset (the default) uses the
+          input's field array DomainBounds.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ClipToDomain"
+                                   value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SkipBadJoints" command="SetSkipBadJoints" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Split the valid joints and list the invalid ones instead of failing.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PlanarityTolerance" command="SetPlanarityTolerance"
+                            number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Largest distance of a joint's vertex from its best-fit plane, relative to the joint's
+          diameter.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Meshing">
+        <Property name="SmallFaceEdgeLength" />
+        <Property name="ClipToDomain" />
+        <Property name="DomainBounds" />
+      </PropertyGroup>
+      <PropertyGroup label="Advanced" panel_visibility="advanced">
+        <Property name="SkipBadJoints" />
+        <Property name="PlanarityTolerance" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Joint Network" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+        <RepresentationType view="RenderView" type="Wireframe" port="1" />
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,78 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Included (OPTIONAL) by the top-level CMakeLists.txt when JOINTMESH_ENABLE_PARAVIEW is ON.
+# Finds ParaView (5.11 or later, with its bundled VTK), builds the VTK module JointMesh::Filters
+# (Filters/) inside the ParaView plugin JointMesh (Plugin/), and installs both with the CMake
+# package JointMesh (targets JointMesh::Filters and JointMesh::Solver). Sets
+# JOINTMESH_HAVE_PARAVIEW ON on success; without ParaView it says so and returns, and the rest of
+# the project (solver, its tests, benchmarks) builds as before.
+#
+# Another ParaView SDK: -DParaView_DIR=<prefix>/lib/cmake/paraview-<version>.
+
+# Only the components the plugin uses: without COMPONENTS, Debian's ParaView config also asks for
+# the HDF5, FFMPEG, ... development packages.
+find_package(ParaView 5.11 QUIET COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+if(NOT ParaView_FOUND)
+  message(STATUS "JointMesh: ParaView >= 5.11 not found (set ParaView_DIR to use one): "
+                 "skipping the VTK module, the ParaView plugin, their tests and examples")
+  return()
+endif()
+message(STATUS "JointMesh: ParaView ${ParaView_VERSION} found in ${ParaView_DIR}")
+set(JOINTMESH_HAVE_PARAVIEW ON)
+
+# The VTK that ParaView bundles; recorded in the installed package so that a plain VTK
+# application finds the same one.
+if(VTK_DIR)
+  set(JOINTMESH_VTK_DIR "${VTK_DIR}")
+else()
+  set(JOINTMESH_VTK_DIR "${ParaView_DIR}/vtk")
+endif()
+
+include(CMakePackageConfigHelpers)
+set(JOINTMESH_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/JointMesh")
+
+# Keep the plugin and its module in the ParaView plugin layout inside the build tree too, so a
+# build can be used with PV_PLUGIN_PATH=<build>/lib/.../paraview-5.11/plugins/JointMesh.
+# The module is a shared library: the plugin and VTK applications share one copy.
+set(_jointmesh_shared_libs "${BUILD_SHARED_LIBS}")
+set(BUILD_SHARED_LIBS ON)
+paraview_plugin_scan(
+  PLUGIN_FILES "${PROJECT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS jointmesh_plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+paraview_plugin_build(
+  PLUGINS ${jointmesh_plugins}
+  TARGET JointMesh::Plugins
+  INSTALL_EXPORT JointMeshPlugins
+  CMAKE_DESTINATION "${JOINTMESH_CMAKE_DESTINATION}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+  # The HTML help needs Qt's xmlpatterns tool (not in Debian's Qt 5 dev packages); the GUI shows
+  # each property's Documentation as its tooltip without it.
+  DISABLE_XML_DOCUMENTATION ON)
+set(BUILD_SHARED_LIBS "${_jointmesh_shared_libs}")
+
+# The solver joins the module's export set "JointMesh" (written by vtk_module_build as
+# JointMesh-targets.cmake with the JointMesh:: namespace), so the package gives both targets.
+set_target_properties(JointMeshSolver PROPERTIES EXPORT_NAME Solver)
+install(TARGETS JointMeshSolver EXPORT JointMesh
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/Solver/include/jointmesh"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+
+configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/JointMeshConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/${JOINTMESH_CMAKE_DESTINATION}/JointMeshConfig.cmake"
+  INSTALL_DESTINATION "${JOINTMESH_CMAKE_DESTINATION}")
+write_basic_package_version_file(
+  "${PROJECT_BINARY_DIR}/${JOINTMESH_CMAKE_DESTINATION}/JointMeshConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${PROJECT_BINARY_DIR}/${JOINTMESH_CMAKE_DESTINATION}/JointMeshConfig.cmake"
+  "${PROJECT_BINARY_DIR}/${JOINTMESH_CMAKE_DESTINATION}/JointMeshConfigVersion.cmake"
+  DESTINATION "${JOINTMESH_CMAKE_DESTINATION}")
+
+# The plugin's file inside the build tree, for the tests (LoadPlugin by path).
+set(JOINTMESH_PLUGIN_FILE "$<TARGET_FILE:JointMesh>")
