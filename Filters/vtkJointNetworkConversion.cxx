@@ -35,7 +35,7 @@ void ReportNonPolygons(vtkCellArray* cells, vtkIdType firstCell, const char* wha
     const vtkIdType cell = firstCell + k;
     const int id = ids ? static_cast<int>(ids->GetTuple1(cell)) : static_cast<int>(cell);
     std::ostringstream msg;
-    msg << "joint " << id << ": input cell " << cell << " is " << what
+    msg << "input cell " << cell << " is " << what
         << ", not a polygon (joints must be polygon cells)";
     out.errors.push_back({jointmesh::Severity::Error, id, -1, msg.str()});
     out.badJointIds.push_back(id);
@@ -75,7 +75,7 @@ InputJoints ReadJoints(vtkPolyData* input) {
     for (vtkIdType i = 0; i < npts && ok; ++i) {
       if (pts[i] < 0 || pts[i] >= numPoints) {
         std::ostringstream msg;
-        msg << "joint " << joint.id << ": input cell " << cell << " refers to point " << pts[i]
+        msg << "input cell " << cell << " refers to point " << pts[i]
             << ", which is missing (the input has " << numPoints << " points)";
         out.errors.push_back({jointmesh::Severity::Error, joint.id, -1, msg.str()});
         out.badJointIds.push_back(joint.id);
@@ -156,7 +156,7 @@ std::string JoinMessages(const std::vector<jointmesh::Diagnostic>& diagnostics) 
   constexpr std::size_t kShown = 20;
   std::ostringstream out;
   for (std::size_t i = 0; i < diagnostics.size() && i < kShown; ++i) {
-    out << (i ? "\n" : "") << diagnostics[i].message;
+    out << (i ? "\n" : "") << jointmesh::Format(diagnostics[i]);
   }
   if (diagnostics.size() > kShown) out << "\n... and " << diagnostics.size() - kShown << " more";
   return out.str();

@@ -48,7 +48,7 @@ void AddFieldValues(vtkFieldData* fd, const char* name, const std::vector<int>& 
 /// had at least one cell. The filters mesh on one rank because splitting needs every joint.
 vtkSmartPointer<vtkPolyData> GatherToRoot(vtkPolyData* input, bool& isRoot, int& contributingRanks);
 
-/// Joins the text of the diagnostics, one per line.
+/// Joins the diagnostics, formatted ("error: joint 7: ..."), one per line; long lists are cut.
 std::string JoinMessages(const std::vector<jointmesh::Diagnostic>& diagnostics);
 
 }  // namespace jointmesh_vtk

@@ -83,7 +83,7 @@
 
       <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
                          default_values="1">
-        <IntRangeDomain name="range" min="0" max="2147483647" />
+        <IntRangeDomain name="range" min="0" />
         <Documentation>
           Seed of every random choice: the same seed gives the same mesh.
         </Documentation>
@@ -91,7 +91,7 @@
 
       <IntVectorProperty name="MaximumNumberOfSteps" command="SetMaximumNumberOfSteps"
                          number_of_elements="1" default_values="20000">
-        <IntRangeDomain name="range" min="1" max="2147483647" />
+        <IntRangeDomain name="range" min="1" />
         <Documentation>
           Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
         </Documentation>

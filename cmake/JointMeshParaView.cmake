@@ -74,5 +74,5 @@ install(FILES
   "${PROJECT_BINARY_DIR}/${JOINTMESH_CMAKE_DESTINATION}/JointMeshConfigVersion.cmake"
   DESTINATION "${JOINTMESH_CMAKE_DESTINATION}")
 
-# The plugin's file inside the build tree, for the tests (LoadPlugin by path).
-set(JOINTMESH_PLUGIN_FILE "$<TARGET_FILE:JointMesh>")
+# Where the built plugin is, for scripts/run-example.sh (LoadPlugin by path).
+file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/jointmesh-plugin-path.txt" CONTENT "$<TARGET_FILE:JointMesh>\n")

@@ -1,0 +1,106 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Meshes a joint network with the JointMesh ParaView plugin and writes the mesh, the nodes and
+a picture.
+
+    pvbatch Examples/mesh_network.py [--plugin PATH] [--radius R] [--seed S] NETWORK OUTDIR
+
+NETWORK is a .vtp (one polygon cell per joint, optional JointId/SetId cell arrays) or a .csv in
+the project's format (joint_id,set_id,x0,y0,z0,x1,y1,z1,...). Writes OUTDIR/Mesh.vtp (the
+triangles with JointId, SetId, FaceId, Quality and the run report as field data),
+OUTDIR/Nodes.vtp (the nodes with JointId, FaceId, Boundary) and OUTDIR/<network>.png, and prints
+where they are. The plugin is found from --plugin, else $JOINTMESH_PLUGIN, else as plugin
+"JointMesh" on PV_PLUGIN_PATH. Under MPI (mpirun -np N pvbatch ...) the joints are gathered to
+rank 0, which meshes them.
+"""
+import argparse
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+
+p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+p.add_argument("network")
+p.add_argument("outdir")
+p.add_argument("--plugin", default=os.environ.get("JOINTMESH_PLUGIN"))
+p.add_argument("--radius", type=float, default=None, help="particle radius (default: automatic)")
+p.add_argument("--seed", type=int, default=None)
+a = p.parse_args()
+
+if a.plugin:
+    LoadPlugin(a.plugin, remote=False, ns=globals())
+else:
+    LoadDistributedPlugin("JointMesh", remote=False, ns=globals())
+os.makedirs(a.outdir, exist_ok=True)
+name = os.path.splitext(os.path.basename(a.network))[0]
+
+if a.network.endswith(".csv"):
+    network = ProgrammableSource(OutputDataSetType="vtkPolyData")
+    network.Script = """
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+points, polys = vtkPoints(), vtkCellArray()
+ids, sets = vtkIntArray(), vtkIntArray()
+ids.SetName("JointId"); sets.SetName("SetId")
+with open(%r) as f:
+    next(f)  # header
+    for line in f:
+        v = line.strip().split(",")
+        if len(v) < 11:
+            continue
+        xyz = [float(x) for x in v[2:]]
+        cell = [points.InsertNextPoint(xyz[i:i + 3]) for i in range(0, len(xyz), 3)]
+        polys.InsertNextCell(len(cell), cell)
+        ids.InsertNextValue(int(v[0])); sets.InsertNextValue(int(v[1]))
+out = self.GetPolyDataOutput()
+out.SetPoints(points); out.SetPolys(polys)
+out.GetCellData().AddArray(ids); out.GetCellData().AddArray(sets)
+""" % os.path.abspath(a.network)
+else:
+    network = XMLPolyDataReader(FileName=[a.network])
+
+mesher = JointParticleMesher(Input=network)
+if a.radius is not None:
+    mesher.ParticleRadius = a.radius
+if a.seed is not None:
+    mesher.RandomSeed = a.seed
+mesher.UpdatePipeline()
+info = mesher.GetDataInformation(0)
+if info.GetNumberOfCells() == 0:
+    sys.exit("mesh_network.py: no triangles (see the messages above)")
+
+mesh_file = os.path.join(a.outdir, "Mesh.vtp")
+nodes_file = os.path.join(a.outdir, "Nodes.vtp")
+SaveData(mesh_file, proxy=OutputPort(mesher, 0))
+SaveData(nodes_file, proxy=OutputPort(mesher, 1))
+
+view = CreateView("RenderView")
+view.ViewSize = [1400, 1000]
+view.OrientationAxesVisibility = 1
+view.Background = [1, 1, 1]
+view.UseColorPaletteForBackground = 0
+display = Show(OutputPort(mesher, 0), view)  # Surface With Edges, coloured by FaceId
+ColorBy(display, ("CELLS", "SetId"))
+display.EdgeColor = [0.1, 0.1, 0.1]
+view.CameraPosition = [1, -1.6, 1.1]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 0, 1]
+view.ResetCamera()
+picture = os.path.join(a.outdir, name + ".png")
+SaveScreenshot(picture, view, ImageResolution=[1400, 1000])
+
+field = mesher.GetDataInformation(0).DataInformation.GetFieldDataInformation()
+
+
+def report(key):
+    arr = field.GetArrayInformation(key)
+    return arr.GetComponentRange(0)[1] if arr else float("nan")
+
+
+print("%s: %d nodes, %d triangles, particle radius %g, %d relaxation steps, converged %s, "
+      "max overlap %.3f r, relaxation %.2f s"
+      % (name, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
+         report("NumberOfSteps"), bool(report("Converged")), report("MaximumOverlap"),
+         report("SecondsRelax")))
+print("Mesh: " + os.path.abspath(mesh_file))
+print("Nodes: " + os.path.abspath(nodes_file))
+print("Picture: " + os.path.abspath(picture))

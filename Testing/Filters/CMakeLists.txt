@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the VTK module JointMesh::Filters without ParaView (GoogleTest), label "filters".
+function(jointmesh_filter_test name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXMLParser VTK::IOXML GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    JOINTMESH_PLUGIN_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMesh.xml"
+    JOINTMESH_CASES_DIR="${JOINTMESH_CASES_DIR}")
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${name} PROPERTIES LABELS filters DISCOVERY_TIMEOUT 60)
+endfunction()
+
+jointmesh_filter_test(TestFilterDefaults)
+jointmesh_filter_test(TestFilterBadInput)
+jointmesh_filter_test(TestFilterRun)
+
+# The embedding example: install this build to a scratch prefix, build Examples/EmbedVTK against
+# the installed package (find_package(JointMesh)), and mesh two_joints with it.
+add_test(NAME EmbedVTK
+  COMMAND "${CMAKE_COMMAND}"
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/Examples/EmbedVTK
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/EmbedVTK
+    -DDATA=${JOINTMESH_CASES_DIR}/two_joints.vtp
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunEmbedVTK.cmake")
+set_tests_properties(EmbedVTK PROPERTIES LABELS filters TIMEOUT 300)

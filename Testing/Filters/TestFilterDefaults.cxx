@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The ParaView XML, the filters' C++ defaults and the solver's options agree: one default per
+// property, the XML range domains equal the setters' clamps, every property documented and in a
+// property group.
+#include "vtkJointParticleMesher.h"
+#include "vtkJointSplitter.h"
+
+#include "jointmesh/Geometry.h"
+#include "jointmesh/Mesher.h"
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Xml {
+  vtkNew<vtkXMLDataParser> parser;
+  vtkXMLDataElement* root = nullptr;
+  Xml() {
+    parser->SetFileName(JOINTMESH_PLUGIN_XML);
+    if (parser->Parse()) root = parser->GetRootElement();
+  }
+};
+
+vtkXMLDataElement* Find(vtkXMLDataElement* e, const std::string& tag, const std::string& name) {
+  if (!e) return nullptr;
+  if (tag == e->GetName() && e->GetAttribute("name") && name == e->GetAttribute("name")) return e;
+  for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
+    if (vtkXMLDataElement* f = Find(e->GetNestedElement(i), tag, name)) return f;
+  }
+  return nullptr;
+}
+
+vtkXMLDataElement* Child(vtkXMLDataElement* e, const std::string& tag) {
+  for (int i = 0; e && i < e->GetNumberOfNestedElements(); ++i) {
+    if (tag == e->GetNestedElement(i)->GetName()) return e->GetNestedElement(i);
+  }
+  return nullptr;
+}
+
+/// The *VectorProperty elements of a proxy, by name.
+std::map<std::string, vtkXMLDataElement*> Properties(vtkXMLDataElement* proxy) {
+  std::map<std::string, vtkXMLDataElement*> out;
+  for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = proxy->GetNestedElement(i);
+    const std::string tag = e->GetName();
+    if (tag.size() > 14 && tag.compare(tag.size() - 14, 14, "VectorProperty") == 0) out[e->GetAttribute("name")] = e;
+  }
+  return out;
+}
+
+std::vector<double> Numbers(const char* text) {
+  std::vector<double> v;
+  std::istringstream in(text ? text : "");
+  double x;
+  while (in >> x) v.push_back(x);
+  return v;
+}
+
+/// One scalar property: how to set and get it on the filter, and the solver's default.
+struct Knob {
+  std::function<void(double)> set;
+  std::function<double()> get;
+  double solverDefault;
+};
+
+/// Checks default, range and enumeration of every scalar knob against the XML, and that the
+/// XML has no property the table does not know.
+void CheckProxy(vtkXMLDataElement* proxy, const std::map<std::string, Knob>& knobs,
+                const std::set<std::string>& others) {
+  ASSERT_NE(proxy, nullptr);
+  const auto props = Properties(proxy);
+  for (const auto& [name, e] : props) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(knobs.count(name) || others.count(name)) << "property without a test";
+  }
+  for (const auto& [name, knob] : knobs) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(props.count(name)) << "missing in the XML";
+    vtkXMLDataElement* e = props.at(name);
+    const std::vector<double> xmlDefault = Numbers(e->GetAttribute("default_values"));
+    ASSERT_EQ(xmlDefault.size(), 1u);
+    EXPECT_EQ(xmlDefault[0], knob.get()) << "XML default differs from the C++ initialiser";
+    EXPECT_EQ(knob.solverDefault, knob.get()) << "C++ initialiser differs from the solver's default";
+
+    vtkXMLDataElement* range = Child(e, "IntRangeDomain");
+    if (!range) range = Child(e, "DoubleRangeDomain");
+    if (range) {
+      // The clamp of the setter must be the XML range: just below min clamps to min, max is kept
+      // and just above max clamps to max.
+      const std::vector<double> lo = Numbers(range->GetAttribute("min"));
+      ASSERT_EQ(lo.size(), 1u) << "a range domain without min";
+      knob.set(lo[0] - 1);
+      EXPECT_EQ(knob.get(), lo[0]);
+      const std::vector<double> hi = Numbers(range->GetAttribute("max"));
+      if (!hi.empty()) {
+        knob.set(hi[0]);
+        EXPECT_EQ(knob.get(), hi[0]);
+        if (hi[0] < std::numeric_limits<int>::max()) {
+          knob.set(hi[0] + 1);
+          EXPECT_EQ(knob.get(), hi[0]);
+        }
+      }
+    }
+    if (vtkXMLDataElement* en = Child(e, "EnumerationDomain")) {
+      double largest = -1;
+      for (int i = 0; i < en->GetNumberOfNestedElements(); ++i) {
+        const double v = Numbers(en->GetNestedElement(i)->GetAttribute("value")).at(0);
+        knob.set(v);
+        EXPECT_EQ(knob.get(), v);
+        largest = std::max(largest, v);
+      }
+      knob.set(largest + 1);
+      EXPECT_EQ(knob.get(), largest) << "the setter accepts a value the XML does not list";
+    }
+    if (Child(e, "BooleanDomain")) {
+      knob.set(1);
+      EXPECT_EQ(knob.get(), 1);
+    }
+    knob.set(xmlDefault[0]);
+  }
+}
+
+std::vector<double> DomainDefault(const std::optional<jointmesh::Box>& box) {
+  if (!box) return {0, -1, 0, -1, 0, -1};  // "unset": a min above its max
+  return {box->lo.x(), box->hi.x(), box->lo.y(), box->hi.y(), box->lo.z(), box->hi.z()};
+}
+
+}  // namespace
+
+TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
+  Xml xml;
+  ASSERT_NE(xml.root, nullptr) << JOINTMESH_PLUGIN_XML;
+  const jointmesh::MeshOptions o;
+  auto f = vtkSmartPointer<vtkJointParticleMesher>::New();
+  vtkJointParticleMesher* m = f;
+  const std::map<std::string, Knob> knobs = {
+    {"Method", {[m](double v) { m->SetMethod(static_cast<int>(v)); }, [m] { return double(m->GetMethod()); },
+                double(static_cast<int>(o.method))}},
+    {"ParticleRadius", {[m](double v) { m->SetParticleRadius(v); }, [m] { return m->GetParticleRadius(); },
+                        o.particleRadius}},
+    {"RandomSeed", {[m](double v) { m->SetRandomSeed(static_cast<int>(v)); }, [m] { return double(m->GetRandomSeed()); },
+                    double(o.randomSeed)}},
+    {"MaximumNumberOfSteps", {[m](double v) { m->SetMaximumNumberOfSteps(static_cast<int>(v)); },
+                              [m] { return double(m->GetMaximumNumberOfSteps()); }, double(o.maximumNumberOfSteps)}},
+    {"ConvergenceOverlap", {[m](double v) { m->SetConvergenceOverlap(v); }, [m] { return m->GetConvergenceOverlap(); },
+                            o.convergenceOverlap}},
+    {"NumberOfThreads", {[m](double v) { m->SetNumberOfThreads(static_cast<int>(v)); },
+                         [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads)}},
+    {"ClipToDomain", {[m](double v) { m->SetClipToDomain(v != 0); }, [m] { return double(m->GetClipToDomain()); },
+                      double(o.clipToDomain)}},
+    {"RemoveSmallFaces", {[m](double v) { m->SetRemoveSmallFaces(v != 0); },
+                          [m] { return double(m->GetRemoveSmallFaces()); }, double(o.removeSmallFaces)}},
+    {"SkipBadJoints", {[m](double v) { m->SetSkipBadJoints(v != 0); }, [m] { return double(m->GetSkipBadJoints()); },
+                       double(o.skipBadJoints)}},
+    {"PlanarityTolerance", {[m](double v) { m->SetPlanarityTolerance(v); }, [m] { return m->GetPlanarityTolerance(); },
+                            o.planarityTolerance}},
+  };
+  CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs, {"Input", "DomainBounds"});
+
+  vtkXMLDataElement* bounds = Find(xml.root, "DoubleVectorProperty", "DomainBounds");
+  ASSERT_NE(bounds, nullptr);
+  const std::vector<double> xmlBounds = Numbers(bounds->GetAttribute("default_values"));
+  const double* cxxBounds = m->GetDomainBounds();
+  EXPECT_EQ(xmlBounds, std::vector<double>(cxxBounds, cxxBounds + 6));
+  EXPECT_EQ(xmlBounds, DomainDefault(o.domain));
+}
+
+TEST(FilterDefaults, SplitterXmlCxxAndSolverAgree) {
+  Xml xml;
+  ASSERT_NE(xml.root, nullptr);
+  const jointmesh::GeometryOptions g;
+  const jointmesh::SplitOptions s;
+  auto f = vtkSmartPointer<vtkJointSplitter>::New();
+  vtkJointSplitter* p = f;
+  const std::map<std::string, Knob> knobs = {
+    {"SmallFaceEdgeLength", {[p](double v) { p->SetSmallFaceEdgeLength(v); }, [p] { return p->GetSmallFaceEdgeLength(); },
+                             s.smallFaceEdge}},
+    {"ClipToDomain", {[p](double v) { p->SetClipToDomain(v != 0); }, [p] { return double(p->GetClipToDomain()); },
+                      double(g.clipToDomain)}},
+    {"SkipBadJoints", {[p](double v) { p->SetSkipBadJoints(v != 0); }, [p] { return double(p->GetSkipBadJoints()); },
+                       double(g.skipBadJoints)}},
+    {"PlanarityTolerance", {[p](double v) { p->SetPlanarityTolerance(v); }, [p] { return p->GetPlanarityTolerance(); },
+                            g.validation.planarityTolerance}},
+  };
+  vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", "JointSplitter");
+  CheckProxy(proxy, knobs, {"Input", "DomainBounds"});
+  const auto props = Properties(proxy);
+  const std::vector<double> xmlBounds = Numbers(props.at("DomainBounds")->GetAttribute("default_values"));
+  EXPECT_EQ(xmlBounds, std::vector<double>(p->GetDomainBounds(), p->GetDomainBounds() + 6));
+  EXPECT_EQ(xmlBounds, DomainDefault(g.domain));
+}
+
+TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
+  Xml xml;
+  ASSERT_NE(xml.root, nullptr);
+  const std::map<std::string, std::vector<std::string>> ports = {
+    {"JointParticleMesher", {"Mesh", "Nodes"}}, {"JointSplitter", {"Faces", "Intersections"}}};
+  for (const auto& [proxyName, portNames] : ports) {
+    SCOPED_TRACE(proxyName);
+    vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", proxyName);
+    ASSERT_NE(proxy, nullptr);
+    std::map<std::string, int> grouped;
+    std::vector<std::string> outputPorts;
+    for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
+      vtkXMLDataElement* e = proxy->GetNestedElement(i);
+      if (std::string(e->GetName()) == "PropertyGroup") {
+        for (int k = 0; k < e->GetNumberOfNestedElements(); ++k) ++grouped[e->GetNestedElement(k)->GetAttribute("name")];
+      } else if (std::string(e->GetName()) == "OutputPort") {
+        outputPorts.push_back(e->GetAttribute("name"));
+      }
+    }
+    EXPECT_EQ(outputPorts, portNames);
+    const auto props = Properties(proxy);
+    for (const auto& [name, e] : props) {
+      SCOPED_TRACE(name);
+      vtkXMLDataElement* doc = Child(e, "Documentation");
+      ASSERT_NE(doc, nullptr);
+      EXPECT_GT(std::string(doc->GetCharacterData() ? doc->GetCharacterData() : "").size(), 20u);
+      EXPECT_EQ(grouped[name], 1) << "every property in exactly one group";
+    }
+    vtkXMLDataElement* input = Find(proxy, "InputProperty", "Input");
+    ASSERT_NE(input, nullptr);
+    EXPECT_NE(Child(input, "Documentation"), nullptr);
+    vtkXMLDataElement* menu = Child(Child(proxy, "Hints"), "ShowInMenu");
+    ASSERT_NE(menu, nullptr);
+    EXPECT_STREQ(menu->GetAttribute("category"), "Joint Network");
+  }
+  // The mesher's groups are the three of the issue.
+  std::vector<std::string> labels;
+  vtkXMLDataElement* mesher = Find(xml.root, "SourceProxy", "JointParticleMesher");
+  for (int i = 0; i < mesher->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = mesher->GetNestedElement(i);
+    if (std::string(e->GetName()) == "PropertyGroup") labels.push_back(e->GetAttribute("label"));
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"Meshing", "Relaxation", "Advanced"}));
+}

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mesher on the paper's two-joint case through plain VTK: outputs consistent with each other
+// and with the input, the run report in the field data, abort honoured, progress reported.
+#include "FilterTestSupport.h"
+
+#include "vtkJointParticleMesher.h"
+#include "vtkJointSplitter.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+using jointmesh_test::MessageLog;
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> ReadCase(const std::string& name) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(JOINTMESH_CASES_DIR) + "/" + name + ".vtp").c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  return pd;
+}
+
+double Field(vtkPolyData* pd, const char* name) {
+  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetTuple1(0) : -1;
+}
+
+/// Counts ProgressEvents and aborts at the first one when asked.
+class ProgressWatch : public vtkCommand {
+ public:
+  static ProgressWatch* New() { return new ProgressWatch; }
+  void Execute(vtkObject* caller, unsigned long, void* data) override {
+    const double p = *static_cast<double*>(data);
+    if (p < last) decreasing = true;
+    last = p;
+    ++events;
+    if (abortAt > 0 && p >= abortAt) static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  }
+  int events = 0;
+  double last = 0;
+  bool decreasing = false;
+  double abortAt = 0;
+};
+
+}  // namespace
+
+TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
+  vtkSmartPointer<vtkPolyData> input = ReadCase("two_joints");
+  ASSERT_EQ(input->GetNumberOfCells(), 2);
+  std::map<int, int> setOf;
+  for (vtkIdType c = 0; c < 2; ++c) {
+    setOf[static_cast<int>(input->GetCellData()->GetArray("JointId")->GetTuple1(c))] =
+      static_cast<int>(input->GetCellData()->GetArray("SetId")->GetTuple1(c));
+  }
+  vtkNew<vtkJointParticleMesher> f;
+  f->SetInputData(input);
+  vtkNew<ProgressWatch> watch;
+  f->AddObserver(vtkCommand::ProgressEvent, watch);
+  vtkNew<MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+  vtkPolyData* mesh = f->GetOutput(0);
+  vtkPolyData* nodes = f->GetOutput(1);
+
+  // The paper's E1 on this case: D_max = 6 sqrt(2) = 8.49, / 60 = 0.141, rounded down to 0.1.
+  EXPECT_DOUBLE_EQ(Field(mesh, "ParticleRadius"), 0.1);
+  EXPECT_EQ(Field(mesh, "Converged"), 1);
+  EXPECT_EQ(Field(mesh, "Aborted"), 0);
+  EXPECT_EQ(Field(mesh, "NumberOfFaces"), 3);  // the paper's §3.1: joint A split in two
+  EXPECT_EQ(Field(mesh, "NumberOfParticles"), nodes->GetNumberOfPoints());
+  EXPECT_LT(Field(mesh, "MaximumOverlap"), 0.2);
+  EXPECT_EQ(Field(mesh, "GatheredFromRanks"), 1);
+
+  EXPECT_EQ(mesh->GetNumberOfPoints(), nodes->GetNumberOfPoints());
+  EXPECT_EQ(nodes->GetNumberOfVerts(), nodes->GetNumberOfPoints());
+  EXPECT_EQ(mesh->GetNumberOfPolys(), mesh->GetNumberOfCells());
+  ASSERT_GT(mesh->GetNumberOfCells(), 0);
+  vtkDataArray* triJoint = mesh->GetCellData()->GetArray("JointId");
+  vtkDataArray* triSet = mesh->GetCellData()->GetArray("SetId");
+  vtkDataArray* triFace = mesh->GetCellData()->GetScalars();
+  vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
+  vtkDataArray* nodeJoint = nodes->GetPointData()->GetArray("JointId");
+  vtkDataArray* nodeFace = nodes->GetPointData()->GetArray("FaceId");
+  ASSERT_TRUE(triJoint && triSet && triFace && quality && nodeJoint && nodeFace);
+  ASSERT_NE(nodes->GetPointData()->GetArray("Boundary"), nullptr);
+  EXPECT_STREQ(triFace->GetName(), "FaceId");
+  std::map<int, int> trianglesPerJoint;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t) {
+    const int joint = static_cast<int>(triJoint->GetTuple1(t));
+    ++trianglesPerJoint[joint];
+    ASSERT_TRUE(setOf.count(joint));
+    EXPECT_EQ(triSet->GetTuple1(t), setOf[joint]);
+    EXPECT_GT(quality->GetTuple1(t), 0.0);
+    EXPECT_LE(quality->GetTuple1(t), 1.0 + 1e-12);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    mesh->GetCellPoints(t, npts, pts);
+    ASSERT_EQ(npts, 3);
+    for (int k = 0; k < 3; ++k) {  // a triangle's nodes belong to its face and joint
+      EXPECT_EQ(nodeJoint->GetTuple1(pts[k]), joint);
+      EXPECT_EQ(nodeFace->GetTuple1(pts[k]), triFace->GetTuple1(t));
+    }
+  }
+  EXPECT_EQ(trianglesPerJoint.size(), 2u);
+  // Progress went up to 1 and never back.
+  EXPECT_GT(watch->events, 1);
+  EXPECT_FALSE(watch->decreasing);
+  EXPECT_DOUBLE_EQ(watch->last, 1.0);
+}
+
+TEST(FilterRun, AbortStopsTheRelaxation) {
+  vtkNew<vtkJointParticleMesher> f;
+  f->SetInputData(ReadCase("two_joints"));
+  f->SetConvergenceOverlap(0.0);  // never converges: only the abort can stop it early
+  f->SetMaximumNumberOfSteps(1000000);
+  vtkNew<ProgressWatch> watch;
+  watch->abortAt = 1e-9;
+  f->AddObserver(vtkCommand::ProgressEvent, watch);
+  vtkNew<MessageLog> log;
+  jointmesh_test::Run(f, log);
+  EXPECT_TRUE(log->errors.empty()) << log->AllErrors();
+  vtkPolyData* mesh = f->GetOutput(0);
+  EXPECT_EQ(Field(mesh, "Aborted"), 1);
+  EXPECT_LT(Field(mesh, "NumberOfSteps"), 1000000);
+  EXPECT_EQ(Field(mesh, "Converged"), 0);
+}
+
+TEST(FilterRun, SplitterGivesThePapersThreeFacesAndOneSegment) {
+  vtkNew<vtkJointSplitter> s;
+  s->SetInputData(ReadCase("two_joints"));
+  vtkNew<MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(s, log), 1) << log->AllErrors();
+  vtkPolyData* faces = s->GetOutput(0);
+  vtkPolyData* segments = s->GetOutput(1);
+  ASSERT_EQ(faces->GetNumberOfCells(), 3);
+  // Joint A (id 1, plane x = 0, 6 x 6) is split in two 6 x 3 halves; joint B (id 2) stays whole.
+  std::map<int, int> facesPerJoint;
+  for (vtkIdType c = 0; c < 3; ++c) ++facesPerJoint[static_cast<int>(faces->GetCellData()->GetArray("JointId")->GetTuple1(c))];
+  EXPECT_EQ(facesPerJoint, (std::map<int, int>{{1, 2}, {2, 1}}));
+  // The segment where they meet: x = 0, z = 0, y from 0 to 3.
+  ASSERT_EQ(segments->GetNumberOfCells(), 1);
+  EXPECT_EQ(segments->GetCellData()->GetArray("JointA")->GetTuple1(0), 1);
+  EXPECT_EQ(segments->GetCellData()->GetArray("JointB")->GetTuple1(0), 2);
+  ASSERT_NE(segments->GetCellData()->GetArray("Kind"), nullptr);
+  double b[6];
+  segments->GetBounds(b);
+  EXPECT_NEAR(b[0], 0, 1e-12);
+  EXPECT_NEAR(b[1], 0, 1e-12);
+  EXPECT_NEAR(b[2], 0, 1e-12);
+  EXPECT_NEAR(b[3], 3, 1e-12);
+  EXPECT_NEAR(b[4], 0, 1e-12);
+  EXPECT_NEAR(b[5], 0, 1e-12);
+}

@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# ParaView tests: pvpython (label "python"), pvbatch under MPI (label "python"), the GUI under
+# Xvfb (label "gui"), and the example script. The plugin is loaded by path.
+find_program(JOINTMESH_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin")
+find_program(JOINTMESH_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
+find_program(JOINTMESH_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin")
+find_program(JOINTMESH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(JOINTMESH_SYSTEM_PYTHON python3)
+find_program(JOINTMESH_XVFB_RUN xvfb-run)
+find_program(JOINTMESH_XVFB Xvfb)
+find_package(MPI QUIET COMPONENTS C)
+
+set(plugin "$<TARGET_FILE:JointMesh>")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
+set(common --plugin "${plugin}" --data "${JOINTMESH_CASES_DIR}" --out "${out}")
+# The tests use OpenMP threads as the machine has them; they read no timing.
+
+if(NOT JOINTMESH_PVPYTHON)
+  message(STATUS "JointMesh: pvpython not found, no pvpython tests")
+else()
+  add_test(NAME Python.Plugin COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py"
+    ${common} --xml "${PROJECT_SOURCE_DIR}/Plugin/JointMesh.xml")
+  foreach(case two_joints dfn128)
+    add_test(NAME Python.Mesher.${case}
+      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case ${case})
+  endforeach()
+  set_tests_properties(Python.Plugin Python.Mesher.two_joints Python.Mesher.dfn128
+    PROPERTIES LABELS python TIMEOUT 600)
+endif()
+
+# Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb.
+if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB_RUN)
+  add_test(NAME Python.Example
+    COMMAND "${JOINTMESH_XVFB_RUN}" -a -s "-screen 0 1400x1000x24"
+      "${JOINTMESH_PVBATCH}" "${PROJECT_SOURCE_DIR}/Examples/mesh_network.py"
+      --plugin "${plugin}" "${JOINTMESH_CASES_DIR}/two_joints.vtp" "${out}/example")
+  set_tests_properties(Python.Example PROPERTIES LABELS python TIMEOUT 600 FIXTURES_SETUP example)
+  # The three files exist (md5sum fails on a missing file).
+  add_test(NAME Python.ExampleOutputs COMMAND "${CMAKE_COMMAND}" -E md5sum
+    "${out}/example/Mesh.vtp" "${out}/example/Nodes.vtp" "${out}/example/two_joints.png")
+  set_tests_properties(Python.ExampleOutputs PROPERTIES LABELS python FIXTURES_REQUIRED example)
+endif()
+
+if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
+  add_test(NAME Python.MPI
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPI.py"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common})
+  set_tests_properties(Python.MPI PROPERTIES LABELS python TIMEOUT 900)
+else()
+  message(STATUS "JointMesh: pvbatch or mpiexec not found, no MPI test")
+endif()
+
+if(JOINTMESH_PARAVIEW AND JOINTMESH_XVFB AND JOINTMESH_SYSTEM_PYTHON)
+  add_test(NAME GUI.Mesher
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunGUI.py"
+      --paraview "${JOINTMESH_PARAVIEW}" --plugin "${plugin}"
+      --network "${JOINTMESH_CASES_DIR}/two_joints.vtp" --out "${out}/gui")
+  set_tests_properties(GUI.Mesher PROPERTIES LABELS gui TIMEOUT 600)
+else()
+  message(STATUS "JointMesh: paraview or xvfb-run not found, no GUI test")
+endif()

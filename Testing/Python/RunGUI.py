@@ -1,0 +1,90 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Starts the ParaView GUI on a virtual X display (Xvfb) with TestGUI.py and checks what it
+reports: the plugin loaded, the filter ran on the network, the display is Surface With Edges
+coloured by FaceId, and the view's screenshot is a picture (more than a few colours). Once the
+script is done, the whole window is captured (ImageMagick's import) and the GUI is closed. The
+pictures stay in --out as test artefacts."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import shutil
+import tempfile
+import time
+
+p = argparse.ArgumentParser()
+p.add_argument("--paraview", required=True)
+p.add_argument("--plugin", required=True)
+p.add_argument("--network", required=True)
+p.add_argument("--out", required=True)
+a = p.parse_args()
+os.makedirs(a.out, exist_ok=True)
+result_path = os.path.join(a.out, "gui_result.json")
+view_shot = os.path.join(a.out, "gui_view.png")
+window_shot = os.path.join(a.out, "gui_window.png")
+for path in (result_path, view_shot, window_shot):
+    if os.path.exists(path):
+        os.remove(path)
+script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "TestGUI.py")
+
+# Xvfb picks a free display and writes its number on the given file descriptor.
+xvfb = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1400x900x24", "-nolisten", "tcp"],
+                        stdout=subprocess.PIPE, text=True)
+display = ":" + xvfb.stdout.readline().strip()
+# Fresh ParaView settings (none of the user's), without the welcome dialog over the window.
+home = tempfile.mkdtemp(prefix="jointmesh-gui-")
+os.makedirs(os.path.join(home, ".config", "ParaView"))
+with open(os.path.join(home, ".config", "ParaView", "ParaView5.11.0.ini"), "w") as f:
+    f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+env = dict(os.environ, DISPLAY=display, HOME=home, XDG_CONFIG_HOME=os.path.join(home, ".config"),
+           JOINTMESH_PLUGIN=a.plugin, JOINTMESH_DATA=a.network, JOINTMESH_OUT=a.out)
+gui = subprocess.Popen([a.paraview, "--script=" + script], env=env)
+try:
+    deadline = time.time() + 300
+    while not os.path.exists(result_path) and gui.poll() is None and time.time() < deadline:
+        time.sleep(0.5)
+    time.sleep(3)  # let the window paint what the script did
+    subprocess.run(["import", "-display", display, "-window", "root", window_shot], timeout=60, check=False)
+finally:
+    gui.terminate()
+    try:
+        gui.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        gui.kill()
+    xvfb.terminate()
+    xvfb.wait(timeout=30)
+    shutil.rmtree(home, ignore_errors=True)
+
+if not os.path.exists(result_path):
+    print("FAIL: the GUI wrote no result")
+    sys.exit(1)
+r = json.load(open(result_path))
+print(r)
+failures = []
+if not r.get("ok"):
+    failures.append(r.get("error", "not ok"))
+else:
+    if r["triangles"] <= 0:
+        failures.append("no triangles")
+    if r["representation"] != "Surface With Edges":
+        failures.append("representation " + r["representation"])
+    if r["color"] != ["CELLS", "FaceId"]:
+        failures.append("coloured by %s" % r["color"])
+
+
+def colours(path):
+    if not os.path.exists(path):
+        return 0
+    out = subprocess.run(["identify", "-format", "%k", path], capture_output=True, text=True).stdout.strip()
+    return int(out) if out.isdigit() else 0
+
+
+for path in (view_shot, window_shot):
+    n = colours(path)
+    if n < 16:
+        failures.append("%s: %d colours" % (path, n))
+for f in failures:
+    print("FAIL:", f)
+print("screenshots:", view_shot, window_shot)
+sys.exit(1 if failures else 0)

@@ -1,0 +1,82 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Shared helpers of the pvpython/pvbatch tests: arguments, plugin loading, checks."""
+import argparse
+import math
+import sys
+
+
+def parse_args(extra=None):
+    p = argparse.ArgumentParser()
+    p.add_argument("--plugin", required=True, help="path of the JointMesh plugin library")
+    p.add_argument("--data", required=True, help="directory of the example networks")
+    p.add_argument("--out", default=".", help="directory for outputs")
+    for name, kw in (extra or {}).items():
+        p.add_argument(name, **kw)
+    return p.parse_args()
+
+
+def load_plugin(path, ns):
+    from paraview.simple import LoadPlugin
+    LoadPlugin(path, remote=False, ns=ns)
+
+
+class Checks:
+    """Counts failed checks and prints each; exit() ends the test with the right status."""
+
+    def __init__(self):
+        self.failures = 0
+        self.count = 0
+
+    def check(self, ok, what):
+        self.count += 1
+        if not ok:
+            self.failures += 1
+            print("FAIL:", what, flush=True)
+        return ok
+
+    def exit(self):
+        print("%d checks, %d failed" % (self.count, self.failures), flush=True)
+        sys.exit(1 if self.failures else 0)
+
+
+def field(pd, name):
+    a = pd.GetFieldData().GetArray(name)
+    return None if a is None else a.GetTuple1(0)
+
+
+def newell_plane(points):
+    """Unit normal (Newell) and centroid of a polygon given as a list of 3-tuples."""
+    n = [0.0, 0.0, 0.0]
+    k = len(points)
+    for i in range(k):
+        x0, y0, z0 = points[i]
+        x1, y1, z1 = points[(i + 1) % k]
+        n[0] += (y0 - y1) * (z0 + z1)
+        n[1] += (z0 - z1) * (x0 + x1)
+        n[2] += (x0 - x1) * (y0 + y1)
+    length = math.sqrt(sum(c * c for c in n))
+    c = [sum(p[j] for p in points) / k for j in range(3)]
+    return [v / length for v in n], c
+
+
+def polygon_area_perimeter(points):
+    """Area and perimeter of a planar polygon in 3D."""
+    n, _ = newell_plane(points)
+    k = len(points)
+    cross = [0.0, 0.0, 0.0]
+    perimeter = 0.0
+    for i in range(k):
+        a, b = points[i], points[(i + 1) % k]
+        cross[0] += a[1] * b[2] - a[2] * b[1]
+        cross[1] += a[2] * b[0] - a[0] * b[2]
+        cross[2] += a[0] * b[1] - a[1] * b[0]
+        perimeter += math.dist(a, b)
+    return abs(sum(n[j] * cross[j] for j in range(3))) / 2.0, perimeter
+
+
+def cell_points(pd, cell):
+    from vtkmodules.vtkCommonCore import vtkIdList
+    ids = vtkIdList()
+    pd.GetCellPoints(cell, ids)
+    return [pd.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())], \
+        [ids.GetId(i) for i in range(ids.GetNumberOfIds())]

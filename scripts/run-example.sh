@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The main job: installs the dependencies, builds JointMesh if needed, meshes the bundled dfn128
+# network (128 joints) with the ParaView plugin under pvbatch, and writes out/Mesh.vtp,
+# out/Nodes.vtp and the picture out/dfn128.png, printing where they are.
+# Usage: scripts/run-example.sh [network.vtp|network.csv] [outdir]   (defaults: dfn128, out/)
+# Environment: JOINTMESH_BUILD_DIR (default build/).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${JOINTMESH_BUILD_DIR:-$here/build}"
+network="${1:-$here/Examples/Data/dfn128.vtp}"
+outdir="${2:-$here/out}"
+
+bash "$here/scripts/install-deps.sh"
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build "$build" --target JointMesh --parallel "$(nproc)"
+plugin="$(cat "$build/jointmesh-plugin-path.txt")"
+
+# Debian's pvbatch renders through X only (no EGL/OSMesa build): without a display, the
+# picture is drawn on a virtual one (Xvfb).
+run=()
+if [ -z "${DISPLAY:-}" ]; then run=(xvfb-run -a -s "-screen 0 1400x1000x24"); fi
+"${run[@]}" pvbatch "$here/Examples/mesh_network.py" --plugin "$plugin" "$network" "$outdir"
