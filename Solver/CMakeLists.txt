@@ -11,6 +11,16 @@ add_library(JointMeshSolver STATIC
   src/PlanarPolygon.cpp
   src/Validation.cpp
   src/NetworkCsv.cpp
+  # network inputs: file readers and the stochastic generator (no CGAL)
+  src/TextParsing.cpp
+  src/NetworkReaders.cpp
+  src/ReadFracManFab.cpp
+  src/ReadDfnWorksDat.cpp
+  src/ReadPorePyCsv.cpp
+  src/ReadDiskCsv.cpp
+  src/Orientation.cpp
+  src/ClipPolygonToBox.cpp
+  src/StochasticNetwork.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

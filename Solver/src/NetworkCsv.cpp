@@ -2,52 +2,19 @@
 #include "jointmesh/NetworkCsv.h"
 
 #include "jointmesh/Diagnostics.h"
+#include "TextParsing.h"
 
-#include <cerrno>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 namespace jointmesh {
-namespace {
-
-[[noreturn]] void Fail(const std::string& name, std::size_t line, const std::string& why) {
-  throw JointMeshError(name + ":" + std::to_string(line) + ": " + why);
-}
-
-std::vector<std::string> SplitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream s(line);
-  while (std::getline(s, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-double ParseNumber(const std::string& text, const std::string& name, std::size_t line, std::size_t column) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(begin, &end);
-  while (end && (*end == ' ' || *end == '\t' || *end == '\r')) ++end;
-  if (end == begin || (end && *end != '\0') || errno == ERANGE) {
-    Fail(name, line, "field " + std::to_string(column + 1) + " is not a number: '" + text + "'");
-  }
-  return value;
-}
-
-int ParseInt(const std::string& text, const std::string& name, std::size_t line, std::size_t column) {
-  const double v = ParseNumber(text, name, line, column);
-  if (v != static_cast<double>(static_cast<int>(v))) {
-    Fail(name, line, "field " + std::to_string(column + 1) + " is not an integer: '" + text + "'");
-  }
-  return static_cast<int>(v);
-}
-
-}  // namespace
+using detail::Fail;
+using detail::Field;
+using detail::ParseInt;
+using detail::ParseNumber;
+using detail::SplitFields;
 
 JointNetwork ReadNetworkCsv(std::istream& in, const std::string& name) {
   JointNetwork network;
@@ -68,11 +35,12 @@ JointNetwork ReadNetworkCsv(std::istream& in, const std::string& name) {
       Fail(name, lineNo, std::to_string(f.size() - 2) + " coordinates is not a whole number of vertices");
     }
     Joint joint;
-    joint.id = ParseInt(f[0], name, lineNo, 0);
-    joint.setId = ParseInt(f[1], name, lineNo, 1);
+    joint.id = ParseInt(f[0], name, lineNo, Field(0));
+    joint.setId = ParseInt(f[1], name, lineNo, Field(1));
     for (std::size_t c = 2; c + 2 < f.size(); c += 3) {
-      joint.vertices.emplace_back(ParseNumber(f[c], name, lineNo, c), ParseNumber(f[c + 1], name, lineNo, c + 1),
-                                  ParseNumber(f[c + 2], name, lineNo, c + 2));
+      joint.vertices.emplace_back(ParseNumber(f[c], name, lineNo, Field(c)),
+                                  ParseNumber(f[c + 1], name, lineNo, Field(c + 1)),
+                                  ParseNumber(f[c + 2], name, lineNo, Field(c + 2)));
     }
     network.joints.push_back(std::move(joint));
   }
