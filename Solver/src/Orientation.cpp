@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/Orientation.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace jointmesh {

@@ -18,6 +18,8 @@
 
 #include "TextParsing.h"
 
+#include <Eigen/Geometry>
+
 #include <cctype>
 #include <cmath>
 #include <limits>

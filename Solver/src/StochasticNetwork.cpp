@@ -6,6 +6,8 @@
 #include "jointmesh/Orientation.h"
 #include "Random.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace jointmesh {
