@@ -19,12 +19,10 @@ using detail::SplitFields;
 JointNetwork ReadNetworkCsv(std::istream& in, const std::string& name) {
   JointNetwork network;
   std::string text;
-  std::size_t lineNo = 0;
+  detail::LineReader reader(in, name);
   bool header = false;
-  while (std::getline(in, text)) {
-    ++lineNo;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    if (text.find_first_not_of(" \t") == std::string::npos || text[0] == '#') continue;
+  while (reader.NextContent(text)) {
+    const std::size_t lineNo = reader.LineNumber();
     if (!header) {
       header = true;
       if (text.rfind("joint_id", 0) == 0) continue;
@@ -44,7 +42,6 @@ JointNetwork ReadNetworkCsv(std::istream& in, const std::string& name) {
     }
     network.joints.push_back(std::move(joint));
   }
-  if (in.bad()) Fail(name, lineNo, "read error");
   return network;
 }
 

@@ -20,6 +20,8 @@ bool LineReader::Next(std::string& line) {
   }
   ++line_;
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  // A UTF-8 byte order mark (spreadsheet exports) is not content.
+  if (line_ == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
   return true;
 }
 

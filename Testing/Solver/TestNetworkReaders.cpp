@@ -123,6 +123,12 @@ TEST(DetectNetworkFormat, FromContentNotExtension) {
             NetworkFormat::DiskCsv);
   EXPECT_EQ(DetectNetworkFormat(WriteTemp("poly.fab", "0,0,0,1,0,0,0,1,0\n")), NetworkFormat::PorePyCsv);
   EXPECT_EQ(DetectNetworkFormat(WriteTemp("proj.dat", "7,2,0,0,0,1,0,0,0,1,0\n")), NetworkFormat::ProjectCsv);
+  // A byte order mark and Windows line ends are not content.
+  EXPECT_EQ(DetectNetworkFormat(WriteTemp("bom.csv", "\xEF\xBB\xBFid,cx,cy,cz,radius,dip_direction,dip\r\n1,0,0,0,1,0,0\r\n")),
+            NetworkFormat::DiskCsv);
+  EXPECT_EQ(ReadNetworkFile(WriteTemp("bom.csv", "\xEF\xBB\xBFid,cx,cy,cz,radius,dip_direction,dip\r\n1,0,0,0,1,0,0\r\n"))
+                .network.joints.size(),
+            1u);
   EXPECT_MESSAGE(ErrorOf("\nhello world\n", "what.txt"), "what.txt:2: cannot tell the joint network format");
   EXPECT_MESSAGE(ErrorOf("1,2,3,4\n", "four.csv"), "four.csv:1: cannot tell");
 }
