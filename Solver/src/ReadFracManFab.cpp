@@ -113,12 +113,13 @@ class FabParser {
     while (NextInSection("FORMAT", line)) {
       if (!SplitKeyValue(line, key, value)) r_.Fail("expected 'Key = value' in section FORMAT, found '" + Trim(line) + "'");
       const std::string k = Upper(key);
+      file_.metadata[key] = value;
       if (k == "FORMAT" && Upper(value) != "ASCII") r_.Fail("only ASCII .fab files are supported (Format = " + value + ")");
       Count* c = k == "NO_FRACTURES" ? &noFractures_
                  : k == "NO_TESSFRACTURES" ? &noTess_
                  : k == "NO_NODES" ? &noNodes_
                  : k == "NO_PROPERTIES" ? &noProperties_ : nullptr;
-      // Other keys (XAxis, Scale, ...) describe the display and do not change coordinates.
+      // Other keys (XAxis, Scale, ...) are kept in metadata; coordinates are read as they stand.
       if (c) {
         c->value = detail::ParseInt(value, r_.Name(), r_.LineNumber(), key);
         c->line = r_.LineNumber();
@@ -138,11 +139,6 @@ class FabParser {
       if (file_.properties.count(n)) r_.Fail("property '" + n + "' declared twice");
       file_.properties[n];
       propertyNames_.push_back(n);
-    }
-    if (noProperties_.line && noProperties_.value != static_cast<int>(propertyNames_.size())) {
-      detail::Fail(r_.Name(), noProperties_.line,
-                   "No_Properties = " + std::to_string(noProperties_.value) + " but section PROPERTIES declares " +
-                       std::to_string(propertyNames_.size()));
     }
   }
 
@@ -283,6 +279,11 @@ class FabParser {
       detail::Fail(r_.Name(), noNodes_.line,
                    "No_Nodes = " + std::to_string(noNodes_.value) + " but the fractures have " + std::to_string(nodes_) +
                        " nodes");
+    }
+    if (noProperties_.line && noProperties_.value != static_cast<int>(propertyNames_.size())) {
+      detail::Fail(r_.Name(), noProperties_.line,
+                   "No_Properties = " + std::to_string(noProperties_.value) + " but section PROPERTIES declares " +
+                       std::to_string(propertyNames_.size()));
     }
     if (noTess_.line && noTess_.value != 0) {
       detail::Fail(r_.Name(), noTess_.line,

@@ -56,6 +56,8 @@ TEST(FracManFab, PorePyExampleReadsTenQuadrilaterals) {
   EXPECT_EQ(f.format, NetworkFormat::FracManFab);
   ASSERT_EQ(f.network.joints.size(), 10u);
   EXPECT_FALSE(f.network.domain.has_value());
+  EXPECT_EQ(f.metadata.at("Scale"), "100.0");
+  EXPECT_EQ(f.metadata.at("No_Nodes"), "40");
   for (std::size_t i = 0; i < 10; ++i) {
     EXPECT_EQ(f.network.joints[i].id, static_cast<int>(i) + 1);
     EXPECT_EQ(f.network.joints[i].setId, 1);  // the third header column "1"

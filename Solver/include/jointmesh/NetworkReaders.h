@@ -18,11 +18,15 @@
 
 namespace jointmesh {
 
+/// The values 0..5 are stable (a ParaView enumeration property can use them).
 enum class NetworkFormat {
   Auto,         ///< detect from the content (DetectNetworkFormat)
   ProjectCsv,   ///< `joint_id,set_id,x0,y0,z0,...` (NetworkCsv.h)
   PorePyCsv,    ///< optional domain line `xmin,ymin,zmin,xmax,ymax,zmax`, then `x0,y0,z0,...` a polygon
-  DiskCsv,      ///< `id,cx,cy,cz,radius,dip_direction,dip[,set]`, one disk a line
+  /// `id,cx,cy,cz,radius,dip_direction,dip[,set][,more...]`, one disk a line, degrees; each disk
+  /// becomes a regular polygon of ReadOptions::diskVertexCount vertices on its circle, vertex 0
+  /// down-dip of the centre, counter-clockwise seen from above (Orientation.h, EllipsePolygon).
+  DiskCsv,
   FracManFab,   ///< FracMan ASCII `.fab`
   DfnWorksDat,  ///< dfnWorks `polygons.dat` (`nPolygons: N`, then `n {x, y, z} ...` a line)
 };
@@ -49,6 +53,10 @@ struct NetworkFile {
   std::map<std::string, std::vector<double>> properties;
   /// FracMan SETS section: set id -> set name.
   std::map<int, std::string> setNames;
+  /// FracMan FORMAT section, every `Key = value` as written (e.g. "XAxis" -> "East", "Scale" ->
+  /// "100.0"); these keys describe the file and do not change the coordinates, which are read as
+  /// they stand.
+  std::map<std::string, std::string> metadata;
   /// Remarks that do not stop the read (e.g. an ambiguous FracMan header column, a FracMan
   /// normal that disagrees with the polygon); each names the joint.
   std::vector<Diagnostic> diagnostics;
