@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   const JointNetwork net128 = GenerateNetwork(paper);
   std::printf("paper-like network: %zu joints in %.4f s\n", net128.joints.size(), Seconds(t0));
 
-  std::printf("%10s %10s %12s %12s %12s %12s\n", "joints", "P32 asked", "P32 got", "generate s", "write s", "read s");
+  std::printf("%10s %10s %12s %12s %12s %12s\n", "joints", "P32 asked", "P32 got", "generate s", "write s",
+              "read s");
   for (long n = 1000; n <= largest; n *= 10) {
     // Disks of radius 0.5 (hexagon area 0.65) in a 10 m cube: P32 = n * 0.65 / 1000 asks about n joints.
     NetworkSpec spec;
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
     const NetworkFile back = ReadNetworkStream(in, "bench.csv");
     const double tr = Seconds(t0);
     if (back.network.joints.size() != net.joints.size()) return 1;
-    std::printf("%10zu %10.3f %12.4f %12.4f %12.4f %12.4f\n", net.joints.size(), set.p32, area / 1000.0, tg, tw, tr);
+    std::printf("%10zu %10.3f %12.4f %12.4f %12.4f %12.4f\n", net.joints.size(), set.p32, area / 1000.0, tg,
+                tw, tr);
   }
   return 0;
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/NetworkCsv.h"
 
-#include "jointmesh/Diagnostics.h"
 #include "TextParsing.h"
+#include "jointmesh/Diagnostics.h"
 
 #include <fstream>
 #include <iomanip>

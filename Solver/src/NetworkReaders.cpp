@@ -2,8 +2,8 @@
 // Format detection from the first content line, and dispatch to the per-format readers.
 #include "jointmesh/NetworkReaders.h"
 
-#include "jointmesh/NetworkCsv.h"
 #include "TextParsing.h"
+#include "jointmesh/NetworkCsv.h"
 
 #include <cctype>
 #include <fstream>
@@ -30,12 +30,18 @@ std::string Slurp(const std::string& path) {
 
 const char* FormatName(NetworkFormat format) {
   switch (format) {
-    case NetworkFormat::Auto: return "Auto";
-    case NetworkFormat::ProjectCsv: return "ProjectCsv";
-    case NetworkFormat::PorePyCsv: return "PorePyCsv";
-    case NetworkFormat::DiskCsv: return "DiskCsv";
-    case NetworkFormat::FracManFab: return "FracManFab";
-    case NetworkFormat::DfnWorksDat: return "DfnWorksDat";
+    case NetworkFormat::Auto:
+      return "Auto";
+    case NetworkFormat::ProjectCsv:
+      return "ProjectCsv";
+    case NetworkFormat::PorePyCsv:
+      return "PorePyCsv";
+    case NetworkFormat::DiskCsv:
+      return "DiskCsv";
+    case NetworkFormat::FracManFab:
+      return "FracManFab";
+    case NetworkFormat::DfnWorksDat:
+      return "DfnWorksDat";
   }
   return "?";
 }
@@ -94,11 +100,16 @@ NetworkFile ReadNetworkStream(std::istream& in, const std::string& name, const R
       file.network = ReadNetworkCsv(*source, name);
       return file;
     }
-    case NetworkFormat::PorePyCsv: return ReadPorePyCsv(*source, name);
-    case NetworkFormat::DiskCsv: return ReadDiskCsv(*source, name, options.diskVertexCount);
-    case NetworkFormat::FracManFab: return ReadFracManFab(*source, name);
-    case NetworkFormat::DfnWorksDat: return ReadDfnWorksDat(*source, name);
-    case NetworkFormat::Auto: break;
+    case NetworkFormat::PorePyCsv:
+      return ReadPorePyCsv(*source, name);
+    case NetworkFormat::DiskCsv:
+      return ReadDiskCsv(*source, name, options.diskVertexCount);
+    case NetworkFormat::FracManFab:
+      return ReadFracManFab(*source, name);
+    case NetworkFormat::DfnWorksDat:
+      return ReadDfnWorksDat(*source, name);
+    case NetworkFormat::Auto:
+      break;
   }
   throw JointMeshError(name + ": no format");
 }

@@ -36,7 +36,8 @@ void DipFrame(const Vec3& pole, Vec3& downDip, Vec3& strike) {
   strike = n.cross(downDip).normalized();
 }
 
-std::vector<Vec3> EllipsePolygon(const Vec3& centre, const Vec3& pole, double alongDip, double alongStrike, int n) {
+std::vector<Vec3> EllipsePolygon(const Vec3& centre, const Vec3& pole, double alongDip, double alongStrike,
+                                 int n) {
   Vec3 downDip, strike;
   DipFrame(pole, downDip, strike);
   std::vector<Vec3> v;

@@ -36,7 +36,8 @@ NetworkFile ReadDfnWorksDat(std::istream& in, const std::string& name) {
     joint.id = static_cast<int>(file.network.joints.size()) + 1;
     while (pos != std::string::npos) {
       const std::size_t close = line.find('}', pos);
-      if (close == std::string::npos) r.Fail("vertex " + std::to_string(joint.vertices.size()) + " has no closing '}'");
+      if (close == std::string::npos)
+        r.Fail("vertex " + std::to_string(joint.vertices.size()) + " has no closing '}'");
       const std::vector<std::string> c = detail::SplitFields(line.substr(pos + 1, close - pos - 1));
       const std::string what = "vertex " + std::to_string(joint.vertices.size());
       if (c.size() != 3) r.Fail(what + " is not '{x, y, z}'");
@@ -51,13 +52,15 @@ NetworkFile ReadDfnWorksDat(std::istream& in, const std::string& name) {
       pos = next;
     }
     if (static_cast<int>(joint.vertices.size()) != n) {
-      r.Fail("the line declares " + std::to_string(n) + " vertices but lists " + std::to_string(joint.vertices.size()));
+      r.Fail("the line declares " + std::to_string(n) + " vertices but lists " +
+             std::to_string(joint.vertices.size()));
     }
     file.network.joints.push_back(std::move(joint));
   }
   if (static_cast<int>(file.network.joints.size()) != declared) {
-    detail::Fail(name, headLine, "nPolygons: " + std::to_string(declared) + " but the file has " +
-                                     std::to_string(file.network.joints.size()) + " polygon lines");
+    detail::Fail(name, headLine,
+                 "nPolygons: " + std::to_string(declared) + " but the file has " +
+                     std::to_string(file.network.joints.size()) + " polygon lines");
   }
   return file;
 }

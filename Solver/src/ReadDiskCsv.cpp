@@ -6,8 +6,8 @@
 // per-joint properties under their header names.
 #include "jointmesh/NetworkReaders.h"
 
-#include "jointmesh/Orientation.h"
 #include "TextParsing.h"
+#include "jointmesh/Orientation.h"
 
 #include <cctype>
 
@@ -20,12 +20,16 @@ std::string Lower(std::string s) {
 }  // namespace
 
 NetworkFile ReadDiskCsv(std::istream& in, const std::string& name, int diskVertexCount) {
-  if (diskVertexCount < 3) throw JointMeshError(name + ": the disk vertex count must be at least 3, not " + std::to_string(diskVertexCount));
+  if (diskVertexCount < 3)
+    throw JointMeshError(name + ": the disk vertex count must be at least 3, not " +
+                         std::to_string(diskVertexCount));
   NetworkFile file;
   file.format = NetworkFormat::DiskCsv;
   detail::LineReader r(in, name);
   std::string line;
-  if (!r.NextContent(line)) detail::Fail(name, r.LineNumber(), "empty file (expected the header id,cx,cy,cz,radius,dip_direction,dip[,set])");
+  if (!r.NextContent(line))
+    detail::Fail(name, r.LineNumber(),
+                 "empty file (expected the header id,cx,cy,cz,radius,dip_direction,dip[,set])");
   std::vector<std::string> header = detail::SplitFields(line);
   for (std::string& h : header) h = Lower(detail::Trim(h));
   static const char* required[] = {"id", "cx", "cy", "cz", "radius", "dip_direction", "dip"};
@@ -38,7 +42,8 @@ NetworkFile ReadDiskCsv(std::istream& in, const std::string& name, int diskVerte
   const bool hasSet = header.size() > 7 && header[7] == "set";
   const std::size_t firstExtra = hasSet ? 8 : 7;
   for (std::size_t c = firstExtra; c < header.size(); ++c) {
-    if (header[c].empty() || file.properties.count(header[c])) r.Fail("column name " + detail::Field(c) + " is empty or repeated");
+    if (header[c].empty() || file.properties.count(header[c]))
+      r.Fail("column name " + detail::Field(c) + " is empty or repeated");
   }
   for (std::size_t c = 4; c < header.size(); ++c) {
     if (c == 7 && hasSet) continue;
@@ -55,11 +60,13 @@ NetworkFile ReadDiskCsv(std::istream& in, const std::string& name, int diskVerte
     if (hasSet) joint.setId = detail::ParseInt(f[7], name, n, detail::Field(7));
     std::vector<double> v(f.size(), 0.0);
     for (std::size_t c = 1; c < f.size(); ++c) {
-      if (c != 7 || !hasSet) v[c] = detail::ParseNumber(f[c], name, n, detail::Field(c) + " (" + header[c] + ")");
+      if (c != 7 || !hasSet)
+        v[c] = detail::ParseNumber(f[c], name, n, detail::Field(c) + " (" + header[c] + ")");
     }
     if (!(v[4] > 0)) r.Fail("the radius must be positive, not " + detail::Trim(f[4]));
     if (v[6] < 0 || v[6] > 90) r.Fail("the dip must be in [0, 90] degrees, not " + detail::Trim(f[6]));
-    joint.vertices = EllipsePolygon(Vec3(v[1], v[2], v[3]), PoleFromDip(v[5], v[6]), v[4], v[4], diskVertexCount);
+    joint.vertices =
+        EllipsePolygon(Vec3(v[1], v[2], v[3]), PoleFromDip(v[5], v[6]), v[4], v[4], diskVertexCount);
     for (std::size_t c = 4; c < f.size(); ++c) {
       if (c != 7 || !hasSet) file.properties[header[c]].push_back(v[c]);
     }

@@ -80,13 +80,19 @@ class FabParser {
         r_.Fail("expected 'BEGIN <section>', found '" + Trim(line) + "'");
       }
       const std::string section = Upper(t[1]);
-      if (section == "FORMAT") ReadFormat();
-      else if (section == "PROPERTIES") ReadProperties();
-      else if (section == "SETS") ReadSets();
-      else if (section == "FRACTURE") ReadFractures();
-      else if (section == "TESSFRACTURE") ReadTessFractures();
+      if (section == "FORMAT")
+        ReadFormat();
+      else if (section == "PROPERTIES")
+        ReadProperties();
+      else if (section == "SETS")
+        ReadSets();
+      else if (section == "FRACTURE")
+        ReadFractures();
+      else if (section == "TESSFRACTURE")
+        ReadTessFractures();
       else {
-        r_.Fail("unknown section '" + t[1] + "' (a FracMan .fab has FORMAT, PROPERTIES, SETS, FRACTURE, TESSFRACTURE)");
+        r_.Fail("unknown section '" + t[1] +
+                "' (a FracMan .fab has FORMAT, PROPERTIES, SETS, FRACTURE, TESSFRACTURE)");
       }
     }
     CheckCounts();
@@ -97,28 +103,33 @@ class FabParser {
   /// Next content line of section `section`; false at its END line. EOF is an error.
   bool NextInSection(const std::string& section, std::string& line) {
     if (!r_.NextContent(line)) {
-      detail::Fail(r_.Name(), r_.LineNumber(), "end of file inside section " + section + " (no 'END " + section + "')");
+      detail::Fail(r_.Name(), r_.LineNumber(),
+                   "end of file inside section " + section + " (no 'END " + section + "')");
     }
     const std::vector<std::string> t = SplitWhitespace(line);
     if (!t.empty() && Upper(t[0]) == "END") {
       if (t.size() != 2 || Upper(t[1]) != section) r_.Fail("'" + Trim(line) + "' inside section " + section);
       return false;
     }
-    if (!t.empty() && Upper(t[0]) == "BEGIN") r_.Fail("'" + Trim(line) + "' inside section " + section + " (no 'END " + section + "')");
+    if (!t.empty() && Upper(t[0]) == "BEGIN")
+      r_.Fail("'" + Trim(line) + "' inside section " + section + " (no 'END " + section + "')");
     return true;
   }
 
   void ReadFormat() {
     std::string line, key, value;
     while (NextInSection("FORMAT", line)) {
-      if (!SplitKeyValue(line, key, value)) r_.Fail("expected 'Key = value' in section FORMAT, found '" + Trim(line) + "'");
+      if (!SplitKeyValue(line, key, value))
+        r_.Fail("expected 'Key = value' in section FORMAT, found '" + Trim(line) + "'");
       const std::string k = Upper(key);
       file_.metadata[key] = value;
-      if (k == "FORMAT" && Upper(value) != "ASCII") r_.Fail("only ASCII .fab files are supported (Format = " + value + ")");
-      Count* c = k == "NO_FRACTURES" ? &noFractures_
+      if (k == "FORMAT" && Upper(value) != "ASCII")
+        r_.Fail("only ASCII .fab files are supported (Format = " + value + ")");
+      Count* c = k == "NO_FRACTURES"       ? &noFractures_
                  : k == "NO_TESSFRACTURES" ? &noTess_
-                 : k == "NO_NODES" ? &noNodes_
-                 : k == "NO_PROPERTIES" ? &noProperties_ : nullptr;
+                 : k == "NO_NODES"         ? &noNodes_
+                 : k == "NO_PROPERTIES"    ? &noProperties_
+                                           : nullptr;
       // Other keys (XAxis, Scale, ...) are kept in metadata; coordinates are read as they stand.
       if (c) {
         c->value = detail::ParseInt(value, r_.Name(), r_.LineNumber(), key);
@@ -133,8 +144,10 @@ class FabParser {
     havePropertiesSection_ = true;
     std::string line, key, value;
     while (NextInSection("PROPERTIES", line)) {
-      if (!SplitKeyValue(line, key, value)) r_.Fail("expected 'PropN = (Type) \"Name\"', found '" + Trim(line) + "'");
-      std::string n = Trim(QuotedName(value.substr(value.find(')') == std::string::npos ? 0 : value.find(')') + 1)));
+      if (!SplitKeyValue(line, key, value))
+        r_.Fail("expected 'PropN = (Type) \"Name\"', found '" + Trim(line) + "'");
+      std::string n =
+          Trim(QuotedName(value.substr(value.find(')') == std::string::npos ? 0 : value.find(')') + 1)));
       if (n.empty()) n = key;
       if (file_.properties.count(n)) r_.Fail("property '" + n + "' declared twice");
       file_.properties[n];
@@ -185,11 +198,13 @@ class FabParser {
       std::vector<double> props(nProps, nan);
       auto readProps = [&](std::size_t first) {
         for (std::size_t p = 0; p < nProps; ++p) {
-          props[p] = detail::ParseNumber(h[first + p], r_.Name(), headerLine, "property '" + propertyNames_[p] + "'");
+          props[p] = detail::ParseNumber(h[first + p], r_.Name(), headerLine,
+                                         "property '" + propertyNames_[p] + "'");
         }
       };
       if (rest == nProps + 1) {
-        if (!TryParseInt(h[2], joint.setId)) r_.Fail("fracture " + h[0] + ": set id is not an integer: '" + h[2] + "'");
+        if (!TryParseInt(h[2], joint.setId))
+          r_.Fail("fracture " + h[0] + ": set id is not an integer: '" + h[2] + "'");
         readProps(3);
       } else if (rest == nProps && nProps > 0) {
         readProps(2);
@@ -208,10 +223,13 @@ class FabParser {
         const std::vector<std::string> v = SplitWhitespace(line);
         int index = 0;
         if (k > 0 && v.size() == 4 && TryParseInt(v[0], index) && index == 0) {
-          r_.Fail("fracture " + h[0] + " declares " + h[1] + " nodes but has " + std::to_string(k) + " before its normal line");
+          r_.Fail("fracture " + h[0] + " declares " + h[1] + " nodes but has " + std::to_string(k) +
+                  " before its normal line");
         }
-        if (v.size() != 4) r_.Fail("fracture " + h[0] + ": a node line is 'i x y z', found '" + Trim(line) + "'");
-        if (!TryParseInt(v[0], index)) r_.Fail("fracture " + h[0] + ": node index is not an integer: '" + v[0] + "'");
+        if (v.size() != 4)
+          r_.Fail("fracture " + h[0] + ": a node line is 'i x y z', found '" + Trim(line) + "'");
+        if (!TryParseInt(v[0], index))
+          r_.Fail("fracture " + h[0] + ": node index is not an integer: '" + v[0] + "'");
         joint.vertices.emplace_back(detail::ParseNumber(v[1], r_.Name(), r_.LineNumber(), "x"),
                                     detail::ParseNumber(v[2], r_.Name(), r_.LineNumber(), "y"),
                                     detail::ParseNumber(v[3], r_.Name(), r_.LineNumber(), "z"));
@@ -220,8 +238,8 @@ class FabParser {
       const std::vector<std::string> n = SplitWhitespace(line);
       int zero = -1;
       if (n.size() != 4 || !TryParseInt(n[0], zero) || zero != 0) {
-        r_.Fail("fracture " + h[0] + " declares " + h[1] + " nodes: expected its normal line '0 nx ny nz' here, found '" +
-                Trim(line) + "'");
+        r_.Fail("fracture " + h[0] + " declares " + h[1] +
+                " nodes: expected its normal line '0 nx ny nz' here, found '" + Trim(line) + "'");
       }
       const Vec3 normal(detail::ParseNumber(n[1], r_.Name(), r_.LineNumber(), "nx"),
                         detail::ParseNumber(n[2], r_.Name(), r_.LineNumber(), "ny"),
@@ -232,7 +250,8 @@ class FabParser {
                            : 0.0;
       if (c < std::cos(1.0 * 3.14159265358979323846 / 180.0)) {
         Note(joint.id, "line " + std::to_string(r_.LineNumber()) +
-                           ": the file's normal differs by more than 1 degree from the polygon's; the vertices are used");
+                           ": the file's normal differs by more than 1 degree from the polygon's; the "
+                           "vertices are used");
       }
       for (std::size_t p = 0; p < nProps; ++p) file_.properties[propertyNames_[p]].push_back(props[p]);
       nodes_ += nNodes;
@@ -261,9 +280,10 @@ class FabParser {
 
   void CheckCounts() {
     if (ambiguous_) {
-      Note(-1, std::to_string(ambiguous_) + " fracture header(s) from line " + std::to_string(ambiguousLine_) +
-                   ": the column after nNodes is read both as the set id and as property '" + propertyNames_[0] +
-                   "' (writers disagree about it)");
+      Note(-1, std::to_string(ambiguous_) + " fracture header(s) from line " +
+                   std::to_string(ambiguousLine_) +
+                   ": the column after nNodes is read both as the set id and as property '" +
+                   propertyNames_[0] + "' (writers disagree about it)");
     }
     if (missing_) {
       Note(-1, std::to_string(missing_) + " fracture header(s) from line " + std::to_string(missingLine_) +
@@ -272,25 +292,26 @@ class FabParser {
     const std::size_t n = file_.network.joints.size();
     if (noFractures_.line && static_cast<std::size_t>(noFractures_.value) != n) {
       detail::Fail(r_.Name(), noFractures_.line,
-                   "No_Fractures = " + std::to_string(noFractures_.value) + " but the file holds " + std::to_string(n) +
-                       " fractures");
+                   "No_Fractures = " + std::to_string(noFractures_.value) + " but the file holds " +
+                       std::to_string(n) + " fractures");
     }
     if (noNodes_.line && noNodes_.value != nodes_) {
       detail::Fail(r_.Name(), noNodes_.line,
-                   "No_Nodes = " + std::to_string(noNodes_.value) + " but the fractures have " + std::to_string(nodes_) +
-                       " nodes");
+                   "No_Nodes = " + std::to_string(noNodes_.value) + " but the fractures have " +
+                       std::to_string(nodes_) + " nodes");
     }
     if (noProperties_.line && noProperties_.value != static_cast<int>(propertyNames_.size())) {
       detail::Fail(r_.Name(), noProperties_.line,
-                   "No_Properties = " + std::to_string(noProperties_.value) + " but section PROPERTIES declares " +
-                       std::to_string(propertyNames_.size()));
+                   "No_Properties = " + std::to_string(noProperties_.value) +
+                       " but section PROPERTIES declares " + std::to_string(propertyNames_.size()));
     }
     if (noTess_.line && noTess_.value != 0) {
       detail::Fail(r_.Name(), noTess_.line,
                    "No_TessFractures = " + std::to_string(noTess_.value) +
                        ": TESSFRACTURE (triangulated fractures) is not supported");
     }
-    if (!fracturesSeen_ && !noFractures_.line) detail::Fail(r_.Name(), r_.LineNumber(), "no FRACTURE section");
+    if (!fracturesSeen_ && !noFractures_.line)
+      detail::Fail(r_.Name(), r_.LineNumber(), "no FRACTURE section");
   }
 
   LineReader r_;

@@ -18,7 +18,8 @@ NetworkFile ReadPorePyCsv(std::istream& in, const std::string& name) {
   while (r.NextContent(line)) {
     const std::vector<std::string> f = detail::SplitFields(line);
     std::vector<double> v(f.size());
-    for (std::size_t c = 0; c < f.size(); ++c) v[c] = detail::ParseNumber(f[c], name, r.LineNumber(), detail::Field(c));
+    for (std::size_t c = 0; c < f.size(); ++c)
+      v[c] = detail::ParseNumber(f[c], name, r.LineNumber(), detail::Field(c));
     if (first && f.size() == 6) {
       Box box{Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
       if (!box.IsValid() || (box.hi.array() <= box.lo.array()).any()) {
@@ -29,8 +30,10 @@ NetworkFile ReadPorePyCsv(std::istream& in, const std::string& name) {
       continue;
     }
     first = false;
-    if (f.size() % 3 != 0) r.Fail(std::to_string(f.size()) + " coordinates is not a whole number of vertices");
-    if (f.size() < 9) r.Fail("a polygon needs at least 3 vertices, the line has " + std::to_string(f.size() / 3));
+    if (f.size() % 3 != 0)
+      r.Fail(std::to_string(f.size()) + " coordinates is not a whole number of vertices");
+    if (f.size() < 9)
+      r.Fail("a polygon needs at least 3 vertices, the line has " + std::to_string(f.size() / 3));
     Joint joint;
     joint.id = static_cast<int>(file.network.joints.size()) + 1;
     for (std::size_t c = 0; c + 2 < v.size(); c += 3) joint.vertices.emplace_back(v[c], v[c + 1], v[c + 2]);

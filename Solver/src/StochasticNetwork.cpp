@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/StochasticNetwork.h"
 
+#include "Random.h"
 #include "jointmesh/ClipPolygonToBox.h"
 #include "jointmesh/Diagnostics.h"
 #include "jointmesh/Orientation.h"
-#include "Random.h"
 
 #include <Eigen/Geometry>
 
@@ -24,8 +24,10 @@ void Check(const JointSetSpec& s, std::size_t i) {
   if (!std::isfinite(s.p32)) Invalid(i, "p32 is not finite");
   if (s.shape == JointShape::Disk && s.vertexCount < 3) Invalid(i, "vertexCount must be at least 3");
   if (!(s.aspectRatio > 0) || !std::isfinite(s.aspectRatio)) Invalid(i, "aspectRatio must be positive");
-  if (s.orientation == OrientationDistribution::Fisher && !(s.kappa > 0)) Invalid(i, "kappa must be positive");
-  if (s.orientation == OrientationDistribution::UniformSpread && !(s.spread >= 0)) Invalid(i, "spread must be >= 0");
+  if (s.orientation == OrientationDistribution::Fisher && !(s.kappa > 0))
+    Invalid(i, "kappa must be positive");
+  if (s.orientation == OrientationDistribution::UniformSpread && !(s.spread >= 0))
+    Invalid(i, "spread must be >= 0");
   if (!std::isfinite(s.meanDipDirection) || !(s.meanDip >= 0 && s.meanDip <= 90)) {
     Invalid(i, "meanDip must be in [0, 90] and meanDipDirection finite");
   }
@@ -35,7 +37,8 @@ void Check(const JointSetSpec& s, std::size_t i) {
       if (!(z.value > 0) || !std::isfinite(z.value)) Invalid(i, "size value must be positive");
       break;
     case SizeDistribution::Uniform:
-      if (!(z.min > 0 && z.min <= z.max && std::isfinite(z.max))) Invalid(i, "uniform size needs 0 < min <= max < inf");
+      if (!(z.min > 0 && z.min <= z.max && std::isfinite(z.max)))
+        Invalid(i, "uniform size needs 0 < min <= max < inf");
       break;
     case SizeDistribution::LogNormal:
       if (!(z.logStdDev >= 0) || !std::isfinite(z.logMean) || !(z.min >= 0 && z.min < z.max)) {
@@ -52,8 +55,10 @@ void Check(const JointSetSpec& s, std::size_t i) {
 
 double SampleSize(const SizeSpec& z, detail::Random& rng, std::size_t set) {
   switch (z.distribution) {
-    case SizeDistribution::Constant: return z.value;
-    case SizeDistribution::Uniform: return rng.Uniform(z.min, z.max);
+    case SizeDistribution::Constant:
+      return z.value;
+    case SizeDistribution::Uniform:
+      return rng.Uniform(z.min, z.max);
     case SizeDistribution::LogNormal:
       // Truncation by rejection; a window holding almost no probability is a spec error, not a hang.
       for (int tries = 0; tries < 100000; ++tries) {
@@ -102,7 +107,8 @@ double PolygonArea(const std::vector<Vec3>& v) {
 
 }  // namespace
 
-JointNetwork GenerateNetwork(const NetworkSpec& spec, std::map<std::string, std::vector<double>>& properties) {
+JointNetwork GenerateNetwork(const NetworkSpec& spec,
+                             std::map<std::string, std::vector<double>>& properties) {
   const Box& box = spec.domain;
   if (!box.IsValid() || ((box.hi - box.lo).array() <= 0).any()) {
     throw JointMeshError("network spec: the domain box needs lo < hi on every axis");

@@ -74,12 +74,14 @@ bool TryParseNumber(const std::string& text, double& value) {
 bool TryParseInt(const std::string& text, int& value) {
   double v = 0;
   if (!TryParseNumber(text, v)) return false;
-  if (v != std::floor(v) || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) return false;
+  if (v != std::floor(v) || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    return false;
   value = static_cast<int>(v);
   return true;
 }
 
-double ParseNumber(const std::string& text, const std::string& name, std::size_t line, const std::string& what) {
+double ParseNumber(const std::string& text, const std::string& name, std::size_t line,
+                   const std::string& what) {
   double v = 0;
   if (!TryParseNumber(text, v)) Fail(name, line, what + " is not a number: '" + Trim(text) + "'");
   return v;

@@ -40,7 +40,8 @@ std::vector<std::string> SplitFields(const std::string& line);
 std::vector<std::string> SplitWhitespace(const std::string& line);
 
 /// The whole of `text` (surrounding blanks allowed) as a finite double, else Fail naming `what`.
-double ParseNumber(const std::string& text, const std::string& name, std::size_t line, const std::string& what);
+double ParseNumber(const std::string& text, const std::string& name, std::size_t line,
+                   const std::string& what);
 /// An integer written as such or as a double with no fractional part (e.g. "3" or "3.0").
 int ParseInt(const std::string& text, const std::string& name, std::size_t line, const std::string& what);
 /// True (and the value) when `text` is a number; never throws.

@@ -41,7 +41,8 @@ std::string ErrorOf(const std::string& text, const std::string& name,
   return "(no error)";
 }
 
-#define EXPECT_MESSAGE(text, expected) EXPECT_NE(std::string(text).find(expected), std::string::npos) << (text)
+#define EXPECT_MESSAGE(text, expected) \
+  EXPECT_NE(std::string(text).find(expected), std::string::npos) << (text)
 
 Vec3 UnitNormal(const std::vector<Vec3>& v) {
   Vec3 n = Vec3::Zero();
@@ -74,7 +75,8 @@ TEST(FracManFab, PorePyExampleReadsTenQuadrilaterals) {
   ASSERT_EQ(f.diagnostics.size(), 1u);
   EXPECT_MESSAGE(f.diagnostics[0].message, "read both as the set id and as property 'Transmissivity'");
   // The file's normal of fracture 1 (line 23) is the polygon's, up to the 6 printed digits.
-  EXPECT_NEAR(std::abs(UnitNormal(f.network.joints[0].vertices).dot(Vec3(0.414105, 0.908109, -0.062091))), 1.0, 1e-5);
+  EXPECT_NEAR(std::abs(UnitNormal(f.network.joints[0].vertices).dot(Vec3(0.414105, 0.908109, -0.062091))),
+              1.0, 1e-5);
 }
 
 TEST(DfnWorksDat, UserPolygonsReadNinePolygons) {
@@ -110,7 +112,8 @@ TEST(ProjectCsv, BundledCaseReadsThroughTheDispatcher) {
   EXPECT_EQ(f.format, NetworkFormat::ProjectCsv);
   const JointNetwork direct = test::LoadCase("two_joints");
   ASSERT_EQ(f.network.joints.size(), direct.joints.size());
-  for (std::size_t i = 0; i < direct.joints.size(); ++i) EXPECT_EQ(f.network.joints[i].vertices, direct.joints[i].vertices);
+  for (std::size_t i = 0; i < direct.joints.size(); ++i)
+    EXPECT_EQ(f.network.joints[i].vertices, direct.joints[i].vertices);
 }
 
 // ---- detection --------------------------------------------------------------------------------
@@ -121,14 +124,17 @@ TEST(DetectNetworkFormat, FromContentNotExtension) {
   EXPECT_EQ(DetectNetworkFormat(TestDataPath("porepy_benchmark_3d_case_3.csv")), NetworkFormat::PorePyCsv);
   EXPECT_EQ(DetectNetworkFormat(test::CasePath("dfn128.csv")), NetworkFormat::ProjectCsv);
   // Misleading extensions: the content decides.
-  EXPECT_EQ(DetectNetworkFormat(WriteTemp("disks.txt", "# comment\nid,cx,cy,cz,radius,dip_direction,dip\n1,0,0,0,1,0,0\n")),
+  EXPECT_EQ(DetectNetworkFormat(
+                WriteTemp("disks.txt", "# comment\nid,cx,cy,cz,radius,dip_direction,dip\n1,0,0,0,1,0,0\n")),
             NetworkFormat::DiskCsv);
   EXPECT_EQ(DetectNetworkFormat(WriteTemp("poly.fab", "0,0,0,1,0,0,0,1,0\n")), NetworkFormat::PorePyCsv);
   EXPECT_EQ(DetectNetworkFormat(WriteTemp("proj.dat", "7,2,0,0,0,1,0,0,0,1,0\n")), NetworkFormat::ProjectCsv);
   // A byte order mark and Windows line ends are not content.
-  EXPECT_EQ(DetectNetworkFormat(WriteTemp("bom.csv", "\xEF\xBB\xBFid,cx,cy,cz,radius,dip_direction,dip\r\n1,0,0,0,1,0,0\r\n")),
+  EXPECT_EQ(DetectNetworkFormat(WriteTemp(
+                "bom.csv", "\xEF\xBB\xBFid,cx,cy,cz,radius,dip_direction,dip\r\n1,0,0,0,1,0,0\r\n")),
             NetworkFormat::DiskCsv);
-  EXPECT_EQ(ReadNetworkFile(WriteTemp("bom.csv", "\xEF\xBB\xBFid,cx,cy,cz,radius,dip_direction,dip\r\n1,0,0,0,1,0,0\r\n"))
+  EXPECT_EQ(ReadNetworkFile(
+                WriteTemp("bom.csv", "\xEF\xBB\xBFid,cx,cy,cz,radius,dip_direction,dip\r\n1,0,0,0,1,0,0\r\n"))
                 .network.joints.size(),
             1u);
   EXPECT_MESSAGE(ErrorOf("\nhello world\n", "what.txt"), "what.txt:2: cannot tell the joint network format");
@@ -140,9 +146,9 @@ TEST(DetectNetworkFormat, FromContentNotExtension) {
 TEST(DiskCsv, VerticesOnTheCircleAndNormalFromDipAndDipDirection) {
   const std::string text =
       "id,cx,cy,cz,radius,dip_direction,dip,set,aperture\n"
-      "1,1,2,3,2.5,90,90,4,0.001\n"   // dips 90 toward east: pole (1, 0, 0)
-      "2,0,0,0,1,30,40,5,0.002\n"     // pole (sin40 sin30, sin40 cos30, cos40)
-      "3,-1,0,2,0.5,200,0,5,0.003\n"; // horizontal: pole (0, 0, 1)
+      "1,1,2,3,2.5,90,90,4,0.001\n"    // dips 90 toward east: pole (1, 0, 0)
+      "2,0,0,0,1,30,40,5,0.002\n"      // pole (sin40 sin30, sin40 cos30, cos40)
+      "3,-1,0,2,0.5,200,0,5,0.003\n";  // horizontal: pole (0, 0, 1)
   const NetworkFile f = ReadNetworkFile(WriteTemp("disks.csv", text));
   EXPECT_EQ(f.format, NetworkFormat::DiskCsv);
   ASSERT_EQ(f.network.joints.size(), 3u);
@@ -163,7 +169,8 @@ TEST(DiskCsv, VerticesOnTheCircleAndNormalFromDipAndDipDirection) {
   EXPECT_NEAR((f.network.joints[0].vertices[0] - Vec3(1, 2, 0.5)).norm(), 0.0, 1e-12);
   // Regular hexagon: every edge equals the radius.
   for (std::size_t k = 0; k < 6; ++k) {
-    EXPECT_NEAR((f.network.joints[1].vertices[k] - f.network.joints[1].vertices[(k + 1) % 6]).norm(), 1.0, 1e-12);
+    EXPECT_NEAR((f.network.joints[1].vertices[k] - f.network.joints[1].vertices[(k + 1) % 6]).norm(), 1.0,
+                1e-12);
   }
   EXPECT_EQ(f.properties.at("radius"), (std::vector<double>{2.5, 1, 0.5}));
   EXPECT_EQ(f.properties.at("dip_direction"), (std::vector<double>{90, 30, 200}));
@@ -181,7 +188,8 @@ TEST(DiskCsv, VerticesOnTheCircleAndNormalFromDipAndDipDirection) {
   ASSERT_EQ(g.network.joints.size(), 1u);
   EXPECT_EQ(g.network.joints[0].setId, 0);
   EXPECT_EQ(g.network.joints[0].id, 9);
-  EXPECT_NEAR((UnitNormal(g.network.joints[0].vertices) - Vec3(0, std::sqrt(0.5), std::sqrt(0.5))).norm(), 0, 1e-12);
+  EXPECT_NEAR((UnitNormal(g.network.joints[0].vertices) - Vec3(0, std::sqrt(0.5), std::sqrt(0.5))).norm(), 0,
+              1e-12);
 }
 
 // ---- bad input --------------------------------------------------------------------------------
@@ -206,18 +214,24 @@ TEST(FracManFab, GoodMinimalFileAndEachBadInputWithItsLine) {
   EXPECT_TRUE(f.diagnostics.empty());
 
   // Malformed number on line 11.
-  EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1.0.0 0 0\n3 1 1 0\n4 0 1 0\n0 0 0 1\nEND FRACTURE\n", "b.fab"),
-                 "b.fab:11: x is not a number: '1.0.0'");
+  EXPECT_MESSAGE(
+      ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1.0.0 0 0\n3 1 1 0\n4 0 1 0\n0 0 0 1\nEND FRACTURE\n",
+              "b.fab"),
+      "b.fab:11: x is not a number: '1.0.0'");
   // 4 nodes declared, 3 given: the normal line (line 13) comes too early.
-  EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n0 0 0 1\nEND FRACTURE\n", "b.fab"),
-                 "b.fab:13: fracture 1 declares 4 nodes but has 3 before its normal line");
+  EXPECT_MESSAGE(
+      ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n0 0 0 1\nEND FRACTURE\n", "b.fab"),
+      "b.fab:13: fracture 1 declares 4 nodes but has 3 before its normal line");
   // 5 node lines for 4 declared: line 14 should be the normal.
-  EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0 2 0\n0 0 0 1\nEND FRACTURE\n", "b.fab"),
-                 "b.fab:14: fracture 1 declares 4 nodes: expected its normal line");
+  EXPECT_MESSAGE(
+      ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0 2 0\n0 0 0 1\nEND FRACTURE\n",
+              "b.fab"),
+      "b.fab:14: fracture 1 declares 4 nodes: expected its normal line");
   // Header counts that disagree with the body, reported at the count's line.
   std::string twoFractures = kFabHead;
   twoFractures.replace(twoFractures.find("No_Fractures = 1"), 16, "No_Fractures = 2");
-  EXPECT_MESSAGE(ErrorOf(twoFractures + nodes, "b.fab"), "b.fab:3: No_Fractures = 2 but the file holds 1 fractures");
+  EXPECT_MESSAGE(ErrorOf(twoFractures + nodes, "b.fab"),
+                 "b.fab:3: No_Fractures = 2 but the file holds 1 fractures");
   std::string fiveNodes = kFabHead;
   fiveNodes.replace(fiveNodes.find("No_Nodes = 4"), 12, "No_Nodes = 5");
   EXPECT_MESSAGE(ErrorOf(fiveNodes + nodes, "b.fab"), "b.fab:5: No_Nodes = 5 but the fractures have 4 nodes");
@@ -225,19 +239,27 @@ TEST(FracManFab, GoodMinimalFileAndEachBadInputWithItsLine) {
   EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + nodes + "BEGIN ROCKBLOCK\nEND ROCKBLOCK\n", "b.fab"),
                  "b.fab:16: unknown section 'ROCKBLOCK'");
   // TESSFRACTURE is refused, at its first line.
-  EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + nodes + "BEGIN TESSFRACTURE\n2 3 1 1\n1 0 0 0\nEND TESSFRACTURE\n", "b.fab"),
-                 "b.fab:17: TESSFRACTURE (triangulated fractures) is not supported");
+  EXPECT_MESSAGE(
+      ErrorOf(std::string(kFabHead) + nodes + "BEGIN TESSFRACTURE\n2 3 1 1\n1 0 0 0\nEND TESSFRACTURE\n",
+              "b.fab"),
+      "b.fab:17: TESSFRACTURE (triangulated fractures) is not supported");
   std::string tessCount = kFabHead;
   tessCount.replace(tessCount.find("No_TessFractures = 0"), 20, "No_TessFractures = 3");
   EXPECT_MESSAGE(ErrorOf(tessCount + nodes, "b.fab"), "b.fab:4: No_TessFractures = 3: TESSFRACTURE");
   // Unclosed section, too many header columns, a polygon of 2 nodes.
   EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n0 0 0 1\n", "b.fab"),
                  "b.fab:14: end of file inside section FRACTURE");
-  EXPECT_MESSAGE(ErrorOf("BEGIN FRACTURE\n1 4 2 7 8\n", "b.fab"), "b.fab:2: fracture 1: 3 columns after nNodes, expected 1");
+  EXPECT_MESSAGE(ErrorOf("BEGIN FRACTURE\n1 4 2 7 8\n", "b.fab"),
+                 "b.fab:2: fracture 1: 3 columns after nNodes, expected 1");
   EXPECT_MESSAGE(ErrorOf("BEGIN FRACTURE\n1 2 2\n", "b.fab"), "b.fab:2: fracture 1 has 2 nodes");
   EXPECT_MESSAGE(ErrorOf("BEGIN FORMAT\nFormat = Binary\nEND FORMAT\n", "b.fab"), "b.fab:2: only ASCII");
+  EXPECT_MESSAGE(ErrorOf("BEGIN FRACTURE\n1 3 1\n1 0 0 0\nEND FORMAT\n", "b.fab"),
+                 "b.fab:4: 'END FORMAT' inside section FRACTURE");
+  EXPECT_MESSAGE(ErrorOf("BEGIN FRACTURE\n1 3 1\n1 0 0 0\n2 1 0\n", "b.fab"),
+                 "b.fab:4: fracture 1: a node line is 'i x y z', found '2 1 0'");
   // A normal that disagrees with the polygon is a remark, not silence.
-  std::istringstream tilted(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n0 1 0 0\nEND FRACTURE\n");
+  std::istringstream tilted(std::string(kFabHead) +
+                            "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n0 1 0 0\nEND FRACTURE\n");
   const NetworkFile t = ReadNetworkStream(tilted, "t.fab");
   ASSERT_EQ(t.diagnostics.size(), 1u);
   EXPECT_EQ(t.diagnostics[0].jointId, 1);
@@ -266,27 +288,34 @@ TEST(FracManFab, SetIdAndPropertiesOnTheHeaderLine) {
   EXPECT_TRUE(f.diagnostics.empty());
   std::string badProp = text;
   badProp.replace(badProp.find("1e-6"), 4, "1e-6x");
-  EXPECT_MESSAGE(ErrorOf(badProp, "props.fab"), "props.fab:15: property 'Transmissivity' is not a number: '1e-6x'");
+  EXPECT_MESSAGE(ErrorOf(badProp, "props.fab"),
+                 "props.fab:15: property 'Transmissivity' is not a number: '1e-6x'");
   std::string badCount = text;
   badCount.replace(badCount.find("No_Properties = 2"), 17, "No_Properties = 3");
-  EXPECT_MESSAGE(ErrorOf(badCount, "props.fab"), "props.fab:4: No_Properties = 3 but section PROPERTIES declares 2");
+  EXPECT_MESSAGE(ErrorOf(badCount, "props.fab"),
+                 "props.fab:4: No_Properties = 3 but section PROPERTIES declares 2");
 }
 
 TEST(DfnWorksDat, BadInputsWithTheirLine) {
   const std::string good = "nPolygons: 2\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0}\n3 {0,0,1} {1,0,1} {0,1,1}\n";
   std::istringstream in(good);
   EXPECT_EQ(ReadNetworkStream(in, "ok.dat").network.joints.size(), 2u);
-  EXPECT_MESSAGE(ErrorOf("nPolygons: 3\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0}\n3 {0,0,1} {1,0,1} {0,1,1}\n", "p.dat"),
-                 "p.dat:1: nPolygons: 3 but the file has 2 polygon lines");
-  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0}\n3 {0,0,1} {1,0,1} {0,1,1}\n", "p.dat"),
-                 "p.dat:3: nPolygons: 1 (line 1) but the file has more polygon lines");
+  EXPECT_MESSAGE(
+      ErrorOf("nPolygons: 3\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0}\n3 {0,0,1} {1,0,1} {0,1,1}\n", "p.dat"),
+      "p.dat:1: nPolygons: 3 but the file has 2 polygon lines");
+  EXPECT_MESSAGE(
+      ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0}\n3 {0,0,1} {1,0,1} {0,1,1}\n", "p.dat"),
+      "p.dat:3: nPolygons: 1 (line 1) but the file has more polygon lines");
   EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n4 {0, 0, 0} {1, 0, 0} {0, 1, 0}\n", "p.dat"),
                  "p.dat:2: the line declares 4 vertices but lists 3");
   EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, O, 0} {0, 1, 0}\n", "p.dat"),
                  "p.dat:2: vertex 1 y is not a number: 'O'");
-  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0} {0, 1, 0}\n", "p.dat"), "p.dat:2: vertex 1 is not '{x, y, z}'");
-  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0, 0 {0, 1, 0}\n", "p.dat"), "p.dat:2: vertex 1 is not");
-  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0\n", "p.dat"), "p.dat:2: vertex 2 has no closing");
+  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0} {0, 1, 0}\n", "p.dat"),
+                 "p.dat:2: vertex 1 is not '{x, y, z}'");
+  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0, 0 {0, 1, 0}\n", "p.dat"),
+                 "p.dat:2: vertex 1 is not");
+  EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0, 0, 0} {1, 0, 0} {0, 1, 0\n", "p.dat"),
+                 "p.dat:2: vertex 2 has no closing");
   EXPECT_MESSAGE(ErrorOf("nPolygons: two\n", "p.dat"), "p.dat:1: nPolygons is not a number: 'two'");
 }
 
@@ -297,7 +326,8 @@ TEST(PorePyCsv, BadInputsWithTheirLine) {
                  "pp.csv:3: field 8 is not a number: 'a'");
   EXPECT_MESSAGE(ErrorOf("0,0,0,1,1,1\n0,0,0,1,0,0\n", "pp.csv", NetworkFormat::PorePyCsv),
                  "pp.csv:2: a polygon needs at least 3 vertices");
-  EXPECT_MESSAGE(ErrorOf("1,0,0,0,1,1\n0,0,0,1,0,0,1,1,0\n", "pp.csv"), "pp.csv:1: the domain line needs xmin < xmax");
+  EXPECT_MESSAGE(ErrorOf("1,0,0,0,1,1\n0,0,0,1,0,0,1,1,0\n", "pp.csv"),
+                 "pp.csv:1: the domain line needs xmin < xmax");
   // Without a domain line the network has none.
   std::istringstream in("0,0,0,1,0,0,1,1,0\n");
   const NetworkFile f = ReadNetworkStream(in, "nodomain.csv");
@@ -307,8 +337,10 @@ TEST(PorePyCsv, BadInputsWithTheirLine) {
 
 TEST(DiskCsv, BadInputsWithTheirLine) {
   const std::string h = "id,cx,cy,cz,radius,dip_direction,dip,set\n";
-  EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,0,1\n2,0,0,0,1,0,9x,1\n", "d.csv"), "d.csv:3: field 7 (dip) is not a number: '9x'");
-  EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,95,1\n", "d.csv"), "d.csv:2: the dip must be in [0, 90] degrees, not 95");
+  EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,0,1\n2,0,0,0,1,0,9x,1\n", "d.csv"),
+                 "d.csv:3: field 7 (dip) is not a number: '9x'");
+  EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,95,1\n", "d.csv"),
+                 "d.csv:2: the dip must be in [0, 90] degrees, not 95");
   EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,-1,0,5,1\n", "d.csv"), "d.csv:2: the radius must be positive");
   EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,5\n", "d.csv"), "d.csv:2: 7 fields, the header has 8");
   EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,5,1.5\n", "d.csv"), "d.csv:2: field 8 is not an integer: '1.5'");

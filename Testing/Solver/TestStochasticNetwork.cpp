@@ -100,12 +100,14 @@ TEST(StochasticNetwork, IdsSetsAndClippingToTheDomain) {
     EXPECT_EQ(j.id, static_cast<int>(i) + 1);
     EXPECT_EQ(j.setId, i < 30 ? 1 : 2);
     for (const Vec3& p : j.vertices) {
-      EXPECT_TRUE((p.array() >= spec.domain.lo.array() - 1e-12).all() && (p.array() <= spec.domain.hi.array() + 1e-12).all());
+      EXPECT_TRUE((p.array() >= spec.domain.lo.array() - 1e-12).all() &&
+                  (p.array() <= spec.domain.hi.array() + 1e-12).all());
     }
     // Clipping puts new vertices exactly on a box face; a joint with none there is whole.
     bool onFace = false;
     for (const Vec3& p : j.vertices) {
-      onFace = onFace || (p.array() == spec.domain.lo.array()).any() || (p.array() == spec.domain.hi.array()).any();
+      onFace = onFace || (p.array() == spec.domain.lo.array()).any() ||
+               (p.array() == spec.domain.hi.array()).any();
     }
     if (!onFace) {
       // Unclipped: a hexagon of circumradius 3, area (6/2) 9 sin(60 deg); a 9-gon of circumradius 1,
@@ -173,8 +175,10 @@ TEST(StochasticNetwork, FisherMeanAndConcentration) {
   for (const Joint& j : net.joints) within += AngleDeg(UpwardNormal(j.vertices), mean) < 15.0;
   const double expected = 1.0 - std::exp(-20.0 * (1.0 - std::cos(15 * kPi / 180)));
   EXPECT_NEAR(within / 5000.0, expected, 0.02);
-  std::printf("Fisher kappa 20, 5000 joints: mean off by %.3f deg, kappa estimate %.2f, within 15 deg %.3f (law %.3f)\n",
-              error, kappa, within / 5000.0, expected);
+  std::printf(
+      "Fisher kappa 20, 5000 joints: mean off by %.3f deg, kappa estimate %.2f, within 15 deg %.3f (law "
+      "%.3f)\n",
+      error, kappa, within / 5000.0, expected);
 }
 
 TEST(StochasticNetwork, UniformSpreadStaysInItsWindow) {

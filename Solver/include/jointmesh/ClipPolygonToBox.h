@@ -15,6 +15,7 @@ namespace jointmesh {
 /// result may contain zero-width bridges along a box face (Sutherland-Hodgman's known limit).
 /// Consecutive vertices closer than `mergeDistance` are merged. Returns #W by 3 vertices, empty when
 /// fewer than 3 remain (the polygon misses the box or only touches it).
-std::vector<Vec3> ClipPolygonToBox(const std::vector<Vec3>& polygon, const Box& box, double mergeDistance = 0.0);
+std::vector<Vec3> ClipPolygonToBox(const std::vector<Vec3>& polygon, const Box& box,
+                                   double mergeDistance = 0.0);
 
 }  // namespace jointmesh

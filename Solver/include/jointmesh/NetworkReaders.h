@@ -20,9 +20,9 @@ namespace jointmesh {
 
 /// The values 0..5 are stable (a ParaView enumeration property can use them).
 enum class NetworkFormat {
-  Auto,         ///< detect from the content (DetectNetworkFormat)
-  ProjectCsv,   ///< `joint_id,set_id,x0,y0,z0,...` (NetworkCsv.h)
-  PorePyCsv,    ///< optional domain line `xmin,ymin,zmin,xmax,ymax,zmax`, then `x0,y0,z0,...` a polygon
+  Auto,        ///< detect from the content (DetectNetworkFormat)
+  ProjectCsv,  ///< `joint_id,set_id,x0,y0,z0,...` (NetworkCsv.h)
+  PorePyCsv,   ///< optional domain line `xmin,ymin,zmin,xmax,ymax,zmax`, then `x0,y0,z0,...` a polygon
   /// `id,cx,cy,cz,radius,dip_direction,dip[,set][,more...]`, one disk a line, degrees; each disk
   /// becomes a regular polygon of ReadOptions::diskVertexCount vertices on its circle, vertex 0
   /// down-dip of the centre, counter-clockwise seen from above (Orientation.h, EllipsePolygon).

@@ -32,7 +32,8 @@ void DipFrame(const Vec3& pole, Vec3& downDip, Vec3& strike);
 /// toward the strike direction, i.e. counter-clockwise seen from above (around the pole): vertex 0
 /// lies down-dip of the centre. A disk of radius r is `EllipsePolygon(c, pole, r, r, n)`; every
 /// vertex is then at distance r from the centre. Returns #n by 3 vertices.
-std::vector<Vec3> EllipsePolygon(const Vec3& centre, const Vec3& pole, double alongDip, double alongStrike, int n);
+std::vector<Vec3> EllipsePolygon(const Vec3& centre, const Vec3& pole, double alongDip, double alongStrike,
+                                 int n);
 
 /// The rectangle of centre `centre`, half-length `halfStrike` along strike and `halfDip` along the
 /// dip direction, counter-clockwise around `pole`, starting at the down-dip, strike-negative corner.

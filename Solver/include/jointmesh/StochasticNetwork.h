@@ -27,9 +27,9 @@ enum class OrientationDistribution {
 };
 
 enum class SizeDistribution {
-  Constant,           ///< size = value
-  Uniform,            ///< uniform in [min, max]
-  LogNormal,          ///< ln(size) normal of mean logMean and standard deviation logStdDev, kept in [min, max]
+  Constant,   ///< size = value
+  Uniform,    ///< uniform in [min, max]
+  LogNormal,  ///< ln(size) normal of mean logMean and standard deviation logStdDev, kept in [min, max]
   TruncatedPowerLaw,  ///< density proportional to size^-(alpha + 1) on [min, max] (dfnWorks' "tpl")
 };
 
@@ -40,12 +40,13 @@ enum class JointShape {
 
 struct SizeSpec {
   SizeDistribution distribution = SizeDistribution::Constant;
-  double value = 1.0;       ///< Constant: the size
-  double min = 0.0;         ///< Uniform, LogNormal, TruncatedPowerLaw: smallest size (> 0 for the power law)
-  double max = 1e300;       ///< Uniform, LogNormal, TruncatedPowerLaw: largest size (finite for Uniform and the power law)
-  double logMean = 0.0;     ///< LogNormal: mean of ln(size); the median size is exp(logMean)
-  double logStdDev = 0.5;   ///< LogNormal: standard deviation of ln(size), >= 0
-  double alpha = 2.0;       ///< TruncatedPowerLaw: exponent, > 0
+  double value = 1.0;  ///< Constant: the size
+  double min = 0.0;    ///< Uniform, LogNormal, TruncatedPowerLaw: smallest size (> 0 for the power law)
+  double max =
+      1e300;  ///< Uniform, LogNormal, TruncatedPowerLaw: largest size (finite for Uniform and the power law)
+  double logMean = 0.0;    ///< LogNormal: mean of ln(size); the median size is exp(logMean)
+  double logStdDev = 0.5;  ///< LogNormal: standard deviation of ln(size), >= 0
+  double alpha = 2.0;      ///< TruncatedPowerLaw: exponent, > 0
 };
 
 /// One joint set.
@@ -60,12 +61,12 @@ struct JointSetSpec {
   double meanDipDirection = 0.0;  ///< degrees, clockwise from north
   double meanDip = 0.0;           ///< degrees, [0, 90]
   OrientationDistribution orientation = OrientationDistribution::UniformSpread;
-  double spread = 0.0;            ///< UniformSpread: half-width of the uniform perturbation, degrees
-  double kappa = 20.0;            ///< Fisher: concentration, > 0 (angular deviation about 81/sqrt(kappa) degrees)
+  double spread = 0.0;  ///< UniformSpread: half-width of the uniform perturbation, degrees
+  double kappa = 20.0;  ///< Fisher: concentration, > 0 (angular deviation about 81/sqrt(kappa) degrees)
 
-  SizeSpec size;                  ///< Disk: radius (semi-axis along strike); Rectangle: half-length along strike
+  SizeSpec size;  ///< Disk: radius (semi-axis along strike); Rectangle: half-length along strike
   JointShape shape = JointShape::Disk;
-  int vertexCount = 6;            ///< Disk: vertices of the polygon (>= 3); 6 is the paper's hexagon
+  int vertexCount = 6;  ///< Disk: vertices of the polygon (>= 3); 6 is the paper's hexagon
   /// Semi-axis (half-length) along dip over the one along strike, > 0: 1 gives disks and squares.
   double aspectRatio = 1.0;
 };
@@ -73,8 +74,8 @@ struct JointSetSpec {
 struct NetworkSpec {
   Box domain{Vec3::Zero(), Vec3::Constant(10.0)};  ///< centres are uniform in it; joints are clipped to it
   std::vector<JointSetSpec> sets;
-  std::uint64_t seed = 1;          ///< same seed, same network
-  int maxJointsPerSet = 1000000;   ///< guard for P32 sets: reaching it is an error, never a silent stop
+  std::uint64_t seed = 1;         ///< same seed, same network
+  int maxJointsPerSet = 1000000;  ///< guard for P32 sets: reaching it is an error, never a silent stop
 };
 
 /// Generates the network: joint ids 1..N in generation order, set by set; setId = set index + 1;
