@@ -7,6 +7,7 @@
 #include "jointmesh/NetworkCsv.h"
 #include "jointmesh/NetworkReaders.h"
 #include "jointmesh/StochasticNetwork.h"
+#include "jointmesh/Validation.h"
 
 #include <Eigen/Geometry>
 
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace jointmesh {
@@ -362,6 +364,40 @@ TEST(ReadNetworkFile, MissingFileIsAnError) {
   // Forcing the wrong format is an error, not a guess.
   EXPECT_MESSAGE(ErrorOf("nPolygons: 1\n3 {0,0,0} {1,0,0} {0,1,0}\n", "x", NetworkFormat::FracManFab),
                  "x:1: expected 'BEGIN <section>'");
+}
+
+TEST(ReadNetworkFile, TruncatedFilesNeverReadAsComplete) {
+  // The .fab and .dat formats carry their own counts and section ends: every strict prefix of the
+  // samples (cut anywhere, even inside a number) must be an error, never a shorter network.
+  for (const char* sample : {"porepy_example2.fab", "dfnworks_user_polygons.dat"}) {
+    std::ifstream in(TestDataPath(sample));
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t end = text.find_last_not_of(" \r\n") + 1;
+    int refused = 0;
+    for (std::size_t cut = 1; cut < end; ++cut) {
+      std::istringstream part(text.substr(0, cut));
+      ReadOptions o;
+      o.format = std::string(sample).back() == 'b' ? NetworkFormat::FracManFab : NetworkFormat::DfnWorksDat;
+      try {
+        ReadNetworkStream(part, sample, o);
+        ADD_FAILURE() << sample << " cut at byte " << cut << " read as complete";
+      } catch (const JointMeshError&) {
+        ++refused;
+      }
+    }
+    EXPECT_EQ(refused, static_cast<int>(end) - 1);
+  }
+}
+
+TEST(ReadNetworkFile, EverySampleJointPassesValidation) {
+  // What the readers produce is what the mesher accepts: planar, simple polygons with unique ids.
+  for (const char* sample :
+       {"porepy_example2.fab", "dfnworks_user_polygons.dat", "porepy_benchmark_3d_case_3.csv"}) {
+    const NetworkFile f = ReadNetworkFile(TestDataPath(sample));
+    const ValidationResult v = ValidateNetwork(f.network, {});
+    EXPECT_EQ(v.joints.size(), f.network.joints.size()) << sample;
+    for (const Diagnostic& d : v.diagnostics) ADD_FAILURE() << sample << ": " << Format(d);
+  }
 }
 
 // ---- round trip ------------------------------------------------------------------------------
