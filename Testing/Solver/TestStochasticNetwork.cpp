@@ -6,6 +6,7 @@
 #include "jointmesh/Diagnostics.h"
 #include "jointmesh/Orientation.h"
 #include "jointmesh/StochasticNetwork.h"
+#include "jointmesh/Validation.h"
 
 #include <Eigen/Geometry>
 
@@ -308,6 +309,32 @@ TEST(StochasticNetwork, SameSeedSameNetworkOtherSeedOther) {
   EXPECT_EQ(differ, 400);
   // Two identical sets still differ: each has its own stream.
   EXPECT_NE(a.joints[0].vertices, a.joints[200].vertices);
+}
+
+TEST(StochasticNetwork, EveryGeneratedJointPassesValidation) {
+  // Large joints in a small box: most are clipped, some to slivers at edges and corners. The
+  // mesher must accept all of them.
+  NetworkSpec spec;
+  spec.domain = Box{Vec3::Zero(), Vec3(4, 3, 2)};
+  JointSetSpec a = DiskSet(1500, 1.0);
+  a.size.distribution = SizeDistribution::TruncatedPowerLaw;
+  a.size.min = 0.2;
+  a.size.max = 6;
+  a.size.alpha = 1.2;
+  a.orientation = OrientationDistribution::Fisher;
+  a.kappa = 2;
+  JointSetSpec b = a;
+  b.shape = JointShape::Rectangle;
+  b.aspectRatio = 3;
+  JointSetSpec c = a;  // axis-aligned planes: clipping along box faces and edges
+  c.orientation = OrientationDistribution::UniformSpread;
+  c.meanDip = 90;
+  c.spread = 0;
+  spec.sets = {a, b, c};
+  const JointNetwork net = GenerateNetwork(spec);
+  const ValidationResult v = ValidateNetwork(net, {});
+  EXPECT_EQ(v.joints.size(), 4500u);
+  for (const Diagnostic& d : v.diagnostics) ADD_FAILURE() << Format(d);
 }
 
 TEST(StochasticNetwork, BadSpecsAreRefusedByName) {
