@@ -41,9 +41,12 @@ enum class JointShape {
 struct SizeSpec {
   SizeDistribution distribution = SizeDistribution::Constant;
   double value = 1.0;  ///< Constant: the size
-  double min = 0.0;    ///< Uniform, LogNormal, TruncatedPowerLaw: smallest size (> 0 for the power law)
-  double max =
-      1e300;  ///< Uniform, LogNormal, TruncatedPowerLaw: largest size (finite for Uniform and the power law)
+  /// Uniform, LogNormal, TruncatedPowerLaw: smallest size (> 0 for Uniform and the power law;
+  /// LogNormal: the default 0 means no lower truncation).
+  double min = 0.0;
+  /// Uniform, LogNormal, TruncatedPowerLaw: largest size (finite for Uniform and the power law;
+  /// LogNormal: the default means no upper truncation; truncation is by rejection).
+  double max = 1e300;
   double logMean = 0.0;    ///< LogNormal: mean of ln(size); the median size is exp(logMean)
   double logStdDev = 0.5;  ///< LogNormal: standard deviation of ln(size), >= 0
   double alpha = 2.0;      ///< TruncatedPowerLaw: exponent, > 0
@@ -62,7 +65,8 @@ struct JointSetSpec {
   double meanDip = 0.0;           ///< degrees, [0, 90]
   OrientationDistribution orientation = OrientationDistribution::UniformSpread;
   double spread = 0.0;  ///< UniformSpread: half-width of the uniform perturbation, degrees
-  double kappa = 20.0;  ///< Fisher: concentration, > 0 (angular deviation about 81/sqrt(kappa) degrees)
+  /// Fisher: concentration, > 0; 63% of the poles lie within about 81/sqrt(kappa) degrees of the mean.
+  double kappa = 20.0;
 
   SizeSpec size;  ///< Disk: radius (semi-axis along strike); Rectangle: half-length along strike
   JointShape shape = JointShape::Disk;
