@@ -35,8 +35,7 @@ void ReportNonPolygons(vtkCellArray* cells, vtkIdType firstCell, const char* wha
     const vtkIdType cell = firstCell + k;
     const int id = ids ? static_cast<int>(ids->GetTuple1(cell)) : static_cast<int>(cell);
     std::ostringstream msg;
-    msg << "input cell " << cell << " is " << what
-        << ", not a polygon (joints must be polygon cells)";
+    msg << "input cell " << cell << " is " << what << ", not a polygon (joints must be polygon cells)";
     out.errors.push_back({jointmesh::Severity::Error, id, -1, msg.str()});
     out.badJointIds.push_back(id);
   }
@@ -75,8 +74,8 @@ InputJoints ReadJoints(vtkPolyData* input) {
     for (vtkIdType i = 0; i < npts && ok; ++i) {
       if (pts[i] < 0 || pts[i] >= numPoints) {
         std::ostringstream msg;
-        msg << "input cell " << cell << " refers to point " << pts[i]
-            << ", which is missing (the input has " << numPoints << " points)";
+        msg << "input cell " << cell << " refers to point " << pts[i] << ", which is missing (the input has "
+            << numPoints << " points)";
         out.errors.push_back({jointmesh::Severity::Error, joint.id, -1, msg.str()});
         out.badJointIds.push_back(joint.id);
         ok = false;

@@ -172,9 +172,10 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
   if (!joints.errors.empty()) {
     if (!this->SkipBadJoints) {
-      vtkErrorMacro("The input has cells that are not joints (turn SkipBadJoints on to mesh "
-                    "the others):\n"
-        << jointmesh_vtk::JoinMessages(joints.errors));
+      vtkErrorMacro(
+          "The input has cells that are not joints (turn SkipBadJoints on to mesh "
+          "the others):\n"
+          << jointmesh_vtk::JoinMessages(joints.errors));
       return 0;
     }
     vtkWarningMacro("Skipped cells that are not joints:\n" << jointmesh_vtk::JoinMessages(joints.errors));
@@ -193,8 +194,9 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   box.hi = {this->DomainBounds[1], this->DomainBounds[3], this->DomainBounds[5]};
   if (box.IsValid()) options.domain = box;
   if (this->ClipToDomain && !options.domain && !joints.network.domain) {
-    vtkWarningMacro("ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "
-                    "field array gives a domain: the joints are not clipped.");
+    vtkWarningMacro(
+        "ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "
+        "field array gives a domain: the joints are not clipped.");
   }
   options.removeSmallFaces = this->RemoveSmallFaces;
   options.skipBadJoints = this->SkipBadJoints;
@@ -240,9 +242,9 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   if (result.report.aborted) {
     vtkWarningMacro("Aborted after " << result.report.steps << " relaxation steps.");
   } else if (!result.report.converged) {
-    vtkWarningMacro("The relaxation did not converge in " << result.report.steps
-                                                          << " steps (max overlap / r = "
-                                                          << result.report.maxOverlap << ").");
+    vtkWarningMacro("The relaxation did not converge in "
+                    << result.report.steps << " steps (max overlap / r = " << result.report.maxOverlap
+                    << ").");
   }
 
   vtkNew<vtkPoints> points;

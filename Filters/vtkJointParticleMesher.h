@@ -44,18 +44,14 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
-class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorithm
-{
-public:
+class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorithm {
+ public:
   static vtkJointParticleMesher* New();
   vtkTypeMacro(vtkJointParticleMesher, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The meshing methods (jointmesh::Method). The conforming method joins with its issue.
-  enum MethodType
-  {
-    PAPER = 0
-  };
+  enum MethodType { PAPER = 0 };
 
 #if !defined(__VTK_WRAP__)
   ///@{
@@ -159,13 +155,13 @@ public:
   vtkGetMacro(PlanarityTolerance, double);
   ///@}
 
-protected:
+ protected:
   vtkJointParticleMesher();
   ~vtkJointParticleMesher() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                  vtkInformationVector* outputVector) override;
 
   // Initialised from jointmesh::MeshOptions in the constructor: one default for all layers.
   int Method;
@@ -180,7 +176,7 @@ protected:
   bool SkipBadJoints;
   double PlanarityTolerance;
 
-private:
+ private:
   vtkJointParticleMesher(const vtkJointParticleMesher&) = delete;
   void operator=(const vtkJointParticleMesher&) = delete;
 };

@@ -128,9 +128,10 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
   if (!joints.errors.empty()) {
     if (!this->SkipBadJoints) {
-      vtkErrorMacro("The input has cells that are not joints (turn SkipBadJoints on to split "
-                    "the others):\n"
-        << jointmesh_vtk::JoinMessages(joints.errors));
+      vtkErrorMacro(
+          "The input has cells that are not joints (turn SkipBadJoints on to split "
+          "the others):\n"
+          << jointmesh_vtk::JoinMessages(joints.errors));
       return 0;
     }
     vtkWarningMacro("Skipped cells that are not joints:\n" << jointmesh_vtk::JoinMessages(joints.errors));

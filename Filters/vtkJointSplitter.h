@@ -26,9 +26,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
-class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkPolyDataAlgorithm
-{
-public:
+class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkPolyDataAlgorithm {
+ public:
   static vtkJointSplitter* New();
   vtkTypeMacro(vtkJointSplitter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -79,13 +78,13 @@ public:
   vtkGetMacro(PlanarityTolerance, double);
   ///@}
 
-protected:
+ protected:
   vtkJointSplitter();
   ~vtkJointSplitter() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                  vtkInformationVector* outputVector) override;
 
   double SmallFaceEdgeLength;
   double DomainBounds[6];
@@ -93,7 +92,7 @@ protected:
   bool SkipBadJoints;
   double PlanarityTolerance;
 
-private:
+ private:
   vtkJointSplitter(const vtkJointSplitter&) = delete;
   void operator=(const vtkJointSplitter&) = delete;
 };

@@ -75,9 +75,9 @@ TEST(FilterBadInput, CellsThatAreNotPolygonsAreNamed) {
     Mesh(n.Build(), out);
     EXPECT_EQ(out.ok, 0);
     const std::string errors = out.log->AllErrors();
-    EXPECT_TRUE(Contains(errors, "joint 42: input cell " + std::to_string(badCell) + " is " + c.what +
-                                     ", not a polygon"))
-      << errors;
+    EXPECT_TRUE(Contains(
+        errors, "joint 42: input cell " + std::to_string(badCell) + " is " + c.what + ", not a polygon"))
+        << errors;
     EXPECT_EQ(out.mesh->GetNumberOfCells(), 0);
 
     vtkNew<vtkJointSplitter> s;
@@ -98,9 +98,10 @@ TEST(FilterBadInput, MissingPointsAreNamed) {
     Outcome out;
     Mesh(n.Build(), out);
     EXPECT_EQ(out.ok, 0);
-    EXPECT_TRUE(Contains(out.log->AllErrors(), "joint 5: input cell 0 refers to point 17, which is missing "
-                                               "(the input has 4 points)"))
-      << out.log->AllErrors();
+    EXPECT_TRUE(Contains(out.log->AllErrors(),
+                         "joint 5: input cell 0 refers to point 17, which is missing "
+                         "(the input has 4 points)"))
+        << out.log->AllErrors();
   }
   {
     Network n;  // cells but no points at all
@@ -108,9 +109,10 @@ TEST(FilterBadInput, MissingPointsAreNamed) {
     Outcome out;
     Mesh(n.Build(false), out);
     EXPECT_EQ(out.ok, 0);
-    EXPECT_TRUE(Contains(out.log->AllErrors(), "joint 0: input cell 0 refers to point 0, which is missing "
-                                               "(the input has 0 points)"))
-      << out.log->AllErrors();
+    EXPECT_TRUE(Contains(out.log->AllErrors(),
+                         "joint 0: input cell 0 refers to point 0, which is missing "
+                         "(the input has 0 points)"))
+        << out.log->AllErrors();
   }
 }
 

@@ -56,7 +56,8 @@ std::map<std::string, vtkXMLDataElement*> Properties(vtkXMLDataElement* proxy) {
   for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
     vtkXMLDataElement* e = proxy->GetNestedElement(i);
     const std::string tag = e->GetName();
-    if (tag.size() > 14 && tag.compare(tag.size() - 14, 14, "VectorProperty") == 0) out[e->GetAttribute("name")] = e;
+    if (tag.size() > 14 && tag.compare(tag.size() - 14, 14, "VectorProperty") == 0)
+      out[e->GetAttribute("name")] = e;
   }
   return out;
 }
@@ -147,26 +148,36 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
   auto f = vtkSmartPointer<vtkJointParticleMesher>::New();
   vtkJointParticleMesher* m = f;
   const std::map<std::string, Knob> knobs = {
-    {"Method", {[m](double v) { m->SetMethod(static_cast<int>(v)); }, [m] { return double(m->GetMethod()); },
-                double(static_cast<int>(o.method))}},
-    {"ParticleRadius", {[m](double v) { m->SetParticleRadius(v); }, [m] { return m->GetParticleRadius(); },
-                        o.particleRadius}},
-    {"RandomSeed", {[m](double v) { m->SetRandomSeed(static_cast<int>(v)); }, [m] { return double(m->GetRandomSeed()); },
-                    double(o.randomSeed)}},
-    {"MaximumNumberOfSteps", {[m](double v) { m->SetMaximumNumberOfSteps(static_cast<int>(v)); },
-                              [m] { return double(m->GetMaximumNumberOfSteps()); }, double(o.maximumNumberOfSteps)}},
-    {"ConvergenceOverlap", {[m](double v) { m->SetConvergenceOverlap(v); }, [m] { return m->GetConvergenceOverlap(); },
-                            o.convergenceOverlap}},
-    {"NumberOfThreads", {[m](double v) { m->SetNumberOfThreads(static_cast<int>(v)); },
-                         [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads)}},
-    {"ClipToDomain", {[m](double v) { m->SetClipToDomain(v != 0); }, [m] { return double(m->GetClipToDomain()); },
-                      double(o.clipToDomain)}},
-    {"RemoveSmallFaces", {[m](double v) { m->SetRemoveSmallFaces(v != 0); },
-                          [m] { return double(m->GetRemoveSmallFaces()); }, double(o.removeSmallFaces)}},
-    {"SkipBadJoints", {[m](double v) { m->SetSkipBadJoints(v != 0); }, [m] { return double(m->GetSkipBadJoints()); },
-                       double(o.skipBadJoints)}},
-    {"PlanarityTolerance", {[m](double v) { m->SetPlanarityTolerance(v); }, [m] { return m->GetPlanarityTolerance(); },
-                            o.planarityTolerance}},
+      {"Method",
+       {[m](double v) { m->SetMethod(static_cast<int>(v)); }, [m] { return double(m->GetMethod()); },
+        double(static_cast<int>(o.method))}},
+      {"ParticleRadius",
+       {[m](double v) { m->SetParticleRadius(v); }, [m] { return m->GetParticleRadius(); },
+        o.particleRadius}},
+      {"RandomSeed",
+       {[m](double v) { m->SetRandomSeed(static_cast<int>(v)); }, [m] { return double(m->GetRandomSeed()); },
+        double(o.randomSeed)}},
+      {"MaximumNumberOfSteps",
+       {[m](double v) { m->SetMaximumNumberOfSteps(static_cast<int>(v)); },
+        [m] { return double(m->GetMaximumNumberOfSteps()); }, double(o.maximumNumberOfSteps)}},
+      {"ConvergenceOverlap",
+       {[m](double v) { m->SetConvergenceOverlap(v); }, [m] { return m->GetConvergenceOverlap(); },
+        o.convergenceOverlap}},
+      {"NumberOfThreads",
+       {[m](double v) { m->SetNumberOfThreads(static_cast<int>(v)); },
+        [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads)}},
+      {"ClipToDomain",
+       {[m](double v) { m->SetClipToDomain(v != 0); }, [m] { return double(m->GetClipToDomain()); },
+        double(o.clipToDomain)}},
+      {"RemoveSmallFaces",
+       {[m](double v) { m->SetRemoveSmallFaces(v != 0); }, [m] { return double(m->GetRemoveSmallFaces()); },
+        double(o.removeSmallFaces)}},
+      {"SkipBadJoints",
+       {[m](double v) { m->SetSkipBadJoints(v != 0); }, [m] { return double(m->GetSkipBadJoints()); },
+        double(o.skipBadJoints)}},
+      {"PlanarityTolerance",
+       {[m](double v) { m->SetPlanarityTolerance(v); }, [m] { return m->GetPlanarityTolerance(); },
+        o.planarityTolerance}},
   };
   CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs, {"Input", "DomainBounds"});
 
@@ -186,14 +197,18 @@ TEST(FilterDefaults, SplitterXmlCxxAndSolverAgree) {
   auto f = vtkSmartPointer<vtkJointSplitter>::New();
   vtkJointSplitter* p = f;
   const std::map<std::string, Knob> knobs = {
-    {"SmallFaceEdgeLength", {[p](double v) { p->SetSmallFaceEdgeLength(v); }, [p] { return p->GetSmallFaceEdgeLength(); },
-                             s.smallFaceEdge}},
-    {"ClipToDomain", {[p](double v) { p->SetClipToDomain(v != 0); }, [p] { return double(p->GetClipToDomain()); },
-                      double(g.clipToDomain)}},
-    {"SkipBadJoints", {[p](double v) { p->SetSkipBadJoints(v != 0); }, [p] { return double(p->GetSkipBadJoints()); },
-                       double(g.skipBadJoints)}},
-    {"PlanarityTolerance", {[p](double v) { p->SetPlanarityTolerance(v); }, [p] { return p->GetPlanarityTolerance(); },
-                            g.validation.planarityTolerance}},
+      {"SmallFaceEdgeLength",
+       {[p](double v) { p->SetSmallFaceEdgeLength(v); }, [p] { return p->GetSmallFaceEdgeLength(); },
+        s.smallFaceEdge}},
+      {"ClipToDomain",
+       {[p](double v) { p->SetClipToDomain(v != 0); }, [p] { return double(p->GetClipToDomain()); },
+        double(g.clipToDomain)}},
+      {"SkipBadJoints",
+       {[p](double v) { p->SetSkipBadJoints(v != 0); }, [p] { return double(p->GetSkipBadJoints()); },
+        double(g.skipBadJoints)}},
+      {"PlanarityTolerance",
+       {[p](double v) { p->SetPlanarityTolerance(v); }, [p] { return p->GetPlanarityTolerance(); },
+        g.validation.planarityTolerance}},
   };
   vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", "JointSplitter");
   CheckProxy(proxy, knobs, {"Input", "DomainBounds"});
@@ -207,7 +222,7 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
   Xml xml;
   ASSERT_NE(xml.root, nullptr);
   const std::map<std::string, std::vector<std::string>> ports = {
-    {"JointParticleMesher", {"Mesh", "Nodes"}}, {"JointSplitter", {"Faces", "Intersections"}}};
+      {"JointParticleMesher", {"Mesh", "Nodes"}}, {"JointSplitter", {"Faces", "Intersections"}}};
   for (const auto& [proxyName, portNames] : ports) {
     SCOPED_TRACE(proxyName);
     vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", proxyName);
@@ -217,7 +232,8 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
     for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
       vtkXMLDataElement* e = proxy->GetNestedElement(i);
       if (std::string(e->GetName()) == "PropertyGroup") {
-        for (int k = 0; k < e->GetNumberOfNestedElements(); ++k) ++grouped[e->GetNestedElement(k)->GetAttribute("name")];
+        for (int k = 0; k < e->GetNumberOfNestedElements(); ++k)
+          ++grouped[e->GetNestedElement(k)->GetAttribute("name")];
       } else if (std::string(e->GetName()) == "OutputPort") {
         outputPorts.push_back(e->GetAttribute("name"));
       }

@@ -59,7 +59,7 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
   std::map<int, int> setOf;
   for (vtkIdType c = 0; c < 2; ++c) {
     setOf[static_cast<int>(input->GetCellData()->GetArray("JointId")->GetTuple1(c))] =
-      static_cast<int>(input->GetCellData()->GetArray("SetId")->GetTuple1(c));
+        static_cast<int>(input->GetCellData()->GetArray("SetId")->GetTuple1(c));
   }
   vtkNew<vtkJointParticleMesher> f;
   f->SetInputData(input);
@@ -143,7 +143,8 @@ TEST(FilterRun, SplitterGivesThePapersThreeFacesAndOneSegment) {
   ASSERT_EQ(faces->GetNumberOfCells(), 3);
   // Joint A (id 1, plane x = 0, 6 x 6) is split in two 6 x 3 halves; joint B (id 2) stays whole.
   std::map<int, int> facesPerJoint;
-  for (vtkIdType c = 0; c < 3; ++c) ++facesPerJoint[static_cast<int>(faces->GetCellData()->GetArray("JointId")->GetTuple1(c))];
+  for (vtkIdType c = 0; c < 3; ++c)
+    ++facesPerJoint[static_cast<int>(faces->GetCellData()->GetArray("JointId")->GetTuple1(c))];
   EXPECT_EQ(facesPerJoint, (std::map<int, int>{{1, 2}, {2, 1}}));
   // The segment where they meet: x = 0, z = 0, y from 0 to 3.
   ASSERT_EQ(segments->GetNumberOfCells(), 1);

@@ -34,7 +34,9 @@ if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB_RUN)
     COMMAND "${JOINTMESH_XVFB_RUN}" -a -s "-screen 0 1400x1000x24"
       "${JOINTMESH_PVBATCH}" "${PROJECT_SOURCE_DIR}/Examples/mesh_network.py"
       --plugin "${plugin}" "${JOINTMESH_CASES_DIR}/two_joints.vtp" "${out}/example")
-  set_tests_properties(Python.Example PROPERTIES LABELS python TIMEOUT 600 FIXTURES_SETUP example)
+  # xvfb-run -a and Xvfb -displayfd race for a free display when started at the same moment.
+  set_tests_properties(Python.Example PROPERTIES LABELS python TIMEOUT 600 FIXTURES_SETUP example
+    RESOURCE_LOCK xserver)
   # The three files exist (md5sum fails on a missing file).
   add_test(NAME Python.ExampleOutputs COMMAND "${CMAKE_COMMAND}" -E md5sum
     "${out}/example/Mesh.vtp" "${out}/example/Nodes.vtp" "${out}/example/two_joints.png")
@@ -55,7 +57,7 @@ if(JOINTMESH_PARAVIEW AND JOINTMESH_XVFB AND JOINTMESH_SYSTEM_PYTHON)
     COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunGUI.py"
       --paraview "${JOINTMESH_PARAVIEW}" --plugin "${plugin}"
       --network "${JOINTMESH_CASES_DIR}/two_joints.vtp" --out "${out}/gui")
-  set_tests_properties(GUI.Mesher PROPERTIES LABELS gui TIMEOUT 600)
+  set_tests_properties(GUI.Mesher PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xserver)
 else()
   message(STATUS "JointMesh: paraview or xvfb-run not found, no GUI test")
 endif()
