@@ -63,7 +63,7 @@ if args.case == "two_joints":
 
 # E2/E3 on every face of the split: n_edge = ceil(L / 2r), n = ceil(S / (pi r^2) + n_edge / 2).
 expected = 0
-for f in range(faces.GetNumberOfCells()):
+for f in range(faces.GetNumberOfCells() if r else 0):
     pts, _ = jt.cell_points(faces, f)
     area, perimeter = jt.polygon_area_perimeter(pts)
     expected += math.ceil(area / (math.pi * r * r) + math.ceil(perimeter / (2 * r)) / 2)
