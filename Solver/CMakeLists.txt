@@ -11,6 +11,13 @@ add_library(JointMeshSolver STATIC
   src/PlanarPolygon.cpp
   src/Validation.cpp
   src/NetworkCsv.cpp
+  src/ExactPredicates.cpp
+  src/IntersectPolygons.cpp
+  src/ClipToBox.cpp
+  src/FindOverlappingBoxes.cpp
+  src/PrepareNetwork.cpp
+  src/SplitPaper.cpp
+  src/BuildJointGraphs.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

@@ -10,6 +10,8 @@
 #include "jointmesh/Validation.h"
 
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace jointmesh {
@@ -36,6 +38,7 @@ struct IntersectionSegment {
   bool onBoundaryB = false;
 };
 
+/// Maps from MeshOptions: validation.planarityTolerance, clipToDomain, domain, skipBadJoints.
 struct GeometryOptions {
   ValidationOptions validation;
   bool clipToDomain = false;  ///< clip to `domain` (or JointNetwork::domain when unset)
@@ -45,17 +48,28 @@ struct GeometryOptions {
 
 /// Validated, clipped joints and every pairwise intersection.
 struct NetworkGeometry {
-  std::vector<ValidJoint> joints;
-  std::vector<IntersectionSegment> segments;
-  std::vector<Diagnostic> diagnostics;  ///< rejected joints, joints clipped away, coplanar overlaps
+  std::vector<ValidJoint> joints;             ///< valid joints inside the domain, in input order
+  std::vector<IntersectionSegment> segments;  ///< ordered by (jointA, jointB), then along the line
+  std::vector<Diagnostic> diagnostics;  ///< rejected joints, joints clipped (away), as Error/Warning/Info
+  double secondsPairSearch = 0.0;       ///< wall time of FindOverlappingBoxes
+  double secondsIntersection = 0.0;     ///< wall time of the pairwise intersections
 };
 
 /// Validates, clips and intersects a network. Throws JointMeshError naming the joint(s) on an
 /// invalid joint (unless skipBadJoints) or a coplanar overlap.
 NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options);
 
-/// Candidate pairs (i < j) whose boxes overlap, found with a grid/tree, never all-pairs.
+/// Candidate pairs (i < j) whose boxes overlap (closed boxes: touching counts), sorted, each
+/// once. A uniform grid with cells about the mean box size; boxes spanning very many cells are
+/// tested against every box instead. Expected time O(N + pairs) for boxes of similar size.
 std::vector<std::array<int, 2>> FindOverlappingBoxes(const std::vector<Box>& boxes);
+
+/// The part of `polygon` inside the closed box `box` (the paper's boundary truncation), by
+/// clipping against the six box planes. Vertices inside the box are kept bit for bit; new
+/// vertices lie on the box faces. Returns false when nothing of positive area is left (the
+/// polygon is wholly outside or only touches the box). A non-convex polygon that the box cuts
+/// into several pieces comes back as one ring joined along the box face (zero-width bridges).
+bool ClipToBox(const PlanarPolygon& polygon, const Box& box, PlanarPolygon& clipped);
 
 /// One face after splitting: a piece of a joint.
 struct Face {
@@ -64,11 +78,12 @@ struct Face {
 };
 
 struct RemovedFace {
-  int jointId = 0;
+  int jointId = 0;    ///< the user's joint id
   double area = 0.0;
   std::string reason;
 };
 
+/// Maps from MeshOptions: smallFaceEdge = removeSmallFaces ? 4 r : 0.
 struct SplitOptions {
   /// Paper rule: remove faces that have an edge shorter than this (4r); 0 keeps every face.
   double smallFaceEdge = 0.0;
@@ -81,6 +96,14 @@ struct SplitResult {
 
 /// Paper-mode splitting (METHOD.md §1): split the first face of every crossing pair along the
 /// full chord, until no two faces cross.
+///
+/// Faces are ordered by joint index, so "first" is the face of the lower joint index; two faces
+/// cross when a stretch of positive length of their planes' line runs through the interior of
+/// both. The first face is cut along the whole chord of that line through it (the interval
+/// containing the crossing), and the pieces are checked again against every face, old and new.
+/// Joints are processed from the last to the first: a joint is only ever cut by faces of higher
+/// joints, which are final by then. Faces of one joint never split each other. Deterministic.
+/// Output faces are in joint order, and each face's polygon lies in its joint's plane.
 SplitResult SplitPaper(const NetworkGeometry& geometry, const SplitOptions& options);
 
 /// A joint's planar straight-line graph: boundary plus every intersection segment inside it,
@@ -93,6 +116,15 @@ struct JointGraph {
   std::vector<int> edgeSegment;            ///< #E: -1 for a boundary edge, else the segment index
 };
 
+/// One graph per joint of `geometry`, in joint order. Boundary edges are cut at every segment
+/// end point that lies on them; segments (of every kind except Point) are cut where they cross
+/// each other or the boundary; Point contacts add an isolated vertex. Vertices closer than
+/// kGraphMergeTolerance times the joint's diameter are merged (the same triple point computed
+/// in two different planes differs by rounding). An edge both on the boundary and on a segment
+/// is reported once, as a boundary edge (-1).
 std::vector<JointGraph> BuildJointGraphs(const NetworkGeometry& geometry);
+
+/// Relative merge distance of BuildJointGraphs (times the joint's diameter).
+constexpr double kGraphMergeTolerance = 1e-10;
 
 }  // namespace jointmesh
