@@ -32,9 +32,12 @@ ExactPlane ExactPlane::FromPolygon(const PlanarPolygon& polygon) {
   e.a = p[i0];
   e.b = p[i1];
   e.c = p[i2];
-  e.normal = polygon.plane.normal;
   e.origin = e.a;
-  e.flip = (e.b - e.a).cross(e.c - e.a).dot(e.normal) >= 0.0 ? 1 : -1;
+  // The triple's own normal (not the least-squares one): distances and the line direction then
+  // come out exact for axis-aligned joints, and agree with the exact side tests.
+  const Vec3 tripleNormal = (e.b - e.a).cross(e.c - e.a);
+  e.flip = tripleNormal.dot(polygon.plane.normal) >= 0.0 ? 1 : -1;
+  e.normal = static_cast<double>(e.flip) * tripleNormal.normalized();
   return e;
 }
 

@@ -20,7 +20,7 @@ namespace jointmesh::detail {
 struct ExactPlane {
   Vec3 a = Vec3::Zero(), b = Vec3::Zero(), c = Vec3::Zero();
   int flip = 1;                  ///< makes the positive side the side `normal` points to
-  Vec3 normal = Vec3::UnitZ();   ///< unit normal of the joint's polygon
+  Vec3 normal = Vec3::UnitZ();   ///< unit normal of (a, b, c), on the polygon's normal side
   Vec3 origin = Vec3::Zero();    ///< a point of the plane (a)
 
   static ExactPlane FromPolygon(const PlanarPolygon& polygon);

@@ -13,3 +13,4 @@ function(jointmesh_solver_test name)
 endfunction()
 
 jointmesh_solver_test(TestValidation)
+jointmesh_solver_test(TestIntersection)
