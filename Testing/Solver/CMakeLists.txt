@@ -14,3 +14,4 @@ endfunction()
 
 jointmesh_solver_test(TestValidation)
 jointmesh_solver_test(TestIntersection)
+jointmesh_solver_test(TestSplitting)

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Paper-mode splitting: hand-derived face counts and shapes, and on dfn128 an independent
+// brute-force check (its own plane and interval math) that no two faces cross.
+#include "TestSupport.h"
+
+#include "jointmesh/Geometry.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace jointmesh {
+namespace {
+
+using test::MakeJoint;
+
+SplitResult Split(const JointNetwork& net, SplitOptions options = {}) {
+  return SplitPaper(PrepareNetwork(net, {}), options);
+}
+
+double TotalArea(const std::vector<Face>& faces) {
+  double a = 0.0;
+  for (const Face& f : faces) a += f.polygon.Area();
+  return a;
+}
+
+Box BoundsOf(const Face& f) { return f.polygon.Bounds(); }
+
+void ExpectBox(const Box& b, const Vec3& lo, const Vec3& hi) {
+  EXPECT_NEAR((b.lo - lo).norm(), 0.0, 1e-12) << b.lo.transpose();
+  EXPECT_NEAR((b.hi - hi).norm(), 0.0, 1e-12) << b.hi.transpose();
+}
+
+TEST(SplitPaper, TwoJointsGiveThreeFaces) {
+  // Joint 1 (x = 0, 6 x 6) comes first, so it is cut along the whole chord of z = 0 through it,
+  // y in [-3,3]; joint 2 (z = 0, 4 x 4) stays whole: 3 faces, areas 18 + 18 + 16 = 52.
+  const SplitResult r = Split(test::LoadCase("two_joints"));
+  ASSERT_EQ(r.faces.size(), 3u);
+  EXPECT_NEAR(TotalArea(r.faces), 52.0, 1e-12);
+  EXPECT_EQ(r.faces[0].joint, 0);
+  EXPECT_EQ(r.faces[1].joint, 0);
+  EXPECT_EQ(r.faces[2].joint, 1);
+  std::vector<Box> halves{BoundsOf(r.faces[0]), BoundsOf(r.faces[1])};
+  std::sort(halves.begin(), halves.end(), [](const Box& a, const Box& b) { return a.lo.z() < b.lo.z(); });
+  ExpectBox(halves[0], Vec3(0, -3, -3), Vec3(0, 3, 0));
+  ExpectBox(halves[1], Vec3(0, -3, 0), Vec3(0, 3, 3));
+  EXPECT_NEAR(r.faces[0].polygon.Area(), 18.0, 1e-12);
+  EXPECT_NEAR(r.faces[1].polygon.Area(), 18.0, 1e-12);
+  ExpectBox(BoundsOf(r.faces[2]), Vec3(-2, 0, 0), Vec3(2, 4, 0));
+  for (const Face& f : r.faces) EXPECT_EQ(f.polygon.Size(), 4u);  // rectangles, no extra vertices
+  EXPECT_TRUE(r.removed.empty());
+}
+
+TEST(SplitPaper, ThreeOrthogonalGivesSevenFaces) {
+  // Joints 1, 2, 3 with normals x, y, z, all 4 x 4 about the origin. The lower joint of every
+  // crossing pair is cut by the higher one's plane along its whole chord:
+  //   joint 3 (z = 0) is cut by nobody: 1 face;
+  //   joint 2 (y = 0) is cut by joint 3 along the x axis: 2 halves, which then touch joint 3;
+  //   joint 1 (x = 0) is cut by joint 2 along the z axis and, both halves, by joint 3 along the
+  //   y axis: 4 quadrants. The halves of joint 2 only touch joint 1 (on the z axis), no cut.
+  // Total 4 + 2 + 1 = 7 faces.
+  const SplitResult r = Split(test::LoadCase("three_orthogonal"));
+  ASSERT_EQ(r.faces.size(), 7u);
+  int perJoint[3] = {0, 0, 0};
+  for (const Face& f : r.faces) ++perJoint[f.joint];
+  EXPECT_EQ(perJoint[0], 4);
+  EXPECT_EQ(perJoint[1], 2);
+  EXPECT_EQ(perJoint[2], 1);
+  for (const Face& f : r.faces)
+    EXPECT_NEAR(f.polygon.Area(), f.joint == 0 ? 4.0 : f.joint == 1 ? 8.0 : 16.0, 1e-12);
+}
+
+TEST(SplitPaper, ThreeJointsOnOneLineGiveFiveFaces) {
+  // x = 0, y = 0, x = y all contain the z axis. Joint 1 is cut by joint 2; its halves only touch
+  // joint 3 (the cut is their boundary). Joint 2 is cut by joint 3. 2 + 2 + 1 faces.
+  JointNetwork net;
+  net.joints = {MakeJoint(1, {0, -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1}),
+                MakeJoint(2, {-1, 0, -1, 1, 0, -1, 1, 0, 1, -1, 0, 1}),
+                MakeJoint(3, {-0.5, -0.5, -1, 0.5, 0.5, -1, 0.5, 0.5, 1, -0.5, -0.5, 1})};
+  const SplitResult r = Split(net);
+  ASSERT_EQ(r.faces.size(), 5u);
+  EXPECT_EQ(r.faces[4].joint, 2);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(r.faces[static_cast<std::size_t>(k)].polygon.Area(), 2.0, 1e-12);
+}
+
+TEST(SplitPaper, LShapeCutTwiceByOnePlane) {
+  // The L of area 3 is crossed by x + y = 2.5 in two intervals (TestIntersection): the first
+  // chord cuts off the triangle (0.5,2),(1,2),(1,1.5) of area 1/8, the second the triangle
+  // (1.5,1),(2,1),(2,0.5) of area 1/8: 3 faces of the L plus the whole plane joint.
+  JointNetwork net;
+  net.joints = {MakeJoint(1, {0, 0, 0, 2, 0, 0, 2, 1, 0, 1, 1, 0, 1, 2, 0, 0, 2, 0}),
+                MakeJoint(2, {3.5, -1, -1, -1, 3.5, -1, -1, 3.5, 1, 3.5, -1, 1})};
+  const SplitResult r = Split(net);
+  ASSERT_EQ(r.faces.size(), 4u);
+  std::vector<double> areas;
+  for (const Face& f : r.faces)
+    if (f.joint == 0) areas.push_back(f.polygon.Area());
+  std::sort(areas.begin(), areas.end());
+  ASSERT_EQ(areas.size(), 3u);
+  EXPECT_NEAR(areas[0], 0.125, 1e-12);
+  EXPECT_NEAR(areas[1], 0.125, 1e-12);
+  EXPECT_NEAR(areas[2], 2.75, 1e-12);
+}
+
+TEST(SplitPaper, TJunctionAndSharedEdgeAreNotCut) {
+  JointNetwork net;
+  net.joints = {MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
+                MakeJoint(2, {0, -0.5, 0, 0, 0.5, 0, 0, 0.5, 1, 0, -0.5, 1}),   // T on joint 1
+                MakeJoint(3, {1, -1, 0, 1, 1, 0, 1, 1, 1, 1, -1, 1})};          // shares an edge
+  EXPECT_EQ(Split(net).faces.size(), 3u);
+}
+
+TEST(SplitPaper, SliverOneBillionthFromAVertex) {
+  // The plane x + y = 1e-9 cuts a triangle of area ~5e-19 off the unit square's corner.
+  const double c = 1e-9;
+  JointNetwork net;
+  net.joints = {MakeJoint(1, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}),
+                MakeJoint(2, {c + 1, -1, -1, -1, c + 1, -1, -1, c + 1, 1, c + 1, -1, 1})};
+  const SplitResult r = Split(net);
+  ASSERT_EQ(r.faces.size(), 3u);
+  // Area from 3D cross products about the first vertex: the plane frame's origin is the
+  // square's centre, so 2D coordinates carry ~1e-16 absolute rounding, too much for 5e-19.
+  auto area3d = [](const PlanarPolygon& p) {
+    Vec3 s = Vec3::Zero();
+    for (std::size_t i = 1; i + 1 < p.Size(); ++i)
+      s += (p.vertices[i] - p.vertices[0]).cross(p.vertices[i + 1] - p.vertices[0]);
+    return 0.5 * s.norm();
+  };
+  const double a0 = area3d(r.faces[0].polygon), a1 = area3d(r.faces[1].polygon);
+  EXPECT_NEAR(std::min(a0, a1), 0.5 * c * c, 1e-24);
+  EXPECT_NEAR(a0 + a1, 1.0, 1e-15);
+  EXPECT_EQ(std::min(r.faces[0].polygon.Size(), r.faces[1].polygon.Size()), 3u);
+  EXPECT_EQ(std::max(r.faces[0].polygon.Size(), r.faces[1].polygon.Size()), 5u);
+  // The paper's small-face rule: both pieces have the 1.4e-9 chord as an edge, so both go, and
+  // both are reported; joint 2 stays.
+  SplitOptions options;
+  options.smallFaceEdge = 1e-6;
+  const SplitResult s = Split(net, options);
+  ASSERT_EQ(s.faces.size(), 1u);
+  EXPECT_EQ(s.faces[0].joint, 1);
+  ASSERT_EQ(s.removed.size(), 2u);
+  EXPECT_EQ(s.removed[0].jointId, 1);
+  EXPECT_EQ(s.removed[1].jointId, 1);
+  EXPECT_NEAR(s.removed[0].area + s.removed[1].area, 1.0, 1e-12);
+  EXPECT_NE(s.removed[0].reason.find("shorter"), std::string::npos);
+}
+
+// ---- independent checker: no code shared with the splitter ----
+
+struct CheckPlane {
+  Vec3 n, o;
+};
+
+CheckPlane NewellPlane(const std::vector<Vec3>& p) {
+  Vec3 n = Vec3::Zero(), c = Vec3::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
+    c += a;
+  }
+  return {n.normalized(), c / static_cast<double>(p.size())};
+}
+
+bool IsConvex(const std::vector<Vec3>& p, const Vec3& n) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 e0 = p[(i + 1) % p.size()] - p[i], e1 = p[(i + 2) % p.size()] - p[(i + 1) % p.size()];
+    if (e0.cross(e1).dot(n) < -1e-12 * e0.norm() * e1.norm()) return false;
+  }
+  return true;
+}
+
+// The interval of the line (direction d) where convex polygon p meets plane q, or false when p
+// does not reach strictly through q (all its vertices within eps on one side).
+bool Interval(const std::vector<Vec3>& p, const CheckPlane& q, const Vec3& d, double eps, double& t0, double& t1) {
+  bool above = false, below = false;
+  for (const Vec3& v : p) {
+    const double s = (v - q.o).dot(q.n);
+    above = above || s > eps;
+    below = below || s < -eps;
+  }
+  if (!above || !below) return false;
+  t0 = 1e300;
+  t1 = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    const double sa = (a - q.o).dot(q.n), sb = (b - q.o).dot(q.n);
+    if ((sa > 0) == (sb > 0)) continue;
+    const Vec3 x = a + (b - a) * (sa / (sa - sb));
+    t0 = std::min(t0, x.dot(d));
+    t1 = std::max(t1, x.dot(d));
+  }
+  return true;
+}
+
+TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
+  const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
+  ASSERT_EQ(g.joints.size(), 128u);
+  const SplitResult r = SplitPaper(g, {});
+  double input = 0.0;
+  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+  EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
+  EXPECT_NEAR(input, 682.973824512533, 1e-9 * input);  // Examples/Data/dfn128.json
+  EXPECT_GT(r.faces.size(), g.joints.size());
+
+  std::vector<CheckPlane> planes;
+  for (const Face& f : r.faces) {
+    ASSERT_GE(f.joint, 0);
+    ASSERT_LT(f.joint, 128);
+    planes.push_back(NewellPlane(f.polygon.vertices));
+    ASSERT_TRUE(IsConvex(f.polygon.vertices, planes.back().n));
+    const CheckPlane jp = NewellPlane(g.joints[static_cast<std::size_t>(f.joint)].polygon.vertices);
+    for (const Vec3& v : f.polygon.vertices) EXPECT_NEAR((v - jp.o).dot(jp.n), 0.0, 1e-12);
+  }
+  int crossings = 0, checked = 0;
+  for (std::size_t i = 0; i < r.faces.size(); ++i) {
+    for (std::size_t j = i + 1; j < r.faces.size(); ++j) {
+      if (r.faces[i].joint == r.faces[j].joint) continue;
+      const Vec3 d = planes[i].n.cross(planes[j].n);
+      if (d.norm() < 1e-9) continue;  // parallel planes cannot cross
+      const double eps = 1e-9;  // coordinates are O(10): far above rounding, far below features
+      double a0, a1, b0, b1;
+      if (!Interval(r.faces[i].polygon.vertices, planes[j], d.normalized(), eps, a0, a1)) continue;
+      if (!Interval(r.faces[j].polygon.vertices, planes[i], d.normalized(), eps, b0, b1)) continue;
+      ++checked;
+      if (std::min(a1, b1) - std::max(a0, b0) > 1e-7) {
+        ++crossings;
+        ADD_FAILURE() << "faces " << i << " and " << j << " (joints " << r.faces[i].joint << ", "
+                      << r.faces[j].joint << ") cross";
+      }
+    }
+  }
+  EXPECT_EQ(crossings, 0);
+  // Also show the checker sees crossings: the input joints themselves do cross.
+  int inputCrossings = 0;
+  for (std::size_t i = 0; i < g.joints.size(); ++i)
+    for (std::size_t j = i + 1; j < g.joints.size(); ++j) {
+      const CheckPlane pi = NewellPlane(g.joints[i].polygon.vertices), pj = NewellPlane(g.joints[j].polygon.vertices);
+      const Vec3 d = pi.n.cross(pj.n).normalized();
+      double a0, a1, b0, b1;
+      if (Interval(g.joints[i].polygon.vertices, pj, d, 1e-9, a0, a1) &&
+          Interval(g.joints[j].polygon.vertices, pi, d, 1e-9, b0, b1) && std::min(a1, b1) - std::max(a0, b0) > 1e-7)
+        ++inputCrossings;
+    }
+  int segmentCrossings = 0;
+  for (const IntersectionSegment& s : g.segments) segmentCrossings += s.kind == ContactKind::Crossing;
+  EXPECT_GT(inputCrossings, 50);
+  EXPECT_EQ(inputCrossings, segmentCrossings);
+  std::cout << "dfn128: " << r.faces.size() << " faces, " << inputCrossings << " crossing joint pairs, "
+            << checked << " face pairs checked\n";
+}
+
+TEST(SplitPaper, Deterministic) {
+  const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
+  const SplitResult a = SplitPaper(g, {}), b = SplitPaper(g, {});
+  ASSERT_EQ(a.faces.size(), b.faces.size());
+  for (std::size_t i = 0; i < a.faces.size(); ++i) {
+    EXPECT_EQ(a.faces[i].joint, b.faces[i].joint);
+    EXPECT_EQ(a.faces[i].polygon.vertices, b.faces[i].polygon.vertices);
+  }
+}
+
+}  // namespace
+}  // namespace jointmesh
