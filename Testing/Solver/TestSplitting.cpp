@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <random>
 
 namespace jointmesh {
 namespace {
@@ -196,22 +198,19 @@ bool Interval(const std::vector<Vec3>& p, const CheckPlane& q, const Vec3& d, do
   return true;
 }
 
-TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
-  const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
-  ASSERT_EQ(g.joints.size(), 128u);
-  const SplitResult r = SplitPaper(g, {});
-  double input = 0.0;
-  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
-  EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
-  EXPECT_NEAR(input, 682.973824512533, 1e-9 * input);  // Examples/Data/dfn128.json
-  EXPECT_GT(r.faces.size(), g.joints.size());
-
+// Brute force over all face pairs of different joints: no pair crosses (both reach strictly
+// through the other's plane and their intervals on the line overlap by more than 1e-7). Also
+// checks every face is convex (the checker's precondition) and lies in its joint's plane.
+int CheckNoFacesCross(const NetworkGeometry& g, const SplitResult& r) {
+  const int nj = static_cast<int>(g.joints.size());
   std::vector<CheckPlane> planes;
   for (const Face& f : r.faces) {
-    ASSERT_GE(f.joint, 0);
-    ASSERT_LT(f.joint, 128);
+    if (f.joint < 0 || f.joint >= nj) {
+      ADD_FAILURE() << "face with joint index " << f.joint;
+      return 0;
+    }
     planes.push_back(NewellPlane(f.polygon.vertices));
-    ASSERT_TRUE(IsConvex(f.polygon.vertices, planes.back().n));
+    EXPECT_TRUE(IsConvex(f.polygon.vertices, planes.back().n));
     const CheckPlane jp = NewellPlane(g.joints[static_cast<std::size_t>(f.joint)].polygon.vertices);
     for (const Vec3& v : f.polygon.vertices) EXPECT_NEAR((v - jp.o).dot(jp.n), 0.0, 1e-12);
   }
@@ -234,6 +233,20 @@ TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
     }
   }
   EXPECT_EQ(crossings, 0);
+  return checked;  // face pairs that reach through each other's planes
+}
+
+TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
+  const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
+  ASSERT_EQ(g.joints.size(), 128u);
+  const SplitResult r = SplitPaper(g, {});
+  double input = 0.0;
+  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+  EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
+  EXPECT_NEAR(input, 682.973824512533, 1e-9 * input);  // Examples/Data/dfn128.json
+  EXPECT_GT(r.faces.size(), g.joints.size());
+
+  EXPECT_GT(CheckNoFacesCross(g, r), 0);
   // Also show the checker sees crossings: the input joints themselves do cross.
   int inputCrossings = 0;
   for (std::size_t i = 0; i < g.joints.size(); ++i)
@@ -249,8 +262,87 @@ TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
   for (const IntersectionSegment& s : g.segments) segmentCrossings += s.kind == ContactKind::Crossing;
   EXPECT_GT(inputCrossings, 50);
   EXPECT_EQ(inputCrossings, segmentCrossings);
-  std::cout << "dfn128: " << r.faces.size() << " faces, " << inputCrossings << " crossing joint pairs, "
-            << checked << " face pairs checked\n";
+  std::cout << "dfn128: " << r.faces.size() << " faces, " << inputCrossings << " crossing joint pairs\n";
+}
+
+TEST(SplitPaper, IntegerGridNetworkFullOfExactDegeneracies) {
+  // One axis-aligned rectangle with integer corners in each plane x = k, y = k, z = k
+  // (k = 0..4): edges lying in other joints' planes, T-junctions, shared corners and edges,
+  // several joints on one line, all exact. Rectangles cut by axis planes stay rectangles.
+  // Thirty random networks.
+  int kinds[5] = {0, 0, 0, 0, 0};
+  int checked = 0;
+  std::size_t extraFaces = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+  JointNetwork net;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> coord(-1, 5);
+  int id = 1;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k <= 4; ++k) {
+      int a0 = coord(rng), a1 = coord(rng), b0 = coord(rng), b1 = coord(rng);
+      if (a0 == a1) ++a1;
+      if (b0 == b1) ++b1;
+      if (a0 > a1) std::swap(a0, a1);
+      if (b0 > b1) std::swap(b0, b1);
+      Joint j;
+      j.id = id++;
+      for (const auto& [a, b] : {std::pair{a0, b0}, std::pair{a1, b0}, std::pair{a1, b1}, std::pair{a0, b1}}) {
+        Vec3 p;
+        p[axis] = k;
+        p[(axis + 1) % 3] = a;
+        p[(axis + 2) % 3] = b;
+        j.vertices.push_back(p);
+      }
+      net.joints.push_back(j);
+    }
+  const NetworkGeometry g = PrepareNetwork(net, {});
+  const SplitResult r = SplitPaper(g, {});
+  double input = 0.0;
+  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+  EXPECT_NEAR(TotalArea(r.faces), input, 1e-12 * input);
+  for (const Face& f : r.faces) {
+    EXPECT_EQ(f.polygon.Size(), 4u);
+    const double a = f.polygon.Area();
+    EXPECT_NEAR(a, std::round(a), 1e-12);  // unit grid: every piece has an integer area
+  }
+  checked += CheckNoFacesCross(g, r);
+  extraFaces += r.faces.size() - g.joints.size();
+  for (const IntersectionSegment& s : g.segments) ++kinds[static_cast<int>(s.kind)];
+  }
+  std::cout << "grids: crossing " << kinds[0] << ", T " << kinds[1]
+            << ", shared edge " << kinds[2] << ", point " << kinds[3] << "\n";
+  EXPECT_GT(checked, 0);
+  EXPECT_GT(extraFaces, 0u);
+  EXPECT_GT(kinds[0], 0);
+  EXPECT_GT(kinds[1], 0);
+  EXPECT_GT(kinds[2], 0);  // the case does exercise the degenerate contacts
+  EXPECT_GT(kinds[3], 0);
+}
+
+TEST(SplitPaper, DenseRandomHexagons) {
+  // 300 hexagons of radius 1 in a 4^3 box: about 300 pi^2 / 64 = 46 crossings per joint.
+  JointNetwork net;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 c(4 * uni(rng), 4 * uni(rng), 4 * uni(rng));
+    const Vec3 n = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+    Joint j;
+    j.id = i;
+    for (int k = 0; k < 6; ++k)
+      j.vertices.push_back(c + std::cos(k * 1.0471975511965976) * u + std::sin(k * 1.0471975511965976) * v);
+    net.joints.push_back(j);
+  }
+  const NetworkGeometry g = PrepareNetwork(net, {});
+  const SplitResult r = SplitPaper(g, {});
+  double input = 0.0;
+  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+  EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
+  EXPECT_GT(CheckNoFacesCross(g, r), 0);
+  std::cout << "dense: " << g.segments.size() << " segments, " << r.faces.size() << " faces\n";
 }
 
 TEST(SplitPaper, Deterministic) {
