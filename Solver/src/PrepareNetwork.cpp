@@ -45,6 +45,25 @@ void RestoreExactVertices(const Joint& input, PlanarPolygon& polygon) {
   polygon.vertices = std::move(restored.vertices);
 }
 
+// True when no two non-adjacent edges touch (exact). Clipping a non-convex joint into several
+// pieces leaves a ring that touches itself along the box face.
+bool IsSimple(const std::vector<Vec2>& p) {
+  const std::size_t n = p.size();
+  auto onSegment = [](const Vec2& a, const Vec2& b, const Vec2& q) {
+    return detail::Orient2d(a, b, q) == 0 && (q - a).dot(q - b) <= 0.0;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;
+      const Vec2 &a = p[i], &b = p[(i + 1) % n], &c = p[j], &d = p[(j + 1) % n];
+      const int o1 = detail::Orient2d(a, b, c), o2 = detail::Orient2d(a, b, d);
+      const int o3 = detail::Orient2d(c, d, a), o4 = detail::Orient2d(c, d, b);
+      if (o1 * o2 < 0 && o3 * o4 < 0) return false;
+      if (onSegment(a, b, c) || onSegment(a, b, d) || onSegment(c, d, a) || onSegment(c, d, b)) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options) {
@@ -78,6 +97,11 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
         std::ostringstream s;
         s << "clipped to the domain box: area " << before << " -> " << clipped.Area();
         g.diagnostics.push_back({Severity::Info, joint.id, -1, s.str()});
+        if (!IsSimple(clipped.vertices2d)) {
+          g.diagnostics.push_back({Severity::Warning, joint.id, -1,
+                                   "the domain box cuts this non-convex joint into several pieces; they are kept "
+                                   "as one polygon joined along the box face"});
+        }
         joint.polygon = std::move(clipped);
       }
     }
@@ -102,6 +126,7 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
 
   start = std::chrono::steady_clock::now();
   std::vector<Diagnostic> overlaps;
+  std::vector<char> dropped(n, 0);  // with skipBadJoints: the later joint of an overlapping pair
   for (const auto& [a, b] : pairs) {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     const double tolerance = detail::kMergeTolerance * std::max(diameter[ua], diameter[ub]);
@@ -109,6 +134,7 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
     if (c.coplanarOverlap) {
       overlaps.push_back({Severity::Error, g.joints[ua].id, g.joints[ub].id,
                           "coplanar overlap: the joints lie in one plane and their areas overlap"});
+      if (!dropped[ua]) dropped[ub] = 1;
       continue;
     }
     for (const detail::ContactPiece& p : c.pieces) {
@@ -124,13 +150,33 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
     }
   }
   g.secondsIntersection = Seconds(start);
-  if (!overlaps.empty()) {
+  if (overlaps.empty()) return g;
+  g.diagnostics.insert(g.diagnostics.end(), overlaps.begin(), overlaps.end());
+  if (!options.skipBadJoints) {
     std::ostringstream s;
     s << "coplanar overlapping joints:";
     for (const Diagnostic& d : overlaps) s << "\n  " << Format(d);
-    g.diagnostics.insert(g.diagnostics.end(), overlaps.begin(), overlaps.end());
     throw JointMeshError(s.str(), g.diagnostics);
   }
+  // Leave out the later joint of each overlapping pair and renumber the rest.
+  std::vector<int> newIndex(n, -1);
+  std::vector<ValidJoint> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dropped[i]) {
+      g.diagnostics.push_back({Severity::Error, g.joints[i].id, -1, "left out: it overlaps a coplanar joint"});
+      continue;
+    }
+    newIndex[i] = static_cast<int>(kept.size());
+    kept.push_back(std::move(g.joints[i]));
+  }
+  g.joints = std::move(kept);
+  std::vector<IntersectionSegment> segments;
+  for (IntersectionSegment s : g.segments) {
+    s.jointA = newIndex[static_cast<std::size_t>(s.jointA)];
+    s.jointB = newIndex[static_cast<std::size_t>(s.jointB)];
+    if (s.jointA >= 0 && s.jointB >= 0) segments.push_back(s);
+  }
+  g.segments = std::move(segments);
   return g;
 }
 

@@ -238,6 +238,39 @@ TEST(Clipping, JointWhollyOutsideTheDomainIsReported) {
   EXPECT_NE(Format(g.diagnostics[0]).find("joint 42"), std::string::npos);
 }
 
+TEST(Clipping, NonConvexJointCutInTwoIsReported) {
+  // A U in z = 0.5: arms [0,1]x[0,3] and [2,3]x[0,3] joined by [0,3]x[0,1]; the box y >= 2
+  // keeps the two arm tips, 1 + 1 = 2, as one ring joined along y = 2 (reported).
+  JointNetwork net;
+  net.joints = {MakeJoint(9, {0, 0, 0.5, 3, 0, 0.5, 3, 3, 0.5, 2, 3, 0.5, 2, 1, 0.5, 1, 1, 0.5, 1, 3, 0.5, 0, 3, 0.5})};
+  GeometryOptions options;
+  options.clipToDomain = true;
+  options.domain = Box{Vec3(-1, 2, 0), Vec3(4, 4, 1)};
+  const NetworkGeometry g = PrepareNetwork(net, options);
+  ASSERT_EQ(g.joints.size(), 1u);
+  EXPECT_NEAR(g.joints[0].polygon.Area(), 2.0, 1e-12);
+  ASSERT_EQ(g.diagnostics.size(), 2u);
+  EXPECT_EQ(g.diagnostics[1].severity, Severity::Warning);
+  EXPECT_EQ(g.diagnostics[1].jointId, 9);
+}
+
+TEST(BadJoints, CoplanarOverlapSkippedLeavesOutTheLaterJoint) {
+  JointNetwork net = test::LoadCase("two_joints");
+  net.joints.push_back(MakeJoint(3, {1, 1, 0, 3, 1, 0, 3, 3, 0}));  // overlaps joint 2 in z = 0
+  GeometryOptions options;
+  options.skipBadJoints = true;
+  const NetworkGeometry g = PrepareNetwork(net, options);
+  ASSERT_EQ(g.joints.size(), 2u);
+  EXPECT_EQ(g.joints[1].id, 2);
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_EQ(g.segments[0].kind, ContactKind::Crossing);
+  ASSERT_EQ(g.diagnostics.size(), 2u);
+  EXPECT_EQ(g.diagnostics[0].jointId, 2);
+  EXPECT_EQ(g.diagnostics[0].otherJointId, 3);
+  EXPECT_EQ(g.diagnostics[1].jointId, 3);
+  EXPECT_EQ(g.diagnostics[1].severity, Severity::Error);
+}
+
 TEST(BadJoints, SkippedAndReportedOrThrownNamingEachBadJoint) {
   JointNetwork net = test::LoadCase("two_joints");
   net.joints.push_back(MakeJoint(77, {0, 0, 9, 1, 1, 9}));                       // 2 vertices

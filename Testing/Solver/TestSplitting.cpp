@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <tuple>
 #include <random>
 
 namespace jointmesh {
@@ -104,6 +105,28 @@ TEST(SplitPaper, LShapeCutTwiceByOnePlane) {
   EXPECT_NEAR(areas[0], 0.125, 1e-12);
   EXPECT_NEAR(areas[1], 0.125, 1e-12);
   EXPECT_NEAR(areas[2], 2.75, 1e-12);
+}
+
+TEST(SplitPaper, ChordFromVertexToVertexAndFromVertexToEdge) {
+  // The plane x = y cuts the unit square along its diagonal (vertex to vertex): two triangles of
+  // area 1/2. The plane x + 2y = 1 runs from the vertex (1,0) to the edge point (0,1/2): a
+  // triangle of area 1/4 and a quadrilateral of 3/4.
+  for (const auto& [b, small, smallSize] :
+       {std::tuple{MakeJoint(2, {-1, -1, -1, 2, 2, -1, 2, 2, 1, -1, -1, 1}), 0.5, 3u},
+        std::tuple{MakeJoint(2, {3, -1, -1, -1, 1, -1, -1, 1, 1, 3, -1, 1}), 0.25, 3u}}) {
+    JointNetwork net;
+    net.joints = {MakeJoint(1, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}), b};
+    const SplitResult r = Split(net);
+    ASSERT_EQ(r.faces.size(), 3u);
+    const Face& f0 = r.faces[0];
+    const Face& f1 = r.faces[1];
+    const Face& s = f0.polygon.Area() <= f1.polygon.Area() ? f0 : f1;
+    const Face& l = f0.polygon.Area() <= f1.polygon.Area() ? f1 : f0;
+    EXPECT_NEAR(s.polygon.Area(), small, 1e-12);
+    EXPECT_NEAR(l.polygon.Area(), 1.0 - small, 1e-12);
+    EXPECT_EQ(s.polygon.Size(), smallSize);
+    EXPECT_EQ(s.polygon.Size() + l.polygon.Size(), small == 0.5 ? 6u : 7u);
+  }
 }
 
 TEST(SplitPaper, TJunctionAndSharedEdgeAreNotCut) {

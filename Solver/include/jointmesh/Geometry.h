@@ -56,7 +56,11 @@ struct NetworkGeometry {
 };
 
 /// Validates, clips and intersects a network. Throws JointMeshError naming the joint(s) on an
-/// invalid joint (unless skipBadJoints) or a coplanar overlap.
+/// invalid joint or a coplanar overlap (what() names every one). With skipBadJoints, invalid
+/// joints become Error diagnostics instead, and of each coplanar-overlapping pair the later joint
+/// is left out (two Error diagnostics: the pair, and the joint left out); the rest goes on.
+/// Joints wholly outside the clipping domain are left out with a Warning naming them; clipped
+/// joints get an Info with the areas before and after.
 NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options);
 
 /// Candidate pairs (i < j) whose boxes overlap (closed boxes: touching counts), sorted, each
