@@ -189,51 +189,71 @@ CheckPlane NewellPlane(const std::vector<Vec3>& p) {
   return {n.normalized(), c / static_cast<double>(p.size())};
 }
 
-bool IsConvex(const std::vector<Vec3>& p, const Vec3& n) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 e0 = p[(i + 1) % p.size()] - p[i], e1 = p[(i + 2) % p.size()] - p[(i + 1) % p.size()];
-    if (e0.cross(e1).dot(n) < -1e-12 * e0.norm() * e1.norm()) return false;
-  }
-  return true;
-}
+using Intervals = std::vector<std::pair<double, double>>;
 
-// The interval of the line (direction d) where convex polygon p meets plane q, or false when p
-// does not reach strictly through q (all its vertices within eps on one side).
-bool Interval(const std::vector<Vec3>& p, const CheckPlane& q, const Vec3& d, double eps, double& t0, double& t1) {
-  bool above = false, below = false;
-  for (const Vec3& v : p) {
+// Where polygon p (convex or not) covers the line of direction d in plane q, shifted slightly to
+// one side: crossing points of the edges whose ends lie on different sides, paired in order.
+// Vertices within eps of q count as lying on the `zeroAbove` side.
+Intervals Sweep(const std::vector<Vec3>& p, const CheckPlane& q, const Vec3& d, double eps, bool zeroAbove) {
+  auto above = [&](const Vec3& v) {
     const double s = (v - q.o).dot(q.n);
-    above = above || s > eps;
-    below = below || s < -eps;
-  }
-  if (!above || !below) return false;
-  t0 = 1e300;
-  t1 = -1e300;
+    return std::abs(s) <= eps ? zeroAbove : s > 0.0;
+  };
+  std::vector<double> ts;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& a = p[i];
     const Vec3& b = p[(i + 1) % p.size()];
+    if (above(a) == above(b)) continue;
     const double sa = (a - q.o).dot(q.n), sb = (b - q.o).dot(q.n);
-    if ((sa > 0) == (sb > 0)) continue;
-    const Vec3 x = a + (b - a) * (sa / (sa - sb));
-    t0 = std::min(t0, x.dot(d));
-    t1 = std::max(t1, x.dot(d));
+    const double f = sa != sb ? std::clamp(sa / (sa - sb), 0.0, 1.0) : 0.5;
+    ts.push_back((a + f * (b - a)).dot(d));
   }
-  return true;
+  std::sort(ts.begin(), ts.end());
+  Intervals r;
+  for (std::size_t i = 0; i + 1 < ts.size(); i += 2) r.emplace_back(ts[i], ts[i + 1]);
+  return r;
 }
 
-// Brute force over all face pairs of different joints: no pair crosses (both reach strictly
-// through the other's plane and their intervals on the line overlap by more than 1e-7). Also
-// checks every face is convex (the checker's precondition) and lies in its joint's plane.
+Intervals Intersect(const Intervals& a, const Intervals& b) {
+  Intervals r;
+  for (const auto& x : a)
+    for (const auto& y : b)
+      if (std::min(x.second, y.second) > std::max(x.first, y.first))
+        r.emplace_back(std::max(x.first, y.first), std::min(x.second, y.second));
+  return r;
+}
+
+// Longest stretch of the planes' line through the interior of both polygons (covered on both
+// sides of the line in each): > 0 means they cross. -1 when they do not both reach the line.
+double CrossingLength(const std::vector<Vec3>& p, const CheckPlane& pp, const std::vector<Vec3>& q,
+                      const CheckPlane& qp) {
+  Vec3 d = pp.n.cross(qp.n);
+  if (d.norm() < 1e-9) return -1.0;  // (nearly) parallel planes do not cross here
+  d.normalize();
+  const double eps = 1e-9;  // coordinates are O(10): far above rounding, far below features
+  const Intervals a = Intersect(Sweep(p, qp, d, eps, true), Sweep(p, qp, d, eps, false));
+  const Intervals b = Intersect(Sweep(q, pp, d, eps, true), Sweep(q, pp, d, eps, false));
+  if (a.empty() || b.empty()) return -1.0;
+  double longest = 0.0;
+  for (const auto& z : Intersect(a, b)) longest = std::max(longest, z.second - z.first);
+  return longest;
+}
+
+// Brute force over all face pairs of different joints: no pair crosses by more than 1e-7.
+// Also checks every face lies in its joint's plane.
 int CheckNoFacesCross(const NetworkGeometry& g, const SplitResult& r) {
   const int nj = static_cast<int>(g.joints.size());
   std::vector<CheckPlane> planes;
+  std::vector<Vec3> lo, hi;  // face bounds, to skip far pairs quickly
   for (const Face& f : r.faces) {
+    lo.push_back(f.polygon.vertices[0]);
+    hi.push_back(f.polygon.vertices[0]);
+    for (const Vec3& v : f.polygon.vertices) lo.back() = lo.back().cwiseMin(v), hi.back() = hi.back().cwiseMax(v);
     if (f.joint < 0 || f.joint >= nj) {
       ADD_FAILURE() << "face with joint index " << f.joint;
       return 0;
     }
     planes.push_back(NewellPlane(f.polygon.vertices));
-    EXPECT_TRUE(IsConvex(f.polygon.vertices, planes.back().n));
     const CheckPlane jp = NewellPlane(g.joints[static_cast<std::size_t>(f.joint)].polygon.vertices);
     for (const Vec3& v : f.polygon.vertices) EXPECT_NEAR((v - jp.o).dot(jp.n), 0.0, 1e-12);
   }
@@ -241,22 +261,19 @@ int CheckNoFacesCross(const NetworkGeometry& g, const SplitResult& r) {
   for (std::size_t i = 0; i < r.faces.size(); ++i) {
     for (std::size_t j = i + 1; j < r.faces.size(); ++j) {
       if (r.faces[i].joint == r.faces[j].joint) continue;
-      const Vec3 d = planes[i].n.cross(planes[j].n);
-      if (d.norm() < 1e-9) continue;  // parallel planes cannot cross
-      const double eps = 1e-9;  // coordinates are O(10): far above rounding, far below features
-      double a0, a1, b0, b1;
-      if (!Interval(r.faces[i].polygon.vertices, planes[j], d.normalized(), eps, a0, a1)) continue;
-      if (!Interval(r.faces[j].polygon.vertices, planes[i], d.normalized(), eps, b0, b1)) continue;
+      if ((lo[i].array() > hi[j].array()).any() || (lo[j].array() > hi[i].array()).any()) continue;
+      const double len = CrossingLength(r.faces[i].polygon.vertices, planes[i], r.faces[j].polygon.vertices, planes[j]);
+      if (len < 0.0) continue;
       ++checked;
-      if (std::min(a1, b1) - std::max(a0, b0) > 1e-7) {
+      if (len > 1e-7) {
         ++crossings;
         ADD_FAILURE() << "faces " << i << " and " << j << " (joints " << r.faces[i].joint << ", "
-                      << r.faces[j].joint << ") cross";
+                      << r.faces[j].joint << ") cross over " << len;
       }
     }
   }
   EXPECT_EQ(crossings, 0);
-  return checked;  // face pairs that reach through each other's planes
+  return checked;  // face pairs whose closures both reach the line
 }
 
 TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
@@ -274,12 +291,9 @@ TEST(SplitPaper, Dfn128NoTwoFacesCrossAndAreaIsKept) {
   int inputCrossings = 0;
   for (std::size_t i = 0; i < g.joints.size(); ++i)
     for (std::size_t j = i + 1; j < g.joints.size(); ++j) {
-      const CheckPlane pi = NewellPlane(g.joints[i].polygon.vertices), pj = NewellPlane(g.joints[j].polygon.vertices);
-      const Vec3 d = pi.n.cross(pj.n).normalized();
-      double a0, a1, b0, b1;
-      if (Interval(g.joints[i].polygon.vertices, pj, d, 1e-9, a0, a1) &&
-          Interval(g.joints[j].polygon.vertices, pi, d, 1e-9, b0, b1) && std::min(a1, b1) - std::max(a0, b0) > 1e-7)
-        ++inputCrossings;
+      const auto& p = g.joints[i].polygon.vertices;
+      const auto& q = g.joints[j].polygon.vertices;
+      inputCrossings += CrossingLength(p, NewellPlane(p), q, NewellPlane(q)) > 1e-7;
     }
   int segmentCrossings = 0;
   for (const IntersectionSegment& s : g.segments) segmentCrossings += s.kind == ContactKind::Crossing;
@@ -366,6 +380,37 @@ TEST(SplitPaper, DenseRandomHexagons) {
   EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
   EXPECT_GT(CheckNoFacesCross(g, r), 0);
   std::cout << "dense: " << g.segments.size() << " segments, " << r.faces.size() << " faces\n";
+}
+
+TEST(SplitPaper, DenseRandomStarsNonConvex) {
+  // 150 six-pointed stars (12 vertices, radii 1 and 0.5) in a 3^3 box: lines cross the stars
+  // in several intervals, and the pieces are non-convex.
+  JointNetwork net;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int i = 0; i < 150; ++i) {
+    const Vec3 c(3 * uni(rng), 3 * uni(rng), 3 * uni(rng));
+    const Vec3 n = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+    Joint j;
+    j.id = i;
+    for (int k = 0; k < 12; ++k) {
+      const double a = k * 0.52359877559829882, r = k % 2 ? 0.5 : 1.0;
+      j.vertices.push_back(c + r * (std::cos(a) * u + std::sin(a) * v));
+    }
+    net.joints.push_back(j);
+  }
+  const NetworkGeometry g = PrepareNetwork(net, {});
+  std::size_t multi = 0;  // pairs met in more than one segment
+  for (std::size_t s = 1; s < g.segments.size(); ++s)
+    multi += g.segments[s].jointA == g.segments[s - 1].jointA && g.segments[s].jointB == g.segments[s - 1].jointB;
+  EXPECT_GT(multi, 10u);
+  const SplitResult r = SplitPaper(g, {});
+  double input = 0.0;
+  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+  EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
+  EXPECT_GT(CheckNoFacesCross(g, r), 0);
 }
 
 TEST(SplitPaper, Deterministic) {
