@@ -247,7 +247,10 @@ Contact IntersectPolygons(const TaggedPolygon& A, const ExactPlane& planeA, cons
   if (allEqual(sa, 1) || allEqual(sa, -1) || allEqual(sb, 1) || allEqual(sb, -1)) return contact;
   if (allEqual(sa, 0) || allEqual(sb, 0)) return CoplanarContact(A, planeA, B);
 
-  const Vec3 dir = planeA.normal.cross(planeB.normal).normalized();
+  const Vec3 cross = planeA.normal.cross(planeB.normal);
+  // Planes through the same points up to rounding, but not exactly one plane: as coplanar.
+  if (cross.norm() < 1e-14) return CoplanarContact(A, planeA, B);
+  const Vec3 dir = cross.normalized();
   std::vector<Event> events;
   CollectEvents(A, sa, planeB, dir, 0, events);
   CollectEvents(B, sb, planeA, dir, 1, events);

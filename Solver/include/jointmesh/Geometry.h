@@ -27,7 +27,13 @@ enum class ContactKind {
 
 const char* ToString(ContactKind kind);
 
-/// The part of the line where two joint planes meet that lies in both joints.
+/// The part of the line where two joint planes meet that lies in both joints. Which side of a
+/// plane a vertex lies on is decided exactly; positions along the line closer than 1e-11 times
+/// the larger joint diameter are taken as one point (they come from different constructions,
+/// e.g. a vertex of one joint and an edge crossing of the other). A pair whose contact changes
+/// kind along the line (say crossing, then T-junction) gives one segment per kind; a non-convex
+/// joint crossed in several intervals gives one segment per interval. Two coplanar joints side
+/// by side give SharedEdge segments; coplanar joints touching only at a point give none.
 struct IntersectionSegment {
   int jointA = 0;  ///< index into NetworkGeometry::joints, jointA < jointB
   int jointB = 0;
