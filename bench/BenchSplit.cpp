@@ -56,8 +56,8 @@ void Run(const char* name, const JointNetwork& net) {
   for (const IntersectionSegment& seg : g.segments) crossings += seg.kind == ContactKind::Crossing;
   std::size_t graphEdges = 0;
   for (const JointGraph& jg : graphs) graphEdges += jg.edges.size();
-  std::printf("%s: %zu joints, %zu segments (%zu crossing), %zu faces, %zu graph edges\n", name, g.joints.size(),
-              g.segments.size(), crossings, s.faces.size(), graphEdges);
+  std::printf("%s: %zu joints, %zu segments (%zu crossing), %zu faces, %zu graph edges\n", name,
+              g.joints.size(), g.segments.size(), crossings, s.faces.size(), graphEdges);
   std::printf("  pair search   %9.4f s\n", g.secondsPairSearch);
   std::printf("  intersection  %9.4f s\n", g.secondsIntersection);
   std::printf("  prepare total %9.4f s (validation, pair search, intersection)\n", t1 - t0);

@@ -27,7 +27,8 @@ void CutParameters(const Segment2& s, const Segment2& t, double tol, std::vector
   // Ends of t on s.
   for (const Vec2& p : {t.a, t.b}) {
     const double f = along(p);
-    if (distance(p) <= tol && f * len >= -tol && f * len <= len + tol) params.push_back(std::clamp(f, 0.0, 1.0));
+    if (distance(p) <= tol && f * len >= -tol && f * len <= len + tol)
+      params.push_back(std::clamp(f, 0.0, 1.0));
   }
   const double den = Cross(d, e);
   if (std::abs(den) <= 1e-14 * len * lenT) return;  // parallel: only end points matter
@@ -90,8 +91,12 @@ std::vector<JointGraph> BuildJointGraphs(const NetworkGeometry& geometry) {
       std::sort(params.begin(), params.end());
       std::vector<int> chain;
       for (double f : params) {
-        const Vec2 q = f == 0.0 ? segs[i].a : f == 1.0 ? segs[i].b : Vec2(segs[i].a + f * (segs[i].b - segs[i].a));
-        const Vec3 q3 = f == 0.0 ? segs[i].a3 : f == 1.0 ? segs[i].b3 : Vec3(segs[i].a3 + f * (segs[i].b3 - segs[i].a3));
+        const Vec2 q = f == 0.0   ? segs[i].a
+                       : f == 1.0 ? segs[i].b
+                                  : Vec2(segs[i].a + f * (segs[i].b - segs[i].a));
+        const Vec3 q3 = f == 0.0   ? segs[i].a3
+                        : f == 1.0 ? segs[i].b3
+                                   : Vec3(segs[i].a3 + f * (segs[i].b3 - segs[i].a3));
         const int v = vertexOf(q, q3);
         if (chain.empty() || chain.back() != v) chain.push_back(v);
       }

@@ -276,9 +276,12 @@ Contact IntersectPolygons(const TaggedPolygon& A, const ExactPlane& planeA, cons
   for (Cluster& c : clusters) {
     // Prefer an exact input/constructed vertex as the point, then A's edge point.
     const int a = c.firstA, b = c.firstB;
-    if (a >= 0 && events[a].where.vertex >= 0) c.point = events[a].where.point;
-    else if (b >= 0 && events[b].where.vertex >= 0) c.point = events[b].where.point;
-    else c.point = events[a >= 0 ? a : b].where.point;
+    if (a >= 0 && events[a].where.vertex >= 0)
+      c.point = events[a].where.point;
+    else if (b >= 0 && events[b].where.vertex >= 0)
+      c.point = events[b].where.point;
+    else
+      c.point = events[a >= 0 ? a : b].where.point;
   }
 
   // Status of each open interval between clusters k and k + 1: 0 outside, 1 on the boundary

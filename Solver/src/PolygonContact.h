@@ -19,9 +19,9 @@ namespace jointmesh::detail {
 /// the joint uses the same three points, so all faces of a joint share one exact plane.
 struct ExactPlane {
   Vec3 a = Vec3::Zero(), b = Vec3::Zero(), c = Vec3::Zero();
-  int flip = 1;                  ///< makes the positive side the side `normal` points to
-  Vec3 normal = Vec3::UnitZ();   ///< unit normal of (a, b, c), on the polygon's normal side
-  Vec3 origin = Vec3::Zero();    ///< a point of the plane (a)
+  int flip = 1;                 ///< makes the positive side the side `normal` points to
+  Vec3 normal = Vec3::UnitZ();  ///< unit normal of (a, b, c), on the polygon's normal side
+  Vec3 origin = Vec3::Zero();   ///< a point of the plane (a)
 
   static ExactPlane FromPolygon(const PlanarPolygon& polygon);
   int Side(const Vec3& p) const;

@@ -11,11 +11,16 @@ namespace jointmesh {
 
 const char* ToString(ContactKind kind) {
   switch (kind) {
-    case ContactKind::Crossing: return "crossing";
-    case ContactKind::TJunction: return "T-junction";
-    case ContactKind::SharedEdge: return "shared edge";
-    case ContactKind::Point: return "point";
-    case ContactKind::CoplanarOverlap: return "coplanar overlap";
+    case ContactKind::Crossing:
+      return "crossing";
+    case ContactKind::TJunction:
+      return "T-junction";
+    case ContactKind::SharedEdge:
+      return "shared edge";
+    case ContactKind::Point:
+      return "point";
+    case ContactKind::CoplanarOverlap:
+      return "coplanar overlap";
   }
   return "unknown";
 }
@@ -86,21 +91,24 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
     RestoreExactVertices(network.joints[static_cast<std::size_t>(joint.index)], joint.polygon);
     if (options.clipToDomain && domain) {
       const Box b = joint.polygon.Bounds();
-      const bool inside = (b.lo.array() >= domain->lo.array()).all() && (b.hi.array() <= domain->hi.array()).all();
+      const bool inside =
+          (b.lo.array() >= domain->lo.array()).all() && (b.hi.array() <= domain->hi.array()).all();
       if (!inside) {
         PlanarPolygon clipped;
         const double before = joint.polygon.Area();
         if (!ClipToBox(joint.polygon, *domain, clipped)) {
-          g.diagnostics.push_back({Severity::Warning, joint.id, -1, "lies outside the domain box and is left out"});
+          g.diagnostics.push_back(
+              {Severity::Warning, joint.id, -1, "lies outside the domain box and is left out"});
           continue;
         }
         std::ostringstream s;
         s << "clipped to the domain box: area " << before << " -> " << clipped.Area();
         g.diagnostics.push_back({Severity::Info, joint.id, -1, s.str()});
         if (!IsSimple(clipped.vertices2d)) {
-          g.diagnostics.push_back({Severity::Warning, joint.id, -1,
-                                   "the domain box cuts this non-convex joint into several pieces; they are kept "
-                                   "as one polygon joined along the box face"});
+          g.diagnostics.push_back(
+              {Severity::Warning, joint.id, -1,
+               "the domain box cuts this non-convex joint into several pieces; they are kept "
+               "as one polygon joined along the box face"});
         }
         joint.polygon = std::move(clipped);
       }
@@ -130,7 +138,8 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
   for (const auto& [a, b] : pairs) {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     const double tolerance = detail::kMergeTolerance * std::max(diameter[ua], diameter[ub]);
-    const detail::Contact c = detail::IntersectPolygons(tagged[ua], planes[ua], tagged[ub], planes[ub], tolerance);
+    const detail::Contact c =
+        detail::IntersectPolygons(tagged[ua], planes[ua], tagged[ub], planes[ub], tolerance);
     if (c.coplanarOverlap) {
       overlaps.push_back({Severity::Error, g.joints[ua].id, g.joints[ub].id,
                           "coplanar overlap: the joints lie in one plane and their areas overlap"});
@@ -163,7 +172,8 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
   std::vector<ValidJoint> kept;
   for (std::size_t i = 0; i < n; ++i) {
     if (dropped[i]) {
-      g.diagnostics.push_back({Severity::Error, g.joints[i].id, -1, "left out: it overlaps a coplanar joint"});
+      g.diagnostics.push_back(
+          {Severity::Error, g.joints[i].id, -1, "left out: it overlaps a coplanar joint"});
       continue;
     }
     newIndex[i] = static_cast<int>(kept.size());

@@ -21,8 +21,8 @@ void AddTag(std::vector<int>& tags, int joint) {
 // Cuts F into two along the chord between two points of its boundary (through its interior).
 // Points inserted on edges lie on the plane of joint `by` by construction, and on every plane
 // both ends of their edge lie on; they are tagged so, and shared by both pieces.
-std::array<TaggedPolygon, 2> SplitAlongChord(const TaggedPolygon& F, const std::array<BoundaryPoint, 2>& chord,
-                                             int by) {
+std::array<TaggedPolygon, 2> SplitAlongChord(const TaggedPolygon& F,
+                                             const std::array<BoundaryPoint, 2>& chord, int by) {
   TaggedPolygon ring;
   ring.joint = F.joint;
   int at[2] = {-1, -1};
@@ -98,7 +98,8 @@ SplitResult SplitPaper(const NetworkGeometry& geometry, const SplitOptions& opti
     std::vector<const TaggedPolygon*> others;
     for (int j : partners[k])
       for (const TaggedPolygon& f : faces[static_cast<std::size_t>(j)]) others.push_back(&f);
-    std::deque<TaggedPolygon> work{TaggedPolygon::FromPolygon(static_cast<int>(k), geometry.joints[k].polygon)};
+    std::deque<TaggedPolygon> work{
+        TaggedPolygon::FromPolygon(static_cast<int>(k), geometry.joints[k].polygon)};
     std::size_t splits = 0;
     while (!work.empty()) {
       TaggedPolygon f = std::move(work.front());
@@ -118,7 +119,8 @@ SplitResult SplitPaper(const NetworkGeometry& geometry, const SplitOptions& opti
       }
       if (!split) faces[k].push_back(std::move(f));
       if (split && ++splits > 100000) {
-        throw JointMeshError("splitting joint " + std::to_string(geometry.joints[k].id) + " does not terminate");
+        throw JointMeshError("splitting joint " + std::to_string(geometry.joints[k].id) +
+                             " does not terminate");
       }
     }
   }

@@ -128,9 +128,10 @@ TEST(Intersection, CoplanarOverlapIsAnErrorNamingBothJoints) {
 
 TEST(Intersection, ThreeJointsOnOneLine) {
   // Three vertical joints containing the z axis: x = 0, y = 0 and x = y.
-  const NetworkGeometry g = Prepare({MakeJoint(1, {0, -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1}),
-                                     MakeJoint(2, {-1, 0, -1, 1, 0, -1, 1, 0, 1, -1, 0, 1}),
-                                     MakeJoint(3, {-0.5, -0.5, -1, 0.5, 0.5, -1, 0.5, 0.5, 1, -0.5, -0.5, 1})});
+  const NetworkGeometry g =
+      Prepare({MakeJoint(1, {0, -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1}),
+               MakeJoint(2, {-1, 0, -1, 1, 0, -1, 1, 0, 1, -1, 0, 1}),
+               MakeJoint(3, {-0.5, -0.5, -1, 0.5, 0.5, -1, 0.5, 0.5, 1, -0.5, -0.5, 1})});
   ASSERT_EQ(g.segments.size(), 3u);
   for (const IntersectionSegment& s : g.segments) {
     EXPECT_EQ(s.kind, ContactKind::Crossing);
@@ -144,8 +145,9 @@ TEST(Intersection, CrossingOneBillionthFromAVertex) {
   // A: z = 0, [0,1]^2. B: the vertical plane x + y = c, c = 1e-9, cuts A's corner (0,0) off
   // along the chord from (c,0,0) to (0,c,0), of length sqrt(2) c.
   const double c = 1e-9;
-  const NetworkGeometry g = Prepare({MakeJoint(1, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}),
-                                     MakeJoint(2, {c + 1, -1, -1, -1, c + 1, -1, -1, c + 1, 1, c + 1, -1, 1})});
+  const NetworkGeometry g =
+      Prepare({MakeJoint(1, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}),
+               MakeJoint(2, {c + 1, -1, -1, -1, c + 1, -1, -1, c + 1, 1, c + 1, -1, 1})});
   ASSERT_EQ(g.segments.size(), 1u);
   const IntersectionSegment& s = g.segments[0];
   EXPECT_EQ(s.kind, ContactKind::Crossing);
@@ -159,8 +161,9 @@ TEST(Intersection, CrossingOneBillionthFromAVertex) {
 TEST(Intersection, JointsMeetingAtOneDegree) {
   // A: z = 0, [-1,1]^2. B: a 2 x 1 rectangle through the y axis, tilted 1 degree out of z = 0.
   const double t = kPi / 180.0, cx = std::cos(t), sz = std::sin(t);
-  const NetworkGeometry g = Prepare({MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
-                                     MakeJoint(2, {cx, -0.5, sz, cx, 0.5, sz, -cx, 0.5, -sz, -cx, -0.5, -sz})});
+  const NetworkGeometry g =
+      Prepare({MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
+               MakeJoint(2, {cx, -0.5, sz, cx, 0.5, sz, -cx, 0.5, -sz, -cx, -0.5, -sz})});
   ASSERT_EQ(g.segments.size(), 1u);
   EXPECT_EQ(g.segments[0].kind, ContactKind::Crossing);
   const auto e = Ends(g.segments[0]);
@@ -185,8 +188,8 @@ TEST(Intersection, NonConvexLShapeCrossedInTwoIntervals) {
 
 TEST(Intersection, VertexTouchingTheInteriorIsAPointContact) {
   // A triangle standing on A's interior point (0,0,0) with one vertex.
-  const NetworkGeometry g = Prepare({MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
-                                     MakeJoint(2, {0, 0, 0, 1, 0, 1, -1, 0, 1})});
+  const NetworkGeometry g = Prepare(
+      {MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}), MakeJoint(2, {0, 0, 0, 1, 0, 1, -1, 0, 1})});
   ASSERT_EQ(g.segments.size(), 1u);
   EXPECT_EQ(g.segments[0].kind, ContactKind::Point);
   EXPECT_FALSE(g.segments[0].onBoundaryA);
@@ -242,7 +245,8 @@ TEST(Clipping, NonConvexJointCutInTwoIsReported) {
   // A U in z = 0.5: arms [0,1]x[0,3] and [2,3]x[0,3] joined by [0,3]x[0,1]; the box y >= 2
   // keeps the two arm tips, 1 + 1 = 2, as one ring joined along y = 2 (reported).
   JointNetwork net;
-  net.joints = {MakeJoint(9, {0, 0, 0.5, 3, 0, 0.5, 3, 3, 0.5, 2, 3, 0.5, 2, 1, 0.5, 1, 1, 0.5, 1, 3, 0.5, 0, 3, 0.5})};
+  net.joints = {
+      MakeJoint(9, {0, 0, 0.5, 3, 0, 0.5, 3, 3, 0.5, 2, 3, 0.5, 2, 1, 0.5, 1, 1, 0.5, 1, 3, 0.5, 0, 3, 0.5})};
   GeometryOptions options;
   options.clipToDomain = true;
   options.domain = Box{Vec3(-1, 2, 0), Vec3(4, 4, 1)};
@@ -273,7 +277,7 @@ TEST(BadJoints, CoplanarOverlapSkippedLeavesOutTheLaterJoint) {
 
 TEST(BadJoints, SkippedAndReportedOrThrownNamingEachBadJoint) {
   JointNetwork net = test::LoadCase("two_joints");
-  net.joints.push_back(MakeJoint(77, {0, 0, 9, 1, 1, 9}));                       // 2 vertices
+  net.joints.push_back(MakeJoint(77, {0, 0, 9, 1, 1, 9}));                      // 2 vertices
   net.joints.push_back(MakeJoint(78, {0, 0, 9, 1, 0, 9, 1, 1, 9.5, 0, 1, 9}));  // not planar
   try {
     PrepareNetwork(net, {});
@@ -302,9 +306,9 @@ TEST(PairSearch, SameAsBruteForceOnRandomBoxes) {
     const Vec3 lo(pos(rng), pos(rng), pos(rng));
     boxes.push_back({lo, lo + Vec3(size(rng), size(rng), size(rng))});
   }
-  boxes.push_back({Vec3(-1, -1, -1), Vec3(11, 11, 11)});   // spans every cell
-  boxes.push_back({Vec3(2, 2, 2), Vec3(2, 2, 2)});         // a point
-  boxes.push_back(boxes[3]);                                // exact duplicate
+  boxes.push_back({Vec3(-1, -1, -1), Vec3(11, 11, 11)});  // spans every cell
+  boxes.push_back({Vec3(2, 2, 2), Vec3(2, 2, 2)});        // a point
+  boxes.push_back(boxes[3]);                              // exact duplicate
   std::vector<std::array<int, 2>> expected;
   const int n = static_cast<int>(boxes.size());
   for (int i = 0; i < n; ++i)

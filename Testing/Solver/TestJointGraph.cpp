@@ -5,8 +5,8 @@
 
 #include "jointmesh/Geometry.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 
@@ -63,7 +63,8 @@ TEST(JointGraph, RotatedThreeOrthogonalStillMeetsInOnePoint) {
   // the triple point must still be one vertex of degree 4 in each graph.
   JointNetwork net = test::LoadCase("three_orthogonal");
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()) *
-                             Eigen::AngleAxisd(1.1, Vec3(-2, 0.5, 1).normalized())).toRotationMatrix();
+                             Eigen::AngleAxisd(1.1, Vec3(-2, 0.5, 1).normalized()))
+                                .toRotationMatrix();
   const Vec3 shift(3.7, -1.3, 0.9);
   for (Joint& j : net.joints)
     for (Vec3& p : j.vertices) p = R * p + shift;

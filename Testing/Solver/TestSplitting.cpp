@@ -5,14 +5,14 @@
 
 #include "jointmesh/Geometry.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <tuple>
 #include <random>
+#include <tuple>
 
 namespace jointmesh {
 namespace {
@@ -132,8 +132,8 @@ TEST(SplitPaper, ChordFromVertexToVertexAndFromVertexToEdge) {
 TEST(SplitPaper, TJunctionAndSharedEdgeAreNotCut) {
   JointNetwork net;
   net.joints = {MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
-                MakeJoint(2, {0, -0.5, 0, 0, 0.5, 0, 0, 0.5, 1, 0, -0.5, 1}),   // T on joint 1
-                MakeJoint(3, {1, -1, 0, 1, 1, 0, 1, 1, 1, 1, -1, 1})};          // shares an edge
+                MakeJoint(2, {0, -0.5, 0, 0, 0.5, 0, 0, 0.5, 1, 0, -0.5, 1}),  // T on joint 1
+                MakeJoint(3, {1, -1, 0, 1, 1, 0, 1, 1, 1, 1, -1, 1})};         // shares an edge
   EXPECT_EQ(Split(net).faces.size(), 3u);
 }
 
@@ -183,7 +183,8 @@ CheckPlane NewellPlane(const std::vector<Vec3>& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& a = p[i];
     const Vec3& b = p[(i + 1) % p.size()];
-    n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
+    n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+              (a.x() - b.x()) * (a.y() + b.y()));
     c += a;
   }
   return {n.normalized(), c / static_cast<double>(p.size())};
@@ -248,7 +249,8 @@ int CheckNoFacesCross(const NetworkGeometry& g, const SplitResult& r) {
   for (const Face& f : r.faces) {
     lo.push_back(f.polygon.vertices[0]);
     hi.push_back(f.polygon.vertices[0]);
-    for (const Vec3& v : f.polygon.vertices) lo.back() = lo.back().cwiseMin(v), hi.back() = hi.back().cwiseMax(v);
+    for (const Vec3& v : f.polygon.vertices)
+      lo.back() = lo.back().cwiseMin(v), hi.back() = hi.back().cwiseMax(v);
     if (f.joint < 0 || f.joint >= nj) {
       ADD_FAILURE() << "face with joint index " << f.joint;
       return 0;
@@ -262,7 +264,8 @@ int CheckNoFacesCross(const NetworkGeometry& g, const SplitResult& r) {
     for (std::size_t j = i + 1; j < r.faces.size(); ++j) {
       if (r.faces[i].joint == r.faces[j].joint) continue;
       if ((lo[i].array() > hi[j].array()).any() || (lo[j].array() > hi[i].array()).any()) continue;
-      const double len = CrossingLength(r.faces[i].polygon.vertices, planes[i], r.faces[j].polygon.vertices, planes[j]);
+      const double len =
+          CrossingLength(r.faces[i].polygon.vertices, planes[i], r.faces[j].polygon.vertices, planes[j]);
       if (len < 0.0) continue;
       ++checked;
       if (len > 1e-7) {
@@ -311,44 +314,45 @@ TEST(SplitPaper, IntegerGridNetworkFullOfExactDegeneracies) {
   int checked = 0;
   std::size_t extraFaces = 0;
   for (unsigned seed = 1; seed <= 30; ++seed) {
-  JointNetwork net;
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> coord(-1, 5);
-  int id = 1;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int k = 0; k <= 4; ++k) {
-      int a0 = coord(rng), a1 = coord(rng), b0 = coord(rng), b1 = coord(rng);
-      if (a0 == a1) ++a1;
-      if (b0 == b1) ++b1;
-      if (a0 > a1) std::swap(a0, a1);
-      if (b0 > b1) std::swap(b0, b1);
-      Joint j;
-      j.id = id++;
-      for (const auto& [a, b] : {std::pair{a0, b0}, std::pair{a1, b0}, std::pair{a1, b1}, std::pair{a0, b1}}) {
-        Vec3 p;
-        p[axis] = k;
-        p[(axis + 1) % 3] = a;
-        p[(axis + 2) % 3] = b;
-        j.vertices.push_back(p);
+    JointNetwork net;
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> coord(-1, 5);
+    int id = 1;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int k = 0; k <= 4; ++k) {
+        int a0 = coord(rng), a1 = coord(rng), b0 = coord(rng), b1 = coord(rng);
+        if (a0 == a1) ++a1;
+        if (b0 == b1) ++b1;
+        if (a0 > a1) std::swap(a0, a1);
+        if (b0 > b1) std::swap(b0, b1);
+        Joint j;
+        j.id = id++;
+        for (const auto& [a, b] :
+             {std::pair{a0, b0}, std::pair{a1, b0}, std::pair{a1, b1}, std::pair{a0, b1}}) {
+          Vec3 p;
+          p[axis] = k;
+          p[(axis + 1) % 3] = a;
+          p[(axis + 2) % 3] = b;
+          j.vertices.push_back(p);
+        }
+        net.joints.push_back(j);
       }
-      net.joints.push_back(j);
+    const NetworkGeometry g = PrepareNetwork(net, {});
+    const SplitResult r = SplitPaper(g, {});
+    double input = 0.0;
+    for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+    EXPECT_NEAR(TotalArea(r.faces), input, 1e-12 * input);
+    for (const Face& f : r.faces) {
+      EXPECT_EQ(f.polygon.Size(), 4u);
+      const double a = f.polygon.Area();
+      EXPECT_NEAR(a, std::round(a), 1e-12);  // unit grid: every piece has an integer area
     }
-  const NetworkGeometry g = PrepareNetwork(net, {});
-  const SplitResult r = SplitPaper(g, {});
-  double input = 0.0;
-  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
-  EXPECT_NEAR(TotalArea(r.faces), input, 1e-12 * input);
-  for (const Face& f : r.faces) {
-    EXPECT_EQ(f.polygon.Size(), 4u);
-    const double a = f.polygon.Area();
-    EXPECT_NEAR(a, std::round(a), 1e-12);  // unit grid: every piece has an integer area
+    checked += CheckNoFacesCross(g, r);
+    extraFaces += r.faces.size() - g.joints.size();
+    for (const IntersectionSegment& s : g.segments) ++kinds[static_cast<int>(s.kind)];
   }
-  checked += CheckNoFacesCross(g, r);
-  extraFaces += r.faces.size() - g.joints.size();
-  for (const IntersectionSegment& s : g.segments) ++kinds[static_cast<int>(s.kind)];
-  }
-  std::cout << "grids: crossing " << kinds[0] << ", T " << kinds[1]
-            << ", shared edge " << kinds[2] << ", point " << kinds[3] << "\n";
+  std::cout << "grids: crossing " << kinds[0] << ", T " << kinds[1] << ", shared edge " << kinds[2]
+            << ", point " << kinds[3] << "\n";
   EXPECT_GT(checked, 0);
   EXPECT_GT(extraFaces, 0u);
   EXPECT_GT(kinds[0], 0);
@@ -404,7 +408,8 @@ TEST(SplitPaper, DenseRandomStarsNonConvex) {
   const NetworkGeometry g = PrepareNetwork(net, {});
   std::size_t multi = 0;  // pairs met in more than one segment
   for (std::size_t s = 1; s < g.segments.size(); ++s)
-    multi += g.segments[s].jointA == g.segments[s - 1].jointA && g.segments[s].jointB == g.segments[s - 1].jointB;
+    multi +=
+        g.segments[s].jointA == g.segments[s - 1].jointA && g.segments[s].jointB == g.segments[s - 1].jointB;
   EXPECT_GT(multi, 10u);
   const SplitResult r = SplitPaper(g, {});
   double input = 0.0;

@@ -88,7 +88,7 @@ struct Face {
 };
 
 struct RemovedFace {
-  int jointId = 0;    ///< the user's joint id
+  int jointId = 0;  ///< the user's joint id
   double area = 0.0;
   std::string reason;
 };
@@ -119,19 +119,19 @@ SplitResult SplitPaper(const NetworkGeometry& geometry, const SplitOptions& opti
 /// A joint's planar straight-line graph: boundary plus every intersection segment inside it,
 /// cut where they meet, with coincident endpoints merged.
 struct JointGraph {
-  int joint = 0;                           ///< index into NetworkGeometry::joints
-  std::vector<Vec3> vertices;              ///< #V by 3
-  std::vector<Vec2> vertices2d;            ///< #V by 2, in the joint's plane frame
-  std::vector<std::array<int, 2>> edges;   ///< #E by 2 vertex indices
-  std::vector<int> edgeSegment;            ///< #E: -1 for a boundary edge, else the segment index
+  int joint = 0;                          ///< index into NetworkGeometry::joints
+  std::vector<Vec3> vertices;             ///< #V by 3
+  std::vector<Vec2> vertices2d;           ///< #V by 2, in the joint's plane frame
+  std::vector<std::array<int, 2>> edges;  ///< #E by 2 vertex indices
+  std::vector<int> edgeSegment;           ///< #E: -1 for a boundary edge, else the segment index
 };
 
 /// One graph per joint of `geometry`, in joint order. Boundary edges are cut at every segment
 /// end point that lies on them; segments (of every kind except Point) are cut where they cross
-/// each other or the boundary; Point contacts add an isolated vertex. Vertices closer than
-/// kGraphMergeTolerance times the joint's diameter are merged (the same triple point computed
-/// in two different planes differs by rounding). An edge both on the boundary and on a segment
-/// is reported once, as a boundary edge (-1).
+/// each other or the boundary; a Point contact adds a vertex (cutting an edge it lies on).
+/// Vertices closer than kGraphMergeTolerance times the joint's diameter are merged (the same
+/// triple point computed in two different planes differs by rounding). An edge both on the
+/// boundary and on a segment is reported once, as a boundary edge (-1).
 std::vector<JointGraph> BuildJointGraphs(const NetworkGeometry& geometry);
 
 /// Relative merge distance of BuildJointGraphs (times the joint's diameter).
