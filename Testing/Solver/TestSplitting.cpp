@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <tuple>
 
 namespace jointmesh {
@@ -416,6 +418,75 @@ TEST(SplitPaper, DenseRandomStarsNonConvex) {
   for (const ValidJoint& j : g.joints) input += j.polygon.Area();
   EXPECT_NEAR(TotalArea(r.faces), input, 1e-9 * input);
   EXPECT_GT(CheckNoFacesCross(g, r), 0);
+}
+
+// Testing/Data/porepy_benchmark_3d_case_3.csv: the domain box, then one polygon a line.
+JointNetwork ReadPorePyCsv(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  JointNetwork net;
+  std::string line;
+  for (int id = 0; std::getline(in, line);) {
+    if (line.empty()) continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string tok; std::getline(ss, tok, ',');) v.push_back(std::stod(tok));
+    if (id++ == 0) {
+      net.domain = Box{Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
+      continue;
+    }
+    Joint j;
+    j.id = id - 1;
+    for (std::size_t i = 0; i + 2 < v.size(); i += 3) j.vertices.emplace_back(v[i], v[i + 1], v[i + 2]);
+    net.joints.push_back(j);
+  }
+  return net;
+}
+
+TEST(SplitPaper, PorePyBenchmark3dCase3) {
+  // Fracture 1 (z = 0.5, x in [0.05,0.95], y in [0.25,2]) meets: 2 (x = 0.5, y in [0.05,0.3])
+  // crossing over y in [0.25,0.3]; 3 with its lower edge (y = 1, z = 0.5) inside it, a
+  // T-junction of length 0.9; the slanted 5 and 6 (from x = 0.23 / 0.17 at y = 1.9 to 0.17 /
+  // 0.23 at y = 2.2) crossing up to its edge y = 2, length sqrt(0.06^2 + 0.3^2) / 3; the
+  // vertical 7 and 8 (x = 0.77 / 0.83, y from 1.9) crossing over 0.1. 5 and 6 cross each other
+  // on the vertical x = 0.2, y = 2.05, z in [0.3,0.7]. Fracture 4 (z from 0.48 down) touches
+  // nothing.
+  GeometryOptions options;
+  options.clipToDomain = true;
+  const NetworkGeometry g =
+      PrepareNetwork(ReadPorePyCsv(test::TestDataPath("porepy_benchmark_3d_case_3.csv")), options);
+  ASSERT_EQ(g.joints.size(), 8u);
+  EXPECT_TRUE(g.diagnostics.empty());  // all inside the domain
+  struct Expected {
+    int a, b;
+    ContactKind kind;
+    double length;
+  };
+  const double slanted = std::sqrt(0.06 * 0.06 + 0.3 * 0.3) / 3.0;
+  const std::vector<Expected> expected{
+      {1, 2, ContactKind::Crossing, 0.05},    {1, 3, ContactKind::TJunction, 0.9},
+      {1, 5, ContactKind::Crossing, slanted}, {1, 6, ContactKind::Crossing, slanted},
+      {1, 7, ContactKind::Crossing, 0.1},     {1, 8, ContactKind::Crossing, 0.1},
+      {5, 6, ContactKind::Crossing, 0.4}};
+  ASSERT_EQ(g.segments.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const IntersectionSegment& s = g.segments[k];
+    EXPECT_EQ(g.joints[static_cast<std::size_t>(s.jointA)].id, expected[k].a);
+    EXPECT_EQ(g.joints[static_cast<std::size_t>(s.jointB)].id, expected[k].b);
+    EXPECT_EQ(s.kind, expected[k].kind);
+    EXPECT_NEAR((s.p1 - s.p0).norm(), expected[k].length, 1e-12);
+  }
+  EXPECT_TRUE(g.segments[1].onBoundaryB);  // the T lies on fracture 3's edge
+  const SplitResult r = SplitPaper(g, {});
+  double input = 0.0;
+  for (const ValidJoint& j : g.joints) input += j.polygon.Area();
+  EXPECT_NEAR(TotalArea(r.faces), input, 1e-12 * input);
+  CheckNoFacesCross(g, r);  // here every remaining contact has one face touching by its boundary
+  // Fracture 5 (lower than 6) is cut in two by 6; 2..4 and 6..8 cross no higher fracture.
+  int perJoint[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (const Face& f : r.faces) ++perJoint[f.joint];
+  EXPECT_GT(perJoint[0], 1);
+  for (int k = 1; k < 8; ++k) EXPECT_EQ(perJoint[k], k == 4 ? 2 : 1) << "fracture " << k + 1;
 }
 
 TEST(SplitPaper, Deterministic) {
