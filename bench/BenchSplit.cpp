@@ -58,7 +58,10 @@ void Run(const char* name, const JointNetwork& net) {
   for (const JointGraph& jg : graphs) graphEdges += jg.edges.size();
   std::printf("%s: %zu joints, %zu segments (%zu crossing), %zu faces, %zu graph edges\n", name,
               g.joints.size(), g.segments.size(), crossings, s.faces.size(), graphEdges);
-  std::printf("  pair search   %9.4f s\n", g.secondsPairSearch);
+  std::vector<Box> boxes;
+  for (const ValidJoint& j : g.joints) boxes.push_back(j.polygon.Bounds());
+  const std::size_t candidates = FindOverlappingBoxes(boxes).size();
+  std::printf("  pair search   %9.4f s (%zu candidate pairs of overlapping boxes)\n", g.secondsPairSearch, candidates);
   std::printf("  intersection  %9.4f s\n", g.secondsIntersection);
   std::printf("  prepare total %9.4f s (validation, pair search, intersection)\n", t1 - t0);
   std::printf("  split (paper) %9.4f s\n", t2 - t1);
