@@ -131,6 +131,26 @@ TEST(SplitPaper, ChordFromVertexToVertexAndFromVertexToEdge) {
   }
 }
 
+TEST(SplitPaper, JointsAtOneDegreeSplitAlongTheWholeChord) {
+  // A: z = 0, [-1,1]^2, first; B through the y axis, tilted 1 degree. A is cut along the y axis
+  // over its whole chord y in [-1,1]: two halves of area 2 whose cut edge is x = 0 exactly.
+  const double t = 3.14159265358979323846 / 180.0, cx = std::cos(t), sz = std::sin(t);
+  JointNetwork net;
+  net.joints = {MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
+                MakeJoint(2, {cx, -0.5, sz, cx, 0.5, sz, -cx, 0.5, -sz, -cx, -0.5, -sz})};
+  const SplitResult r = Split(net);
+  ASSERT_EQ(r.faces.size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    const PlanarPolygon& p = r.faces[static_cast<std::size_t>(k)].polygon;
+    EXPECT_NEAR(p.Area(), 2.0, 1e-12);
+    EXPECT_EQ(p.Size(), 4u);
+    int onCut = 0;
+    for (const Vec3& v : p.vertices) onCut += std::abs(v.x()) < 1e-15 && std::abs(v.z()) < 1e-15;
+    EXPECT_EQ(onCut, 2);
+  }
+  EXPECT_EQ(r.faces[2].joint, 1);
+}
+
 TEST(SplitPaper, TJunctionAndSharedEdgeAreNotCut) {
   JointNetwork net;
   net.joints = {MakeJoint(1, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}),
