@@ -21,6 +21,13 @@ add_library(JointMeshSolver STATIC
   src/Orientation.cpp
   src/ClipPolygonToBox.cpp
   src/StochasticNetwork.cpp
+  src/ExactPredicates.cpp
+  src/IntersectPolygons.cpp
+  src/ClipToBox.cpp
+  src/FindOverlappingBoxes.cpp
+  src/PrepareNetwork.cpp
+  src/SplitPaper.cpp
+  src/BuildJointGraphs.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

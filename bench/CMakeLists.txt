@@ -3,3 +3,6 @@
 add_executable(BenchNetworkInputs BenchNetworkInputs.cpp)
 target_link_libraries(BenchNetworkInputs PRIVATE JointMesh::Solver)
 jointmesh_warnings(BenchNetworkInputs)
+add_executable(BenchSplit BenchSplit.cpp)
+target_link_libraries(BenchSplit PRIVATE JointMesh::Solver)
+jointmesh_warnings(BenchSplit)
