@@ -11,6 +11,10 @@ add_library(JointMeshSolver STATIC
   src/PlanarPolygon.cpp
   src/Validation.cpp
   src/NetworkCsv.cpp
+  # particles: seeding (E2-E4) and the relaxer (E5-E16)
+  src/Seeding.cpp
+  src/NeighbourList.cpp
+  src/Relaxation.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

@@ -1,2 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmark programs: they print figures; nothing here is a test.
+add_executable(BenchRelax BenchRelax.cpp)
+target_link_libraries(BenchRelax PRIVATE JointMesh::Solver)
+jointmesh_warnings(BenchRelax)

@@ -13,3 +13,5 @@ function(jointmesh_solver_test name)
 endfunction()
 
 jointmesh_solver_test(TestValidation)
+jointmesh_solver_test(TestSeeding)
+jointmesh_solver_test(TestRelaxation)

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file Relaxation.h
+/// @brief The discrete-element relaxer of the balanced-particle method (paper §2.3,
+/// METHOD.md §4, E5-E16), OpenMP, gather style, bitwise independent of the thread count.
+///
+/// Model (docs/RELAXATION.md gives the reasoning and the measurements behind the defaults):
+/// every particle is a disk of radius r and mass m; all particles of all faces interact (the
+/// cross-face contacts open the paper's gap where faces meet). The force on particle i is
+///   sum_j [ -k_n delta n + c_n ((v_j - v_i) . n) n ]          (E6-E8, contacts delta > 0)
+///   + k_g (x_c - x_i)                                          (E9-E13, x_c the face centroid)
+///   - c_g m v_i                                                (global damping, project addition)
+/// with delta = 2r - |x_j - x_i| and n the unit vector from i to j. Time integration is
+/// semi-implicit (symplectic) Euler. After each step: E14/E15 range limits from the initial
+/// position x_0 and initial face normal n_0 (normal offset <= 2r, in-plane offset <= 10r, by
+/// clamping), then E16: every face's particles are projected onto the face's least-squares plane
+/// (mean point, smallest-eigenvalue direction of the covariance), and their velocity loses its
+/// normal component. Lengths are absolute (the faces' unit); m, k_n, c_n, c_g and dt are
+/// non-dimensional (time in units of sqrt(m / k_n)).
+
+#include "jointmesh/Particles.h"
+#include "jointmesh/PlanarPolygon.h"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace jointmesh {
+
+struct RelaxOptions {
+  /// Step limit; reaching it unconverged is reported (RelaxReport::converged = false).
+  int maxSteps = 20000;
+  /// Convergence: the largest overlap max(delta) / r below this (the paper's 0.2).
+  double convergenceOverlap = 0.2;
+  /// Steps between convergence checks and progress calls (the paper's 10).
+  int checkInterval = 10;
+  /// OpenMP threads; 0 = all cores. The result is identical for every value.
+  int threads = 0;
+
+  /// Particle mass m (all particles equal).
+  double mass = 1.0;
+  /// Cundall linear normal spring stiffness k_n (E6).
+  double normalStiffness = 1.0;
+  /// Normal viscous contact damping c_n (E7), in units of sqrt(m k_n). Critical damping of one
+  /// two-particle contact is sqrt(2) (reduced mass m/2); the default is 0.57 of it. With six
+  /// contacts the explicit damping term is near its stability edge (6 c_n dt ~ 2): this keeps the
+  /// start lively enough for particles to cross the walls of crossing faces (docs/RELAXATION.md).
+  double normalDamping = 0.8;
+  /// Global velocity damping c_g (force -c_g m v), in units of sqrt(k_n / m): it damps the
+  /// collective (long-wave) motions that contact damping cannot reach. 0 disables it.
+  double globalDamping = 0.05;
+  /// Time step in units of sqrt(m / k_n). The one-contact stability limit is 2 sqrt(m / k_n);
+  /// a particle with six contacts has an effective stiffness of about 3 k_n, so the limit there is
+  /// about 1.15 sqrt(m / k_n); the default keeps a safety factor of about 3 on that and 5 on the
+  /// one-contact limit.
+  double timeStep = 0.4;
+  /// Largest displacement of a particle in one step, in r (velocity cap, project addition): the
+  /// seeded state can hold nearly coincident particles of crossing faces, whose full spring force
+  /// would throw them far. Measured on dfn128: a cap of 0.1 r keeps the start quasi-static but
+  /// then the max overlap plateaus near 0.25 r (crowded cells between crossing faces never
+  /// empty), so the default is 0 = no cap.
+  double maxStepDisplacement = 0.0;
+
+  /// E13: k_g = tractionFactor * k_n * r / D_max (the paper's 0.02).
+  double tractionFactor = 0.02;
+  /// D_max of E13; 0 = the largest face diameter.
+  double maxDiameter = 0.0;
+  /// E14: largest offset along the initial face normal, in r (the paper's 2).
+  double normalLimit = 2.0;
+  /// E15: largest in-plane offset from the initial position, in r (the paper's 10).
+  double inPlaneLimit = 10.0;
+  /// Verlet skin of the neighbour list, in r: pairs closer than (2 + skin) r are listed from a
+  /// cell grid (cells >= (2 + skin) r, 27 neighbours, counting sort), and the list is rebuilt
+  /// when some particle has moved more than skin r / 2 since the last build.
+  double skin = 0.5;
+};
+
+struct RelaxReport {
+  int steps = 0;                   ///< steps performed
+  bool converged = false;          ///< max overlap < convergenceOverlap r at a check
+  bool aborted = false;            ///< the progress callback returned false
+  bool stepLimitReached = false;   ///< maxSteps performed without convergence
+  double maxOverlap = 0.0;         ///< max(delta) / r of the returned state (exact)
+  double initialMaxOverlap = 0.0;  ///< max(delta) / r of the input state
+  double maxNormalTurn = 0.0;      ///< largest angle (degrees) between a face's fitted and initial normal
+  double tractionStiffness = 0.0;  ///< the k_g used (E13)
+  int neighbourBuilds = 0;         ///< neighbour-list (cell grid) builds
+  std::size_t normalClamps = 0;    ///< times E14 clamped a particle
+  std::size_t inPlaneClamps = 0;   ///< times E15 clamped a particle
+};
+
+/// Relaxes `particles` (#P entries, any order; particle i lives on faces[particles.face[i]] and
+/// its input position is its x_0) in place. Particles with fixed = 1 never move. `progress`, when
+/// set, is called every checkInterval steps with (steps / maxSteps, current max overlap / r);
+/// returning false stops the run within that check interval (report.aborted). Throws
+/// std::invalid_argument for a radius <= 0 or a face index out of range.
+RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
+                           const RelaxOptions& options,
+                           const std::function<bool(double fraction, double maxOverlap)>& progress = {});
+
+}  // namespace jointmesh

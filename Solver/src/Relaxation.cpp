@@ -1,0 +1,423 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "jointmesh/Relaxation.h"
+
+#include "NeighbourList.h"
+
+#include <Eigen/Eigenvalues>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace jointmesh {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Work is split into chunks of at most this many particles of one face. The chunking depends
+// only on the face sizes, so the plane-fit sums (added chunk by chunk, in order) do not depend on
+// the thread count.
+constexpr int kChunk = 1024;
+
+struct Chunk {
+  int begin = 0, end = 0, face = 0;
+};
+
+// Per-chunk partial sums of the least-squares plane fit, relative to the face's reference point.
+struct PlaneSums {
+  double s[3] = {0, 0, 0};
+  double S[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
+  int count = 0;
+};
+
+struct FaceState {
+  double centre[3];   // x_c of E9: the polygon centroid
+  double n0[3];       // initial normal (E14/E15)
+  double u[3];        // in-plane axis, for the coincident-pair fallback direction
+  double point[3];    // current plane: mean point
+  double normal[3];   // current plane: unit normal
+  int firstChunk = 0, endChunk = 0;
+};
+
+// The whole state in the working order (faces contiguous, spatially sorted inside a face).
+struct State {
+  std::size_t n = 0;
+  std::vector<double> x, y, z, vx, vy, vz;      // current
+  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (written by the gather)
+  std::vector<double> x0, y0, z0;               // initial positions
+  std::vector<double> xb, yb, zb;               // positions at the last neighbour-list build
+  std::vector<int> face;
+  std::vector<char> fixed;
+  std::vector<std::size_t> original;             // working index -> input index
+};
+
+}  // namespace
+
+RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
+                           const RelaxOptions& o,
+                           const std::function<bool(double fraction, double maxOverlap)>& progress) {
+  RelaxReport report;
+  const double r = particles.radius;
+  if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("RelaxParticles: radius must be positive");
+  const std::size_t n = particles.Size();
+  const int nFaces = static_cast<int>(faces.size());
+  for (std::size_t i = 0; i < n; ++i)
+    if (particles.face[i] < 0 || particles.face[i] >= nFaces)
+      throw std::invalid_argument("RelaxParticles: particle face index out of range");
+  if (n == 0) return report;
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  const int checkInterval = std::max(1, o.checkInterval);
+
+  // --- Working order: by face, then by a coarse 3D cell (cache locality of the gather).
+  State st;
+  st.n = n;
+  {
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    Vec3 lo = particles.Position(0), hi = lo;
+    for (std::size_t i = 0; i < n; ++i) {
+      lo = lo.cwiseMin(particles.Position(i));
+      hi = hi.cwiseMax(particles.Position(i));
+    }
+    const double h = 8.0 * r;
+    const Vec3 ext = (hi - lo) / h;
+    const long long nx = static_cast<long long>(ext.x()) + 1, ny = static_cast<long long>(ext.y()) + 1;
+    std::vector<long long> key(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 c = (particles.Position(i) - lo) / h;
+      key[i] = (static_cast<long long>(c.z()) * ny + static_cast<long long>(c.y())) * nx + static_cast<long long>(c.x());
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (particles.face[a] != particles.face[b]) return particles.face[a] < particles.face[b];
+      if (key[a] != key[b]) return key[a] < key[b];
+      return a < b;
+    });
+    st.original = order;
+    auto gather = [&](const std::vector<double>& src, std::vector<double>& dst) {
+      dst.resize(n);
+      for (std::size_t k = 0; k < n; ++k) dst[k] = src[order[k]];
+    };
+    gather(particles.x, st.x);
+    gather(particles.y, st.y);
+    gather(particles.z, st.z);
+    st.face.resize(n);
+    st.fixed.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      st.face[k] = particles.face[order[k]];
+      st.fixed[k] = particles.fixed.size() == n ? particles.fixed[order[k]] : 0;
+    }
+  }
+  st.vx.assign(n, 0.0);
+  st.vy.assign(n, 0.0);
+  st.vz.assign(n, 0.0);
+  st.xn = st.x;
+  st.yn = st.y;
+  st.zn = st.z;
+  st.vxn = st.vx;
+  st.vyn = st.vy;
+  st.vzn = st.vz;
+  st.x0 = st.x;
+  st.y0 = st.y;
+  st.z0 = st.z;
+  st.xb = st.x;
+  st.yb = st.y;
+  st.zb = st.z;
+
+  // --- Faces and chunks.
+  double dMax = o.maxDiameter;
+  if (!(dMax > 0.0))
+    for (const PlanarPolygon& f : faces) dMax = std::max(dMax, f.Diameter());
+  if (!(dMax > 0.0)) dMax = 1.0;
+  const double kn = o.normalStiffness;
+  const double mass = o.mass;
+  const double tUnit = std::sqrt(mass / kn);
+  const double dt = o.timeStep * tUnit;
+  const double cn = o.normalDamping * std::sqrt(mass * kn);
+  const double cg = o.globalDamping * std::sqrt(kn / mass) * mass;
+  const double kg = o.tractionFactor * kn * r / dMax;
+  report.tractionStiffness = kg;
+
+  std::vector<FaceState> fs(static_cast<std::size_t>(nFaces));
+  std::vector<Chunk> chunks;
+  {
+    std::size_t k = 0;
+    for (int f = 0; f < nFaces; ++f) {
+      FaceState& F = fs[static_cast<std::size_t>(f)];
+      const PlanarPolygon& poly = faces[static_cast<std::size_t>(f)];
+      const Vec3 c = poly.Centroid();
+      for (int a = 0; a < 3; ++a) {
+        F.centre[a] = c[a];
+        F.n0[a] = poly.plane.normal[a];
+        F.u[a] = poly.plane.u[a];
+        F.point[a] = c[a];
+        F.normal[a] = poly.plane.normal[a];
+      }
+      F.firstChunk = static_cast<int>(chunks.size());
+      const std::size_t b = k;
+      while (k < n && st.face[k] == f) ++k;
+      for (std::size_t s = b; s < k; s += kChunk)
+        chunks.push_back({static_cast<int>(s), static_cast<int>(std::min(k, s + kChunk)), f});
+      F.endChunk = static_cast<int>(chunks.size());
+    }
+  }
+  const int nChunks = static_cast<int>(chunks.size());
+  std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
+
+  const double diam = 2.0 * r, diam2 = diam * diam;
+  const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
+  const double vcap2 = vcap * vcap;
+  const double tiny = 1e-9 * r;
+  const double normalLim = o.normalLimit * r, inPlaneLim = o.inPlaneLimit * r;
+  const double skin = std::max(0.05, o.skin) * r;
+  const double cutoff = diam + skin;
+  const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
+  detail::NeighbourList list;
+  auto build = [&]() {
+    list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads);
+    st.xb = st.x;
+    st.yb = st.y;
+    st.zb = st.z;
+    ++report.neighbourBuilds;
+  };
+  build();
+  double maxDisp2 = 0.0;
+
+  // Contact direction from i to j; coincident centres get a deterministic antisymmetric one.
+  auto direction = [&](int i, int j, double dx, double dy, double dz, double d, double nrm[3]) {
+    if (d > tiny) {
+      const double inv = 1.0 / d;
+      nrm[0] = dx * inv;
+      nrm[1] = dy * inv;
+      nrm[2] = dz * inv;
+      return;
+    }
+    const FaceState& Fi = fs[static_cast<std::size_t>(st.face[static_cast<std::size_t>(i)])];
+    const FaceState& Fj = fs[static_cast<std::size_t>(st.face[static_cast<std::size_t>(j)])];
+    double e[3] = {Fj.centre[0] - Fi.centre[0], Fj.centre[1] - Fi.centre[1], Fj.centre[2] - Fi.centre[2]};
+    double len = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (len > tiny) {
+      for (int a = 0; a < 3; ++a) nrm[a] = e[a] / len;
+      return;
+    }
+    const int fmin = std::min(st.face[static_cast<std::size_t>(i)], st.face[static_cast<std::size_t>(j)]);
+    const double sgn = i < j ? 1.0 : -1.0;
+    for (int a = 0; a < 3; ++a) nrm[a] = sgn * fs[static_cast<std::size_t>(fmin)].u[a];
+  };
+
+  bool first = true;
+  int step = 0;
+  for (;; ++step) {
+    if (maxDisp2 > rebuild2) {
+      build();
+      maxDisp2 = 0.0;
+    }
+    const bool check = step % checkInterval == 0 || step == o.maxSteps;
+    const bool last = step >= o.maxSteps;
+
+    // --- Pass 1 (gather): forces on each particle from its own list, integration, E14/E15,
+    // and the partial plane-fit sums of each chunk. Also the largest overlap of the state.
+    const int* start = list.Start().data();
+    const int* nb = list.Index().data();
+    const double* X = st.x.data();
+    const double* Y = st.y.data();
+    const double* Z = st.z.data();
+    const double* VX = st.vx.data();
+    const double* VY = st.vy.data();
+    const double* VZ = st.vz.data();
+    double maxDelta = 0.0;
+    std::size_t clampN = 0, clampP = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : maxDelta) reduction(+ : clampN, clampP) num_threads(threads)
+    for (int c = 0; c < nChunks; ++c) {
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      PlaneSums ps;
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        const double xi = X[ui], yi = Y[ui], zi = Z[ui];
+        const double vxi = VX[ui], vyi = VY[ui], vzi = VZ[ui];
+        const bool fixedI = st.fixed[ui] != 0;
+        double fx = 0.0, fy = 0.0, fz = 0.0;
+        for (int k = start[ui]; k < start[ui + 1]; ++k) {
+          const int j = nb[k];
+          const std::size_t uj = static_cast<std::size_t>(j);
+          const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 >= diam2) continue;
+          const double d = std::sqrt(d2);
+          const double delta = diam - d;
+          if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
+          double nrm[3];
+          direction(i, j, dx, dy, dz, d, nrm);
+          const double vrel = (VX[uj] - vxi) * nrm[0] + (VY[uj] - vyi) * nrm[1] + (VZ[uj] - vzi) * nrm[2];
+          const double f = -kn * delta + cn * vrel;  // along n, on i
+          fx += f * nrm[0];
+          fy += f * nrm[1];
+          fz += f * nrm[2];
+        }
+        double px = xi, py = yi, pz = zi, qx = 0.0, qy = 0.0, qz = 0.0;
+        if (!fixedI) {
+          fx += kg * (F.centre[0] - xi) - cg * vxi;
+          fy += kg * (F.centre[1] - yi) - cg * vyi;
+          fz += kg * (F.centre[2] - zi) - cg * vzi;
+          qx = vxi + fx * (dt / mass);
+          qy = vyi + fy * (dt / mass);
+          qz = vzi + fz * (dt / mass);
+          const double q2 = qx * qx + qy * qy + qz * qz;
+          if (q2 > vcap2) {
+            const double s = std::sqrt(vcap2 / q2);
+            qx *= s;
+            qy *= s;
+            qz *= s;
+          }
+          px = xi + qx * dt;
+          py = yi + qy * dt;
+          pz = zi + qz * dt;
+          // E14 / E15 from x_0 along / across n_0.
+          double ex = px - st.x0[ui], ey = py - st.y0[ui], ez = pz - st.z0[ui];
+          double en = ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2];
+          if (std::abs(en) > normalLim) {
+            const double cut = en - std::copysign(normalLim, en);
+            px -= cut * F.n0[0];
+            py -= cut * F.n0[1];
+            pz -= cut * F.n0[2];
+            en -= cut;
+            ++clampN;
+          }
+          const double tx = ex - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[0];
+          const double ty = ey - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[1];
+          const double tz = ez - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[2];
+          const double tl = std::sqrt(tx * tx + ty * ty + tz * tz);
+          if (tl > inPlaneLim) {
+            const double s = inPlaneLim / tl;
+            px = st.x0[ui] + en * F.n0[0] + s * tx;
+            py = st.y0[ui] + en * F.n0[1] + s * ty;
+            pz = st.z0[ui] + en * F.n0[2] + s * tz;
+            ++clampP;
+          }
+        }
+        st.xn[ui] = px;
+        st.yn[ui] = py;
+        st.zn[ui] = pz;
+        st.vxn[ui] = qx;
+        st.vyn[ui] = qy;
+        st.vzn[ui] = qz;
+        const double ax = px - F.point[0], ay = py - F.point[1], az = pz - F.point[2];
+        ps.s[0] += ax;
+        ps.s[1] += ay;
+        ps.s[2] += az;
+        ps.S[0] += ax * ax;
+        ps.S[1] += ax * ay;
+        ps.S[2] += ax * az;
+        ps.S[3] += ay * ay;
+        ps.S[4] += ay * az;
+        ps.S[5] += az * az;
+        ++ps.count;
+      }
+      sums[static_cast<std::size_t>(c)] = ps;
+    }
+    if (first) {
+      report.initialMaxOverlap = maxDelta / r;
+      first = false;
+    }
+
+    // --- Convergence, progress, step limit (on the state before this step's update).
+    if (check) {
+      report.maxOverlap = maxDelta / r;
+      if (maxDelta < o.convergenceOverlap * r) {
+        report.converged = true;
+        break;
+      }
+      if (last) {
+        report.stepLimitReached = true;
+        break;
+      }
+      if (step > 0 && progress &&
+          !progress(static_cast<double>(step) / static_cast<double>(std::max(1, o.maxSteps)), maxDelta / r)) {
+        report.aborted = true;
+        break;
+      }
+    }
+    report.normalClamps += clampN;
+    report.inPlaneClamps += clampP;
+
+    // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16).
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int f = 0; f < nFaces; ++f) {
+      FaceState& F = fs[static_cast<std::size_t>(f)];
+      PlaneSums t;
+      for (int c = F.firstChunk; c < F.endChunk; ++c) {
+        const PlaneSums& ps = sums[static_cast<std::size_t>(c)];
+        for (int a = 0; a < 3; ++a) t.s[a] += ps.s[a];
+        for (int a = 0; a < 6; ++a) t.S[a] += ps.S[a];
+        t.count += ps.count;
+      }
+      if (t.count == 0) continue;
+      const double inv = 1.0 / t.count;
+      const double m[3] = {t.s[0] * inv, t.s[1] * inv, t.s[2] * inv};
+      Eigen::Matrix3d cov;
+      cov(0, 0) = t.S[0] * inv - m[0] * m[0];
+      cov(0, 1) = cov(1, 0) = t.S[1] * inv - m[0] * m[1];
+      cov(0, 2) = cov(2, 0) = t.S[2] * inv - m[0] * m[2];
+      cov(1, 1) = t.S[3] * inv - m[1] * m[1];
+      cov(1, 2) = cov(2, 1) = t.S[4] * inv - m[1] * m[2];
+      cov(2, 2) = t.S[5] * inv - m[2] * m[2];
+      for (int a = 0; a < 3; ++a) F.point[a] += m[a];
+      if (t.count < 3) continue;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      const Eigen::Vector3d ev = es.eigenvalues();
+      if (!(ev(1) > 1e-12 * ev(2))) continue;  // collinear: keep the previous normal
+      Eigen::Vector3d nv = es.eigenvectors().col(0).normalized();
+      if (nv.dot(Eigen::Vector3d(F.normal[0], F.normal[1], F.normal[2])) < 0.0) nv = -nv;
+      for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
+    }
+
+    // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
+    double disp2 = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) num_threads(threads)
+    for (int c = 0; c < nChunks; ++c) {
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        if (st.fixed[ui]) continue;
+        const double h = (st.xn[ui] - F.point[0]) * nx + (st.yn[ui] - F.point[1]) * ny + (st.zn[ui] - F.point[2]) * nz;
+        st.xn[ui] -= h * nx;
+        st.yn[ui] -= h * ny;
+        st.zn[ui] -= h * nz;
+        const double w = st.vxn[ui] * nx + st.vyn[ui] * ny + st.vzn[ui] * nz;
+        st.vxn[ui] -= w * nx;
+        st.vyn[ui] -= w * ny;
+        st.vzn[ui] -= w * nz;
+        const double dx = st.xn[ui] - st.xb[ui], dy = st.yn[ui] - st.yb[ui], dz = st.zn[ui] - st.zb[ui];
+        disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
+      }
+    }
+    maxDisp2 = disp2;
+    st.x.swap(st.xn);
+    st.y.swap(st.yn);
+    st.z.swap(st.zn);
+    st.vx.swap(st.vxn);
+    st.vy.swap(st.vyn);
+    st.vz.swap(st.vzn);
+  }
+  report.steps = step;
+  // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
+  // is exact.
+  for (const FaceState& F : fs) {
+    const double c = std::clamp(F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2], -1.0, 1.0);
+    report.maxNormalTurn = std::max(report.maxNormalTurn, std::acos(c) * 180.0 / kPi);
+  }
+
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = st.original[k];
+    particles.x[i] = st.x[k];
+    particles.y[i] = st.y[k];
+    particles.z[i] = st.z[k];
+  }
+  return report;
+}
+
+}  // namespace jointmesh
