@@ -11,6 +11,9 @@ add_library(JointMeshSolver STATIC
   src/PlanarPolygon.cpp
   src/Validation.cpp
   src/NetworkCsv.cpp
+  # triangulation and quality
+  src/Triangulation.cpp
+  src/Quality.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

@@ -6,6 +6,7 @@
 
 #include "jointmesh/Diagnostics.h"
 #include "jointmesh/Geometry.h"
+#include "jointmesh/Quality.h"
 #include "jointmesh/Types.h"
 
 #include <cstdint>
@@ -38,13 +39,6 @@ struct MeshOptions {
 
 /// Fraction done in [0, 1] and the current max overlap / r; return false to abort.
 using ProgressCallback = std::function<bool(double fraction, double maxOverlap)>;
-
-struct QualityStats {
-  double minQ = 0, p01Q = 0, meanQ = 0;  ///< radius ratio 2 r_in / r_circ
-  double minAngleDeg = 0;
-  std::size_t anglesUnder20 = 0, anglesUnder10 = 0;  ///< triangles with an angle below
-  double spacingMean = 0, spacingCV = 0;  ///< node nearest-neighbour distance
-};
 
 struct RunReport {
   double radius = 0;

@@ -1,0 +1,362 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The only translation unit that includes CGAL's 2D triangulations (they compile slowly).
+#include "jointmesh/Triangulation.h"
+
+#include "jointmesh/Diagnostics.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <exception>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace jointmesh {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_2;
+
+// Vertex info: the caller's index of the point (the smallest one among duplicates).
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<int, K>;
+using Delaunay = CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
+
+// Face info of the constrained triangulation: nesting level, -1 until marked.
+using CFb = CGAL::Triangulation_face_base_with_info_2<int, K, CGAL::Constrained_triangulation_face_base_2<K>>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, CFb>,
+                                                       CGAL::No_constraint_intersection_requiring_constructions_tag>;
+
+using Triangles = std::vector<std::array<int, 3>>;
+
+// Rotates a triangle to start at its smallest index (orientation kept).
+std::array<int, 3> Canonical(const std::array<int, 3>& t) {
+  if (t[1] < t[0] && t[1] < t[2]) return {t[1], t[2], t[0]};
+  if (t[2] < t[0] && t[2] < t[1]) return {t[2], t[0], t[1]};
+  return t;
+}
+
+void SortCanonical(Triangles& tris) {
+  for (auto& t : tris) t = Canonical(t);
+  std::sort(tris.begin(), tris.end());
+}
+
+// Inserts points one by one in spatial-sort order, so duplicates are detected and the vertex
+// keeps the smallest input index whatever the sort order. Returns the vertex of every point.
+template <class Tr>
+std::vector<typename Tr::Vertex_handle> InsertPoints(const std::vector<Point>& pts, Tr& tr,
+                                                     std::size_t& duplicates) {
+  std::vector<std::size_t> order(pts.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  using Map = CGAL::Pointer_property_map<Point>::const_type;
+  CGAL::spatial_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_2<K, Map>(CGAL::make_property_map(pts)));
+  std::vector<typename Tr::Vertex_handle> handles(pts.size());
+  typename Tr::Vertex_handle hint;
+  for (std::size_t k : order) {
+    const std::size_t before = tr.number_of_vertices();
+    typename Tr::Vertex_handle v =
+        hint == typename Tr::Vertex_handle() ? tr.insert(pts[k]) : tr.insert(pts[k], hint->face());
+    if (tr.number_of_vertices() == before) {
+      ++duplicates;
+      v->info() = std::min(v->info(), static_cast<int>(k));
+    } else {
+      v->info() = static_cast<int>(k);
+    }
+    handles[k] = v;
+    hint = v;
+  }
+  return handles;
+}
+
+struct FaceResult {
+  Triangles triangles;
+  std::size_t trimmed = 0, unused = 0, duplicates = 0;
+  bool degenerate = false;
+};
+
+// Peels triangles from the boundary inward (see TriangulationOptions). `tri` and `nbr` are the
+// finite triangles (local vertex ids, counter-clockwise) and their neighbours across the edge
+// opposite each vertex (-1: outside). Returns which triangles are kept.
+std::vector<char> Peel(const std::vector<Vec2>& xy, const Triangles& tri, const Triangles& nbr,
+                       double maxEdge, std::size_t& trimmed) {
+  const std::size_t nt = tri.size();
+  std::vector<char> alive(nt, 1);
+  if (!(maxEdge > 0.0) || nt == 0) return alive;
+  const double max2 = maxEdge * maxEdge;
+  std::vector<int> boundaryEdges(xy.size(), 0);  // boundary edges at each vertex
+  auto exposed = [&](std::size_t t, int i) { return nbr[t][i] < 0 || !alive[nbr[t][i]]; };
+  auto edgeLength2 = [&](std::size_t t, int i) {
+    return (xy[tri[t][(i + 1) % 3]] - xy[tri[t][(i + 2) % 3]]).squaredNorm();
+  };
+  std::vector<int> queue;
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i)
+      if (nbr[t][i] < 0) {
+        ++boundaryEdges[tri[t][(i + 1) % 3]];
+        ++boundaryEdges[tri[t][(i + 2) % 3]];
+        if (queue.empty() || queue.back() != static_cast<int>(t)) queue.push_back(static_cast<int>(t));
+      }
+  std::size_t aliveCount = nt;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t t = static_cast<std::size_t>(queue[head]);
+    if (!alive[t] || aliveCount == 1) continue;
+    int nExposed = 0, single = -1;
+    bool longEdge = false;
+    for (int i = 0; i < 3; ++i)
+      if (exposed(t, i)) {
+        ++nExposed;
+        single = i;
+        longEdge = longEdge || edgeLength2(t, i) > max2;
+      }
+    if (!longEdge || nExposed == 3) continue;
+    // One exposed edge: removing it brings the opposite vertex to the boundary; refuse if it is
+    // there already (the mesh would pinch at that vertex). Two exposed edges: an ear, its apex
+    // has no other triangle and leaves the mesh.
+    if (nExposed == 1 && boundaryEdges[tri[t][single]] > 0) continue;
+    alive[t] = 0;
+    --aliveCount;
+    ++trimmed;
+    for (int i = 0; i < 3; ++i) {
+      const int d = exposed(t, i) ? -1 : 1;  // exposed edges vanish, interior ones get exposed
+      boundaryEdges[tri[t][(i + 1) % 3]] += d;
+      boundaryEdges[tri[t][(i + 2) % 3]] += d;
+      if (nbr[t][i] >= 0 && alive[nbr[t][i]]) queue.push_back(nbr[t][i]);
+    }
+  }
+  return alive;
+}
+
+FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& particles,
+                              const std::vector<int>& ids, double maxEdge) {
+  FaceResult out;
+  std::vector<Point> pts(ids.size());
+  std::vector<Vec2> xy(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    xy[k] = face.plane.Project(particles.Position(static_cast<std::size_t>(ids[k])));
+    pts[k] = Point(xy[k].x(), xy[k].y());
+  }
+  Delaunay dt;
+  InsertPoints(pts, dt, out.duplicates);
+  if (dt.dimension() < 2) {
+    out.degenerate = !ids.empty();
+    out.unused = ids.size();
+    return out;
+  }
+  Triangles tri, nbr;
+  tri.reserve(dt.number_of_faces());
+  int index = 0;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    f->info() = index++;
+    tri.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  }
+  nbr.resize(tri.size());
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const auto n = f->neighbor(i);
+      nbr[f->info()][i] = dt.is_infinite(n) ? -1 : n->info();
+    }
+  const std::vector<char> alive = Peel(xy, tri, nbr, maxEdge, out.trimmed);
+  std::vector<char> used(ids.size(), 0);
+  for (std::size_t t = 0; t < tri.size(); ++t) {
+    if (!alive[t]) continue;
+    std::array<int, 3> g{};
+    for (int i = 0; i < 3; ++i) {
+      used[tri[t][i]] = 1;
+      g[i] = ids[tri[t][i]];
+    }
+    out.triangles.push_back(g);
+  }
+  out.unused = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+  SortCanonical(out.triangles);
+  return out;
+}
+
+std::uint64_t PairKey(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+}  // namespace
+
+TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, const Particles& particles,
+                                     const TriangulationOptions& options, TriangleMesh& mesh) {
+  const int nf = static_cast<int>(faces.size());
+  // Counting sort of the particles by face: each face's nodes in increasing particle index.
+  std::vector<std::size_t> start(faces.size() + 1, 0);
+  for (std::size_t i = 0; i < particles.Size(); ++i) {
+    const int f = particles.face[i];
+    if (f < 0 || f >= nf)
+      throw JointMeshError("TriangulateFaces: particle " + std::to_string(i) + " has face index " +
+                           std::to_string(f) + ", not in [0, " + std::to_string(nf) + ")");
+    ++start[static_cast<std::size_t>(f) + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> byFace(particles.Size());
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < particles.Size(); ++i)
+      byFace[fill[static_cast<std::size_t>(particles.face[i])]++] = static_cast<int>(i);
+  }
+
+  const double maxEdge = options.maxBoundaryEdgeFactor * 2.0 * particles.radius;
+  std::vector<FaceResult> results(faces.size());
+  std::vector<std::exception_ptr> errors(faces.size());
+  int threads = options.numberOfThreads;
+#ifdef _OPENMP
+  if (threads <= 0) threads = omp_get_max_threads();
+#endif
+  threads = std::max(threads, 1);
+  (void)threads;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int f = 0; f < nf; ++f) {
+    try {
+      const std::vector<int> ids(byFace.begin() + static_cast<std::ptrdiff_t>(start[f]),
+                                 byFace.begin() + static_cast<std::ptrdiff_t>(start[f + 1]));
+      results[f] = TriangulateOneFace(faces[f], particles, ids, maxEdge);
+    } catch (...) {
+      errors[f] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  TriangulationReport report;
+  mesh.triangles.clear();
+  mesh.face.clear();
+  std::size_t total = 0;
+  for (const auto& r : results) total += r.triangles.size();
+  mesh.triangles.reserve(total);
+  mesh.face.reserve(total);
+  for (int f = 0; f < nf; ++f) {
+    const FaceResult& r = results[f];
+    mesh.triangles.insert(mesh.triangles.end(), r.triangles.begin(), r.triangles.end());
+    mesh.face.insert(mesh.face.end(), r.triangles.size(), f);
+    report.trimmedTriangles += r.trimmed;
+    report.unusedNodes += r.unused;
+    report.duplicateNodes += r.duplicates;
+    if (r.degenerate) report.degenerateFaces.push_back(f);
+  }
+  return report;
+}
+
+ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
+                                         const std::vector<std::array<int, 2>>& boundaryEdges,
+                                         const std::vector<std::array<int, 2>>& innerEdges,
+                                         std::vector<std::array<int, 3>>& triangles) {
+  ConstrainedReport report;
+  triangles.clear();
+  const int np = static_cast<int>(points.size());
+  std::vector<Point> pts(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) pts[k] = Point(points[k].x(), points[k].y());
+  CDT cdt;
+  const auto handles = InsertPoints(pts, cdt, report.duplicatePoints);
+
+  // Constraints, each checked on its own so an error names the edge.
+  auto insertAll = [&](const std::vector<std::array<int, 2>>& edges, const char* kind) {
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const int a = edges[e][0], b = edges[e][1];
+      const std::string name = std::string(kind) + " edge " + std::to_string(e) + " (points " +
+                               std::to_string(a) + ", " + std::to_string(b) + ")";
+      if (a < 0 || b < 0 || a >= np || b >= np)
+        throw JointMeshError("TriangulateConstrained: " + name + " refers to a point out of range");
+      if (handles[a] == handles[b])
+        throw JointMeshError("TriangulateConstrained: " + name + " has zero length");
+      try {
+        cdt.insert_constraint(handles[a], handles[b]);
+      } catch (const CDT::Intersection_of_constraints_exception&) {
+        throw JointMeshError("TriangulateConstrained: " + name + " crosses an earlier constraint edge");
+      }
+    }
+  };
+  insertAll(boundaryEdges, "boundary");
+  insertAll(innerEdges, "inner");
+
+  // Which constrained mesh edges lie on a boundary edge. A boundary edge through another input
+  // point is split there; its pieces are matched to it with exact collinearity tests.
+  std::unordered_set<std::uint64_t> boundaryKeys;
+  for (const auto& e : boundaryEdges) boundaryKeys.insert(PairKey(handles[e[0]]->info(), handles[e[1]]->info()));
+  std::unordered_map<std::uint64_t, bool> splitPieces;
+  auto onBoundary = [&](CDT::Face_handle f, int i) {
+    if (!f->is_constrained(i)) return false;
+    const auto va = f->vertex(CDT::cw(i)), vb = f->vertex(CDT::ccw(i));
+    const std::uint64_t key = PairKey(va->info(), vb->info());
+    if (boundaryKeys.count(key)) return true;
+    auto found = splitPieces.find(key);
+    if (found != splitPieces.end()) return found->second;
+    bool piece = false;
+    for (const auto& e : boundaryEdges) {
+      const K::Segment_2 s(handles[e[0]]->point(), handles[e[1]]->point());
+      if (s.has_on(va->point()) && s.has_on(vb->point())) {
+        piece = true;
+        break;
+      }
+    }
+    splitPieces.emplace(key, piece);
+    return piece;
+  };
+
+  // Nesting levels by flood fill; crossing a boundary edge starts the next level.
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::vector<CDT::Face_handle> seeds{cdt.infinite_face()}, next, stack;
+  for (int level = 0; !seeds.empty(); ++level) {
+    next.clear();
+    for (const auto& seed : seeds) {
+      if (seed->info() != -1) continue;
+      seed->info() = level;
+      stack.assign(1, seed);
+      while (!stack.empty()) {
+        const CDT::Face_handle f = stack.back();
+        stack.pop_back();
+        for (int i = 0; i < 3; ++i) {
+          const CDT::Face_handle n = f->neighbor(i);
+          if (n->info() != -1) continue;
+          if (onBoundary(f, i)) {
+            next.push_back(n);
+          } else {
+            n->info() = level;
+            stack.push_back(n);
+          }
+        }
+      }
+    }
+    seeds.swap(next);
+  }
+
+  auto inside = [&](CDT::Face_handle f) { return !cdt.is_infinite(f) && f->info() % 2 == 1; };
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (inside(f)) triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  SortCanonical(triangles);
+
+  auto check = [&](const std::vector<std::array<int, 2>>& edges, bool inner) {
+    for (const auto& e : edges) {
+      CDT::Face_handle f;
+      int i = 0;
+      if (!cdt.is_edge(handles[e[0]], handles[e[1]], f, i)) {
+        ++report.splitConstraints;
+      } else if (inner && !inside(f) && !inside(f->neighbor(i))) {
+        ++report.constraintsOutside;
+      }
+    }
+  };
+  check(boundaryEdges, false);
+  check(innerEdges, true);
+  return report;
+}
+
+}  // namespace jointmesh
