@@ -95,6 +95,11 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
   std::vector<std::int64_t> keys(n);
   for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
   const std::int64_t maxShell = std::max({dims[0], dims[1], dims[2]});
+  // Growing shells cost more than scanning every node once they have looked up more cells than
+  // there are occupied ones (a grid much finer than the spacing, or an isolated group member).
+  const std::int64_t occupied = static_cast<std::int64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+  keys.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
@@ -112,7 +117,16 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
         best2 = std::min(best2, (nodes[j] - p).squaredNorm());
       }
     };
+    std::int64_t visited = 0;
     for (std::int64_t k = 0; k <= maxShell; ++k) {
+      const std::int64_t side = 2 * k + 1;
+      visited += side * side * side - (k > 0 ? (side - 2) * (side - 2) * (side - 2) : 0);
+      if (visited > 4 * occupied + 27) {
+        for (std::size_t j = 0; j < n; ++j)
+          if (static_cast<int>(j) != i && (!grouped || nodeGroup[j] == nodeGroup[i]))
+            best2 = std::min(best2, (nodes[j] - p).squaredNorm());
+        break;
+      }
       for (std::int64_t dx = -k; dx <= k; ++dx)
         for (std::int64_t dy = -k; dy <= k; ++dy) {
           if (std::abs(dx) == k || std::abs(dy) == k) {

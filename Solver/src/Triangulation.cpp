@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -93,12 +94,36 @@ struct FaceResult {
 // Peels triangles from the boundary inward (see TriangulationOptions). `tri` and `nbr` are the
 // finite triangles (local vertex ids, counter-clockwise) and their neighbours across the edge
 // opposite each vertex (-1: outside). Returns which triangles are kept.
-std::vector<char> Peel(const std::vector<Vec2>& xy, const Triangles& tri, const Triangles& nbr,
-                       double maxEdge, std::size_t& trimmed) {
+// Distance from q to the polygon when q is outside it, 0 inside.
+double DistanceOutside(const PlanarPolygon& poly, const Vec2& q) {
+  if (poly.Contains2d(q)) return 0.0;
+  double d2 = std::numeric_limits<double>::infinity();
+  const std::size_t n = poly.Size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = poly.vertices2d[i];
+    const Vec2 ab = poly.vertices2d[(i + 1) % n] - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    d2 = std::min(d2, (a + t * ab - q).squaredNorm());
+  }
+  return std::sqrt(d2);
+}
+
+// Trimming thresholds in face-plane lengths; a non-positive edge length or a negative outside
+// distance disables that rule.
+struct TrimRule {
+  double maxEdge = 0.0;
+  double maxOutside = -1.0;
+};
+
+std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, const Triangles& tri,
+                       const Triangles& nbr, const TrimRule& rule, std::size_t& trimmed) {
   const std::size_t nt = tri.size();
   std::vector<char> alive(nt, 1);
-  if (!(maxEdge > 0.0) || nt == 0) return alive;
-  const double max2 = maxEdge * maxEdge;
+  const bool edgeRule = rule.maxEdge > 0.0;
+  const bool outsideRule = rule.maxOutside >= 0.0 && poly.Size() >= 3;
+  if ((!edgeRule && !outsideRule) || nt == 0) return alive;
+  const double max2 = edgeRule ? rule.maxEdge * rule.maxEdge : std::numeric_limits<double>::infinity();
   std::vector<int> boundaryEdges(xy.size(), 0);  // boundary edges at each vertex
   auto exposed = [&](std::size_t t, int i) { return nbr[t][i] < 0 || !alive[nbr[t][i]]; };
   auto edgeLength2 = [&](std::size_t t, int i) {
@@ -117,14 +142,19 @@ std::vector<char> Peel(const std::vector<Vec2>& xy, const Triangles& tri, const 
     const std::size_t t = static_cast<std::size_t>(queue[head]);
     if (!alive[t] || aliveCount == 1) continue;
     int nExposed = 0, single = -1;
-    bool longEdge = false;
+    bool longEdge = false;  // (or, below, a centroid too far outside)
     for (int i = 0; i < 3; ++i)
       if (exposed(t, i)) {
         ++nExposed;
         single = i;
         longEdge = longEdge || edgeLength2(t, i) > max2;
       }
-    if (!longEdge || nExposed == 3) continue;
+    if (nExposed == 3) continue;
+    if (!longEdge && outsideRule) {
+      const Vec2 c = (xy[tri[t][0]] + xy[tri[t][1]] + xy[tri[t][2]]) / 3.0;
+      longEdge = DistanceOutside(poly, c) > rule.maxOutside;
+    }
+    if (!longEdge) continue;
     // One exposed edge: removing it brings the opposite vertex to the boundary; refuse if it is
     // there already (the mesh would pinch at that vertex). Two exposed edges: an ear, its apex
     // has no other triangle and leaves the mesh.
@@ -143,7 +173,7 @@ std::vector<char> Peel(const std::vector<Vec2>& xy, const Triangles& tri, const 
 }
 
 FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& particles,
-                              const std::vector<int>& ids, double maxEdge) {
+                              const std::vector<int>& ids, const TrimRule& rule) {
   FaceResult out;
   std::vector<Point> pts(ids.size());
   std::vector<Vec2> xy(ids.size());
@@ -171,7 +201,7 @@ FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& partic
       const auto n = f->neighbor(i);
       nbr[f->info()][i] = dt.is_infinite(n) ? -1 : n->info();
     }
-  const std::vector<char> alive = Peel(xy, tri, nbr, maxEdge, out.trimmed);
+  const std::vector<char> alive = Peel(face, xy, tri, nbr, rule, out.trimmed);
   std::vector<char> used(ids.size(), 0);
   for (std::size_t t = 0; t < tri.size(); ++t) {
     if (!alive[t]) continue;
@@ -214,7 +244,9 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
       byFace[fill[static_cast<std::size_t>(particles.face[i])]++] = static_cast<int>(i);
   }
 
-  const double maxEdge = options.maxBoundaryEdgeFactor * 2.0 * particles.radius;
+  TrimRule rule;
+  rule.maxEdge = options.maxBoundaryEdgeFactor * 2.0 * particles.radius;
+  rule.maxOutside = options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
   std::vector<FaceResult> results(faces.size());
   std::vector<std::exception_ptr> errors(faces.size());
   int threads = options.numberOfThreads;
@@ -228,7 +260,7 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
     try {
       const std::vector<int> ids(byFace.begin() + static_cast<std::ptrdiff_t>(start[f]),
                                  byFace.begin() + static_cast<std::ptrdiff_t>(start[f + 1]));
-      results[f] = TriangulateOneFace(faces[f], particles, ids, maxEdge);
+      results[f] = TriangulateOneFace(faces[f], particles, ids, rule);
     } catch (...) {
       errors[f] = std::current_exception();
     }

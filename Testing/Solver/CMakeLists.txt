@@ -13,3 +13,5 @@ function(jointmesh_solver_test name)
 endfunction()
 
 jointmesh_solver_test(TestValidation)
+jointmesh_solver_test(TestTriangulation)
+jointmesh_solver_test(TestQuality)

@@ -34,6 +34,13 @@ struct TriangulationOptions {
   /// boundary node is at least about 3.3r, hence the default 1.5 (3r). 0 disables trimming: the
   /// triangles then cover the convex hull of each face's nodes.
   double maxBoundaryEdgeFactor = 1.5;
+  /// Second peeling rule, for concave faces: a triangle on the current boundary whose centroid
+  /// lies outside the face polygon by more than `maxCentroidOutsideFactor * r` is removed (same
+  /// pinch guard). It removes the triangles that close a reflex corner across the outside with
+  /// short edges (at a 90 degree notch their centroid is about 0.9r outside), while the slivers
+  /// of boundary nodes drifting up to 0.3r out of a straight edge stay (centroid <= 0.3r out).
+  /// A negative value disables it (the polygon is then used for its plane only).
+  double maxCentroidOutsideFactor = 0.5;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
@@ -49,10 +56,10 @@ struct TriangulationReport {
 ///
 /// The nodes of face f are the particles with `particles.face[i] == f`. They are projected onto
 /// `faces[f].plane` (its u, v frame), triangulated by 2D Delaunay (CGAL, exact predicates), the
-/// triangles oriented counter-clockwise around `faces[f].plane.normal`, then trimmed by the rule
-/// of TriangulationOptions::maxBoundaryEdgeFactor with r = `particles.radius`. The polygon itself
-/// is used only for its plane: paper-mode boundary particles drift off the polygon edges, and the
-/// mesh follows the nodes. Faces are processed in parallel; the output lists the faces in order,
+/// triangles oriented counter-clockwise around `faces[f].plane.normal`, then trimmed by the rules
+/// of TriangulationOptions with r = `particles.radius`. Paper-mode boundary particles drift off
+/// the polygon edges, and the mesh follows the nodes: the polygon only serves for its plane and
+/// the centroid rule. Faces are processed in parallel; the output lists the faces in order,
 /// each face's triangles sorted (each rotated to start at its smallest node index, then
 /// lexicographically), so it is identical for any thread count.
 /// @param faces #F faces

@@ -1,0 +1,466 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Per-face Delaunay with trimming, and the constrained triangulation, checked by independent
+// geometry: hull areas, edge incidences, boundary loops, point coverage, exact polygon areas.
+#include "NodeSets.h"
+
+#include "jointmesh/Diagnostics.h"
+#include "jointmesh/Quality.h"
+#include "jointmesh/Triangulation.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <map>
+#include <set>
+
+namespace jointmesh {
+namespace {
+
+using test::NodeSetOptions;
+
+constexpr double kR = 0.1;
+
+// The nodes of face f projected to its frame (indexed by particle), and its triangles.
+struct FaceView {
+  std::vector<Vec2> xy;
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> nodes;  // particle indices of the face
+};
+
+FaceView View(const PlanarPolygon& poly, const Particles& p, const TriangleMesh& mesh, int f) {
+  FaceView v;
+  v.xy.resize(p.Size());
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    v.xy[i] = poly.plane.Project(p.Position(i));
+    if (p.face[i] == f) v.nodes.push_back(static_cast<int>(i));
+  }
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (mesh.face[t] == f) v.tris.push_back(mesh.triangles[t]);
+  return v;
+}
+
+std::vector<Vec2> NodeCoords(const FaceView& v) {
+  std::vector<Vec2> out;
+  for (int i : v.nodes) out.push_back(v.xy[i]);
+  return out;
+}
+
+double MeshArea(const FaceView& v) {
+  double a = 0;
+  for (const auto& t : v.tris) a += test::TriangleArea2d(v.xy[t[0]], v.xy[t[1]], v.xy[t[2]]);
+  return a;
+}
+
+std::vector<Vec2> Rectangle(double w, double h) { return {{0, 0}, {w, 0}, {w, h}, {0, h}}; }
+std::vector<Vec2> LShape() { return {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2.5}, {0, 2.5}}; }
+
+// Every check a trimmed paper-mode face must pass; returns the face's view.
+void ExpectCleanFace(const PlanarPolygon& poly, const Particles& p, const TriangleMesh& mesh, int f,
+                     const NodeSetOptions& o, std::mt19937& rng) {
+  const FaceView v = View(poly, p, mesh, f);
+  ASSERT_FALSE(v.tris.empty());
+  const test::MeshTopology topo = test::Topology(v.xy, v.tris);
+  EXPECT_EQ(topo.nonPositive, 0u) << "every triangle counter-clockwise around the face normal";
+  EXPECT_EQ(topo.overusedEdges, 0u) << "an edge in more than two triangles means an overlap";
+  EXPECT_EQ(topo.pinchedVertices, 0u);
+  EXPECT_EQ(topo.boundaryLoops, 1u) << "one outer boundary, no hole";
+  EXPECT_EQ(topo.Euler(), 1) << "a disk";
+  EXPECT_EQ(topo.usedVertices, v.nodes.size()) << "every node is in the mesh";
+  // 3D orientation agrees with the face normal.
+  for (const auto& t : v.tris) {
+    const Vec3 n = (p.Position(t[1]) - p.Position(t[0])).cross(p.Position(t[2]) - p.Position(t[0]));
+    EXPECT_GT(n.dot(poly.plane.normal), 0.0);
+    for (int i : t) EXPECT_EQ(p.face[i], f);
+  }
+  // Nothing outside the node cloud: no triangle centroid beyond the boundary drift (0.4r), or,
+  // next to a reflex corner, beyond the centroid rule's 0.5r.
+  const double drift = (o.boundaryDrift + o.jitter) * kR;
+  for (const auto& t : v.tris) {
+    const Vec2 c = (v.xy[t[0]] + v.xy[t[1]] + v.xy[t[2]]) / 3.0;
+    if (!poly.Contains2d(c)) {
+      EXPECT_LT(test::DistanceToBoundary(poly, c), std::max(drift, 0.5 * kR)) << c.transpose();
+    }
+  }
+  // No hole and no overlap: points well inside the polygon are in exactly one triangle.
+  Vec2 lo = poly.vertices2d[0], hi = lo;
+  for (const Vec2& q : poly.vertices2d) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y());
+  int tested = 0;
+  while (tested < 400) {
+    const Vec2 q(ux(rng), uy(rng));
+    if (!poly.Contains2d(q) || test::DistanceToBoundary(poly, q) < drift + 0.05 * kR) continue;
+    ++tested;
+    EXPECT_EQ(test::CoverCount(v.xy, v.tris, q), 1) << q.transpose();
+  }
+}
+
+TEST(TriangulateFaces, PerfectLatticeGivesEquilateralTriangles) {
+  const PlanarPolygon poly = test::MakePolygon(Vec3(1, 2, 3), Vec3(1, 1, 2), Rectangle(2.0, 1.5));
+  Particles p;
+  p.radius = kR;
+  std::mt19937 rng(1);
+  NodeSetOptions o;
+  o.boundaryNodes = false;
+  o.jitter = 0.0;
+  o.boundaryDrift = 0.0;
+  test::AddLatticeNodes(poly, 0, o, rng, p);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+  std::vector<Vec3> nodes;
+  for (std::size_t i = 0; i < p.Size(); ++i) nodes.push_back(p.Position(i));
+  const QualityStats q = ComputeQuality(nodes, mesh.triangles);
+  EXPECT_GT(q.meanQ, 0.99);
+  EXPECT_GT(q.minQ, 0.999);
+  EXPECT_EQ(rep.unusedNodes, 0u);
+  EXPECT_NEAR(q.spacingMean, 1.9 * kR, 1e-9);
+  EXPECT_LT(q.spacingCV, 1e-9);
+  // 10 rows (y = k 1.9r sqrt(3)/2 <= 1.5) of 11 nodes (x = 0 .. 1.9 and, shifted rows, 0.095 ..
+  // 1.995); between two rows 2 * 11 - 2 = 20 equilateral triangles. The trimmed ones are the 4 + 4
+  // obtuse triangles closing the zigzag sides (hull edge sqrt(3) 1.9r = 3.3r > 3r).
+  EXPECT_EQ(p.Size(), 110u);
+  EXPECT_EQ(mesh.triangles.size(), 9u * 20u);
+  // Rounding in the tilted plane may also leave slivers along the straight rows (trimmed too).
+  EXPECT_GE(rep.trimmedTriangles, 8u);
+}
+
+TEST(TriangulateFaces, UntrimmedCoversTheConvexHullExactly) {
+  const PlanarPolygon poly = test::MakePolygon(Vec3(0, 0, 0), Vec3(0.3, -0.2, 1), LShape());
+  Particles p;
+  p.radius = kR;
+  std::mt19937 rng(7);
+  test::AddLatticeNodes(poly, 0, {}, rng, p);
+  TriangulationOptions options;
+  options.maxBoundaryEdgeFactor = 0.0;
+  options.maxCentroidOutsideFactor = -1.0;
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces({poly}, p, options, mesh);
+  EXPECT_EQ(rep.trimmedTriangles, 0u);
+  const FaceView v = View(poly, p, mesh, 0);
+  const double hull = test::ConvexHullArea(NodeCoords(v));
+  // Positive triangles whose areas sum to the area of the hull that contains them cannot overlap.
+  EXPECT_NEAR(MeshArea(v), hull, 1e-12 * hull);
+  const test::MeshTopology topo = test::Topology(v.xy, v.tris);
+  EXPECT_EQ(topo.nonPositive, 0u);
+  EXPECT_EQ(topo.overusedEdges, 0u);
+  EXPECT_EQ(topo.boundaryLoops, 1u);
+  EXPECT_EQ(topo.Euler(), 1);
+  EXPECT_EQ(topo.usedVertices, p.Size());
+  // Delaunay of N points in general position with H on the hull: 2N - 2 - H triangles.
+  EXPECT_EQ(v.tris.size(), 2 * p.Size() - 2 - topo.boundaryEdges);
+}
+
+TEST(TriangulateFaces, DriftingBoundaryRectangleIsTrimmedToTheNodeCloud) {
+  const PlanarPolygon poly = test::MakePolygon(Vec3(5, 0, 0), Vec3(0, 0, -1), Rectangle(3.0, 2.0));
+  Particles p;
+  p.radius = kR;
+  std::mt19937 rng(11);
+  const NodeSetOptions o;
+  test::AddLatticeNodes(poly, 0, o, rng, p);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+  EXPECT_GT(rep.trimmedTriangles, 0u) << "inward-drifted boundary nodes leave hull slivers to trim";
+  EXPECT_EQ(rep.unusedNodes, 0u);
+  ExpectCleanFace(poly, p, mesh, 0, o, rng);
+  // Trimmed area lies between the polygon shrunk by the drift and the hull.
+  const FaceView v = View(poly, p, mesh, 0);
+  const double area = MeshArea(v);
+  EXPECT_LT(area, test::ConvexHullArea(NodeCoords(v)));
+  EXPECT_GT(area, (3.0 - 0.8 * kR) * (2.0 - 0.8 * kR));
+  // No boundary edge longer than the trimming threshold 3r.
+  std::map<std::pair<int, int>, int> count;
+  for (const auto& t : v.tris)
+    for (int i = 0; i < 3; ++i) ++count[{std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])}];
+  for (const auto& [e, c] : count)
+    if (c == 1) {
+      EXPECT_LE((v.xy[e.first] - v.xy[e.second]).norm(), 3.0 * kR);
+    }
+}
+
+TEST(TriangulateFaces, ConcaveFaceLosesTheTrianglesBridgingItsNotch) {
+  const PlanarPolygon poly = test::MakePolygon(Vec3(0, 0, 1), Vec3(1, 0, 0), LShape());
+  for (std::uint32_t seed : {3u, 4u, 5u}) {
+    Particles p;
+    p.radius = kR;
+    std::mt19937 rng(seed);
+    const NodeSetOptions o;
+    test::AddLatticeNodes(poly, 0, o, rng, p);
+    TriangleMesh mesh;
+    const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+    EXPECT_EQ(rep.unusedNodes, 0u);
+    ExpectCleanFace(poly, p, mesh, 0, o, rng);
+    const FaceView v = View(poly, p, mesh, 0);
+    EXPECT_NEAR(MeshArea(v), poly.Area(), 0.3 * kR * poly.Perimeter());
+  }
+}
+
+// Several faces in one particle set, particles of different faces interleaved.
+struct ManyFaces {
+  std::vector<PlanarPolygon> faces;
+  Particles particles;
+};
+
+ManyFaces MakeManyFaces(std::uint32_t seed) {
+  ManyFaces m;
+  m.faces.push_back(test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(2.0, 1.0)));
+  m.faces.push_back(test::MakePolygon(Vec3(1, 0.5, 0), Vec3(1, 0, 0), LShape()));
+  m.faces.push_back(test::MakePolygon(Vec3(0, 1, 0), Vec3(0.2, 1, 0.1), {{0, 0}, {2, 0}, {0.3, 1.2}}));
+  m.faces.push_back(test::MakePolygon(Vec3(3, 3, 3), Vec3(-1, -1, -1), Rectangle(1.0, 3.0)));
+  Particles ordered;
+  ordered.radius = kR;
+  std::mt19937 rng(seed);
+  for (int f = 0; f < static_cast<int>(m.faces.size()); ++f) test::AddLatticeNodes(m.faces[f], f, {}, rng, ordered);
+  std::vector<std::size_t> perm(ordered.Size());
+  std::iota(perm.begin(), perm.end(), std::size_t{0});
+  std::shuffle(perm.begin(), perm.end(), rng);
+  m.particles.radius = kR;
+  for (std::size_t i : perm) m.particles.Add(ordered.Position(i), ordered.face[i], ordered.boundary[i]);
+  return m;
+}
+
+TEST(TriangulateFaces, SeveralInterleavedFacesEachCleanAndInFaceOrder) {
+  const ManyFaces m = MakeManyFaces(21);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces(m.faces, m.particles, {}, mesh);
+  EXPECT_EQ(rep.unusedNodes, 0u);
+  EXPECT_TRUE(rep.degenerateFaces.empty());
+  ASSERT_EQ(mesh.face.size(), mesh.triangles.size());
+  EXPECT_TRUE(std::is_sorted(mesh.face.begin(), mesh.face.end()));
+  std::mt19937 rng(5);
+  for (int f = 0; f < static_cast<int>(m.faces.size()); ++f) {
+    SCOPED_TRACE(f);
+    ExpectCleanFace(m.faces[f], m.particles, mesh, f, {}, rng);
+  }
+}
+
+TEST(TriangulateFaces, SameOutputOnOneAndTwoThreads) {
+  const ManyFaces m = MakeManyFaces(33);
+  TriangulationOptions one, two;
+  one.numberOfThreads = 1;
+  two.numberOfThreads = 2;
+  TriangleMesh a, b;
+  TriangulateFaces(m.faces, m.particles, one, a);
+  TriangulateFaces(m.faces, m.particles, two, b);
+  EXPECT_FALSE(a.triangles.empty());
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.face, b.face);
+}
+
+TEST(TriangulateFaces, DegenerateFacesAndDuplicatesAreReported) {
+  std::vector<PlanarPolygon> faces(4, test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1)));
+  Particles p;
+  p.radius = kR;
+  p.Add(Vec3(0, 0, 0), 0, true);  // face 0: two nodes
+  p.Add(Vec3(1, 0, 0), 0, true);
+  for (int i = 0; i < 4; ++i) p.Add(Vec3(0.2 * i, 0.1 * i, 0), 1, false);  // face 1: collinear
+  // face 2: no node. face 3: a unit right triangle and a duplicate of its first corner
+  p.Add(Vec3(0, 0, 0), 3, false);
+  p.Add(Vec3(0.2, 0, 0), 3, false);
+  p.Add(Vec3(0, 0.2, 0), 3, false);
+  p.Add(Vec3(0, 0, 0), 3, false);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces(faces, p, {}, mesh);
+  EXPECT_EQ(rep.degenerateFaces, (std::vector<int>{0, 1}));
+  EXPECT_EQ(rep.duplicateNodes, 1u);
+  EXPECT_EQ(rep.unusedNodes, 2u + 4u + 1u);
+  ASSERT_EQ(mesh.triangles.size(), 1u);
+  EXPECT_EQ(mesh.triangles[0], (std::array<int, 3>{6, 7, 8})) << "the first of the duplicates is kept";
+  EXPECT_EQ(mesh.face[0], 3);
+}
+
+TEST(TriangulateFaces, FaceIndexOutOfRangeThrows) {
+  Particles p;
+  p.radius = kR;
+  p.Add(Vec3(0, 0, 0), 1, false);
+  TriangleMesh mesh;
+  EXPECT_THROW(TriangulateFaces({test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1))}, p, {}, mesh),
+               JointMeshError);
+}
+
+// ---------------------------------------------------------------- constrained
+
+// A planar straight-line graph built point by point: nodes every `step` along straight edges.
+struct Graph {
+  std::vector<Vec2> points;
+  std::vector<std::array<int, 2>> boundary, inner;
+
+  int Point(const Vec2& p) {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (points[i] == p) return static_cast<int>(i);
+    points.push_back(p);
+    return static_cast<int>(points.size()) - 1;
+  }
+  // Points along a to b at about `step`, consecutive pairs added as edges.
+  void Chain(const Vec2& a, const Vec2& b, double step, bool isBoundary) {
+    const int m = std::max(1, static_cast<int>(std::lround((b - a).norm() / step)));
+    int prev = Point(a);
+    for (int k = 1; k <= m; ++k) {
+      const int cur = Point(k == m ? b : Vec2(a + (b - a) * (static_cast<double>(k) / m)));
+      (isBoundary ? boundary : inner).push_back({prev, cur});
+      prev = cur;
+    }
+  }
+  void Loop(const std::vector<Vec2>& corners, double step) {
+    for (std::size_t i = 0; i < corners.size(); ++i) Chain(corners[i], corners[(i + 1) % corners.size()], step, true);
+  }
+  // Jittered lattice points inside `poly` away from every edge by `clearance`.
+  void Fill(const PlanarPolygon& poly, double h, double clearance, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-0.15 * h, 0.15 * h);
+    std::vector<std::array<int, 2>> all = boundary;
+    all.insert(all.end(), inner.begin(), inner.end());
+    for (double y = -h; y < 4; y += h * 0.866)
+      for (double x = -h; x < 4; x += h) {
+        const Vec2 q(x + u(rng), y + u(rng));
+        if (!poly.Contains2d(q)) continue;
+        bool clear = true;
+        for (const auto& e : all) clear = clear && test::DistanceToSegment(q, points[e[0]], points[e[1]]) > clearance;
+        if (clear) points.push_back(q);
+      }
+  }
+};
+
+std::set<std::pair<int, int>> EdgeSet(const std::vector<std::array<int, 3>>& tris) {
+  std::set<std::pair<int, int>> s;
+  for (const auto& t : tris)
+    for (int i = 0; i < 3; ++i) s.insert({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
+  return s;
+}
+
+// Triangles on each side of every undirected edge.
+std::map<std::pair<int, int>, int> EdgeUse(const std::vector<std::array<int, 3>>& tris) {
+  std::map<std::pair<int, int>, int> m;
+  for (const auto& t : tris)
+    for (int i = 0; i < 3; ++i) ++m[{std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])}];
+  return m;
+}
+
+double Area(const std::vector<Vec2>& pts, const std::vector<std::array<int, 3>>& tris) {
+  double a = 0;
+  for (const auto& t : tris) a += test::TriangleArea2d(pts[t[0]], pts[t[1]], pts[t[2]]);
+  return a;
+}
+
+void ExpectConstraintsHonoured(const Graph& g, const std::vector<std::array<int, 3>>& tris) {
+  const auto use = EdgeUse(tris);
+  for (const auto& e : g.boundary) {
+    const auto it = use.find({std::min(e[0], e[1]), std::max(e[0], e[1])});
+    ASSERT_NE(it, use.end()) << "boundary edge " << e[0] << "-" << e[1] << " is a mesh edge";
+    EXPECT_EQ(it->second, 1) << "boundary edge with one triangle inside";
+  }
+  for (const auto& e : g.inner) {
+    const auto it = use.find({std::min(e[0], e[1]), std::max(e[0], e[1])});
+    ASSERT_NE(it, use.end()) << "inner edge " << e[0] << "-" << e[1] << " is a mesh edge";
+    EXPECT_EQ(it->second, 2) << "inner edge with a triangle on each side";
+  }
+  const test::MeshTopology topo = test::Topology(g.points, tris);
+  EXPECT_EQ(topo.nonPositive, 0u);
+  EXPECT_EQ(topo.overusedEdges, 0u);
+}
+
+TEST(TriangulateConstrained, SquareWithInnerSegmentAndTJunction) {
+  // Unit square; an inner segment y = 0.5 from x = 0.2 to 0.8; from its middle a segment up to
+  // the top edge (a T-junction on the boundary and one on the inner segment).
+  Graph g;
+  g.Loop({{0, 0}, {1, 0}, {1, 1}, {0.5, 1}, {0, 1}}, 0.1);
+  g.Chain({0.2, 0.5}, {0.5, 0.5}, 0.1, false);
+  g.Chain({0.5, 0.5}, {0.8, 0.5}, 0.1, false);
+  g.Chain({0.5, 0.5}, {0.5, 1.0}, 0.1, false);
+  const PlanarPolygon square = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  std::mt19937 rng(2);
+  g.Fill(square, 0.1, 0.04, rng);
+  const std::size_t inside = g.points.size();
+  g.points.push_back({1.5, 0.5});  // points outside the domain are left out
+  g.points.push_back({-0.3, 1.4});
+  std::vector<std::array<int, 3>> tris;
+  const ConstrainedReport rep = TriangulateConstrained(g.points, g.boundary, g.inner, tris);
+  EXPECT_EQ(rep.duplicatePoints, 0u);
+  EXPECT_EQ(rep.splitConstraints, 0u);
+  EXPECT_EQ(rep.constraintsOutside, 0u);
+  ExpectConstraintsHonoured(g, tris);
+  EXPECT_NEAR(Area(g.points, tris), 1.0, 1e-12);
+  for (const auto& t : tris)
+    for (int i : t) EXPECT_LT(static_cast<std::size_t>(i), inside);
+  const test::MeshTopology topo = test::Topology(g.points, tris);
+  EXPECT_EQ(topo.boundaryLoops, 1u);
+  EXPECT_EQ(topo.Euler(), 1);
+  EXPECT_EQ(topo.usedVertices, inside);
+}
+
+TEST(TriangulateConstrained, HoleIsLeftOutByNestingLevel) {
+  // An L-shaped domain with a square hole and, around the hole, an inner segment that ends on it.
+  Graph g;
+  g.Loop({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2.5}, {0, 2.5}}, 0.1);
+  g.Loop({{0.3, 0.3}, {0.3, 0.6}, {0.6, 0.6}, {0.6, 0.3}}, 0.1);  // clockwise: orientation is free
+  g.Chain({0.6, 0.5}, {2.5, 0.5}, 0.1, false);
+  const PlanarPolygon outer = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), LShape());
+  const PlanarPolygon hole = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), {{0.3, 0.3}, {0.6, 0.3}, {0.6, 0.6}, {0.3, 0.6}});
+  std::mt19937 rng(3);
+  Graph filled = g;
+  filled.Fill(outer, 0.1, 0.04, rng);
+  std::vector<Vec2> keep(filled.points.begin(), filled.points.begin() + static_cast<std::ptrdiff_t>(g.points.size()));
+  for (std::size_t i = g.points.size(); i < filled.points.size(); ++i)
+    if (!hole.Contains2d(filled.points[i])) keep.push_back(filled.points[i]);
+  keep.push_back({0.45, 0.45});  // a point in the hole is left out
+  g.points = keep;
+  std::vector<std::array<int, 3>> tris;
+  TriangulateConstrained(g.points, g.boundary, g.inner, tris);
+  ExpectConstraintsHonoured(g, tris);
+  const double area = 3.0 + 1.5 - 0.09;
+  EXPECT_NEAR(Area(g.points, tris), area, 1e-12 * area);
+  for (const auto& t : tris) {
+    const Vec2 c = (g.points[t[0]] + g.points[t[1]] + g.points[t[2]]) / 3.0;
+    EXPECT_TRUE(outer.Contains2d(c) && !hole.Contains2d(c)) << c.transpose();
+  }
+  const test::MeshTopology topo = test::Topology(g.points, tris);
+  EXPECT_EQ(topo.boundaryLoops, 2u);
+  EXPECT_EQ(topo.Euler(), 0) << "an annulus";
+}
+
+TEST(TriangulateConstrained, PointOnABoundaryEdgeSplitsIt) {
+  const std::vector<Vec2> pts{{0, 0}, {2, 0}, {2, 1}, {0, 1}, {1, 0}, {1, 0.5}};
+  const std::vector<std::array<int, 2>> boundary{{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  std::vector<std::array<int, 3>> tris;
+  const ConstrainedReport rep = TriangulateConstrained(pts, boundary, {}, tris);
+  EXPECT_EQ(rep.splitConstraints, 1u);
+  EXPECT_NEAR(Area(pts, tris), 2.0, 1e-15);
+  const auto edges = EdgeSet(tris);
+  EXPECT_TRUE(edges.count({0, 4}) && edges.count({1, 4}));
+  EXPECT_FALSE(edges.count({0, 1}));
+  EXPECT_EQ(tris.size(), 5u);
+}
+
+TEST(TriangulateConstrained, DuplicatePointsUseTheFirstIndex) {
+  const std::vector<Vec2> pts{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {1, 1}};
+  const std::vector<std::array<int, 2>> boundary{{0, 1}, {1, 4}, {4, 3}, {3, 0}};
+  std::vector<std::array<int, 3>> tris;
+  const ConstrainedReport rep = TriangulateConstrained(pts, boundary, {}, tris);
+  EXPECT_EQ(rep.duplicatePoints, 1u);
+  ASSERT_EQ(tris.size(), 2u);
+  for (const auto& t : tris)
+    for (int i : t) EXPECT_NE(i, 4);
+  EXPECT_NEAR(Area(pts, tris), 1.0, 1e-15);
+}
+
+TEST(TriangulateConstrained, CrossingConstraintsAndBadEdgesThrow) {
+  const std::vector<Vec2> pts{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.2, 0.2}, {0.8, 0.8}, {0.2, 0.8}, {0.8, 0.2}};
+  const std::vector<std::array<int, 2>> boundary{{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  std::vector<std::array<int, 3>> tris;
+  try {
+    TriangulateConstrained(pts, boundary, {{4, 5}, {6, 7}}, tris);
+    ADD_FAILURE() << "crossing inner edges must throw";
+  } catch (const JointMeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("inner edge 1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(TriangulateConstrained(pts, boundary, {{4, 8}}, tris), JointMeshError);
+  EXPECT_THROW(TriangulateConstrained(pts, boundary, {{4, 4}}, tris), JointMeshError);
+  // Edges that only share end points are fine.
+  EXPECT_NO_THROW(TriangulateConstrained(pts, boundary, {{4, 5}, {5, 6}, {4, 0}}, tris));
+  EXPECT_NEAR(Area(pts, tris), 1.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace jointmesh
