@@ -107,20 +107,24 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
     const Vec3& p = nodes[i];
     const auto c = cellOf(p);
     double best2 = std::numeric_limits<double>::infinity();
-    auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-      if (x < 0 || y < 0 || z < 0 || x >= dims[0] || y >= dims[1] || z >= dims[2]) return;
-      const std::int64_t key = (x * dims[1] + y) * dims[2] + z;
-      auto range = std::equal_range(keys.begin(), keys.end(), key);
-      for (auto it = range.first; it != range.second; ++it) {
+    // Cells (x, y, z0..z1) are consecutive in key order: one binary search per column.
+    auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z0, std::int64_t z1) {
+      if (x < 0 || y < 0 || x >= dims[0] || y >= dims[1]) return;
+      z0 = std::max<std::int64_t>(z0, 0);
+      z1 = std::min<std::int64_t>(z1, dims[2] - 1);
+      if (z0 > z1) return;
+      const std::int64_t base = (x * dims[1] + y) * dims[2];
+      for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0); it != keys.end() && *it <= base + z1; ++it) {
         const int j = order[it - keys.begin()].second;
         if (j == i || (grouped && nodeGroup[j] != nodeGroup[i])) continue;
         best2 = std::min(best2, (nodes[j] - p).squaredNorm());
       }
     };
     std::int64_t visited = 0;
-    for (std::int64_t k = 0; k <= maxShell; ++k) {
+    // Shell 1 includes shell 0: the first pass visits the whole 3 x 3 x 3 block.
+    for (std::int64_t k = 1; k <= std::max<std::int64_t>(maxShell, 1); ++k) {
       const std::int64_t side = 2 * k + 1;
-      visited += side * side * side - (k > 0 ? (side - 2) * (side - 2) * (side - 2) : 0);
+      visited += side * side * side - (k > 1 ? (side - 2) * (side - 2) * (side - 2) : 0);
       if (visited > 4 * occupied + 27) {
         for (std::size_t j = 0; j < n; ++j)
           if (static_cast<int>(j) != i && (!grouped || nodeGroup[j] == nodeGroup[i]))
@@ -129,11 +133,11 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
       }
       for (std::int64_t dx = -k; dx <= k; ++dx)
         for (std::int64_t dy = -k; dy <= k; ++dy) {
-          if (std::abs(dx) == k || std::abs(dy) == k) {
-            for (std::int64_t dz = -k; dz <= k; ++dz) visit(c[0] + dx, c[1] + dy, c[2] + dz);
+          if (k == 1 || std::abs(dx) == k || std::abs(dy) == k) {
+            visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] + k);
           } else {
-            visit(c[0] + dx, c[1] + dy, c[2] - k);
-            if (k > 0) visit(c[0] + dx, c[1] + dy, c[2] + k);
+            visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] - k);
+            visit(c[0] + dx, c[1] + dy, c[2] + k, c[2] + k);
           }
         }
       // A node k+1 or more cells away is farther than k h along some axis.
@@ -175,7 +179,8 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes,
     s.minQ = *std::min_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank) + 1);
   }
 
-  const double cell = triangles.empty() ? 0.0 : edgeSum / (3.0 * static_cast<double>(triangles.size()));
+  // Cells 1.5 mean edges wide: the nearest neighbour is almost always in the 3 x 3 x 3 block.
+  const double cell = triangles.empty() ? 0.0 : 1.5 * edgeSum / (3.0 * static_cast<double>(triangles.size()));
   const std::vector<double> nearest = NearestNeighbourDistances(nodes, nodeGroup, cell);
   double sum = 0.0, sum2 = 0.0;
   for (double d : nearest) {

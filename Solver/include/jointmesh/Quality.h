@@ -41,7 +41,7 @@ std::vector<double> RadiusRatios(const std::vector<Vec3>& nodes,
 /// - q statistics over all triangles; p01Q is the 1st percentile by nearest rank (the value at
 ///   sorted position ceil(0.01 T) - 1, so at least 1% of the triangles have q <= p01Q).
 /// - spacing: for every node the distance to its nearest other node, found with a uniform
-///   cell grid (cell size from the mean triangle edge length, search grown shell by shell, so
+///   cell grid (cells 1.5 mean triangle edge lengths wide, search grown shell by shell, so
 ///   the result is the exact nearest neighbour). When `nodeGroup` is empty the neighbour is
 ///   searched over all nodes (3D distance, what the relaxation sees: particles of all faces
 ///   interact); otherwise only among nodes with the same group value (e.g. the face index).
