@@ -11,6 +11,23 @@ add_library(JointMeshSolver STATIC
   src/PlanarPolygon.cpp
   src/Validation.cpp
   src/NetworkCsv.cpp
+  # network inputs: file readers and the stochastic generator (no CGAL)
+  src/TextParsing.cpp
+  src/NetworkReaders.cpp
+  src/ReadFracManFab.cpp
+  src/ReadDfnWorksDat.cpp
+  src/ReadPorePyCsv.cpp
+  src/ReadDiskCsv.cpp
+  src/Orientation.cpp
+  src/ClipPolygonToBox.cpp
+  src/StochasticNetwork.cpp
+  src/ExactPredicates.cpp
+  src/IntersectPolygons.cpp
+  src/ClipToBox.cpp
+  src/FindOverlappingBoxes.cpp
+  src/PrepareNetwork.cpp
+  src/SplitPaper.cpp
+  src/BuildJointGraphs.cpp
   # triangulation and quality
   src/Triangulation.cpp
   src/Quality.cpp
