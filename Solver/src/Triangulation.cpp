@@ -14,6 +14,7 @@
 #include <CGAL/spatial_sort.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -114,6 +115,7 @@ double DistanceOutside(const PlanarPolygon& poly, const Vec2& q) {
 struct TrimRule {
   double maxEdge = 0.0;
   double maxOutside = -1.0;
+  double minOppositeCos = -1.0;  // cosine of the largest angle allowed opposite a boundary edge
 };
 
 std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, const Triangles& tri,
@@ -122,7 +124,8 @@ std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, c
   std::vector<char> alive(nt, 1);
   const bool edgeRule = rule.maxEdge > 0.0;
   const bool outsideRule = rule.maxOutside >= 0.0 && poly.Size() >= 3;
-  if ((!edgeRule && !outsideRule) || nt == 0) return alive;
+  const bool angleRule = rule.minOppositeCos > -1.0;
+  if ((!edgeRule && !outsideRule && !angleRule) || nt == 0) return alive;
   const double max2 = edgeRule ? rule.maxEdge * rule.maxEdge : std::numeric_limits<double>::infinity();
   std::vector<int> boundaryEdges(xy.size(), 0);  // boundary edges at each vertex
   auto exposed = [&](std::size_t t, int i) { return nbr[t][i] < 0 || !alive[nbr[t][i]]; };
@@ -153,6 +156,12 @@ std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, c
     if (!longEdge && outsideRule) {
       const Vec2 c = (xy[tri[t][0]] + xy[tri[t][1]] + xy[tri[t][2]]) / 3.0;
       longEdge = DistanceOutside(poly, c) > rule.maxOutside;
+    }
+    if (!longEdge && angleRule && nExposed == 1) {
+      // Not for ears: that would drop their apex node from the mesh.
+      const Vec2& o = xy[tri[t][single]];
+      const Vec2 e1 = xy[tri[t][(single + 1) % 3]] - o, e2 = xy[tri[t][(single + 2) % 3]] - o;
+      longEdge = e1.dot(e2) < rule.minOppositeCos * e1.norm() * e2.norm();
     }
     if (!longEdge) continue;
     // One exposed edge: removing it brings the opposite vertex to the boundary; refuse if it is
@@ -247,6 +256,7 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
   TrimRule rule;
   rule.maxEdge = options.maxBoundaryEdgeFactor * 2.0 * particles.radius;
   rule.maxOutside = options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
+  rule.minOppositeCos = options.maxBoundaryAngleDeg >= 180.0 ? -1.0 : std::cos(options.maxBoundaryAngleDeg * 3.14159265358979323846 / 180.0);
   std::vector<FaceResult> results(faces.size());
   std::vector<std::exception_ptr> errors(faces.size());
   int threads = options.numberOfThreads;

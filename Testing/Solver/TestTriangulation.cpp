@@ -2,8 +2,11 @@
 // Per-face Delaunay with trimming, and the constrained triangulation, checked by independent
 // geometry: hull areas, edge incidences, boundary loops, point coverage, exact polygon areas.
 #include "NodeSets.h"
+#include "TestSupport.h"
 
 #include "jointmesh/Diagnostics.h"
+#include "jointmesh/Geometry.h"
+#include "jointmesh/NetworkReaders.h"
 #include "jointmesh/Quality.h"
 #include "jointmesh/Triangulation.h"
 
@@ -11,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <map>
 #include <set>
@@ -137,6 +141,7 @@ TEST(TriangulateFaces, UntrimmedCoversTheConvexHullExactly) {
   TriangulationOptions options;
   options.maxBoundaryEdgeFactor = 0.0;
   options.maxCentroidOutsideFactor = -1.0;
+  options.maxBoundaryAngleDeg = 180.0;
   TriangleMesh mesh;
   const TriangulationReport rep = TriangulateFaces({poly}, p, options, mesh);
   EXPECT_EQ(rep.trimmedTriangles, 0u);
@@ -196,6 +201,26 @@ TEST(TriangulateFaces, ConcaveFaceLosesTheTrianglesBridgingItsNotch) {
     const FaceView v = View(poly, p, mesh, 0);
     EXPECT_NEAR(MeshArea(v), poly.Area(), 0.3 * kR * poly.Perimeter());
   }
+}
+
+TEST(TriangulateFaces, AngleRuleRemovesASliverOverAnInwardNode) {
+  // Boundary nodes 1.4r apart, the middle one 0.3r inward: the hull edge (2.8r) is shorter than
+  // the edge rule's 3r and the sliver's centroid is inside the polygon, but its angle opposite
+  // the boundary edge is 180 - 2 atan(0.3 / 1.4) = 155.8 degrees.
+  const PlanarPolygon poly = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), Rectangle(2.8 * kR, 3 * kR));
+  Particles p;
+  p.radius = kR;
+  for (const Vec2& q : {Vec2(0, 0), Vec2(1.4, 0.3), Vec2(2.8, 0), Vec2(0.7, 1.6), Vec2(2.1, 1.6), Vec2(1.4, 2.9)})
+    p.Add(poly.plane.Lift(kR * q), 0, true);
+  TriangleMesh kept, trimmed;
+  TriangulationOptions off;
+  off.maxBoundaryAngleDeg = 180.0;
+  TriangulateFaces({poly}, p, off, kept);
+  TriangulateFaces({poly}, p, {}, trimmed);
+  const std::array<int, 3> sliver{0, 2, 1};  // counter-clockwise, smallest index first
+  EXPECT_EQ(std::count(kept.triangles.begin(), kept.triangles.end(), sliver), 1);
+  EXPECT_EQ(std::count(trimmed.triangles.begin(), trimmed.triangles.end(), sliver), 0);
+  EXPECT_EQ(trimmed.triangles.size() + 1, kept.triangles.size());
 }
 
 // Several faces in one particle set, particles of different faces interleaved.
@@ -460,6 +485,76 @@ TEST(TriangulateConstrained, CrossingConstraintsAndBadEdgesThrow) {
   // Edges that only share end points are fine.
   EXPECT_NO_THROW(TriangulateConstrained(pts, boundary, {{4, 5}, {5, 6}, {4, 0}}, tris));
   EXPECT_NEAR(Area(pts, tris), 1.0, 1e-15);
+}
+
+
+// The planar straight-line graphs of real networks (boundary, intersection segments cut at triple
+// points and T-junctions), with nodes every ~`step` along every graph edge as the conforming
+// method places them: every constraint is a mesh edge, the area is the joint's.
+void ExpectGraphsTriangulate(const JointNetwork& net, double step) {
+  const NetworkGeometry geo = PrepareNetwork(net, {});
+  const std::vector<JointGraph> graphs = BuildJointGraphs(geo);
+  ASSERT_EQ(graphs.size(), geo.joints.size());
+  std::size_t inner = 0;
+  for (const JointGraph& jg : graphs) {
+    SCOPED_TRACE("joint " + std::to_string(geo.joints[jg.joint].id));
+    Graph g;
+    g.points = jg.vertices2d;
+    for (std::size_t e = 0; e < jg.edges.size(); ++e)
+      g.Chain(jg.vertices2d[jg.edges[e][0]], jg.vertices2d[jg.edges[e][1]], step, jg.edgeSegment[e] < 0);
+    inner += g.inner.size();
+    std::vector<std::array<int, 3>> tris;
+    ConstrainedReport rep;
+    ASSERT_NO_THROW(rep = TriangulateConstrained(g.points, g.boundary, g.inner, tris));
+    EXPECT_EQ(rep.duplicatePoints, 0u);
+    EXPECT_EQ(rep.splitConstraints, 0u);
+    EXPECT_EQ(rep.constraintsOutside, 0u);
+    ExpectConstraintsHonoured(g, tris);
+    const double area = geo.joints[jg.joint].polygon.Area();
+    EXPECT_NEAR(Area(g.points, tris), area, 1e-12 * area);
+  }
+  EXPECT_GT(inner, 0u);
+}
+
+TEST(TriangulateConstrained, JointGraphsOfTheBundledCases) {
+  ExpectGraphsTriangulate(test::LoadCase("two_joints"), 0.2);
+  ExpectGraphsTriangulate(test::LoadCase("three_orthogonal"), 0.2);
+  ExpectGraphsTriangulate(test::LoadCase("dfn128"), 0.12);
+  ExpectGraphsTriangulate(ReadNetworkFile(test::TestDataPath("porepy_benchmark_3d_case_3.csv")).network, 0.1);
+}
+
+TEST(TriangulateFaces, PaperFacesOfDfn128WithSyntheticNodes) {
+  const NetworkGeometry geo = PrepareNetwork(test::LoadCase("dfn128"), {});
+  const SplitResult split = SplitPaper(geo, {});
+  std::vector<PlanarPolygon> faces;
+  for (const Face& f : split.faces) faces.push_back(f.polygon);
+  Particles p;
+  p.radius = 0.06;
+  std::mt19937 rng(8);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) test::AddLatticeNodes(faces[f], f, {}, rng, p);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces(faces, p, {}, mesh);
+  std::vector<Vec3> nodes;
+  for (std::size_t i = 0; i < p.Size(); ++i) nodes.push_back(p.Position(i));
+  const QualityStats q = ComputeQuality(nodes, mesh.triangles, p.face);
+  // Figures for the record (the synthetic nodes crowd at acute corners and in faces thinner than
+  // r, so their quality says little about the relaxed packings).
+  std::printf("dfn128 faces %zu nodes %zu triangles %zu trimmed %zu unused %zu degenerate %zu meanQ %.4f p01Q %.4f minQ %.4f <20 %zu <10 %zu\n",
+              faces.size(), p.Size(), mesh.triangles.size(), rep.trimmedTriangles, rep.unusedNodes,
+              rep.degenerateFaces.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
+  std::size_t bad = 0;
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+    const FaceView v = View(faces[f], p, mesh, f);
+    const test::MeshTopology topo = test::Topology(v.xy, v.tris);
+    if (topo.boundaryLoops != 1 || topo.Euler() != 1 || topo.usedVertices != v.nodes.size() || topo.nonPositive || topo.overusedEdges) {
+      ++bad;
+      std::printf("face %d: nodes %zu used %zu tris %zu loops %zu euler %ld pinched %zu area %.4g short edge %.4g\n", f, v.nodes.size(),
+                  topo.usedVertices, v.tris.size(), topo.boundaryLoops, topo.Euler(), topo.pinchedVertices, faces[f].Area(), faces[f].ShortestEdge());
+    }
+  }
+  EXPECT_EQ(bad, 0u) << "every face one disk with every node";
+  EXPECT_EQ(rep.unusedNodes, 0u);
+  EXPECT_TRUE(rep.degenerateFaces.empty());
 }
 
 }  // namespace

@@ -41,6 +41,12 @@ struct TriangulationOptions {
   /// of boundary nodes drifting up to 0.3r out of a straight edge stay (centroid <= 0.3r out).
   /// A negative value disables it (the polygon is then used for its plane only).
   double maxCentroidOutsideFactor = 0.5;
+  /// Third peeling rule, for short edges: a triangle with one edge on the current boundary is
+  /// removed when its angle opposite that edge exceeds this (same pinch guard). Such a triangle
+  /// closes the boundary over a node that drifted inward (two consecutive boundary gaps of 1-2r
+  /// bridged by an edge shorter than the edge rule's 3r, as near corners and on short polygon
+  /// edges); in a packing a boundary edge faces an angle of about 60 degrees. 180 disables it.
+  double maxBoundaryAngleDeg = 120.0;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
