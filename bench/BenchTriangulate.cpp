@@ -30,7 +30,8 @@ void AddFace(const Vec3& origin, const Vec3& normal, double side, int index, std
     const Vec2 a = f.vertices2d[e], b = f.vertices2d[(e + 1) % 4];
     const Vec2 t = (b - a).normalized();
     for (int k = 0; k < m; ++k)
-      p.Add(f.plane.Lift(a + (b - a) * (double(k) / m) + 0.3 * r * u(rng) * Vec2(t.y(), -t.x())), index, true);
+      p.Add(f.plane.Lift(a + (b - a) * (double(k) / m) + 0.3 * r * u(rng) * Vec2(t.y(), -t.x())), index,
+            true);
   }
   const double h = 1.9 * r, dy = h * std::sqrt(3.0) / 2;
   for (double y = 0.8 * h; y < side - 0.8 * h; y += dy)
@@ -56,10 +57,11 @@ void Run(const char* name, const std::vector<PlanarPolygon>& faces, const Partic
     t0 = std::chrono::steady_clock::now();
     const QualityStats q = ComputeQuality(nodes, mesh.triangles);
     const double tQ = Seconds(t0);
-    std::printf("%-10s %3zu faces %8zu nodes %8zu triangles  threads %d  triangulate %.3f s (%.4f s/100k nodes)"
-                "  quality %.3f s (%.4f s/100k)  trimmed %zu unused %zu  meanQ %.4f p01Q %.4f <20deg %zu\n",
-                name, faces.size(), p.Size(), mesh.triangles.size(), threads, tTri, tTri * per, tQ, tQ * per,
-                rep.trimmedTriangles, rep.unusedNodes, q.meanQ, q.p01Q, q.anglesUnder20);
+    std::printf(
+        "%-10s %3zu faces %8zu nodes %8zu triangles  threads %d  triangulate %.3f s (%.4f s/100k nodes)"
+        "  quality %.3f s (%.4f s/100k)  trimmed %zu unused %zu  meanQ %.4f p01Q %.4f <20deg %zu\n",
+        name, faces.size(), p.Size(), mesh.triangles.size(), threads, tTri, tTri * per, tQ, tQ * per,
+        rep.trimmedTriangles, rep.unusedNodes, q.meanQ, q.p01Q, q.anglesUnder20);
   }
 }
 

@@ -82,8 +82,8 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
   auto cellOf = [&](const Vec3& p) {
     std::array<std::int64_t, 3> c{};
     for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((p[a] - lo[a]) / h)), 0,
-                                      dims[a] - 1);
+      c[a] =
+          std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((p[a] - lo[a]) / h)), 0, dims[a] - 1);
     return c;
   };
   auto keyOf = [&](const std::array<std::int64_t, 3>& c) { return (c[0] * dims[1] + c[1]) * dims[2] + c[2]; };
@@ -97,7 +97,8 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
   const std::int64_t maxShell = std::max({dims[0], dims[1], dims[2]});
   // Growing shells cost more than scanning every node once they have looked up more cells than
   // there are occupied ones (a grid much finer than the spacing, or an isolated group member).
-  const std::int64_t occupied = static_cast<std::int64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+  const std::int64_t occupied =
+      static_cast<std::int64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
   keys.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
 
@@ -114,7 +115,8 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
       z1 = std::min<std::int64_t>(z1, dims[2] - 1);
       if (z0 > z1) return;
       const std::int64_t base = (x * dims[1] + y) * dims[2];
-      for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0); it != keys.end() && *it <= base + z1; ++it) {
+      for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0);
+           it != keys.end() && *it <= base + z1; ++it) {
         const int j = order[it - keys.begin()].second;
         if (j == i || (grouped && nodeGroup[j] != nodeGroup[i])) continue;
         best2 = std::min(best2, (nodes[j] - p).squaredNorm());
@@ -149,8 +151,7 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
   return nearest;
 }
 
-QualityStats ComputeQuality(const std::vector<Vec3>& nodes,
-                            const std::vector<std::array<int, 3>>& triangles,
+QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
                             const std::vector<int>& nodeGroup) {
   QualityStats s;
   s.triangles = triangles.size();
@@ -172,8 +173,7 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes,
       edgeSum += (a - b).norm() + (b - c).norm() + (c - a).norm();
     }
     s.meanQ = qSum / static_cast<double>(q.size());
-    const std::size_t rank =
-        static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(q.size()))) - 1;
+    const std::size_t rank = static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(q.size()))) - 1;
     std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank), q.end());
     s.p01Q = q[rank];
     s.minQ = *std::min_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank) + 1);

@@ -41,8 +41,9 @@ using Delaunay = CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_stru
 
 // Face info of the constrained triangulation: nesting level, -1 until marked.
 using CFb = CGAL::Triangulation_face_base_with_info_2<int, K, CGAL::Constrained_triangulation_face_base_2<K>>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, CFb>,
-                                                       CGAL::No_constraint_intersection_requiring_constructions_tag>;
+using CDT =
+    CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, CFb>,
+                                               CGAL::No_constraint_intersection_requiring_constructions_tag>;
 
 using Triangles = std::vector<std::array<int, 3>>;
 
@@ -255,8 +256,11 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
 
   TrimRule rule;
   rule.maxEdge = options.maxBoundaryEdgeFactor * 2.0 * particles.radius;
-  rule.maxOutside = options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
-  rule.minOppositeCos = options.maxBoundaryAngleDeg >= 180.0 ? -1.0 : std::cos(options.maxBoundaryAngleDeg * 3.14159265358979323846 / 180.0);
+  rule.maxOutside =
+      options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
+  rule.minOppositeCos = options.maxBoundaryAngleDeg >= 180.0
+                            ? -1.0
+                            : std::cos(options.maxBoundaryAngleDeg * 3.14159265358979323846 / 180.0);
   std::vector<FaceResult> results(faces.size());
   std::vector<std::exception_ptr> errors(faces.size());
   int threads = options.numberOfThreads;
@@ -332,7 +336,8 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
   // Which constrained mesh edges lie on a boundary edge. A boundary edge through another input
   // point is split there; its pieces are matched to it with exact collinearity tests.
   std::unordered_set<std::uint64_t> boundaryKeys;
-  for (const auto& e : boundaryEdges) boundaryKeys.insert(PairKey(handles[e[0]]->info(), handles[e[1]]->info()));
+  for (const auto& e : boundaryEdges)
+    boundaryKeys.insert(PairKey(handles[e[0]]->info(), handles[e[1]]->info()));
   std::unordered_map<std::uint64_t, bool> splitPieces;
   auto onBoundary = [&](CDT::Face_handle f, int i) {
     if (!f->is_constrained(i)) return false;
@@ -384,6 +389,10 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     if (inside(f)) triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
   SortCanonical(triangles);
+  std::vector<char> used(points.size(), 0);
+  for (const auto& t : triangles)
+    for (int i : t) used[static_cast<std::size_t>(i)] = 1;
+  report.unusedPoints = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
 
   auto check = [&](const std::vector<std::array<int, 2>>& edges, bool inner) {
     for (const auto& e : edges) {

@@ -17,10 +17,10 @@
 namespace jointmesh::test {
 
 struct NodeSetOptions {
-  double spacing = 1.9;       ///< lattice spacing, in r
-  double boundaryDrift = 0.3; ///< boundary nodes move up to this (in r) in and out of the polygon
-  double jitter = 0.1;        ///< every node moves up to this (in r) in a random direction
-  bool boundaryNodes = true;  ///< false: lattice points inside the polygon only (a perfect lattice)
+  double spacing = 1.9;        ///< lattice spacing, in r
+  double boundaryDrift = 0.3;  ///< boundary nodes move up to this (in r) in and out of the polygon
+  double jitter = 0.1;         ///< every node moves up to this (in r) in a random direction
+  bool boundaryNodes = true;   ///< false: lattice points inside the polygon only (a perfect lattice)
 };
 
 inline double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -88,12 +88,14 @@ inline PlanarPolygon MakePolygon(const Vec3& origin, const Vec3& normal, std::ve
 /// Topology of a set of triangles (node indices), with orientation measured in 2D.
 struct MeshTopology {
   std::size_t usedVertices = 0, edges = 0, faces = 0;
-  std::size_t nonPositive = 0;        ///< triangles with signed area <= 0
-  std::size_t overusedEdges = 0;      ///< edges in more than 2 triangles, or twice in one direction
+  std::size_t nonPositive = 0;    ///< triangles with signed area <= 0
+  std::size_t overusedEdges = 0;  ///< edges in more than 2 triangles, or twice in one direction
   std::size_t boundaryEdges = 0;
   std::size_t boundaryLoops = 0;
-  std::size_t pinchedVertices = 0;    ///< vertices with more than one outgoing boundary edge
-  long Euler() const { return static_cast<long>(usedVertices) - static_cast<long>(edges) + static_cast<long>(faces); }
+  std::size_t pinchedVertices = 0;  ///< vertices with more than one outgoing boundary edge
+  long Euler() const {
+    return static_cast<long>(usedVertices) - static_cast<long>(edges) + static_cast<long>(faces);
+  }
 };
 
 inline MeshTopology Topology(const std::vector<Vec2>& xy, const std::vector<std::array<int, 3>>& tris) {
@@ -139,9 +141,8 @@ inline MeshTopology Topology(const std::vector<Vec2>& xy, const std::vector<std:
 
 /// Area of the convex hull of 2D points (Andrew's monotone chain).
 inline double ConvexHullArea(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  std::sort(p.begin(), p.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
   };
@@ -164,7 +165,8 @@ inline double TriangleArea2d(const Vec2& a, const Vec2& b, const Vec2& c) {
 }
 
 /// Number of triangles containing p strictly inside.
-inline int CoverCount(const std::vector<Vec2>& xy, const std::vector<std::array<int, 3>>& tris, const Vec2& p) {
+inline int CoverCount(const std::vector<Vec2>& xy, const std::vector<std::array<int, 3>>& tris,
+                      const Vec2& p) {
   int count = 0;
   for (const auto& t : tris)
     if (TriangleArea2d(xy[t[0]], xy[t[1]], p) > 0 && TriangleArea2d(xy[t[1]], xy[t[2]], p) > 0 &&

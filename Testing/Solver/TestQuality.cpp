@@ -2,8 +2,8 @@
 // Triangle quality against hand-computed values, and the spacing statistics against brute force.
 #include "jointmesh/Quality.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <random>
@@ -59,11 +59,18 @@ TEST(Quality, StatisticsOfAHandMadeMesh) {
   const double s3 = std::sqrt(3.0);
   const double t = 5.0 * kPi / 180.0;
   const double u = 15.0 * kPi / 180.0;
-  // 0-2: equilateral (side 2), 0,1,3: right isosceles (legs 2), 4-6: isosceles sliver with 5 degree base angles,
-  // 7-9: isosceles with 15 degree base angles.
-  const std::vector<Vec3> nodes{{0, 0, 0}, {2, 0, 0}, {1, s3, 0}, {0, -2, 0},
-                                {10, 0, 0}, {10 + 12 * std::cos(t), 0, 0}, {10 + 6 * std::cos(t), 6 * std::sin(t), 0},
-                                {20, 0, 0}, {22, 0, 0}, {21, std::tan(u), 0}};
+  // 0-2: equilateral (side 2), 0,1,3: right isosceles (legs 2), 4-6: isosceles sliver with 5 degree base
+  // angles, 7-9: isosceles with 15 degree base angles.
+  const std::vector<Vec3> nodes{{0, 0, 0},
+                                {2, 0, 0},
+                                {1, s3, 0},
+                                {0, -2, 0},
+                                {10, 0, 0},
+                                {10 + 12 * std::cos(t), 0, 0},
+                                {10 + 6 * std::cos(t), 6 * std::sin(t), 0},
+                                {20, 0, 0},
+                                {22, 0, 0},
+                                {21, std::tan(u), 0}};
   const std::vector<std::array<int, 3>> tris{{0, 1, 2}, {0, 3, 1}, {4, 5, 6}, {7, 8, 9}};
   const QualityStats s = ComputeQuality(nodes, tris);
   EXPECT_EQ(s.triangles, 4u);
@@ -145,7 +152,9 @@ TEST(Quality, GridNearestNeighbourEqualsBruteForce) {
   // Clustered and spread nodes, on planes and in the volume.
   for (int i = 0; i < 1500; ++i) {
     const double x = u(rng), y = u(rng);
-    nodes.push_back(i % 3 == 0 ? Vec3(x, y, 0.3) : i % 3 == 1 ? Vec3(5 * x, 0.2, 5 * y) : Vec3(x, y, u(rng)) * 0.01);
+    nodes.push_back(i % 3 == 0   ? Vec3(x, y, 0.3)
+                    : i % 3 == 1 ? Vec3(5 * x, 0.2, 5 * y)
+                                 : Vec3(x, y, u(rng)) * 0.01);
     group.push_back(i % 4);
   }
   for (const std::vector<int>& g : {std::vector<int>{}, group}) {

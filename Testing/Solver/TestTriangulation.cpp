@@ -10,13 +10,13 @@
 #include "jointmesh/Quality.h"
 #include "jointmesh/Triangulation.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace jointmesh {
@@ -210,7 +210,8 @@ TEST(TriangulateFaces, AngleRuleRemovesASliverOverAnInwardNode) {
   const PlanarPolygon poly = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), Rectangle(2.8 * kR, 3 * kR));
   Particles p;
   p.radius = kR;
-  for (const Vec2& q : {Vec2(0, 0), Vec2(1.4, 0.3), Vec2(2.8, 0), Vec2(0.7, 1.6), Vec2(2.1, 1.6), Vec2(1.4, 2.9)})
+  for (const Vec2& q :
+       {Vec2(0, 0), Vec2(1.4, 0.3), Vec2(2.8, 0), Vec2(0.7, 1.6), Vec2(2.1, 1.6), Vec2(1.4, 2.9)})
     p.Add(poly.plane.Lift(kR * q), 0, true);
   TriangleMesh kept, trimmed;
   TriangulationOptions off;
@@ -238,7 +239,8 @@ ManyFaces MakeManyFaces(std::uint32_t seed) {
   Particles ordered;
   ordered.radius = kR;
   std::mt19937 rng(seed);
-  for (int f = 0; f < static_cast<int>(m.faces.size()); ++f) test::AddLatticeNodes(m.faces[f], f, {}, rng, ordered);
+  for (int f = 0; f < static_cast<int>(m.faces.size()); ++f)
+    test::AddLatticeNodes(m.faces[f], f, {}, rng, ordered);
   std::vector<std::size_t> perm(ordered.Size());
   std::iota(perm.begin(), perm.end(), std::size_t{0});
   std::shuffle(perm.begin(), perm.end(), rng);
@@ -302,8 +304,9 @@ TEST(TriangulateFaces, FaceIndexOutOfRangeThrows) {
   p.radius = kR;
   p.Add(Vec3(0, 0, 0), 1, false);
   TriangleMesh mesh;
-  EXPECT_THROW(TriangulateFaces({test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1))}, p, {}, mesh),
-               JointMeshError);
+  EXPECT_THROW(
+      TriangulateFaces({test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1))}, p, {}, mesh),
+      JointMeshError);
 }
 
 // ---------------------------------------------------------------- constrained
@@ -330,7 +333,8 @@ struct Graph {
     }
   }
   void Loop(const std::vector<Vec2>& corners, double step) {
-    for (std::size_t i = 0; i < corners.size(); ++i) Chain(corners[i], corners[(i + 1) % corners.size()], step, true);
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      Chain(corners[i], corners[(i + 1) % corners.size()], step, true);
   }
   // Jittered lattice points inside `poly` away from every edge by `clearance`.
   void Fill(const PlanarPolygon& poly, double h, double clearance, std::mt19937& rng) {
@@ -342,7 +346,8 @@ struct Graph {
         const Vec2 q(x + u(rng), y + u(rng));
         if (!poly.Contains2d(q)) continue;
         bool clear = true;
-        for (const auto& e : all) clear = clear && test::DistanceToSegment(q, points[e[0]], points[e[1]]) > clearance;
+        for (const auto& e : all)
+          clear = clear && test::DistanceToSegment(q, points[e[0]], points[e[1]]) > clearance;
         if (clear) points.push_back(q);
       }
   }
@@ -394,7 +399,8 @@ TEST(TriangulateConstrained, SquareWithInnerSegmentAndTJunction) {
   g.Chain({0.2, 0.5}, {0.5, 0.5}, 0.1, false);
   g.Chain({0.5, 0.5}, {0.8, 0.5}, 0.1, false);
   g.Chain({0.5, 0.5}, {0.5, 1.0}, 0.1, false);
-  const PlanarPolygon square = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  const PlanarPolygon square =
+      test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {1, 0}, {1, 1}, {0, 1}});
   std::mt19937 rng(2);
   g.Fill(square, 0.1, 0.04, rng);
   const std::size_t inside = g.points.size();
@@ -405,6 +411,7 @@ TEST(TriangulateConstrained, SquareWithInnerSegmentAndTJunction) {
   EXPECT_EQ(rep.duplicatePoints, 0u);
   EXPECT_EQ(rep.splitConstraints, 0u);
   EXPECT_EQ(rep.constraintsOutside, 0u);
+  EXPECT_EQ(rep.unusedPoints, 2u);
   ExpectConstraintsHonoured(g, tris);
   EXPECT_NEAR(Area(g.points, tris), 1.0, 1e-12);
   for (const auto& t : tris)
@@ -422,17 +429,19 @@ TEST(TriangulateConstrained, HoleIsLeftOutByNestingLevel) {
   g.Loop({{0.3, 0.3}, {0.3, 0.6}, {0.6, 0.6}, {0.6, 0.3}}, 0.1);  // clockwise: orientation is free
   g.Chain({0.6, 0.5}, {2.5, 0.5}, 0.1, false);
   const PlanarPolygon outer = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), LShape());
-  const PlanarPolygon hole = test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), {{0.3, 0.3}, {0.6, 0.3}, {0.6, 0.6}, {0.3, 0.6}});
+  const PlanarPolygon hole =
+      test::MakePolygon(Vec3::Zero(), Vec3::UnitZ(), {{0.3, 0.3}, {0.6, 0.3}, {0.6, 0.6}, {0.3, 0.6}});
   std::mt19937 rng(3);
   Graph filled = g;
   filled.Fill(outer, 0.1, 0.04, rng);
-  std::vector<Vec2> keep(filled.points.begin(), filled.points.begin() + static_cast<std::ptrdiff_t>(g.points.size()));
+  std::vector<Vec2> keep(filled.points.begin(),
+                         filled.points.begin() + static_cast<std::ptrdiff_t>(g.points.size()));
   for (std::size_t i = g.points.size(); i < filled.points.size(); ++i)
     if (!hole.Contains2d(filled.points[i])) keep.push_back(filled.points[i]);
   keep.push_back({0.45, 0.45});  // a point in the hole is left out
   g.points = keep;
   std::vector<std::array<int, 3>> tris;
-  TriangulateConstrained(g.points, g.boundary, g.inner, tris);
+  EXPECT_EQ(TriangulateConstrained(g.points, g.boundary, g.inner, tris).unusedPoints, 1u);
   ExpectConstraintsHonoured(g, tris);
   const double area = 3.0 + 1.5 - 0.09;
   EXPECT_NEAR(Area(g.points, tris), area, 1e-12 * area);
@@ -464,6 +473,7 @@ TEST(TriangulateConstrained, DuplicatePointsUseTheFirstIndex) {
   std::vector<std::array<int, 3>> tris;
   const ConstrainedReport rep = TriangulateConstrained(pts, boundary, {}, tris);
   EXPECT_EQ(rep.duplicatePoints, 1u);
+  EXPECT_EQ(rep.unusedPoints, 1u);
   ASSERT_EQ(tris.size(), 2u);
   for (const auto& t : tris)
     for (int i : t) EXPECT_NE(i, 4);
@@ -486,7 +496,6 @@ TEST(TriangulateConstrained, CrossingConstraintsAndBadEdgesThrow) {
   EXPECT_NO_THROW(TriangulateConstrained(pts, boundary, {{4, 5}, {5, 6}, {4, 0}}, tris));
   EXPECT_NEAR(Area(pts, tris), 1.0, 1e-15);
 }
-
 
 // The planar straight-line graphs of real networks (boundary, intersection segments cut at triple
 // points and T-junctions), with nodes every ~`step` along every graph edge as the conforming
@@ -539,17 +548,22 @@ TEST(TriangulateFaces, PaperFacesOfDfn128WithSyntheticNodes) {
   const QualityStats q = ComputeQuality(nodes, mesh.triangles, p.face);
   // Figures for the record (the synthetic nodes crowd at acute corners and in faces thinner than
   // r, so their quality says little about the relaxed packings).
-  std::printf("dfn128 faces %zu nodes %zu triangles %zu trimmed %zu unused %zu degenerate %zu meanQ %.4f p01Q %.4f minQ %.4f <20 %zu <10 %zu\n",
-              faces.size(), p.Size(), mesh.triangles.size(), rep.trimmedTriangles, rep.unusedNodes,
-              rep.degenerateFaces.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
+  std::printf(
+      "dfn128 faces %zu nodes %zu triangles %zu trimmed %zu unused %zu degenerate %zu meanQ %.4f p01Q %.4f "
+      "minQ %.4f <20 %zu <10 %zu\n",
+      faces.size(), p.Size(), mesh.triangles.size(), rep.trimmedTriangles, rep.unusedNodes,
+      rep.degenerateFaces.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
   std::size_t bad = 0;
   for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
     const FaceView v = View(faces[f], p, mesh, f);
     const test::MeshTopology topo = test::Topology(v.xy, v.tris);
-    if (topo.boundaryLoops != 1 || topo.Euler() != 1 || topo.usedVertices != v.nodes.size() || topo.nonPositive || topo.overusedEdges) {
+    if (topo.boundaryLoops != 1 || topo.Euler() != 1 || topo.usedVertices != v.nodes.size() ||
+        topo.nonPositive || topo.overusedEdges) {
       ++bad;
-      std::printf("face %d: nodes %zu used %zu tris %zu loops %zu euler %ld pinched %zu area %.4g short edge %.4g\n", f, v.nodes.size(),
-                  topo.usedVertices, v.tris.size(), topo.boundaryLoops, topo.Euler(), topo.pinchedVertices, faces[f].Area(), faces[f].ShortestEdge());
+      std::printf(
+          "face %d: nodes %zu used %zu tris %zu loops %zu euler %ld pinched %zu area %.4g short edge %.4g\n",
+          f, v.nodes.size(), topo.usedVertices, v.tris.size(), topo.boundaryLoops, topo.Euler(),
+          topo.pinchedVertices, faces[f].Area(), faces[f].ShortestEdge());
     }
   }
   EXPECT_EQ(bad, 0u) << "every face one disk with every node";

@@ -14,9 +14,9 @@ namespace jointmesh {
 
 /// Quality figures of a triangle mesh and its nodes.
 struct QualityStats {
-  std::size_t triangles = 0;             ///< number of triangles measured
-  double minQ = 0, p01Q = 0, meanQ = 0;  ///< radius ratio 2 r_in / r_circ (1 for equilateral)
-  double minAngleDeg = 0;                ///< smallest angle of any triangle
+  std::size_t triangles = 0;                         ///< number of triangles measured
+  double minQ = 0, p01Q = 0, meanQ = 0;              ///< radius ratio 2 r_in / r_circ (1 for equilateral)
+  double minAngleDeg = 0;                            ///< smallest angle of any triangle
   std::size_t anglesUnder20 = 0, anglesUnder10 = 0;  ///< triangles with an angle below 20 / 10 degrees
   std::size_t spacingNodes = 0;           ///< nodes that have a nearest neighbour (spacing sample size)
   double spacingMean = 0, spacingCV = 0;  ///< node nearest-neighbour distance: mean, std / mean
@@ -50,8 +50,7 @@ std::vector<double> RadiusRatios(const std::vector<Vec3>& nodes,
 /// @param nodes #N by 3 node positions
 /// @param triangles #T by 3 node indices
 /// @param nodeGroup empty, or #N group ids
-QualityStats ComputeQuality(const std::vector<Vec3>& nodes,
-                            const std::vector<std::array<int, 3>>& triangles,
+QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
                             const std::vector<int>& nodeGroup = {});
 
 /// Distance from every node to its nearest other node (same group when `nodeGroup` is given),
@@ -59,7 +58,6 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes,
 /// bounding box and node count.
 /// @return #N distances
 std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
-                                              const std::vector<int>& nodeGroup = {},
-                                              double cellSize = 0.0);
+                                              const std::vector<int>& nodeGroup = {}, double cellSize = 0.0);
 
 }  // namespace jointmesh

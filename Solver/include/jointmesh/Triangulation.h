@@ -53,7 +53,7 @@ struct TriangulationOptions {
 /// What TriangulateFaces did, summed over faces.
 struct TriangulationReport {
   std::size_t trimmedTriangles = 0;  ///< triangles removed by the trimming rule
-  std::size_t unusedNodes = 0;       ///< nodes in no triangle (duplicates, peeled-off outliers, degenerate faces)
+  std::size_t unusedNodes = 0;  ///< nodes in no triangle (duplicates, peeled-off outliers, degenerate faces)
   std::size_t duplicateNodes = 0;    ///< nodes at the same 2D position as an earlier node of their face
   std::vector<int> degenerateFaces;  ///< faces with nodes but no triangle (fewer than 3 nodes, or collinear)
 };
@@ -77,9 +77,12 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
 
 /// What TriangulateConstrained found in its input.
 struct ConstrainedReport {
-  std::size_t duplicatePoints = 0;    ///< points equal to an earlier point (triangles use the earlier index)
-  std::size_t splitConstraints = 0;   ///< constraint edges passing through another input point: present as a chain of mesh edges
-  std::size_t constraintsOutside = 0; ///< inner constraint edges with no triangle of the domain on either side
+  std::size_t duplicatePoints = 0;  ///< points equal to an earlier point (triangles use the earlier index)
+  std::size_t splitConstraints =
+      0;  ///< constraint edges passing through another input point: present as a chain of mesh edges
+  std::size_t constraintsOutside =
+      0;                         ///< inner constraint edges with no triangle of the domain on either side
+  std::size_t unusedPoints = 0;  ///< points in no output triangle: outside the domain, or duplicates
 };
 
 /// Conforming method (issue 5): constrained Delaunay triangulation of a planar straight-line
