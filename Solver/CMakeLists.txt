@@ -32,6 +32,9 @@ add_library(JointMeshSolver STATIC
   src/Seeding.cpp
   src/NeighbourList.cpp
   src/Relaxation.cpp
+  # triangulation and quality
+  src/Triangulation.cpp
+  src/Quality.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC
