@@ -14,6 +14,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -87,6 +88,11 @@ InputJoints ReadJoints(vtkPolyData* input) {
     }
     if (ok) out.network.joints.push_back(std::move(joint));
   }
+
+  // Mesh in the order of the joint ids: the solver's random streams follow the joint order, so
+  // this makes the mesh independent of how the input was ordered or distributed over MPI ranks.
+  std::stable_sort(out.network.joints.begin(), out.network.joints.end(),
+                   [](const jointmesh::Joint& a, const jointmesh::Joint& b) { return a.id < b.id; });
 
   if (vtkDataArray* b = input->GetFieldData()->GetArray("DomainBounds")) {
     if (b->GetNumberOfValues() == 6) {

@@ -34,6 +34,7 @@ struct InputJoints {
 /// present (else the cell index), set id from SetId (else 0), a domain from the field array
 /// DomainBounds (6 values) when present. Vertices, lines and strips are not joints: each one is
 /// reported in `errors`, as is a polygon with a point id outside the points (or no points at all).
+/// The joints are sorted by id (stable), so the mesh does not depend on the cell order.
 InputJoints ReadJoints(vtkPolyData* input);
 
 /// Appends a one-value array `name` to `fd`.

@@ -26,9 +26,12 @@
  * Progress is reported from the calling thread; SetAbortExecute(1) (ParaView's abort) stops the
  * relaxation, and the state reached is output with `Aborted` = 1.
  *
+ * The joints are meshed in the order of their ids, so the mesh depends on the joints and the
+ * options only, not on the order of the cells.
+ *
  * @warning Under MPI the input of every rank is gathered to rank 0, which meshes the whole
- * network (splitting needs every joint); the other ranks output empty meshes. Every rank must
- * execute the filter together.
+ * network (splitting needs every joint), giving the mesh of one rank; the other ranks output
+ * empty meshes. Every rank must execute the filter together.
  *
  * @warning Input the solver cannot mesh (a non-planar or degenerate polygon, a cell that is not a
  * polygon, a point id with no point) is an error naming the joint, and RequestData fails, unless
@@ -100,15 +103,16 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   ///@}
 
   ///@{
-  /// Relaxation step limit; reaching it is reported (Converged = 0). Default 20000.
-  vtkSetClampMacro(MaximumNumberOfSteps, int, 1, VTK_INT_MAX);
+  /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); reaching
+  /// it is reported (Converged = 0). Default 20000.
+  vtkSetClampMacro(MaximumNumberOfSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSteps, int);
   ///@}
 
   ///@{
-  /// The relaxation has converged when the largest overlap divided by r is below this.
-  /// Default 0.2.
-  vtkSetClampMacro(ConvergenceOverlap, double, 0.0, 1.0);
+  /// The relaxation has converged when the largest overlap divided by r is below this, in
+  /// [0.001, 1]. Default 0.2.
+  vtkSetClampMacro(ConvergenceOverlap, double, 0.001, 1.0);
   vtkGetMacro(ConvergenceOverlap, double);
   ///@}
 

@@ -91,15 +91,16 @@
 
       <IntVectorProperty name="MaximumNumberOfSteps" command="SetMaximumNumberOfSteps"
                          number_of_elements="1" default_values="20000">
-        <IntRangeDomain name="range" min="1" />
+        <IntRangeDomain name="range" min="0" />
         <Documentation>
           Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
+          0 triangulates the seeded particles without relaxing them.
         </Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ConvergenceOverlap" command="SetConvergenceOverlap"
                             number_of_elements="1" default_values="0.2">
-        <DoubleRangeDomain name="range" min="0" max="1" />
+        <DoubleRangeDomain name="range" min="0.001" max="1" />
         <Documentation>
           The relaxation has converged when the largest overlap of two particles divided by r is
           below this.

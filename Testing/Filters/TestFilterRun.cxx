@@ -119,7 +119,7 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
 TEST(FilterRun, AbortStopsTheRelaxation) {
   vtkNew<vtkJointParticleMesher> f;
   f->SetInputData(ReadCase("two_joints"));
-  f->SetConvergenceOverlap(0.0);  // never converges: only the abort can stop it early
+  f->SetConvergenceOverlap(0.001);  // out of reach (about 0.1 at balance): only the abort stops it
   f->SetMaximumNumberOfSteps(1000000);
   vtkNew<ProgressWatch> watch;
   watch->abortAt = 1e-9;

@@ -26,10 +26,13 @@ if(NOT JOINTMESH_PVPYTHON)
 else()
   add_test(NAME Python.Plugin COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py"
     ${common} --xml "${PROJECT_SOURCE_DIR}/Plugin/JointMesh.xml")
-  foreach(case two_joints dfn128)
-    add_test(NAME Python.Mesher.${case}
-      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case ${case})
-  endforeach()
+  # two_joints at E1's radius (0.1, the paper's); dfn128 at r = 0.2 instead of E1's 0.06 (8k
+  # instead of 68k particles) to keep the suite fast.
+  add_test(NAME Python.Mesher.two_joints
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case two_joints)
+  add_test(NAME Python.Mesher.dfn128
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case dfn128
+      --radius 0.2)
   set_tests_properties(Python.Plugin Python.Mesher.two_joints Python.Mesher.dfn128
     PROPERTIES LABELS python TIMEOUT 600)
 endif()
