@@ -35,6 +35,8 @@ add_library(JointMeshSolver STATIC
   # triangulation and quality
   src/Triangulation.cpp
   src/Quality.cpp
+  # the entry point
+  src/Mesher.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

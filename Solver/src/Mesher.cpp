@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "jointmesh/Mesher.h"
+
+#include "jointmesh/Quality.h"
+#include "jointmesh/Relaxation.h"
+#include "jointmesh/Seeding.h"
+#include "jointmesh/Triangulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace jointmesh {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void CheckOptions(const MeshOptions& o) {
+  auto bad = [](const std::string& why) { throw JointMeshError("invalid option: " + why); };
+  if (!(o.particleRadius >= 0.0) || !std::isfinite(o.particleRadius)) bad("ParticleRadius must be >= 0");
+  if (o.maximumNumberOfSteps < 0) bad("MaximumNumberOfSteps must be >= 0");
+  if (!(o.convergenceOverlap > 0.0 && o.convergenceOverlap < 2.0)) bad("ConvergenceOverlap must be in (0, 2)");
+  if (o.numberOfThreads < 0) bad("NumberOfThreads must be >= 0");
+  if (!(o.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
+  if (o.clipToDomain && o.domain && !o.domain->IsValid()) bad("DomainBounds must have min <= max");
+}
+
+}  // namespace
+
+double AutomaticRadius(double dMax) {
+  const double r = dMax / 60.0;
+  if (!(r > 0.0) || !std::isfinite(r)) return 0.0;
+  const double scale = std::pow(10.0, std::floor(std::log10(r)));
+  // The small nudge keeps exact decimal values (0.1 -> 0.1) from rounding one digit down.
+  return std::floor(r / scale * (1.0 + 1e-12)) * scale;
+}
+
+MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, const ProgressCallback& progress) {
+  CheckOptions(options);
+  MeshResult result;
+  RunReport& report = result.report;
+
+  auto start = Clock::now();
+  GeometryOptions geometryOptions;
+  geometryOptions.validation.planarityTolerance = options.planarityTolerance;
+  geometryOptions.clipToDomain = options.clipToDomain;
+  geometryOptions.domain = options.domain;
+  geometryOptions.skipBadJoints = options.skipBadJoints;
+  const NetworkGeometry geometry = PrepareNetwork(network, geometryOptions);
+  report.diagnostics = geometry.diagnostics;
+  if (geometry.joints.empty()) {
+    report.secondsGeometry = SecondsSince(start);
+    return result;
+  }
+
+  double dMax = 0.0;
+  for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
+  const double r = options.particleRadius > 0.0 ? options.particleRadius : AutomaticRadius(dMax);
+  report.radius = r;
+  if (dMax / r > 1e5) {
+    throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
+                         std::to_string(dMax) + " across (more than 1e5 particles per diameter)");
+  }
+
+  SplitOptions splitOptions;
+  splitOptions.smallFaceEdge = options.removeSmallFaces ? 4.0 * r : 0.0;
+  SplitResult split = SplitPaper(geometry, splitOptions);
+  report.removedFaces = split.removed;
+  report.faces = split.faces.size();
+  std::vector<PlanarPolygon> faces;
+  faces.reserve(split.faces.size());
+  for (const Face& f : split.faces) faces.push_back(f.polygon);
+  report.secondsGeometry = SecondsSince(start);
+
+  start = Clock::now();
+  SeedOptions seedOptions;
+  seedOptions.radius = r;
+  seedOptions.seed = options.randomSeed;
+  seedOptions.threads = options.numberOfThreads;
+  SeedReport seedReport;
+  Particles particles = SeedParticles(faces, seedOptions, seedReport);
+  report.particles = particles.Size();
+  report.diagnostics.insert(report.diagnostics.end(), seedReport.warnings.begin(), seedReport.warnings.end());
+  report.secondsSeed = SecondsSince(start);
+
+  start = Clock::now();
+  RelaxOptions relaxOptions;
+  relaxOptions.maxSteps = options.maximumNumberOfSteps;
+  relaxOptions.convergenceOverlap = options.convergenceOverlap;
+  relaxOptions.threads = options.numberOfThreads;
+  relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
+  const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
+  report.steps = relax.steps;
+  report.converged = relax.converged;
+  report.aborted = relax.aborted;
+  report.maxOverlap = relax.maxOverlap;
+  if (!relax.converged && !relax.aborted) {
+    report.diagnostics.push_back({Severity::Warning, -1, -1,
+                                  "relaxation hit the step limit (" + std::to_string(relax.steps) +
+                                      " steps) with max overlap " + std::to_string(relax.maxOverlap) +
+                                      " r, above " + std::to_string(options.convergenceOverlap) + " r"});
+  }
+  report.secondsRelax = SecondsSince(start);
+
+  start = Clock::now();
+  const std::size_t n = particles.Size();
+  result.nodes.resize(n);
+  result.nodeFace.assign(particles.face.begin(), particles.face.end());
+  result.nodeBoundary.assign(particles.boundary.begin(), particles.boundary.end());
+  result.nodeJointId.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    result.nodes[i] = particles.Position(i);
+    result.nodeJointId[i] = geometry.joints[split.faces[particles.face[i]].joint].id;
+  }
+  if (!relax.aborted) {
+    TriangleMesh mesh;
+    TriangulationOptions triangulationOptions;
+    triangulationOptions.numberOfThreads = options.numberOfThreads;
+    const TriangulationReport triangulation = TriangulateFaces(faces, particles, triangulationOptions, mesh);
+    for (int f : triangulation.degenerateFaces) {
+      report.diagnostics.push_back({Severity::Warning, geometry.joints[split.faces[f].joint].id, -1,
+                                    "face " + std::to_string(f) + " got no triangle (too few nodes)"});
+    }
+    result.triangles = std::move(mesh.triangles);
+    result.triangleFace = std::move(mesh.face);
+    result.triangleJointId.resize(result.triangles.size());
+    result.triangleSetId.resize(result.triangles.size());
+    result.triangleQuality.resize(result.triangles.size());
+    for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+      const ValidJoint& joint = geometry.joints[split.faces[result.triangleFace[t]].joint];
+      result.triangleJointId[t] = joint.id;
+      result.triangleSetId[t] = joint.setId;
+      const auto& tri = result.triangles[t];
+      result.triangleQuality[t] = RadiusRatio(result.nodes[tri[0]], result.nodes[tri[1]], result.nodes[tri[2]]);
+    }
+    report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
+  }
+  report.secondsTriangulate = SecondsSince(start);
+  return result;
+}
+
+}  // namespace jointmesh
