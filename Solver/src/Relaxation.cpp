@@ -67,7 +67,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     if (particles.face[i] < 0 || particles.face[i] >= nFaces)
       throw std::invalid_argument("RelaxParticles: particle face index out of range");
   if (n == 0) return report;
-  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  // 0 = all cores, but at most one thread per 8192 particles: below that the per-step barriers
+  // cost more than the work (results are the same for any count).
+  const int threads = o.threads > 0 ? o.threads
+                                    : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
   const int checkInterval = std::max(1, o.checkInterval);
 
   // --- Working order: by face, then by a coarse 3D cell (cache locality of the gather).
@@ -169,7 +172,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
   const double vcap2 = vcap * vcap;
   const double tiny = 1e-9 * r;
-  const double normalLim = o.normalLimit * r, inPlaneLim = o.inPlaneLimit * r;
+  // Clamped a hair inside the limits, so the plane projection that follows cannot push a
+  // particle over them.
+  const double normalLim = (1.0 - 1e-3) * o.normalLimit * r, inPlaneLim = (1.0 - 1e-3) * o.inPlaneLimit * r;
   const double skin = std::max(0.05, o.skin) * r;
   const double cutoff = diam + skin;
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2

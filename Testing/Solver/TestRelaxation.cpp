@@ -1,2 +1,264 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// The relaxer (E5-E16): convergence on the bundled cases, planarity, range limits, the paper's
+// gap, packing density and evenness, thread independence, abort.
+
+#include "TestSupport.h"
+
+#include "jointmesh/Relaxation.h"
+#include "jointmesh/Seeding.h"
+#include "jointmesh/Validation.h"
+
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+using namespace jointmesh;
+
+namespace {
+
+PlanarPolygon Face(const Joint& j) {
+  PlanarPolygon poly;
+  std::vector<Diagnostic> diags;
+  EXPECT_TRUE(ValidateJoint(j, ValidationOptions{}, poly, diags));
+  return poly;
+}
+
+PlanarPolygon Rect(std::initializer_list<double> xyz) { return Face(test::MakeJoint(1, xyz)); }
+
+// The paper's 3 faces of two_joints: joint A (x = 0, 6 x 6) split at z = 0, joint B (z = 0) whole.
+std::vector<PlanarPolygon> TwoJointsFaces() {
+  return {Rect({0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3}), Rect({0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0}),
+          Rect({2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0})};
+}
+
+// three_orthogonal split as the paper would: x = 0 in 4 quadrants, y = 0 in 2 halves, z = 0 whole.
+std::vector<PlanarPolygon> ThreeOrthogonalFaces() {
+  return {Rect({0, 0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2}),     Rect({0, -2, 0, 0, 0, 0, 0, 0, 2, 0, -2, 2}),
+          Rect({0, -2, -2, 0, 0, -2, 0, 0, 0, 0, -2, 0}), Rect({0, 0, -2, 0, 2, -2, 0, 2, 0, 0, 0, 0}),
+          Rect({-2, 0, 0, 2, 0, 0, 2, 0, 2, -2, 0, 2}),   Rect({-2, 0, -2, 2, 0, -2, 2, 0, 0, -2, 0, 0}),
+          Rect({-2, -2, 0, 2, -2, 0, 2, 2, 0, -2, 2, 0})};
+}
+
+std::vector<PlanarPolygon> Dfn128Faces() {
+  const ValidationResult v = ValidateNetwork(test::LoadCase("dfn128"), ValidationOptions{});
+  std::vector<PlanarPolygon> faces;
+  for (const ValidJoint& j : v.joints) faces.push_back(j.polygon);
+  return faces;
+}
+
+using CellKey = std::tuple<long, long, long>;
+
+// Every pair closer than `dist`, by a hashed cell grid independent of the solver's.
+template <class F>
+void ForPairsCloser(const Particles& p, double dist, F&& f) {
+  std::map<CellKey, std::vector<std::size_t>> cells;
+  auto key = [&](std::size_t i) {
+    return CellKey{static_cast<long>(std::floor(p.x[i] / dist)), static_cast<long>(std::floor(p.y[i] / dist)),
+                   static_cast<long>(std::floor(p.z[i] / dist))};
+  };
+  for (std::size_t i = 0; i < p.Size(); ++i) cells[key(i)].push_back(i);
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    const auto [cx, cy, cz] = key(i);
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long c = -1; c <= 1; ++c) {
+          const auto it = cells.find({cx + a, cy + b, cz + c});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) {
+            if (j <= i) continue;
+            const double d = (p.Position(i) - p.Position(j)).norm();
+            if (d < dist) f(i, j, d);
+          }
+        }
+  }
+}
+
+double MaxOverlap(const Particles& p) {
+  double m = 0.0;
+  ForPairsCloser(p, 2 * p.radius, [&](std::size_t, std::size_t, double d) { m = std::max(m, 2 * p.radius - d); });
+  return m / p.radius;
+}
+
+struct Relaxed {
+  std::vector<PlanarPolygon> faces;
+  Particles initial, p;
+  RelaxReport report;
+};
+
+Relaxed SeedAndRelax(std::vector<PlanarPolygon> faces, double r, int threads = 0) {
+  Relaxed out;
+  out.faces = std::move(faces);
+  SeedOptions so;
+  so.radius = r;
+  SeedReport sr;
+  out.initial = SeedParticles(out.faces, so, sr);
+  out.p = out.initial;
+  RelaxOptions ro;
+  ro.threads = threads;
+  out.report = RelaxParticles(out.faces, out.p, ro);
+  return out;
+}
+
+// Convergence, planarity to 1e-9 relative, normal turn < 4 degrees, E14 and E15.
+void CheckInvariants(const Relaxed& run) {
+  const Particles& p = run.p;
+  const double r = p.radius;
+  EXPECT_TRUE(run.report.converged);
+  EXPECT_FALSE(run.report.stepLimitReached);
+  EXPECT_LT(run.report.maxOverlap, 0.2);
+  EXPECT_NEAR(MaxOverlap(p), run.report.maxOverlap, 1e-12);
+  for (std::size_t f = 0; f < run.faces.size(); ++f) {
+    // Independent least-squares plane of the face's relaxed particles.
+    std::vector<std::size_t> ids;
+    Vec3 mean = Vec3::Zero();
+    for (std::size_t i = 0; i < p.Size(); ++i)
+      if (p.face[i] == static_cast<int>(f)) {
+        ids.push_back(i);
+        mean += p.Position(i);
+      }
+    ASSERT_GE(ids.size(), 3u);
+    mean /= static_cast<double>(ids.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t i : ids) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    const Vec3 n = es.eigenvectors().col(0);
+    const double d = run.faces[f].Diameter();
+    for (std::size_t i : ids) ASSERT_LT(std::abs((p.Position(i) - mean).dot(n)), 1e-9 * d) << "face " << f;
+    const double turn = std::acos(std::min(1.0, std::abs(n.dot(run.faces[f].plane.normal)))) * 180.0 / 3.14159265358979;
+    EXPECT_LT(turn, 4.0) << "face " << f;
+    const Vec3 n0 = run.faces[f].plane.normal;
+    for (std::size_t i : ids) {
+      const Vec3 e = p.Position(i) - run.initial.Position(i);
+      EXPECT_LE(std::abs(e.dot(n0)), 2.0 * r * (1 + 1e-9));                 // E14
+      EXPECT_LE((e - e.dot(n0) * n0).norm(), 10.0 * r * (1 + 1e-9));      // E15
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Relaxation, TwoJointsConvergesWithThePapersGap) {
+  const Relaxed run = SeedAndRelax(TwoJointsFaces(), 0.1);
+  CheckInvariants(run);
+  EXPECT_GT(run.report.initialMaxOverlap, 0.5);  // the crossing faces start overlapping
+  // The paper's gap: no node of one face closer than 1.5 r to a node of another face.
+  double closest = 1e300;
+  ForPairsCloser(run.p, 4 * run.p.radius, [&](std::size_t i, std::size_t j, double d) {
+    if (run.p.face[i] != run.p.face[j]) closest = std::min(closest, d);
+  });
+  EXPECT_GE(closest, 1.5 * run.p.radius);
+}
+
+TEST(Relaxation, ThreeOrthogonalSevenFacesConverge) { CheckInvariants(SeedAndRelax(ThreeOrthogonalFaces(), 0.1)); }
+
+TEST(Relaxation, Dfn128ConvergesDenseAndEven) {
+  // The joints are relaxed whole (unsplit): splitting is another unit's work.
+  const Relaxed run = SeedAndRelax(Dfn128Faces(), 0.06, 2);
+  CheckInvariants(run);
+  // Nearest same-face neighbour spacing: mean in [1.8 r, 2.0 r], coefficient of variation < 0.08.
+  const double r = run.p.radius;
+  std::vector<double> nearest(run.p.Size(), 1e300);
+  ForPairsCloser(run.p, 6 * r, [&](std::size_t i, std::size_t j, double d) {
+    if (run.p.face[i] != run.p.face[j]) return;
+    nearest[i] = std::min(nearest[i], d);
+    nearest[j] = std::min(nearest[j], d);
+  });
+  double s = 0.0, s2 = 0.0;
+  for (double d : nearest) {
+    const double v = std::min(d, 6 * r) / r;
+    s += v;
+    s2 += v * v;
+  }
+  const double n = static_cast<double>(nearest.size());
+  const double mean = s / n, cv = std::sqrt(s2 / n - mean * mean) / mean;
+  EXPECT_GE(mean, 1.8);
+  EXPECT_LE(mean, 2.0);
+  EXPECT_LT(cv, 0.08);
+
+  // Same seed on 1 thread: bitwise the same.
+  const Relaxed one = SeedAndRelax(Dfn128Faces(), 0.06, 1);
+  EXPECT_EQ(one.report.steps, run.report.steps);
+  EXPECT_EQ(one.p.x, run.p.x);
+  EXPECT_EQ(one.p.y, run.p.y);
+  EXPECT_EQ(one.p.z, run.p.z);
+}
+
+TEST(Relaxation, OneAndTwoThreadsBitwiseEqualDifferentSeedsDiffer) {
+  const Relaxed a = SeedAndRelax(ThreeOrthogonalFaces(), 0.1, 1);
+  const Relaxed b = SeedAndRelax(ThreeOrthogonalFaces(), 0.1, 2);
+  EXPECT_EQ(a.report.steps, b.report.steps);
+  EXPECT_EQ(a.p.x, b.p.x);
+  EXPECT_EQ(a.p.y, b.p.y);
+  EXPECT_EQ(a.p.z, b.p.z);
+  Relaxed c;
+  c.faces = ThreeOrthogonalFaces();
+  SeedOptions so;
+  so.radius = 0.1;
+  so.seed = 7;
+  SeedReport sr;
+  c.p = SeedParticles(c.faces, so, sr);
+  RelaxParticles(c.faces, c.p, RelaxOptions{});
+  ASSERT_EQ(c.p.Size(), a.p.Size());
+  EXPECT_NE(c.p.x, a.p.x);
+}
+
+TEST(Relaxation, FixedParticlesNeverMove) {
+  std::vector<PlanarPolygon> faces = TwoJointsFaces();
+  SeedOptions so;
+  so.radius = 0.1;
+  SeedReport sr;
+  Particles p = SeedParticles(faces, so, sr);
+  for (std::size_t i = 0; i < p.Size(); i += 7) p.fixed[i] = 1;
+  const Particles before = p;
+  RelaxOptions ro;
+  ro.maxSteps = 50;
+  RelaxParticles(faces, p, ro);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    if (p.fixed[i]) {
+      EXPECT_EQ(p.Position(i), before.Position(i));
+    } else if (p.Position(i) != before.Position(i)) {
+      ++moved;
+    }
+  }
+  EXPECT_GT(moved, 0u);
+}
+
+TEST(Relaxation, AbortStopsWithinOneCheckInterval) {
+  std::vector<PlanarPolygon> faces = TwoJointsFaces();
+  SeedOptions so;
+  so.radius = 0.1;
+  SeedReport sr;
+  Particles p = SeedParticles(faces, so, sr);
+  RelaxOptions ro;
+  ro.checkInterval = 10;
+  int calls = 0;
+  const RelaxReport rep = RelaxParticles(faces, p, ro, [&](double fraction, double overlap) {
+    ++calls;
+    EXPECT_GT(fraction, 0.0);
+    EXPECT_GT(overlap, 0.2);  // still unconverged at step 10
+    return false;
+  });
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(rep.aborted);
+  EXPECT_FALSE(rep.converged);
+  EXPECT_EQ(rep.steps, 10);
+  EXPECT_NEAR(MaxOverlap(p), rep.maxOverlap, 1e-12);
+}
+
+TEST(Relaxation, StepLimitIsReported) {
+  std::vector<PlanarPolygon> faces = TwoJointsFaces();
+  SeedOptions so;
+  so.radius = 0.1;
+  SeedReport sr;
+  Particles p = SeedParticles(faces, so, sr);
+  RelaxOptions ro;
+  ro.maxSteps = 5;
+  const RelaxReport rep = RelaxParticles(faces, p, ro);
+  EXPECT_EQ(rep.steps, 5);
+  EXPECT_TRUE(rep.stepLimitReached);
+  EXPECT_FALSE(rep.converged);
+}

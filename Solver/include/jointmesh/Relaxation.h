@@ -34,7 +34,8 @@ struct RelaxOptions {
   double convergenceOverlap = 0.2;
   /// Steps between convergence checks and progress calls (the paper's 10).
   int checkInterval = 10;
-  /// OpenMP threads; 0 = all cores. The result is identical for every value.
+  /// OpenMP threads; 0 = all cores, but at most one per 8192 particles (small runs are faster
+  /// on one thread). The result is identical for every value.
   int threads = 0;
 
   /// Particle mass m (all particles equal).
