@@ -12,6 +12,7 @@
 #include "jointmesh/Validation.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -66,9 +67,11 @@ void Run(const std::vector<PlanarPolygon>& faces, double r, int maxSteps, const 
     so.radius = r;
     so.threads = threads;
     SeedReport sr;
+    const std::clock_t c0 = std::clock();
     const double t0 = Now();
     Particles p = SeedParticles(faces, so, sr);
     const double t1 = Now();
+    const std::clock_t c1 = std::clock();
     RelaxOptions ro = base;
     ro.threads = threads;
     ro.maxSteps = maxSteps;
@@ -78,14 +81,18 @@ void Run(const std::vector<PlanarPolygon>& faces, double r, int maxSteps, const 
       return true;
     });
     const double t2 = Now();
+    const std::clock_t c2 = std::clock();
+    const double cpuSeed = static_cast<double>(c1 - c0) / CLOCKS_PER_SEC;
+    const double cpuRelax = static_cast<double>(c2 - c1) / CLOCKS_PER_SEC;
     std::printf(
         "  r=%.4g threads=%d particles=%zu (requested %zu, fallbacks %zu)\n"
-        "    seed  %.3f s\n"
-        "    relax %.3f s, steps %d, converged %d, max overlap %.4f r (initial %.3f), list builds %d,\n"
-        "          %.2f M particle-steps/s, max normal turn %.3f deg, clamps E14 %zu E15 %zu\n",
-        r, threads, p.Size(), sr.requested, sr.fallbacks, t1 - t0, t2 - t1, rr.steps, rr.converged ? 1 : 0,
+        "    seed  %.3f s wall (%.3f s CPU, all threads)\n"
+        "    relax %.3f s wall (%.3f s CPU), steps %d, converged %d, max overlap %.4f r (initial %.3f), list builds %d,\n"
+        "          %.2f M particle-steps/s wall (%.2f M per CPU-second), max normal turn %.3f deg, clamps E14 %zu E15 %zu\n",
+        r, threads, p.Size(), sr.requested, sr.fallbacks, t1 - t0, cpuSeed, t2 - t1, cpuRelax, rr.steps, rr.converged ? 1 : 0,
         rr.maxOverlap, rr.initialMaxOverlap, rr.neighbourBuilds,
-        static_cast<double>(p.Size()) * rr.steps / (t2 - t1) * 1e-6, rr.maxNormalTurn, rr.normalClamps,
+        static_cast<double>(p.Size()) * rr.steps / (t2 - t1) * 1e-6,
+        static_cast<double>(p.Size()) * rr.steps / cpuRelax * 1e-6, rr.maxNormalTurn, rr.normalClamps,
         rr.inPlaneClamps);
     if (spacing && threads == 1) {
       double mean = 0.0, cv = 0.0;
@@ -114,6 +121,7 @@ int main(int argc, char** argv) {
   if (argc > 5) base.normalDamping = std::atof(argv[5]);
   if (argc > 6) base.globalDamping = std::atof(argv[6]);
   if (argc > 7) base.maxStepDisplacement = std::atof(argv[7]);
+  if (std::getenv("JM_BENCH_SKIN")) base.skin = std::atof(std::getenv("JM_BENCH_SKIN"));
   const int smallSteps = std::getenv("JM_BENCH_STEPS") ? std::atoi(std::getenv("JM_BENCH_STEPS")) : 20000;
   base.checkInterval = std::getenv("JM_BENCH_CHECK") ? std::atoi(std::getenv("JM_BENCH_CHECK")) : 10;
   std::printf("dfn128: %zu faces (whole joints); dt %.3g, c_n %.3g, c_g %.3g\n", faces.size(), base.timeStep,

@@ -20,7 +20,7 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
     }
   }
   // Cell size >= cutoff; enlarged when the dense grid would be much bigger than the cloud.
-  const double cap = 4.0 * static_cast<double>(n) + 4096.0;
+  const double cap = 1.0 * static_cast<double>(n) + 4096.0;
   double h = cutoff;
   long long dim[3];
   for (int pass = 0; pass < 8; ++pass) {
@@ -54,6 +54,16 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
     std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[i])]++)] = static_cast<int>(i);
   }
+  // Coordinates in cell order, so the candidate scan reads contiguous memory.
+  xs_.resize(n);
+  ys_.resize(n);
+  zs_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = static_cast<std::size_t>(sorted_[k]);
+    xs_[k] = x[i];
+    ys_[k] = y[i];
+    zs_[k] = z[i];
+  }
 
   const double cut2 = cutoff * cutoff;
   // Visits the candidates of particle i in a fixed order (cells by z, y, x; particles by index).
@@ -66,26 +76,34 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
         for (long long xx = std::max(0LL, cx - 1); xx <= std::min(nx - 1, cx + 1); ++xx) {
           const std::size_t cc = static_cast<std::size_t>((zz * ny + yy) * nx + xx);
           for (int k = cellStart_[cc]; k < cellStart_[cc + 1]; ++k) {
-            const int j = sorted_[static_cast<std::size_t>(k)];
-            if (static_cast<std::size_t>(j) == i) continue;
-            const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-            if (dx * dx + dy * dy + dz * dz < cut2) emit(j);
+            const std::size_t uk = static_cast<std::size_t>(k);
+            const double dx = xs_[uk] - xi, dy = ys_[uk] - yi, dz = zs_[uk] - zi;
+            if (dx * dx + dy * dy + dz * dz < cut2 && static_cast<std::size_t>(sorted_[uk]) != i) emit(sorted_[uk]);
           }
         }
   };
-  const long long nn = static_cast<long long>(n);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long i = 0; i < nn; ++i) {
-    int count = 0;
-    visit(static_cast<std::size_t>(i), [&](int) { ++count; });
-    start_[static_cast<std::size_t>(i) + 1] = count;
+  // One pass: fixed chunks of particles append to their own buffer, then the buffers are
+  // concatenated in chunk order (the result does not depend on the thread count).
+  constexpr std::size_t kChunk = 1024;
+  const long long nChunks = static_cast<long long>((n + kChunk - 1) / kChunk);
+  if (buffers_.size() < static_cast<std::size_t>(nChunks)) buffers_.resize(static_cast<std::size_t>(nChunks));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long long c = 0; c < nChunks; ++c) {
+    std::vector<int>& buf = buffers_[static_cast<std::size_t>(c)];
+    buf.clear();
+    const std::size_t end = std::min(n, static_cast<std::size_t>(c + 1) * kChunk);
+    for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i) {
+      const std::size_t before = buf.size();
+      visit(i, [&](int j) { buf.push_back(j); });
+      start_[i + 1] = static_cast<int>(buf.size() - before);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   index_.resize(static_cast<std::size_t>(start_[n]));
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long i = 0; i < nn; ++i) {
-    int k = start_[static_cast<std::size_t>(i)];
-    visit(static_cast<std::size_t>(i), [&](int j) { index_[static_cast<std::size_t>(k++)] = j; });
+  for (long long c = 0; c < nChunks; ++c) {
+    const std::vector<int>& buf = buffers_[static_cast<std::size_t>(c)];
+    std::copy(buf.begin(), buf.end(), index_.begin() + start_[static_cast<std::size_t>(c) * kChunk]);
   }
 }
 

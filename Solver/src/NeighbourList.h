@@ -24,6 +24,8 @@ class NeighbourList {
  private:
   std::vector<int> start_, index_;
   std::vector<int> cellOf_, cellStart_, sorted_;
+  std::vector<std::vector<int>> buffers_;
+  std::vector<double> xs_, ys_, zs_;
   double cell_ = 0.0;
 };
 

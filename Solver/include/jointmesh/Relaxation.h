@@ -72,8 +72,10 @@ struct RelaxOptions {
   double inPlaneLimit = 10.0;
   /// Verlet skin of the neighbour list, in r: pairs closer than (2 + skin) r are listed from a
   /// cell grid (cells >= (2 + skin) r, 27 neighbours, counting sort), and the list is rebuilt
-  /// when some particle has moved more than skin r / 2 since the last build.
-  double skin = 0.5;
+  /// when some particle has moved more than skin r / 2 since the last build. Only speed depends
+  /// on it (dfn128: 0.5 -> 62 builds in 110 steps, 1.5 -> 24; the list build then costs about as
+  /// much as the steps).
+  double skin = 1.5;
 };
 
 struct RelaxReport {
