@@ -20,7 +20,7 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
     }
   }
   // Cell size >= cutoff; enlarged when the dense grid would be much bigger than the cloud.
-  const double cap = 1.0 * static_cast<double>(n) + 4096.0;
+  const double cap = 4.0 * static_cast<double>(n) + 4096.0;
   double h = cutoff;
   long long dim[3];
   for (int pass = 0; pass < 8; ++pass) {
