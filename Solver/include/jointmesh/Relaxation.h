@@ -34,7 +34,8 @@ struct RelaxOptions {
   double convergenceOverlap = 0.2;
   /// Steps between convergence checks and progress calls (the paper's 10).
   int checkInterval = 10;
-  /// OpenMP threads; 0 = all cores. The result is identical for every value.
+  /// OpenMP threads; 0 = all cores, but at most one per 8192 particles (small runs are faster
+  /// on one thread). The result is identical for every value.
   int threads = 0;
 
   /// Particle mass m (all particles equal).
@@ -71,8 +72,10 @@ struct RelaxOptions {
   double inPlaneLimit = 10.0;
   /// Verlet skin of the neighbour list, in r: pairs closer than (2 + skin) r are listed from a
   /// cell grid (cells >= (2 + skin) r, 27 neighbours, counting sort), and the list is rebuilt
-  /// when some particle has moved more than skin r / 2 since the last build.
-  double skin = 0.5;
+  /// when some particle has moved more than skin r / 2 since the last build. Only speed depends
+  /// on it (dfn128: 0.5 -> 62 builds in 110 steps, 1.5 -> 24; the list build then costs about as
+  /// much as the steps).
+  double skin = 1.5;
 };
 
 struct RelaxReport {
