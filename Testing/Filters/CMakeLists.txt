@@ -1,11 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the VTK module JointMesh::Filters without ParaView (GoogleTest), label "filters".
-# Interim, until the solver's MeshNetwork (Solver/src/Mesher.cpp) is on main: without it the
-# filter library cannot be linked into a program nor run. Remove once Mesher.cpp is in.
-if(NOT EXISTS "${PROJECT_SOURCE_DIR}/Solver/src/Mesher.cpp" AND NOT JOINTMESH_FORCE_FILTER_TESTS)
-  message(STATUS "JointMesh: no Solver/src/Mesher.cpp yet: the filter and ParaView tests are not built")
-  return()
-endif()
 function(jointmesh_filter_test name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore

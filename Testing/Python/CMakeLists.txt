@@ -1,12 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # ParaView tests: pvpython (label "python"), pvbatch under MPI (label "python"), the GUI under
 # Xvfb (label "gui"), and the example script. The plugin is loaded by path.
-# Interim, until the solver's MeshNetwork (Solver/src/Mesher.cpp) is on main: without it the
-# filter library cannot be linked into a program nor run. Remove once Mesher.cpp is in.
-if(NOT EXISTS "${PROJECT_SOURCE_DIR}/Solver/src/Mesher.cpp" AND NOT JOINTMESH_FORCE_FILTER_TESTS)
-  message(STATUS "JointMesh: no Solver/src/Mesher.cpp yet: the filter and ParaView tests are not built")
-  return()
-endif()
 find_program(JOINTMESH_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin")
 find_program(JOINTMESH_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
 find_program(JOINTMESH_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin")
