@@ -76,11 +76,15 @@ SaveData(nodes_file, proxy=OutputPort(mesher, 1))
 view = CreateView("RenderView")
 view.ViewSize = [1400, 1000]
 view.OrientationAxesVisibility = 1
-view.Background = [1, 1, 1]
 view.UseColorPaletteForBackground = 0
-display = Show(OutputPort(mesher, 0), view)  # Surface With Edges, coloured by FaceId
-ColorBy(display, ("CELLS", "SetId"))
-display.EdgeColor = [0.1, 0.1, 0.1]
+view.Background = [1, 1, 1]
+display = Show(OutputPort(mesher, 0), view)
+display.SetRepresentationType("Surface With Edges")
+ColorBy(display, ("CELLS", "SetId"))         # the picture: one colour per joint set
+lut = GetColorTransferFunction("SetId")
+lut.ApplyPreset("Rainbow Uniform", True)
+display.RescaleTransferFunctionToDataRange(True, False)
+display.EdgeColor = [0.25, 0.25, 0.3]
 view.CameraPosition = [1, -1.6, 1.1]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]
