@@ -4,7 +4,10 @@ vtk_module_add_module(JointMesh::Filters
   CLASSES
     vtkJointParticleMesher
     vtkJointSplitter
+    vtkJointNetworkReader
+    vtkJointNetworkSource
   PRIVATE_CLASSES
+    vtkJointNetworkOutput
     vtkJointNetworkConversion)
 vtk_module_link(JointMesh::Filters PRIVATE JointMesh::Solver)
 # VTK macros end in a ";" of their own, so no -Wpedantic here.

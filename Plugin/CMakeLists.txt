@@ -5,4 +5,5 @@ paraview_add_plugin(JointMesh
   VERSION "${PROJECT_VERSION}"
   MODULES JointMesh::Filters
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
-  SERVER_MANAGER_XML JointMesh.xml)
+  SERVER_MANAGER_XML JointMesh.xml
+    JointMeshInputs.xml)

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkJointNetworkReader.h"
+
+#include "vtkJointNetworkConversion.h"
+#include "vtkJointNetworkOutput.h"
+
+#include "jointmesh/NetworkReaders.h"
+
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStringArray.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkJointNetworkReader);
+
+namespace {
+
+void AddStrings(vtkFieldData* fd, const char* name, const std::vector<std::string>& values) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  for (const auto& v : values) a->InsertNextValue(v);
+  fd->AddArray(a);
+}
+
+}  // namespace
+
+vtkJointNetworkReader::vtkJointNetworkReader()
+    : Format(AUTO), DiskVertexCount(jointmesh::ReadOptions{}.diskVertexCount) {
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkJointNetworkReader::~vtkJointNetworkReader() = default;
+
+int vtkJointNetworkReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                              vtkInformationVector* outputVector) {
+  // Any number of pieces may be asked for: piece 0 holds the network, the others are empty.
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+int vtkJointNetworkReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                       vtkInformationVector* outputVector) {
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (jointmesh_vtk::IsOtherPiece(outInfo)) {
+    return 1;
+  }
+  if (this->FileName.empty()) {
+    vtkErrorMacro(<< "No FileName given.");
+    return 0;
+  }
+
+  jointmesh::ReadOptions options;
+  options.format = static_cast<jointmesh::NetworkFormat>(this->Format);
+  options.diskVertexCount = this->DiskVertexCount;
+  jointmesh::NetworkFile file;
+  try {
+    file = jointmesh::ReadNetworkFile(this->FileName, options);
+  } catch (const std::exception& e) {
+    // JointMeshError's text names the file and the line.
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (!file.diagnostics.empty()) {
+    vtkWarningMacro(<< this->FileName << ":\n" << jointmesh_vtk::JoinMessages(file.diagnostics));
+  }
+
+  const auto skipped = jointmesh_vtk::NetworkToPolyData(file.network, file.properties, output);
+  for (const auto& name : skipped) {
+    vtkWarningMacro(<< this->FileName << ": the property \"" << name
+                    << "\" is not output (its name is reserved or it has the wrong length)");
+  }
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddStrings(fd, NETWORK_FORMAT, {jointmesh::FormatName(file.format)});
+  if (!file.setNames.empty()) {
+    std::vector<std::string> names;
+    std::vector<int> ids;
+    for (const auto& [id, name] : file.setNames) {
+      ids.push_back(id);
+      names.push_back(name);
+    }
+    AddStrings(fd, SET_NAMES, names);
+    jointmesh_vtk::AddFieldValues(fd, SET_NAME_IDS, ids);
+  }
+  if (!file.metadata.empty()) {
+    std::vector<std::string> entries;
+    for (const auto& [key, value] : file.metadata) {
+      entries.push_back(key + " = " + value);
+    }
+    AddStrings(fd, METADATA, entries);
+  }
+  output->Squeeze();
+  return 1;
+}
+
+void vtkJointNetworkReader::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "Format: " << jointmesh::FormatName(static_cast<jointmesh::NetworkFormat>(this->Format))
+     << "\n";
+  os << indent << "DiskVertexCount: " << this->DiskVertexCount << "\n";
+}
