@@ -1,10 +1,32 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# pvpython tests of the network inputs (label "python"): the JointNetworkReader on the sample
-# files of Testing/Data and on bad input, the JointNetworkSource; with the mesher, both meshed end
-# to end. The plugin is loaded by path.
+# Tests of the network inputs: the XML defaults against the classes (GoogleTest, label
+# "filters"); pvpython tests (label "python"): the JointNetworkReader on the sample files of
+# Testing/Data and on bad input, the JointNetworkSource; with the mesher, both meshed end to
+# end. The plugin is loaded by path.
+# Until the solver defines jointmesh::MeshNetwork (the mesher's issue), JointMesh::Filters has
+# unresolved references: a program linking it cannot be linked and the plugin cannot run the
+# mesher. Then only the pvpython tests of the inputs run. Drop this condition when it has landed.
+file(GLOB _jointmesh_solver_sources "${PROJECT_SOURCE_DIR}/Solver/src/*.cpp")
+set(_jointmesh_have_mesher OFF)
+foreach(_source IN LISTS _jointmesh_solver_sources)
+  file(STRINGS "${_source}" _definition REGEX "^MeshResult MeshNetwork\\(")
+  if(_definition)
+    set(_jointmesh_have_mesher ON)
+  endif()
+endforeach()
+if(_jointmesh_have_mesher)
+  add_executable(TestInputDefaults TestInputDefaults.cxx)
+  target_link_libraries(TestInputDefaults PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
+    VTK::IOXMLParser GTest::gtest_main)
+  target_compile_definitions(TestInputDefaults PRIVATE
+    JOINTMESH_INPUTS_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMeshInputs.xml")
+  target_compile_options(TestInputDefaults PRIVATE -Wall -Wextra)
+  gtest_discover_tests(TestInputDefaults PROPERTIES LABELS filters DISCOVERY_TIMEOUT 60)
+endif()
+
 find_program(JOINTMESH_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin")
 if(NOT JOINTMESH_PVPYTHON)
-  message(STATUS "JointMesh: pvpython not found, no network input tests")
+  message(STATUS "JointMesh: pvpython not found, no pvpython tests of the network inputs")
   return()
 endif()
 
@@ -16,17 +38,6 @@ add_test(NAME Python.NetworkSource COMMAND "${JOINTMESH_PVPYTHON}"
   "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common})
 set_tests_properties(Python.NetworkReader Python.NetworkSource PROPERTIES LABELS python TIMEOUT 120)
 
-# End to end through JointParticleMesher: needs jointmesh::MeshNetwork, which the solver defines
-# once the mesher has landed (until then the plugin cannot run the mesher). Drop this condition
-# when it has.
-file(GLOB _jointmesh_solver_sources "${PROJECT_SOURCE_DIR}/Solver/src/*.cpp")
-set(_jointmesh_have_mesher OFF)
-foreach(_source IN LISTS _jointmesh_solver_sources)
-  file(STRINGS "${_source}" _definition REGEX "^MeshResult MeshNetwork\\(")
-  if(_definition)
-    set(_jointmesh_have_mesher ON)
-  endif()
-endforeach()
 if(_jointmesh_have_mesher)
   add_test(NAME Python.NetworkReader.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}"
