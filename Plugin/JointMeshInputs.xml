@@ -15,8 +15,8 @@
         arrays JointId and SetId, every per-joint property of the file as a further cell array,
         and the domain box of the file (when it has one) as the field array DomainBounds, which
         Joint Particle Mesher uses for ClipToDomain. The format is detected from the content.
-        Registered for .fab and .dat; for a .csv file create the reader explicitly (Sources,
-        JointMesh, Joint Network Reader, or JointNetworkReader(FileName=...) in Python), since
+        Registered for .fab and .dat; for a .csv file create the reader explicitly (Sources, Joint Network,
+        Joint Network Reader, or JointNetworkReader(FileName=...) in Python), since
         ParaView's CSV reader claims .csv. Bad input is an error naming the file and the line.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
@@ -52,7 +52,7 @@
       <Hints>
         <ReaderFactory extensions="fab dat"
                        file_description="Joint network files (FracMan fab, dfnWorks polygons dat)" />
-        <ShowInMenu category="JointMesh" />
+        <ShowInMenu category="Joint Network" />
         <RepresentationType view="RenderView" type="Surface With Edges" />
       </Hints>
     </SourceProxy>
@@ -192,7 +192,7 @@
         <Property name="MaximumJointsPerSet" />
       </PropertyGroup>
       <Hints>
-        <ShowInMenu category="JointMesh" />
+        <ShowInMenu category="Joint Network" />
         <RepresentationType view="RenderView" type="Surface With Edges" />
       </Hints>
     </SourceProxy>
