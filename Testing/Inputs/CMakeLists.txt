@@ -38,6 +38,18 @@ add_test(NAME Python.NetworkSource COMMAND "${JOINTMESH_PVPYTHON}"
   "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common})
 set_tests_properties(Python.NetworkReader Python.NetworkSource PROPERTIES LABELS python TIMEOUT 120)
 
+# Under MPI: the network is piece 0, the other ranks' pieces are empty.
+find_program(JOINTMESH_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
+find_package(MPI QUIET COMPONENTS C)
+if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE)
+  add_test(NAME Python.NetworkInputsMPI
+    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+      "${JOINTMESH_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkInputsMPI.py" ${common}
+      --samples "${JOINTMESH_TESTDATA_DIR}")
+  set_tests_properties(Python.NetworkInputsMPI PROPERTIES LABELS python TIMEOUT 120
+    PASS_REGULAR_EXPRESSION " checks, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL:")
+endif()
+
 if(_jointmesh_have_mesher)
   add_test(NAME Python.NetworkReader.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}"

@@ -126,6 +126,12 @@ c.check(b is not None and [b.GetValue(i) for i in range(b.GetNumberOfValues())] 
 pd = readers["dfnworks_user_polygons.dat"].GetClientSideObject().GetOutputDataObject(0)
 c.check(pd.GetFieldData().GetArray("DomainBounds") is None, "dfnWorks: no domain, no DomainBounds")
 
+# ReaderFactory: File > Open (OpenDataFile) picks this reader for .fab and .dat, not for .csv.
+for name, expected in (("porepy_example2.fab", "JointNetworkReader"),
+                       ("dfnworks_user_polygons.dat", "JointNetworkReader")):
+    proxy = OpenDataFile(os.path.join(args.samples, name))
+    c.check(proxy is not None and proxy.GetXMLName() == expected, "OpenDataFile(%s) uses %s" % (name, expected))
+
 # ---- the project CSV ---------------------------------------------------------------------------
 r, pd, text = read(os.path.join(args.data, "two_joints.csv"))
 c.check(strings(pd, "NetworkFormat") == ["ProjectCsv"], "two_joints.csv is a project CSV")
