@@ -238,5 +238,12 @@ if args.mesh:
                 "%s: meshed, every joint has triangles (%d triangles, %d joints)"
                 % (name, mesh.GetNumberOfCells(), len(meshed)))
         print(name, "triangles", mesh.GetNumberOfCells(), "radius", jt.field(mesh, "ParticleRadius"), flush=True)
+    # The PorePy sample's domain (field array DomainBounds) is what ClipToDomain clips to.
+    mesher = JointParticleMesher(Input=readers["porepy_benchmark_3d_case_3.csv"], ClipToDomain=1)
+    mesher.UpdatePipeline()
+    mb = mesher.GetClientSideObject().GetOutputDataObject(0).GetBounds()
+    box = (0, 1, 0, 2.25, 0, 1)
+    c.check(all(box[2 * k] - 1e-9 <= mb[2 * k] and mb[2 * k + 1] <= box[2 * k + 1] + 1e-9 for k in range(3)),
+            "PorePy sample with ClipToDomain: the mesh %s lies in the file's domain %s" % (mb, box))
 
 c.exit()
