@@ -3,7 +3,8 @@
 vertices spot-checked against the files, arrays, DomainBounds), the project CSV and a disk CSV
 (hand-computed hexagon), the forced Format and DiskVertexCount, a round trip through a project
 CSV written here, every bad-input case with its file:line message captured from the VTK error
-output (and an empty output), and, with --mesh, each sample meshed by JointParticleMesher."""
+output (and an empty output), each sample split by JointSplitter, and, with --mesh, each sample
+meshed by JointParticleMesher."""
 import math
 import os
 import sys
@@ -225,6 +226,24 @@ for name, text_in, expected in bad:
     c.check(pd.GetNumberOfCells() == 0 and pd.GetNumberOfPoints() == 0, name + ": nothing output")
 r, pd, text = read(os.path.join(args.out, "missing-file.fab"))
 c.check("ERROR" in text and "missing-file.fab" in text, "a missing file is an error naming it")
+
+# ---- each sample split by JointSplitter: the faces of a joint cover exactly its area -------------
+for name, fmt, count, spots in samples:
+    joints = readers[name].GetClientSideObject().GetOutputDataObject(0)
+    splitter = JointSplitter(Input=readers[name])
+    splitter.UpdatePipeline()
+    faces = splitter.GetClientSideObject().GetOutputDataObject(0)
+    segments = splitter.GetClientSideObject().GetOutputDataObject(1)
+    area = {joints.GetCellData().GetArray("JointId").GetValue(i):
+            jt.polygon_area_perimeter(polygon(joints, i))[0] for i in range(count)}
+    covered = {}
+    fid = faces.GetCellData().GetArray("JointId")
+    for i in range(faces.GetNumberOfCells()):
+        covered[fid.GetValue(i)] = covered.get(fid.GetValue(i), 0) + jt.polygon_area_perimeter(polygon(faces, i))[0]
+    worst = max(abs(covered.get(j, 0) - a) / a for j, a in area.items())
+    c.check(faces.GetNumberOfCells() > count and set(covered) == set(area) and worst < 1e-9,
+            "%s: split into %d faces covering each joint's area (worst %.1e)" % (name, faces.GetNumberOfCells(), worst))
+    c.check(segments.GetNumberOfCells() > 0, "%s: %d intersection segments" % (name, segments.GetNumberOfCells()))
 
 # ---- end to end: each sample meshed by JointParticleMesher ---------------------------------------
 if args.mesh:
