@@ -3,7 +3,8 @@
 sets, sizes, orientations within the spread, every joint in the box), the output arrays and
 DomainBounds, same seed same network, the count per set and the sets' independent streams, the
 constant size law, the Fisher switch, rectangles and vertex counts, P32, invalid parameters as
-errors naming the set, and, with --mesh, a small generated network meshed end to end."""
+errors naming the set, the default network split by JointSplitter, and, with --mesh, a small
+generated network meshed end to end."""
 import math
 import os
 import sys
@@ -148,6 +149,19 @@ for props, expected in (
 # An unused set is not checked.
 _, pd, text = generate(Count=[4, 0, 0], MeanDip=[30, 95, 80])
 c.check(pd.GetNumberOfCells() == 4 and text == "", "an unused set's parameters are not checked")
+
+# ---- the default network split by JointSplitter: the faces of a joint cover exactly its area -----
+src, pd, _ = generate()
+splitter = JointSplitter(Input=src)
+splitter.UpdatePipeline()
+faces = splitter.GetClientSideObject().GetOutputDataObject(0)
+area = dict(zip(values(pd, "JointId"), values(pd, "Area")))
+covered = {}
+for j, p in zip(values(faces, "JointId"), polygons(faces)):
+    covered[j] = covered.get(j, 0) + jt.polygon_area_perimeter(p)[0]
+worst = max(abs(covered.get(j, 0) - a) / a for j, a in area.items())
+c.check(faces.GetNumberOfCells() > 128 and set(covered) == set(area) and worst < 1e-9,
+        "defaults split into %d faces covering each joint's Area (worst %.1e)" % (faces.GetNumberOfCells(), worst))
 
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
