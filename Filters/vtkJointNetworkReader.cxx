@@ -20,6 +20,17 @@
 
 vtkStandardNewMacro(vtkJointNetworkReader);
 
+// Format is cast to jointmesh::NetworkFormat: the values must agree.
+
+static_assert(
+    vtkJointNetworkReader::AUTO == static_cast<int>(jointmesh::NetworkFormat::Auto) &&
+        vtkJointNetworkReader::PROJECT_CSV == static_cast<int>(jointmesh::NetworkFormat::ProjectCsv) &&
+        vtkJointNetworkReader::POREPY_CSV == static_cast<int>(jointmesh::NetworkFormat::PorePyCsv) &&
+        vtkJointNetworkReader::DISK_CSV == static_cast<int>(jointmesh::NetworkFormat::DiskCsv) &&
+        vtkJointNetworkReader::FRACMAN_FAB == static_cast<int>(jointmesh::NetworkFormat::FracManFab) &&
+        vtkJointNetworkReader::DFNWORKS_DAT == static_cast<int>(jointmesh::NetworkFormat::DfnWorksDat),
+    "FormatType and jointmesh::NetworkFormat differ");
+
 namespace {
 
 void AddStrings(vtkFieldData* fd, const char* name, const std::vector<std::string>& values) {

@@ -16,6 +16,19 @@
 
 vtkStandardNewMacro(vtkJointNetworkSource);
 
+// SizeLaw and Shape are cast to the solver's enumerations: the values must agree.
+
+static_assert(vtkJointNetworkSource::CONSTANT == static_cast<int>(jointmesh::SizeDistribution::Constant) &&
+                  vtkJointNetworkSource::UNIFORM == static_cast<int>(jointmesh::SizeDistribution::Uniform) &&
+                  vtkJointNetworkSource::LOG_NORMAL ==
+                      static_cast<int>(jointmesh::SizeDistribution::LogNormal) &&
+                  vtkJointNetworkSource::POWER_LAW ==
+                      static_cast<int>(jointmesh::SizeDistribution::TruncatedPowerLaw),
+              "SizeLawType and jointmesh::SizeDistribution differ");
+static_assert(vtkJointNetworkSource::DISK == static_cast<int>(jointmesh::JointShape::Disk) &&
+                  vtkJointNetworkSource::RECTANGLE == static_cast<int>(jointmesh::JointShape::Rectangle),
+              "ShapeType and jointmesh::JointShape differ");
+
 namespace {
 
 template <typename T>
