@@ -217,6 +217,12 @@ bad = [
     ("number.dat", "nPolygons: 1\n3 {0, 0, 0} {1, O, 0} {0, 1, 0}\n", ":2: vertex 1 y is not a number: 'O'"),
     ("coords.csv", "0,0,0,1,1,1\n0,0,0,1,0,0,1,1,0,0,1\n", ":2: 11 coordinates is not a whole number of vertices"),
     ("number.csv", "0,0,0,1,1,1\n0,0,0,1,0,0,1,1,0\n0,0,0,1,0,0,1,a,0\n", ":3: field 8 is not a number: 'a'"),
+    ("dip.csv", "id,cx,cy,cz,radius,dip_direction,dip,set\n1,0,0,0,1,0,0,1\n2,0,0,0,1,0,9x,1\n",
+     ":3: field 7 (dip) is not a number: '9x'"),
+    ("fields.csv", "id,cx,cy,cz,radius,dip_direction,dip,set\n1,0,0,0,1,0,5\n", ":2: 7 fields, the header has 8"),
+    ("project.csv", "joint_id,set_id,vertices...\n1,1,0,0,0,1,0,0,1,1,0\n2,1,0,0,0,1,0,0,1,x,0\n",
+     ":3: field 10 is not a number: 'x'"),
+    ("radius.csv", "id,cx,cy,cz,radius,dip_direction,dip\n1,0,0,0,-1,0,5\n", ":2: the radius must be positive"),
 ]
 for name, text_in, expected in bad:
     path = write(name, text_in)
