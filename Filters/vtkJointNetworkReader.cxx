@@ -49,6 +49,16 @@ vtkJointNetworkReader::vtkJointNetworkReader()
 
 vtkJointNetworkReader::~vtkJointNetworkReader() = default;
 
+int vtkJointNetworkReader::CanReadFile(const char* fileName) {
+  if (!fileName) return 0;
+  try {
+    jointmesh::DetectNetworkFormat(fileName);
+    return 1;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 int vtkJointNetworkReader::RequestInformation(vtkInformation*, vtkInformationVector**,
                                               vtkInformationVector* outputVector) {
   // Any number of pieces may be asked for: piece 0 holds the network, the others are empty.

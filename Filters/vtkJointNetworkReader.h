@@ -84,6 +84,11 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkReader : public vtkPolyDataAlgorith
   vtkGetMacro(DiskVertexCount, int);
   ///@}
 
+  /// 1 when the content of `fileName` is one of the formats (jointmesh::DetectNetworkFormat,
+  /// which reads only the first content lines), 0 otherwise. ParaView asks it before choosing
+  /// this reader for a .fab or .dat file, so that other .dat files go to their own readers.
+  virtual int CanReadFile(const char* fileName);
+
  protected:
   vtkJointNetworkReader();
   ~vtkJointNetworkReader() override;

@@ -15,9 +15,10 @@
         arrays JointId and SetId, every per-joint property of the file as a further cell array,
         and the domain box of the file (when it has one) as the field array DomainBounds, which
         Joint Particle Mesher uses for ClipToDomain. The format is detected from the content.
-        Registered for .fab and .dat; for a .csv file create the reader explicitly (Sources, Joint Network,
-        Joint Network Reader, or JointNetworkReader(FileName=...) in Python), since
-        ParaView's CSV reader claims .csv. Bad input is an error naming the file and the line.
+        Registered for .fab and .dat (a file whose first lines fit no network format is left to
+        other readers); for a .csv file create the reader explicitly (Sources, Joint Network,
+        Joint Network Reader, or JointNetworkReader(FileName=...) in Python), since ParaView's
+        CSV reader claims .csv. Bad input is an error naming the file and the line.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0">

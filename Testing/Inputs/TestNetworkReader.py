@@ -132,6 +132,14 @@ for name, expected in (("porepy_example2.fab", "JointNetworkReader"),
                        ("dfnworks_user_polygons.dat", "JointNetworkReader")):
     proxy = OpenDataFile(os.path.join(args.samples, name))
     c.check(proxy is not None and proxy.GetXMLName() == expected, "OpenDataFile(%s) uses %s" % (name, expected))
+# CanReadFile: a .dat file that is no network (here a Tecplot file) goes to another reader.
+tecplot = write("tecplot.dat", 'TITLE = "not a network"\nVARIABLES = "X", "Y", "Z"\nZONE I=2, F=POINT\n0 0 0\n1 1 1\n')
+try:
+    proxy = OpenDataFile(tecplot)
+except RuntimeError:
+    proxy = None
+c.check(proxy is None or proxy.GetXMLName() != "JointNetworkReader", "a Tecplot .dat is not taken by this reader (%s)"
+        % (proxy.GetXMLName() if proxy else None))
 
 # ---- the project CSV ---------------------------------------------------------------------------
 r, pd, text = read(os.path.join(args.data, "two_joints.csv"))
