@@ -3,17 +3,15 @@
 # "filters"); pvpython tests (label "python"): the JointNetworkReader on the sample files of
 # Testing/Data and on bad input, the JointNetworkSource; with the mesher, both meshed end to
 # end. The plugin is loaded by path.
-# Until the solver defines jointmesh::MeshNetwork (the mesher's issue), JointMesh::Filters has
+# Until the solver's MeshNetwork (Solver/src/Mesher.cpp) is on main, JointMesh::Filters has
 # unresolved references: a program linking it cannot be linked and the plugin cannot run the
-# mesher. Then only the pvpython tests of the inputs run. Drop this condition when it has landed.
-file(GLOB _jointmesh_solver_sources "${PROJECT_SOURCE_DIR}/Solver/src/*.cpp")
+# mesher (it loads, and the reader, the source and the splitter run). Then only the pvpython
+# tests of the inputs without meshing run. The same interim condition as Testing/Filters and
+# Testing/Python; drop it once Mesher.cpp is in.
 set(_jointmesh_have_mesher OFF)
-foreach(_source IN LISTS _jointmesh_solver_sources)
-  file(STRINGS "${_source}" _definition REGEX "^MeshResult MeshNetwork\\(")
-  if(_definition)
-    set(_jointmesh_have_mesher ON)
-  endif()
-endforeach()
+if(EXISTS "${PROJECT_SOURCE_DIR}/Solver/src/Mesher.cpp" OR JOINTMESH_FORCE_FILTER_TESTS)
+  set(_jointmesh_have_mesher ON)
+endif()
 if(_jointmesh_have_mesher)
   add_executable(TestInputDefaults TestInputDefaults.cxx)
   target_link_libraries(TestInputDefaults PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
@@ -59,5 +57,5 @@ if(_jointmesh_have_mesher)
   set_tests_properties(Python.NetworkReader.Mesh Python.NetworkSource.Mesh
     PROPERTIES LABELS python TIMEOUT 600)
 else()
-  message(STATUS "JointMesh: the solver has no MeshNetwork yet, the network inputs are not meshed in the tests")
+  message(STATUS "JointMesh: no Solver/src/Mesher.cpp yet: the network inputs are not meshed in the tests")
 endif()
