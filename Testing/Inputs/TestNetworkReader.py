@@ -141,6 +141,26 @@ except RuntimeError:
 c.check(proxy is None or proxy.GetXMLName() != "JointNetworkReader", "a Tecplot .dat is not taken by this reader (%s)"
         % (proxy.GetXMLName() if proxy else None))
 
+# A FracMan file with SETS and two PROPERTIES on the header line ("id nNodes set prop1 prop2").
+named = write("named.fab",
+              "BEGIN FORMAT\nNo_Fractures = 2\nNo_Nodes = 6\nNo_Properties = 2\nEND FORMAT\n"
+              "BEGIN PROPERTIES\nProp1 = (Real*4) \"Transmissivity\"\nProp2 = (Real*4) \"Aperture\"\n"
+              "END PROPERTIES\nBEGIN SETS\nSet1 = \"NE steep\"\nSet2 = \"flat\"\nEND SETS\n"
+              "BEGIN FRACTURE\n5 3 2 1e-6 0.25\n1 0 0 0\n2 1 0 0\n3 0 1 0\n0 0 0 1\n"
+              "6 3 1 2e-6 0.5\n1 0 0 1\n2 1 0 1\n3 0 1 1\n0 0 0 -1\nEND FRACTURE\n")
+r, pd, text = read(named)
+cd = pd.GetCellData()
+c.check(text == "" and pd.GetNumberOfCells() == 2, "named.fab: 2 fractures, no remark (%s)" % text)
+c.check([cd.GetArray("JointId").GetValue(i) for i in range(2)] == [5, 6] and
+        [cd.GetArray("SetId").GetValue(i) for i in range(2)] == [2, 1], "named.fab: ids 5, 6 of sets 2, 1")
+c.check([cd.GetArray("Aperture").GetValue(i) for i in range(2)] == [0.25, 0.5] and
+        [cd.GetArray("Transmissivity").GetValue(i) for i in range(2)] == [1e-6, 2e-6],
+        "named.fab: properties Aperture and Transmissivity per fracture")
+ids = pd.GetFieldData().GetArray("SetNameIds")
+c.check(strings(pd, "SetNames") == ["NE steep", "flat"] and ids is not None and
+        [ids.GetValue(i) for i in range(ids.GetNumberOfTuples())] == [1, 2], "named.fab: SetNames with SetNameIds")
+c.check(polygon(pd, 1) == [(0, 0, 1), (1, 0, 1), (0, 1, 1)], "named.fab: fracture 6's nodes")
+
 # ---- the project CSV ---------------------------------------------------------------------------
 r, pd, text = read(os.path.join(args.data, "two_joints.csv"))
 c.check(strings(pd, "NetworkFormat") == ["ProjectCsv"], "two_joints.csv is a project CSV")
