@@ -280,19 +280,52 @@ for name, fmt, count, spots in samples:
     c.check(segments.GetNumberOfCells() > 0, "%s: %d intersection segments" % (name, segments.GetNumberOfCells()))
 
 # ---- end to end: each sample meshed by JointParticleMesher ---------------------------------------
+# The step limit keeps the test fast whether or not the relaxation converges on a sample (the
+# convergence is printed, not asserted); what is asserted holds at every step: every joint has
+# triangles and every node lies on its joint's plane and inside its joint's bounding box.
+
+
+def check_mesh(name, joints, mesh):
+    planes = {}
+    jid = joints.GetCellData().GetArray("JointId")
+    for i in range(joints.GetNumberOfCells()):
+        pts = polygon(joints, i)
+        n, centre = jt.newell_plane(pts)
+        lo = [min(p[k] for p in pts) for k in range(3)]
+        hi = [max(p[k] for p in pts) for k in range(3)]
+        # A joint given to 6 digits (FracMan) is planar to about 1e-6 only: the mesher flattens
+        # it, so its nodes may be off the joint's Newell plane by the joint's own non-planarity.
+        rough = max(abs(sum(n[k] * (p[k] - centre[k]) for k in range(3))) for p in pts)
+        planes[jid.GetValue(i)] = (n, centre, lo, hi, math.dist(lo, hi), rough)
+    tj = mesh.GetCellData().GetArray("JointId")
+    meshed, off_plane, outside = set(), 0.0, 0.0
+    for t in range(mesh.GetNumberOfCells()):
+        j = tj.GetValue(t)
+        meshed.add(j)
+        n, centre, lo, hi, d, rough = planes[j]
+        for p in polygon(mesh, t):
+            off = max(0.0, abs(sum(n[k] * (p[k] - centre[k]) for k in range(3))) - 2 * rough)
+            off_plane = max(off_plane, off / d)
+            outside = max(outside, max(max(lo[k] - p[k], p[k] - hi[k]) for k in range(3)) / d)
+    c.check(mesh.GetNumberOfCells() > 0 and meshed == set(planes),
+            "%s: every joint has triangles (%d triangles, %d of %d joints)"
+            % (name, mesh.GetNumberOfCells(), len(meshed), len(planes)))
+    c.check(off_plane < 1e-6, "%s: every node on its joint's plane (%.1e of the diameter beyond twice the "
+            "joint's own non-planarity)" % (name, off_plane))
+    c.check(outside < 1e-6, "%s: every node inside its joint's box (%.1e of the diameter out)" % (name, outside))
+    print(name, {k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps",
+                                                  "Converged", "SecondsRelax")}, flush=True)
+
+
 if args.mesh:
     for name, fmt, count, spots in samples:
-        mesher = JointParticleMesher(Input=readers[name])
+        mesher = JointParticleMesher(Input=readers[name], MaximumNumberOfSteps=1000)
         mesher.UpdatePipeline()
-        mesh = mesher.GetClientSideObject().GetOutputDataObject(0)
-        jid = mesh.GetCellData().GetArray("JointId")
-        meshed = set() if jid is None else {jid.GetValue(i) for i in range(mesh.GetNumberOfCells())}
-        c.check(mesh.GetNumberOfCells() > 0 and meshed == set(range(1, count + 1)),
-                "%s: meshed, every joint has triangles (%d triangles, %d joints)"
-                % (name, mesh.GetNumberOfCells(), len(meshed)))
-        print(name, "triangles", mesh.GetNumberOfCells(), "radius", jt.field(mesh, "ParticleRadius"), flush=True)
+        check_mesh(name, readers[name].GetClientSideObject().GetOutputDataObject(0),
+                   mesher.GetClientSideObject().GetOutputDataObject(0))
     # The PorePy sample's domain (field array DomainBounds) is what ClipToDomain clips to.
-    mesher = JointParticleMesher(Input=readers["porepy_benchmark_3d_case_3.csv"], ClipToDomain=1)
+    mesher = JointParticleMesher(Input=readers["porepy_benchmark_3d_case_3.csv"], ClipToDomain=1,
+                                 MaximumNumberOfSteps=1000)
     mesher.UpdatePipeline()
     mb = mesher.GetClientSideObject().GetOutputDataObject(0).GetBounds()
     box = (0, 1, 0, 2.25, 0, 1)

@@ -166,7 +166,7 @@ c.check(faces.GetNumberOfCells() > 128 and set(covered) == set(area) and worst <
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
     src, pd, _ = generate(Count=[4, 4, 0], RandomSeed=3)
-    mesher = JointParticleMesher(Input=src, ClipToDomain=1)
+    mesher = JointParticleMesher(Input=src, ClipToDomain=1, MaximumNumberOfSteps=1000)
     mesher.UpdatePipeline()
     mesh = mesher.GetClientSideObject().GetOutputDataObject(0)
     jid = mesh.GetCellData().GetArray("JointId")
@@ -174,6 +174,8 @@ if args.mesh:
     c.check(mesh.GetNumberOfCells() > 0 and meshed == set(range(1, 9)),
             "a generated network of 8 joints meshes, every joint has triangles")
     mb = mesh.GetBounds()
-    c.check(all(-1e-9 <= x <= 10 + 1e-9 for x in mb), "the mesh lies in the domain")
+    c.check(all(-1e-9 <= x <= 10 + 1e-9 for x in mb), "the mesh %s lies in the domain [0, 10]^3" % (mb,))
+    print({k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps", "Converged")},
+          flush=True)
 
 c.exit()
