@@ -280,7 +280,7 @@ for name, fmt, count, spots in samples:
     c.check(segments.GetNumberOfCells() > 0, "%s: %d intersection segments" % (name, segments.GetNumberOfCells()))
 
 # ---- end to end: each sample meshed by JointParticleMesher ---------------------------------------
-# The step limit keeps the test fast whether or not the relaxation converges on a sample (the
+# The step limit (300) keeps the test fast whether or not the relaxation converges on a sample (the
 # convergence is printed, not asserted); what is asserted holds at every step: every joint has
 # triangles and every node lies on its joint's plane and inside its joint's bounding box.
 
@@ -319,13 +319,13 @@ def check_mesh(name, joints, mesh):
 
 if args.mesh:
     for name, fmt, count, spots in samples:
-        mesher = JointParticleMesher(Input=readers[name], MaximumNumberOfSteps=1000)
+        mesher = JointParticleMesher(Input=readers[name], MaximumNumberOfSteps=300)
         mesher.UpdatePipeline()
         check_mesh(name, readers[name].GetClientSideObject().GetOutputDataObject(0),
                    mesher.GetClientSideObject().GetOutputDataObject(0))
     # The PorePy sample's domain (field array DomainBounds) is what ClipToDomain clips to.
     mesher = JointParticleMesher(Input=readers["porepy_benchmark_3d_case_3.csv"], ClipToDomain=1,
-                                 MaximumNumberOfSteps=1000)
+                                 MaximumNumberOfSteps=300)
     mesher.UpdatePipeline()
     mb = mesher.GetClientSideObject().GetOutputDataObject(0).GetBounds()
     box = (0, 1, 0, 2.25, 0, 1)

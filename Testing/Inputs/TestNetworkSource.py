@@ -166,7 +166,7 @@ c.check(faces.GetNumberOfCells() > 128 and set(covered) == set(area) and worst <
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
     src, pd, _ = generate(Count=[4, 4, 0], RandomSeed=3)
-    mesher = JointParticleMesher(Input=src, ClipToDomain=1, MaximumNumberOfSteps=1000)
+    mesher = JointParticleMesher(Input=src, ClipToDomain=1, MaximumNumberOfSteps=300)
     mesher.UpdatePipeline()
     mesh = mesher.GetClientSideObject().GetOutputDataObject(0)
     jid = mesh.GetCellData().GetArray("JointId")
