@@ -9,7 +9,8 @@ function(jointmesh_solver_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE JointMeshTestSupport GTest::gtest_main)
   jointmesh_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS solver DISCOVERY_TIMEOUT 60)
+  # Passive OpenMP waiting: spinning barriers crawl when the machine is shared (CTest -j, CI).
+  gtest_discover_tests(${name} PROPERTIES LABELS solver ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
 endfunction()
 
 jointmesh_solver_test(TestValidation)
