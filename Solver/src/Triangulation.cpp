@@ -145,29 +145,30 @@ std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, c
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::size_t t = static_cast<std::size_t>(queue[head]);
     if (!alive[t] || aliveCount == 1) continue;
-    int nExposed = 0, single = -1;
-    bool longEdge = false;  // (or, below, a centroid too far outside)
+    int nExposed = 0, nLong = 0, single = -1;
     for (int i = 0; i < 3; ++i)
       if (exposed(t, i)) {
         ++nExposed;
         single = i;
-        longEdge = longEdge || edgeLength2(t, i) > max2;
+        if (edgeLength2(t, i) > max2) ++nLong;
       }
     if (nExposed == 3) continue;
-    if (!longEdge && outsideRule) {
+    // An ear (two exposed edges) goes only when both are long: its apex has no other triangle and
+    // leaves the mesh, which is right for an outlier but not for a node with a near neighbour.
+    bool remove = nExposed == 1 ? nLong == 1 : nLong == 2;
+    if (!remove && outsideRule) {
       const Vec2 c = (xy[tri[t][0]] + xy[tri[t][1]] + xy[tri[t][2]]) / 3.0;
-      longEdge = DistanceOutside(poly, c) > rule.maxOutside;
+      remove = DistanceOutside(poly, c) > rule.maxOutside;
     }
-    if (!longEdge && angleRule && nExposed == 1) {
+    if (!remove && angleRule && nExposed == 1) {
       // Not for ears: that would drop their apex node from the mesh.
       const Vec2& o = xy[tri[t][single]];
       const Vec2 e1 = xy[tri[t][(single + 1) % 3]] - o, e2 = xy[tri[t][(single + 2) % 3]] - o;
-      longEdge = e1.dot(e2) < rule.minOppositeCos * e1.norm() * e2.norm();
+      remove = e1.dot(e2) < rule.minOppositeCos * e1.norm() * e2.norm();
     }
-    if (!longEdge) continue;
+    if (!remove) continue;
     // One exposed edge: removing it brings the opposite vertex to the boundary; refuse if it is
-    // there already (the mesh would pinch at that vertex). Two exposed edges: an ear, its apex
-    // has no other triangle and leaves the mesh.
+    // there already (the mesh would pinch at that vertex).
     if (nExposed == 1 && boundaryEdges[tri[t][single]] > 0) continue;
     alive[t] = 0;
     --aliveCount;

@@ -17,10 +17,11 @@
 namespace jointmesh::test {
 
 struct NodeSetOptions {
-  double spacing = 1.9;        ///< lattice spacing, in r
-  double boundaryDrift = 0.3;  ///< boundary nodes move up to this (in r) in and out of the polygon
-  double jitter = 0.1;         ///< every node moves up to this (in r) in a random direction
-  bool boundaryNodes = true;   ///< false: lattice points inside the polygon only (a perfect lattice)
+  double spacing = 1.9;         ///< lattice spacing, in r
+  double boundaryDrift = 0.3;   ///< boundary nodes move up to this (in r) in and out of the polygon
+  double jitter = 0.1;          ///< every node moves up to this (in r) in a random direction
+  double boundaryOffset = 0.0;  ///< boundary nodes move this far (in r) out of the polygon
+  bool boundaryNodes = true;    ///< false: lattice points inside the polygon only (a perfect lattice)
 };
 
 inline double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -60,7 +61,7 @@ inline void AddLatticeNodes(const PlanarPolygon& poly, int faceIndex, const Node
       const Vec2 normal(t.y(), -t.x());  // outward for a counter-clockwise polygon
       for (int k = 0; k < m; ++k) {
         const Vec2 p = a + (b - a) * (static_cast<double>(k) / m);
-        pts.push_back(p + o.boundaryDrift * r * unit(rng) * normal + jitter());
+        pts.push_back(p + (o.boundaryOffset + o.boundaryDrift * unit(rng)) * r * normal + jitter());
         particles.Add(poly.plane.Lift(pts.back()), faceIndex, true);
       }
     }

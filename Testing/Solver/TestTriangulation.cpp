@@ -140,7 +140,6 @@ TEST(TriangulateFaces, UntrimmedCoversTheConvexHullExactly) {
   test::AddLatticeNodes(poly, 0, {}, rng, p);
   TriangulationOptions options;
   options.maxBoundaryEdgeFactor = 0.0;
-  options.maxCentroidOutsideFactor = -1.0;
   options.maxBoundaryAngleDeg = 180.0;
   TriangleMesh mesh;
   const TriangulationReport rep = TriangulateFaces({poly}, p, options, mesh);
@@ -195,9 +194,26 @@ TEST(TriangulateFaces, ConcaveFaceLosesTheTrianglesBridgingItsNotch) {
     const NodeSetOptions o;
     test::AddLatticeNodes(poly, 0, o, rng, p);
     TriangleMesh mesh;
-    const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+    TriangulationOptions polygonRule;
+    polygonRule.maxCentroidOutsideFactor = 0.5;
+    const TriangulationReport rep = TriangulateFaces({poly}, p, polygonRule, mesh);
     EXPECT_EQ(rep.unusedNodes, 0u);
     ExpectCleanFace(poly, p, mesh, 0, o, rng);
+    // Without the polygon rule the edge and angle rules still empty the notch, but keep the
+    // short-edged triangles across the reflex corner.
+    TriangleMesh loose;
+    TriangulateFaces({poly}, p, {}, loose);
+    EXPECT_GT(loose.triangles.size(), mesh.triangles.size());
+    std::size_t acrossCorner = 0;
+    const FaceView lv = View(poly, p, loose, 0);
+    for (const auto& t : lv.tris) {
+      const Vec2 c = (lv.xy[t[0]] + lv.xy[t[1]] + lv.xy[t[2]]) / 3.0;
+      if (!poly.Contains2d(c) && test::DistanceToBoundary(poly, c) > 0.5 * kR) {
+        ++acrossCorner;
+        EXPECT_LT((c - Vec2(1, 1)).norm(), 3.0 * kR) << "only at the reflex corner";
+      }
+    }
+    EXPECT_GE(acrossCorner, 1u);
     const FaceView v = View(poly, p, mesh, 0);
     EXPECT_NEAR(MeshArea(v), poly.Area(), 0.3 * kR * poly.Perimeter());
   }
@@ -252,7 +268,9 @@ ManyFaces MakeManyFaces(std::uint32_t seed) {
 TEST(TriangulateFaces, SeveralInterleavedFacesEachCleanAndInFaceOrder) {
   const ManyFaces m = MakeManyFaces(21);
   TriangleMesh mesh;
-  const TriangulationReport rep = TriangulateFaces(m.faces, m.particles, {}, mesh);
+  TriangulationOptions polygonRule;  // one face is concave
+  polygonRule.maxCentroidOutsideFactor = 0.5;
+  const TriangulationReport rep = TriangulateFaces(m.faces, m.particles, polygonRule, mesh);
   EXPECT_EQ(rep.unusedNodes, 0u);
   EXPECT_TRUE(rep.degenerateFaces.empty());
   ASSERT_EQ(mesh.face.size(), mesh.triangles.size());
@@ -262,6 +280,28 @@ TEST(TriangulateFaces, SeveralInterleavedFacesEachCleanAndInFaceOrder) {
     SCOPED_TRACE(f);
     ExpectCleanFace(m.faces[f], m.particles, mesh, f, {}, rng);
   }
+}
+
+TEST(TriangulateFaces, BoundaryNodesFarOutsideThePolygonStayInTheMesh) {
+  // Paper-mode boundary particles wander several r off the polygon: the default rules follow the
+  // nodes; the polygon rule would peel the boundary row off and drop its nodes.
+  const PlanarPolygon poly = test::MakePolygon(Vec3(0, 0, 0), Vec3(1, 2, 2), Rectangle(2.0, 1.2));
+  Particles p;
+  p.radius = kR;
+  std::mt19937 rng(13);
+  NodeSetOptions o;
+  o.boundaryOffset = 2.0;
+  test::AddLatticeNodes(poly, 0, o, rng, p);
+  TriangleMesh mesh;
+  EXPECT_EQ(TriangulateFaces({poly}, p, {}, mesh).unusedNodes, 0u);
+  const FaceView v = View(poly, p, mesh, 0);
+  const test::MeshTopology topo = test::Topology(v.xy, v.tris);
+  EXPECT_EQ(topo.boundaryLoops, 1u);
+  EXPECT_EQ(topo.Euler(), 1);
+  EXPECT_EQ(topo.overusedEdges + topo.nonPositive, 0u);
+  TriangulationOptions polygonRule;
+  polygonRule.maxCentroidOutsideFactor = 0.5;
+  EXPECT_GT(TriangulateFaces({poly}, p, polygonRule, mesh).unusedNodes, 0u);
 }
 
 TEST(TriangulateFaces, SameOutputOnOneAndTwoThreads) {

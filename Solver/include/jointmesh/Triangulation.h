@@ -23,29 +23,32 @@ struct TriangleMesh {
 };
 
 struct TriangulationOptions {
-  /// Trimming rule. The Delaunay triangulation of a face's nodes covers their convex hull, so
-  /// thin triangles close its boundary over nodes that drifted inward, and large ones bridge a
-  /// concave part of the face. Triangles are peeled from the hull inward: a triangle with an edge
-  /// on the current boundary longer than `maxBoundaryEdgeFactor * 2r` is removed, unless that
-  /// would pinch the mesh (its third vertex is already on the boundary while its other two edges
-  /// are interior). Only triangles that touch the outside are ever removed, so no hole opens
-  /// inside the node cloud and each face stays one simply connected piece (when its node cloud
-  /// is). Adjacent nodes of a relaxed packing are about 1.9r-2.1r apart; an edge that skips one
-  /// boundary node is at least about 3.3r, hence the default 1.5 (3r). 0 disables trimming: the
-  /// triangles then cover the convex hull of each face's nodes.
+  /// Trimming. The Delaunay triangulation of a face's nodes covers their convex hull, so thin
+  /// triangles close its boundary over nodes that drifted inward, and large ones bridge a concave
+  /// part of the node cloud. Triangles are peeled from the hull inward, one rule at a time below.
+  /// Only triangles that touch the outside are ever removed, so no hole opens inside the node
+  /// cloud; a triangle whose removal would pinch the mesh (its one exposed edge faces a vertex
+  /// already on the boundary) is kept, so each face stays one disk when its Delaunay hull is one.
+  /// A triangle with two exposed edges (an ear) is removed only when both are long: its apex node
+  /// then leaves the mesh (counted in TriangulationReport::unusedNodes), as befits an outlier.
+  ///
+  /// Edge rule: a boundary triangle whose exposed edge is longer than `maxBoundaryEdgeFactor * 2r`
+  /// goes. Adjacent nodes of a relaxed packing are about 1.9r-2.1r apart; an edge that skips one
+  /// boundary node is at least about 3.3r, hence the default 1.5 (3r). 0 disables the rule.
+  /// With every rule disabled the triangles cover the convex hull of each face's nodes.
   double maxBoundaryEdgeFactor = 1.5;
-  /// Second peeling rule, for concave faces: a triangle on the current boundary whose centroid
-  /// lies outside the face polygon by more than `maxCentroidOutsideFactor * r` is removed (same
-  /// pinch guard). It removes the triangles that close a reflex corner across the outside with
-  /// short edges (at a 90 degree notch their centroid is about 0.9r outside), while the slivers
-  /// of boundary nodes drifting up to 0.3r out of a straight edge stay (centroid <= 0.3r out).
-  /// A negative value disables it (the polygon is then used for its plane only).
-  double maxCentroidOutsideFactor = 0.5;
-  /// Third peeling rule, for short edges: a triangle with one edge on the current boundary is
-  /// removed when its angle opposite that edge exceeds this (same pinch guard). Such a triangle
-  /// closes the boundary over a node that drifted inward (two consecutive boundary gaps of 1-2r
-  /// bridged by an edge shorter than the edge rule's 3r, as near corners and on short polygon
-  /// edges); in a packing a boundary edge faces an angle of about 60 degrees. 180 disables it.
+  /// Polygon rule, off by default: a boundary triangle whose centroid lies outside the face
+  /// polygon by more than `maxCentroidOutsideFactor * r` goes. It removes the triangles that close
+  /// a reflex corner of a concave face across the outside with short edges (at a 90 degree notch
+  /// their centroid is about 0.9r out) when the boundary nodes stay close to the polygon (0.5 is
+  /// right for nodes within 0.3r of it). In paper mode the relaxed boundary particles wander up to
+  /// several r in and out (measured: -3.7r..+7.9r on two_joints), and the rule would peel the
+  /// mesh off them, so it is off (negative) unless asked for.
+  double maxCentroidOutsideFactor = -1.0;
+  /// Angle rule: a triangle with one exposed edge goes when its angle opposite that edge exceeds
+  /// this. Such a triangle closes the boundary over a node that drifted inward where the boundary
+  /// gaps are short (1-2r, near corners and on short polygon edges: the edge rule's 3r misses it);
+  /// in a packing a boundary edge faces an angle of about 60 degrees. 180 disables the rule.
   double maxBoundaryAngleDeg = 120.0;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
