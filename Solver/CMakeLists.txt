@@ -28,9 +28,15 @@ add_library(JointMeshSolver STATIC
   src/PrepareNetwork.cpp
   src/SplitPaper.cpp
   src/BuildJointGraphs.cpp
+  # particles: seeding (E2-E4) and the relaxer (E5-E16)
+  src/Seeding.cpp
+  src/NeighbourList.cpp
+  src/Relaxation.cpp
   # triangulation and quality
   src/Triangulation.cpp
   src/Quality.cpp
+  # the entry point
+  src/Mesher.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC
