@@ -245,6 +245,8 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
     if (f < 0 || f >= nf)
       throw JointMeshError("TriangulateFaces: particle " + std::to_string(i) + " has face index " +
                            std::to_string(f) + ", not in [0, " + std::to_string(nf) + ")");
+    if (!particles.Position(i).allFinite())
+      throw JointMeshError("TriangulateFaces: particle " + std::to_string(i) + " has a non-finite position");
     ++start[static_cast<std::size_t>(f) + 1];
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
@@ -310,7 +312,11 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
   triangles.clear();
   const int np = static_cast<int>(points.size());
   std::vector<Point> pts(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) pts[k] = Point(points[k].x(), points[k].y());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!points[k].allFinite())
+      throw JointMeshError("TriangulateConstrained: point " + std::to_string(k) + " is not finite");
+    pts[k] = Point(points[k].x(), points[k].y());
+  }
   CDT cdt;
   const auto handles = InsertPoints(pts, cdt, report.duplicatePoints);
 

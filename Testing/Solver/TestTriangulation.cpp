@@ -339,11 +339,21 @@ TEST(TriangulateFaces, DegenerateFacesAndDuplicatesAreReported) {
   EXPECT_EQ(mesh.face[0], 3);
 }
 
-TEST(TriangulateFaces, FaceIndexOutOfRangeThrows) {
+TEST(TriangulateFaces, FaceIndexOutOfRangeAndNonFiniteNodesThrow) {
   Particles p;
   p.radius = kR;
   p.Add(Vec3(0, 0, 0), 1, false);
   TriangleMesh mesh;
+  Particles q;
+  q.radius = kR;
+  q.Add(Vec3(0, 0, 0), 0, false);
+  q.Add(Vec3(std::nan(""), 0, 0), 0, false);
+  EXPECT_THROW(
+      TriangulateFaces({test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1))}, q, {}, mesh),
+      JointMeshError);
+  std::vector<std::array<int, 3>> tris;
+  EXPECT_THROW(TriangulateConstrained({{0, 0}, {1, 0}, {0, INFINITY}}, {{0, 1}, {1, 2}, {2, 0}}, {}, tris),
+               JointMeshError);
   EXPECT_THROW(
       TriangulateFaces({test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1))}, p, {}, mesh),
       JointMeshError);

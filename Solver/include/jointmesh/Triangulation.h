@@ -72,7 +72,7 @@ struct TriangulationReport {
 /// each face's triangles sorted (each rotated to start at its smallest node index, then
 /// lexicographically), so it is identical for any thread count.
 /// @param faces #F faces
-/// @param particles nodes with face indices in [0, #F) (throws JointMeshError otherwise)
+/// @param particles nodes with face indices in [0, #F) and finite positions (throws JointMeshError otherwise)
 /// @param options trimming and threads
 /// @param mesh output triangles over the particle indices
 TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, const Particles& particles,
@@ -100,7 +100,7 @@ struct ConstrainedReport {
 /// loop. Constraints may share end points but must not cross or overlap each other (throws
 /// JointMeshError naming the offending edge index). Triangles are counter-clockwise, each
 /// rotated to start at its smallest index, sorted lexicographically.
-/// @param points #P by 2 point coordinates
+/// @param points #P by 2 point coordinates, finite (throws JointMeshError otherwise)
 /// @param boundaryEdges #B by 2 point indices: closed loop(s) bounding the domain, any order and orientation
 /// @param innerEdges #I by 2 point indices: constraints inside the domain
 /// @param triangles output #T by 3 point indices
