@@ -1,12 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # ParaView tests: pvpython (label "python"), pvbatch under MPI (label "python"), the GUI under
 # Xvfb (label "gui"), and the example script. The plugin is loaded by path.
-# Interim, until the solver's MeshNetwork (Solver/src/Mesher.cpp) is on main: without it the
-# filter library cannot be linked into a program nor run. Remove once Mesher.cpp is in.
-if(NOT EXISTS "${PROJECT_SOURCE_DIR}/Solver/src/Mesher.cpp" AND NOT JOINTMESH_FORCE_FILTER_TESTS)
-  message(STATUS "JointMesh: no Solver/src/Mesher.cpp yet: the filter and ParaView tests are not built")
-  return()
-endif()
 find_program(JOINTMESH_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin")
 find_program(JOINTMESH_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
 find_program(JOINTMESH_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin")
@@ -26,10 +20,13 @@ if(NOT JOINTMESH_PVPYTHON)
 else()
   add_test(NAME Python.Plugin COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py"
     ${common} --xml "${PROJECT_SOURCE_DIR}/Plugin/JointMesh.xml")
-  foreach(case two_joints dfn128)
-    add_test(NAME Python.Mesher.${case}
-      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case ${case})
-  endforeach()
+  # two_joints at E1's radius (0.1, the paper's); dfn128 at r = 0.2 instead of E1's 0.06 (8k
+  # instead of 68k particles) to keep the suite fast.
+  add_test(NAME Python.Mesher.two_joints
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case two_joints)
+  add_test(NAME Python.Mesher.dfn128
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMesher.py" ${common} --case dfn128
+      --radius 0.2)
   set_tests_properties(Python.Plugin Python.Mesher.two_joints Python.Mesher.dfn128
     PROPERTIES LABELS python TIMEOUT 600)
 endif()
