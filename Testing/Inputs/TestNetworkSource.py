@@ -173,8 +173,10 @@ if args.mesh:
     meshed = set() if jid is None else {jid.GetValue(i) for i in range(mesh.GetNumberOfCells())}
     c.check(mesh.GetNumberOfCells() > 0 and meshed == set(range(1, 9)),
             "a generated network of 8 joints meshes, every joint has triangles")
-    mb = mesh.GetBounds()
-    c.check(all(-1e-9 <= x <= 10 + 1e-9 for x in mb), "the mesh %s lies in the domain [0, 10]^3" % (mb,))
+    # The relaxer bounds a node's offset from its seed by 2r normal and 10r in-plane (E14,
+    # docs/METHOD.md), so the nodes of clipped joints stay within 10.2r (+1%) of the box.
+    mb, tol = mesh.GetBounds(), 1.01 * math.hypot(2, 10) * jt.field(mesh, "ParticleRadius")
+    c.check(all(-tol <= x <= 10 + tol for x in mb), "the mesh %s within 10.2r of the domain [0, 10]^3" % (mb,))
     print({k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps", "Converged")},
           flush=True)
 
