@@ -1,26 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the network inputs: the XML defaults against the classes (GoogleTest, label
 # "filters"); pvpython tests (label "python"): the JointNetworkReader on the sample files of
-# Testing/Data and on bad input, the JointNetworkSource; with the mesher, both meshed end to
-# end. The plugin is loaded by path.
-# Until the solver's MeshNetwork (Solver/src/Mesher.cpp) is on main, JointMesh::Filters has
-# unresolved references: a program linking it cannot be linked and the plugin cannot run the
-# mesher (it loads, and the reader, the source and the splitter run). Then only the pvpython
-# tests of the inputs without meshing run. The same interim condition as Testing/Filters and
-# Testing/Python; drop it once Mesher.cpp is in.
-set(_jointmesh_have_mesher OFF)
-if(EXISTS "${PROJECT_SOURCE_DIR}/Solver/src/Mesher.cpp" OR JOINTMESH_FORCE_FILTER_TESTS)
-  set(_jointmesh_have_mesher ON)
-endif()
-if(_jointmesh_have_mesher)
-  add_executable(TestInputDefaults TestInputDefaults.cxx)
-  target_link_libraries(TestInputDefaults PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
-    VTK::IOXMLParser GTest::gtest_main)
-  target_compile_definitions(TestInputDefaults PRIVATE
-    JOINTMESH_INPUTS_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMeshInputs.xml")
-  target_compile_options(TestInputDefaults PRIVATE -Wall -Wextra)
-  gtest_discover_tests(TestInputDefaults PROPERTIES LABELS filters DISCOVERY_TIMEOUT 60)
-endif()
+# Testing/Data and on bad input, the JointNetworkSource, both meshed end to end, and under MPI.
+# The plugin is loaded by path.
+add_executable(TestInputDefaults TestInputDefaults.cxx)
+target_link_libraries(TestInputDefaults PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
+  VTK::IOXMLParser GTest::gtest_main)
+target_compile_definitions(TestInputDefaults PRIVATE
+  JOINTMESH_INPUTS_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMeshInputs.xml")
+target_compile_options(TestInputDefaults PRIVATE -Wall -Wextra)
+gtest_discover_tests(TestInputDefaults PROPERTIES LABELS filters DISCOVERY_TIMEOUT 60)
 
 find_program(JOINTMESH_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin")
 if(NOT JOINTMESH_PVPYTHON)
@@ -48,14 +37,9 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE)
     PASS_REGULAR_EXPRESSION " checks, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL:")
 endif()
 
-if(_jointmesh_have_mesher)
-  add_test(NAME Python.NetworkReader.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
-    "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}"
-    --mesh)
-  add_test(NAME Python.NetworkSource.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
-    "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common} --mesh)
-  set_tests_properties(Python.NetworkReader.Mesh Python.NetworkSource.Mesh
-    PROPERTIES LABELS python TIMEOUT 600)
-else()
-  message(STATUS "JointMesh: no Solver/src/Mesher.cpp yet: the network inputs are not meshed in the tests")
-endif()
+# End to end: the same scripts, meshing the samples and a generated network.
+add_test(NAME Python.NetworkReader.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}" --mesh)
+add_test(NAME Python.NetworkSource.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common} --mesh)
+set_tests_properties(Python.NetworkReader.Mesh Python.NetworkSource.Mesh PROPERTIES LABELS python TIMEOUT 300)
