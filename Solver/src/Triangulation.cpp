@@ -339,6 +339,10 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
   };
   insertAll(boundaryEdges, "boundary");
   insertAll(innerEdges, "inner");
+  if (cdt.dimension() < 2) {  // no point, or all collinear: no triangle, no face to mark
+    report.unusedPoints = points.size();
+    return report;
+  }
 
   // Which constrained mesh edges lie on a boundary edge. A boundary edge through another input
   // point is split there; its pieces are matched to it with exact collinearity tests.

@@ -542,6 +542,11 @@ TEST(TriangulateConstrained, CrossingConstraintsAndBadEdgesThrow) {
   }
   EXPECT_THROW(TriangulateConstrained(pts, boundary, {{4, 8}}, tris), JointMeshError);
   EXPECT_THROW(TriangulateConstrained(pts, boundary, {{4, 4}}, tris), JointMeshError);
+  // No triangle from collinear or no points.
+  EXPECT_EQ(TriangulateConstrained({{0, 0}, {1, 1}, {2, 2}}, {{0, 1}, {1, 2}}, {}, tris).unusedPoints, 3u);
+  EXPECT_TRUE(tris.empty());
+  EXPECT_EQ(TriangulateConstrained({}, {}, {}, tris).unusedPoints, 0u);
+  EXPECT_TRUE(tris.empty());
   // Edges that only share end points are fine.
   EXPECT_NO_THROW(TriangulateConstrained(pts, boundary, {{4, 5}, {5, 6}, {4, 0}}, tris));
   EXPECT_NEAR(Area(pts, tris), 1.0, 1e-15);
