@@ -542,6 +542,15 @@ TEST(TriangulateConstrained, CrossingConstraintsAndBadEdgesThrow) {
   }
   EXPECT_THROW(TriangulateConstrained(pts, boundary, {{4, 8}}, tris), JointMeshError);
   EXPECT_THROW(TriangulateConstrained(pts, boundary, {{4, 4}}, tris), JointMeshError);
+  // Repeated and overlapping collinear constraints are merged.
+  std::vector<Vec2> more = pts;
+  more.push_back({0.5, 0.5});
+  ConstrainedReport rep;
+  ASSERT_NO_THROW(rep = TriangulateConstrained(more, boundary, {{0, 1}, {4, 5}, {8, 5}}, tris));
+  EXPECT_EQ(rep.splitConstraints, 1u) << "4-5 through point 8";
+  EXPECT_NEAR(Area(more, tris), 1.0, 1e-15);
+  const auto edges = EdgeSet(tris);
+  EXPECT_TRUE(edges.count({4, 8}) && edges.count({5, 8}) && edges.count({0, 1}));
   // No triangle from collinear or no points.
   EXPECT_EQ(TriangulateConstrained({{0, 0}, {1, 1}, {2, 2}}, {{0, 1}, {1, 2}}, {}, tris).unusedPoints, 3u);
   EXPECT_TRUE(tris.empty());

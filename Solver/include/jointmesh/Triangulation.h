@@ -55,10 +55,14 @@ struct TriangulationOptions {
 
 /// What TriangulateFaces did, summed over faces.
 struct TriangulationReport {
-  std::size_t trimmedTriangles = 0;  ///< triangles removed by the trimming rule
-  std::size_t unusedNodes = 0;  ///< nodes in no triangle (duplicates, peeled-off outliers, degenerate faces)
-  std::size_t duplicateNodes = 0;    ///< nodes at the same 2D position as an earlier node of their face
-  std::vector<int> degenerateFaces;  ///< faces with nodes but no triangle (fewer than 3 nodes, or collinear)
+  /// Triangles removed by the trimming rules.
+  std::size_t trimmedTriangles = 0;
+  /// Nodes in no triangle: duplicates, peeled-off outliers, nodes of degenerate faces.
+  std::size_t unusedNodes = 0;
+  /// Nodes at the same 2D position as an earlier node of their face.
+  std::size_t duplicateNodes = 0;
+  /// Faces with nodes but no triangle (fewer than 3 nodes, or all collinear).
+  std::vector<int> degenerateFaces;
 };
 
 /// Paper method (METHOD.md §5): triangulates each face's nodes in the face's own plane.
@@ -68,7 +72,7 @@ struct TriangulationReport {
 /// triangles oriented counter-clockwise around `faces[f].plane.normal`, then trimmed by the rules
 /// of TriangulationOptions with r = `particles.radius`. Paper-mode boundary particles drift off
 /// the polygon edges, and the mesh follows the nodes: the polygon only serves for its plane and
-/// the centroid rule. Faces are processed in parallel; the output lists the faces in order,
+/// the (opt-in) polygon rule. Faces are processed in parallel; the output lists the faces in order,
 /// each face's triangles sorted (each rotated to start at its smallest node index, then
 /// lexicographically), so it is identical for any thread count.
 /// @param faces #F faces
@@ -80,25 +84,27 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
 
 /// What TriangulateConstrained found in its input.
 struct ConstrainedReport {
-  std::size_t duplicatePoints = 0;  ///< points equal to an earlier point (triangles use the earlier index)
-  std::size_t splitConstraints =
-      0;  ///< constraint edges passing through another input point: present as a chain of mesh edges
-  std::size_t constraintsOutside =
-      0;                         ///< inner constraint edges with no triangle of the domain on either side
-  std::size_t unusedPoints = 0;  ///< points in no output triangle: outside the domain, or duplicates
+  /// Points equal to an earlier point (triangles use the earlier index).
+  std::size_t duplicatePoints = 0;
+  /// Constraint edges passing through another input point: present as a chain of mesh edges.
+  std::size_t splitConstraints = 0;
+  /// Inner constraint edges (unsplit) with no triangle of the domain on either side.
+  std::size_t constraintsOutside = 0;
+  /// Points in no output triangle: outside the domain, or duplicates.
+  std::size_t unusedPoints = 0;
 };
 
 /// Conforming method (issue 5): constrained Delaunay triangulation of a planar straight-line
 /// graph, keeping only the triangles inside the domain bounded by `boundaryEdges`.
 ///
 /// Every boundary and inner edge is a constraint, so it is a mesh edge of the result (or, if an
-/// input point lies exactly on it, a chain of collinear mesh edges through that point). The
-/// domain is marked by nesting level: the faces reached from the unbounded outside without
-/// crossing a boundary edge have level 0, crossing one boundary edge adds one; faces of odd
-/// level are kept. Inner edges do not change the level, so a joint's intersection segments,
-/// T-junctions and triple points may be given as inner edges, and a hole as an inner boundary
-/// loop. Constraints may share end points but must not cross or overlap each other (throws
-/// JointMeshError naming the offending edge index). Triangles are counter-clockwise, each
+/// input point lies exactly on it, a chain of collinear mesh edges through that point). The domain
+/// is marked by nesting level: the faces reached from the unbounded outside without crossing a
+/// boundary edge have level 0, crossing one boundary edge adds one; faces of odd level are kept.
+/// Inner edges do not change the level, so a joint's intersection segments, T-junctions and triple
+/// points may be given as inner edges, and a hole as an inner boundary loop. Constraints may share
+/// end points (repeated or overlapping collinear edges are merged) but must not cross each other
+/// (throws JointMeshError naming the offending edge index). Triangles are counter-clockwise, each
 /// rotated to start at its smallest index, sorted lexicographically.
 /// @param points #P by 2 point coordinates, finite (throws JointMeshError otherwise)
 /// @param boundaryEdges #B by 2 point indices: closed loop(s) bounding the domain, any order and orientation
