@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     std::vector<int> threads;
     for (int i = 3; i < argc; ++i) threads.push_back(std::atoi(argv[i]));
     if (threads.empty()) threads = {1, 2};
-    std::printf("%s: %zu joints\n", argv[1], network.joints.size());
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures survive an interrupted run
+  std::printf("%s: %zu joints\n", argv[1], network.joints.size());
     for (int t : threads) {
       jointmesh::MeshOptions options;
       options.particleRadius = radius;
