@@ -23,39 +23,46 @@ struct TriangleMesh {
 };
 
 struct TriangulationOptions {
-  /// Trimming rule. The Delaunay triangulation of a face's nodes covers their convex hull, so
-  /// thin triangles close its boundary over nodes that drifted inward, and large ones bridge a
-  /// concave part of the face. Triangles are peeled from the hull inward: a triangle with an edge
-  /// on the current boundary longer than `maxBoundaryEdgeFactor * 2r` is removed, unless that
-  /// would pinch the mesh (its third vertex is already on the boundary while its other two edges
-  /// are interior). Only triangles that touch the outside are ever removed, so no hole opens
-  /// inside the node cloud and each face stays one simply connected piece (when its node cloud
-  /// is). Adjacent nodes of a relaxed packing are about 1.9r-2.1r apart; an edge that skips one
-  /// boundary node is at least about 3.3r, hence the default 1.5 (3r). 0 disables trimming: the
-  /// triangles then cover the convex hull of each face's nodes.
+  /// Trimming. The Delaunay triangulation of a face's nodes covers their convex hull, so thin
+  /// triangles close its boundary over nodes that drifted inward, and large ones bridge a concave
+  /// part of the node cloud. Triangles are peeled from the hull inward, one rule at a time below.
+  /// Only triangles that touch the outside are ever removed, so no hole opens inside the node
+  /// cloud; a triangle whose removal would pinch the mesh (its one exposed edge faces a vertex
+  /// already on the boundary) is kept, so each face stays one disk when its Delaunay hull is one.
+  /// A triangle with two exposed edges (an ear) is removed only when both are long: its apex node
+  /// then leaves the mesh (counted in TriangulationReport::unusedNodes), as befits an outlier.
+  ///
+  /// Edge rule: a boundary triangle whose exposed edge is longer than `maxBoundaryEdgeFactor * 2r`
+  /// goes. Adjacent nodes of a relaxed packing are about 1.9r-2.1r apart; an edge that skips one
+  /// boundary node is at least about 3.3r, hence the default 1.5 (3r). 0 disables the rule.
+  /// With every rule disabled the triangles cover the convex hull of each face's nodes.
   double maxBoundaryEdgeFactor = 1.5;
-  /// Second peeling rule, for concave faces: a triangle on the current boundary whose centroid
-  /// lies outside the face polygon by more than `maxCentroidOutsideFactor * r` is removed (same
-  /// pinch guard). It removes the triangles that close a reflex corner across the outside with
-  /// short edges (at a 90 degree notch their centroid is about 0.9r outside), while the slivers
-  /// of boundary nodes drifting up to 0.3r out of a straight edge stay (centroid <= 0.3r out).
-  /// A negative value disables it (the polygon is then used for its plane only).
-  double maxCentroidOutsideFactor = 0.5;
-  /// Third peeling rule, for short edges: a triangle with one edge on the current boundary is
-  /// removed when its angle opposite that edge exceeds this (same pinch guard). Such a triangle
-  /// closes the boundary over a node that drifted inward (two consecutive boundary gaps of 1-2r
-  /// bridged by an edge shorter than the edge rule's 3r, as near corners and on short polygon
-  /// edges); in a packing a boundary edge faces an angle of about 60 degrees. 180 disables it.
+  /// Polygon rule, off by default: a boundary triangle whose centroid lies outside the face
+  /// polygon by more than `maxCentroidOutsideFactor * r` goes. It removes the triangles that close
+  /// a reflex corner of a concave face across the outside with short edges (at a 90 degree notch
+  /// their centroid is about 0.9r out) when the boundary nodes stay close to the polygon (0.5 is
+  /// right for nodes within 0.3r of it). In paper mode the relaxed boundary particles wander up to
+  /// several r in and out (measured: -3.7r..+7.9r on two_joints), and the rule would peel the
+  /// mesh off them, so it is off (negative) unless asked for.
+  double maxCentroidOutsideFactor = -1.0;
+  /// Angle rule: a triangle with one exposed edge goes when its angle opposite that edge exceeds
+  /// this. Such a triangle closes the boundary over a node that drifted inward where the boundary
+  /// gaps are short (1-2r, near corners and on short polygon edges: the edge rule's 3r misses it);
+  /// in a packing a boundary edge faces an angle of about 60 degrees. 180 disables the rule.
   double maxBoundaryAngleDeg = 120.0;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
 /// What TriangulateFaces did, summed over faces.
 struct TriangulationReport {
-  std::size_t trimmedTriangles = 0;  ///< triangles removed by the trimming rule
-  std::size_t unusedNodes = 0;  ///< nodes in no triangle (duplicates, peeled-off outliers, degenerate faces)
-  std::size_t duplicateNodes = 0;    ///< nodes at the same 2D position as an earlier node of their face
-  std::vector<int> degenerateFaces;  ///< faces with nodes but no triangle (fewer than 3 nodes, or collinear)
+  /// Triangles removed by the trimming rules.
+  std::size_t trimmedTriangles = 0;
+  /// Nodes in no triangle: duplicates, peeled-off outliers, nodes of degenerate faces.
+  std::size_t unusedNodes = 0;
+  /// Nodes at the same 2D position as an earlier node of their face.
+  std::size_t duplicateNodes = 0;
+  /// Faces with nodes but no triangle (fewer than 3 nodes, or all collinear).
+  std::vector<int> degenerateFaces;
 };
 
 /// Paper method (METHOD.md §5): triangulates each face's nodes in the face's own plane.
@@ -65,11 +72,11 @@ struct TriangulationReport {
 /// triangles oriented counter-clockwise around `faces[f].plane.normal`, then trimmed by the rules
 /// of TriangulationOptions with r = `particles.radius`. Paper-mode boundary particles drift off
 /// the polygon edges, and the mesh follows the nodes: the polygon only serves for its plane and
-/// the centroid rule. Faces are processed in parallel; the output lists the faces in order,
+/// the (opt-in) polygon rule. Faces are processed in parallel; the output lists the faces in order,
 /// each face's triangles sorted (each rotated to start at its smallest node index, then
 /// lexicographically), so it is identical for any thread count.
 /// @param faces #F faces
-/// @param particles nodes with face indices in [0, #F) (throws JointMeshError otherwise)
+/// @param particles nodes with face indices in [0, #F) and finite positions (throws JointMeshError otherwise)
 /// @param options trimming and threads
 /// @param mesh output triangles over the particle indices
 TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, const Particles& particles,
@@ -77,27 +84,29 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
 
 /// What TriangulateConstrained found in its input.
 struct ConstrainedReport {
-  std::size_t duplicatePoints = 0;  ///< points equal to an earlier point (triangles use the earlier index)
-  std::size_t splitConstraints =
-      0;  ///< constraint edges passing through another input point: present as a chain of mesh edges
-  std::size_t constraintsOutside =
-      0;                         ///< inner constraint edges with no triangle of the domain on either side
-  std::size_t unusedPoints = 0;  ///< points in no output triangle: outside the domain, or duplicates
+  /// Points equal to an earlier point (triangles use the earlier index).
+  std::size_t duplicatePoints = 0;
+  /// Constraint edges passing through another input point: present as a chain of mesh edges.
+  std::size_t splitConstraints = 0;
+  /// Inner constraint edges (unsplit) with no triangle of the domain on either side.
+  std::size_t constraintsOutside = 0;
+  /// Points in no output triangle: outside the domain, or duplicates.
+  std::size_t unusedPoints = 0;
 };
 
 /// Conforming method (issue 5): constrained Delaunay triangulation of a planar straight-line
 /// graph, keeping only the triangles inside the domain bounded by `boundaryEdges`.
 ///
 /// Every boundary and inner edge is a constraint, so it is a mesh edge of the result (or, if an
-/// input point lies exactly on it, a chain of collinear mesh edges through that point). The
-/// domain is marked by nesting level: the faces reached from the unbounded outside without
-/// crossing a boundary edge have level 0, crossing one boundary edge adds one; faces of odd
-/// level are kept. Inner edges do not change the level, so a joint's intersection segments,
-/// T-junctions and triple points may be given as inner edges, and a hole as an inner boundary
-/// loop. Constraints may share end points but must not cross or overlap each other (throws
-/// JointMeshError naming the offending edge index). Triangles are counter-clockwise, each
+/// input point lies exactly on it, a chain of collinear mesh edges through that point). The domain
+/// is marked by nesting level: the faces reached from the unbounded outside without crossing a
+/// boundary edge have level 0, crossing one boundary edge adds one; faces of odd level are kept.
+/// Inner edges do not change the level, so a joint's intersection segments, T-junctions and triple
+/// points may be given as inner edges, and a hole as an inner boundary loop. Constraints may share
+/// end points (repeated or overlapping collinear edges are merged) but must not cross each other
+/// (throws JointMeshError naming the offending edge index). Triangles are counter-clockwise, each
 /// rotated to start at its smallest index, sorted lexicographically.
-/// @param points #P by 2 point coordinates
+/// @param points #P by 2 point coordinates, finite (throws JointMeshError otherwise)
 /// @param boundaryEdges #B by 2 point indices: closed loop(s) bounding the domain, any order and orientation
 /// @param innerEdges #I by 2 point indices: constraints inside the domain
 /// @param triangles output #T by 3 point indices
