@@ -28,6 +28,8 @@ add_library(JointMeshSolver STATIC
   src/PrepareNetwork.cpp
   src/SplitPaper.cpp
   src/BuildJointGraphs.cpp
+  # conforming method (issue 5)
+  src/DiscretizeGraphs.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file ConformingMesher.h
+/// @brief The conforming method (issue 5, METHOD.md §6): every joint meshed whole on its planar
+/// straight-line graph, with one node shared by all joints on every intersection segment.
+///
+/// Pipeline (docs/CONFORMING.md gives the reasoning and the measurements):
+/// 1. DiscretizeGraphs: graph vertices of all joints matched in 3D (kNodeMatchTolerance), then
+///    nodes along every graph edge, each edge discretised once in 3D and shared by every joint
+///    that has it (1D nodes).
+/// 2. Interior particles per joint, relaxed with the 1D nodes held fixed.
+/// 3. Constrained Delaunay triangulation per joint, every graph edge (split at its 1D nodes) a
+///    constraint.
+
+#include "jointmesh/Diagnostics.h"
+#include "jointmesh/Geometry.h"
+#include "jointmesh/Mesher.h"
+#include "jointmesh/Types.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace jointmesh {
+
+/// Graph vertices of different joints closer than this times the network's largest joint
+/// diameter are one node (the same triple point computed in different planes differs by
+/// rounding only, ~1e-15 relative; BuildJointGraphs merges within one joint at 1e-10 times the
+/// joint's diameter).
+constexpr double kNodeMatchTolerance = 1e-9;
+
+/// One joint's share of the 1D discretisation.
+struct JointNodes1D {
+  std::vector<int> nodes;                         ///< #n global 1D node ids on this joint's graph
+  std::vector<Vec2> nodes2d;                      ///< #n positions in the joint's plane frame
+  std::vector<std::array<int, 2>> boundaryEdges;  ///< local indices (into nodes), boundary pieces
+  std::vector<std::array<int, 2>> innerEdges;     ///< local indices, intersection segment pieces
+};
+
+/// An intersection segment as a chain of 1D nodes, p0 to p1.
+struct IntersectionPolyline {
+  int segment = 0;        ///< index into NetworkGeometry::segments
+  int jointA = 0;         ///< joint indices (NetworkGeometry::joints), as in the segment
+  int jointB = 0;
+  std::vector<int> nodes; ///< global 1D node ids in order from p0 to p1
+};
+
+/// A small feature found while discretising (reported as a Warning diagnostic too).
+struct SmallFeature {
+  enum class Kind { ShortEdge, CloseVertices, AcuteAngle, CollapsedEdge };
+  Kind kind = Kind::ShortEdge;
+  int joint = 0;       ///< joint index where it was seen
+  int otherJoint = -1; ///< the other joint of the intersection involved, -1 if none
+  Vec3 where = Vec3::Zero();
+  double size = 0.0;   ///< a length (ShortEdge, CloseVertices) or an angle in degrees (AcuteAngle)
+};
+
+const char* ToString(SmallFeature::Kind kind);
+
+struct Discretization1D {
+  std::vector<Vec3> nodes;               ///< #N global 1D node positions
+  std::vector<char> onIntersection;      ///< #N: 1 when on an intersection segment
+  std::vector<char> onBoundary;          ///< #N: 1 when on the boundary of some joint
+  std::vector<char> isVertex;            ///< #N: 1 for a graph vertex (corner, segment end, triple point)
+  std::vector<JointNodes1D> joints;      ///< one per NetworkGeometry joint
+  std::vector<IntersectionPolyline> polylines;  ///< one per segment of positive length
+  std::vector<SmallFeature> features;
+  std::vector<Diagnostic> diagnostics;
+  double matchTolerance = 0.0;           ///< absolute 3D matching distance used
+};
+
+/// 1D discretisation of all joint graphs at target spacing `spacing` (2r): a node at every
+/// graph vertex, matched across joints in 3D within kNodeMatchTolerance * D_max; every distinct
+/// edge (a pair of matched vertices) split into max(1, round(L / spacing)) equal pieces once, in
+/// 3D, so joints sharing the edge share its nodes. Each joint's 2D node positions interpolate its
+/// own graph's 2D vertices (boundary nodes lie on the polygon's edges to rounding). Edges shorter
+/// than `smallFeatureFactor * spacing`, and vertex pairs of one joint closer than that without an
+/// edge between them, and angles below `acuteAngleDeg` between two edges at a vertex, are
+/// reported as small features. Deterministic.
+/// @param geometry the network (joints, segments)
+/// @param graphs one graph per joint, BuildJointGraphs(geometry)
+/// @param spacing target node spacing along edges (> 0)
+Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
+                                  double spacing, double smallFeatureFactor = 0.5,
+                                  double acuteAngleDeg = 20.0);
+
+/// How many interior particles a joint gets.
+enum class InteriorCount {
+  E3 = 0,         ///< ceil(S / (pi r^2) + n_b / 2) - n_b - n_i (the paper's count minus the 1D nodes)
+  Hexagonal = 1,  ///< round(S / (2 sqrt(3) r^2) - n_b / 2 - n_i): a hexagonal packing at spacing 2r
+};
+
+/// Options of the conforming pipeline beyond MeshOptions.
+struct ConformingOptions {
+  InteriorCount count = InteriorCount::Hexagonal;
+  /// Interior particles closer than this times r to a constraint edge after relaxation are
+  /// removed (they would make slivers against the fixed 1D nodes).
+  double edgeClearance = 0.5;
+  /// DistMesh-style smoothing sweeps on the Delaunay edges after triangulation (interior nodes
+  /// only, re-triangulated after); 0 disables it.
+  int smoothingIterations = 0;
+  /// Particles of different joints do not push each other (only the 1D nodes connect joints).
+  bool crossJointContacts = false;
+};
+
+/// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
+/// nodes (once each) then every joint's interior nodes; nodeFace = joint index (lowest joint for
+/// a shared node), triangleFace = joint index. Fills MeshResult::nodeOnIntersection and
+/// MeshResult::intersections, and report.diagnostics with the geometry's and every small
+/// feature. Times in report.seconds*.
+MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
+                          const ProgressCallback& progress = {},
+                          const ConformingOptions& conforming = {});
+
+}  // namespace jointmesh
