@@ -28,6 +28,9 @@ add_library(JointMeshSolver STATIC
   src/PrepareNetwork.cpp
   src/SplitPaper.cpp
   src/BuildJointGraphs.cpp
+  # triangulation and quality
+  src/Triangulation.cpp
+  src/Quality.cpp
   # conforming method (issue 5)
   src/DiscretizeGraphs.cpp
 )
