@@ -41,13 +41,19 @@ struct TriangulationOptions {
   /// of boundary nodes drifting up to 0.3r out of a straight edge stay (centroid <= 0.3r out).
   /// A negative value disables it (the polygon is then used for its plane only).
   double maxCentroidOutsideFactor = 0.5;
+  /// Third peeling rule, for short edges: a triangle with one edge on the current boundary is
+  /// removed when its angle opposite that edge exceeds this (same pinch guard). Such a triangle
+  /// closes the boundary over a node that drifted inward (two consecutive boundary gaps of 1-2r
+  /// bridged by an edge shorter than the edge rule's 3r, as near corners and on short polygon
+  /// edges); in a packing a boundary edge faces an angle of about 60 degrees. 180 disables it.
+  double maxBoundaryAngleDeg = 120.0;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
 /// What TriangulateFaces did, summed over faces.
 struct TriangulationReport {
   std::size_t trimmedTriangles = 0;  ///< triangles removed by the trimming rule
-  std::size_t unusedNodes = 0;       ///< nodes in no triangle (duplicates, peeled-off outliers, degenerate faces)
+  std::size_t unusedNodes = 0;  ///< nodes in no triangle (duplicates, peeled-off outliers, degenerate faces)
   std::size_t duplicateNodes = 0;    ///< nodes at the same 2D position as an earlier node of their face
   std::vector<int> degenerateFaces;  ///< faces with nodes but no triangle (fewer than 3 nodes, or collinear)
 };
@@ -71,9 +77,12 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
 
 /// What TriangulateConstrained found in its input.
 struct ConstrainedReport {
-  std::size_t duplicatePoints = 0;    ///< points equal to an earlier point (triangles use the earlier index)
-  std::size_t splitConstraints = 0;   ///< constraint edges passing through another input point: present as a chain of mesh edges
-  std::size_t constraintsOutside = 0; ///< inner constraint edges with no triangle of the domain on either side
+  std::size_t duplicatePoints = 0;  ///< points equal to an earlier point (triangles use the earlier index)
+  std::size_t splitConstraints =
+      0;  ///< constraint edges passing through another input point: present as a chain of mesh edges
+  std::size_t constraintsOutside =
+      0;                         ///< inner constraint edges with no triangle of the domain on either side
+  std::size_t unusedPoints = 0;  ///< points in no output triangle: outside the domain, or duplicates
 };
 
 /// Conforming method (issue 5): constrained Delaunay triangulation of a planar straight-line
