@@ -37,6 +37,7 @@ add_library(JointMeshSolver STATIC
   src/Quality.cpp
   # conforming method (issue 5)
   src/DiscretizeGraphs.cpp
+  src/MeshConforming.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver PUBLIC

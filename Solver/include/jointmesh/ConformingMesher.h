@@ -98,7 +98,11 @@ struct ConformingOptions {
   double edgeClearance = 0.5;
   /// DistMesh-style smoothing sweeps on the Delaunay edges after triangulation (interior nodes
   /// only, re-triangulated after); 0 disables it.
-  int smoothingIterations = 0;
+  int smoothingIterations = 30;
+  /// Smoothing spring rest length, times the mean Delaunay edge length (DistMesh's Fscale).
+  double smoothingScale = 1.2;
+  /// Smoothing step: a node moves by this times the sum of its spring forces (DistMesh's deltat).
+  double smoothingStep = 0.2;
   /// Particles of different joints do not push each other (only the 1D nodes connect joints).
   bool crossJointContacts = false;
 };

@@ -54,6 +54,12 @@ struct RunReport {
   std::vector<Diagnostic> diagnostics;
 };
 
+/// An intersection line of the conforming method as a chain of mesh nodes.
+struct IntersectionLine {
+  int jointIdA = 0, jointIdB = 0;  ///< user joint ids of the two joints
+  std::vector<int> nodes;          ///< node indices in order along the line
+};
+
 /// Structure of arrays: node i is (position[i], face[i], joint[i], ...).
 struct MeshResult {
   std::vector<Vec3> nodes;
@@ -65,6 +71,10 @@ struct MeshResult {
   std::vector<int> triangleJointId;
   std::vector<int> triangleSetId;
   std::vector<double> triangleQuality;  ///< radius ratio
+  /// Conforming method: 1 for a node on an intersection (empty for the Paper method).
+  std::vector<char> nodeOnIntersection;
+  /// Conforming method: every intersection segment as a polyline of nodes (empty for Paper).
+  std::vector<IntersectionLine> intersections;
   RunReport report;
 };
 

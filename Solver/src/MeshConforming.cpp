@@ -1,0 +1,357 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "jointmesh/ConformingMesher.h"
+
+#include "jointmesh/Quality.h"
+#include "jointmesh/Relaxation.h"
+#include "jointmesh/Triangulation.h"
+
+#include "Random.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <omp.h>
+
+namespace jointmesh {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A uniform 2D grid of cells over a box; each cell lists items (points or edges).
+class Grid2 {
+ public:
+  Grid2(const Vec2& lo, const Vec2& hi, double cell) : lo_(lo), cell_(cell) {
+    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
+    cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+  }
+  int Cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1); }
+  int Cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1); }
+  void Add(const Vec2& a, const Vec2& b, int item) {
+    for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
+      for (int j = Cy(std::min(a.y(), b.y())); j <= Cy(std::max(a.y(), b.y())); ++j)
+        cells_[Index(i, j)].push_back(item);
+  }
+  // Calls f(item) for every item in the cells within `radius` of p (items may repeat).
+  template <class F>
+  void Visit(const Vec2& p, double radius, F&& f) const {
+    for (int i = Cx(p.x() - radius); i <= Cx(p.x() + radius); ++i)
+      for (int j = Cy(p.y() - radius); j <= Cy(p.y() + radius); ++j)
+        for (int item : cells_[Index(i, j)]) f(item);
+  }
+
+ private:
+  std::size_t Index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i); }
+  Vec2 lo_;
+  double cell_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> cells_;
+};
+
+double DistanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+// What one joint's interior meshing produced.
+struct JointMesh {
+  std::vector<Vec2> interior;                  // interior node positions (2D)
+  std::vector<std::array<int, 3>> triangles;   // local: [0, n1D) the joint's 1D nodes, then interior
+  std::size_t requested = 0, seeded = 0, removed = 0;
+  RelaxReport relax;
+  double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
+  std::vector<Diagnostic> diagnostics;
+};
+
+std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary, std::size_t nInner) {
+  const double pi = 3.14159265358979323846;
+  double n = 0;
+  if (rule == InteriorCount::E3)
+    n = std::ceil(area / (pi * r * r) + 0.5 * static_cast<double>(nBoundary)) - static_cast<double>(nBoundary + nInner);
+  else
+    n = std::round(area / (2.0 * std::sqrt(3.0) * r * r) - 0.5 * static_cast<double>(nBoundary) -
+                   static_cast<double>(nInner));
+  return n > 0 ? static_cast<std::size_t>(n) : 0;
+}
+
+// Interior nodes of one joint: seeding, relaxation with the 1D nodes fixed, clean-up, then the
+// constrained Delaunay triangulation of the joint's graph.
+JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, const Discretization1D& d,
+                            const std::vector<JointNodes1D>& jn1d, double r, double dMax,
+                            const MeshOptions& options, const ConformingOptions& conf,
+                            const std::function<bool()>& keepGoing) {
+  JointMesh out;
+  const PlanarPolygon& poly = joint.polygon;
+  const JointNodes1D& jn = jn1d[jointIndex];
+  const std::size_t n1 = jn.nodes.size();
+  auto t0 = std::chrono::steady_clock::now();
+
+  // --- Count: 1D nodes on the boundary carry half a cell inside, the others a whole cell.
+  std::vector<char> onJointBoundary(n1, 0);
+  for (const auto& e : jn.boundaryEdges) onJointBoundary[static_cast<std::size_t>(e[0])] = onJointBoundary[static_cast<std::size_t>(e[1])] = 1;
+  std::size_t nB = 0;
+  for (char c : onJointBoundary) nB += c;
+  out.requested = InteriorCountOf(conf.count, poly.Area(), r, nB, n1 - nB);
+
+  // --- Constraint edges in a grid (clearance checks), 1D nodes in a point grid.
+  Vec2 lo = poly.vertices2d[0], hi = poly.vertices2d[0];
+  for (const Vec2& q : poly.vertices2d) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  std::vector<std::array<int, 2>> constraints = jn.boundaryEdges;
+  constraints.insert(constraints.end(), jn.innerEdges.begin(), jn.innerEdges.end());
+  Grid2 edgeGrid(lo, hi, 2 * r);
+  for (std::size_t e = 0; e < constraints.size(); ++e)
+    edgeGrid.Add(jn.nodes2d[static_cast<std::size_t>(constraints[e][0])], jn.nodes2d[static_cast<std::size_t>(constraints[e][1])],
+                 static_cast<int>(e));
+  auto edgeDistance = [&](const Vec2& p, double within) {
+    double best = INFINITY;
+    edgeGrid.Visit(p, within, [&](int e) {
+      const auto& c = constraints[static_cast<std::size_t>(e)];
+      best = std::min(best, DistanceToSegment2(p, jn.nodes2d[static_cast<std::size_t>(c[0])], jn.nodes2d[static_cast<std::size_t>(c[1])]));
+    });
+    return best;
+  };
+
+  // --- Seeding: uniform in the joint's 2D box, kept inside the joint, at least r_min from every
+  // node so far and from the constraint edges; r_min lowered after many misses, never below 0.5 r.
+  std::vector<Vec2> pts(jn.nodes2d.begin(), jn.nodes2d.end());
+  Grid2 pointGrid(lo, hi, r);
+  for (std::size_t i = 0; i < pts.size(); ++i) pointGrid.Add(pts[i], pts[i], static_cast<int>(i));
+  detail::Random rng(detail::SplitMix64(options.randomSeed) ^ (0x9E3779B97F4A7C15ull * (jointIndex + 1)));
+  double rMin = 1.3 * r;
+  int misses = 0;
+  while (pts.size() - n1 < out.requested) {
+    const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
+    bool ok = poly.Contains2d(q) && edgeDistance(q, rMin) >= std::max(0.5 * rMin, conf.edgeClearance * r);
+    if (ok)
+      pointGrid.Visit(q, rMin, [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >= rMin; });
+    if (!ok) {
+      if (++misses > 2000) {
+        rMin *= 0.9;
+        misses = 0;
+        if (rMin < 0.5 * r) break;
+      }
+      continue;
+    }
+    misses = 0;
+    pointGrid.Add(q, q, static_cast<int>(pts.size()));
+    pts.push_back(q);
+  }
+  out.seeded = pts.size() - n1;
+  if (out.seeded < out.requested) {
+    Diagnostic dg;
+    dg.severity = Severity::Info;
+    dg.jointId = joint.id;
+    dg.message = "conforming seeding placed " + std::to_string(out.seeded) + " of " + std::to_string(out.requested) +
+                 " interior particles (no room left at 0.5 r)";
+    out.diagnostics.push_back(std::move(dg));
+  }
+  out.secondsSeed = Seconds(t0);
+
+  // --- Relaxation of this joint alone: its 1D nodes fixed, interior free. Joints are relaxed
+  // independently (particles of different joints never interact, docs/CONFORMING.md).
+  t0 = std::chrono::steady_clock::now();
+  if (out.seeded > 0) {
+    Particles p;
+    p.radius = r;
+    for (std::size_t i = 0; i < n1; ++i) p.Add(d.nodes[static_cast<std::size_t>(jn.nodes[i])], 0, onJointBoundary[i] != 0, true);
+    for (std::size_t i = n1; i < pts.size(); ++i) p.Add(poly.plane.Lift(pts[i]), 0, false, false);
+    RelaxOptions ro;
+    ro.maxSteps = options.maximumNumberOfSteps;
+    ro.convergenceOverlap = options.convergenceOverlap;
+    ro.threads = 1;  // joints run in parallel
+    ro.maxDiameter = dMax;
+    out.relax = RelaxParticles({poly}, p, ro, [&](double, double) { return keepGoing(); });
+    for (std::size_t i = n1; i < pts.size(); ++i) pts[i] = poly.plane.Project(p.Position(i));
+  }
+  // Clean-up: interior particles pushed outside the joint or onto a constraint edge go.
+  std::vector<Vec2> kept(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(n1));
+  for (std::size_t i = n1; i < pts.size(); ++i) {
+    if (poly.Contains2d(pts[i]) && edgeDistance(pts[i], conf.edgeClearance * r) >= conf.edgeClearance * r)
+      kept.push_back(pts[i]);
+    else
+      ++out.removed;
+  }
+  out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
+  out.secondsRelax = Seconds(t0);
+
+  // --- Constrained Delaunay of the graph with the interior nodes.
+  t0 = std::chrono::steady_clock::now();
+  TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
+
+  // --- DistMesh-style smoothing of the interior nodes on the Delaunay edges: repulsive springs
+  // toward 1.2 times the mean edge length (so the nodes spread to fill the joint), a move is
+  // refused when it would leave the joint or come closer than the clearance to a constraint edge;
+  // re-triangulated after every sweep.
+  if (conf.smoothingIterations > 0 && kept.size() > n1) {
+    std::vector<Vec2> force(kept.size());
+    std::vector<std::array<int, 2>> edges;
+    for (int it = 0; it < conf.smoothingIterations; ++it) {
+      edges.clear();
+      for (const auto& t : out.triangles)
+        for (int c = 0; c < 3; ++c) {
+          const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
+          if (a < b) edges.push_back({a, b});
+          else edges.push_back({b, a});
+        }
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      double sum2 = 0;
+      for (const auto& e : edges) sum2 += (kept[static_cast<std::size_t>(e[0])] - kept[static_cast<std::size_t>(e[1])]).squaredNorm();
+      const double target = conf.smoothingScale * std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(edges.size(), 1)));
+      std::fill(force.begin(), force.end(), Vec2::Zero());
+      for (const auto& e : edges) {
+        const Vec2 dv = kept[static_cast<std::size_t>(e[0])] - kept[static_cast<std::size_t>(e[1])];
+        const double l = dv.norm();
+        if (!(l > 0) || l >= target) continue;
+        const Vec2 f = ((target - l) / l) * dv;
+        force[static_cast<std::size_t>(e[0])] += f;
+        force[static_cast<std::size_t>(e[1])] -= f;
+      }
+      for (std::size_t i = n1; i < kept.size(); ++i) {
+        const Vec2 q = kept[i] + conf.smoothingStep * force[i];
+        if (poly.Contains2d(q) && edgeDistance(q, conf.edgeClearance * r) >= conf.edgeClearance * r) kept[i] = q;
+      }
+      TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
+    }
+    out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
+  }
+  out.secondsTriangulate = Seconds(t0);
+  return out;
+}
+
+}  // namespace
+
+MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
+                          const ProgressCallback& progress, const ConformingOptions& conf) {
+  if (!(radius > 0)) throw std::invalid_argument("MeshConforming: radius must be > 0");
+  MeshResult result;
+  RunReport& report = result.report;
+  report.radius = radius;
+  report.diagnostics = geometry.diagnostics;
+  auto t0 = std::chrono::steady_clock::now();
+
+  const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
+  const Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius);
+  report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
+  report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + Seconds(t0);
+  const std::size_t nJoints = geometry.joints.size();
+  report.faces = nJoints;
+  double dMax = 0;
+  for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
+
+  // --- Interior of every joint, in parallel over joints (each joint is independent, so the
+  // result does not depend on the thread count). Progress from the calling thread only.
+  std::vector<JointMesh> meshes(nJoints);
+  std::atomic<bool> aborted{false};
+  std::atomic<std::size_t> done{0};
+  std::vector<int> order(nJoints);  // largest joints first, for load balance
+  for (std::size_t k = 0; k < nJoints; ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return geometry.joints[static_cast<std::size_t>(a)].polygon.Area() > geometry.joints[static_cast<std::size_t>(b)].polygon.Area();
+  });
+  const int threads = options.numberOfThreads > 0 ? options.numberOfThreads : 0;
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (int o = 0; o < static_cast<int>(nJoints); ++o) {
+    const std::size_t k = static_cast<std::size_t>(order[static_cast<std::size_t>(o)]);
+    auto keepGoing = [&]() {
+      if (progress && omp_get_thread_num() == 0 && !aborted.load())
+        if (!progress(static_cast<double>(done.load()) / static_cast<double>(std::max<std::size_t>(nJoints, 1)), 0.0))
+          aborted.store(true);
+      return !aborted.load();
+    };
+    try {
+      if (!aborted.load())
+        meshes[k] = MeshJointInterior(geometry.joints[k], k, d, d.joints, radius, dMax, options, conf, keepGoing);
+    } catch (...) {
+#pragma omp critical(jointmesh_conforming_failure)
+      if (!failure) failure = std::current_exception();
+    }
+    ++done;
+  }
+  if (failure) std::rethrow_exception(failure);
+  report.aborted = aborted.load();
+
+  // --- Assembly: the 1D nodes once, then each joint's interior nodes.
+  const std::size_t n1 = d.nodes.size();
+  result.nodes = d.nodes;
+  result.nodeFace.assign(n1, -1);
+  result.nodeJointId.assign(n1, -1);
+  result.nodeBoundary.assign(d.onBoundary.begin(), d.onBoundary.end());
+  result.nodeOnIntersection.assign(d.onIntersection.begin(), d.onIntersection.end());
+  for (std::size_t k = 0; k < nJoints; ++k)
+    for (int id : d.joints[k].nodes)
+      if (result.nodeFace[static_cast<std::size_t>(id)] < 0) {
+        result.nodeFace[static_cast<std::size_t>(id)] = static_cast<int>(k);
+        result.nodeJointId[static_cast<std::size_t>(id)] = geometry.joints[k].id;
+      }
+  report.converged = true;
+  std::size_t requested = 0, seeded = 0, removed = 0;
+  for (std::size_t k = 0; k < nJoints; ++k) {
+    const ValidJoint& joint = geometry.joints[k];
+    const JointMesh& m = meshes[k];
+    const JointNodes1D& jn = d.joints[k];
+    const int base = static_cast<int>(result.nodes.size());
+    for (const Vec2& q : m.interior) {
+      result.nodes.push_back(joint.polygon.plane.Lift(q));
+      result.nodeFace.push_back(static_cast<int>(k));
+      result.nodeJointId.push_back(joint.id);
+      result.nodeBoundary.push_back(0);
+      result.nodeOnIntersection.push_back(0);
+    }
+    const int nLocal1D = static_cast<int>(jn.nodes.size());
+    for (const auto& t : m.triangles) {
+      std::array<int, 3> g{};
+      for (int c = 0; c < 3; ++c) g[static_cast<std::size_t>(c)] = t[static_cast<std::size_t>(c)] < nLocal1D
+                                                                          ? jn.nodes[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])]
+                                                                          : base + t[static_cast<std::size_t>(c)] - nLocal1D;
+      result.triangles.push_back(g);
+      result.triangleFace.push_back(static_cast<int>(k));
+      result.triangleJointId.push_back(joint.id);
+      result.triangleSetId.push_back(joint.setId);
+    }
+    requested += m.requested;
+    seeded += m.seeded;
+    removed += m.removed;
+    report.steps = std::max(report.steps, m.relax.steps);
+    report.maxOverlap = std::max(report.maxOverlap, m.relax.maxOverlap);
+    if (m.seeded > 0 && !m.relax.converged) {
+      report.converged = false;
+      Diagnostic dg;
+      dg.severity = Severity::Info;
+      dg.jointId = joint.id;
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit (max overlap %.3g r)", m.relax.maxOverlap);
+      dg.message = buf;
+      report.diagnostics.push_back(std::move(dg));
+    }
+    report.diagnostics.insert(report.diagnostics.end(), m.diagnostics.begin(), m.diagnostics.end());
+    report.secondsSeed += m.secondsSeed;
+    report.secondsRelax += m.secondsRelax;
+    report.secondsTriangulate += m.secondsTriangulate;
+  }
+  for (const IntersectionPolyline& pl : d.polylines)
+    result.intersections.push_back({geometry.joints[static_cast<std::size_t>(pl.jointA)].id,
+                                    geometry.joints[static_cast<std::size_t>(pl.jointB)].id, pl.nodes});
+  report.particles = result.nodes.size();
+  result.triangleQuality = RadiusRatios(result.nodes, result.triangles);
+  report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
+  Diagnostic summary;
+  summary.message = "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
+                    std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
+                    " removed after relaxation (outside the joint or closer than the clearance to an edge)";
+  report.diagnostics.push_back(std::move(summary));
+  return result;
+}
+
+}  // namespace jointmesh

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Prints per-phase times, counts and quality of the conforming method for a network file
+// (argv[1], e.g. Examples/Data/dfn128.csv) and for a generated network of hexagons sized for
+// about 1,000,000 particles. Not a test: it only prints figures.
+//
+// Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=30] [count=1]
+//                        [clearance=0.5] [hexagons=0] [threads=0]
+// hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
+#include "jointmesh/ConformingMesher.h"
+#include "jointmesh/NetworkReaders.h"
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+using namespace jointmesh;
+
+namespace {
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// N regular hexagons of circumradius in [0.75, 1.25], random centres in [0, L]^3, isotropic
+// normals; L chosen so that a hexagon meets about 4 others (excluded volume pi^2 R^3).
+JointNetwork Hexagons(int n, unsigned seed) {
+  const double side = std::cbrt(n * M_PI * M_PI / 4.0);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  JointNetwork net;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 c(side * uni(rng), side * uni(rng), side * uni(rng));
+    const Vec3 normal = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
+    const double r = 0.75 + 0.5 * uni(rng), phase = 2.0 * M_PI * uni(rng);
+    Joint j;
+    j.id = i + 1;
+    j.setId = 1;
+    for (int k = 0; k < 6; ++k) {
+      const double a = phase + k * M_PI / 3.0;
+      j.vertices.push_back(c + r * (std::cos(a) * u + std::sin(a) * v));
+    }
+    net.joints.push_back(std::move(j));
+  }
+  return net;
+}
+
+void Bench(const char* name, const JointNetwork& net, double r, const MeshOptions& mo, const ConformingOptions& co) {
+  const double t0 = Now();
+  GeometryOptions go;
+  go.clipToDomain = net.domain.has_value();
+  const NetworkGeometry g = PrepareNetwork(net, go);
+  const double t1 = Now();
+  const MeshResult m = MeshConforming(g, mo, r, {}, co);
+  const double t2 = Now();
+  std::size_t features = 0, oneD = 0;
+  for (const Diagnostic& d : m.report.diagnostics) features += d.message.find("small feature") != std::string::npos;
+  for (char c : m.nodeBoundary) oneD += c;
+  const QualityStats& q = m.report.quality;
+  std::printf("%s: r %.4g, %zu joints, %zu segments, %zu nodes, %zu triangles, %zu small features\n", name, r,
+              g.joints.size(), g.segments.size(), m.nodes.size(), m.triangles.size(), features);
+  std::printf("  wall: prepare %.3f s, mesh %.3f s (graphs + 1D %.3f s)\n", t1 - t0, t2 - t1,
+              m.report.secondsGeometry - g.secondsPairSearch - g.secondsIntersection);
+  std::printf("  summed over joints (thread-seconds): seed %.3f s, relax %.3f s, triangulate + smooth %.3f s\n",
+              m.report.secondsSeed, m.report.secondsRelax, m.report.secondsTriangulate);
+  std::printf("  relax: max steps %d, converged %d, max overlap %.3f r\n", m.report.steps, m.report.converged ? 1 : 0,
+              m.report.maxOverlap);
+  std::printf("  quality: mean q %.4f, p01 q %.4f, min q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n", q.meanQ,
+              q.p01Q, q.minQ, q.minAngleDeg, q.anglesUnder20, q.anglesUnder10);
+  for (const Diagnostic& d : m.report.diagnostics)
+    if (d.message.rfind("conforming:", 0) == 0) std::printf("  %s\n", d.message.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto arg = [&](int i, double def) { return argc > i ? std::atof(argv[i]) : def; };
+  const double r = arg(2, 0.06);
+  MeshOptions mo;
+  mo.method = Method::Conforming;
+  mo.maximumNumberOfSteps = static_cast<int>(arg(3, 20000));
+  ConformingOptions co;
+  co.smoothingIterations = static_cast<int>(arg(4, co.smoothingIterations));
+  co.count = static_cast<InteriorCount>(static_cast<int>(arg(5, 1)));
+  co.edgeClearance = arg(6, co.edgeClearance);
+  const int hexagons = static_cast<int>(arg(7, 0));
+  mo.numberOfThreads = static_cast<int>(arg(8, 0));
+  if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
+  if (hexagons > 0) Bench("hexagons", Hexagons(hexagons, 7), 0.05, mo, co);
+  return 0;
+}
