@@ -87,7 +87,7 @@ const char* ToString(SmallFeature::Kind kind) {
 }
 
 Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
-                                  double spacing, double smallFeatureFactor, double acuteAngleDeg) {
+                                  double spacing, double smallFeatureFactor, double acuteAngleDeg, double grading) {
   if (!(spacing > 0)) throw std::invalid_argument("DiscretizeGraphs: spacing must be > 0");
   Discretization1D out;
   const std::size_t nJoints = geometry.joints.size();
@@ -160,20 +160,122 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
     }
   }
 
+  // --- Small features of each joint (a vertex close to an edge it is not on, acute angles) and
+  // the local sizes they impose on the 1D spacing.
+  std::vector<double> vertexSize(vertexPos.size(), spacing);
+  std::vector<std::vector<std::pair<double, double>>> sizePoints(edges.size());  // (t, size) along an edge
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const double len = (vertexPos[static_cast<std::size_t>(edges[e][1])] - vertexPos[static_cast<std::size_t>(edges[e][0])]).norm();
+    for (int v : edges[e]) vertexSize[static_cast<std::size_t>(v)] = std::min(vertexSize[static_cast<std::size_t>(v)], len);
+  }
+  for (std::size_t k = 0; k < nJoints; ++k) {
+    const JointGraph& g = graphs[k];
+    // Small features inside this joint: a vertex close to an edge it is not on, acute angles.
+    const PlanarPolygon& poly = geometry.joints[k].polygon;
+    const std::size_t nv = g.vertices.size();
+    std::vector<std::vector<int>> incident(nv);
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+      incident[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
+      incident[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
+    }
+    for (std::size_t v = 0; v < nv; ++v) {
+      for (std::size_t e = 0; e < g.edges.size(); ++e) {
+        const int a = g.edges[e][0], b = g.edges[e][1];
+        if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
+        const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
+                                            g.vertices2d[static_cast<std::size_t>(b)]);
+        if (d >= spacing) continue;
+        // Skip when v and the edge are joined through a short edge (already reported as such).
+        bool adjacent = false;
+        for (int f : incident[v]) {
+          const int w = g.edges[static_cast<std::size_t>(f)][0] == static_cast<int>(v) ? g.edges[static_cast<std::size_t>(f)][1]
+                                                                                      : g.edges[static_cast<std::size_t>(f)][0];
+          adjacent = adjacent || w == a || w == b;
+        }
+        if (adjacent) continue;
+        // Local size: the vertex and the point of the edge next to it get spacing d.
+        const int gv = globalOf[k][v];
+        vertexSize[static_cast<std::size_t>(gv)] = std::min(vertexSize[static_cast<std::size_t>(gv)], d);
+        const int ge = jointEdgeGlobal[k][e];
+        if (ge >= 0) {
+          const Vec3 pa = vertexPos[static_cast<std::size_t>(edges[static_cast<std::size_t>(ge)][0])];
+          const Vec3 pb = vertexPos[static_cast<std::size_t>(edges[static_cast<std::size_t>(ge)][1])];
+          const double len = (pb - pa).norm();
+          const double t = std::clamp((vertexPos[static_cast<std::size_t>(gv)] - pa).dot(pb - pa) / len, 0.0, len);
+          sizePoints[static_cast<std::size_t>(ge)].emplace_back(t, d);
+        }
+        if (d >= featureLength) continue;
+        int other = otherJointOf(k, g.edgeSegment[e]);
+        for (int f : incident[v])
+          if (other < 0) other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(f)]);
+        addFeature(SmallFeature::Kind::CloseVertices, static_cast<int>(k), other, g.vertices[v], d);
+      }
+      // Angles between consecutive incident edges that open into the joint.
+      if (incident[v].size() < 2) continue;
+      std::vector<std::pair<double, int>> dirs;
+      for (int f : incident[v]) {
+        const auto& ed = g.edges[static_cast<std::size_t>(f)];
+        const int w = ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
+        const Vec2 d = g.vertices2d[static_cast<std::size_t>(w)] - g.vertices2d[v];
+        dirs.emplace_back(std::atan2(d.y(), d.x()), f);
+      }
+      std::sort(dirs.begin(), dirs.end());
+      const double step = 1e-7 * poly.Diameter();
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        const double a0 = dirs[i].first;
+        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * M_PI;
+        const double gap = (a1 - a0) * 180.0 / M_PI;
+        if (gap >= acuteAngleDeg) continue;
+        const double mid = 0.5 * (a0 + a1);
+        if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
+        int other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
+        if (other < 0)
+          other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
+        addFeature(SmallFeature::Kind::AcuteAngle, static_cast<int>(k), other, g.vertices[v], gap);
+      }
+    }
+  }
+
   // --- Nodes along every distinct edge, once, in 3D: chain[e] runs from edges[e][0] to [1].
+  out.nodeSize.assign(vertexPos.size(), spacing);
+  if (grading > 0) out.nodeSize = vertexSize;
   std::vector<std::vector<int>> chain(edges.size());
   out.onBoundary.assign(out.nodes.size(), 0);
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const Vec3 a = vertexPos[static_cast<std::size_t>(edges[e][0])];
     const Vec3 b = vertexPos[static_cast<std::size_t>(edges[e][1])];
     const double len = (b - a).norm();
-    const long pieces = std::max(1L, std::lround(len / spacing));
+    // Size along the edge: h(t) = min(spacing, h_i + grading |t - t_i|) over the end points and
+    // the size points; nodes at equal steps of the integral of 1 / h (uniform when h = spacing).
+    std::vector<std::pair<double, double>> src = sizePoints[e];
+    src.emplace_back(0.0, vertexSize[static_cast<std::size_t>(edges[e][0])]);
+    src.emplace_back(len, vertexSize[static_cast<std::size_t>(edges[e][1])]);
+    auto size = [&](double t) {
+      double h = spacing;
+      if (grading > 0)
+        for (const auto& [ti, hi] : src) h = std::min(h, hi + grading * std::abs(t - ti));
+      return std::max(h, 1e-6 * spacing);
+    };
+    constexpr int kSamples = 256;
+    std::vector<double> cumulative(kSamples + 1, 0.0);
+    for (int i = 0; i < kSamples; ++i)
+      cumulative[static_cast<std::size_t>(i) + 1] =
+          cumulative[static_cast<std::size_t>(i)] + (len / kSamples) / size((i + 0.5) * len / kSamples);
+    const long pieces = std::max(1L, std::lround(cumulative.back()));
     bool boundary = false;
     for (const EdgeUse& u : uses[e]) boundary = boundary || u.label == -1;
     chain[e].push_back(edges[e][0]);
     for (long i = 1; i < pieces; ++i) {
+      // Invert the cumulative integral (linear in each sample interval).
+      const double target = cumulative.back() * static_cast<double>(i) / static_cast<double>(pieces);
+      const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
+      const std::size_t j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin()));
+      const double f = (target - cumulative[j - 1]) / (cumulative[j] - cumulative[j - 1]);
+      const double t = grading > 0 ? (static_cast<double>(j) - 1.0 + f) / kSamples
+                                   : static_cast<double>(i) / static_cast<double>(pieces);
       chain[e].push_back(static_cast<int>(out.nodes.size()));
-      out.nodes.push_back(a + (static_cast<double>(i) / static_cast<double>(pieces)) * (b - a));
+      out.nodes.push_back(a + t * (b - a));
+      out.nodeSize.push_back(size(t * len));
       out.isVertex.push_back(0);
       out.onBoundary.push_back(0);
     }
@@ -223,58 +325,6 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
     }
     for (int id : jn.nodes) localOf[static_cast<std::size_t>(id)] = -1;
 
-    // Small features inside this joint: a vertex close to an edge it is not on, acute angles.
-    const PlanarPolygon& poly = geometry.joints[k].polygon;
-    const std::size_t nv = g.vertices.size();
-    std::vector<std::vector<int>> incident(nv);
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
-      incident[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
-      incident[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
-    }
-    for (std::size_t v = 0; v < nv; ++v) {
-      for (std::size_t e = 0; e < g.edges.size(); ++e) {
-        const int a = g.edges[e][0], b = g.edges[e][1];
-        if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
-        const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
-                                            g.vertices2d[static_cast<std::size_t>(b)]);
-        if (d >= featureLength) continue;
-        // Skip when v and the edge are joined through a short edge (already reported as such).
-        bool adjacent = false;
-        for (int f : incident[v]) {
-          const int w = g.edges[static_cast<std::size_t>(f)][0] == static_cast<int>(v) ? g.edges[static_cast<std::size_t>(f)][1]
-                                                                                      : g.edges[static_cast<std::size_t>(f)][0];
-          adjacent = adjacent || w == a || w == b;
-        }
-        if (adjacent) continue;
-        int other = otherJointOf(k, g.edgeSegment[e]);
-        for (int f : incident[v])
-          if (other < 0) other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(f)]);
-        addFeature(SmallFeature::Kind::CloseVertices, static_cast<int>(k), other, g.vertices[v], d);
-      }
-      // Angles between consecutive incident edges that open into the joint.
-      if (incident[v].size() < 2) continue;
-      std::vector<std::pair<double, int>> dirs;
-      for (int f : incident[v]) {
-        const auto& ed = g.edges[static_cast<std::size_t>(f)];
-        const int w = ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
-        const Vec2 d = g.vertices2d[static_cast<std::size_t>(w)] - g.vertices2d[v];
-        dirs.emplace_back(std::atan2(d.y(), d.x()), f);
-      }
-      std::sort(dirs.begin(), dirs.end());
-      const double step = 1e-7 * poly.Diameter();
-      for (std::size_t i = 0; i < dirs.size(); ++i) {
-        const double a0 = dirs[i].first;
-        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * M_PI;
-        const double gap = (a1 - a0) * 180.0 / M_PI;
-        if (gap >= acuteAngleDeg) continue;
-        const double mid = 0.5 * (a0 + a1);
-        if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
-        int other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
-        if (other < 0)
-          other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
-        addFeature(SmallFeature::Kind::AcuteAngle, static_cast<int>(k), other, g.vertices[v], gap);
-      }
-    }
   }
 
   // --- Intersection polylines: the edges of joint A's graph lying on the segment, in order.

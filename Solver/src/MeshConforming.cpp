@@ -121,32 +121,113 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     return best;
   };
 
-  // --- Seeding: uniform in the joint's 2D box, kept inside the joint, at least r_min from every
-  // node so far and from the constraint edges; r_min lowered after many misses, never below 0.5 r.
+  // --- Size field: 2r, refined near the 1D nodes that DiscretizeGraphs graded (small features):
+  // h(q) = min(2r, h_i + grading |q - x_i|).
+  const double h0 = 2 * r;
+  std::vector<int> sources;
+  for (std::size_t i = 0; i < n1; ++i)
+    if (d.nodeSize[static_cast<std::size_t>(jn.nodes[i])] < 0.99 * h0) sources.push_back(static_cast<int>(i));
+  auto sizeAt = [&](const Vec2& q) {
+    double h = h0;
+    for (int i : sources)
+      h = std::min(h, d.nodeSize[static_cast<std::size_t>(jn.nodes[static_cast<std::size_t>(i)])] +
+                          conf.grading * (q - jn.nodes2d[static_cast<std::size_t>(i)]).norm());
+    return h;
+  };
+  if (!sources.empty() && conf.grading > 0) {
+    // More particles where the size is smaller: the count's area is the integral of (2r / h)^2,
+    // by the midpoint rule on a grid of step r.
+    double extra = 0;
+    for (double x = lo.x() + 0.5 * r; x < hi.x(); x += r)
+      for (double y = lo.y() + 0.5 * r; y < hi.y(); y += r)
+        if (poly.Contains2d(Vec2(x, y))) {
+          const double f = h0 / sizeAt(Vec2(x, y));
+          extra += (f * f - 1.0) * r * r;
+        }
+    out.requested += InteriorCountOf(conf.count, extra, r, 0, 0);
+  }
+
+  // --- Seeding: uniform in the joint's 2D box, kept inside the joint, at least
+  // 0.65 (h_q + h_j) from every node j so far (1.3 r at full size) and the clearance from the
+  // constraint edges; the factor is lowered after many misses, never below 0.25 (0.5 r).
   std::vector<Vec2> pts(jn.nodes2d.begin(), jn.nodes2d.end());
+  std::vector<double> ptSize(n1);
+  for (std::size_t i = 0; i < n1; ++i) ptSize[i] = d.nodeSize[static_cast<std::size_t>(jn.nodes[i])];
   Grid2 pointGrid(lo, hi, r);
   for (std::size_t i = 0; i < pts.size(); ++i) pointGrid.Add(pts[i], pts[i], static_cast<int>(i));
   detail::Random rng(detail::SplitMix64(options.randomSeed) ^ (0x9E3779B97F4A7C15ull * (jointIndex + 1)));
-  double rMin = 1.3 * r;
+  // Corner nodes first: at every graph vertex, each angle phi >= 75 degrees between consecutive
+  // constraint edges (opening into the joint) is split into round(phi / 60) sectors by nodes at
+  // the mean length of the two pieces, so a right angle (a segment meeting the boundary, two
+  // segments crossing) gets two 45-degree triangles (q 0.94) instead of one right triangle
+  // (q 0.83), and a 120-degree corner two equilateral ones. They are held fixed afterwards.
+  std::vector<char> pinned(n1, 1);
+  if (conf.cornerNodes) {
+    std::vector<std::vector<int>> incident(n1);
+    for (const auto& e : constraints) {
+      incident[static_cast<std::size_t>(e[0])].push_back(e[1]);
+      incident[static_cast<std::size_t>(e[1])].push_back(e[0]);
+    }
+    const double pi = 3.14159265358979323846;
+    for (std::size_t v = 0; v < n1; ++v) {
+      if (!d.isVertex[static_cast<std::size_t>(jn.nodes[v])] || incident[v].size() < 2) continue;
+      std::vector<std::pair<double, double>> dirs;  // (angle, piece length)
+      for (int w : incident[v]) {
+        const Vec2 dv = jn.nodes2d[static_cast<std::size_t>(w)] - jn.nodes2d[v];
+        dirs.emplace_back(std::atan2(dv.y(), dv.x()), dv.norm());
+      }
+      std::sort(dirs.begin(), dirs.end());
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        const auto [a0, l0] = dirs[i];
+        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * pi;
+        const double l1 = dirs[(i + 1) % dirs.size()].second;
+        const double phi = a1 - a0;
+        if (phi < 75.0 * pi / 180.0) continue;
+        const int k = static_cast<int>(std::lround(phi / (pi / 3)));
+        const double len = 0.5 * (l0 + l1);
+        for (int j = 1; j < k; ++j) {
+          const double a = a0 + phi * j / k;
+          const Vec2 q = jn.nodes2d[v] + len * Vec2(std::cos(a), std::sin(a));
+          if (!poly.Contains2d(q) || edgeDistance(q, h0) < 0.5 * len) continue;
+          bool ok = true;
+          pointGrid.Visit(q, h0, [&](int o) { ok = ok && (pts[static_cast<std::size_t>(o)] - q).norm() >= 0.75 * len; });
+          if (!ok) continue;
+          pointGrid.Add(q, q, static_cast<int>(pts.size()));
+          pts.push_back(q);
+          ptSize.push_back(h0);
+          pinned.push_back(1);
+        }
+      }
+    }
+  }
+  const std::size_t nCorner = pts.size() - n1;
+  out.requested = out.requested > nCorner ? out.requested - nCorner : 0;
+  double factor = 0.65;
   int misses = 0;
-  while (pts.size() - n1 < out.requested) {
+  while (pts.size() - n1 - nCorner < out.requested) {
     const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
-    bool ok = poly.Contains2d(q) && edgeDistance(q, rMin) >= std::max(0.5 * rMin, conf.edgeClearance * r);
+    if (!poly.Contains2d(q)) continue;
+    const double hq = sizeAt(q);
+    bool ok = edgeDistance(q, h0) >= std::max(0.5 * factor * hq, conf.edgeClearance * 0.5 * hq);
     if (ok)
-      pointGrid.Visit(q, rMin, [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >= rMin; });
+      pointGrid.Visit(q, factor * 2 * h0, [&](int i) {
+        ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >= factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
+      });
     if (!ok) {
       if (++misses > 2000) {
-        rMin *= 0.9;
+        factor *= 0.9;
         misses = 0;
-        if (rMin < 0.5 * r) break;
+        if (factor < 0.25) break;
       }
       continue;
     }
     misses = 0;
     pointGrid.Add(q, q, static_cast<int>(pts.size()));
     pts.push_back(q);
+    ptSize.push_back(hq);
+    pinned.push_back(0);
   }
-  out.seeded = pts.size() - n1;
+  out.seeded = pts.size() - n1 - nCorner;
   if (out.seeded < out.requested) {
     Diagnostic dg;
     dg.severity = Severity::Info;
@@ -157,16 +238,18 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   }
   out.secondsSeed = Seconds(t0);
 
-  // --- Relaxation of this joint alone: its 1D nodes fixed, interior free. Joints are relaxed
+  // --- Relaxation of this joint alone: its 1D nodes fixed, and the refined particles near small
+  // features (the relaxer knows one radius only), the others free. Joints are relaxed
   // independently (particles of different joints never interact, docs/CONFORMING.md).
   t0 = std::chrono::steady_clock::now();
   if (out.seeded > 0) {
     Particles p;
     p.radius = r;
     for (std::size_t i = 0; i < n1; ++i) p.Add(d.nodes[static_cast<std::size_t>(jn.nodes[i])], 0, onJointBoundary[i] != 0, true);
-    for (std::size_t i = n1; i < pts.size(); ++i) p.Add(poly.plane.Lift(pts[i]), 0, false, false);
+    for (std::size_t i = n1; i < pts.size(); ++i)
+      p.Add(poly.plane.Lift(pts[i]), 0, false, pinned[i] || ptSize[i] < 0.95 * h0);
     RelaxOptions ro;
-    ro.maxSteps = options.maximumNumberOfSteps;
+    ro.maxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
     ro.convergenceOverlap = options.convergenceOverlap;
     ro.threads = 1;  // joints run in parallel
     ro.maxDiameter = dMax;
@@ -175,11 +258,15 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   }
   // Clean-up: interior particles pushed outside the joint or onto a constraint edge go.
   std::vector<Vec2> kept(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(n1));
+  std::vector<char> keptPinned(n1, 1);
   for (std::size_t i = n1; i < pts.size(); ++i) {
-    if (poly.Contains2d(pts[i]) && edgeDistance(pts[i], conf.edgeClearance * r) >= conf.edgeClearance * r)
+    const double c = conf.edgeClearance * 0.5 * sizeAt(pts[i]);
+    if (pinned[i] || (poly.Contains2d(pts[i]) && edgeDistance(pts[i], c) >= c)) {
       kept.push_back(pts[i]);
-    else
+      keptPinned.push_back(pinned[i]);
+    } else {
       ++out.removed;
+    }
   }
   out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   out.secondsRelax = Seconds(t0);
@@ -189,12 +276,13 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
 
   // --- DistMesh-style smoothing of the interior nodes on the Delaunay edges: repulsive springs
-  // toward 1.2 times the mean edge length (so the nodes spread to fill the joint), a move is
-  // refused when it would leave the joint or come closer than the clearance to a constraint edge;
-  // re-triangulated after every sweep.
+  // toward smoothingScale times the local size (scaled so the springs' mean rest length matches
+  // the edges: the nodes spread to fill the joint); a move is refused when it would leave the
+  // joint or come closer than the clearance to a constraint edge; re-triangulated every sweep.
   if (conf.smoothingIterations > 0 && kept.size() > n1) {
     std::vector<Vec2> force(kept.size());
     std::vector<std::array<int, 2>> edges;
+    std::vector<double> hMid;
     for (int it = 0; it < conf.smoothingIterations; ++it) {
       edges.clear();
       for (const auto& t : out.triangles)
@@ -205,21 +293,30 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
         }
       std::sort(edges.begin(), edges.end());
       edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-      double sum2 = 0;
-      for (const auto& e : edges) sum2 += (kept[static_cast<std::size_t>(e[0])] - kept[static_cast<std::size_t>(e[1])]).squaredNorm();
-      const double target = conf.smoothingScale * std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(edges.size(), 1)));
+      double sumL2 = 0, sumH2 = 0;
+      hMid.resize(edges.size());
+      for (std::size_t e = 0; e < edges.size(); ++e) {
+        const Vec2& a = kept[static_cast<std::size_t>(edges[e][0])];
+        const Vec2& b = kept[static_cast<std::size_t>(edges[e][1])];
+        hMid[e] = sources.empty() ? h0 : sizeAt(0.5 * (a + b));
+        sumL2 += (a - b).squaredNorm();
+        sumH2 += hMid[e] * hMid[e];
+      }
+      const double scale = conf.smoothingScale * std::sqrt(sumL2 / std::max(sumH2, 1e-300));
       std::fill(force.begin(), force.end(), Vec2::Zero());
-      for (const auto& e : edges) {
-        const Vec2 dv = kept[static_cast<std::size_t>(e[0])] - kept[static_cast<std::size_t>(e[1])];
-        const double l = dv.norm();
+      for (std::size_t e = 0; e < edges.size(); ++e) {
+        const Vec2 dv = kept[static_cast<std::size_t>(edges[e][0])] - kept[static_cast<std::size_t>(edges[e][1])];
+        const double l = dv.norm(), target = scale * hMid[e];
         if (!(l > 0) || l >= target) continue;
         const Vec2 f = ((target - l) / l) * dv;
-        force[static_cast<std::size_t>(e[0])] += f;
-        force[static_cast<std::size_t>(e[1])] -= f;
+        force[static_cast<std::size_t>(edges[e][0])] += f;
+        force[static_cast<std::size_t>(edges[e][1])] -= f;
       }
       for (std::size_t i = n1; i < kept.size(); ++i) {
+        if (keptPinned[i]) continue;
         const Vec2 q = kept[i] + conf.smoothingStep * force[i];
-        if (poly.Contains2d(q) && edgeDistance(q, conf.edgeClearance * r) >= conf.edgeClearance * r) kept[i] = q;
+        const double c = conf.edgeClearance * 0.5 * (sources.empty() ? h0 : sizeAt(q));
+        if (poly.Contains2d(q) && edgeDistance(q, c) >= c) kept[i] = q;
       }
       TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
     }
@@ -241,7 +338,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   auto t0 = std::chrono::steady_clock::now();
 
   const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
-  const Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius);
+  const Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, conf.grading);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + Seconds(t0);
   const std::size_t nJoints = geometry.joints.size();

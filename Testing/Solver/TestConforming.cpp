@@ -189,27 +189,39 @@ bool NearFeature(const MeshResult& m, const std::array<int, 3>& t, const std::ve
   return false;
 }
 
-TEST(Conforming, DISABLED_Dfn128Quality) {
+// Triangles with an angle under 10 degrees that have no vertex within 4 r of a reported small feature.
+std::size_t SharpAwayFromFeatures(const Meshed& run, double r) {
+  const MeshResult& m = run.mesh;
+  const Discretization1D d = DiscretizeGraphs(run.geometry, BuildJointGraphs(run.geometry), 2 * r);
+  std::vector<Vec3> where;
+  for (const SmallFeature& f : d.features) where.push_back(f.where);
+  std::size_t n = 0;
+  for (const auto& t : m.triangles)
+    n += MinimumAngleDeg(m.nodes[static_cast<std::size_t>(t[0])], m.nodes[static_cast<std::size_t>(t[1])],
+                         m.nodes[static_cast<std::size_t>(t[2])]) < 10.0 &&
+         !NearFeature(m, t, where, 4 * r);
+  return n;
+}
+
+TEST(Conforming, Dfn128) {
   const JointNetwork net = test::LoadCase("dfn128");
   const double r = 0.06;
   const Meshed run = MeshIt(net, r);
   ExpectConforming(run, net);
-  const MeshResult& m = run.mesh;
-  const QualityStats& q = m.report.quality;
+  const QualityStats& q = run.mesh.report.quality;
   std::printf("dfn128 conforming: %zu nodes, %zu triangles, mean q %.4f, p01 %.4f, min q %.4f, <20 deg %zu, <10 deg %zu\n",
-              m.nodes.size(), m.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
+              run.mesh.nodes.size(), run.mesh.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
+  EXPECT_GE(q.meanQ, 0.97);
+  EXPECT_EQ(SharpAwayFromFeatures(run, r), 0u);
+}
+
+// The quality targets; not met yet (docs/CONFORMING.md: p01 0.849, 153 under 20 degrees).
+TEST(Conforming, DISABLED_Dfn128QualityTargets) {
+  const Meshed run = MeshIt(test::LoadCase("dfn128"), 0.06);
+  const QualityStats& q = run.mesh.report.quality;
   EXPECT_GE(q.meanQ, 0.97);
   EXPECT_GE(q.p01Q, 0.85);
   EXPECT_LT(q.anglesUnder20, 125u);
-  // Under 10 degrees only next to a reported small feature (within 4 r).
-  const Discretization1D d = DiscretizeGraphs(run.geometry, BuildJointGraphs(run.geometry), 2 * r);
-  std::vector<Vec3> where;
-  for (const SmallFeature& f : d.features) where.push_back(f.where);
-  for (const auto& t : m.triangles)
-    if (MinimumAngleDeg(m.nodes[static_cast<std::size_t>(t[0])], m.nodes[static_cast<std::size_t>(t[1])],
-                        m.nodes[static_cast<std::size_t>(t[2])]) < 10.0) {
-      EXPECT_TRUE(NearFeature(m, t, where, 4 * r));
-    }
 }
 
 TEST(Conforming, SameResultWithOneAndTwoThreads) {

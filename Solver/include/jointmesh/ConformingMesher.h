@@ -62,6 +62,7 @@ struct Discretization1D {
   std::vector<char> onIntersection;      ///< #N: 1 when on an intersection segment
   std::vector<char> onBoundary;          ///< #N: 1 when on the boundary of some joint
   std::vector<char> isVertex;            ///< #N: 1 for a graph vertex (corner, segment end, triple point)
+  std::vector<double> nodeSize;          ///< #N: local spacing at the node (spacing, or less near a small feature)
   std::vector<JointNodes1D> joints;      ///< one per NetworkGeometry joint
   std::vector<IntersectionPolyline> polylines;  ///< one per segment of positive length
   std::vector<SmallFeature> features;
@@ -76,13 +77,16 @@ struct Discretization1D {
 /// own graph's 2D vertices (boundary nodes lie on the polygon's edges to rounding). Edges shorter
 /// than `smallFeatureFactor * spacing`, and vertex pairs of one joint closer than that without an
 /// edge between them, and angles below `acuteAngleDeg` between two edges at a vertex, are
-/// reported as small features. Deterministic.
+/// reported as small features. With `grading` > 0 the spacing is refined near every vertex or
+/// vertex-to-edge distance shorter than `spacing`: local size h(t) = min(spacing, h_i + grading
+/// |t - t_i|) (the size grows by `grading` per unit length away from the feature), and an edge
+/// gets round(integral of 1 / h) pieces at equal steps of that integral. Deterministic.
 /// @param geometry the network (joints, segments)
 /// @param graphs one graph per joint, BuildJointGraphs(geometry)
 /// @param spacing target node spacing along edges (> 0)
 Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
                                   double spacing, double smallFeatureFactor = 0.5,
-                                  double acuteAngleDeg = 20.0);
+                                  double acuteAngleDeg = 20.0, double grading = 0.0);
 
 /// How many interior particles a joint gets.
 enum class InteriorCount {
@@ -92,19 +96,29 @@ enum class InteriorCount {
 
 /// Options of the conforming pipeline beyond MeshOptions.
 struct ConformingOptions {
-  InteriorCount count = InteriorCount::Hexagonal;
+  InteriorCount count = InteriorCount::E3;
+  /// Relaxation step limit of the conforming method (the smaller of this and
+  /// MeshOptions::maximumNumberOfSteps). The fixed 1D nodes keep some overlap above the paper's
+  /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 5000 steps
+  /// gave the same quality as 2000 (docs/CONFORMING.md).
+  int maxRelaxSteps = 2000;
   /// Interior particles closer than this times r to a constraint edge after relaxation are
   /// removed (they would make slivers against the fixed 1D nodes).
   double edgeClearance = 0.5;
   /// DistMesh-style smoothing sweeps on the Delaunay edges after triangulation (interior nodes
   /// only, re-triangulated after); 0 disables it.
-  int smoothingIterations = 30;
+  int smoothingIterations = 100;
   /// Smoothing spring rest length, times the mean Delaunay edge length (DistMesh's Fscale).
   double smoothingScale = 1.2;
   /// Smoothing step: a node moves by this times the sum of its spring forces (DistMesh's deltat).
   double smoothingStep = 0.2;
-  /// Particles of different joints do not push each other (only the 1D nodes connect joints).
-  bool crossJointContacts = false;
+  /// Local refinement near small features (DiscretizeGraphs' grading): the size grows by this
+  /// per unit length away from a feature; the refined interior particles are seeded at the local
+  /// size and held fixed in the relaxation (which knows one radius), then smoothed. 0 disables it.
+  double grading = 0.0;
+  /// Corner nodes: split every angle >= 75 degrees at a graph vertex into ~60-degree sectors
+  /// with fixed interior nodes (see MeshConforming.cpp).
+  bool cornerNodes = false;
 };
 
 /// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
