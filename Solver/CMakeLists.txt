@@ -35,6 +35,8 @@ add_library(JointMeshSolver STATIC
   # triangulation and quality
   src/Triangulation.cpp
   src/Quality.cpp
+  # the entry point
+  src/Mesher.cpp
   # conforming method (issue 5)
   src/DiscretizeGraphs.cpp
   src/MeshConforming.cpp
