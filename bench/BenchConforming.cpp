@@ -3,7 +3,7 @@
 // (argv[1], e.g. Examples/Data/dfn128.csv) and for a generated network of hexagons sized for
 // about 1,000,000 particles. Not a test: it only prints figures.
 //
-// Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=30] [count=1]
+// Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
 //                        [clearance=0.5] [hexagons=0] [threads=0]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "jointmesh/ConformingMesher.h"
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   mo.maximumNumberOfSteps = static_cast<int>(arg(3, 20000));
   ConformingOptions co;
   co.smoothingIterations = static_cast<int>(arg(4, co.smoothingIterations));
-  co.count = static_cast<InteriorCount>(static_cast<int>(arg(5, 1)));
+  co.count = static_cast<InteriorCount>(static_cast<int>(arg(5, static_cast<int>(co.count))));
   co.edgeClearance = arg(6, co.edgeClearance);
   const int hexagons = static_cast<int>(arg(7, 0));
   mo.numberOfThreads = static_cast<int>(arg(8, 0));

@@ -212,16 +212,15 @@ TEST(Conforming, Dfn128) {
   std::printf("dfn128 conforming: %zu nodes, %zu triangles, mean q %.4f, p01 %.4f, min q %.4f, <20 deg %zu, <10 deg %zu\n",
               run.mesh.nodes.size(), run.mesh.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
   EXPECT_GE(q.meanQ, 0.97);
+  EXPECT_GE(q.p01Q, 0.85);
   EXPECT_EQ(SharpAwayFromFeatures(run, r), 0u);
 }
 
-// The quality targets; not met yet (docs/CONFORMING.md: p01 0.849, 153 under 20 degrees).
-TEST(Conforming, DISABLED_Dfn128QualityTargets) {
+// The last quality target, not met yet (docs/CONFORMING.md: 154 triangles under 20
+// degrees, nearly all at reported small features).
+TEST(Conforming, DISABLED_Dfn128FewerThan125Under20Degrees) {
   const Meshed run = MeshIt(test::LoadCase("dfn128"), 0.06);
-  const QualityStats& q = run.mesh.report.quality;
-  EXPECT_GE(q.meanQ, 0.97);
-  EXPECT_GE(q.p01Q, 0.85);
-  EXPECT_LT(q.anglesUnder20, 125u);
+  EXPECT_LT(run.mesh.report.quality.anglesUnder20, 125u);
 }
 
 TEST(Conforming, SameResultWithOneAndTwoThreads) {

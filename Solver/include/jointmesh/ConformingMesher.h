@@ -111,7 +111,7 @@ struct ConformingOptions {
   /// Smoothing spring rest length, times the mean Delaunay edge length (DistMesh's Fscale).
   double smoothingScale = 1.2;
   /// Smoothing step: a node moves by this times the sum of its spring forces (DistMesh's deltat).
-  double smoothingStep = 0.2;
+  double smoothingStep = 0.3;
   /// Local refinement near small features (DiscretizeGraphs' grading): the size grows by this
   /// per unit length away from a feature; the refined interior particles are seeded at the local
   /// size and held fixed in the relaxation (which knows one radius), then smoothed. 0 disables it.
