@@ -22,7 +22,9 @@ using namespace jointmesh;
 
 namespace {
 
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 // N regular hexagons of circumradius in [0.75, 1.25], random centres in [0, L]^3, isotropic
 // normals; L chosen so that a hexagon meets about 4 others (excluded volume pi^2 R^3).
@@ -49,7 +51,8 @@ JointNetwork Hexagons(int n, unsigned seed) {
   return net;
 }
 
-void Bench(const char* name, const JointNetwork& net, double r, const MeshOptions& mo, const ConformingOptions& co) {
+void Bench(const char* name, const JointNetwork& net, double r, const MeshOptions& mo,
+           const ConformingOptions& co) {
   const double t0 = Now();
   GeometryOptions go;
   go.clipToDomain = net.domain.has_value();
@@ -58,19 +61,22 @@ void Bench(const char* name, const JointNetwork& net, double r, const MeshOption
   const MeshResult m = MeshConforming(g, mo, r, {}, co);
   const double t2 = Now();
   std::size_t features = 0, oneD = 0;
-  for (const Diagnostic& d : m.report.diagnostics) features += d.message.find("small feature") != std::string::npos;
+  for (const Diagnostic& d : m.report.diagnostics)
+    features += d.message.find("small feature") != std::string::npos;
   for (char c : m.nodeBoundary) oneD += c;
   const QualityStats& q = m.report.quality;
   std::printf("%s: r %.4g, %zu joints, %zu segments, %zu nodes, %zu triangles, %zu small features\n", name, r,
               g.joints.size(), g.segments.size(), m.nodes.size(), m.triangles.size(), features);
   std::printf("  wall: prepare %.3f s, mesh %.3f s (graphs + 1D %.3f s)\n", t1 - t0, t2 - t1,
               m.report.secondsGeometry - g.secondsPairSearch - g.secondsIntersection);
-  std::printf("  summed over joints (thread-seconds): seed %.3f s, relax %.3f s, triangulate + smooth %.3f s\n",
-              m.report.secondsSeed, m.report.secondsRelax, m.report.secondsTriangulate);
-  std::printf("  relax: max steps %d, converged %d, max overlap %.3f r\n", m.report.steps, m.report.converged ? 1 : 0,
-              m.report.maxOverlap);
-  std::printf("  quality: mean q %.4f, p01 q %.4f, min q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n", q.meanQ,
-              q.p01Q, q.minQ, q.minAngleDeg, q.anglesUnder20, q.anglesUnder10);
+  std::printf(
+      "  summed over joints (thread-seconds): seed %.3f s, relax %.3f s, triangulate + smooth %.3f s\n",
+      m.report.secondsSeed, m.report.secondsRelax, m.report.secondsTriangulate);
+  std::printf("  relax: max steps %d, converged %d, max overlap %.3f r\n", m.report.steps,
+              m.report.converged ? 1 : 0, m.report.maxOverlap);
+  std::printf(
+      "  quality: mean q %.4f, p01 q %.4f, min q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",
+      q.meanQ, q.p01Q, q.minQ, q.minAngleDeg, q.anglesUnder20, q.anglesUnder10);
   for (const Diagnostic& d : m.report.diagnostics)
     if (d.message.rfind("conforming:", 0) == 0) std::printf("  %s\n", d.message.c_str());
 }

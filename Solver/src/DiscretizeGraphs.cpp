@@ -36,7 +36,8 @@ class PointMatcher {
 
  private:
   std::array<long long, 3> Cell(const Vec3& p) const {
-    return {static_cast<long long>(std::floor(p.x() / tol_)), static_cast<long long>(std::floor(p.y() / tol_)),
+    return {static_cast<long long>(std::floor(p.x() / tol_)),
+            static_cast<long long>(std::floor(p.y() / tol_)),
             static_cast<long long>(std::floor(p.z() / tol_))};
   }
   static std::uint64_t Key(const std::array<long long, 3>& c) {
@@ -78,16 +79,21 @@ std::string FormatPoint(const Vec3& p) {
 
 const char* ToString(SmallFeature::Kind kind) {
   switch (kind) {
-    case SmallFeature::Kind::ShortEdge: return "short edge";
-    case SmallFeature::Kind::CloseVertices: return "close vertex and edge";
-    case SmallFeature::Kind::AcuteAngle: return "acute angle";
-    case SmallFeature::Kind::CollapsedEdge: return "collapsed edge";
+    case SmallFeature::Kind::ShortEdge:
+      return "short edge";
+    case SmallFeature::Kind::CloseVertices:
+      return "close vertex and edge";
+    case SmallFeature::Kind::AcuteAngle:
+      return "acute angle";
+    case SmallFeature::Kind::CollapsedEdge:
+      return "collapsed edge";
   }
   return "?";
 }
 
 Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
-                                  double spacing, double smallFeatureFactor, double acuteAngleDeg, double grading) {
+                                  double spacing, double smallFeatureFactor, double acuteAngleDeg,
+                                  double grading) {
   if (!(spacing > 0)) throw std::invalid_argument("DiscretizeGraphs: spacing must be > 0");
   Discretization1D out;
   const std::size_t nJoints = geometry.joints.size();
@@ -121,7 +127,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
     d.otherJointId = other >= 0 ? geometry.joints[static_cast<std::size_t>(other)].id : -1;
     char buf[160];
     std::snprintf(buf, sizeof buf, "small feature: %s of %s %.4g at %s", ToString(kind),
-                  kind == SmallFeature::Kind::AcuteAngle ? "angle" : "size", size, FormatPoint(where).c_str());
+                  kind == SmallFeature::Kind::AcuteAngle ? "angle" : "size", size,
+                  FormatPoint(where).c_str());
     d.message = buf;
     if (other >= 0) d.message += " (intersection with joint " + std::to_string(d.otherJointId) + ")";
     out.diagnostics.push_back(std::move(d));
@@ -146,7 +153,9 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
       if (U == V) {
         addFeature(SmallFeature::Kind::CollapsedEdge, static_cast<int>(k), otherJointOf(k, g.edgeSegment[e]),
                    g.vertices[static_cast<std::size_t>(g.edges[e][0])],
-                   (g.vertices[static_cast<std::size_t>(g.edges[e][0])] - g.vertices[static_cast<std::size_t>(g.edges[e][1])]).norm());
+                   (g.vertices[static_cast<std::size_t>(g.edges[e][0])] -
+                    g.vertices[static_cast<std::size_t>(g.edges[e][1])])
+                       .norm());
         continue;
       }
       const std::array<int, 2> key{std::min(U, V), std::max(U, V)};
@@ -155,7 +164,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
         edges.push_back({U, V});
         uses.emplace_back();
       }
-      uses[static_cast<std::size_t>(it->second)].push_back({static_cast<int>(k), static_cast<int>(e), g.edgeSegment[e]});
+      uses[static_cast<std::size_t>(it->second)].push_back(
+          {static_cast<int>(k), static_cast<int>(e), g.edgeSegment[e]});
       jointEdgeGlobal[k][e] = it->second;
     }
   }
@@ -165,8 +175,11 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
   std::vector<double> vertexSize(vertexPos.size(), spacing);
   std::vector<std::vector<std::pair<double, double>>> sizePoints(edges.size());  // (t, size) along an edge
   for (std::size_t e = 0; e < edges.size(); ++e) {
-    const double len = (vertexPos[static_cast<std::size_t>(edges[e][1])] - vertexPos[static_cast<std::size_t>(edges[e][0])]).norm();
-    for (int v : edges[e]) vertexSize[static_cast<std::size_t>(v)] = std::min(vertexSize[static_cast<std::size_t>(v)], len);
+    const double len =
+        (vertexPos[static_cast<std::size_t>(edges[e][1])] - vertexPos[static_cast<std::size_t>(edges[e][0])])
+            .norm();
+    for (int v : edges[e])
+      vertexSize[static_cast<std::size_t>(v)] = std::min(vertexSize[static_cast<std::size_t>(v)], len);
   }
   for (std::size_t k = 0; k < nJoints; ++k) {
     const JointGraph& g = graphs[k];
@@ -188,8 +201,9 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
         // Skip when v and the edge are joined through a short edge (already reported as such).
         bool adjacent = false;
         for (int f : incident[v]) {
-          const int w = g.edges[static_cast<std::size_t>(f)][0] == static_cast<int>(v) ? g.edges[static_cast<std::size_t>(f)][1]
-                                                                                      : g.edges[static_cast<std::size_t>(f)][0];
+          const int w = g.edges[static_cast<std::size_t>(f)][0] == static_cast<int>(v)
+                            ? g.edges[static_cast<std::size_t>(f)][1]
+                            : g.edges[static_cast<std::size_t>(f)][0];
           adjacent = adjacent || w == a || w == b;
         }
         if (adjacent) continue;
@@ -201,7 +215,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
           const Vec3 pa = vertexPos[static_cast<std::size_t>(edges[static_cast<std::size_t>(ge)][0])];
           const Vec3 pb = vertexPos[static_cast<std::size_t>(edges[static_cast<std::size_t>(ge)][1])];
           const double len = (pb - pa).norm();
-          const double t = std::clamp((vertexPos[static_cast<std::size_t>(gv)] - pa).dot(pb - pa) / len, 0.0, len);
+          const double t =
+              std::clamp((vertexPos[static_cast<std::size_t>(gv)] - pa).dot(pb - pa) / len, 0.0, len);
           sizePoints[static_cast<std::size_t>(ge)].emplace_back(t, d);
         }
         if (d >= featureLength) continue;
@@ -230,7 +245,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
         if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
         int other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
         if (other < 0)
-          other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
+          other =
+              otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
         addFeature(SmallFeature::Kind::AcuteAngle, static_cast<int>(k), other, g.vertices[v], gap);
       }
     }
@@ -313,7 +329,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
       // The joint's own end points, in the chain's direction.
       int va = g.edges[e][0], vb = g.edges[e][1];
       if (globalOf[k][static_cast<std::size_t>(va)] != c.front()) std::swap(va, vb);
-      const Vec2 a = g.vertices2d[static_cast<std::size_t>(va)], b = g.vertices2d[static_cast<std::size_t>(vb)];
+      const Vec2 a = g.vertices2d[static_cast<std::size_t>(va)],
+                 b = g.vertices2d[static_cast<std::size_t>(vb)];
       const double pieces = static_cast<double>(c.size() - 1);
       int prev = local(c.front(), a);
       for (std::size_t i = 1; i < c.size(); ++i) {
@@ -324,7 +341,6 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
       }
     }
     for (int id : jn.nodes) localOf[static_cast<std::size_t>(id)] = -1;
-
   }
 
   // --- Intersection polylines: the edges of joint A's graph lying on the segment, in order.
@@ -357,7 +373,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
     const Vec3 dir = seg.p1 - seg.p0;
     for (const auto& [t, ge] : pieces) {
       std::vector<int> c = chain[static_cast<std::size_t>(ge)];
-      if ((vertexPos[static_cast<std::size_t>(c.back())] - vertexPos[static_cast<std::size_t>(c.front())]).dot(dir) < 0)
+      if ((vertexPos[static_cast<std::size_t>(c.back())] - vertexPos[static_cast<std::size_t>(c.front())])
+              .dot(dir) < 0)
         std::reverse(c.begin(), c.end());
       for (std::size_t i = pl.nodes.empty() || pl.nodes.back() != c.front() ? 0 : 1; i < c.size(); ++i)
         pl.nodes.push_back(c[i]);
@@ -368,7 +385,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
     for (std::size_t i = 0; ok && i + 1 < pieces.size(); ++i) {
       const auto& c0 = chain[static_cast<std::size_t>(pieces[i].second)];
       const auto& c1 = chain[static_cast<std::size_t>(pieces[i + 1].second)];
-      ok = c0.front() == c1.front() || c0.front() == c1.back() || c0.back() == c1.front() || c0.back() == c1.back();
+      ok = c0.front() == c1.front() || c0.front() == c1.back() || c0.back() == c1.front() ||
+           c0.back() == c1.back();
     }
     if (!ok) {
       Diagnostic d;

@@ -30,8 +30,12 @@ class Grid2 {
     ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
     cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
   }
-  int Cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1); }
-  int Cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1); }
+  int Cx(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
+  }
+  int Cy(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
+  }
   void Add(const Vec2& a, const Vec2& b, int item) {
     for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
       for (int j = Cy(std::min(a.y(), b.y())); j <= Cy(std::max(a.y(), b.y())); ++j)
@@ -46,7 +50,9 @@ class Grid2 {
   }
 
  private:
-  std::size_t Index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i); }
+  std::size_t Index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
   Vec2 lo_;
   double cell_;
   int nx_ = 1, ny_ = 1;
@@ -62,19 +68,21 @@ double DistanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 // What one joint's interior meshing produced.
 struct JointMesh {
-  std::vector<Vec2> interior;                  // interior node positions (2D)
-  std::vector<std::array<int, 3>> triangles;   // local: [0, n1D) the joint's 1D nodes, then interior
+  std::vector<Vec2> interior;                 // interior node positions (2D)
+  std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
   std::size_t requested = 0, seeded = 0, removed = 0;
   RelaxReport relax;
   double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
   std::vector<Diagnostic> diagnostics;
 };
 
-std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary, std::size_t nInner) {
+std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary,
+                            std::size_t nInner) {
   const double pi = 3.14159265358979323846;
   double n = 0;
   if (rule == InteriorCount::E3)
-    n = std::ceil(area / (pi * r * r) + 0.5 * static_cast<double>(nBoundary)) - static_cast<double>(nBoundary + nInner);
+    n = std::ceil(area / (pi * r * r) + 0.5 * static_cast<double>(nBoundary)) -
+        static_cast<double>(nBoundary + nInner);
   else
     n = std::round(area / (2.0 * std::sqrt(3.0) * r * r) - 0.5 * static_cast<double>(nBoundary) -
                    static_cast<double>(nInner));
@@ -95,7 +103,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
 
   // --- Count: 1D nodes on the boundary carry half a cell inside, the others a whole cell.
   std::vector<char> onJointBoundary(n1, 0);
-  for (const auto& e : jn.boundaryEdges) onJointBoundary[static_cast<std::size_t>(e[0])] = onJointBoundary[static_cast<std::size_t>(e[1])] = 1;
+  for (const auto& e : jn.boundaryEdges)
+    onJointBoundary[static_cast<std::size_t>(e[0])] = onJointBoundary[static_cast<std::size_t>(e[1])] = 1;
   std::size_t nB = 0;
   for (char c : onJointBoundary) nB += c;
   out.requested = InteriorCountOf(conf.count, poly.Area(), r, nB, n1 - nB);
@@ -110,13 +119,14 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   constraints.insert(constraints.end(), jn.innerEdges.begin(), jn.innerEdges.end());
   Grid2 edgeGrid(lo, hi, 2 * r);
   for (std::size_t e = 0; e < constraints.size(); ++e)
-    edgeGrid.Add(jn.nodes2d[static_cast<std::size_t>(constraints[e][0])], jn.nodes2d[static_cast<std::size_t>(constraints[e][1])],
-                 static_cast<int>(e));
+    edgeGrid.Add(jn.nodes2d[static_cast<std::size_t>(constraints[e][0])],
+                 jn.nodes2d[static_cast<std::size_t>(constraints[e][1])], static_cast<int>(e));
   auto edgeDistance = [&](const Vec2& p, double within) {
     double best = INFINITY;
     edgeGrid.Visit(p, within, [&](int e) {
       const auto& c = constraints[static_cast<std::size_t>(e)];
-      best = std::min(best, DistanceToSegment2(p, jn.nodes2d[static_cast<std::size_t>(c[0])], jn.nodes2d[static_cast<std::size_t>(c[1])]));
+      best = std::min(best, DistanceToSegment2(p, jn.nodes2d[static_cast<std::size_t>(c[0])],
+                                               jn.nodes2d[static_cast<std::size_t>(c[1])]));
     });
     return best;
   };
@@ -190,7 +200,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
           const Vec2 q = jn.nodes2d[v] + len * Vec2(std::cos(a), std::sin(a));
           if (!poly.Contains2d(q) || edgeDistance(q, h0) < 0.5 * len) continue;
           bool ok = true;
-          pointGrid.Visit(q, h0, [&](int o) { ok = ok && (pts[static_cast<std::size_t>(o)] - q).norm() >= 0.75 * len; });
+          pointGrid.Visit(
+              q, h0, [&](int o) { ok = ok && (pts[static_cast<std::size_t>(o)] - q).norm() >= 0.75 * len; });
           if (!ok) continue;
           pointGrid.Add(q, q, static_cast<int>(pts.size()));
           pts.push_back(q);
@@ -211,7 +222,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     bool ok = edgeDistance(q, h0) >= std::max(0.5 * factor * hq, conf.edgeClearance * 0.5 * hq);
     if (ok)
       pointGrid.Visit(q, factor * 2 * h0, [&](int i) {
-        ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >= factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
+        ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >=
+                       factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
       });
     if (!ok) {
       if (++misses > 2000) {
@@ -232,8 +244,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     Diagnostic dg;
     dg.severity = Severity::Info;
     dg.jointId = joint.id;
-    dg.message = "conforming seeding placed " + std::to_string(out.seeded) + " of " + std::to_string(out.requested) +
-                 " interior particles (no room left at 0.5 r)";
+    dg.message = "conforming seeding placed " + std::to_string(out.seeded) + " of " +
+                 std::to_string(out.requested) + " interior particles (no room left at 0.5 r)";
     out.diagnostics.push_back(std::move(dg));
   }
   out.secondsSeed = Seconds(t0);
@@ -245,7 +257,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   if (out.seeded > 0) {
     Particles p;
     p.radius = r;
-    for (std::size_t i = 0; i < n1; ++i) p.Add(d.nodes[static_cast<std::size_t>(jn.nodes[i])], 0, onJointBoundary[i] != 0, true);
+    for (std::size_t i = 0; i < n1; ++i)
+      p.Add(d.nodes[static_cast<std::size_t>(jn.nodes[i])], 0, onJointBoundary[i] != 0, true);
     for (std::size_t i = n1; i < pts.size(); ++i)
       p.Add(poly.plane.Lift(pts[i]), 0, false, pinned[i] || ptSize[i] < 0.95 * h0);
     RelaxOptions ro;
@@ -288,8 +301,10 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       for (const auto& t : out.triangles)
         for (int c = 0; c < 3; ++c) {
           const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
-          if (a < b) edges.push_back({a, b});
-          else edges.push_back({b, a});
+          if (a < b)
+            edges.push_back({a, b});
+          else
+            edges.push_back({b, a});
         }
       std::sort(edges.begin(), edges.end());
       edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
@@ -305,7 +320,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       const double scale = conf.smoothingScale * std::sqrt(sumL2 / std::max(sumH2, 1e-300));
       std::fill(force.begin(), force.end(), Vec2::Zero());
       for (std::size_t e = 0; e < edges.size(); ++e) {
-        const Vec2 dv = kept[static_cast<std::size_t>(edges[e][0])] - kept[static_cast<std::size_t>(edges[e][1])];
+        const Vec2 dv =
+            kept[static_cast<std::size_t>(edges[e][0])] - kept[static_cast<std::size_t>(edges[e][1])];
         const double l = dv.norm(), target = scale * hMid[e];
         if (!(l > 0) || l >= target) continue;
         const Vec2 f = ((target - l) / l) * dv;
@@ -354,7 +370,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   std::vector<int> order(nJoints);  // largest joints first, for load balance
   for (std::size_t k = 0; k < nJoints; ++k) order[k] = static_cast<int>(k);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return geometry.joints[static_cast<std::size_t>(a)].polygon.Area() > geometry.joints[static_cast<std::size_t>(b)].polygon.Area();
+    return geometry.joints[static_cast<std::size_t>(a)].polygon.Area() >
+           geometry.joints[static_cast<std::size_t>(b)].polygon.Area();
   });
   const int threads = options.numberOfThreads > 0 ? options.numberOfThreads : 0;
   std::exception_ptr failure;
@@ -363,13 +380,16 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     const std::size_t k = static_cast<std::size_t>(order[static_cast<std::size_t>(o)]);
     auto keepGoing = [&]() {
       if (progress && omp_get_thread_num() == 0 && !aborted.load())
-        if (!progress(static_cast<double>(done.load()) / static_cast<double>(std::max<std::size_t>(nJoints, 1)), 0.0))
+        if (!progress(
+                static_cast<double>(done.load()) / static_cast<double>(std::max<std::size_t>(nJoints, 1)),
+                0.0))
           aborted.store(true);
       return !aborted.load();
     };
     try {
       if (!aborted.load())
-        meshes[k] = MeshJointInterior(geometry.joints[k], k, d, d.joints, radius, dMax, options, conf, keepGoing);
+        meshes[k] =
+            MeshJointInterior(geometry.joints[k], k, d, d.joints, radius, dMax, options, conf, keepGoing);
     } catch (...) {
 #pragma omp critical(jointmesh_conforming_failure)
       if (!failure) failure = std::current_exception();
@@ -409,9 +429,11 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     const int nLocal1D = static_cast<int>(jn.nodes.size());
     for (const auto& t : m.triangles) {
       std::array<int, 3> g{};
-      for (int c = 0; c < 3; ++c) g[static_cast<std::size_t>(c)] = t[static_cast<std::size_t>(c)] < nLocal1D
-                                                                          ? jn.nodes[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])]
-                                                                          : base + t[static_cast<std::size_t>(c)] - nLocal1D;
+      for (int c = 0; c < 3; ++c)
+        g[static_cast<std::size_t>(c)] =
+            t[static_cast<std::size_t>(c)] < nLocal1D
+                ? jn.nodes[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])]
+                : base + t[static_cast<std::size_t>(c)] - nLocal1D;
       result.triangles.push_back(g);
       result.triangleFace.push_back(static_cast<int>(k));
       result.triangleJointId.push_back(joint.id);
@@ -428,7 +450,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       dg.severity = Severity::Info;
       dg.jointId = joint.id;
       char buf[128];
-      std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit (max overlap %.3g r)", m.relax.maxOverlap);
+      std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit (max overlap %.3g r)",
+                    m.relax.maxOverlap);
       dg.message = buf;
       report.diagnostics.push_back(std::move(dg));
     }

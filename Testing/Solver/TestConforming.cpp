@@ -46,7 +46,9 @@ std::map<EdgeKey, std::set<int>> EdgeJoints(const MeshResult& m) {
   std::map<EdgeKey, std::set<int>> out;
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     for (int c = 0; c < 3; ++c)
-      out[Key(m.triangles[t][static_cast<std::size_t>(c)], m.triangles[t][static_cast<std::size_t>((c + 1) % 3)])].insert(m.triangleFace[t]);
+      out[Key(m.triangles[t][static_cast<std::size_t>(c)],
+              m.triangles[t][static_cast<std::size_t>((c + 1) % 3)])]
+          .insert(m.triangleFace[t]);
   return out;
 }
 
@@ -85,8 +87,9 @@ void ExpectConforming(const Meshed& run, const JointNetwork& net) {
     EXPECT_LT((m.nodes[static_cast<std::size_t>(on.back())] - s.p1).norm(), tol);
     for (std::size_t i = 0; i + 1 < on.size(); ++i) {
       const auto it = edgeJoints.find(Key(on[i], on[i + 1]));
-      ASSERT_TRUE(it != edgeJoints.end()) << "segment piece is not a mesh edge, joints " << g.joints[static_cast<std::size_t>(s.jointA)].id
-                                          << " and " << g.joints[static_cast<std::size_t>(s.jointB)].id;
+      ASSERT_TRUE(it != edgeJoints.end())
+          << "segment piece is not a mesh edge, joints " << g.joints[static_cast<std::size_t>(s.jointA)].id
+          << " and " << g.joints[static_cast<std::size_t>(s.jointB)].id;
       EXPECT_TRUE(it->second.count(s.jointA));
       EXPECT_TRUE(it->second.count(s.jointB));
     }
@@ -104,10 +107,12 @@ void ExpectConforming(const Meshed& run, const JointNetwork& net) {
   {
     std::vector<std::size_t> order(m.nodes.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m.nodes[a].x() < m.nodes[b].x(); });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return m.nodes[a].x() < m.nodes[b].x(); });
     std::size_t close = 0;
     for (std::size_t i = 0; i < order.size(); ++i)
-      for (std::size_t j = i + 1; j < order.size() && m.nodes[order[j]].x() - m.nodes[order[i]].x() <= 1e-9; ++j)
+      for (std::size_t j = i + 1; j < order.size() && m.nodes[order[j]].x() - m.nodes[order[i]].x() <= 1e-9;
+           ++j)
         close += (m.nodes[order[j]] - m.nodes[order[i]]).norm() <= 1e-9;
     EXPECT_EQ(close, 0u);
   }
@@ -130,8 +135,11 @@ void ExpectConforming(const Meshed& run, const JointNetwork& net) {
     const double signedArea = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
     EXPECT_GT(signedArea, 0.0);
     area[k] += signedArea;
-    for (int i : tri) EXPECT_LT(std::abs(poly.plane.SignedDistance(m.nodes[static_cast<std::size_t>(i)])), 1e-9 * poly.Diameter());
-    for (int e = 0; e < 3; ++e) ++uses[k][Key(tri[static_cast<std::size_t>(e)], tri[static_cast<std::size_t>((e + 1) % 3)])];
+    for (int i : tri)
+      EXPECT_LT(std::abs(poly.plane.SignedDistance(m.nodes[static_cast<std::size_t>(i)])),
+                1e-9 * poly.Diameter());
+    for (int e = 0; e < 3; ++e)
+      ++uses[k][Key(tri[static_cast<std::size_t>(e)], tri[static_cast<std::size_t>((e + 1) % 3)])];
   }
   for (std::size_t k = 0; k < g.joints.size(); ++k) {
     const PlanarPolygon& poly = g.joints[k].polygon;
@@ -155,7 +163,9 @@ void ExpectConforming(const Meshed& run, const JointNetwork& net) {
     // Edges with one triangle: exactly the boundary pieces (no hole, no overlap).
     std::size_t boundaryPieces = 0;
     for (std::size_t v = 0; v < poly.Size(); ++v)
-      boundaryPieces += NodesOn(m, poly.vertices[v], poly.vertices[(v + 1) % poly.Size()], 1e-9 * poly.Diameter()).size() - 1;
+      boundaryPieces +=
+          NodesOn(m, poly.vertices[v], poly.vertices[(v + 1) % poly.Size()], 1e-9 * poly.Diameter()).size() -
+          1;
     EXPECT_EQ(open, boundaryPieces) << "joint " << g.joints[k].id;
   }
 }
@@ -182,7 +192,8 @@ TEST(Conforming, PorePyBenchmarkCase3) {
 }
 
 // Triangles with a vertex within `reach` of a reported small feature.
-bool NearFeature(const MeshResult& m, const std::array<int, 3>& t, const std::vector<Vec3>& features, double reach) {
+bool NearFeature(const MeshResult& m, const std::array<int, 3>& t, const std::vector<Vec3>& features,
+                 double reach) {
   for (int i : t)
     for (const Vec3& f : features)
       if ((m.nodes[static_cast<std::size_t>(i)] - f).norm() <= reach) return true;
@@ -209,8 +220,11 @@ TEST(Conforming, Dfn128) {
   const Meshed run = MeshIt(net, r);
   ExpectConforming(run, net);
   const QualityStats& q = run.mesh.report.quality;
-  std::printf("dfn128 conforming: %zu nodes, %zu triangles, mean q %.4f, p01 %.4f, min q %.4f, <20 deg %zu, <10 deg %zu\n",
-              run.mesh.nodes.size(), run.mesh.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
+  std::printf(
+      "dfn128 conforming: %zu nodes, %zu triangles, mean q %.4f, p01 %.4f, min q %.4f, <20 deg %zu, <10 deg "
+      "%zu\n",
+      run.mesh.nodes.size(), run.mesh.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20,
+      q.anglesUnder10);
   EXPECT_GE(q.meanQ, 0.97);
   EXPECT_GE(q.p01Q, 0.85);
   EXPECT_EQ(SharpAwayFromFeatures(run, r), 0u);

@@ -38,7 +38,8 @@ Case Discretize(const JointNetwork& net, double spacing, bool clip = false) {
 double SmallestNodeDistance(const std::vector<Vec3>& nodes) {
   std::vector<std::size_t> order(nodes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return nodes[a].x() < nodes[b].x(); });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return nodes[a].x() < nodes[b].x(); });
   double best = INFINITY;
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1; j < order.size() && nodes[order[j]].x() - nodes[order[i]].x() < best; ++j)
@@ -67,13 +68,15 @@ void ExpectSound(const Case& c, double spacing) {
     // Pieces at most 1.5 spacing (round(L / spacing) pieces), and their lengths sum to the perimeter.
     double perimeter = 0;
     for (const auto& e : jn.boundaryEdges) {
-      const double len = (jn.nodes2d[static_cast<std::size_t>(e[0])] - jn.nodes2d[static_cast<std::size_t>(e[1])]).norm();
+      const double len =
+          (jn.nodes2d[static_cast<std::size_t>(e[0])] - jn.nodes2d[static_cast<std::size_t>(e[1])]).norm();
       perimeter += len;
       EXPECT_LE(len, 1.5 * spacing + 1e-12);
     }
     EXPECT_NEAR(perimeter, poly.Perimeter(), 1e-12 * poly.Perimeter());
     for (const auto& e : jn.innerEdges) {
-      const double len = (jn.nodes2d[static_cast<std::size_t>(e[0])] - jn.nodes2d[static_cast<std::size_t>(e[1])]).norm();
+      const double len =
+          (jn.nodes2d[static_cast<std::size_t>(e[0])] - jn.nodes2d[static_cast<std::size_t>(e[1])]).norm();
       EXPECT_LE(len, 1.5 * spacing + 1e-12);
     }
   }
@@ -91,7 +94,8 @@ void ExpectSound(const Case& c, double spacing) {
     const Vec3 dir = (s.p1 - s.p0).normalized();
     double length = 0;
     for (std::size_t i = 0; i + 1 < pl.nodes.size(); ++i) {
-      const Vec3 step = d.nodes[static_cast<std::size_t>(pl.nodes[i + 1])] - d.nodes[static_cast<std::size_t>(pl.nodes[i])];
+      const Vec3 step =
+          d.nodes[static_cast<std::size_t>(pl.nodes[i + 1])] - d.nodes[static_cast<std::size_t>(pl.nodes[i])];
       EXPECT_GT(step.dot(dir), 0.0);  // monotone along the segment
       length += step.norm();
     }
@@ -176,8 +180,7 @@ TEST(Conforming1D, RotatedTriplePointStillOneNode) {
   // Rotated, the triple point is computed in three different planes and differs by rounding:
   // matching across joints must still make it one node.
   JointNetwork net = test::LoadCase("three_orthogonal");
-  const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
   for (Joint& j : net.joints)
     for (Vec3& p : j.vertices) p = R * p + Vec3(1.3, 0.2, -4.1);
   const Case c = Discretize(net, 0.2);
@@ -196,10 +199,12 @@ TEST(Conforming1D, SmallFeaturesAreReported) {
   ExpectSound(c, 0.2);
   bool close = false;
   for (const SmallFeature& f : c.d.features)
-    close = close || (f.kind == SmallFeature::Kind::CloseVertices && f.joint == 0 && std::abs(f.size - 0.01) < 1e-12);
+    close = close ||
+            (f.kind == SmallFeature::Kind::CloseVertices && f.joint == 0 && std::abs(f.size - 0.01) < 1e-12);
   EXPECT_TRUE(close);
   bool named = false;
-  for (const Diagnostic& d : c.d.diagnostics) named = named || (d.jointId == 1 && d.severity == Severity::Warning);
+  for (const Diagnostic& d : c.d.diagnostics)
+    named = named || (d.jointId == 1 && d.severity == Severity::Warning);
   EXPECT_TRUE(named);
 }
 

@@ -39,35 +39,35 @@ struct JointNodes1D {
 
 /// An intersection segment as a chain of 1D nodes, p0 to p1.
 struct IntersectionPolyline {
-  int segment = 0;        ///< index into NetworkGeometry::segments
-  int jointA = 0;         ///< joint indices (NetworkGeometry::joints), as in the segment
+  int segment = 0;  ///< index into NetworkGeometry::segments
+  int jointA = 0;   ///< joint indices (NetworkGeometry::joints), as in the segment
   int jointB = 0;
-  std::vector<int> nodes; ///< global 1D node ids in order from p0 to p1
+  std::vector<int> nodes;  ///< global 1D node ids in order from p0 to p1
 };
 
 /// A small feature found while discretising (reported as a Warning diagnostic too).
 struct SmallFeature {
   enum class Kind { ShortEdge, CloseVertices, AcuteAngle, CollapsedEdge };
   Kind kind = Kind::ShortEdge;
-  int joint = 0;       ///< joint index where it was seen
-  int otherJoint = -1; ///< the other joint of the intersection involved, -1 if none
+  int joint = 0;        ///< joint index where it was seen
+  int otherJoint = -1;  ///< the other joint of the intersection involved, -1 if none
   Vec3 where = Vec3::Zero();
-  double size = 0.0;   ///< a length (ShortEdge, CloseVertices) or an angle in degrees (AcuteAngle)
+  double size = 0.0;  ///< a length (ShortEdge, CloseVertices) or an angle in degrees (AcuteAngle)
 };
 
 const char* ToString(SmallFeature::Kind kind);
 
 struct Discretization1D {
-  std::vector<Vec3> nodes;               ///< #N global 1D node positions
-  std::vector<char> onIntersection;      ///< #N: 1 when on an intersection segment
-  std::vector<char> onBoundary;          ///< #N: 1 when on the boundary of some joint
-  std::vector<char> isVertex;            ///< #N: 1 for a graph vertex (corner, segment end, triple point)
-  std::vector<double> nodeSize;          ///< #N: local spacing at the node (spacing, or less near a small feature)
-  std::vector<JointNodes1D> joints;      ///< one per NetworkGeometry joint
+  std::vector<Vec3> nodes;           ///< #N global 1D node positions
+  std::vector<char> onIntersection;  ///< #N: 1 when on an intersection segment
+  std::vector<char> onBoundary;      ///< #N: 1 when on the boundary of some joint
+  std::vector<char> isVertex;        ///< #N: 1 for a graph vertex (corner, segment end, triple point)
+  std::vector<double> nodeSize;  ///< #N: local spacing at the node (spacing, or less near a small feature)
+  std::vector<JointNodes1D> joints;             ///< one per NetworkGeometry joint
   std::vector<IntersectionPolyline> polylines;  ///< one per segment of positive length
   std::vector<SmallFeature> features;
   std::vector<Diagnostic> diagnostics;
-  double matchTolerance = 0.0;           ///< absolute 3D matching distance used
+  double matchTolerance = 0.0;  ///< absolute 3D matching distance used
 };
 
 /// 1D discretisation of all joint graphs at target spacing `spacing` (2r): a node at every
@@ -108,16 +108,17 @@ struct ConformingOptions {
   /// DistMesh-style smoothing sweeps on the Delaunay edges after triangulation (interior nodes
   /// only, re-triangulated after); 0 disables it.
   int smoothingIterations = 100;
-  /// Smoothing spring rest length, times the mean Delaunay edge length (DistMesh's Fscale).
+  /// Smoothing spring rest length, times the RMS Delaunay edge length (DistMesh's Fscale).
   double smoothingScale = 1.2;
   /// Smoothing step: a node moves by this times the sum of its spring forces (DistMesh's deltat).
   double smoothingStep = 0.3;
   /// Local refinement near small features (DiscretizeGraphs' grading): the size grows by this
   /// per unit length away from a feature; the refined interior particles are seeded at the local
-  /// size and held fixed in the relaxation (which knows one radius), then smoothed. 0 disables it.
+  /// size and held fixed in the relaxation (which knows one radius), then smoothed. 0 disables it;
+  /// 0.4 was much worse on dfn128 (docs/CONFORMING.md), so it is off.
   double grading = 0.0;
   /// Corner nodes: split every angle >= 75 degrees at a graph vertex into ~60-degree sectors
-  /// with fixed interior nodes (see MeshConforming.cpp).
+  /// with fixed interior nodes (see MeshConforming.cpp). Slightly worse on dfn128, so off.
   bool cornerNodes = false;
 };
 
@@ -125,9 +126,10 @@ struct ConformingOptions {
 /// nodes (once each) then every joint's interior nodes; nodeFace = joint index (lowest joint for
 /// a shared node), triangleFace = joint index. Fills MeshResult::nodeOnIntersection and
 /// MeshResult::intersections, and report.diagnostics with the geometry's and every small
-/// feature. Times in report.seconds*.
+/// feature. report.secondsGeometry: pair search + intersections + graphs + 1D (wall);
+/// secondsSeed, secondsRelax, secondsTriangulate (with the smoothing): summed over joints, which
+/// run in parallel (thread-seconds). Per-joint results do not depend on the thread count.
 MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
-                          const ProgressCallback& progress = {},
-                          const ConformingOptions& conforming = {});
+                          const ProgressCallback& progress = {}, const ConformingOptions& conforming = {});
 
 }  // namespace jointmesh
