@@ -308,3 +308,27 @@ TEST(ConformingSmallFeatures, SliverOfAHundredthOfR) {
 
 }  // namespace
 }  // namespace jointmesh
+
+namespace jointmesh {
+namespace {
+
+TEST(Conforming, AbortFromProgressStopsTheRun) {
+  const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
+  MeshOptions mo;
+  mo.method = Method::Conforming;
+  int calls = 0;
+  const MeshResult m = MeshConforming(g, mo, 0.06, [&](double fraction, double) {
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    ++calls;
+    return false;
+  });
+  EXPECT_TRUE(m.report.aborted);
+  EXPECT_GE(calls, 1);
+  // The 1D discretisation is complete; joints not reached have no triangles.
+  EXPECT_EQ(m.intersections.size(), g.segments.size());
+  EXPECT_LT(std::set<int>(m.triangleJointId.begin(), m.triangleJointId.end()).size(), g.joints.size());
+}
+
+}  // namespace
+}  // namespace jointmesh
