@@ -2,13 +2,17 @@
 """Meshes a joint network with the JointMesh ParaView plugin and writes the mesh, the nodes and
 a picture.
 
-    pvbatch Examples/mesh_network.py [--plugin PATH] [--radius R] [--seed S] NETWORK OUTDIR
+    pvbatch Examples/mesh_network.py [--plugin PATH] [--method conforming|paper] [--radius R]
+            [--seed S] NETWORK OUTDIR
 
 NETWORK is a .vtp (one polygon cell per joint, optional JointId/SetId cell arrays) or a .csv in
 the project's format (joint_id,set_id,x0,y0,z0,x1,y1,z1,...). Writes OUTDIR/Mesh.vtp (the
-triangles with JointId, SetId, FaceId, Quality and the run report as field data),
-OUTDIR/Nodes.vtp (the nodes with JointId, FaceId, Boundary) and OUTDIR/<network>.png, and prints
-where they are. The plugin is found from --plugin, else $JOINTMESH_PLUGIN, else as plugin
+triangles with JointId, SetId, FaceId, Quality, the point array OnIntersection and the run
+report as field data), OUTDIR/Nodes.vtp (the nodes with JointId, FaceId, Boundary,
+OnIntersection), OUTDIR/Intersections.vtp (the intersection lines as polylines of mesh nodes with
+JointA, JointB; empty for the paper's method) and OUTDIR/<network>.png, and prints where they
+are. The method is the plugin's default, Conforming (one node shared on every intersection),
+unless --method paper selects the paper's split faces. The plugin is found from --plugin, else $JOINTMESH_PLUGIN, else as plugin
 "JointMesh" on PV_PLUGIN_PATH. Under MPI (mpirun -np N pvbatch ...) the joints are gathered to
 rank 0, which meshes them.
 """
@@ -24,6 +28,8 @@ p.add_argument("outdir")
 p.add_argument("--plugin", default=os.environ.get("JOINTMESH_PLUGIN"))
 p.add_argument("--radius", type=float, default=None, help="particle radius (default: automatic)")
 p.add_argument("--seed", type=int, default=None)
+p.add_argument("--method", choices=("conforming", "paper"), default=None,
+               help="meshing method (default: the plugin's, conforming)")
 a = p.parse_args()
 
 if a.plugin:
@@ -63,6 +69,8 @@ if a.radius is not None:
     mesher.ParticleRadius = a.radius
 if a.seed is not None:
     mesher.RandomSeed = a.seed
+if a.method is not None:
+    mesher.Method = a.method.capitalize()
 mesher.UpdatePipeline()
 info = mesher.GetDataInformation(0)
 if info.GetNumberOfCells() == 0:
@@ -70,8 +78,10 @@ if info.GetNumberOfCells() == 0:
 
 mesh_file = os.path.join(a.outdir, "Mesh.vtp")
 nodes_file = os.path.join(a.outdir, "Nodes.vtp")
+lines_file = os.path.join(a.outdir, "Intersections.vtp")
 SaveData(mesh_file, proxy=OutputPort(mesher, 0))
 SaveData(nodes_file, proxy=OutputPort(mesher, 1))
+SaveData(lines_file, proxy=OutputPort(mesher, 2))
 
 view = CreateView("RenderView")
 view.ViewSize = [1400, 1000]
@@ -85,6 +95,11 @@ lut = GetColorTransferFunction("SetId")
 lut.ApplyPreset("Rainbow Uniform", True)
 display.RescaleTransferFunctionToDataRange(True, False)
 display.EdgeColor = [0.25, 0.25, 0.3]
+if mesher.GetDataInformation(2).GetNumberOfCells() > 0:  # the shared intersection lines
+    lines = Show(OutputPort(mesher, 2), view)
+    ColorBy(lines, None)
+    lines.AmbientColor = lines.DiffuseColor = [0, 0, 0]
+    lines.LineWidth = 3
 view.CameraPosition = [1, -1.6, 1.1]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]
@@ -100,11 +115,14 @@ def report(key):
     return arr.GetComponentRange(0)[1] if arr else float("nan")
 
 
-print("%s: %d nodes, %d triangles, particle radius %g, %d relaxation steps, converged %s, "
-      "max overlap %.3f r, relaxation %.2f s"
-      % (name, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
-         report("NumberOfSteps"), bool(report("Converged")), report("MaximumOverlap"),
+print("%s (method %s): %d nodes, %d triangles, particle radius %g, %d intersection lines, "
+      "%d small features, %d relaxation steps, max overlap %.3f r, quality min %.3f p01 %.3f "
+      "mean %.3f, relaxation %.2f s (thread-seconds)"
+      % (name, mesher.Method, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
+         report("NumberOfIntersectionLines"), report("NumberOfSmallFeatures"), report("NumberOfSteps"),
+         report("MaximumOverlap"), report("QualityMinimum"), report("QualityP01"), report("QualityMean"),
          report("SecondsRelax")))
 print("Mesh: " + os.path.abspath(mesh_file))
 print("Nodes: " + os.path.abspath(nodes_file))
+print("Intersections: " + os.path.abspath(lines_file))
 print("Picture: " + os.path.abspath(picture))

@@ -36,6 +36,17 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& 
   return a;
 }
 
+/// OnIntersection: 1 for a node on an intersection line (all 0 when the solver gives none).
+vtkSmartPointer<vtkUnsignedCharArray> OnIntersectionArray(const jointmesh::MeshResult& r) {
+  auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  a->SetName(Self::ON_INTERSECTION);
+  const auto n = static_cast<vtkIdType>(r.nodes.size());
+  a->SetNumberOfValues(n);
+  const bool known = r.nodeOnIntersection.size() == r.nodes.size();
+  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, known && r.nodeOnIntersection[i] ? 1 : 0);
+  return a;
+}
+
 /// Mesh: triangles with their cell arrays and the run report as field data.
 void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* mesh) {
   mesh->SetPoints(points);
@@ -55,6 +66,25 @@ void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* me
   quality->SetNumberOfValues(static_cast<vtkIdType>(r.triangleQuality.size()));
   std::copy(r.triangleQuality.begin(), r.triangleQuality.end(), quality->GetPointer(0));
   cd->AddArray(quality);
+  mesh->GetPointData()->AddArray(OnIntersectionArray(r));
+}
+
+/// Intersections: one polyline per intersection line, through the mesh's points.
+void FillIntersections(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* out) {
+  out->SetPoints(points);
+  vtkNew<vtkCellArray> lines;
+  std::vector<int> jointA, jointB;
+  std::vector<vtkIdType> ids;
+  for (const jointmesh::IntersectionLine& line : r.intersections) {
+    if (line.nodes.size() < 2) continue;
+    ids.assign(line.nodes.begin(), line.nodes.end());
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    jointA.push_back(line.jointIdA);
+    jointB.push_back(line.jointIdB);
+  }
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(IntArray(Self::JOINT_A, jointA));
+  out->GetCellData()->AddArray(IntArray(Self::JOINT_B, jointB));
 }
 
 /// Nodes: one vertex cell per node with the node arrays.
@@ -73,11 +103,14 @@ void FillNodes(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* n
   boundary->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i) boundary->SetValue(i, r.nodeBoundary[i] ? 1 : 0);
   pd->AddArray(boundary);
+  pd->AddArray(OnIntersectionArray(r));
 }
 
-void FillReport(const jointmesh::RunReport& rep, const std::vector<int>& skipped, int ranks,
+void FillReport(const jointmesh::MeshResult& r, int method, const std::vector<int>& skipped, int ranks,
                 vtkFieldData* fd) {
   using jointmesh_vtk::AddFieldValue;
+  const jointmesh::RunReport& rep = r.report;
+  AddFieldValue(fd, Self::METHOD, method);
   AddFieldValue(fd, Self::PARTICLE_RADIUS, rep.radius);
   AddFieldValue(fd, Self::NUMBER_OF_PARTICLES, static_cast<int>(rep.particles));
   AddFieldValue(fd, Self::NUMBER_OF_FACES, static_cast<int>(rep.faces));
@@ -91,6 +124,17 @@ void FillReport(const jointmesh::RunReport& rep, const std::vector<int>& skipped
   AddFieldValue(fd, Self::SECONDS_TRIANGULATE, rep.secondsTriangulate);
   AddFieldValue(fd, Self::QUALITY_MINIMUM, rep.quality.minQ);
   AddFieldValue(fd, Self::QUALITY_MEAN, rep.quality.meanQ);
+  AddFieldValue(fd, Self::QUALITY_P01, rep.quality.p01Q);
+  AddFieldValue(fd, Self::MINIMUM_ANGLE, rep.quality.minAngleDeg);
+  int lines = 0;
+  for (const auto& line : r.intersections) lines += line.nodes.size() >= 2 ? 1 : 0;
+  AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_LINES, lines);
+  AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_NODES,
+                static_cast<int>(std::count(r.nodeOnIntersection.begin(), r.nodeOnIntersection.end(), 1)));
+  // The conforming discretisation reports each small feature as a warning starting so.
+  int small = 0;
+  for (const auto& d : rep.diagnostics) small += d.message.rfind("small feature:", 0) == 0 ? 1 : 0;
+  AddFieldValue(fd, Self::NUMBER_OF_SMALL_FEATURES, small);
   jointmesh_vtk::AddFieldValues(fd, Self::SKIPPED_JOINT_IDS, skipped);
   std::vector<int> removed;
   for (const auto& f : rep.removedFaces) removed.push_back(f.jointId);
@@ -107,7 +151,7 @@ std::string JoinIds(const std::vector<int>& ids) {
 }  // namespace
 
 vtkJointParticleMesher::vtkJointParticleMesher() {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   // One source of defaults: the solver's options.
   const jointmesh::MeshOptions defaults;
   this->Method = static_cast<int>(defaults.method);
@@ -131,7 +175,7 @@ vtkJointParticleMesher::~vtkJointParticleMesher() = default;
 
 void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == PAPER ? "Paper" : "Unknown") << "\n";
+  os << indent << "Method: " << (this->Method == PAPER ? "Paper" : this->Method == CONFORMING ? "Conforming" : "Unknown") << "\n";
   os << indent << "ParticleRadius: " << this->ParticleRadius << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
@@ -147,7 +191,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
 }
 
 int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* info) {
-  if (port > 1) return 0;
+  if (port > 2) return 0;
   info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
   return 1;
 }
@@ -157,7 +201,8 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* nodes = vtkPolyData::GetData(outputVector, 1);
-  if (!localInput || !mesh || !nodes) {
+  vtkPolyData* intersections = vtkPolyData::GetData(outputVector, 2);
+  if (!localInput || !mesh || !nodes || !intersections) {
     vtkErrorMacro("Missing input or output poly data.");
     return 0;
   }
@@ -241,7 +286,9 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   }
   if (result.report.aborted) {
     vtkWarningMacro("Aborted after " << result.report.steps << " relaxation steps.");
-  } else if (!result.report.converged) {
+  } else if (!result.report.converged && this->Method == PAPER) {
+    // CONFORMING always runs to its step limit (its fixed 1D nodes keep some overlap): only the
+    // paper's method, which must converge, warns.
     vtkWarningMacro("The relaxation did not converge in "
                     << result.report.steps << " steps (max overlap / r = " << result.report.maxOverlap
                     << ").");
@@ -256,9 +303,11 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   }
   FillMesh(result, points, mesh);
   FillNodes(result, points, nodes);
-  FillReport(result.report, skipped, ranks, mesh->GetFieldData());
+  FillIntersections(result, points, intersections);
+  FillReport(result, this->Method, skipped, ranks, mesh->GetFieldData());
   mesh->Squeeze();
   nodes->Squeeze();
+  intersections->Squeeze();
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -9,19 +9,40 @@
  * `DomainBounds` (xmin, xmax, ymin, ymax, zmin, zmax) on the input gives the model domain used
  * by ClipToDomain when the DomainBounds property is unset.
  *
- * The joints are split along their intersections (the paper's method), each face is filled with
- * particles of one radius, the particles are relaxed until they balance, and the particle
- * centres are triangulated per face (see docs/METHOD.md).
+ * Two methods (Method):
+ * - CONFORMING (1, the default; issue 5, docs/CONFORMING.md): every joint is meshed whole on the
+ *   graph of its boundary and intersection segments; the nodes on an intersection are shared by
+ *   both joints, so the mesh of the network is conforming (no gap, no duplicate node). A face is
+ *   a whole joint: `FaceId` is the joint's index in id order (a node shared by several joints
+ *   gets the lowest).
+ * - PAPER (0): the joints are split along their intersections (the paper's method), each face is
+ *   filled with particles of one radius, the particles are relaxed until they balance, and the
+ *   particle centres are triangulated per face (see docs/METHOD.md); faces that meet have a gap
+ *   between them and no node in common.
+ *
+ * Every output shares one vtkPoints with exactly one point per solver node.
  *
  * Output port 0 ("Mesh"): the triangles, with cell arrays `JointId`, `SetId`, `FaceId` and
  * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
- * cell scalar. Its field data hold the run report: `ParticleRadius`, `NumberOfParticles`,
- * `NumberOfFaces`, `NumberOfSteps`, `Converged`, `Aborted`, `MaximumOverlap` (max overlap / r),
- * `SecondsGeometry`, `SecondsSeed`, `SecondsRelax`, `SecondsTriangulate`, `QualityMinimum`,
- * `QualityMean`, `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
+ * cell scalar; point array `OnIntersection` (1 for a node on an intersection line; all 0 for
+ * PAPER, whose nodes are never shared). Its field data hold the run report: `Method`,
+ * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Converged`,
+ * `Aborted`, `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`,
+ * `SecondsRelax`, `SecondsTriangulate`, `QualityMinimum`, `QualityP01` (1st percentile),
+ * `QualityMean`, `MinimumAngle` (degrees), `NumberOfIntersectionLines`,
+ * `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close vertices, acute angles
+ * and collapsed edges found by the conforming discretisation; 0 for PAPER), `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
  *
  * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
- * `JointId`, `FaceId` and `Boundary` (1 for a particle on its face's boundary).
+ * `JointId`, `FaceId`, `Boundary` (1 for a node on its joint's (CONFORMING) or face's (PAPER)
+ * boundary) and `OnIntersection`.
+ *
+ * Output port 2 ("Intersections", CONFORMING only; empty for PAPER): every intersection segment
+ * of two joints as one polyline cell through the mesh nodes on it, in order; its points are all
+ * the mesh nodes (the same vtkPoints as the Mesh), so a polyline's point ids are Mesh point ids.
+ * Cell arrays `JointA`, `JointB`: the user joint ids of the two joints (JointA < JointB is not
+ * guaranteed; they are the segment's order). Consecutive nodes of a polyline are an edge of
+ * triangles of both joints.
  *
  * Progress is reported from the calling thread; SetAbortExecute(1) (ParaView's abort) stops the
  * relaxation, and the state reached is output with `Aborted` = 1.
@@ -53,8 +74,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   vtkTypeMacro(vtkJointParticleMesher, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The meshing methods (jointmesh::Method). The conforming method joins with its issue.
-  enum MethodType { PAPER = 0 };
+  /// The meshing methods (jointmesh::Method).
+  enum MethodType { PAPER = 0, CONFORMING = 1 };
 
 #if !defined(__VTK_WRAP__)
   ///@{
@@ -64,6 +85,10 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   static constexpr const char* FACE_ID = "FaceId";
   static constexpr const char* QUALITY = "Quality";
   static constexpr const char* BOUNDARY = "Boundary";
+  static constexpr const char* ON_INTERSECTION = "OnIntersection";
+  static constexpr const char* JOINT_A = "JointA";
+  static constexpr const char* JOINT_B = "JointB";
+  static constexpr const char* METHOD = "Method";
   static constexpr const char* PARTICLE_RADIUS = "ParticleRadius";
   static constexpr const char* NUMBER_OF_PARTICLES = "NumberOfParticles";
   static constexpr const char* NUMBER_OF_FACES = "NumberOfFaces";
@@ -77,6 +102,11 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   static constexpr const char* SECONDS_TRIANGULATE = "SecondsTriangulate";
   static constexpr const char* QUALITY_MINIMUM = "QualityMinimum";
   static constexpr const char* QUALITY_MEAN = "QualityMean";
+  static constexpr const char* QUALITY_P01 = "QualityP01";
+  static constexpr const char* MINIMUM_ANGLE = "MinimumAngle";
+  static constexpr const char* NUMBER_OF_INTERSECTION_LINES = "NumberOfIntersectionLines";
+  static constexpr const char* NUMBER_OF_INTERSECTION_NODES = "NumberOfIntersectionNodes";
+  static constexpr const char* NUMBER_OF_SMALL_FEATURES = "NumberOfSmallFeatures";
   static constexpr const char* SKIPPED_JOINT_IDS = "SkippedJointIds";
   static constexpr const char* REMOVED_FACE_JOINT_IDS = "RemovedFaceJointIds";
   static constexpr const char* GATHERED_FROM_RANKS = "GatheredFromRanks";
@@ -84,8 +114,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
 #endif
 
   ///@{
-  /// The meshing method; only PAPER (0) for now. Default PAPER.
-  vtkSetClampMacro(Method, int, PAPER, PAPER);
+  /// The meshing method: CONFORMING (1) or PAPER (0). Default CONFORMING.
+  vtkSetClampMacro(Method, int, PAPER, CONFORMING);
   vtkGetMacro(Method, int);
   ///@}
 
@@ -104,7 +134,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
 
   ///@{
   /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); reaching
-  /// it is reported (Converged = 0). Default 20000.
+  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 2000 steps per joint (its fixed
+  /// intersection nodes keep some overlap, so it always runs to its limit). Default 20000.
   vtkSetClampMacro(MaximumNumberOfSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSteps, int);
   ///@}
@@ -139,7 +170,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
 
   ///@{
   /// The paper's rule: drop faces with an edge shorter than 4r (each one is reported).
-  /// Default off.
+  /// PAPER only (CONFORMING reports small features instead). Default off.
   vtkSetMacro(RemoveSmallFaces, bool);
   vtkGetMacro(RemoveSmallFaces, bool);
   vtkBooleanMacro(RemoveSmallFaces, bool);

@@ -11,16 +11,21 @@
         short_help="Meshes a rock-joint network with the balanced-particle method."
         long_help="Meshes a network of planar joint polygons (rock joints, fractures) with the balanced-particle method of Duan, Li and Feng.">
         The polygon cells of the input are the joints; the cell arrays JointId and SetId are
-        carried to the output when present (otherwise a joint's id is its cell index). The joints
-        are split along their intersections, each face is filled with particles of one radius,
-        the particles are relaxed until they balance and their centres are triangulated per face.
-        Output "Mesh": triangles with cell arrays JointId, SetId, FaceId and Quality (radius ratio)
-        and the run report as field data. Output "Nodes": one vertex per node with point arrays
-        JointId, FaceId and Boundary. Under MPI the joints are gathered to rank 0, which meshes
-        the whole network.
+        carried to the output when present (otherwise a joint's id is its cell index). Method
+        Conforming (the default): every joint is meshed whole, with one node shared by both
+        joints on every intersection, so the network's mesh is conforming. Method Paper: the
+        joints are split along their intersections, each face is filled with particles of one
+        radius, the particles are relaxed until they balance and their centres are triangulated
+        per face. Output "Mesh": triangles with cell arrays JointId, SetId, FaceId and Quality
+        (radius ratio), point array OnIntersection, and the run report as field data. Output
+        "Nodes": one vertex per node with point arrays JointId, FaceId, Boundary and
+        OnIntersection. Output "Intersections" (Conforming; empty for Paper): one polyline of mesh
+        nodes per intersection segment, with cell arrays JointA and JointB (the two joint ids).
+        Under MPI the joints are gathered to rank 0, which meshes the whole network.
       </Documentation>
       <OutputPort name="Mesh" index="0" id="port0" />
       <OutputPort name="Nodes" index="1" id="port1" />
+      <OutputPort name="Intersections" index="2" id="port2" />
 
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -33,13 +38,15 @@
         <Documentation>Poly data whose polygon cells are the joints.</Documentation>
       </InputProperty>
 
-      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper" />
+          <Entry value="1" text="Conforming" />
         </EnumerationDomain>
         <Documentation>
-          The meshing method. Paper: the paper's method, faces split along the intersections,
-          with a gap between faces that meet.
+          The meshing method. Conforming (the default): joints meshed whole, one node shared on
+          every intersection (no gap). Paper: the paper's method, faces split along the
+          intersections, with a gap between faces that meet.
         </Documentation>
       </IntVectorProperty>
 
@@ -76,8 +83,8 @@
                          default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
-          The paper's rule: drop the faces that have an edge shorter than 4r. Every removed face
-          is reported.
+          The paper's rule (method Paper only): drop the faces that have an edge shorter than 4r.
+          Every removed face is reported.
         </Documentation>
       </IntVectorProperty>
 
@@ -94,7 +101,8 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>
           Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
-          0 triangulates the seeded particles without relaxing them.
+          0 triangulates the seeded particles without relaxing them. Conforming uses at most 2000
+          steps per joint and always runs to its limit.
         </Documentation>
       </IntVectorProperty>
 
@@ -155,6 +163,7 @@
         <ShowInMenu category="Joint Network" />
         <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
         <RepresentationType view="RenderView" type="Points" port="1" />
+        <RepresentationType view="RenderView" type="Wireframe" port="2" />
       </Hints>
     </SourceProxy>
 

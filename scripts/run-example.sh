@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs the dependencies, builds JointMesh if needed, meshes the bundled dfn128
-# network (128 joints) with the ParaView plugin under pvbatch, and writes out/Mesh.vtp,
-# out/Nodes.vtp and the picture out/dfn128.png, printing where they are.
+# network (128 joints) with the ParaView plugin under pvbatch, with its default method
+# (Conforming: one node shared on every intersection), and writes out/Mesh.vtp, out/Nodes.vtp,
+# out/Intersections.vtp and the picture out/dfn128.png, printing where they are. Extra
+# arguments after the two go to Examples/mesh_network.py (e.g. --method paper).
 # Usage: scripts/run-example.sh [network.vtp|network.csv] [outdir]   (defaults: dfn128, out/)
 # Environment: JOINTMESH_BUILD_DIR (default build/).
 set -euo pipefail
@@ -21,4 +23,4 @@ plugin="$(cat "$build/jointmesh-plugin-path.txt")"
 # picture is drawn on a virtual one (Xvfb).
 run=()
 if [ -z "${DISPLAY:-}" ]; then run=(xvfb-run -a -s "-screen 0 1400x1000x24"); fi
-"${run[@]}" pvbatch "$here/Examples/mesh_network.py" --plugin "$plugin" "$network" "$outdir"
+"${run[@]}" pvbatch "$here/Examples/mesh_network.py" --plugin "$plugin" "${@:3}" "$network" "$outdir"

@@ -27,7 +27,7 @@ int main(int argc, char* argv[]) {
   if (argc > 3) mesher->SetParticleRadius(std::atof(argv[3]));
 
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputConnection(mesher->GetOutputPort(0));  // port 0: Mesh, port 1: Nodes
+  writer->SetInputConnection(mesher->GetOutputPort(0));  // port 0: Mesh, 1: Nodes, 2: Intersections
   writer->SetFileName(argv[2]);
   if (writer->Write() != 1) {
     std::cerr << "meshing failed\n";

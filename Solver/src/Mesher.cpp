@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/Mesher.h"
 
+#include "jointmesh/ConformingMesher.h"
+
 #include "jointmesh/Quality.h"
 #include "jointmesh/Relaxation.h"
 #include "jointmesh/Seeding.h"
@@ -65,6 +67,15 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
                          std::to_string(dMax) + " across (more than 1e5 particles per diameter)");
+  }
+
+  // Conforming method (issue 5): the joints are meshed whole on their intersection graphs by
+  // MeshConforming; the geometry's diagnostics and timings are carried into its report.
+  if (options.method == Method::Conforming) {
+    const double secondsPrepare = SecondsSince(start);
+    result = MeshConforming(geometry, options, r, progress);
+    result.report.secondsGeometry += secondsPrepare - geometry.secondsPairSearch - geometry.secondsIntersection;
+    return result;
   }
 
   SplitOptions splitOptions;

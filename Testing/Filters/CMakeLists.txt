@@ -3,17 +3,22 @@
 function(jointmesh_filter_test name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
-    VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXMLParser VTK::IOXML GTest::gtest_main)
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXMLParser VTK::IOXML VTK::FiltersCore
+    GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     JOINTMESH_PLUGIN_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMesh.xml"
-    JOINTMESH_CASES_DIR="${JOINTMESH_CASES_DIR}")
+    JOINTMESH_CASES_DIR="${JOINTMESH_CASES_DIR}"
+    JOINTMESH_TESTDATA_DIR="${JOINTMESH_TESTDATA_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
-  gtest_discover_tests(${name} PROPERTIES LABELS filters DISCOVERY_TIMEOUT 60)
+  # Passive OpenMP waiting as in the solver tests (the conforming method runs joints in parallel).
+  gtest_discover_tests(${name} PROPERTIES LABELS filters ENVIRONMENT OMP_WAIT_POLICY=passive
+    DISCOVERY_TIMEOUT 60)
 endfunction()
 
 jointmesh_filter_test(TestFilterDefaults)
 jointmesh_filter_test(TestFilterBadInput)
 jointmesh_filter_test(TestFilterRun)
+jointmesh_filter_test(TestFilterConforming)
 
 # The embedding example: install this build to a scratch prefix, build Examples/EmbedVTK against
 # the installed package (find_package(JointMesh)), and mesh two_joints with it.

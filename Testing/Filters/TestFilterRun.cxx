@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The mesher on the paper's two-joint case through plain VTK: outputs consistent with each other
+// The mesher (method PAPER) on the paper's two-joint case through plain VTK: outputs consistent with each other
 // and with the input, the run report in the field data, abort honoured, progress reported.
 #include "FilterTestSupport.h"
 
@@ -62,6 +62,7 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
         static_cast<int>(input->GetCellData()->GetArray("SetId")->GetTuple1(c));
   }
   vtkNew<vtkJointParticleMesher> f;
+  f->SetMethod(vtkJointParticleMesher::PAPER);  // the paper's faces and counts (default: CONFORMING)
   f->SetInputData(input);
   vtkNew<ProgressWatch> watch;
   f->AddObserver(vtkCommand::ProgressEvent, watch);
@@ -118,6 +119,7 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
 
 TEST(FilterRun, AbortStopsTheRelaxation) {
   vtkNew<vtkJointParticleMesher> f;
+  f->SetMethod(vtkJointParticleMesher::PAPER);  // the relaxation to convergence of the paper
   f->SetInputData(ReadCase("two_joints"));
   f->SetConvergenceOverlap(0.001);  // out of reach (about 0.1 at balance): only the abort stops it
   f->SetMaximumNumberOfSteps(1000000);

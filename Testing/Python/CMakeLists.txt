@@ -29,6 +29,18 @@ else()
       --radius 0.2)
   set_tests_properties(Python.Plugin Python.Mesher.two_joints Python.Mesher.dfn128
     PROPERTIES LABELS python TIMEOUT 600)
+  # The default method (Conforming): two_joints at E1's radius, dfn128 at r = 0.2 (suite time),
+  # and the PorePy sample through JointNetworkReader, clipped to its domain.
+  add_test(NAME Python.Conforming.two_joints
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common} --case two_joints)
+  add_test(NAME Python.Conforming.dfn128
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common} --case dfn128
+      --radius 0.2)
+  add_test(NAME Python.Conforming.porepy
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common}
+      --file "${JOINTMESH_TESTDATA_DIR}/porepy_benchmark_3d_case_3.csv" --clip 1)
+  set_tests_properties(Python.Conforming.two_joints Python.Conforming.dfn128 Python.Conforming.porepy
+    PROPERTIES LABELS python TIMEOUT 600)
 endif()
 
 # Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb.
@@ -42,7 +54,8 @@ if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB_RUN)
     RESOURCE_LOCK xserver)
   # The three files exist (md5sum fails on a missing file).
   add_test(NAME Python.ExampleOutputs COMMAND "${CMAKE_COMMAND}" -E md5sum
-    "${out}/example/Mesh.vtp" "${out}/example/Nodes.vtp" "${out}/example/two_joints.png")
+    "${out}/example/Mesh.vtp" "${out}/example/Nodes.vtp" "${out}/example/Intersections.vtp"
+    "${out}/example/two_joints.png")
   set_tests_properties(Python.ExampleOutputs PROPERTIES LABELS python FIXTURES_REQUIRED example)
 endif()
 

@@ -18,13 +18,13 @@ namespace jointmesh {
 
 enum class Method {
   Paper = 0,       ///< the paper's method: split faces, gap between faces that meet
-  Conforming = 1,  ///< shared nodes on every intersection (a later issue)
+  Conforming = 1,  ///< joints meshed whole, one node shared on every intersection (ConformingMesher.h)
 };
 
 /// Every option with its default. The filter's C++ initialisers and the ParaView XML use the
 /// same defaults (Testing checks they agree).
 struct MeshOptions {
-  Method method = Method::Paper;
+  Method method = Method::Conforming;  ///< the default since issue 5
   double particleRadius = 0.0;          ///< 0: automatic, E1 rounded down to one digit
   std::uint32_t randomSeed = 1;         ///< fixes every random choice
   int maximumNumberOfSteps = 20000;     ///< relaxation step limit (hitting it is reported)

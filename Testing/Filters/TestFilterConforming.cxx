@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mesher with its default method (CONFORMING) through plain VTK, on two_joints, dfn128
+// (r = 0.2 for time) and the PorePy sample: the Intersections output is not empty, every
+// polyline's consecutive nodes are an edge of triangles of both its joints, OnIntersection is 1
+// exactly on the polyline nodes, no duplicate point, every input joint meshed, every node on its
+// joint's plane to 1e-9 relative; and PAPER still runs when selected, with no intersection output.
+#include "FilterTestSupport.h"
+
+#include "vtkJointNetworkReader.h"
+#include "vtkJointParticleMesher.h"
+
+#include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+using jointmesh_test::MessageLog;
+
+namespace {
+
+using Self = vtkJointParticleMesher;
+
+vtkSmartPointer<vtkPolyData> ReadCase(const std::string& name) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(JOINTMESH_CASES_DIR) + "/" + name + ".vtp").c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  return pd;
+}
+
+double Field(vtkPolyData* pd, const char* name) {
+  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetTuple1(0) : -1;
+}
+
+struct Plane {
+  std::array<double, 3> n{}, c{};
+  double diameter = 0;
+};
+
+/// Newell normal, centroid and diameter of every input joint, by joint id.
+std::map<int, Plane> JointPlanes(vtkPolyData* input) {
+  std::map<int, Plane> out;
+  vtkDataArray* ids = input->GetCellData()->GetArray("JointId");
+  for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell) {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    input->GetCellPoints(cell, npts, pts);
+    Plane p;
+    std::vector<std::array<double, 3>> x(static_cast<std::size_t>(npts));
+    for (vtkIdType i = 0; i < npts; ++i) input->GetPoint(pts[i], x[static_cast<std::size_t>(i)].data());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto& a = x[i];
+      const auto& b = x[(i + 1) % x.size()];
+      p.n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      p.n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      p.n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      for (int k = 0; k < 3; ++k) p.c[k] += a[k] / static_cast<double>(x.size());
+      for (const auto& q : x)
+        p.diameter = std::max(p.diameter, std::hypot(a[0] - q[0], a[1] - q[1], a[2] - q[2]));
+    }
+    const double len = std::hypot(p.n[0], p.n[1], p.n[2]);
+    for (double& v : p.n) v /= len;
+    out[ids ? static_cast<int>(ids->GetTuple1(cell)) : static_cast<int>(cell)] = p;
+  }
+  return out;
+}
+
+/// Runs the mesher with its defaults (r when > 0) and checks the conforming invariants.
+void CheckConforming(vtkPolyData* input, double radius, bool clip) {
+  const std::map<int, Plane> joints = JointPlanes(input);
+  ASSERT_GT(joints.size(), 1u);
+  vtkNew<Self> f;
+  EXPECT_EQ(f->GetMethod(), Self::CONFORMING);
+  f->SetInputData(input);
+  f->SetParticleRadius(radius);
+  f->SetClipToDomain(clip);
+  vtkNew<MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+  vtkPolyData* mesh = f->GetOutput(0);
+  vtkPolyData* nodes = f->GetOutput(1);
+  vtkPolyData* lines = f->GetOutput(2);
+  EXPECT_EQ(Field(mesh, Self::METHOD), Self::CONFORMING);
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  ASSERT_GT(n, 0);
+  EXPECT_EQ(nodes->GetNumberOfPoints(), n);
+  EXPECT_EQ(lines->GetNumberOfPoints(), n);
+  EXPECT_EQ(Field(mesh, Self::NUMBER_OF_PARTICLES), n);
+
+  // Triangles: ids from the input, nodes on their joint's plane, edges by joint.
+  vtkDataArray* triJoint = mesh->GetCellData()->GetArray(Self::JOINT_ID);
+  ASSERT_NE(triJoint, nullptr);
+  std::map<std::pair<vtkIdType, vtkIdType>, std::set<int>> edgeJoints;
+  std::set<int> meshed;
+  double worst = 0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t) {
+    const int j = static_cast<int>(triJoint->GetTuple1(t));
+    ASSERT_TRUE(joints.count(j)) << "triangle " << t << " of unknown joint " << j;
+    meshed.insert(j);
+    const Plane& p = joints.at(j);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    mesh->GetCellPoints(t, npts, pts);
+    ASSERT_EQ(npts, 3);
+    for (int k = 0; k < 3; ++k) {
+      double x[3];
+      mesh->GetPoint(pts[k], x);
+      const double d = (x[0] - p.c[0]) * p.n[0] + (x[1] - p.c[1]) * p.n[1] + (x[2] - p.c[2]) * p.n[2];
+      worst = std::max(worst, std::abs(d) / p.diameter);
+      const vtkIdType a = pts[k], b = pts[(k + 1) % 3];
+      edgeJoints[{std::min(a, b), std::max(a, b)}].insert(j);
+    }
+  }
+  EXPECT_EQ(meshed.size(), joints.size()) << "every input joint meshed";
+  EXPECT_LE(worst, 1e-9) << "nodes on their joint's plane (relative to the joint's diameter)";
+
+  // Intersections: polylines of mesh nodes, each piece an edge of both joints.
+  const vtkIdType nLines = lines->GetNumberOfLines();
+  ASSERT_GT(nLines, 0);
+  EXPECT_EQ(lines->GetNumberOfCells(), nLines);
+  EXPECT_EQ(Field(mesh, Self::NUMBER_OF_INTERSECTION_LINES), nLines);
+  vtkDataArray* ja = lines->GetCellData()->GetArray(Self::JOINT_A);
+  vtkDataArray* jb = lines->GetCellData()->GetArray(Self::JOINT_B);
+  ASSERT_TRUE(ja && jb);
+  std::set<vtkIdType> onLine;
+  int badPieces = 0;
+  for (vtkIdType c = 0; c < nLines; ++c) {
+    const int a = static_cast<int>(ja->GetTuple1(c)), b = static_cast<int>(jb->GetTuple1(c));
+    EXPECT_TRUE(joints.count(a) && joints.count(b) && a != b) << "polyline " << c;
+    vtkIdType npts;
+    const vtkIdType* pts;
+    lines->GetCellPoints(c, npts, pts);
+    ASSERT_GE(npts, 2);
+    for (vtkIdType i = 0; i < npts; ++i) onLine.insert(pts[i]);
+    for (vtkIdType i = 0; i + 1 < npts; ++i) {
+      const auto it = edgeJoints.find({std::min(pts[i], pts[i + 1]), std::max(pts[i], pts[i + 1])});
+      if (it == edgeJoints.end() || !it->second.count(a) || !it->second.count(b)) ++badPieces;
+    }
+  }
+  EXPECT_EQ(badPieces, 0) << "polyline pieces that are not an edge of triangles of both joints";
+  EXPECT_EQ(Field(mesh, Self::NUMBER_OF_INTERSECTION_NODES), static_cast<double>(onLine.size()));
+  for (vtkPolyData* pd : {mesh, nodes}) {
+    vtkDataArray* flag = pd->GetPointData()->GetArray(Self::ON_INTERSECTION);
+    ASSERT_NE(flag, nullptr);
+    int wrong = 0;
+    for (vtkIdType i = 0; i < n; ++i) wrong += (flag->GetTuple1(i) == 1) != (onLine.count(i) == 1);
+    EXPECT_EQ(wrong, 0) << "OnIntersection is 1 exactly on the polyline nodes";
+  }
+
+  // One point per node: merging at 1e-9 of the bounds' diagonal changes nothing.
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(nodes);
+  clean->PointMergingOn();
+  clean->SetTolerance(1e-9);
+  clean->ConvertLinesToPointsOff();
+  clean->Update();
+  EXPECT_EQ(clean->GetOutput()->GetNumberOfPoints(), n) << "duplicate points";
+  EXPECT_GE(Field(mesh, Self::NUMBER_OF_SMALL_FEATURES), 0);
+  EXPECT_GT(Field(mesh, Self::QUALITY_P01), 0);
+}
+
+}  // namespace
+
+TEST(FilterConforming, TwoJoints) { CheckConforming(ReadCase("two_joints"), 0.0, false); }
+
+TEST(FilterConforming, Dfn128AtRadius02) { CheckConforming(ReadCase("dfn128"), 0.2, false); }
+
+TEST(FilterConforming, PorePySampleClipped) {
+  vtkNew<vtkJointNetworkReader> reader;
+  reader->SetFileName((std::string(JOINTMESH_TESTDATA_DIR) + "/porepy_benchmark_3d_case_3.csv").c_str());
+  reader->Update();
+  CheckConforming(reader->GetOutput(), 0.0, true);
+}
+
+TEST(FilterConforming, PaperWhenSelected) {
+  vtkNew<Self> f;
+  f->SetMethod(Self::PAPER);
+  f->SetInputData(ReadCase("two_joints"));
+  vtkNew<MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+  vtkPolyData* mesh = f->GetOutput(0);
+  EXPECT_EQ(Field(mesh, Self::METHOD), Self::PAPER);
+  EXPECT_EQ(Field(mesh, Self::NUMBER_OF_FACES), 3);  // joint A split in two: the paper's faces
+  EXPECT_GT(mesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(f->GetOutput(2)->GetNumberOfCells(), 0);
+  EXPECT_EQ(Field(mesh, Self::NUMBER_OF_INTERSECTION_LINES), 0);
+  vtkDataArray* flag = mesh->GetPointData()->GetArray(Self::ON_INTERSECTION);
+  ASSERT_NE(flag, nullptr);
+  EXPECT_EQ(flag->GetRange()[1], 0) << "PAPER: OnIntersection all 0";
+}

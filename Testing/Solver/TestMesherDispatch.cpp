@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MeshNetwork dispatches on MeshOptions::method: the default (Conforming) gives MeshConforming's
+// mesh with its intersection lines, Paper the split faces without any.
+#include "TestSupport.h"
+
+#include "jointmesh/ConformingMesher.h"
+#include "jointmesh/Mesher.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace jointmesh {
+namespace {
+
+TEST(MesherDispatch, DefaultIsConformingAndEqualsMeshConforming) {
+  const JointNetwork net = test::LoadCase("two_joints");
+  const MeshOptions options;
+  ASSERT_EQ(options.method, Method::Conforming);
+  const MeshResult m = MeshNetwork(net, options);
+  const MeshResult direct = MeshConforming(PrepareNetwork(net, {}), options, AutomaticRadius(6 * std::sqrt(2.0)));
+  EXPECT_DOUBLE_EQ(m.report.radius, 0.1);  // E1 on D_max = 6 sqrt(2)
+  EXPECT_EQ(m.report.faces, 2u);           // a face is a whole joint
+  ASSERT_EQ(m.intersections.size(), 1u);   // the one segment x = 0, z = 0, y in [0, 3]
+  EXPECT_EQ(m.intersections[0].nodes.size(), 16u);  // 3 / 2r = 15 pieces
+  EXPECT_EQ(m.nodeOnIntersection.size(), m.nodes.size());
+  EXPECT_EQ(std::count(m.nodeOnIntersection.begin(), m.nodeOnIntersection.end(), 1), 16);
+  EXPECT_EQ(m.nodes, direct.nodes);
+  EXPECT_EQ(m.triangles, direct.triangles);
+}
+
+TEST(MesherDispatch, PaperWhenSelected) {
+  MeshOptions options;
+  options.method = Method::Paper;
+  const MeshResult m = MeshNetwork(test::LoadCase("two_joints"), options);
+  EXPECT_EQ(m.report.faces, 3u);  // the paper's §3.1: joint A split in two
+  EXPECT_TRUE(m.intersections.empty());
+  EXPECT_TRUE(m.nodeOnIntersection.empty());
+  EXPECT_FALSE(m.triangles.empty());
+}
+
+}  // namespace
+}  // namespace jointmesh
