@@ -97,7 +97,7 @@ display.RescaleTransferFunctionToDataRange(True, False)
 display.EdgeColor = [0.25, 0.25, 0.3]
 if mesher.GetDataInformation(2).GetNumberOfCells() > 0:  # the shared intersection lines
     lines = Show(OutputPort(mesher, 2), view)
-    ColorBy(lines, None)
+    lines.ColorArrayName = ["POINTS", ""]  # solid colour
     lines.AmbientColor = lines.DiffuseColor = [0, 0, 0]
     lines.LineWidth = 3
 view.CameraPosition = [1, -1.6, 1.1]

@@ -98,9 +98,14 @@ for pd in (mesh.GetPointData(), nodes.GetPointData()):
 c.check(jt.field(mesh, "NumberOfIntersectionNodes") == len(on_line), "NumberOfIntersectionNodes")
 
 # One point per node: merging points closer than 1e-9 (of the bounds' diagonal) changes nothing.
-clean = CleanPolyData(Input=OutputPort(mesher, 1), Tolerance=1e-9, PointMerging=1,
-                      ConvertLinesToPoints=0, ConvertPolysToLines=0, ConvertStripsToPolys=0)
-clean.UpdatePipeline()
-merged = clean.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
+from vtkmodules.vtkFiltersCore import vtkCleanPolyData  # noqa: E402
+
+clean = vtkCleanPolyData()
+clean.SetInputData(nodes)
+clean.PointMergingOn()
+clean.SetTolerance(1e-9)
+clean.ConvertLinesToPointsOff()
+clean.Update()
+merged = clean.GetOutput().GetNumberOfPoints()
 c.check(merged == npts, "no duplicate point: %d after merging at 1e-9, %d before" % (merged, npts))
 c.exit()
