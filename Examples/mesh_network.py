@@ -118,7 +118,7 @@ def report(key):
 print("%s (method %s): %d nodes, %d triangles, particle radius %g, %d intersection lines, "
       "%d small features, %d relaxation steps, max overlap %.3f r, quality min %.3f p01 %.3f "
       "mean %.3f, relaxation %.2f s (thread-seconds)"
-      % (name, mesher.Method, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
+      % (name, {0: "Paper", 1: "Conforming"}.get(int(report("Method")), "?"), info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
          report("NumberOfIntersectionLines"), report("NumberOfSmallFeatures"), report("NumberOfSteps"),
          report("MaximumOverlap"), report("QualityMinimum"), report("QualityP01"), report("QualityMean"),
          report("SecondsRelax")))
