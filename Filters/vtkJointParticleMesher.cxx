@@ -126,6 +126,8 @@ void FillReport(const jointmesh::MeshResult& r, int method, const std::vector<in
   AddFieldValue(fd, Self::QUALITY_MEAN, rep.quality.meanQ);
   AddFieldValue(fd, Self::QUALITY_P01, rep.quality.p01Q);
   AddFieldValue(fd, Self::MINIMUM_ANGLE, rep.quality.minAngleDeg);
+  AddFieldValue(fd, Self::TRIANGLES_UNDER_20_DEGREES, static_cast<int>(rep.quality.anglesUnder20));
+  AddFieldValue(fd, Self::TRIANGLES_UNDER_10_DEGREES, static_cast<int>(rep.quality.anglesUnder10));
   int lines = 0;
   for (const auto& line : r.intersections) lines += line.nodes.size() >= 2 ? 1 : 0;
   AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_LINES, lines);

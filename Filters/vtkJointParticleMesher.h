@@ -29,7 +29,8 @@
  * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Converged`,
  * `Aborted`, `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`,
  * `SecondsRelax`, `SecondsTriangulate`, `QualityMinimum`, `QualityP01` (1st percentile),
- * `QualityMean`, `MinimumAngle` (degrees), `NumberOfIntersectionLines`,
+ * `QualityMean`, `MinimumAngle` (degrees), `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees`
+ * (triangles with an angle below 20 / 10 degrees), `NumberOfIntersectionLines`,
  * `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close vertices, acute angles
  * and collapsed edges found by the conforming discretisation; 0 for PAPER), `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
  *
@@ -104,6 +105,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   static constexpr const char* QUALITY_MEAN = "QualityMean";
   static constexpr const char* QUALITY_P01 = "QualityP01";
   static constexpr const char* MINIMUM_ANGLE = "MinimumAngle";
+  static constexpr const char* TRIANGLES_UNDER_20_DEGREES = "TrianglesUnder20Degrees";
+  static constexpr const char* TRIANGLES_UNDER_10_DEGREES = "TrianglesUnder10Degrees";
   static constexpr const char* NUMBER_OF_INTERSECTION_LINES = "NumberOfIntersectionLines";
   static constexpr const char* NUMBER_OF_INTERSECTION_NODES = "NumberOfIntersectionNodes";
   static constexpr const char* NUMBER_OF_SMALL_FEATURES = "NumberOfSmallFeatures";

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The mesher with its default method (CONFORMING) through plain VTK, on two_joints, dfn128
-// (r = 0.2 for time) and the PorePy sample: the Intersections output is not empty, every
+// The mesher with its default method (CONFORMING) through plain VTK, on two_joints,
+// three_orthogonal, dfn128 (r = 0.2 for time) and the PorePy sample: the Intersections output is not empty, every
 // polyline's consecutive nodes are an edge of triangles of both its joints, OnIntersection is 1
 // exactly on the polyline nodes, no duplicate point, every input joint meshed, every node on its
 // joint's plane to 1e-9 relative; and PAPER still runs when selected, with no intersection output.
@@ -169,11 +169,15 @@ void CheckConforming(vtkPolyData* input, double radius, bool clip) {
   EXPECT_EQ(clean->GetOutput()->GetNumberOfPoints(), n) << "duplicate points";
   EXPECT_GE(Field(mesh, Self::NUMBER_OF_SMALL_FEATURES), 0);
   EXPECT_GT(Field(mesh, Self::QUALITY_P01), 0);
+  EXPECT_LE(Field(mesh, Self::TRIANGLES_UNDER_10_DEGREES), Field(mesh, Self::TRIANGLES_UNDER_20_DEGREES));
+  EXPECT_LE(Field(mesh, Self::TRIANGLES_UNDER_20_DEGREES), mesh->GetNumberOfCells());
 }
 
 }  // namespace
 
 TEST(FilterConforming, TwoJoints) { CheckConforming(ReadCase("two_joints"), 0.0, false); }
+
+TEST(FilterConforming, ThreeOrthogonal) { CheckConforming(ReadCase("three_orthogonal"), 0.0, false); }
 
 TEST(FilterConforming, Dfn128AtRadius02) { CheckConforming(ReadCase("dfn128"), 0.2, false); }
 

@@ -29,17 +29,21 @@ else()
       --radius 0.2)
   set_tests_properties(Python.Plugin Python.Mesher.two_joints Python.Mesher.dfn128
     PROPERTIES LABELS python TIMEOUT 600)
-  # The default method (Conforming): two_joints at E1's radius, dfn128 at r = 0.2 (suite time),
+  # The default method (Conforming): two_joints and three_orthogonal at E1's radius, dfn128 at r = 0.2 (suite time),
   # and the PorePy sample through JointNetworkReader, clipped to its domain.
   add_test(NAME Python.Conforming.two_joints
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common} --case two_joints)
+  add_test(NAME Python.Conforming.three_orthogonal
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common}
+      --case three_orthogonal)
   add_test(NAME Python.Conforming.dfn128
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common} --case dfn128
       --radius 0.2)
   add_test(NAME Python.Conforming.porepy
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConforming.py" ${common}
       --file "${JOINTMESH_TESTDATA_DIR}/porepy_benchmark_3d_case_3.csv" --clip 1)
-  set_tests_properties(Python.Conforming.two_joints Python.Conforming.dfn128 Python.Conforming.porepy
+  set_tests_properties(Python.Conforming.two_joints Python.Conforming.three_orthogonal
+    Python.Conforming.dfn128 Python.Conforming.porepy
     PROPERTIES LABELS python TIMEOUT 600)
 endif()
 

@@ -40,7 +40,7 @@ for cell in range(inp.GetNumberOfCells()):
 
 c.check(jt.field(mesh, "Method") == 1, "report Method = 1")
 for name in ("NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures",
-             "QualityP01", "MinimumAngle"):
+             "QualityP01", "MinimumAngle", "TrianglesUnder20Degrees", "TrianglesUnder10Degrees"):
     c.check(jt.field(mesh, name) is not None, "report field " + name)
 print("report:", {a: jt.field(mesh, a) for a in ("ParticleRadius", "NumberOfParticles", "NumberOfFaces",
       "NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures", "QualityMinimum",
