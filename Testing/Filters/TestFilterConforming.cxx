@@ -3,7 +3,8 @@
 // three_orthogonal, dfn128 (r = 0.2 for time) and the PorePy sample: the Intersections output is not empty, every
 // polyline's consecutive nodes are an edge of triangles of both its joints, OnIntersection is 1
 // exactly on the polyline nodes, no duplicate point, every input joint meshed, every node on its
-// joint's plane to 1e-9 relative; and PAPER still runs when selected, with no intersection output.
+// joint's plane to 1e-9 relative, each unclipped joint's triangle areas summing to its polygon's
+// area to 1e-9 relative; and PAPER still runs when selected, with no intersection output.
 #include "FilterTestSupport.h"
 
 #include "vtkJointNetworkReader.h"
@@ -48,7 +49,14 @@ double Field(vtkPolyData* pd, const char* name) {
 struct Plane {
   std::array<double, 3> n{}, c{};
   double diameter = 0;
+  double area = 0;
 };
+
+double TriangleArea(const double a[3], const double b[3], const double c[3]) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return 0.5 * std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+}
 
 /// Newell normal, centroid and diameter of every input joint, by joint id.
 std::map<int, Plane> JointPlanes(vtkPolyData* input) {
@@ -72,13 +80,15 @@ std::map<int, Plane> JointPlanes(vtkPolyData* input) {
         p.diameter = std::max(p.diameter, std::hypot(a[0] - q[0], a[1] - q[1], a[2] - q[2]));
     }
     const double len = std::hypot(p.n[0], p.n[1], p.n[2]);
+    p.area = 0.5 * len;  // |Newell vector| = twice the polygon's area
     for (double& v : p.n) v /= len;
     out[ids ? static_cast<int>(ids->GetTuple1(cell)) : static_cast<int>(cell)] = p;
   }
   return out;
 }
 
-/// Runs the mesher with its defaults (r when > 0) and checks the conforming invariants.
+/// Runs the mesher with its defaults (r when > 0) and checks the conforming invariants; the
+/// joints' areas are checked too when the network is not clipped.
 void CheckConforming(vtkPolyData* input, double radius, bool clip) {
   const std::map<int, Plane> joints = JointPlanes(input);
   ASSERT_GT(joints.size(), 1u);
@@ -105,6 +115,7 @@ void CheckConforming(vtkPolyData* input, double radius, bool clip) {
   std::map<std::pair<vtkIdType, vtkIdType>, std::set<int>> edgeJoints;
   std::set<int> meshed;
   double worst = 0;
+  std::map<int, double> area;
   for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t) {
     const int j = static_cast<int>(triJoint->GetTuple1(t));
     ASSERT_TRUE(joints.count(j)) << "triangle " << t << " of unknown joint " << j;
@@ -114,6 +125,9 @@ void CheckConforming(vtkPolyData* input, double radius, bool clip) {
     const vtkIdType* pts;
     mesh->GetCellPoints(t, npts, pts);
     ASSERT_EQ(npts, 3);
+    double corner[3][3];
+    for (int k = 0; k < 3; ++k) mesh->GetPoint(pts[k], corner[k]);
+    area[j] += TriangleArea(corner[0], corner[1], corner[2]);
     for (int k = 0; k < 3; ++k) {
       double x[3];
       mesh->GetPoint(pts[k], x);
@@ -125,6 +139,9 @@ void CheckConforming(vtkPolyData* input, double radius, bool clip) {
   }
   EXPECT_EQ(meshed.size(), joints.size()) << "every input joint meshed";
   EXPECT_LE(worst, 1e-9) << "nodes on their joint's plane (relative to the joint's diameter)";
+  if (!clip) {  // the triangles of a joint tile it: their areas sum to the polygon's
+    for (const auto& [j, p] : joints) EXPECT_NEAR(area[j], p.area, 1e-9 * p.area) << "joint " << j;
+  }
 
   // Intersections: polylines of mesh nodes, each piece an edge of both joints.
   const vtkIdType nLines = lines->GetNumberOfLines();
