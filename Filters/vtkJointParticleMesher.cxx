@@ -246,6 +246,10 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
         "field array gives a domain: the joints are not clipped.");
   }
   options.removeSmallFaces = this->RemoveSmallFaces;
+  if (this->RemoveSmallFaces && this->Method == CONFORMING) {
+    vtkWarningMacro("RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
+                    "every joint and reports its small features (NumberOfSmallFeatures).");
+  }
   options.skipBadJoints = this->SkipBadJoints;
   options.planarityTolerance = this->PlanarityTolerance;
 

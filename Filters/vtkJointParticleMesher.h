@@ -173,7 +173,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
 
   ///@{
   /// The paper's rule: drop faces with an edge shorter than 4r (each one is reported).
-  /// PAPER only (CONFORMING reports small features instead). Default off.
+  /// PAPER only (CONFORMING keeps every joint, reports its small features and warns that this is
+  /// ignored). Default off.
   vtkSetMacro(RemoveSmallFaces, bool);
   vtkGetMacro(RemoveSmallFaces, bool);
   vtkBooleanMacro(RemoveSmallFaces, bool);

@@ -221,3 +221,14 @@ TEST(FilterConforming, PaperWhenSelected) {
   ASSERT_NE(flag, nullptr);
   EXPECT_EQ(flag->GetRange()[1], 0) << "PAPER: OnIntersection all 0";
 }
+
+TEST(FilterConforming, RemoveSmallFacesWarnsThatItIsPaperOnly) {
+  vtkNew<Self> f;
+  f->SetInputData(ReadCase("two_joints"));
+  f->RemoveSmallFacesOn();
+  vtkNew<MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+  EXPECT_TRUE(jointmesh_test::Contains(log->AllWarnings(), "RemoveSmallFaces applies to the Paper method only"))
+      << log->AllWarnings();
+  EXPECT_EQ(Field(f->GetOutput(0), Self::NUMBER_OF_FACES), 2);  // no joint dropped
+}
