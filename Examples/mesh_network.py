@@ -12,7 +12,8 @@ report as field data), OUTDIR/Nodes.vtp (the nodes with JointId, FaceId, Boundar
 OnIntersection), OUTDIR/Intersections.vtp (the intersection lines as polylines of mesh nodes with
 JointA, JointB; empty for the paper's method) and OUTDIR/<network>.png, and prints where they
 are. The method is the plugin's default, Conforming (one node shared on every intersection),
-unless --method paper selects the paper's split faces. The plugin is found from --plugin, else $JOINTMESH_PLUGIN, else as plugin
+unless --method paper selects the paper's split faces. The plugin is found from --plugin, else
+$JOINTMESH_PLUGIN, else as plugin
 "JointMesh" on PV_PLUGIN_PATH. Under MPI (mpirun -np N pvbatch ...) the joints are gathered to
 rank 0, which meshes them.
 """
@@ -115,10 +116,11 @@ def report(key):
     return arr.GetComponentRange(0)[1] if arr else float("nan")
 
 
+method = {0: "Paper", 1: "Conforming"}.get(int(report("Method")), "?")
 print("%s (method %s): %d nodes, %d triangles, particle radius %g, %d intersection lines, "
       "%d small features, %d relaxation steps, max overlap %.3f r, quality min %.3f p01 %.3f "
-      "mean %.3f, relaxation %.2f s (thread-seconds)"
-      % (name, {0: "Paper", 1: "Conforming"}.get(int(report("Method")), "?"), info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
+      "mean %.3f, relaxation %.2f s"
+      % (name, method, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
          report("NumberOfIntersectionLines"), report("NumberOfSmallFeatures"), report("NumberOfSteps"),
          report("MaximumOverlap"), report("QualityMinimum"), report("QualityP01"), report("QualityMean"),
          report("SecondsRelax")))

@@ -177,7 +177,8 @@ vtkJointParticleMesher::~vtkJointParticleMesher() = default;
 
 void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == PAPER ? "Paper" : this->Method == CONFORMING ? "Conforming" : "Unknown") << "\n";
+  os << indent << "Method: "
+     << (this->Method == PAPER ? "Paper" : this->Method == CONFORMING ? "Conforming" : "Unknown") << "\n";
   os << indent << "ParticleRadius: " << this->ParticleRadius << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";

@@ -32,7 +32,8 @@
  * `QualityMean`, `MinimumAngle` (degrees), `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees`
  * (triangles with an angle below 20 / 10 degrees), `NumberOfIntersectionLines`,
  * `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close vertices, acute angles
- * and collapsed edges found by the conforming discretisation; 0 for PAPER), `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
+ * and collapsed edges found by the conforming discretisation; 0 for PAPER), `SkippedJointIds`,
+ * `RemovedFaceJointIds`, `GatheredFromRanks`.
  *
  * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
  * `JointId`, `FaceId`, `Boundary` (1 for a node on its joint's (CONFORMING) or face's (PAPER)
@@ -137,8 +138,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
 
   ///@{
   /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); reaching
-  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 2000 steps per joint (its fixed
-  /// intersection nodes keep some overlap, so it always runs to its limit). Default 20000.
+  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 2000 steps per
+  /// joint (its fixed intersection nodes keep some overlap, so it always runs to its limit).
+  /// Default 20000.
   vtkSetClampMacro(MaximumNumberOfSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSteps, int);
   ///@}

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mesher with its default method (CONFORMING) through plain VTK, on two_joints,
-// three_orthogonal, dfn128 (r = 0.2 for time) and the PorePy sample: the Intersections output is not empty, every
-// polyline's consecutive nodes are an edge of triangles of both its joints, OnIntersection is 1
-// exactly on the polyline nodes, no duplicate point, every input joint meshed, every node on its
-// joint's plane to 1e-9 relative, each unclipped joint's triangle areas summing to its polygon's
-// area to 1e-9 relative; and PAPER still runs when selected, with no intersection output.
+// three_orthogonal, dfn128 (r = 0.2 for time) and the PorePy sample: the Intersections output is not empty,
+// every polyline's consecutive nodes are an edge of triangles of both its joints, OnIntersection is 1 exactly
+// on the polyline nodes, no duplicate point, every input joint meshed, every node on its joint's plane to
+// 1e-9 relative, each unclipped joint's triangle areas summing to its polygon's area to 1e-9 relative; and
+// PAPER still runs when selected, with no intersection output.
 #include "FilterTestSupport.h"
 
 #include "vtkJointNetworkReader.h"
@@ -228,7 +228,8 @@ TEST(FilterConforming, RemoveSmallFacesWarnsThatItIsPaperOnly) {
   f->RemoveSmallFacesOn();
   vtkNew<MessageLog> log;
   ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
-  EXPECT_TRUE(jointmesh_test::Contains(log->AllWarnings(), "RemoveSmallFaces applies to the Paper method only"))
+  EXPECT_TRUE(
+      jointmesh_test::Contains(log->AllWarnings(), "RemoveSmallFaces applies to the Paper method only"))
       << log->AllWarnings();
   EXPECT_EQ(Field(f->GetOutput(0), Self::NUMBER_OF_FACES), 2);  // no joint dropped
 }

@@ -19,10 +19,11 @@ TEST(MesherDispatch, DefaultIsConformingAndEqualsMeshConforming) {
   const MeshOptions options;
   ASSERT_EQ(options.method, Method::Conforming);
   const MeshResult m = MeshNetwork(net, options);
-  const MeshResult direct = MeshConforming(PrepareNetwork(net, {}), options, AutomaticRadius(6 * std::sqrt(2.0)));
-  EXPECT_DOUBLE_EQ(m.report.radius, 0.1);  // E1 on D_max = 6 sqrt(2)
-  EXPECT_EQ(m.report.faces, 2u);           // a face is a whole joint
-  ASSERT_EQ(m.intersections.size(), 1u);   // the one segment x = 0, z = 0, y in [0, 3]
+  const MeshResult direct =
+      MeshConforming(PrepareNetwork(net, {}), options, AutomaticRadius(6 * std::sqrt(2.0)));
+  EXPECT_DOUBLE_EQ(m.report.radius, 0.1);           // E1 on D_max = 6 sqrt(2)
+  EXPECT_EQ(m.report.faces, 2u);                    // a face is a whole joint
+  ASSERT_EQ(m.intersections.size(), 1u);            // the one segment x = 0, z = 0, y in [0, 3]
   EXPECT_EQ(m.intersections[0].nodes.size(), 16u);  // 3 / 2r = 15 pieces
   EXPECT_EQ(m.nodeOnIntersection.size(), m.nodes.size());
   EXPECT_EQ(std::count(m.nodeOnIntersection.begin(), m.nodeOnIntersection.end(), 1), 16);
