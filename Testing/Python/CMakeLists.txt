@@ -47,10 +47,11 @@ else()
     PROPERTIES LABELS python TIMEOUT 600)
 endif()
 
-# Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb.
-if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB_RUN)
+# Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb, on a display
+# Xvfb picks itself (RunOnXvfb.py; xvfb-run -a lost its display to a race now and then).
+if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB AND JOINTMESH_SYSTEM_PYTHON)
   add_test(NAME Python.Example
-    COMMAND "${JOINTMESH_XVFB_RUN}" -a -s "-screen 0 1400x1000x24"
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunOnXvfb.py"
       "${JOINTMESH_PVBATCH}" "${PROJECT_SOURCE_DIR}/Examples/mesh_network.py"
       --plugin "${plugin}" "${JOINTMESH_CASES_DIR}/two_joints.vtp" "${out}/example")
   # xvfb-run -a and Xvfb -displayfd race for a free display when started at the same moment.

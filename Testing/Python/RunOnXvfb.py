@@ -1,0 +1,45 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs a command on its own virtual X display and exits with the command's status.
+
+    python3 RunOnXvfb.py COMMAND [ARGS...]
+
+Xvfb -displayfd picks a free display itself (no race for a display number as with
+`xvfb-run -a`). On this shared machine pvbatch was still seen, about one run in four, to abort
+at its first window with "bad X server connection" (with xvfb-run as well): only that failure
+is retried, on a fresh Xvfb, at most twice, and said so; any other outcome is the command's."""
+import os
+import subprocess
+import sys
+
+X_FAILURE = "bad X server connection"
+
+
+def run_once(command):
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1400x1000x24", "-nolisten", "tcp"],
+                            stdout=subprocess.PIPE, text=True)
+    number = xvfb.stdout.readline().strip()
+    try:
+        if not number:
+            sys.exit("RunOnXvfb.py: Xvfb gave no display")
+        p = subprocess.run(command, env=dict(os.environ, DISPLAY=":" + number), stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, text=True, errors="replace")
+        sys.stdout.write(p.stdout)
+        sys.stdout.flush()
+        return p.returncode, X_FAILURE in p.stdout
+    finally:
+        xvfb.terminate()
+        try:
+            xvfb.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            xvfb.kill()
+
+
+if len(sys.argv) < 2:
+    sys.exit("usage: RunOnXvfb.py COMMAND [ARGS...]")
+for attempt in range(3):
+    status, lost_display = run_once(sys.argv[1:])
+    if status == 0 or not lost_display:
+        break
+    print("RunOnXvfb.py: the command lost its X display (%s); retrying on a fresh Xvfb" % X_FAILURE,
+          flush=True)
+sys.exit(status)
