@@ -55,8 +55,10 @@ if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB AND JOINTMESH_SYSTEM_PYTHON)
       "${JOINTMESH_PVBATCH}" "${PROJECT_SOURCE_DIR}/Examples/mesh_network.py"
       --plugin "${plugin}" "${JOINTMESH_CASES_DIR}/two_joints.vtp" "${out}/example")
   # xvfb-run -a and Xvfb -displayfd race for a free display when started at the same moment.
+  # RUN_SERIAL: under CPU load from a parallel test pvbatch was seen to abort at its first window
+  # ("bad X server connection") several times in a row; alone it takes ~4 s.
   set_tests_properties(Python.Example PROPERTIES LABELS python TIMEOUT 600 FIXTURES_SETUP example
-    RESOURCE_LOCK xserver)
+    RESOURCE_LOCK xserver RUN_SERIAL TRUE)
   # The three files exist (md5sum fails on a missing file).
   add_test(NAME Python.ExampleOutputs COMMAND "${CMAKE_COMMAND}" -E md5sum
     "${out}/example/Mesh.vtp" "${out}/example/Nodes.vtp" "${out}/example/Intersections.vtp"

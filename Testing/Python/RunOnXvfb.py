@@ -5,11 +5,14 @@
 
 Xvfb -displayfd picks a free display itself (no race for a display number as with
 `xvfb-run -a`). On this shared machine pvbatch was still seen, about one run in four, to abort
-at its first window with "bad X server connection" (with xvfb-run as well): only that failure
-is retried, on a fresh Xvfb, at most twice, and said so; any other outcome is the command's."""
+at its first window with "bad X server connection" (with xvfb-run as well), more often under
+CPU load: only that failure is retried, on a fresh Xvfb after 3 s, at most 3 times, and said
+so; any other outcome is the command's."""
 import os
+import socket
 import subprocess
 import sys
+import time
 
 X_FAILURE = "bad X server connection"
 
@@ -21,6 +24,15 @@ def run_once(command):
     try:
         if not number:
             sys.exit("RunOnXvfb.py: Xvfb gave no display")
+        # Wait until the server's socket accepts a connection (at most 20 s).
+        deadline = time.time() + 20
+        while time.time() < deadline:
+            try:
+                with socket.socket(socket.AF_UNIX) as probe:
+                    probe.connect("/tmp/.X11-unix/X" + number)
+                break
+            except OSError:
+                time.sleep(0.2)
         p = subprocess.run(command, env=dict(os.environ, DISPLAY=":" + number), stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, text=True, errors="replace")
         sys.stdout.write(p.stdout)
@@ -36,7 +48,9 @@ def run_once(command):
 
 if len(sys.argv) < 2:
     sys.exit("usage: RunOnXvfb.py COMMAND [ARGS...]")
-for attempt in range(3):
+for attempt in range(4):
+    if attempt:
+        time.sleep(3)
     status, lost_display = run_once(sys.argv[1:])
     if status == 0 or not lost_display:
         break
