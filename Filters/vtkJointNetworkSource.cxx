@@ -13,6 +13,7 @@
 
 #include <exception>
 #include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkJointNetworkSource);
 
@@ -31,35 +32,97 @@ static_assert(vtkJointNetworkSource::DISK == static_cast<int>(jointmesh::JointSh
 
 namespace {
 
-template <typename T>
-void Fill3(T* v, T a, T b, T c) {
-  v[0] = a, v[1] = b, v[2] = c;
-}
+/// Names of the columns, for messages and PrintSelf (the XML table's labels).
+constexpr const char* ParameterNames[vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS] = {
+    "Count",   "P32",     "MeanDipDirection", "MeanDip",       "Spread",    "Kappa",
+    "SizeLaw", "Size",    "SizeMin",          "SizeMax",       "SizeLogMean", "SizeLogStdDev",
+    "SizeAlpha", "Shape", "VertexCount",      "AspectRatio"};
+
+bool IsWhole(double v, double lo, double hi) { return v >= lo && v <= hi && v == static_cast<int>(v); }
 
 }  // namespace
+
+std::array<double, vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS> vtkJointNetworkSource::DefaultSet() {
+  const jointmesh::JointSetSpec set;
+  std::array<double, NUMBER_OF_SET_PARAMETERS> row{};
+  row[COUNT] = 0;
+  row[P32] = 0;
+  row[MEAN_DIP_DIRECTION] = 0;
+  row[MEAN_DIP] = 0;
+  row[SPREAD] = 10;
+  row[KAPPA] = 0;  // 0: the uniform spread
+  row[SIZE_LAW] = UNIFORM;
+  row[SIZE_CONSTANT] = 1;
+  row[SIZE_LOWER] = 1;
+  row[SIZE_UPPER] = 2;
+  row[SIZE_LOG_MEAN] = set.size.logMean;
+  row[SIZE_LOG_STD_DEV] = set.size.logStdDev;
+  row[SIZE_ALPHA] = set.size.alpha;
+  row[SHAPE] = DISK;
+  row[VERTEX_COUNT] = set.vertexCount;
+  row[ASPECT_RATIO] = set.aspectRatio;
+  return row;
+}
 
 vtkJointNetworkSource::vtkJointNetworkSource()
     : DomainBounds{0, 10, 0, 10, 0, 10}, RandomSeed(1), MaximumJointsPerSet(100000) {
   this->SetNumberOfInputPorts(0);
   // The paper's 128-joint example (Examples/Data/README.md, dfn128).
-  Fill3(this->Count, 43, 43, 42);
-  Fill3(this->P32, 0.0, 0.0, 0.0);
-  Fill3(this->MeanDipDirection, 0.0, 120.0, 240.0);
-  Fill3(this->MeanDip, 30.0, 60.0, 80.0);
-  Fill3(this->Spread, 10.0, 10.0, 10.0);
-  Fill3(this->Kappa, 0.0, 0.0, 0.0);
-  Fill3(this->SizeLaw, int{UNIFORM}, int{UNIFORM}, int{UNIFORM});
-  Fill3(this->Size, 1.0, 1.0, 1.0);
-  Fill3(this->SizeMin, 1.0, 1.0, 1.0);
-  Fill3(this->SizeMax, 2.0, 2.0, 2.0);
-  const jointmesh::SizeSpec size;
-  Fill3(this->SizeLogMean, size.logMean, size.logMean, size.logMean);
-  Fill3(this->SizeLogStdDev, size.logStdDev, size.logStdDev, size.logStdDev);
-  Fill3(this->SizeAlpha, size.alpha, size.alpha, size.alpha);
-  Fill3(this->Shape, int{DISK}, int{DISK}, int{DISK});
-  const jointmesh::JointSetSpec set;
-  Fill3(this->VertexCount, set.vertexCount, set.vertexCount, set.vertexCount);
-  Fill3(this->AspectRatio, set.aspectRatio, set.aspectRatio, set.aspectRatio);
+  const double counts[3] = {43, 43, 42}, ddirs[3] = {0, 120, 240}, dips[3] = {30, 60, 80};
+  for (int k = 0; k < 3; ++k) {
+    auto row = DefaultSet();
+    row[COUNT] = counts[k];
+    row[MEAN_DIP_DIRECTION] = ddirs[k];
+    row[MEAN_DIP] = dips[k];
+    this->Sets.push_back(row);
+  }
+}
+
+void vtkJointNetworkSource::RemoveAllSets() {
+  if (this->Sets.empty()) return;
+  this->Sets.clear();
+  this->Modified();
+}
+
+void vtkJointNetworkSource::AddSet(double count, double p32, double meanDipDirection, double meanDip,
+                                   double spread, double kappa, double sizeLaw, double size,
+                                   double sizeMin, double sizeMax, double sizeLogMean,
+                                   double sizeLogStdDev, double sizeAlpha, double shape,
+                                   double vertexCount, double aspectRatio) {
+  this->Sets.push_back({count, p32, meanDipDirection, meanDip, spread, kappa, sizeLaw, size, sizeMin,
+                        sizeMax, sizeLogMean, sizeLogStdDev, sizeAlpha, shape, vertexCount, aspectRatio});
+  this->Modified();
+}
+
+void vtkJointNetworkSource::SetNumberOfSets(int n) {
+  const std::size_t size = static_cast<std::size_t>(n < 0 ? 0 : n);
+  if (size == this->Sets.size()) return;
+  this->Sets.resize(size, DefaultSet());
+  this->Modified();
+}
+
+int vtkJointNetworkSource::GetNumberOfSets() const { return static_cast<int>(this->Sets.size()); }
+
+void vtkJointNetworkSource::SetSetParameter(int set, int parameter, double value) {
+  if (set < 0 || set >= this->GetNumberOfSets() || parameter < 0 || parameter >= NUMBER_OF_SET_PARAMETERS) {
+    vtkErrorMacro("SetSetParameter(" << set << ", " << parameter << "): no such set or parameter ("
+                                     << this->GetNumberOfSets() << " sets)");
+    return;
+  }
+  double& cell = this->Sets[static_cast<std::size_t>(set)][static_cast<std::size_t>(parameter)];
+  if (cell == value) return;
+  cell = value;
+  this->Modified();
+}
+
+double vtkJointNetworkSource::GetSetParameter(int set, int parameter) const {
+  if (set < 0 || set >= this->GetNumberOfSets() || parameter < 0 || parameter >= NUMBER_OF_SET_PARAMETERS) {
+    vtkErrorWithObjectMacro(const_cast<vtkJointNetworkSource*>(this),
+                            "GetSetParameter(" << set << ", " << parameter << "): no such set or parameter ("
+                                               << this->GetNumberOfSets() << " sets)");
+    return 0;
+  }
+  return this->Sets[static_cast<std::size_t>(set)][static_cast<std::size_t>(parameter)];
 }
 
 vtkJointNetworkSource::~vtkJointNetworkSource() = default;
@@ -84,35 +147,44 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
   spec.seed = static_cast<std::uint64_t>(this->RandomSeed);
   spec.maxJointsPerSet = this->MaximumJointsPerSet;
   // Unused sets stay in the spec with count 0 so that every set keeps its own random stream.
-  spec.sets.resize(3);
-  for (int k = 0; k < 3; ++k) {
-    jointmesh::JointSetSpec& s = spec.sets[static_cast<std::size_t>(k)];
+  spec.sets.resize(this->Sets.size());
+  for (std::size_t k = 0; k < this->Sets.size(); ++k) {
+    const auto& row = this->Sets[k];
+    jointmesh::JointSetSpec& s = spec.sets[k];
     s.count = 0;
-    if (this->Count[k] == 0 && this->P32[k] == 0) continue;
-    if (this->SizeLaw[k] < CONSTANT || this->SizeLaw[k] > POWER_LAW || this->Shape[k] < DISK ||
-        this->Shape[k] > RECTANGLE) {
-      vtkErrorMacro("set " << k + 1 << ": SizeLaw must be 0..3 and Shape 0..1 (got " << this->SizeLaw[k]
-                           << " and " << this->Shape[k] << ")");
-      return 0;
+    if (row[COUNT] == 0 && row[P32] == 0) continue;
+    // The whole-number columns; the solver checks the rest.
+    const struct {
+      int column;
+      double lo, hi;
+    } whole[] = {{COUNT, 0, VTK_INT_MAX}, {SIZE_LAW, CONSTANT, POWER_LAW}, {SHAPE, DISK, RECTANGLE},
+                 {VERTEX_COUNT, 3, VTK_INT_MAX}};
+    for (const auto& w : whole) {
+      if (!IsWhole(row[static_cast<std::size_t>(w.column)], w.lo, w.hi)) {
+        vtkErrorMacro("set " << k + 1 << ": " << ParameterNames[w.column] << " must be a whole number in ["
+                             << w.lo << ", " << w.hi << "] (got " << row[static_cast<std::size_t>(w.column)]
+                             << ")");
+        return 0;
+      }
     }
-    s.count = this->Count[k];
-    s.p32 = this->P32[k];
-    s.meanDipDirection = this->MeanDipDirection[k];
-    s.meanDip = this->MeanDip[k];
-    s.orientation = this->Kappa[k] > 0 ? jointmesh::OrientationDistribution::Fisher
-                                       : jointmesh::OrientationDistribution::UniformSpread;
-    s.spread = this->Spread[k];
-    s.kappa = this->Kappa[k];
-    s.size.distribution = static_cast<jointmesh::SizeDistribution>(this->SizeLaw[k]);
-    s.size.value = this->Size[k];
-    s.size.min = this->SizeMin[k];
-    s.size.max = this->SizeMax[k];
-    s.size.logMean = this->SizeLogMean[k];
-    s.size.logStdDev = this->SizeLogStdDev[k];
-    s.size.alpha = this->SizeAlpha[k];
-    s.shape = static_cast<jointmesh::JointShape>(this->Shape[k]);
-    s.vertexCount = this->VertexCount[k];
-    s.aspectRatio = this->AspectRatio[k];
+    s.count = static_cast<int>(row[COUNT]);
+    s.p32 = row[P32];
+    s.meanDipDirection = row[MEAN_DIP_DIRECTION];
+    s.meanDip = row[MEAN_DIP];
+    s.orientation = row[KAPPA] > 0 ? jointmesh::OrientationDistribution::Fisher
+                                   : jointmesh::OrientationDistribution::UniformSpread;
+    s.spread = row[SPREAD];
+    s.kappa = row[KAPPA];
+    s.size.distribution = static_cast<jointmesh::SizeDistribution>(static_cast<int>(row[SIZE_LAW]));
+    s.size.value = row[SIZE_CONSTANT];
+    s.size.min = row[SIZE_LOWER];
+    s.size.max = row[SIZE_UPPER];
+    s.size.logMean = row[SIZE_LOG_MEAN];
+    s.size.logStdDev = row[SIZE_LOG_STD_DEV];
+    s.size.alpha = row[SIZE_ALPHA];
+    s.shape = static_cast<jointmesh::JointShape>(static_cast<int>(row[SHAPE]));
+    s.vertexCount = static_cast<int>(row[VERTEX_COUNT]);
+    s.aspectRatio = row[ASPECT_RATIO];
   }
 
   std::map<std::string, std::vector<double>> properties;
@@ -130,27 +202,18 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
 
 void vtkJointNetworkSource::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  auto row = [&os, indent](const char* name, const auto* v, int n = 3) {
+  auto row = [&os, indent](const char* name, const auto* v, int n) {
     os << indent << name << ":";
     for (int i = 0; i < n; ++i) os << " " << v[i];
     os << "\n";
   };
-  row("Count", this->Count);
-  row("P32", this->P32);
-  row("MeanDipDirection", this->MeanDipDirection);
-  row("MeanDip", this->MeanDip);
-  row("Spread", this->Spread);
-  row("Kappa", this->Kappa);
-  row("SizeLaw", this->SizeLaw);
-  row("Size", this->Size);
-  row("SizeMin", this->SizeMin);
-  row("SizeMax", this->SizeMax);
-  row("SizeLogMean", this->SizeLogMean);
-  row("SizeLogStdDev", this->SizeLogStdDev);
-  row("SizeAlpha", this->SizeAlpha);
-  row("Shape", this->Shape);
-  row("VertexCount", this->VertexCount);
-  row("AspectRatio", this->AspectRatio);
+  os << indent << "Sets (" << this->Sets.size() << "):";
+  for (const char* name : ParameterNames) os << " " << name;
+  os << "\n";
+  for (std::size_t k = 0; k < this->Sets.size(); ++k) {
+    const std::string label = "  set " + std::to_string(k + 1);
+    row(label.c_str(), this->Sets[k].data(), NUMBER_OF_SET_PARAMETERS);
+  }
   row("DomainBounds", this->DomainBounds, 6);
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumJointsPerSet: " << this->MaximumJointsPerSet << "\n";

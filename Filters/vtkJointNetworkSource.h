@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkJointNetworkSource
- * @brief   generates a stochastic joint (fracture) network of up to three sets in a box
+ * @brief   generates a stochastic joint (fracture) network of any number of sets in a box
  *
  * A thin wrapper around jointmesh::GenerateNetwork (Solver/include/jointmesh/StochasticNetwork.h).
- * Every per-set parameter is a 3-vector: component k belongs to set k+1, so a set is a column
- * and in ParaView each parameter is one row of three fields. A set with Count 0 and P32 0 is
- * unused (its other parameters are not checked). Each set has its own random stream, so
- * editing one set leaves the others as they were; the same RandomSeed gives the same network.
+ * The sets are a table: one row of NUMBER_OF_SET_PARAMETERS numbers a set, in the order of
+ * SetParameter. ParaView pushes the table (the repeatable property `Sets`, an editable table in
+ * the GUI) as RemoveAllSets() then AddSet(row) for every row; C++ may also use SetNumberOfSets
+ * and SetSetParameter. A row with Count 0 and P32 0 is unused (its other parameters are not
+ * checked). Set k (0-based) has its own random stream, so editing one set leaves the others as
+ * they were; the same RandomSeed gives the same network.
  *
  * Per set: Count or, when P32 > 0, the intensity P32 (clipped joint area per unit volume);
  * orientation MeanDipDirection, MeanDip (degrees; x east, y north, z up, dip direction
@@ -17,16 +19,18 @@
  * deviation SizeLogStdDev, kept in [SizeMin, SizeMax]; POWER_LAW: density ~ size^-(SizeAlpha+1)
  * on [SizeMin, SizeMax]); the size is the radius of a disk or the half-length of a rectangle
  * along strike; Shape (DISK: a regular polygon of VertexCount vertices; RECTANGLE) and
- * AspectRatio (extent along dip over extent along strike).
+ * AspectRatio (extent along dip over extent along strike). Count, SizeLaw, Shape and
+ * VertexCount are whole numbers (stored as doubles, as the table is one double property).
  *
  * The defaults are the paper's 128-joint example (Examples/Data/dfn128): three sets of 43, 43
  * and 42 hexagons of circumradius uniform in [1, 2] with mean (dip direction, dip) (0, 30),
  * (120, 60), (240, 80), each perturbed by up to 10 degrees, in the box [0, 10]^3.
  *
  * Output: like vtkJointNetworkReader (one polygon cell per joint, clipped to the domain, Int32
- * cell arrays `JointId` (1..N) and `SetId` (1..3), field array `DomainBounds`) plus the double
- * cell arrays `Size` (the sampled size), `DipDirection`, `Dip` (degrees, of the sampled pole) and
- * `Area` (the clipped area). Under MPI the network is piece 0; the other pieces are empty.
+ * cell arrays `JointId` (1..N) and `SetId` (1..number of sets), field array `DomainBounds`) plus
+ * the double cell arrays `Size` (the sampled size), `DipDirection`, `Dip` (degrees, of the
+ * sampled pole) and `Area` (the clipped area). Under MPI the network is piece 0; the other
+ * pieces are empty.
  *
  * An invalid parameter is an error naming the set and the parameter; RequestData then fails.
  *
@@ -38,6 +42,9 @@
 #include "JointMeshFiltersModule.h"  // for export macro
 
 #include <vtkPolyDataAlgorithm.h>
+
+#include <array>   // for the set table
+#include <vector>  // for the set table
 
 class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorithm {
  public:
@@ -60,84 +67,55 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   ///@}
 #endif
 
+  /// Columns of a set's row (the order of AddSet's arguments and of the XML table).
+  enum SetParameter {
+    COUNT = 0,
+    P32,
+    MEAN_DIP_DIRECTION,
+    MEAN_DIP,
+    SPREAD,
+    KAPPA,
+    SIZE_LAW,
+    SIZE_CONSTANT,  // Size (the constant law)
+    SIZE_LOWER,  // SizeMin
+    SIZE_UPPER,  // SizeMax
+    SIZE_LOG_MEAN,
+    SIZE_LOG_STD_DEV,
+    SIZE_ALPHA,
+    SHAPE,
+    VERTEX_COUNT,
+    ASPECT_RATIO,
+    NUMBER_OF_SET_PARAMETERS
+  };
+
   ///@{
-  /// Per set: number of joints (used when P32 is 0), >= 0. Default 43 43 42.
-  vtkSetVector3Macro(Count, int);
-  vtkGetVector3Macro(Count, int);
+  /// The set table. RemoveAllSets empties it; AddSet appends a row (the arguments in the order
+  /// of SetParameter: Count >= 0, P32 >= 0 (> 0 replaces Count), MeanDipDirection, MeanDip in
+  /// [0, 90], Spread (used when Kappa is 0), Kappa (> 0: Fisher), SizeLaw (SizeLawType), Size,
+  /// SizeMin, SizeMax, SizeLogMean, SizeLogStdDev, SizeAlpha, Shape (ShapeType), VertexCount >= 3,
+  /// AspectRatio > 0). SetNumberOfSets keeps the first rows and appends unused rows (Count 0,
+  /// otherwise DefaultSet()). Defaults: the three sets of dfn128.
+  void RemoveAllSets();
+  void AddSet(double count, double p32, double meanDipDirection, double meanDip, double spread,
+              double kappa, double sizeLaw, double size, double sizeMin, double sizeMax,
+              double sizeLogMean, double sizeLogStdDev, double sizeAlpha, double shape,
+              double vertexCount, double aspectRatio);
+  void SetNumberOfSets(int n);
+  int GetNumberOfSets() const;
   ///@}
 
   ///@{
-  /// Per set: intensity P32 (clipped joint area per unit volume); > 0 replaces Count. Default 0.
-  vtkSetVector3Macro(P32, double);
-  vtkGetVector3Macro(P32, double);
+  /// One cell of the table: `set` in [0, GetNumberOfSets()), `parameter` a SetParameter. Out of
+  /// range: an error, and Get returns 0.
+  void SetSetParameter(int set, int parameter, double value);
+  double GetSetParameter(int set, int parameter) const;
   ///@}
 
-  ///@{
-  /// Per set: mean dip direction, degrees clockwise from north. Default 0 120 240.
-  vtkSetVector3Macro(MeanDipDirection, double);
-  vtkGetVector3Macro(MeanDipDirection, double);
-  ///@}
-
-  ///@{
-  /// Per set: mean dip, degrees in [0, 90]. Default 30 60 80.
-  vtkSetVector3Macro(MeanDip, double);
-  vtkGetVector3Macro(MeanDip, double);
-  ///@}
-
-  ///@{
-  /// Per set: half-width in degrees of the uniform perturbation of dip direction and dip (used
-  /// when Kappa is 0). Default 10 10 10.
-  vtkSetVector3Macro(Spread, double);
-  vtkGetVector3Macro(Spread, double);
-  ///@}
-
-  ///@{
-  /// Per set: Fisher concentration; > 0 draws the poles from a Fisher distribution instead of
-  /// the uniform spread. Default 0.
-  vtkSetVector3Macro(Kappa, double);
-  vtkGetVector3Macro(Kappa, double);
-  ///@}
-
-  ///@{
-  /// Per set: the size law, one of SizeLawType. Default UNIFORM.
-  vtkSetVector3Macro(SizeLaw, int);
-  vtkGetVector3Macro(SizeLaw, int);
-  ///@}
-
-  ///@{
-  /// Per set, size law parameters (see the class description). Defaults: Size 1, SizeMin 1,
-  /// SizeMax 2, SizeLogMean 0, SizeLogStdDev 0.5, SizeAlpha 2.
-  vtkSetVector3Macro(Size, double);
-  vtkGetVector3Macro(Size, double);
-  vtkSetVector3Macro(SizeMin, double);
-  vtkGetVector3Macro(SizeMin, double);
-  vtkSetVector3Macro(SizeMax, double);
-  vtkGetVector3Macro(SizeMax, double);
-  vtkSetVector3Macro(SizeLogMean, double);
-  vtkGetVector3Macro(SizeLogMean, double);
-  vtkSetVector3Macro(SizeLogStdDev, double);
-  vtkGetVector3Macro(SizeLogStdDev, double);
-  vtkSetVector3Macro(SizeAlpha, double);
-  vtkGetVector3Macro(SizeAlpha, double);
-  ///@}
-
-  ///@{
-  /// Per set: the shape, one of ShapeType. Default DISK.
-  vtkSetVector3Macro(Shape, int);
-  vtkGetVector3Macro(Shape, int);
-  ///@}
-
-  ///@{
-  /// Per set: vertices of a disk's polygon, >= 3. Default 6 (the paper's hexagons).
-  vtkSetVector3Macro(VertexCount, int);
-  vtkGetVector3Macro(VertexCount, int);
-  ///@}
-
-  ///@{
-  /// Per set: extent along dip over extent along strike, > 0 (1: disks and squares). Default 1.
-  vtkSetVector3Macro(AspectRatio, double);
-  vtkGetVector3Macro(AspectRatio, double);
-  ///@}
+#if !defined(__VTK_WRAP__)
+  /// The row of an unused new set: Count 0, the solver's defaults otherwise (uniform sizes in
+  /// [1, 2] as dfn128, spread 10 degrees).
+  static std::array<double, NUMBER_OF_SET_PARAMETERS> DefaultSet();
+#endif
 
   ///@{
   /// The domain box (xmin, xmax, ymin, ymax, zmin, zmax): centres are uniform in it and the
@@ -167,22 +145,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
                   vtkInformationVector* outputVector) override;
 
-  int Count[3];
-  double P32[3];
-  double MeanDipDirection[3];
-  double MeanDip[3];
-  double Spread[3];
-  double Kappa[3];
-  int SizeLaw[3];
-  double Size[3];
-  double SizeMin[3];
-  double SizeMax[3];
-  double SizeLogMean[3];
-  double SizeLogStdDev[3];
-  double SizeAlpha[3];
-  int Shape[3];
-  int VertexCount[3];
-  double AspectRatio[3];
+  /// The set table: one row a set.
+  std::vector<std::array<double, NUMBER_OF_SET_PARAMETERS>> Sets;
   double DomainBounds[6];
   int RandomSeed;
   int MaximumJointsPerSet;

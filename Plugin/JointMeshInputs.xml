@@ -3,7 +3,7 @@
 <!-- Server-manager proxies of the JointMesh network inputs: the reader of joint network files
      and the stochastic network source. Every default_values here equals the default of the
      class's constructor (vtkJointNetworkReader, vtkJointNetworkSource):
-     Testing/Python/TestNetworkSource.py checks it. -->
+     Testing/Inputs/TestInputDefaults.cxx checks it. -->
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
 
@@ -60,88 +60,70 @@
 
     <SourceProxy name="JointNetworkSource" class="vtkJointNetworkSource" label="Joint Network Source">
       <Documentation
-        short_help="Generates a stochastic joint network of up to three sets."
-        long_help="Generates a stochastic joint (fracture) network of up to three sets in a box.">
-        Generates joints of up to three sets: centres uniform in the domain box, orientations
+        short_help="Generates a stochastic joint network of any number of sets."
+        long_help="Generates a stochastic joint (fracture) network of any number of sets in a box.">
+        Generates joints of any number of sets: centres uniform in the domain box, orientations
         around each set's mean (uniform spread or Fisher), sizes from a size law, each joint
-        clipped to the box. Every per-set property has three values, one per set (columns: set
-        1, 2, 3); a set with Count 0 and P32 0 is unused. The defaults are the paper's 128-joint
-        example. Output: one polygon cell per joint with the cell arrays JointId, SetId, Size,
-        DipDirection, Dip and Area, and the field array DomainBounds. Same RandomSeed, same
-        network.
+        clipped to the box. The sets are the rows of the Sets table (add or remove rows in the
+        GUI); a set with Count 0 and P32 0 is unused. The defaults are the paper's 128-joint
+        example (three sets). Output: one polygon cell per joint with the cell arrays JointId,
+        SetId (the row, from 1), Size, DipDirection, Dip and Area, and the field array
+        DomainBounds. Same RandomSeed, same network.
       </Documentation>
-      <IntVectorProperty name="Count" command="SetCount" number_of_elements="3"
-        default_values="43 43 42">
-        <IntRangeDomain name="range" min="0 0 0" />
-        <Documentation>Number of joints of each set (columns: set 1, 2, 3), used when its P32 is 0. A set with Count 0 and P32 0 is unused.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="P32" command="SetP32" number_of_elements="3"
-        default_values="0 0 0">
-        <DoubleRangeDomain name="range" min="0 0 0" />
-        <Documentation>Intensity of each set: clipped joint area per unit volume of the domain (1/length). When above 0 it replaces Count: joints are added until the set's clipped area reaches P32 times the domain volume.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="MeanDipDirection" command="SetMeanDipDirection" number_of_elements="3"
-        default_values="0 120 240">
-        <Documentation>Mean dip direction of each set, degrees clockwise from north (y); x is east, z up.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="MeanDip" command="SetMeanDip" number_of_elements="3"
-        default_values="30 60 80">
-        <DoubleRangeDomain name="range" min="0 0 0" max="90 90 90" />
-        <Documentation>Mean dip of each set, degrees from horizontal, 0 to 90.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="Spread" command="SetSpread" number_of_elements="3"
-        default_values="10 10 10">
-        <DoubleRangeDomain name="range" min="0 0 0" />
-        <Documentation>Uniform perturbation of each set (the paper's): dip direction and dip each drawn uniformly within plus or minus Spread degrees of the mean. Used when Kappa is 0.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kappa" command="SetKappa" number_of_elements="3"
-        default_values="0 0 0">
-        <DoubleRangeDomain name="range" min="0 0 0" />
-        <Documentation>Fisher concentration of each set. Above 0 the poles are drawn from a Fisher distribution of this concentration around the mean pole instead of the uniform spread (63% of the poles lie within about 81/sqrt(Kappa) degrees of the mean).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="SizeLaw" command="SetSizeLaw" number_of_elements="3"
-        default_values="1 1 1">
-        <IntRangeDomain name="range" min="0 0 0" max="3 3 3" />
-        <Documentation>Size law of each set: 0 constant (Size); 1 uniform in [SizeMin, SizeMax]; 2 log-normal (ln size normal of mean SizeLogMean and standard deviation SizeLogStdDev, kept in [SizeMin, SizeMax]); 3 truncated power law (density proportional to size^-(SizeAlpha+1) on [SizeMin, SizeMax]). The size is a disk's radius (circumradius of its polygon) or a rectangle's half-length along strike.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="Size" command="SetSize" number_of_elements="3"
-        default_values="1 1 1">
-        <Documentation>Size of each set under the constant law (0).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeMin" command="SetSizeMin" number_of_elements="3"
-        default_values="1 1 1">
-        <Documentation>Smallest size of each set (uniform, log-normal and power laws).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeMax" command="SetSizeMax" number_of_elements="3"
-        default_values="2 2 2">
-        <Documentation>Largest size of each set (uniform, log-normal and power laws).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeLogMean" command="SetSizeLogMean" number_of_elements="3"
-        default_values="0 0 0">
-        <Documentation>Log-normal law: mean of ln(size) of each set; the median size is exp(SizeLogMean).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeLogStdDev" command="SetSizeLogStdDev" number_of_elements="3"
-        default_values="0.5 0.5 0.5">
-        <DoubleRangeDomain name="range" min="0 0 0" />
-        <Documentation>Log-normal law: standard deviation of ln(size) of each set.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeAlpha" command="SetSizeAlpha" number_of_elements="3"
-        default_values="2 2 2">
-        <Documentation>Truncated power law: exponent alpha (above 0) of each set.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="Shape" command="SetShape" number_of_elements="3"
-        default_values="0 0 0">
-        <IntRangeDomain name="range" min="0 0 0" max="1 1 1" />
-        <Documentation>Shape of each set's joints: 0 disk (a regular polygon of VertexCount vertices inscribed in the disk, an ellipse if AspectRatio is not 1); 1 rectangle.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="VertexCount" command="SetVertexCount" number_of_elements="3"
-        default_values="6 6 6">
-        <IntRangeDomain name="range" min="3 3 3" />
-        <Documentation>Vertices of each set's disk polygons, at least 3 (6: the paper's hexagons).</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="AspectRatio" command="SetAspectRatio" number_of_elements="3"
-        default_values="1 1 1">
-        <Documentation>Extent along dip over extent along strike of each set's joints, above 0 (1: disks and squares).</Documentation>
+      <DoubleVectorProperty name="Sets" command="AddSet" clean_command="RemoveAllSets"
+        repeat_command="1" number_of_elements_per_command="16" number_of_elements="48"
+        default_values="43 0 0 30 10 0 1 1 1 2 0 0.5 2 0 6 1
+                        43 0 120 60 10 0 1 1 1 2 0 0.5 2 0 6 1
+                        42 0 240 80 10 0 1 1 1 2 0 0.5 2 0 6 1">
+        <Documentation>
+          The joint sets, one row (16 numbers) a set; in Python a flat list of 16 numbers a set
+          (Sets=[...row 1..., ...row 2..., ...]). Columns:
+          Count: number of joints (a whole number), used when P32 is 0; a set with Count 0 and
+          P32 0 is unused.
+          P32: intensity, clipped joint area per unit volume of the domain (1/length); above 0 it
+          replaces Count (joints are added until the set's clipped area reaches P32 times the
+          domain volume).
+          MeanDipDirection: degrees clockwise from north (y); x is east, z up.
+          MeanDip: degrees from horizontal, 0 to 90.
+          Spread: the paper's uniform perturbation, dip direction and dip each drawn within plus
+          or minus Spread degrees of the mean; used when Kappa is 0.
+          Kappa: Fisher concentration; above 0 the poles are drawn from a Fisher distribution
+          around the mean pole (63% of them within about 81/sqrt(Kappa) degrees).
+          SizeLaw: 0 constant (Size); 1 uniform in [SizeMin, SizeMax]; 2 log-normal (ln size
+          normal of mean SizeLogMean and standard deviation SizeLogStdDev, kept in [SizeMin,
+          SizeMax]); 3 truncated power law (density proportional to size^-(SizeAlpha+1) on
+          [SizeMin, SizeMax]). The size is a disk's radius (circumradius of its polygon) or a
+          rectangle's half-length along strike.
+          Size, SizeMin, SizeMax, SizeLogMean, SizeLogStdDev, SizeAlpha: the size law's
+          parameters.
+          Shape: 0 disk (a regular polygon of VertexCount vertices inscribed in the disk, an
+          ellipse if AspectRatio is not 1); 1 rectangle.
+          VertexCount: vertices of a disk's polygon, a whole number, at least 3 (6: the paper's
+          hexagons).
+          AspectRatio: extent along dip over extent along strike, above 0 (1: disks and squares).
+          A bad value is an error naming the set and the column.
+        </Documentation>
+        <Hints>
+          <ShowComponentLabels>
+          <ComponentLabel component="0" label="Count" />
+          <ComponentLabel component="1" label="P32" />
+          <ComponentLabel component="2" label="MeanDipDirection" />
+          <ComponentLabel component="3" label="MeanDip" />
+          <ComponentLabel component="4" label="Spread" />
+          <ComponentLabel component="5" label="Kappa" />
+          <ComponentLabel component="6" label="SizeLaw" />
+          <ComponentLabel component="7" label="Size" />
+          <ComponentLabel component="8" label="SizeMin" />
+          <ComponentLabel component="9" label="SizeMax" />
+          <ComponentLabel component="10" label="SizeLogMean" />
+          <ComponentLabel component="11" label="SizeLogStdDev" />
+          <ComponentLabel component="12" label="SizeAlpha" />
+          <ComponentLabel component="13" label="Shape" />
+          <ComponentLabel component="14" label="VertexCount" />
+          <ComponentLabel component="15" label="AspectRatio" />
+          </ShowComponentLabels>
+          <AllowRestoreDefaults />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="DomainBounds" command="SetDomainBounds" number_of_elements="6"
                             default_values="0 10 0 10 0 10">
@@ -163,29 +145,8 @@
           stop).
         </Documentation>
       </IntVectorProperty>
-      <PropertyGroup label="Sets (columns: set 1, 2, 3)">
-        <Property name="Count" />
-        <Property name="P32" />
-      </PropertyGroup>
-      <PropertyGroup label="Orientation">
-        <Property name="MeanDipDirection" />
-        <Property name="MeanDip" />
-        <Property name="Spread" />
-        <Property name="Kappa" />
-      </PropertyGroup>
-      <PropertyGroup label="Size">
-        <Property name="SizeLaw" />
-        <Property name="Size" />
-        <Property name="SizeMin" />
-        <Property name="SizeMax" />
-        <Property name="SizeLogMean" />
-        <Property name="SizeLogStdDev" />
-        <Property name="SizeAlpha" />
-      </PropertyGroup>
-      <PropertyGroup label="Shape">
-        <Property name="Shape" />
-        <Property name="VertexCount" />
-        <Property name="AspectRatio" />
+      <PropertyGroup label="Joint sets (one row a set)">
+        <Property name="Sets" />
       </PropertyGroup>
       <PropertyGroup label="Domain">
         <Property name="DomainBounds" />

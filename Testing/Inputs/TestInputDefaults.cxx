@@ -48,9 +48,11 @@ vtkXMLDataElement* Proxy(vtkXMLDataElement* root, const std::string& name) {
 }
 
 /// Every *VectorProperty of `proxy` is in `getters`, has the default the getter gives, the
-/// command Set<name> and a Documentation; returns the properties by name.
+/// command Set<name> (or the one `commands` gives) and a Documentation; returns the properties
+/// by name.
 std::map<std::string, vtkXMLDataElement*> CheckProperties(
-    vtkXMLDataElement* proxy, const std::map<std::string, std::function<Values()>>& getters) {
+    vtkXMLDataElement* proxy, const std::map<std::string, std::function<Values()>>& getters,
+    const std::map<std::string, std::string>& commands = {}) {
   std::map<std::string, vtkXMLDataElement*> out;
   EXPECT_NE(proxy, nullptr);
   if (!proxy) return out;
@@ -61,7 +63,7 @@ std::map<std::string, vtkXMLDataElement*> CheckProperties(
     const std::string name = e->GetAttribute("name");
     SCOPED_TRACE(name);
     out[name] = e;
-    EXPECT_EQ(std::string(e->GetAttribute("command")), "Set" + name);
+    EXPECT_EQ(std::string(e->GetAttribute("command")), commands.count(name) ? commands.at(name) : "Set" + name);
     EXPECT_NE(e->FindNestedElementWithName("Documentation"), nullptr) << "undocumented";
     if (tag == "StringVectorProperty") continue;
     if (!getters.count(name)) {
@@ -123,33 +125,61 @@ TEST(InputDefaults, ReaderXmlCxxAndSolverAgree) {
   EXPECT_EQ(Values{double(r->GetDiskVertexCount())}, Numbers(range->GetAttribute("max")));
 }
 
+/// The set table of `s`, row by row.
+Values Table(vtkJointNetworkSource* s) {
+  Values v;
+  for (int k = 0; k < s->GetNumberOfSets(); ++k)
+    for (int j = 0; j < vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS; ++j) v.push_back(s->GetSetParameter(k, j));
+  return v;
+}
+
 TEST(InputDefaults, SourceXmlAndCxxAgree) {
   Xml xml;
   ASSERT_NE(xml.root, nullptr) << JOINTMESH_INPUTS_XML;
   vtkNew<vtkJointNetworkSource> s;
   vtkJointNetworkSource* p = s;
-  CheckProperties(Proxy(xml.root, "JointNetworkSource"),
-                  {
-                      {"Count", [p] { return Of(p->GetCount(), 3); }},
-                      {"P32", [p] { return Of(p->GetP32(), 3); }},
-                      {"MeanDipDirection", [p] { return Of(p->GetMeanDipDirection(), 3); }},
-                      {"MeanDip", [p] { return Of(p->GetMeanDip(), 3); }},
-                      {"Spread", [p] { return Of(p->GetSpread(), 3); }},
-                      {"Kappa", [p] { return Of(p->GetKappa(), 3); }},
-                      {"SizeLaw", [p] { return Of(p->GetSizeLaw(), 3); }},
-                      {"Size", [p] { return Of(p->GetSize(), 3); }},
-                      {"SizeMin", [p] { return Of(p->GetSizeMin(), 3); }},
-                      {"SizeMax", [p] { return Of(p->GetSizeMax(), 3); }},
-                      {"SizeLogMean", [p] { return Of(p->GetSizeLogMean(), 3); }},
-                      {"SizeLogStdDev", [p] { return Of(p->GetSizeLogStdDev(), 3); }},
-                      {"SizeAlpha", [p] { return Of(p->GetSizeAlpha(), 3); }},
-                      {"Shape", [p] { return Of(p->GetShape(), 3); }},
-                      {"VertexCount", [p] { return Of(p->GetVertexCount(), 3); }},
-                      {"AspectRatio", [p] { return Of(p->GetAspectRatio(), 3); }},
-                      {"DomainBounds", [p] { return Of(p->GetDomainBounds(), 6); }},
-                      {"RandomSeed", [p] { return Values{double(p->GetRandomSeed())}; }},
-                      {"MaximumJointsPerSet", [p] { return Values{double(p->GetMaximumJointsPerSet())}; }},
-                  });
+  const auto props = CheckProperties(
+      Proxy(xml.root, "JointNetworkSource"),
+      {
+          {"Sets", [p] { return Table(p); }},
+          {"DomainBounds", [p] { return Of(p->GetDomainBounds(), 6); }},
+          {"RandomSeed", [p] { return Values{double(p->GetRandomSeed())}; }},
+          {"MaximumJointsPerSet", [p] { return Values{double(p->GetMaximumJointsPerSet())}; }},
+      },
+      {{"Sets", "AddSet"}});
+  // The defaults are dfn128's three sets: counts, means, uniform sizes in [1, 2], spread 10.
+  ASSERT_EQ(p->GetNumberOfSets(), 3);
+  using S = vtkJointNetworkSource;
+  const double counts[3] = {43, 43, 42}, ddirs[3] = {0, 120, 240}, dips[3] = {30, 60, 80};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(p->GetSetParameter(k, S::COUNT), counts[k]);
+    EXPECT_EQ(p->GetSetParameter(k, S::MEAN_DIP_DIRECTION), ddirs[k]);
+    EXPECT_EQ(p->GetSetParameter(k, S::MEAN_DIP), dips[k]);
+    EXPECT_EQ(p->GetSetParameter(k, S::SPREAD), 10);
+    EXPECT_EQ(p->GetSetParameter(k, S::SIZE_LAW), S::UNIFORM);
+    EXPECT_EQ(p->GetSetParameter(k, S::SIZE_LOWER), 1);
+    EXPECT_EQ(p->GetSetParameter(k, S::SIZE_UPPER), 2);
+  }
+  // The table is a repeatable property: ParaView calls RemoveAllSets, then AddSet once per row
+  // of NUMBER_OF_SET_PARAMETERS values; the GUI labels the columns in AddSet's order.
+  vtkXMLDataElement* sets = props.at("Sets");
+  EXPECT_STREQ(sets->GetAttribute("clean_command"), "RemoveAllSets");
+  EXPECT_STREQ(sets->GetAttribute("repeat_command"), "1");
+  EXPECT_EQ(Numbers(sets->GetAttribute("number_of_elements_per_command")),
+            Values{double(S::NUMBER_OF_SET_PARAMETERS)});
+  EXPECT_EQ(Numbers(sets->GetAttribute("number_of_elements")), Values{3.0 * S::NUMBER_OF_SET_PARAMETERS});
+  vtkXMLDataElement* hints = sets->FindNestedElementWithName("Hints");
+  vtkXMLDataElement* labels = hints ? hints->FindNestedElementWithName("ShowComponentLabels") : nullptr;
+  ASSERT_NE(labels, nullptr);
+  const char* names[S::NUMBER_OF_SET_PARAMETERS] = {
+      "Count",     "P32",         "MeanDipDirection", "MeanDip",     "Spread",        "Kappa",
+      "SizeLaw",   "Size",        "SizeMin",          "SizeMax",     "SizeLogMean",   "SizeLogStdDev",
+      "SizeAlpha", "Shape",       "VertexCount",      "AspectRatio"};
+  ASSERT_EQ(labels->GetNumberOfNestedElements(), S::NUMBER_OF_SET_PARAMETERS);
+  for (int j = 0; j < S::NUMBER_OF_SET_PARAMETERS; ++j) {
+    EXPECT_EQ(Numbers(labels->GetNestedElement(j)->GetAttribute("component")), Values{double(j)});
+    EXPECT_STREQ(labels->GetNestedElement(j)->GetAttribute("label"), names[j]);
+  }
   // The enumerations of the class are the solver's.
   EXPECT_EQ(vtkJointNetworkSource::POWER_LAW,
             static_cast<int>(jointmesh::SizeDistribution::TruncatedPowerLaw));
@@ -157,8 +187,39 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
   EXPECT_EQ(vtkJointNetworkSource::RECTANGLE, static_cast<int>(jointmesh::JointShape::Rectangle));
   // The defaults not set from the paper's example are the solver's.
   const jointmesh::JointSetSpec set;
-  EXPECT_EQ(p->GetVertexCount()[0], set.vertexCount);
-  EXPECT_EQ(p->GetAspectRatio()[2], set.aspectRatio);
-  EXPECT_EQ(p->GetSizeLogStdDev()[1], set.size.logStdDev);
-  EXPECT_EQ(p->GetSizeAlpha()[0], set.size.alpha);
+  EXPECT_EQ(p->GetSetParameter(0, S::VERTEX_COUNT), set.vertexCount);
+  EXPECT_EQ(p->GetSetParameter(2, S::ASPECT_RATIO), set.aspectRatio);
+  EXPECT_EQ(p->GetSetParameter(1, S::SIZE_LOG_STD_DEV), set.size.logStdDev);
+  EXPECT_EQ(p->GetSetParameter(0, S::SIZE_ALPHA), set.size.alpha);
+}
+
+TEST(InputDefaults, SourceSetTableEdits) {
+  vtkNew<vtkJointNetworkSource> s;
+  const Values dfn128 = Table(s);
+  // Growing keeps the rows and appends unused ones (Count 0, DefaultSet otherwise).
+  s->SetNumberOfSets(5);
+  ASSERT_EQ(s->GetNumberOfSets(), 5);
+  const Values grown = Table(s);
+  EXPECT_EQ(Values(grown.begin(), grown.begin() + static_cast<long>(dfn128.size())), dfn128);
+  const auto row = vtkJointNetworkSource::DefaultSet();
+  for (int k = 3; k < 5; ++k)
+    for (int j = 0; j < vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS; ++j)
+      EXPECT_EQ(s->GetSetParameter(k, j), row[static_cast<std::size_t>(j)]) << k << " " << j;
+  EXPECT_EQ(row[vtkJointNetworkSource::COUNT], 0);
+  // One cell; the modification time moves only when the value changes.
+  s->SetSetParameter(4, vtkJointNetworkSource::COUNT, 7);
+  EXPECT_EQ(s->GetSetParameter(4, vtkJointNetworkSource::COUNT), 7);
+  const vtkMTimeType t = s->GetMTime();
+  s->SetSetParameter(4, vtkJointNetworkSource::COUNT, 7);
+  EXPECT_EQ(s->GetMTime(), t);
+  // Shrinking keeps the first rows; RemoveAllSets then AddSet is what ParaView does.
+  s->SetNumberOfSets(1);
+  EXPECT_EQ(Table(s), Values(dfn128.begin(), dfn128.begin() + vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS));
+  s->RemoveAllSets();
+  EXPECT_EQ(s->GetNumberOfSets(), 0);
+  s->AddSet(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16);
+  Values expected;
+  for (int j = 1; j <= 16; ++j) expected.push_back(j);
+  EXPECT_EQ(Table(s), expected);
+  EXPECT_GT(s->GetMTime(), t);
 }

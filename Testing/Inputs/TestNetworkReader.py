@@ -209,7 +209,11 @@ r, pd, text = read(os.path.join(args.samples, "porepy_benchmark_3d_case_3.csv"),
 c.check(pd.GetNumberOfCells() == 8, "forced PorePy CSV reads the 8 polygons")
 
 # ---- round trip: a generated network through a project CSV written here --------------------------
-src = JointNetworkSource(Count=[5, 4, 3], RandomSeed=7)
+# Three sets of 5, 4 and 3 joints: the default table's rows with their counts changed.
+default_sets = list(JointNetworkSource().Sets)
+for k, n in enumerate((5, 4, 3)):
+    default_sets[16 * k] = n  # column 0 of a row (16 numbers) is Count
+src = JointNetworkSource(Sets=default_sets, RandomSeed=7)
 src.UpdatePipeline()
 gen = src.GetClientSideObject().GetOutputDataObject(0)
 rows = ["joint_id,set_id,vertices..."]

@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""pvpython: the JointNetworkSource proxy. Its defaults (the paper's 128-joint example: counts,
-sets, sizes, orientations within the spread, every joint in the box), the output arrays and
-DomainBounds, same seed same network, the count per set and the sets' independent streams, the
-constant size law, the Fisher switch, rectangles and vertex counts, P32, invalid parameters as
-errors naming the set, the default network split by JointSplitter, and, with --mesh, a small
-generated network meshed end to end."""
+"""pvpython: the JointNetworkSource proxy. Its defaults (the paper's 128-joint example, a Sets
+table of three rows: counts, sets, sizes, orientations within the spread, every joint in the
+box), the output arrays and DomainBounds, same seed same network, a table of five sets (the
+count and mean of each honoured, the sets' independent streams, an empty table), the constant
+size law, the Fisher switch, rectangles and vertex counts, P32, invalid parameters as errors
+naming the set, the default network split by JointSplitter, and, with --mesh, a small generated
+network meshed end to end."""
 import math
 import os
 import sys
@@ -35,6 +36,32 @@ def generate(**props):
     return s, s.GetClientSideObject().GetOutputDataObject(0), "\n".join(captured)
 
 
+# The columns of a row of the Sets table (vtkJointNetworkSource::SetParameter).
+COLUMNS = ["Count", "P32", "MeanDipDirection", "MeanDip", "Spread", "Kappa", "SizeLaw", "Size",
+           "SizeMin", "SizeMax", "SizeLogMean", "SizeLogStdDev", "SizeAlpha", "Shape", "VertexCount",
+           "AspectRatio"]
+# dfn128's set 1, the row the other rows are written against.
+ROW = dict(Count=43, P32=0, MeanDipDirection=0, MeanDip=30, Spread=10, Kappa=0, SizeLaw=1, Size=1,
+           SizeMin=1, SizeMax=2, SizeLogMean=0, SizeLogStdDev=0.5, SizeAlpha=2, Shape=0, VertexCount=6,
+           AspectRatio=1)
+
+
+def row(**changes):
+    """One row of the Sets table: dfn128's set 1 with `changes`."""
+    assert set(changes) <= set(ROW), changes
+    return [changes.get(k, ROW[k]) for k in COLUMNS]
+
+
+def table(*rows):
+    return [x for r in rows for x in r]
+
+
+def dfn128(k, **changes):
+    """Row k (1..3) of the default table, with `changes`."""
+    means = {1: (43, 0, 30), 2: (43, 120, 60), 3: (42, 240, 80)}[k]
+    return row(**dict(dict(zip(("Count", "MeanDipDirection", "MeanDip"), means)), **changes))
+
+
 def values(pd, name):
     a = pd.GetCellData().GetArray(name)
     return None if a is None else [a.GetValue(i) for i in range(a.GetNumberOfTuples())]
@@ -50,6 +77,8 @@ def inside(p, lo, hi, eps=1e-9):
 
 # ---- defaults: the paper's 128-joint example ------------------------------------------------------
 src, pd, text = generate()
+c.check(list(src.Sets) == table(dfn128(1), dfn128(2), dfn128(3)),
+        "defaults: the Sets table is dfn128's three rows")
 sets = values(pd, "SetId")
 c.check(pd.GetNumberOfCells() == 128 and text == "", "defaults: 128 joints, no error")
 c.check([sets.count(k) for k in (1, 2, 3)] == [43, 43, 42], "defaults: 43, 43, 42 joints per set")
@@ -97,27 +126,48 @@ c.check(polygons(again) == polygons(pd), "same seed: the same network, bit for b
 _, other, _ = generate(RandomSeed=2)
 c.check(polygons(other) != polygons(pd), "another seed: another network")
 
-# ---- the count of each set; each set its own random stream ---------------------------------------
-_, a, _ = generate(Count=[5, 0, 7])
-_, bb, _ = generate(Count=[5, 3, 7])
-c.check(values(a, "SetId") == [1] * 5 + [3] * 7, "Count 5 0 7: 5 joints of set 1, 7 of set 3")
-c.check(values(bb, "SetId") == [1] * 5 + [2] * 3 + [3] * 7, "Count 5 3 7")
-c.check(polygons(a)[5:] == polygons(bb)[8:], "set 3 does not change when set 2 does")
-_, empty, text = generate(Count=[0, 0, 0])
+# ---- five sets: the count and the mean of each row; each set its own random stream ----------------
+counts, means5 = [5, 0, 7, 3, 9], [(0, 10), (45, 20), (90, 40), (200, 70), (300, 85)]
+five = [row(Count=n, MeanDipDirection=dd, MeanDip=dip, Spread=0) for n, (dd, dip) in zip(counts, means5)]
+s5, a, text = generate(Sets=table(*five))
+sid = values(a, "SetId")
+c.check(len(s5.Sets) == 5 * 16 and text == "", "five sets: a table of 5 rows, no error")
+c.check(sid == [1] * 5 + [3] * 7 + [4] * 3 + [5] * 9, "five sets: counts 5 0 7 3 9 per set, in set order")
+c.check(all(abs(dip - means5[k - 1][1]) < 1e-9 and angle_diff(dd, means5[k - 1][0]) < 1e-9
+            for k, dip, dd in zip(sid, values(a, "Dip"), values(a, "DipDirection"))),
+        "five sets: every pole at its own row's mean (Spread 0)")
+_, again5, _ = generate(Sets=table(*five))
+c.check(polygons(again5) == polygons(a) and len(polygons(a)) == 24, "five sets: same seed, the same network")
+_, other5, _ = generate(Sets=table(*five), RandomSeed=2)
+c.check(polygons(other5) != polygons(a), "five sets: another seed, another network")
+five[1] = row(Count=4, MeanDipDirection=45, MeanDip=20, Spread=0)
+_, bb, _ = generate(Sets=table(*five))
+c.check(values(bb, "SetId") == [1] * 5 + [2] * 4 + [3] * 7 + [4] * 3 + [5] * 9, "set 2 given 4 joints")
+c.check(polygons(a)[:5] == polygons(bb)[:5] and polygons(a)[5:] == polygons(bb)[9:],
+        "the other sets do not change when set 2 does")
+# Editing the table in place (as the GUI does) regenerates the network.
+s5.Sets = table(*five[:2])
+s5.UpdatePipeline()
+c.check(values(s5.GetClientSideObject().GetOutputDataObject(0), "SetId") == [1] * 5 + [2] * 4,
+        "a table cut to its first 2 rows: only sets 1 and 2")
+_, empty, text = generate(Sets=[])
+c.check(empty.GetNumberOfCells() == 0 and text == "", "an empty table: an empty output, no error")
+_, empty, text = generate(Sets=table(dfn128(1, Count=0), dfn128(2, Count=0)))
 c.check(empty.GetNumberOfCells() == 0 and text == "", "no joints asked: an empty output, no error")
 
 # ---- size law, orientation law, shape ----------------------------------------------------------
-_, pd, _ = generate(Count=[20, 0, 0], SizeLaw=[0, 1, 1], Size=[1.5, 1, 1], Spread=[0, 10, 10])
+_, pd, _ = generate(Sets=row(Count=20, SizeLaw=0, Size=1.5, Spread=0))
 c.check(all(s == 1.5 for s in values(pd, "Size")), "constant size law: every Size 1.5")
 c.check(all(abs(d - 30) < 1e-9 for d in values(pd, "Dip")) and
         all(angle_diff(d, 0) < 1e-9 for d in values(pd, "DipDirection")), "Spread 0: every pole at the mean")
-_, pd, _ = generate(Count=[200, 0, 0], MeanDip=[45, 60, 80], Spread=[0, 10, 10], Kappa=[100, 0, 0])
+_, pd, _ = generate(Sets=row(Count=200, MeanDip=45, Spread=0, Kappa=100))
 d = values(pd, "Dip")
 mean = sum(d) / len(d)
 c.check(max(d) - min(d) > 5 and abs(mean - 45) < 2,
         "Kappa 100: Fisher poles, dips spread (%.1f..%.1f) around 45 (mean %.2f)" % (min(d), max(d), mean))
-_, pd, _ = generate(Count=[30, 30, 0], Shape=[1, 0, 0], VertexCount=[6, 9, 6], AspectRatio=[2, 1, 1],
-                    SizeLaw=[0, 0, 0], Size=[0.5, 0.5, 0.5], DomainBounds=[0, 20, 0, 20, 0, 20])
+_, pd, _ = generate(Sets=table(row(Count=30, Shape=1, AspectRatio=2, SizeLaw=0, Size=0.5),
+                                   row(Count=30, VertexCount=9, SizeLaw=0, Size=0.5)),
+                    DomainBounds=[0, 20, 0, 20, 0, 20])
 polys, sets = polygons(pd), values(pd, "SetId")
 rect = [p for p, s in zip(polys, sets) if s == 1 and all(inside(v, 0, 20) for v in p)]
 disks = [p for p, s in zip(polys, sets) if s == 2 and all(inside(v, 0, 20) for v in p)]
@@ -128,7 +178,7 @@ c.check(all(abs(jt.polygon_area_perimeter(p)[0] - 2.0) < 1e-9 for p in rect),
 c.check(len(disks) > 20 and all(len(p) == 9 for p in disks), "VertexCount 9: nonagons (%d unclipped)" % len(disks))
 
 # ---- P32 ----------------------------------------------------------------------------------------
-_, pd, _ = generate(Count=[0, 0, 0], P32=[0.5, 0, 0])
+_, pd, _ = generate(Sets=row(Count=0, P32=0.5))
 areas = values(pd, "Area")
 realised = sum(areas) / 1000.0
 print("P32 0.5 requested, %.4f realised with %d joints" % (realised, len(areas)), flush=True)
@@ -139,15 +189,20 @@ c.check(all(abs(a - jt.polygon_area_perimeter(p)[0]) < 1e-9 for a, p in zip(area
 
 # ---- invalid parameters ---------------------------------------------------------------------------
 for props, expected in (
-        ({"MeanDip": [30, 95, 80]}, "set 2: meanDip must be in [0, 90]"),
-        ({"SizeLaw": [1, 1, 7]}, "set 3: SizeLaw must be 0..3 and Shape 0..1"),
-        ({"SizeMin": [0, 1, 1]}, "set 1: uniform size needs 0 < min <= max"),
+        ({"Sets": table(dfn128(1), dfn128(2, MeanDip=95), dfn128(3))}, "set 2: meanDip must be in [0, 90]"),
+        ({"Sets": table(dfn128(1), dfn128(2), dfn128(3, SizeLaw=7))},
+         "set 3: SizeLaw must be a whole number in [0, 3] (got 7)"),
+        ({"Sets": table(dfn128(1), dfn128(2), dfn128(3), row(), row(Count=2.5))},
+         "set 5: Count must be a whole number"),
+        ({"Sets": table(row(), row(Shape=2))}, "set 2: Shape must be a whole number in [0, 1]"),
+        ({"Sets": row(VertexCount=2)}, "set 1: VertexCount must be a whole number in [3, "),
+        ({"Sets": table(dfn128(1, SizeMin=0), dfn128(2), dfn128(3))}, "set 1: uniform size needs 0 < min <= max"),
         ({"DomainBounds": [0, 10, 5, 5, 0, 10]}, "the domain box needs lo < hi on every axis")):
     _, pd, text = generate(**props)
     c.check("ERROR" in text and expected in text and pd.GetNumberOfCells() == 0,
             "%s: error '%s' (got: %s)" % (props, expected, text.strip()[-200:]))
 # An unused set is not checked.
-_, pd, text = generate(Count=[4, 0, 0], MeanDip=[30, 95, 80])
+_, pd, text = generate(Sets=table(row(Count=4), row(Count=0, MeanDip=95, SizeLaw=9)))
 c.check(pd.GetNumberOfCells() == 4 and text == "", "an unused set's parameters are not checked")
 
 # ---- the default network split by JointSplitter: the faces of a joint cover exactly its area -----
@@ -165,7 +220,7 @@ c.check(faces.GetNumberOfCells() > 128 and set(covered) == set(area) and worst <
 
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
-    src, pd, _ = generate(Count=[4, 4, 0], RandomSeed=3)
+    src, pd, _ = generate(Sets=table(dfn128(1, Count=4), dfn128(2, Count=4)), RandomSeed=3)
     mesher = JointParticleMesher(Input=src, ClipToDomain=1, MaximumNumberOfSteps=300)
     mesher.UpdatePipeline()
     mesh = mesher.GetClientSideObject().GetOutputDataObject(0)
