@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/Mesher.h"
 
+#include "jointmesh/ConformingMesher.h"
 #include "jointmesh/Quality.h"
 #include "jointmesh/Relaxation.h"
 #include "jointmesh/Seeding.h"
@@ -65,6 +66,12 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
                          std::to_string(dMax) + " across (more than 1e5 particles per diameter)");
+  }
+
+  if (options.method == Method::Conforming) {
+    MeshResult conforming = MeshConforming(geometry, options, r, progress);
+    conforming.report.secondsGeometry += SecondsSince(start);
+    return conforming;
   }
 
   SplitOptions splitOptions;
