@@ -94,6 +94,13 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
+  // Split faces (paper mode): the boundary particles of the two halves of a split joint start on
+  // top of each other and on the whole face they touch; the energetic first steps throw some of
+  // them to their E15 limit, and the crowded spots oscillate. Sliding along the limit and
+  // per-particle velocity quenching make dfn128 converge into a dense, fully triangulated
+  // packing (docs/RELAXATION.md, split-face table).
+  relaxOptions.slideAtInPlaneLimit = true;
+  relaxOptions.quenchVelocity = true;
   const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
   report.steps = relax.steps;
   report.converged = relax.converged;

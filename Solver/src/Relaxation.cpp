@@ -269,6 +269,13 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           qx = vxi + fx * (dt / mass);
           qy = vyi + fy * (dt / mass);
           qz = vzi + fz * (dt / mass);
+          // Velocity quenching (FIRE-style, per particle): a particle moving against its force
+          // is stopped, so kinetic energy cannot pile up in crowded spots.
+          if (o.quenchVelocity && qx * fx + qy * fy + qz * fz < 0.0) {
+            qx = 0.0;
+            qy = 0.0;
+            qz = 0.0;
+          }
           const double q2 = qx * qx + qy * qy + qz * qz;
           if (q2 > vcap2) {
             const double s = std::sqrt(vcap2 / q2);
@@ -300,6 +307,16 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
             py = st.y0[ui] + en * F.n0[1] + s * ty;
             pz = st.z0[ui] + en * F.n0[2] + s * tz;
             ++clampP;
+            if (o.slideAtInPlaneLimit) {
+              // Slide along the limit: drop the outward radial velocity, so a clamped particle
+              // does not keep pushing (and keep being pushed back) at the 10 r circle.
+              const double vr = (qx * tx + qy * ty + qz * tz) / tl;
+              if (vr > 0.0) {
+                qx -= vr * tx / tl;
+                qy -= vr * ty / tl;
+                qz -= vr * tz / tl;
+              }
+            }
           }
         }
         st.xn[ui] = px;

@@ -70,6 +70,16 @@ struct RelaxOptions {
   double normalLimit = 2.0;
   /// E15: largest in-plane offset from the initial position, in r (the paper's 10).
   double inPlaneLimit = 10.0;
+  /// At the E15 limit, remove the outward (radial) part of the clamped particle's velocity, so
+  /// it slides along the limit instead of pushing against it every step. Off by default (the
+  /// whole-joint dfn128 run is then denser, 1.997 r against 2.004 r); MeshNetwork turns it on
+  /// for the split faces of paper mode, which do not converge without it (docs/RELAXATION.md).
+  bool slideAtInPlaneLimit = false;
+  /// Per-particle velocity quenching (project addition, FIRE-style): after the velocity update,
+  /// a particle whose new velocity points against its total force (F . v < 0) is stopped. It
+  /// removes the energy of local oscillations (hot spots at the damping stability edge) and of
+  /// particles thrown out at the start. Off by default; MeshNetwork turns it on (split faces).
+  bool quenchVelocity = false;
   /// Verlet skin of the neighbour list, in r: pairs closer than (2 + skin) r are listed from a
   /// cell grid (cells >= (2 + skin) r, 27 neighbours, counting sort), and the list is rebuilt
   /// when some particle has moved more than skin r / 2 since the last build. Only speed depends
