@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// MeshNetwork end to end with default options (paper mode: split faces) on the bundled cases:
+// MeshNetwork end to end with the Paper method (split faces, otherwise default options) on the bundled cases:
 // convergence, planarity of every face's nodes, triangle quality, no overlapping triangles
 // (independent separating-axis check), triangle area against the node hull, thread
 // independence, seeds, abort.
@@ -21,11 +21,18 @@ using namespace jointmesh;
 
 namespace {
 
+// These tests pin down the paper's method, whatever the default method is.
+MeshOptions PaperOptions() {
+  MeshOptions o;
+  o.method = Method::Paper;
+  return o;
+}
+
 const MeshResult& Meshed(const std::string& name, int threads) {
   static std::map<std::pair<std::string, int>, MeshResult> cache;
   auto it = cache.find({name, threads});
   if (it == cache.end()) {
-    MeshOptions o;
+    MeshOptions o = PaperOptions();
     o.numberOfThreads = threads;
     it = cache.emplace(std::make_pair(name, threads), MeshNetwork(test::LoadCase(name), o)).first;
   }
@@ -214,7 +221,7 @@ TEST(Mesher, OneAndTwoThreadsIdenticalDifferentSeedsDiffer) {
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.triangleFace, b.triangleFace);
 
-  MeshOptions o;
+  MeshOptions o = PaperOptions();
   o.randomSeed = 2;
   const MeshResult c = MeshNetwork(test::LoadCase("three_orthogonal"), o);
   const MeshResult& d = Meshed("three_orthogonal", 0);
@@ -225,7 +232,7 @@ TEST(Mesher, OneAndTwoThreadsIdenticalDifferentSeedsDiffer) {
 
 TEST(Mesher, AbortFromProgressStopsWithinOneCheckInterval) {
   int calls = 0;
-  const MeshResult m = MeshNetwork(test::LoadCase("dfn128"), MeshOptions{}, [&](double, double) {
+  const MeshResult m = MeshNetwork(test::LoadCase("dfn128"), PaperOptions(), [&](double, double) {
     ++calls;
     return calls < 3;  // abort at the third check
   });
