@@ -2,7 +2,6 @@
 #include "jointmesh/Mesher.h"
 
 #include "jointmesh/ConformingMesher.h"
-
 #include "jointmesh/Quality.h"
 #include "jointmesh/Relaxation.h"
 #include "jointmesh/Seeding.h"
@@ -70,7 +69,9 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
   }
 
   // Conforming method (issue 5): the joints are meshed whole on their intersection graphs by
-  // MeshConforming; the geometry's diagnostics and timings are carried into its report.
+  // MeshConforming, whose secondsGeometry already holds the pair search and the intersections;
+  // add the rest of PrepareNetwork, measured before the run (not after it: that would count the
+  // whole conforming run as geometry).
   if (options.method == Method::Conforming) {
     const double secondsPrepare = SecondsSince(start);
     result = MeshConforming(geometry, options, r, progress);
@@ -105,6 +106,13 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
+  // Split faces (paper mode): the boundary particles of the two halves of a split joint start on
+  // top of each other and on the whole face they touch; the energetic first steps throw some of
+  // them to their E15 limit, and the crowded spots oscillate. Sliding along the limit and
+  // per-particle velocity quenching make dfn128 converge into a dense, fully triangulated
+  // packing (docs/RELAXATION.md, split-face table).
+  relaxOptions.slideAtInPlaneLimit = true;
+  relaxOptions.quenchVelocity = true;
   const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
   report.steps = relax.steps;
   report.converged = relax.converged;
