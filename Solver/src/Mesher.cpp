@@ -25,7 +25,8 @@ void CheckOptions(const MeshOptions& o) {
   auto bad = [](const std::string& why) { throw JointMeshError("invalid option: " + why); };
   if (!(o.particleRadius >= 0.0) || !std::isfinite(o.particleRadius)) bad("ParticleRadius must be >= 0");
   if (o.maximumNumberOfSteps < 0) bad("MaximumNumberOfSteps must be >= 0");
-  if (!(o.convergenceOverlap > 0.0 && o.convergenceOverlap < 2.0)) bad("ConvergenceOverlap must be in (0, 2)");
+  if (!(o.convergenceOverlap > 0.0 && o.convergenceOverlap < 2.0))
+    bad("ConvergenceOverlap must be in (0, 2)");
   if (o.numberOfThreads < 0) bad("NumberOfThreads must be >= 0");
   if (!(o.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
   if (o.clipToDomain && o.domain && !o.domain->IsValid()) bad("DomainBounds must have min <= max");
@@ -41,7 +42,8 @@ double AutomaticRadius(double dMax) {
   return std::floor(r / scale * (1.0 + 1e-12)) * scale;
 }
 
-MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, const ProgressCallback& progress) {
+MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
+                       const ProgressCallback& progress) {
   CheckOptions(options);
   MeshResult result;
   RunReport& report = result.report;
@@ -75,7 +77,8 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
   if (options.method == Method::Conforming) {
     const double secondsPrepare = SecondsSince(start);
     result = MeshConforming(geometry, options, r, progress);
-    result.report.secondsGeometry += secondsPrepare - geometry.secondsPairSearch - geometry.secondsIntersection;
+    result.report.secondsGeometry +=
+        secondsPrepare - geometry.secondsPairSearch - geometry.secondsIntersection;
     return result;
   }
 
@@ -155,7 +158,8 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options, 
       result.triangleJointId[t] = joint.id;
       result.triangleSetId[t] = joint.setId;
       const auto& tri = result.triangles[t];
-      result.triangleQuality[t] = RadiusRatio(result.nodes[tri[0]], result.nodes[tri[1]], result.nodes[tri[2]]);
+      result.triangleQuality[t] =
+          RadiusRatio(result.nodes[tri[0]], result.nodes[tri[1]], result.nodes[tri[2]]);
     }
     report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
   }

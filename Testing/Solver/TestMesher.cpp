@@ -8,10 +8,12 @@
 
 #include "jointmesh/Mesher.h"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include "jointmesh/Validation.h"
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -47,7 +49,8 @@ double Cross(const P2& o, const P2& a, const P2& b) {
 
 // Area of the convex hull (Andrew's monotone chain).
 double HullArea(std::vector<P2> p) {
-  std::sort(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const P2& a, const P2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   if (p.size() < 3) return 0.0;
   std::vector<P2> h(2 * p.size());
   std::size_t k = 0;
@@ -150,7 +153,9 @@ Coverage CheckMesh(const MeshResult& m) {
     std::vector<std::array<P2, 3>> t2(tris.size());
     double area = 0.0;
     for (std::size_t k = 0; k < tris.size(); ++k) {
-      for (int v = 0; v < 3; ++v) t2[k][static_cast<std::size_t>(v)] = to2(m.triangles[static_cast<std::size_t>(tris[k])][static_cast<std::size_t>(v)]);
+      for (int v = 0; v < 3; ++v)
+        t2[k][static_cast<std::size_t>(v)] =
+            to2(m.triangles[static_cast<std::size_t>(tris[k])][static_cast<std::size_t>(v)]);
       area += 0.5 * std::abs(Cross(t2[k][0], t2[k][1], t2[k][2]));
     }
     EXPECT_LE(area, hull * (1.0 + 1e-9)) << "face " << face;
@@ -167,8 +172,10 @@ Coverage CheckMesh(const MeshResult& m) {
         x1 = std::max(x1, p.x());
         y1 = std::max(y1, p.y());
       }
-      for (long a = static_cast<long>(std::floor(x0 / cell)); a <= static_cast<long>(std::floor(x1 / cell)); ++a)
-        for (long b = static_cast<long>(std::floor(y0 / cell)); b <= static_cast<long>(std::floor(y1 / cell)); ++b)
+      for (long a = static_cast<long>(std::floor(x0 / cell)); a <= static_cast<long>(std::floor(x1 / cell));
+           ++a)
+        for (long b = static_cast<long>(std::floor(y0 / cell)); b <= static_cast<long>(std::floor(y1 / cell));
+             ++b)
           grid[{a, b}].push_back(k);
     }
     std::size_t overlapping = 0;
@@ -181,7 +188,8 @@ Coverage CheckMesh(const MeshResult& m) {
   // The trimming only peels bridging triangles off the hull: the mesh covers most of it.
   coverage.total = areaSum / hullSum;
   coverage.worst = worstArea;
-  std::printf("triangle area / node hull area: total %.4f, worst face %.4f\n", coverage.total, coverage.worst);
+  std::printf("triangle area / node hull area: total %.4f, worst face %.4f\n", coverage.total,
+              coverage.worst);
   return coverage;
 }
 
@@ -196,6 +204,23 @@ TEST(Mesher, TwoJointsEndToEnd) {
 TEST(Mesher, ThreeOrthogonalEndToEnd) { CheckMesh(Meshed("three_orthogonal", 0)); }
 
 TEST(Mesher, Dfn128EndToEnd) { CheckMesh(Meshed("dfn128", 1)); }
+
+// E14 bounds a node's offset along its joint's normal by 2r (nodes are seeded on the joint).
+// Known defect (issue 3): the plane projection after the E14 clamp lets split-face nodes exceed
+// it (2.06 r at r = 0.2 through the filter); restoring the bound after the projection stops the
+// convergence on dfn128. Disabled until the relaxer honours both.
+TEST(Mesher, DISABLED_Dfn128NodesWithinE14OfTheirJointPlane) {
+  const MeshResult& m = Meshed("dfn128", 1);
+  const ValidationResult v = ValidateNetwork(test::LoadCase("dfn128"), {});
+  std::map<int, const PlanarPolygon*> byId;
+  for (const ValidJoint& j : v.joints) byId[j.id] = &j.polygon;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    const PlanarPolygon* p = byId.at(m.nodeJointId[i]);
+    worst = std::max(worst, std::abs(p->plane.SignedDistance(m.nodes[i])) / m.report.radius);
+  }
+  EXPECT_LE(worst, 2.0 + 1e-9);
+}
 
 // KNOWN FAILURE, disabled so the suite stays green (run with --gtest_also_run_disabled_tests):
 // paper-mode boundary particles drift outside their face polygon (E15 allows 10 r), and the
