@@ -23,4 +23,16 @@ plugin="$(cat "$build/jointmesh-plugin-path.txt")"
 # picture is drawn on a virtual one (Xvfb).
 run=()
 if [ -z "${DISPLAY:-}" ]; then run=(xvfb-run -a -s "-screen 0 1400x1000x24"); fi
-"${run[@]}" pvbatch "$here/Examples/mesh_network.py" --plugin "$plugin" "${@:3}" "$network" "$outdir"
+# Xvfb now and then refuses pvbatch's connection ("bad X server connection", cause not found;
+# Testing/Python/RunOnXvfb.py retries the same way): retry that failure only, twice.
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+for attempt in 1 2 3; do
+  if "${run[@]}" pvbatch "$here/Examples/mesh_network.py" --plugin "$plugin" "${@:3}" "$network" "$outdir" \
+      2>&1 | tee "$log"; then
+    exit 0
+  fi
+  grep -q "bad X server connection" "$log" || exit 1
+  echo "run-example: the X server refused pvbatch (attempt $attempt of 3), retrying" >&2
+done
+exit 1
