@@ -34,8 +34,8 @@ namespace {
 
 /// Names of the columns, for messages and PrintSelf (the XML table's labels).
 constexpr const char* ParameterNames[vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS] = {
-    "Count",   "P32",     "MeanDipDirection", "MeanDip",       "Spread",    "Kappa",
-    "SizeLaw", "Size",    "SizeMin",          "SizeMax",       "SizeLogMean", "SizeLogStdDev",
+    "Count",     "P32",   "MeanDipDirection", "MeanDip",    "Spread",      "Kappa",
+    "SizeLaw",   "Size",  "SizeMin",          "SizeMax",    "SizeLogMean", "SizeLogStdDev",
     "SizeAlpha", "Shape", "VertexCount",      "AspectRatio"};
 
 bool IsWhole(double v, double lo, double hi) { return v >= lo && v <= hi && v == static_cast<int>(v); }
@@ -85,12 +85,11 @@ void vtkJointNetworkSource::RemoveAllSets() {
 }
 
 void vtkJointNetworkSource::AddSet(double count, double p32, double meanDipDirection, double meanDip,
-                                   double spread, double kappa, double sizeLaw, double size,
-                                   double sizeMin, double sizeMax, double sizeLogMean,
-                                   double sizeLogStdDev, double sizeAlpha, double shape,
-                                   double vertexCount, double aspectRatio) {
-  this->Sets.push_back({count, p32, meanDipDirection, meanDip, spread, kappa, sizeLaw, size, sizeMin,
-                        sizeMax, sizeLogMean, sizeLogStdDev, sizeAlpha, shape, vertexCount, aspectRatio});
+                                   double spread, double kappa, double sizeLaw, double size, double sizeMin,
+                                   double sizeMax, double sizeLogMean, double sizeLogStdDev, double sizeAlpha,
+                                   double shape, double vertexCount, double aspectRatio) {
+  this->Sets.push_back({count, p32, meanDipDirection, meanDip, spread, kappa, sizeLaw, size, sizeMin, sizeMax,
+                        sizeLogMean, sizeLogStdDev, sizeAlpha, shape, vertexCount, aspectRatio});
   this->Modified();
 }
 
@@ -157,7 +156,9 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
     const struct {
       int column;
       double lo, hi;
-    } whole[] = {{COUNT, 0, VTK_INT_MAX}, {SIZE_LAW, CONSTANT, POWER_LAW}, {SHAPE, DISK, RECTANGLE},
+    } whole[] = {{COUNT, 0, VTK_INT_MAX},
+                 {SIZE_LAW, CONSTANT, POWER_LAW},
+                 {SHAPE, DISK, RECTANGLE},
                  {VERTEX_COUNT, 3, VTK_INT_MAX}};
     for (const auto& w : whole) {
       if (!IsWhole(row[static_cast<std::size_t>(w.column)], w.lo, w.hi)) {

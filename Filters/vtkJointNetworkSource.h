@@ -77,8 +77,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
     KAPPA,
     SIZE_LAW,
     SIZE_CONSTANT,  // Size (the constant law)
-    SIZE_LOWER,  // SizeMin
-    SIZE_UPPER,  // SizeMax
+    SIZE_LOWER,     // SizeMin
+    SIZE_UPPER,     // SizeMax
     SIZE_LOG_MEAN,
     SIZE_LOG_STD_DEV,
     SIZE_ALPHA,
@@ -96,10 +96,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   /// AspectRatio > 0). SetNumberOfSets keeps the first rows and appends unused rows (Count 0,
   /// otherwise DefaultSet()). Defaults: the three sets of dfn128.
   void RemoveAllSets();
-  void AddSet(double count, double p32, double meanDipDirection, double meanDip, double spread,
-              double kappa, double sizeLaw, double size, double sizeMin, double sizeMax,
-              double sizeLogMean, double sizeLogStdDev, double sizeAlpha, double shape,
-              double vertexCount, double aspectRatio);
+  void AddSet(double count, double p32, double meanDipDirection, double meanDip, double spread, double kappa,
+              double sizeLaw, double size, double sizeMin, double sizeMax, double sizeLogMean,
+              double sizeLogStdDev, double sizeAlpha, double shape, double vertexCount, double aspectRatio);
   void SetNumberOfSets(int n);
   int GetNumberOfSets() const;
   ///@}

@@ -178,7 +178,10 @@ vtkJointParticleMesher::~vtkJointParticleMesher() = default;
 void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: "
-     << (this->Method == PAPER ? "Paper" : this->Method == CONFORMING ? "Conforming" : "Unknown") << "\n";
+     << (this->Method == PAPER        ? "Paper"
+         : this->Method == CONFORMING ? "Conforming"
+                                      : "Unknown")
+     << "\n";
   os << indent << "ParticleRadius: " << this->ParticleRadius << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
@@ -248,8 +251,9 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   }
   options.removeSmallFaces = this->RemoveSmallFaces;
   if (this->RemoveSmallFaces && this->Method == CONFORMING) {
-    vtkWarningMacro("RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
-                    "every joint and reports its small features (NumberOfSmallFeatures).");
+    vtkWarningMacro(
+        "RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
+        "every joint and reports its small features (NumberOfSmallFeatures).");
   }
   options.skipBadJoints = this->SkipBadJoints;
   options.planarityTolerance = this->PlanarityTolerance;

@@ -12,10 +12,10 @@
 #include "jointmesh/Validation.h"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -33,7 +33,8 @@ void Spacing(const Particles& p, double& mean, double& cv) {
   const double h = 4.0 * r;
   std::vector<std::vector<std::size_t>> byFace;
   for (std::size_t i = 0; i < p.Size(); ++i) {
-    if (static_cast<std::size_t>(p.face[i]) >= byFace.size()) byFace.resize(static_cast<std::size_t>(p.face[i]) + 1);
+    if (static_cast<std::size_t>(p.face[i]) >= byFace.size())
+      byFace.resize(static_cast<std::size_t>(p.face[i]) + 1);
     byFace[static_cast<std::size_t>(p.face[i])].push_back(i);
   }
   double s = 0.0, s2 = 0.0;
@@ -87,10 +88,12 @@ void Run(const std::vector<PlanarPolygon>& faces, double r, int maxSteps, const 
     std::printf(
         "  r=%.4g threads=%d particles=%zu (requested %zu, fallbacks %zu)\n"
         "    seed  %.3f s wall (%.3f s CPU, all threads)\n"
-        "    relax %.3f s wall (%.3f s CPU), steps %d, converged %d, max overlap %.4f r (initial %.3f), list builds %d,\n"
-        "          %.2f M particle-steps/s wall (%.2f M per CPU-second), max normal turn %.3f deg, clamps E14 %zu E15 %zu\n",
-        r, threads, p.Size(), sr.requested, sr.fallbacks, t1 - t0, cpuSeed, t2 - t1, cpuRelax, rr.steps, rr.converged ? 1 : 0,
-        rr.maxOverlap, rr.initialMaxOverlap, rr.neighbourBuilds,
+        "    relax %.3f s wall (%.3f s CPU), steps %d, converged %d, max overlap %.4f r (initial %.3f), list "
+        "builds %d,\n"
+        "          %.2f M particle-steps/s wall (%.2f M per CPU-second), max normal turn %.3f deg, clamps "
+        "E14 %zu E15 %zu\n",
+        r, threads, p.Size(), sr.requested, sr.fallbacks, t1 - t0, cpuSeed, t2 - t1, cpuRelax, rr.steps,
+        rr.converged ? 1 : 0, rr.maxOverlap, rr.initialMaxOverlap, rr.neighbourBuilds,
         static_cast<double>(p.Size()) * rr.steps / (t2 - t1) * 1e-6,
         static_cast<double>(p.Size()) * rr.steps / cpuRelax * 1e-6, rr.maxNormalTurn, rr.normalClamps,
         rr.inPlaneClamps);

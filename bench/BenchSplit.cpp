@@ -61,7 +61,8 @@ void Run(const char* name, const JointNetwork& net) {
   std::vector<Box> boxes;
   for (const ValidJoint& j : g.joints) boxes.push_back(j.polygon.Bounds());
   const std::size_t candidates = FindOverlappingBoxes(boxes).size();
-  std::printf("  pair search   %9.4f s (%zu candidate pairs of overlapping boxes)\n", g.secondsPairSearch, candidates);
+  std::printf("  pair search   %9.4f s (%zu candidate pairs of overlapping boxes)\n", g.secondsPairSearch,
+              candidates);
   std::printf("  intersection  %9.4f s\n", g.secondsIntersection);
   std::printf("  prepare total %9.4f s (validation, pair search, intersection)\n", t1 - t0);
   std::printf("  split (paper) %9.4f s\n", t2 - t1);

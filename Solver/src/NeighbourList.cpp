@@ -52,7 +52,8 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
   sorted_.resize(n);
   {
     std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[i])]++)] = static_cast<int>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[i])]++)] = static_cast<int>(i);
   }
   // Coordinates in cell order, so the candidate scan reads contiguous memory.
   xs_.resize(n);
@@ -78,7 +79,8 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
           for (int k = cellStart_[cc]; k < cellStart_[cc + 1]; ++k) {
             const std::size_t uk = static_cast<std::size_t>(k);
             const double dx = xs_[uk] - xi, dy = ys_[uk] - yi, dz = zs_[uk] - zi;
-            if (dx * dx + dy * dy + dz * dz < cut2 && static_cast<std::size_t>(sorted_[uk]) != i) emit(sorted_[uk]);
+            if (dx * dx + dy * dy + dz * dz < cut2 && static_cast<std::size_t>(sorted_[uk]) != i)
+              emit(sorted_[uk]);
           }
         }
   };

@@ -77,7 +77,8 @@ double PlanarPolygon::Diameter() const {
 
 double PlanarPolygon::ShortestEdge() const {
   double e = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < Size(); ++i) e = std::min(e, (vertices2d[(i + 1) % Size()] - vertices2d[i]).norm());
+  for (std::size_t i = 0; i < Size(); ++i)
+    e = std::min(e, (vertices2d[(i + 1) % Size()] - vertices2d[i]).norm());
   return e;
 }
 

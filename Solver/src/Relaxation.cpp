@@ -3,8 +3,8 @@
 
 #include "NeighbourList.h"
 
-#include <Eigen/Eigenvalues>
 #include <omp.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -33,24 +33,24 @@ struct PlaneSums {
 };
 
 struct FaceState {
-  double centre[3];   // x_c of E9: the polygon centroid
-  double n0[3];       // initial normal (E14/E15)
-  double u[3];        // in-plane axis, for the coincident-pair fallback direction
-  double point[3];    // current plane: mean point
-  double normal[3];   // current plane: unit normal
+  double centre[3];  // x_c of E9: the polygon centroid
+  double n0[3];      // initial normal (E14/E15)
+  double u[3];       // in-plane axis, for the coincident-pair fallback direction
+  double point[3];   // current plane: mean point
+  double normal[3];  // current plane: unit normal
   int firstChunk = 0, endChunk = 0;
 };
 
 // The whole state in the working order (faces contiguous, spatially sorted inside a face).
 struct State {
   std::size_t n = 0;
-  std::vector<double> x, y, z, vx, vy, vz;      // current
+  std::vector<double> x, y, z, vx, vy, vz;        // current
   std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (written by the gather)
-  std::vector<double> x0, y0, z0;               // initial positions
-  std::vector<double> xb, yb, zb;               // positions at the last neighbour-list build
+  std::vector<double> x0, y0, z0;                 // initial positions
+  std::vector<double> xb, yb, zb;                 // positions at the last neighbour-list build
   std::vector<int> face;
   std::vector<char> fixed;
-  std::vector<std::size_t> original;             // working index -> input index
+  std::vector<std::size_t> original;  // working index -> input index
 };
 
 }  // namespace
@@ -69,8 +69,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   if (n == 0) return report;
   // 0 = all cores, but at most one thread per 8192 particles: below that the per-step barriers
   // cost more than the work (results are the same for any count).
-  const int threads = o.threads > 0 ? o.threads
-                                    : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
+  const int threads =
+      o.threads > 0 ? o.threads : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
   const int checkInterval = std::max(1, o.checkInterval);
 
   // --- Working order: by face, then by a coarse 3D cell (cache locality of the gather).
@@ -90,7 +90,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     std::vector<long long> key(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 c = (particles.Position(i) - lo) / h;
-      key[i] = (static_cast<long long>(c.z()) * ny + static_cast<long long>(c.y())) * nx + static_cast<long long>(c.x());
+      key[i] = (static_cast<long long>(c.z()) * ny + static_cast<long long>(c.y())) * nx +
+               static_cast<long long>(c.x());
     }
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       if (particles.face[a] != particles.face[b]) return particles.face[a] < particles.face[b];
@@ -405,7 +406,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
         if (st.fixed[ui]) continue;
-        const double h = (st.xn[ui] - F.point[0]) * nx + (st.yn[ui] - F.point[1]) * ny + (st.zn[ui] - F.point[2]) * nz;
+        const double h =
+            (st.xn[ui] - F.point[0]) * nx + (st.yn[ui] - F.point[1]) * ny + (st.zn[ui] - F.point[2]) * nz;
         st.xn[ui] -= h * nx;
         st.yn[ui] -= h * ny;
         st.zn[ui] -= h * nz;
@@ -429,7 +431,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
   // is exact.
   for (const FaceState& F : fs) {
-    const double c = std::clamp(F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2], -1.0, 1.0);
+    const double c =
+        std::clamp(F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2], -1.0, 1.0);
     report.maxNormalTurn = std::max(report.maxNormalTurn, std::acos(c) * 180.0 / kPi);
   }
 

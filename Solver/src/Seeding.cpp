@@ -64,7 +64,8 @@ class SeedGrid {
     const double d2 = d * d;
     for (long y = std::max(0L, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
       for (long x = std::max(0L, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
-        for (int k = head_[static_cast<std::size_t>(y * nx_ + x)]; k >= 0; k = next_[static_cast<std::size_t>(k)])
+        for (int k = head_[static_cast<std::size_t>(y * nx_ + x)]; k >= 0;
+             k = next_[static_cast<std::size_t>(k)])
           if ((pts_[static_cast<std::size_t>(k)] - q).squaredNorm() < d2) return false;
     return true;
   }
@@ -182,7 +183,8 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
   const int nFaces = static_cast<int>(faces.size());
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int f = 0; f < nFaces; ++f) seeds[static_cast<std::size_t>(f)] = SeedFace(faces[static_cast<std::size_t>(f)], f, options);
+  for (int f = 0; f < nFaces; ++f)
+    seeds[static_cast<std::size_t>(f)] = SeedFace(faces[static_cast<std::size_t>(f)], f, options);
 
   report = SeedReport{};
   report.minDistanceUsed = options.minDistanceFactor;

@@ -26,9 +26,7 @@ bool SegmentsTouch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   if (o1 != o2 && o3 != o4 && o1 * o2 <= 0 && o3 * o4 <= 0) {
     if (o1 != 0 || o2 != 0) return true;
   }
-  auto onSegment = [](const Vec2& p, const Vec2& q, const Vec2& x) {
-    return (x - p).dot(x - q) <= 0.0;
-  };
+  auto onSegment = [](const Vec2& p, const Vec2& q, const Vec2& x) { return (x - p).dot(x - q) <= 0.0; };
   if (o1 == 0 && onSegment(a, b, c)) return true;
   if (o2 == 0 && onSegment(a, b, d)) return true;
   if (o3 == 0 && onSegment(c, d, a)) return true;
@@ -63,8 +61,7 @@ bool ValidateJoint(const Joint& joint, const ValidationOptions& options, PlanarP
   }
   while (pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
   if (pts.size() < 3) {
-    return Reject(joint, "fewer than 3 distinct vertices (" + std::to_string(pts.size()) + ")",
-                  diagnostics);
+    return Reject(joint, "fewer than 3 distinct vertices (" + std::to_string(pts.size()) + ")", diagnostics);
   }
 
   Vec3 mean = Vec3::Zero();
@@ -98,8 +95,8 @@ bool ValidateJoint(const Joint& joint, const ValidationOptions& options, PlanarP
   }
   if (worst > options.planarityTolerance * diameter) {
     std::ostringstream s;
-    s << "not planar: vertex " << worstVertex << " is " << worst
-      << " off the best-fit plane (tolerance " << options.planarityTolerance * diameter << ")";
+    s << "not planar: vertex " << worstVertex << " is " << worst << " off the best-fit plane (tolerance "
+      << options.planarityTolerance * diameter << ")";
     return Reject(joint, s.str(), diagnostics);
   }
 
@@ -120,8 +117,8 @@ bool ValidateJoint(const Joint& joint, const ValidationOptions& options, PlanarP
   }
   const auto [e1, e2] = FindSelfIntersection(q);
   if (e1 >= 0) {
-    return Reject(joint, "self-intersecting: edges " + std::to_string(e1) + " and " + std::to_string(e2) +
-                             " cross",
+    return Reject(joint,
+                  "self-intersecting: edges " + std::to_string(e1) + " and " + std::to_string(e2) + " cross",
                   diagnostics);
   }
   if (q.size() < 3 || std::abs(SignedArea(q)) <= 1e-12 * diameter * diameter) {
@@ -137,8 +134,8 @@ ValidationResult ValidateNetwork(const JointNetwork& network, const ValidationOp
   for (std::size_t i = 0; i < network.joints.size(); ++i) {
     const Joint& joint = network.joints[i];
     if (!seen.insert(joint.id).second) {
-      result.diagnostics.push_back({Severity::Error, joint.id, -1,
-                                    "duplicate joint id (input joint " + std::to_string(i) + ")"});
+      result.diagnostics.push_back(
+          {Severity::Error, joint.id, -1, "duplicate joint id (input joint " + std::to_string(i) + ")"});
       continue;
     }
     PlanarPolygon polygon;

@@ -222,7 +222,8 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
   Xml xml;
   ASSERT_NE(xml.root, nullptr);
   const std::map<std::string, std::vector<std::string>> ports = {
-      {"JointParticleMesher", {"Mesh", "Nodes", "Intersections"}}, {"JointSplitter", {"Faces", "Intersections"}}};
+      {"JointParticleMesher", {"Mesh", "Nodes", "Intersections"}},
+      {"JointSplitter", {"Faces", "Intersections"}}};
   for (const auto& [proxyName, portNames] : ports) {
     SCOPED_TRACE(proxyName);
     vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", proxyName);

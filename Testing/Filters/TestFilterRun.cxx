@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The mesher (method PAPER) on the paper's two-joint case through plain VTK: outputs consistent with each other
-// and with the input, the run report in the field data, abort honoured, progress reported.
+// The mesher (method PAPER) on the paper's two-joint case through plain VTK: outputs consistent with each
+// other and with the input, the run report in the field data, abort honoured, progress reported.
 #include "FilterTestSupport.h"
 
 #include "vtkJointParticleMesher.h"

@@ -63,7 +63,8 @@ std::map<std::string, vtkXMLDataElement*> CheckProperties(
     const std::string name = e->GetAttribute("name");
     SCOPED_TRACE(name);
     out[name] = e;
-    EXPECT_EQ(std::string(e->GetAttribute("command")), commands.count(name) ? commands.at(name) : "Set" + name);
+    EXPECT_EQ(std::string(e->GetAttribute("command")),
+              commands.count(name) ? commands.at(name) : "Set" + name);
     EXPECT_NE(e->FindNestedElementWithName("Documentation"), nullptr) << "undocumented";
     if (tag == "StringVectorProperty") continue;
     if (!getters.count(name)) {
@@ -129,7 +130,8 @@ TEST(InputDefaults, ReaderXmlCxxAndSolverAgree) {
 Values Table(vtkJointNetworkSource* s) {
   Values v;
   for (int k = 0; k < s->GetNumberOfSets(); ++k)
-    for (int j = 0; j < vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS; ++j) v.push_back(s->GetSetParameter(k, j));
+    for (int j = 0; j < vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS; ++j)
+      v.push_back(s->GetSetParameter(k, j));
   return v;
 }
 
@@ -172,9 +174,9 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
   vtkXMLDataElement* labels = hints ? hints->FindNestedElementWithName("ShowComponentLabels") : nullptr;
   ASSERT_NE(labels, nullptr);
   const char* names[S::NUMBER_OF_SET_PARAMETERS] = {
-      "Count",     "P32",         "MeanDipDirection", "MeanDip",     "Spread",        "Kappa",
-      "SizeLaw",   "Size",        "SizeMin",          "SizeMax",     "SizeLogMean",   "SizeLogStdDev",
-      "SizeAlpha", "Shape",       "VertexCount",      "AspectRatio"};
+      "Count",     "P32",   "MeanDipDirection", "MeanDip",    "Spread",      "Kappa",
+      "SizeLaw",   "Size",  "SizeMin",          "SizeMax",    "SizeLogMean", "SizeLogStdDev",
+      "SizeAlpha", "Shape", "VertexCount",      "AspectRatio"};
   ASSERT_EQ(labels->GetNumberOfNestedElements(), S::NUMBER_OF_SET_PARAMETERS);
   for (int j = 0; j < S::NUMBER_OF_SET_PARAMETERS; ++j) {
     EXPECT_EQ(Numbers(labels->GetNestedElement(j)->GetAttribute("component")), Values{double(j)});
@@ -214,7 +216,8 @@ TEST(InputDefaults, SourceSetTableEdits) {
   EXPECT_EQ(s->GetMTime(), t);
   // Shrinking keeps the first rows; RemoveAllSets then AddSet is what ParaView does.
   s->SetNumberOfSets(1);
-  EXPECT_EQ(Table(s), Values(dfn128.begin(), dfn128.begin() + vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS));
+  EXPECT_EQ(Table(s),
+            Values(dfn128.begin(), dfn128.begin() + vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS));
   s->RemoveAllSets();
   EXPECT_EQ(s->GetNumberOfSets(), 0);
   s->AddSet(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16);

@@ -8,8 +8,8 @@
 #include "jointmesh/Seeding.h"
 #include "jointmesh/Validation.h"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <map>
@@ -78,7 +78,8 @@ void ForPairsCloser(const Particles& p, double dist, F&& f) {
 
 double MaxOverlap(const Particles& p) {
   double m = 0.0;
-  ForPairsCloser(p, 2 * p.radius, [&](std::size_t, std::size_t, double d) { m = std::max(m, 2 * p.radius - d); });
+  ForPairsCloser(p, 2 * p.radius,
+                 [&](std::size_t, std::size_t, double d) { m = std::max(m, 2 * p.radius - d); });
   return m / p.radius;
 }
 
@@ -127,13 +128,14 @@ void CheckInvariants(const Relaxed& run) {
     const Vec3 n = es.eigenvectors().col(0);
     const double d = run.faces[f].Diameter();
     for (std::size_t i : ids) ASSERT_LT(std::abs((p.Position(i) - mean).dot(n)), 1e-9 * d) << "face " << f;
-    const double turn = std::acos(std::min(1.0, std::abs(n.dot(run.faces[f].plane.normal)))) * 180.0 / 3.14159265358979;
+    const double turn =
+        std::acos(std::min(1.0, std::abs(n.dot(run.faces[f].plane.normal)))) * 180.0 / 3.14159265358979;
     EXPECT_LT(turn, 4.0) << "face " << f;
     const Vec3 n0 = run.faces[f].plane.normal;
     for (std::size_t i : ids) {
       const Vec3 e = p.Position(i) - run.initial.Position(i);
-      EXPECT_LE(std::abs(e.dot(n0)), 2.0 * r * (1 + 1e-9));                 // E14
-      EXPECT_LE((e - e.dot(n0) * n0).norm(), 10.0 * r * (1 + 1e-9));      // E15
+      EXPECT_LE(std::abs(e.dot(n0)), 2.0 * r * (1 + 1e-9));           // E14
+      EXPECT_LE((e - e.dot(n0) * n0).norm(), 10.0 * r * (1 + 1e-9));  // E15
     }
   }
 }
@@ -152,7 +154,9 @@ TEST(Relaxation, TwoJointsConvergesWithThePapersGap) {
   EXPECT_GE(closest, 1.5 * run.p.radius);
 }
 
-TEST(Relaxation, ThreeOrthogonalSevenFacesConverge) { CheckInvariants(SeedAndRelax(ThreeOrthogonalFaces(), 0.1)); }
+TEST(Relaxation, ThreeOrthogonalSevenFacesConverge) {
+  CheckInvariants(SeedAndRelax(ThreeOrthogonalFaces(), 0.1));
+}
 
 TEST(Relaxation, Dfn128ConvergesDenseAndEven) {
   // The joints are relaxed whole (unsplit): splitting is another unit's work.

@@ -69,8 +69,9 @@ TEST(Validation, SlightlyNonPlanarIsProjected) {
 }
 
 TEST(Validation, BadInputsNameTheJointAndTheProblem) {
-  EXPECT_NE(ErrorOf(MakeJoint(7, {0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0})).find("joint 7: fewer than 3 distinct"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(MakeJoint(7, {0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0})).find("joint 7: fewer than 3 distinct"),
+      std::string::npos);
   EXPECT_NE(ErrorOf(MakeJoint(8, {0, 0, 0, 1, 0, 0, 2, 0, 0})).find("zero area"), std::string::npos);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(ErrorOf(MakeJoint(9, {0, 0, 0, 1, nan, 0, 1, 1, 0})).find("vertex 1 has a non-finite"),
@@ -114,7 +115,8 @@ TEST(NetworkCsv, ReadsTheBundledCasesAndReportsBadLines) {
     ReadNetworkCsv(bad, "bad.csv");
     FAIL() << "no error";
   } catch (const JointMeshError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.csv:3: field 7 is not a number"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3: field 7 is not a number"), std::string::npos)
+        << e.what();
   }
   std::istringstream ragged("1,1,0,0,0,1,0,0,1,1\n");
   EXPECT_THROW(ReadNetworkCsv(ragged, "r.csv"), JointMeshError);
@@ -126,7 +128,8 @@ TEST(NetworkCsv, ReadsTheBundledCasesAndReportsBadLines) {
   const JointNetwork again = ReadNetworkCsv(back, "again");
   const JointNetwork orig = test::LoadCase("dfn128");
   ASSERT_EQ(again.joints.size(), orig.joints.size());
-  for (std::size_t i = 0; i < orig.joints.size(); ++i) EXPECT_EQ(again.joints[i].vertices, orig.joints[i].vertices);
+  for (std::size_t i = 0; i < orig.joints.size(); ++i)
+    EXPECT_EQ(again.joints[i].vertices, orig.joints[i].vertices);
 }
 
 }  // namespace

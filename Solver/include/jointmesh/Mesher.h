@@ -25,16 +25,16 @@ enum class Method {
 /// same defaults (Testing checks they agree).
 struct MeshOptions {
   Method method = Method::Conforming;  ///< the default since issue 5
-  double particleRadius = 0.0;          ///< 0: automatic, E1 rounded down to one digit
-  std::uint32_t randomSeed = 1;         ///< fixes every random choice
-  int maximumNumberOfSteps = 20000;     ///< relaxation step limit (hitting it is reported)
-  double convergenceOverlap = 0.2;      ///< converged when max overlap / r is below this
-  int numberOfThreads = 0;              ///< 0: all cores
-  bool clipToDomain = false;            ///< clip joints to `domain` (or the network's domain)
+  double particleRadius = 0.0;         ///< 0: automatic, E1 rounded down to one digit
+  std::uint32_t randomSeed = 1;        ///< fixes every random choice
+  int maximumNumberOfSteps = 20000;    ///< relaxation step limit (hitting it is reported)
+  double convergenceOverlap = 0.2;     ///< converged when max overlap / r is below this
+  int numberOfThreads = 0;             ///< 0: all cores
+  bool clipToDomain = false;           ///< clip joints to `domain` (or the network's domain)
   std::optional<Box> domain;
-  bool removeSmallFaces = false;        ///< paper rule: drop faces with an edge < 4r (reported)
-  bool skipBadJoints = false;           ///< mesh the valid joints, report the invalid ones
-  double planarityTolerance = 1e-6;     ///< relative to the joint's diameter
+  bool removeSmallFaces = false;     ///< paper rule: drop faces with an edge < 4r (reported)
+  bool skipBadJoints = false;        ///< mesh the valid joints, report the invalid ones
+  double planarityTolerance = 1e-6;  ///< relative to the joint's diameter
 };
 
 /// Fraction done in [0, 1] and the current max overlap / r; return false to abort.
@@ -63,9 +63,9 @@ struct IntersectionLine {
 /// Structure of arrays: node i is (position[i], face[i], joint[i], ...).
 struct MeshResult {
   std::vector<Vec3> nodes;
-  std::vector<int> nodeFace;      ///< face index
-  std::vector<int> nodeJointId;   ///< user joint id
-  std::vector<char> nodeBoundary; ///< 1 for a boundary particle
+  std::vector<int> nodeFace;       ///< face index
+  std::vector<int> nodeJointId;    ///< user joint id
+  std::vector<char> nodeBoundary;  ///< 1 for a boundary particle
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> triangleFace;
   std::vector<int> triangleJointId;

@@ -13,10 +13,10 @@ namespace jointmesh {
 
 struct Particles {
   double radius = 0.0;
-  std::vector<double> x, y, z;   ///< centre positions
-  std::vector<int> face;         ///< index of the face the particle lives on
-  std::vector<char> boundary;    ///< 1: placed on the face boundary (E2)
-  std::vector<char> fixed;       ///< 1: never moved by the relaxer (conforming mode's 1D nodes)
+  std::vector<double> x, y, z;  ///< centre positions
+  std::vector<int> face;        ///< index of the face the particle lives on
+  std::vector<char> boundary;   ///< 1: placed on the face boundary (E2)
+  std::vector<char> fixed;      ///< 1: never moved by the relaxer (conforming mode's 1D nodes)
 
   std::size_t Size() const { return x.size(); }
   Vec3 Position(std::size_t i) const { return {x[i], y[i], z[i]}; }

@@ -34,10 +34,10 @@ struct PlanarPolygon {
   static PlanarPolygon FromPlaneCoordinates(const Plane& plane, std::vector<Vec2> pts);
 
   std::size_t Size() const { return vertices.size(); }
-  double Area() const;        ///< > 0 (counter-clockwise)
+  double Area() const;  ///< > 0 (counter-clockwise)
   double Perimeter() const;
-  Vec3 Centroid() const;      ///< area centroid
-  double Diameter() const;    ///< longest distance between two vertices (the paper's D)
+  Vec3 Centroid() const;    ///< area centroid
+  double Diameter() const;  ///< longest distance between two vertices (the paper's D)
   double ShortestEdge() const;
   Box Bounds() const;
   /// Point in polygon, in plane coordinates; points on the boundary count as inside.

@@ -26,8 +26,8 @@ struct ValidJoint {
 };
 
 struct ValidationResult {
-  std::vector<ValidJoint> joints;        ///< the joints that passed, in input order
-  std::vector<Diagnostic> diagnostics;   ///< one error per rejected joint, naming it
+  std::vector<ValidJoint> joints;       ///< the joints that passed, in input order
+  std::vector<Diagnostic> diagnostics;  ///< one error per rejected joint, naming it
 };
 
 /// Validates one joint. Rejects: fewer than 3 distinct vertices, non-finite coordinates, zero
