@@ -6,6 +6,7 @@
 // Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
 //                        [clearance=0.5] [hexagons=0] [threads=0]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
+#include "RandomHexagons.h"
 #include "jointmesh/ConformingMesher.h"
 #include "jointmesh/NetworkReaders.h"
 
@@ -15,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <string>
 
 using namespace jointmesh;
@@ -24,31 +24,6 @@ namespace {
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// N regular hexagons of circumradius in [0.75, 1.25], random centres in [0, L]^3, isotropic
-// normals; L chosen so that a hexagon meets about 4 others (excluded volume pi^2 R^3).
-JointNetwork Hexagons(int n, unsigned seed) {
-  const double side = std::cbrt(n * M_PI * M_PI / 4.0);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  JointNetwork net;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 c(side * uni(rng), side * uni(rng), side * uni(rng));
-    const Vec3 normal = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
-    const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
-    const double r = 0.75 + 0.5 * uni(rng), phase = 2.0 * M_PI * uni(rng);
-    Joint j;
-    j.id = i + 1;
-    j.setId = 1;
-    for (int k = 0; k < 6; ++k) {
-      const double a = phase + k * M_PI / 3.0;
-      j.vertices.push_back(c + r * (std::cos(a) * u + std::sin(a) * v));
-    }
-    net.joints.push_back(std::move(j));
-  }
-  return net;
 }
 
 void Bench(const char* name, const JointNetwork& net, double r, const MeshOptions& mo,
@@ -96,6 +71,7 @@ int main(int argc, char** argv) {
   const int hexagons = static_cast<int>(arg(7, 0));
   mo.numberOfThreads = static_cast<int>(arg(8, 0));
   if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
-  if (hexagons > 0) Bench("hexagons", Hexagons(hexagons, 7), 0.05, mo, co);
+  if (hexagons > 0)
+    Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);
   return 0;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Prints the time of pair search, intersection and paper splitting for dfn128 (path as argv[1])
 // and for a generated network of 10,000 hexagons. Not a test: it only prints figures.
+#include "RandomHexagons.h"
 #include "jointmesh/Geometry.h"
 #include "jointmesh/NetworkCsv.h"
 
@@ -9,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 using namespace jointmesh;
 
@@ -17,31 +17,6 @@ namespace {
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// N regular hexagons of circumradius in [0.75, 1.25], uniformly random centres in [0, L]^3 and
-// isotropic random normals. For thin disks of radius R the mean number of neighbours a disk
-// meets is N pi^2 R^3 / L^3 (excluded volume pi^2 R^3), so L = 29 gives about 4 for N = 10,000.
-JointNetwork Hexagons(int n, double side, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  JointNetwork net;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 c(side * uni(rng), side * uni(rng), side * uni(rng));
-    const Vec3 normal = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
-    const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
-    const double r = 0.75 + 0.5 * uni(rng), phase = 2.0 * M_PI * uni(rng);
-    Joint j;
-    j.id = i + 1;
-    j.setId = 1;
-    for (int k = 0; k < 6; ++k) {
-      const double a = phase + k * M_PI / 3.0;
-      j.vertices.push_back(c + r * (std::cos(a) * u + std::sin(a) * v));
-    }
-    net.joints.push_back(std::move(j));
-  }
-  return net;
 }
 
 void Run(const char* name, const JointNetwork& net) {
@@ -77,6 +52,6 @@ int main(int argc, char** argv) {
   } else {
     std::printf("usage: %s path/to/dfn128.csv (skipping dfn128)\n", argv[0]);
   }
-  Run("hexagons10k", Hexagons(10000, 29.0, 12345));
+  Run("hexagons10k", bench::RandomHexagons(10000, 29.0, 12345));
   return 0;
 }
