@@ -2,6 +2,7 @@
 # The VTK module JointMesh::Filters: thin vtkPolyDataAlgorithms over the solver.
 vtk_module_add_module(JointMesh::Filters
   CLASSES
+    vtkJointNetworkAlgorithm
     vtkJointParticleMesher
     vtkJointSplitter
     vtkJointNetworkReader

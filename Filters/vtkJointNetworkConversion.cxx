@@ -167,4 +167,12 @@ std::string JoinMessages(const std::vector<jointmesh::Diagnostic>& diagnostics) 
   return out.str();
 }
 
+std::optional<jointmesh::Box> DomainFromBounds(const double bounds[6]) {
+  jointmesh::Box box;
+  box.lo = {bounds[0], bounds[2], bounds[4]};
+  box.hi = {bounds[1], bounds[3], bounds[5]};
+  if (!box.IsValid()) return std::nullopt;
+  return box;
+}
+
 }  // namespace jointmesh_vtk

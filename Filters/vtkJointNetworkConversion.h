@@ -12,6 +12,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ void AddFieldValues(vtkFieldData* fd, const char* name, const std::vector<int>& 
 /// mesh. With one process it returns `input` itself. `contributingRanks` counts the ranks that
 /// had at least one cell. The filters mesh on one rank because splitting needs every joint.
 vtkSmartPointer<vtkPolyData> GatherToRoot(vtkPolyData* input, bool& isRoot, int& contributingRanks);
+
+/// The box of a filter's DomainBounds (xmin, xmax, ymin, ymax, zmin, zmax); none when unset
+/// (a min above its max).
+std::optional<jointmesh::Box> DomainFromBounds(const double bounds[6]);
 
 /// Joins the diagnostics, formatted ("error: joint 7: ..."), one per line; long lists are cut.
 std::string JoinMessages(const std::vector<jointmesh::Diagnostic>& diagnostics);

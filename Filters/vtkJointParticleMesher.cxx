@@ -162,13 +162,9 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->MaximumNumberOfSteps = defaults.maximumNumberOfSteps;
   this->ConvergenceOverlap = defaults.convergenceOverlap;
   this->NumberOfThreads = defaults.numberOfThreads;
-  // No domain by default: an empty box (min above max).
-  for (int i = 0; i < 3; ++i) {
-    this->DomainBounds[2 * i] = 0.0;
-    this->DomainBounds[2 * i + 1] = -1.0;
-  }
-  this->ClipToDomain = defaults.clipToDomain;
   this->RemoveSmallFaces = defaults.removeSmallFaces;
+  // The geometry properties are the base's; the solver's MeshOptions must agree with it.
+  this->ClipToDomain = defaults.clipToDomain;
   this->SkipBadJoints = defaults.skipBadJoints;
   this->PlanarityTolerance = defaults.planarityTolerance;
 }
@@ -187,13 +183,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "ConvergenceOverlap: " << this->ConvergenceOverlap << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "DomainBounds: (" << this->DomainBounds[0] << ", " << this->DomainBounds[1] << ", "
-     << this->DomainBounds[2] << ", " << this->DomainBounds[3] << ", " << this->DomainBounds[4] << ", "
-     << this->DomainBounds[5] << ")\n";
-  os << indent << "ClipToDomain: " << (this->ClipToDomain ? "On" : "Off") << "\n";
   os << indent << "RemoveSmallFaces: " << (this->RemoveSmallFaces ? "On" : "Off") << "\n";
-  os << indent << "SkipBadJoints: " << (this->SkipBadJoints ? "On" : "Off") << "\n";
-  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
 }
 
 int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* info) {
@@ -221,15 +211,9 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   }
 
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
-  if (!joints.errors.empty()) {
-    if (!this->SkipBadJoints) {
-      vtkErrorMacro(
-          "The input has cells that are not joints (turn SkipBadJoints on to mesh "
-          "the others):\n"
-          << jointmesh_vtk::JoinMessages(joints.errors));
-      return 0;
-    }
-    vtkWarningMacro("Skipped cells that are not joints:\n" << jointmesh_vtk::JoinMessages(joints.errors));
+  if (!this->ReportCellsThatAreNotJoints(
+          joints.errors.empty() ? std::string() : jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
+    return 0;
   }
 
   jointmesh::MeshOptions options;
@@ -240,10 +224,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   options.convergenceOverlap = this->ConvergenceOverlap;
   options.numberOfThreads = this->NumberOfThreads;
   options.clipToDomain = this->ClipToDomain;
-  jointmesh::Box box;
-  box.lo = {this->DomainBounds[0], this->DomainBounds[2], this->DomainBounds[4]};
-  box.hi = {this->DomainBounds[1], this->DomainBounds[3], this->DomainBounds[5]};
-  if (box.IsValid()) options.domain = box;
+  options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
   if (this->ClipToDomain && !options.domain && !joints.network.domain) {
     vtkWarningMacro(
         "ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "

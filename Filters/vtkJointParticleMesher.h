@@ -61,19 +61,22 @@
  * SkipBadJoints is on: then the valid joints are meshed and the skipped ids are listed in a
  * warning and in `SkippedJointIds`.
  *
- * @sa vtkJointSplitter
+ * The geometry properties (DomainBounds, ClipToDomain, SkipBadJoints, PlanarityTolerance) are
+ * vtkJointNetworkAlgorithm's.
+ *
+ * @sa vtkJointSplitter vtkJointNetworkAlgorithm
  */
 #ifndef vtkJointParticleMesher_h
 #define vtkJointParticleMesher_h
 
 #include "JointMeshFiltersModule.h"  // for export macro
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkJointNetworkAlgorithm.h"
 
-class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorithm {
+class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlgorithm {
  public:
   static vtkJointParticleMesher* New();
-  vtkTypeMacro(vtkJointParticleMesher, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkJointParticleMesher, vtkJointNetworkAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The meshing methods (jointmesh::Method).
@@ -159,41 +162,12 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   ///@}
 
   ///@{
-  /// The model domain (xmin, xmax, ymin, ymax, zmin, zmax) that ClipToDomain clips the joints
-  /// to. Unset (a min above its max, the default) uses the input's field array DomainBounds.
-  vtkSetVector6Macro(DomainBounds, double);
-  vtkGetVector6Macro(DomainBounds, double);
-  ///@}
-
-  ///@{
-  /// Clip the joints to the domain before meshing (the paper's boundary truncation).
-  /// Default off.
-  vtkSetMacro(ClipToDomain, bool);
-  vtkGetMacro(ClipToDomain, bool);
-  vtkBooleanMacro(ClipToDomain, bool);
-  ///@}
-
-  ///@{
   /// The paper's rule: drop faces with an edge shorter than 4r (each one is reported).
   /// PAPER only (CONFORMING keeps every joint, reports its small features and warns that this is
   /// ignored). Default off.
   vtkSetMacro(RemoveSmallFaces, bool);
   vtkGetMacro(RemoveSmallFaces, bool);
   vtkBooleanMacro(RemoveSmallFaces, bool);
-  ///@}
-
-  ///@{
-  /// Mesh the valid joints and list the invalid ones instead of failing. Default off.
-  vtkSetMacro(SkipBadJoints, bool);
-  vtkGetMacro(SkipBadJoints, bool);
-  vtkBooleanMacro(SkipBadJoints, bool);
-  ///@}
-
-  ///@{
-  /// Largest distance of a joint's vertex from its plane, relative to the joint's diameter;
-  /// joints within it are flattened, joints beyond it rejected. Default 1e-6.
-  vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
-  vtkGetMacro(PlanarityTolerance, double);
   ///@}
 
  protected:
@@ -211,11 +185,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkPolyDataAlgorit
   int MaximumNumberOfSteps;
   double ConvergenceOverlap;
   int NumberOfThreads;
-  double DomainBounds[6];
-  bool ClipToDomain;
   bool RemoveSmallFaces;
-  bool SkipBadJoints;
-  double PlanarityTolerance;
 
  private:
   vtkJointParticleMesher(const vtkJointParticleMesher&) = delete;

@@ -81,15 +81,7 @@ void FillSegments(const jointmesh::NetworkGeometry& geometry, vtkPolyData* out) 
 
 vtkJointSplitter::vtkJointSplitter() {
   this->SetNumberOfOutputPorts(2);
-  const jointmesh::GeometryOptions geometry;
   this->SmallFaceEdgeLength = jointmesh::SplitOptions{}.smallFaceEdge;
-  for (int i = 0; i < 3; ++i) {
-    this->DomainBounds[2 * i] = 0.0;
-    this->DomainBounds[2 * i + 1] = -1.0;
-  }
-  this->ClipToDomain = geometry.clipToDomain;
-  this->SkipBadJoints = geometry.skipBadJoints;
-  this->PlanarityTolerance = geometry.validation.planarityTolerance;
 }
 
 vtkJointSplitter::~vtkJointSplitter() = default;
@@ -97,12 +89,6 @@ vtkJointSplitter::~vtkJointSplitter() = default;
 void vtkJointSplitter::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SmallFaceEdgeLength: " << this->SmallFaceEdgeLength << "\n";
-  os << indent << "DomainBounds: (" << this->DomainBounds[0] << ", " << this->DomainBounds[1] << ", "
-     << this->DomainBounds[2] << ", " << this->DomainBounds[3] << ", " << this->DomainBounds[4] << ", "
-     << this->DomainBounds[5] << ")\n";
-  os << indent << "ClipToDomain: " << (this->ClipToDomain ? "On" : "Off") << "\n";
-  os << indent << "SkipBadJoints: " << (this->SkipBadJoints ? "On" : "Off") << "\n";
-  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
 }
 
 int vtkJointSplitter::FillOutputPortInformation(int port, vtkInformation* info) {
@@ -126,25 +112,16 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
-  if (!joints.errors.empty()) {
-    if (!this->SkipBadJoints) {
-      vtkErrorMacro(
-          "The input has cells that are not joints (turn SkipBadJoints on to split "
-          "the others):\n"
-          << jointmesh_vtk::JoinMessages(joints.errors));
-      return 0;
-    }
-    vtkWarningMacro("Skipped cells that are not joints:\n" << jointmesh_vtk::JoinMessages(joints.errors));
+  if (!this->ReportCellsThatAreNotJoints(
+          joints.errors.empty() ? std::string() : jointmesh_vtk::JoinMessages(joints.errors), "split")) {
+    return 0;
   }
 
   jointmesh::GeometryOptions options;
   options.validation.planarityTolerance = this->PlanarityTolerance;
   options.clipToDomain = this->ClipToDomain;
   options.skipBadJoints = this->SkipBadJoints;
-  jointmesh::Box box;
-  box.lo = {this->DomainBounds[0], this->DomainBounds[2], this->DomainBounds[4]};
-  box.hi = {this->DomainBounds[1], this->DomainBounds[3], this->DomainBounds[5]};
-  if (box.IsValid()) options.domain = box;
+  options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
   jointmesh::SplitOptions splitOptions;
   splitOptions.smallFaceEdge = this->SmallFaceEdgeLength;
 

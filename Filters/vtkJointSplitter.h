@@ -17,19 +17,22 @@
  * @warning Under MPI the joints are gathered to rank 0, which does the work (see
  * vtkJointParticleMesher).
  *
- * @sa vtkJointParticleMesher
+ * The geometry properties (DomainBounds, ClipToDomain, SkipBadJoints, PlanarityTolerance) are
+ * vtkJointNetworkAlgorithm's.
+ *
+ * @sa vtkJointParticleMesher vtkJointNetworkAlgorithm
  */
 #ifndef vtkJointSplitter_h
 #define vtkJointSplitter_h
 
 #include "JointMeshFiltersModule.h"  // for export macro
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkJointNetworkAlgorithm.h"
 
-class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkPolyDataAlgorithm {
+class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkJointNetworkAlgorithm {
  public:
   static vtkJointSplitter* New();
-  vtkTypeMacro(vtkJointSplitter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkJointSplitter, vtkJointNetworkAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
 #if !defined(__VTK_WRAP__)
@@ -51,33 +54,6 @@ class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkPolyDataAlgorithm {
   vtkGetMacro(SmallFaceEdgeLength, double);
   ///@}
 
-  ///@{
-  /// The domain (xmin, xmax, ymin, ymax, zmin, zmax) ClipToDomain clips to; unset (the default,
-  /// a min above its max) uses the input's field array DomainBounds.
-  vtkSetVector6Macro(DomainBounds, double);
-  vtkGetVector6Macro(DomainBounds, double);
-  ///@}
-
-  ///@{
-  /// Clip the joints to the domain first. Default off.
-  vtkSetMacro(ClipToDomain, bool);
-  vtkGetMacro(ClipToDomain, bool);
-  vtkBooleanMacro(ClipToDomain, bool);
-  ///@}
-
-  ///@{
-  /// Split the valid joints and list the invalid ones instead of failing. Default off.
-  vtkSetMacro(SkipBadJoints, bool);
-  vtkGetMacro(SkipBadJoints, bool);
-  vtkBooleanMacro(SkipBadJoints, bool);
-  ///@}
-
-  ///@{
-  /// Planarity tolerance relative to the joint's diameter. Default 1e-6.
-  vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
-  vtkGetMacro(PlanarityTolerance, double);
-  ///@}
-
  protected:
   vtkJointSplitter();
   ~vtkJointSplitter() override;
@@ -87,10 +63,6 @@ class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkPolyDataAlgorithm {
                   vtkInformationVector* outputVector) override;
 
   double SmallFaceEdgeLength;
-  double DomainBounds[6];
-  bool ClipToDomain;
-  bool SkipBadJoints;
-  double PlanarityTolerance;
 
  private:
   vtkJointSplitter(const vtkJointSplitter&) = delete;

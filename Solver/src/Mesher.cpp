@@ -25,8 +25,9 @@ void CheckOptions(const MeshOptions& o) {
   auto bad = [](const std::string& why) { throw JointMeshError("invalid option: " + why); };
   if (!(o.particleRadius >= 0.0) || !std::isfinite(o.particleRadius)) bad("ParticleRadius must be >= 0");
   if (o.maximumNumberOfSteps < 0) bad("MaximumNumberOfSteps must be >= 0");
-  if (!(o.convergenceOverlap > 0.0 && o.convergenceOverlap < 2.0))
-    bad("ConvergenceOverlap must be in (0, 2)");
+  if (!(o.convergenceOverlap >= kMinConvergenceOverlap && o.convergenceOverlap <= kMaxConvergenceOverlap))
+    bad("ConvergenceOverlap must be in [" + std::to_string(kMinConvergenceOverlap) + ", " +
+        std::to_string(kMaxConvergenceOverlap) + "], got " + std::to_string(o.convergenceOverlap));
   if (o.numberOfThreads < 0) bad("NumberOfThreads must be >= 0");
   if (!(o.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
   if (o.clipToDomain && o.domain && !o.domain->IsValid()) bad("DomainBounds must have min <= max");

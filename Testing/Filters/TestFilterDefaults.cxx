@@ -181,6 +181,16 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
   };
   CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs, {"Input", "DomainBounds"});
 
+  // The XML range (which CheckProxy ties to the setter's clamp) is the range the solver accepts.
+  vtkXMLDataElement* overlap = Find(xml.root, "DoubleVectorProperty", "ConvergenceOverlap");
+  ASSERT_NE(overlap, nullptr);
+  vtkXMLDataElement* overlapRange = Child(overlap, "DoubleRangeDomain");
+  ASSERT_NE(overlapRange, nullptr);
+  EXPECT_EQ(Numbers(overlapRange->GetAttribute("min")),
+            std::vector<double>{jointmesh::kMinConvergenceOverlap});
+  EXPECT_EQ(Numbers(overlapRange->GetAttribute("max")),
+            std::vector<double>{jointmesh::kMaxConvergenceOverlap});
+
   vtkXMLDataElement* bounds = Find(xml.root, "DoubleVectorProperty", "DomainBounds");
   ASSERT_NE(bounds, nullptr);
   const std::vector<double> xmlBounds = Numbers(bounds->GetAttribute("default_values"));

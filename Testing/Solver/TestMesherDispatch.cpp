@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace jointmesh {
 namespace {
@@ -39,6 +40,34 @@ TEST(MesherDispatch, PaperWhenSelected) {
   EXPECT_TRUE(m.intersections.empty());
   EXPECT_TRUE(m.nodeOnIntersection.empty());
   EXPECT_FALSE(m.triangles.empty());
+}
+
+TEST(MesherDispatch, AbsurdOptionsAreRefusedWithTheirName) {
+  const JointNetwork net = test::LoadCase("two_joints");
+  const auto message = [&](const MeshOptions& o) {
+    try {
+      MeshNetwork(net, o);
+    } catch (const JointMeshError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (double overlap : {0.0, 0.0009, 1.01, std::nan("")}) {
+    MeshOptions o;
+    o.convergenceOverlap = overlap;
+    EXPECT_NE(message(o).find("ConvergenceOverlap"), std::string::npos) << overlap;
+  }
+  MeshOptions o;
+  o.maximumNumberOfSteps = 0;  // both ends of the range are accepted
+  o.convergenceOverlap = kMaxConvergenceOverlap;
+  EXPECT_EQ(message(o), "");
+  o.convergenceOverlap = kMinConvergenceOverlap;
+  EXPECT_EQ(message(o), "");
+  o.particleRadius = -1;
+  EXPECT_NE(message(o).find("ParticleRadius"), std::string::npos);
+  o.particleRadius = 0;
+  o.numberOfThreads = -2;
+  EXPECT_NE(message(o).find("NumberOfThreads"), std::string::npos);
 }
 
 }  // namespace

@@ -21,6 +21,12 @@ enum class Method {
   Conforming = 1,  ///< joints meshed whole, one node shared on every intersection (ConformingMesher.h)
 };
 
+/// The accepted range of MeshOptions::convergenceOverlap (max overlap / r): at balance E3's packing
+/// overlaps about 0.1 r, so 0.001 is already out of reach (only the step limit or an abort ends the
+/// run), and 1 accepts centres r apart. The filter clamps to the same range.
+constexpr double kMinConvergenceOverlap = 0.001;
+constexpr double kMaxConvergenceOverlap = 1.0;
+
 /// Every option with its default. The filter's C++ initialisers and the ParaView XML use the
 /// same defaults (Testing checks they agree).
 struct MeshOptions {
