@@ -22,9 +22,10 @@ plugin="$(cat "$build/jointmesh-plugin-path.txt")"
 # Debian's pvbatch renders through X only (no EGL/OSMesa build): without a display, the
 # picture is drawn on a virtual one (Xvfb).
 run=()
-if [ -z "${DISPLAY:-}" ]; then run=(xvfb-run -a -s "-screen 0 1400x1000x24"); fi
-# Xvfb now and then refuses pvbatch's connection ("bad X server connection", cause not found;
-# Testing/Python/RunOnXvfb.py retries the same way): retry that failure only, twice.
+if [ -z "${DISPLAY:-}" ]; then run=(xvfb-run -a -s "-screen 0 1400x1000x24 -noreset"); fi
+# -noreset: by default Xvfb resets when a client leaves and drops one that connects meanwhile
+# ("bad X server connection", see Testing/Python/RunOnXvfb.py). Should it still happen, that
+# failure only is retried, twice.
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 for attempt in 1 2 3; do

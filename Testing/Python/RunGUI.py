@@ -28,8 +28,9 @@ for path in (result_path, view_shot, window_shot):
         os.remove(path)
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "TestGUI.py")
 
-# Xvfb picks a free display and writes its number on the given file descriptor.
-xvfb = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1400x900x24", "-nolisten", "tcp"],
+# Xvfb picks a free display and writes its number on the given file descriptor; -noreset, so
+# that a client leaving does not reset the server under the next one (see RunOnXvfb.py).
+xvfb = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1400x900x24", "-nolisten", "tcp", "-noreset"],
                         stdout=subprocess.PIPE, text=True)
 display = ":" + xvfb.stdout.readline().strip()
 # Fresh ParaView settings (none of the user's), without the welcome dialog over the window.

@@ -4,10 +4,12 @@
     python3 RunOnXvfb.py COMMAND [ARGS...]
 
 Xvfb -displayfd picks a free display itself (no race for a display number as with
-`xvfb-run -a`). On this shared machine pvbatch was still seen, about one run in four, to abort
-at its first window with "bad X server connection" (with xvfb-run as well), more often under
-CPU load: only that failure is retried, on a fresh Xvfb after 3 s, at most 3 times, and said
-so; any other outcome is the command's."""
+`xvfb-run -a`), and -noreset keeps the server from resetting when its last client leaves: by
+default Xvfb resets then, and a client that connects during the reset (here pvbatch, right
+after the readiness probe below disconnected) is dropped and VTK aborts with "bad X server
+connection" (the cause pyvista found, pyvista/pyvista#9188; seen here about one run in four).
+Should it still happen, that one failure is retried on a fresh Xvfb after 3 s, at most 3
+times, and said so; any other outcome is the command's."""
 import os
 import socket
 import subprocess
@@ -18,7 +20,7 @@ X_FAILURE = "bad X server connection"
 
 
 def run_once(command):
-    xvfb = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1400x1000x24", "-nolisten", "tcp"],
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1400x1000x24", "-nolisten", "tcp", "-noreset"],
                             stdout=subprocess.PIPE, text=True)
     number = xvfb.stdout.readline().strip()
     try:
