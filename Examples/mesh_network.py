@@ -119,11 +119,11 @@ def report(key):
 method = {0: "Paper", 1: "Conforming"}.get(int(report("Method")), "?")
 print("%s (method %s): %d nodes, %d triangles, particle radius %g, %d intersection lines, "
       "%d small features, %d relaxation steps, max overlap %.3f r, quality min %.3f p01 %.3f "
-      "mean %.3f, relaxation %.2f s"
+      "mean %.3f, %.2f s in all"
       % (name, method, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
          report("NumberOfIntersectionLines"), report("NumberOfSmallFeatures"), report("NumberOfSteps"),
          report("MaximumOverlap"), report("QualityMinimum"), report("QualityP01"), report("QualityMean"),
-         report("SecondsRelax")))
+         report("SecondsTotal")))
 print("Mesh: " + os.path.abspath(mesh_file))
 print("Nodes: " + os.path.abspath(nodes_file))
 print("Intersections: " + os.path.abspath(lines_file))

@@ -122,6 +122,7 @@ void FillReport(const jointmesh::MeshResult& r, int method, const std::vector<in
   AddFieldValue(fd, Self::SECONDS_SEED, rep.secondsSeed);
   AddFieldValue(fd, Self::SECONDS_RELAX, rep.secondsRelax);
   AddFieldValue(fd, Self::SECONDS_TRIANGULATE, rep.secondsTriangulate);
+  AddFieldValue(fd, Self::SECONDS_TOTAL, rep.secondsTotal);
   AddFieldValue(fd, Self::QUALITY_MINIMUM, rep.quality.minQ);
   AddFieldValue(fd, Self::QUALITY_MEAN, rep.quality.meanQ);
   AddFieldValue(fd, Self::QUALITY_P01, rep.quality.p01Q);

@@ -28,8 +28,9 @@
  * PAPER, whose nodes are never shared). Its field data hold the run report: `Method`,
  * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Converged`,
  * `Aborted`, `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`,
- * `SecondsRelax`, `SecondsTriangulate`, `QualityMinimum`, `QualityP01` (1st percentile),
- * `QualityMean`, `MinimumAngle` (degrees), `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees`
+ * `SecondsRelax`, `SecondsTriangulate` (CONFORMING: summed over joints run in parallel, i.e.
+ * thread-seconds), `SecondsTotal` (wall seconds of the whole run), `QualityMinimum`, `QualityP01` (1st
+ * percentile), `QualityMean`, `MinimumAngle` (degrees), `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees`
  * (triangles with an angle below 20 / 10 degrees), `NumberOfIntersectionLines`,
  * `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close vertices, acute angles
  * and collapsed edges found by the conforming discretisation; 0 for PAPER), `SkippedJointIds`,
@@ -105,6 +106,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   static constexpr const char* SECONDS_SEED = "SecondsSeed";
   static constexpr const char* SECONDS_RELAX = "SecondsRelax";
   static constexpr const char* SECONDS_TRIANGULATE = "SecondsTriangulate";
+  static constexpr const char* SECONDS_TOTAL = "SecondsTotal";
   static constexpr const char* QUALITY_MINIMUM = "QualityMinimum";
   static constexpr const char* QUALITY_MEAN = "QualityMean";
   static constexpr const char* QUALITY_P01 = "QualityP01";

@@ -43,9 +43,10 @@ double AutomaticRadius(double dMax) {
   return std::floor(r / scale * (1.0 + 1e-12)) * scale;
 }
 
-MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
-                       const ProgressCallback& progress) {
-  CheckOptions(options);
+namespace {
+
+MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& options,
+                             const ProgressCallback& progress) {
   MeshResult result;
   RunReport& report = result.report;
 
@@ -165,6 +166,17 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
     report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
   }
   report.secondsTriangulate = SecondsSince(start);
+  return result;
+}
+
+}  // namespace
+
+MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
+                       const ProgressCallback& progress) {
+  CheckOptions(options);
+  const Clock::time_point start = Clock::now();
+  MeshResult result = MeshNetworkPhases(network, options, progress);
+  result.report.secondsTotal = SecondsSince(start);
   return result;
 }
 

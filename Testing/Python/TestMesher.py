@@ -47,8 +47,11 @@ c.check(jt.field(mesh, "Converged") == 1, "converged")
 c.check(jt.field(mesh, "Aborted") == 0, "not aborted")
 c.check(jt.field(mesh, "MaximumOverlap") < 0.2, "max overlap / r below 0.2")
 for name in ("NumberOfSteps", "SecondsGeometry", "SecondsSeed", "SecondsRelax", "SecondsTriangulate",
-             "QualityMinimum", "QualityMean"):
+             "SecondsTotal", "QualityMinimum", "QualityMean"):
     c.check(jt.field(mesh, name) is not None, "report field " + name)
+# Wall time of the whole run: at least its wall-timed geometry phase (the other phases are
+# thread-seconds for the conforming method).
+c.check(jt.field(mesh, "SecondsTotal") >= jt.field(mesh, "SecondsGeometry") > 0, "SecondsTotal >= SecondsGeometry")
 print("report:", {a: jt.field(mesh, a) for a in ("ParticleRadius", "NumberOfParticles", "NumberOfFaces",
       "NumberOfSteps", "MaximumOverlap", "SecondsRelax", "QualityMinimum", "QualityMean")}, flush=True)
 

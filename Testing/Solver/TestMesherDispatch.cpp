@@ -40,6 +40,16 @@ TEST(MesherDispatch, PaperWhenSelected) {
   EXPECT_TRUE(m.intersections.empty());
   EXPECT_TRUE(m.nodeOnIntersection.empty());
   EXPECT_FALSE(m.triangles.empty());
+  // Paper mode's phases run one after the other, each timed on the wall clock: the total holds them.
+  const RunReport& r = m.report;
+  EXPECT_GT(r.secondsRelax, 0.0);
+  EXPECT_GE(r.secondsTotal, r.secondsGeometry + r.secondsSeed + r.secondsRelax + r.secondsTriangulate);
+}
+
+TEST(MesherDispatch, TotalSecondsOfAConformingRun) {
+  const MeshResult m = MeshNetwork(test::LoadCase("three_orthogonal"), MeshOptions{});
+  EXPECT_GT(m.report.secondsGeometry, 0.0);
+  EXPECT_GE(m.report.secondsTotal, m.report.secondsGeometry);
 }
 
 TEST(MesherDispatch, AbsurdOptionsAreRefusedWithTheirName) {

@@ -54,7 +54,11 @@ struct RunReport {
   bool converged = false;
   bool aborted = false;
   double maxOverlap = 0;  ///< max overlap / r at the end
+  /// Per phase. Paper: wall seconds. Conforming: geometry in wall seconds; seed, relax and
+  /// triangulate (with the smoothing) summed over the joints, which run in parallel
+  /// (thread-seconds, so they can exceed secondsTotal).
   double secondsGeometry = 0, secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
+  double secondsTotal = 0;  ///< wall seconds of the whole MeshNetwork call
   QualityStats quality;
   std::vector<RemovedFace> removedFaces;
   std::vector<Diagnostic> diagnostics;
