@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace jointmesh {
@@ -147,6 +148,26 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
     for (int f : triangulation.degenerateFaces) {
       report.diagnostics.push_back({Severity::Warning, geometry.joints[split.faces[f].joint].id, -1,
                                     "face " + std::to_string(f) + " got no triangle (too few nodes)"});
+    }
+    // Nodes the relaxation threw out of their face's node cloud (the cloud rule of
+    // TriangulationOptions): kept as nodes, in no triangle. One warning for the run, listing the
+    // faces, so a large network does not drown the report.
+    if (!triangulation.isolated.empty()) {
+      std::size_t total = 0;
+      std::string list;
+      for (const IsolatedNodes& entry : triangulation.isolated) {
+        total += entry.nodes;
+        if (!list.empty()) list += ", ";
+        list += "face " + std::to_string(entry.face) + " (joint " +
+                std::to_string(geometry.joints[split.faces[entry.face].joint].id) + "): " + std::to_string(entry.nodes);
+      }
+      char factor[32];
+      std::snprintf(factor, sizeof factor, "%g", triangulationOptions.cloudEdgeFactor);
+      report.diagnostics.push_back(
+          {Severity::Warning, -1, -1,
+           std::to_string(total) + " nodes on " + std::to_string(triangulation.isolated.size()) +
+               " faces are in no triangle (no Delaunay triangle of their face with all edges within " +
+               factor + " r: thrown out of the node cloud by the relaxation): " + list});
     }
     result.triangles = std::move(mesh.triangles);
     result.triangleFace = std::move(mesh.face);

@@ -89,13 +89,10 @@ std::vector<typename Tr::Vertex_handle> InsertPoints(const std::vector<Point>& p
 
 struct FaceResult {
   Triangles triangles;
-  std::size_t trimmed = 0, unused = 0, duplicates = 0;
+  std::size_t trimmed = 0, unused = 0, duplicates = 0, isolated = 0;
   bool degenerate = false;
 };
 
-// Peels triangles from the boundary inward (see TriangulationOptions). `tri` and `nbr` are the
-// finite triangles (local vertex ids, counter-clockwise) and their neighbours across the edge
-// opposite each vertex (-1: outside). Returns which triangles are kept.
 // Distance from q to the polygon when q is outside it, 0 inside.
 double DistanceOutside(const PlanarPolygon& poly, const Vec2& q) {
   if (poly.Contains2d(q)) return 0.0;
@@ -114,34 +111,76 @@ double DistanceOutside(const PlanarPolygon& poly, const Vec2& q) {
 // Trimming thresholds in face-plane lengths; a non-positive edge length or a negative outside
 // distance disables that rule.
 struct TrimRule {
-  double maxEdge = 0.0;
-  double maxOutside = -1.0;
+  double maxEdge = 0.0;          // cloud rule: longest edge of a triangle of the node cloud
+  double maxBoundaryEdge = 0.0;  // edge rule: longest exposed edge
+  double maxOutside = -1.0;      // polygon rule
   double minOppositeCos = -1.0;  // cosine of the largest angle allowed opposite a boundary edge
 };
 
-std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, const Triangles& tri,
-                       const Triangles& nbr, const TrimRule& rule, std::size_t& trimmed) {
+// `tri` are the finite triangles (local vertex ids, counter-clockwise) and `nbr` their neighbours
+// across the edge opposite each vertex (-1: outside the convex hull). `alive` marks the kept ones.
+
+// Cloud rule (see TriangulationOptions::cloudEdgeFactor): removes every triangle with an edge
+// longer than `maxEdge` that is reachable from the outside of the hull through such triangles
+// (a flood fill across edges). Triangles with all edges short are never removed, nor the long
+// ones they enclose, so the kept part has no hole and every boundary edge is short.
+void FloodOutside(const std::vector<Vec2>& xy, const Triangles& tri, const Triangles& nbr, double maxEdge,
+                  std::vector<char>& alive, std::size_t& trimmed) {
+  if (!(maxEdge > 0.0)) return;
+  const double max2 = maxEdge * maxEdge;
+  auto isLong = [&](std::size_t t) {
+    for (int i = 0; i < 3; ++i)
+      if ((xy[tri[t][i]] - xy[tri[t][(i + 1) % 3]]).squaredNorm() > max2) return true;
+    return false;
+  };
+  std::vector<int> stack;
+  auto visit = [&](std::size_t t) {
+    if (!alive[t] || !isLong(t)) return;
+    alive[t] = 0;
+    ++trimmed;
+    stack.push_back(static_cast<int>(t));
+  };
+  for (std::size_t t = 0; t < tri.size(); ++t)
+    if (nbr[t][0] < 0 || nbr[t][1] < 0 || nbr[t][2] < 0) visit(t);
+  while (!stack.empty()) {
+    const std::size_t t = static_cast<std::size_t>(stack.back());
+    stack.pop_back();
+    for (int i = 0; i < 3; ++i)
+      if (nbr[t][i] >= 0) visit(static_cast<std::size_t>(nbr[t][i]));
+  }
+}
+
+// Boundary edge, polygon and angle rules: peels boundary triangles inward, one at a time (see
+// TriangulationOptions). Only triangles with an exposed edge are removed; one whose single exposed
+// edge faces a vertex already on the boundary is kept (the mesh would pinch there), and an ear (two
+// exposed edges) only goes when both are long, or by the polygon rule.
+void Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, const Triangles& tri, const Triangles& nbr,
+          const TrimRule& rule, std::vector<char>& alive, std::size_t& trimmed) {
   const std::size_t nt = tri.size();
-  std::vector<char> alive(nt, 1);
-  const bool edgeRule = rule.maxEdge > 0.0;
   const bool outsideRule = rule.maxOutside >= 0.0 && poly.Size() >= 3;
   const bool angleRule = rule.minOppositeCos > -1.0;
-  if ((!edgeRule && !outsideRule && !angleRule) || nt == 0) return alive;
-  const double max2 = edgeRule ? rule.maxEdge * rule.maxEdge : std::numeric_limits<double>::infinity();
-  std::vector<int> boundaryEdges(xy.size(), 0);  // boundary edges at each vertex
-  auto exposed = [&](std::size_t t, int i) { return nbr[t][i] < 0 || !alive[nbr[t][i]]; };
+  const bool edgeRule = rule.maxBoundaryEdge > 0.0;
+  if ((!outsideRule && !angleRule && !edgeRule) || nt == 0) return;
+  const double max2 = edgeRule ? rule.maxBoundaryEdge * rule.maxBoundaryEdge : 0.0;
   auto edgeLength2 = [&](std::size_t t, int i) {
     return (xy[tri[t][(i + 1) % 3]] - xy[tri[t][(i + 2) % 3]]).squaredNorm();
   };
+  std::vector<int> boundaryEdges(xy.size(), 0);  // boundary edges at each vertex
+  auto exposed = [&](std::size_t t, int i) { return nbr[t][i] < 0 || !alive[nbr[t][i]]; };
   std::vector<int> queue;
-  for (std::size_t t = 0; t < nt; ++t)
+  std::size_t aliveCount = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (!alive[t]) continue;
+    ++aliveCount;
+    bool onBoundary = false;
     for (int i = 0; i < 3; ++i)
-      if (nbr[t][i] < 0) {
+      if (exposed(t, i)) {
         ++boundaryEdges[tri[t][(i + 1) % 3]];
         ++boundaryEdges[tri[t][(i + 2) % 3]];
-        if (queue.empty() || queue.back() != static_cast<int>(t)) queue.push_back(static_cast<int>(t));
+        onBoundary = true;
       }
-  std::size_t aliveCount = nt;
+    if (onBoundary) queue.push_back(static_cast<int>(t));
+  }
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::size_t t = static_cast<std::size_t>(queue[head]);
     if (!alive[t] || aliveCount == 1) continue;
@@ -150,12 +189,12 @@ std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, c
       if (exposed(t, i)) {
         ++nExposed;
         single = i;
-        if (edgeLength2(t, i) > max2) ++nLong;
+        if (edgeRule && edgeLength2(t, i) > max2) ++nLong;
       }
-    if (nExposed == 3) continue;
+    if (nExposed == 0 || nExposed == 3) continue;
     // An ear (two exposed edges) goes only when both are long: its apex has no other triangle and
-    // leaves the mesh, which is right for an outlier but not for a node with a near neighbour.
-    bool remove = nExposed == 1 ? nLong == 1 : nLong == 2;
+    // would leave the mesh; the cloud rule has already removed the real outliers.
+    bool remove = edgeRule && (nExposed == 1 ? nLong == 1 : nLong == 2);
     if (!remove && outsideRule) {
       const Vec2 c = (xy[tri[t][0]] + xy[tri[t][1]] + xy[tri[t][2]]) / 3.0;
       remove = DistanceOutside(poly, c) > rule.maxOutside;
@@ -180,7 +219,6 @@ std::vector<char> Peel(const PlanarPolygon& poly, const std::vector<Vec2>& xy, c
       if (nbr[t][i] >= 0 && alive[nbr[t][i]]) queue.push_back(nbr[t][i]);
     }
   }
-  return alive;
 }
 
 FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& particles,
@@ -193,7 +231,7 @@ FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& partic
     pts[k] = Point(xy[k].x(), xy[k].y());
   }
   Delaunay dt;
-  InsertPoints(pts, dt, out.duplicates);
+  const auto handles = InsertPoints(pts, dt, out.duplicates);
   if (dt.dimension() < 2) {
     out.degenerate = !ids.empty();
     out.unused = ids.size();
@@ -212,7 +250,9 @@ FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& partic
       const auto n = f->neighbor(i);
       nbr[f->info()][i] = dt.is_infinite(n) ? -1 : n->info();
     }
-  const std::vector<char> alive = Peel(face, xy, tri, nbr, rule, out.trimmed);
+  std::vector<char> alive(tri.size(), 1);
+  FloodOutside(xy, tri, nbr, rule.maxEdge, alive, out.trimmed);
+  Peel(face, xy, tri, nbr, rule, alive, out.trimmed);
   std::vector<char> used(ids.size(), 0);
   for (std::size_t t = 0; t < tri.size(); ++t) {
     if (!alive[t]) continue;
@@ -223,7 +263,11 @@ FaceResult TriangulateOneFace(const PlanarPolygon& face, const Particles& partic
     }
     out.triangles.push_back(g);
   }
-  out.unused = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (used[k]) continue;
+    ++out.unused;
+    if (handles[k]->info() == static_cast<int>(k)) ++out.isolated;  // not a duplicate
+  }
   SortCanonical(out.triangles);
   return out;
 }
@@ -258,7 +302,8 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
   }
 
   TrimRule rule;
-  rule.maxEdge = options.maxBoundaryEdgeFactor * 2.0 * particles.radius;
+  rule.maxEdge = options.cloudEdgeFactor * particles.radius;
+  rule.maxBoundaryEdge = options.maxBoundaryEdgeFactor * particles.radius;
   rule.maxOutside =
       options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
   rule.minOppositeCos = options.maxBoundaryAngleDeg >= 180.0
@@ -299,6 +344,7 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
     report.trimmedTriangles += r.trimmed;
     report.unusedNodes += r.unused;
     report.duplicateNodes += r.duplicates;
+    if (r.isolated > 0) report.isolated.push_back({f, r.isolated});
     if (r.degenerate) report.degenerateFaces.push_back(f);
   }
   return report;

@@ -94,6 +94,7 @@ struct MeshTopology {
   std::size_t boundaryEdges = 0;
   std::size_t boundaryLoops = 0;
   std::size_t pinchedVertices = 0;  ///< vertices with more than one outgoing boundary edge
+  std::size_t components = 0;       ///< pieces connected through shared vertices
   long Euler() const {
     return static_cast<long>(usedVertices) - static_cast<long>(edges) + static_cast<long>(faces);
   }
@@ -113,6 +114,18 @@ inline MeshTopology Topology(const std::vector<Vec2>& xy, const std::vector<std:
     }
   }
   t.usedVertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  // Union-find over the vertices of each triangle. A union of triangles without holes has
+  // V - E + F equal to its number of pieces.
+  std::vector<int> parent(xy.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& tri : tris)
+    for (int i = 1; i < 3; ++i) parent[root(tri[i])] = root(tri[0]);
+  for (std::size_t i = 0; i < xy.size(); ++i)
+    if (used[i] && root(static_cast<int>(i)) == static_cast<int>(i)) ++t.components;
   std::map<int, std::vector<int>> next;  // boundary edges a -> b
   for (const auto& [e, count] : directed) {
     if (count > 1) ++t.overusedEdges;

@@ -57,6 +57,18 @@ double MeshArea(const FaceView& v) {
   return a;
 }
 
+// The synthetic node sets (NodeSets.h) leave up to margin + spacing = 3.4r, plus drift and jitter,
+// between the boundary nodes and the lattice, wider than a relaxed packing does (2r-3r): with the
+// default cloud rule (3r) their boundary rows would come off. These options give them the cloud
+// rule at 4r (an edge of 4r is the shortest with room for another particle at its middle) and the
+// boundary edge rule at 3r.
+TriangulationOptions SyntheticOptions() {
+  TriangulationOptions o;
+  o.cloudEdgeFactor = 4.0;
+  o.maxBoundaryEdgeFactor = 3.0;
+  return o;
+}
+
 std::vector<Vec2> Rectangle(double w, double h) { return {{0, 0}, {w, 0}, {w, h}, {0, h}}; }
 std::vector<Vec2> LShape() { return {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2.5}, {0, 2.5}}; }
 
@@ -139,7 +151,7 @@ TEST(TriangulateFaces, UntrimmedCoversTheConvexHullExactly) {
   std::mt19937 rng(7);
   test::AddLatticeNodes(poly, 0, {}, rng, p);
   TriangulationOptions options;
-  options.maxBoundaryEdgeFactor = 0.0;
+  options.cloudEdgeFactor = 0.0;
   options.maxBoundaryAngleDeg = 180.0;
   TriangleMesh mesh;
   const TriangulationReport rep = TriangulateFaces({poly}, p, options, mesh);
@@ -166,7 +178,7 @@ TEST(TriangulateFaces, DriftingBoundaryRectangleIsTrimmedToTheNodeCloud) {
   const NodeSetOptions o;
   test::AddLatticeNodes(poly, 0, o, rng, p);
   TriangleMesh mesh;
-  const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+  const TriangulationReport rep = TriangulateFaces({poly}, p, SyntheticOptions(), mesh);
   EXPECT_GT(rep.trimmedTriangles, 0u) << "inward-drifted boundary nodes leave hull slivers to trim";
   EXPECT_EQ(rep.unusedNodes, 0u);
   ExpectCleanFace(poly, p, mesh, 0, o, rng);
@@ -194,7 +206,7 @@ TEST(TriangulateFaces, ConcaveFaceLosesTheTrianglesBridgingItsNotch) {
     const NodeSetOptions o;
     test::AddLatticeNodes(poly, 0, o, rng, p);
     TriangleMesh mesh;
-    TriangulationOptions polygonRule;
+    TriangulationOptions polygonRule = SyntheticOptions();
     polygonRule.maxCentroidOutsideFactor = 0.5;
     const TriangulationReport rep = TriangulateFaces({poly}, p, polygonRule, mesh);
     EXPECT_EQ(rep.unusedNodes, 0u);
@@ -202,7 +214,7 @@ TEST(TriangulateFaces, ConcaveFaceLosesTheTrianglesBridgingItsNotch) {
     // Without the polygon rule the edge and angle rules still empty the notch, but keep the
     // short-edged triangles across the reflex corner.
     TriangleMesh loose;
-    TriangulateFaces({poly}, p, {}, loose);
+    TriangulateFaces({poly}, p, SyntheticOptions(), loose);
     EXPECT_GT(loose.triangles.size(), mesh.triangles.size());
     std::size_t acrossCorner = 0;
     const FaceView lv = View(poly, p, loose, 0);
@@ -240,6 +252,78 @@ TEST(TriangulateFaces, AngleRuleRemovesASliverOverAnInwardNode) {
   EXPECT_EQ(trimmed.triangles.size() + 1, kept.triangles.size());
 }
 
+// A hexagonal patch of side 2 (19 nodes of a lattice of spacing 2r: 6 * 2^2 = 24 equilateral
+// triangles), in a tilted plane, with outliers farther than the cloud rule's 3r.
+std::vector<Vec2> HexagonalPatch(bool withCentre) {
+  std::vector<Vec2> pts;
+  const double a = 2.0 * kR;
+  for (int q = -2; q <= 2; ++q)
+    for (int s = -2; s <= 2; ++s)
+      if (std::abs(q + s) <= 2 && (withCentre || q != 0 || s != 0))
+        pts.push_back(Vec2(q * a + s * a / 2, s * a * std::sqrt(3.0) / 2));
+  return pts;
+}
+
+TEST(TriangulateFaces, HexagonalPatchKeepsItsTrianglesAndReportsFarOutliers) {
+  const PlanarPolygon poly = test::MakePolygon(Vec3(1, 2, 3), Vec3(1, -1, 2), Rectangle(1, 1));
+  Particles p;
+  p.radius = kR;
+  for (const Vec2& q : HexagonalPatch(true)) p.Add(poly.plane.Lift(q), 0, false);
+  ASSERT_EQ(p.Size(), 19u);
+  // One node 5r above the top row, and a pair 2r apart starting 5r right of the patch: 3 nodes with
+  // no Delaunay triangle of edges <= 3r (the pair has a neighbour within 3r but no third node).
+  const double top = 4.0 * kR * std::sqrt(3.0) / 2;
+  p.Add(poly.plane.Lift(Vec2(0, top + 5 * kR)), 0, true);
+  p.Add(poly.plane.Lift(Vec2(9 * kR, 0)), 0, true);
+  p.Add(poly.plane.Lift(Vec2(11 * kR, 0)), 0, true);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+  EXPECT_EQ(mesh.triangles.size(), 24u);
+  EXPECT_EQ(rep.unusedNodes, 3u);
+  EXPECT_EQ(rep.duplicateNodes, 0u);
+  ASSERT_EQ(rep.isolated.size(), 1u);
+  EXPECT_EQ(rep.isolated[0].face, 0);
+  EXPECT_EQ(rep.isolated[0].nodes, 3u);
+  const FaceView v = View(poly, p, mesh, 0);
+  for (const auto& t : v.tris) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(t[i], 19) << "only patch nodes";
+      EXPECT_NEAR((v.xy[t[i]] - v.xy[t[(i + 1) % 3]]).norm(), 2 * kR, 1e-12) << "equilateral";
+    }
+  }
+  const test::MeshTopology topo = test::Topology(v.xy, v.tris);
+  EXPECT_EQ(topo.usedVertices, 19u);
+  EXPECT_EQ(topo.boundaryLoops, 1u);
+  EXPECT_EQ(topo.Euler(), 1);
+  EXPECT_EQ(topo.overusedEdges + topo.nonPositive, 0u);
+  // The hexagon of side 4r: 6 sqrt(3)/4 (4r)^2.
+  EXPECT_NEAR(MeshArea(v), 6 * std::sqrt(3.0) / 4 * 16 * kR * kR, 1e-12);
+  // Without the cloud rule the hull reaches the outliers; the pair alone is no triangle.
+  TriangulationOptions off;
+  off.cloudEdgeFactor = 0.0;
+  EXPECT_EQ(TriangulateFaces({poly}, p, off, mesh).unusedNodes, 0u);
+}
+
+TEST(TriangulateFaces, VacancyInsideTheCloudIsNoHole) {
+  // Without its centre node the patch has a hexagonal vacancy of side 2r: its 4 triangles have a
+  // diagonal of 2 sqrt(3) r or 4r, longer than 3r, but they are enclosed by short triangles and
+  // stay: 24 - 6 + 4 = 22 triangles, the same area.
+  const PlanarPolygon poly = test::MakePolygon(Vec3(0, 0, 0), Vec3(0, 0, 1), Rectangle(1, 1));
+  Particles p;
+  p.radius = kR;
+  for (const Vec2& q : HexagonalPatch(false)) p.Add(poly.plane.Lift(q), 0, false);
+  TriangleMesh mesh;
+  const TriangulationReport rep = TriangulateFaces({poly}, p, {}, mesh);
+  EXPECT_EQ(mesh.triangles.size(), 22u);
+  EXPECT_EQ(rep.unusedNodes, 0u);
+  EXPECT_TRUE(rep.isolated.empty());
+  const FaceView v = View(poly, p, mesh, 0);
+  const test::MeshTopology topo = test::Topology(v.xy, v.tris);
+  EXPECT_EQ(topo.boundaryLoops, 1u);
+  EXPECT_EQ(topo.Euler(), 1);
+  EXPECT_NEAR(MeshArea(v), 6 * std::sqrt(3.0) / 4 * 16 * kR * kR, 1e-12);
+}
+
 // Several faces in one particle set, particles of different faces interleaved.
 struct ManyFaces {
   std::vector<PlanarPolygon> faces;
@@ -268,7 +352,7 @@ ManyFaces MakeManyFaces(std::uint32_t seed) {
 TEST(TriangulateFaces, SeveralInterleavedFacesEachCleanAndInFaceOrder) {
   const ManyFaces m = MakeManyFaces(21);
   TriangleMesh mesh;
-  TriangulationOptions polygonRule;  // one face is concave
+  TriangulationOptions polygonRule = SyntheticOptions();  // one face is concave
   polygonRule.maxCentroidOutsideFactor = 0.5;
   const TriangulationReport rep = TriangulateFaces(m.faces, m.particles, polygonRule, mesh);
   EXPECT_EQ(rep.unusedNodes, 0u);
@@ -293,13 +377,15 @@ TEST(TriangulateFaces, BoundaryNodesFarOutsideThePolygonStayInTheMesh) {
   o.boundaryOffset = 2.0;
   test::AddLatticeNodes(poly, 0, o, rng, p);
   TriangleMesh mesh;
-  EXPECT_EQ(TriangulateFaces({poly}, p, {}, mesh).unusedNodes, 0u);
+  TriangulationOptions options = SyntheticOptions();
+  options.cloudEdgeFactor = 6.0;  // the boundary row is 2r further out than in SyntheticOptions
+  EXPECT_EQ(TriangulateFaces({poly}, p, options, mesh).unusedNodes, 0u);
   const FaceView v = View(poly, p, mesh, 0);
   const test::MeshTopology topo = test::Topology(v.xy, v.tris);
   EXPECT_EQ(topo.boundaryLoops, 1u);
   EXPECT_EQ(topo.Euler(), 1);
   EXPECT_EQ(topo.overusedEdges + topo.nonPositive, 0u);
-  TriangulationOptions polygonRule;
+  TriangulationOptions polygonRule = options;
   polygonRule.maxCentroidOutsideFactor = 0.5;
   EXPECT_GT(TriangulateFaces({poly}, p, polygonRule, mesh).unusedNodes, 0u);
 }
@@ -606,7 +692,7 @@ TEST(TriangulateFaces, PaperFacesOfDfn128WithSyntheticNodes) {
   std::mt19937 rng(8);
   for (int f = 0; f < static_cast<int>(faces.size()); ++f) test::AddLatticeNodes(faces[f], f, {}, rng, p);
   TriangleMesh mesh;
-  const TriangulationReport rep = TriangulateFaces(faces, p, {}, mesh);
+  const TriangulationReport rep = TriangulateFaces(faces, p, SyntheticOptions(), mesh);
   std::vector<Vec3> nodes;
   for (std::size_t i = 0; i < p.Size(); ++i) nodes.push_back(p.Position(i));
   const QualityStats q = ComputeQuality(nodes, mesh.triangles, p.face);
@@ -617,11 +703,14 @@ TEST(TriangulateFaces, PaperFacesOfDfn128WithSyntheticNodes) {
       "minQ %.4f <20 %zu <10 %zu\n",
       faces.size(), p.Size(), mesh.triangles.size(), rep.trimmedTriangles, rep.unusedNodes,
       rep.degenerateFaces.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10);
-  std::size_t bad = 0;
+  // The cloud rule may cut a face into pieces (thin faces, acute corners: the synthetic nodes
+  // leave gaps wider than 4r there) but never opens a hole: V - E + F = number of pieces.
+  std::size_t bad = 0, severalPieces = 0;
   for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
     const FaceView v = View(faces[f], p, mesh, f);
     const test::MeshTopology topo = test::Topology(v.xy, v.tris);
-    if (topo.boundaryLoops != 1 || topo.Euler() != 1 || topo.usedVertices != v.nodes.size() ||
+    if (topo.components > 1 || topo.pinchedVertices > 0) ++severalPieces;
+    if (topo.Euler() != static_cast<long>(topo.components) || topo.usedVertices != v.nodes.size() ||
         topo.nonPositive || topo.overusedEdges) {
       ++bad;
       std::printf(
@@ -630,7 +719,8 @@ TEST(TriangulateFaces, PaperFacesOfDfn128WithSyntheticNodes) {
           topo.pinchedVertices, faces[f].Area(), faces[f].ShortestEdge());
     }
   }
-  EXPECT_EQ(bad, 0u) << "every face one disk with every node";
+  std::printf("faces in several pieces or pinched: %zu\n", severalPieces);
+  EXPECT_EQ(bad, 0u) << "every face without holes, with every node";
   EXPECT_EQ(rep.unusedNodes, 0u);
   EXPECT_TRUE(rep.degenerateFaces.empty());
 }

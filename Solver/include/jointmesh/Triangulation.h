@@ -23,46 +23,68 @@ struct TriangleMesh {
 };
 
 struct TriangulationOptions {
-  /// Trimming. The Delaunay triangulation of a face's nodes covers their convex hull, so thin
-  /// triangles close its boundary over nodes that drifted inward, and large ones bridge a concave
-  /// part of the node cloud. Triangles are peeled from the hull inward, one rule at a time below.
-  /// Only triangles that touch the outside are ever removed, so no hole opens inside the node
-  /// cloud; a triangle whose removal would pinch the mesh (its one exposed edge faces a vertex
-  /// already on the boundary) is kept, so each face stays one disk when its Delaunay hull is one.
-  /// A triangle with two exposed edges (an ear) is removed only when both are long: its apex node
-  /// then leaves the mesh (counted in TriangulationReport::unusedNodes), as befits an outlier.
+  /// Trimming. The Delaunay triangulation of a face's nodes covers their convex hull; paper-mode
+  /// boundary particles drift in and out of the face polygon (E15 allows 10r in plane) and a few
+  /// are thrown out of the node cloud, so the hull bridges concave stretches of the cloud and
+  /// reaches out to outliers. The mesh follows the relaxed node cloud, not the polygon:
   ///
-  /// Edge rule: a boundary triangle whose exposed edge is longer than `maxBoundaryEdgeFactor * 2r`
-  /// goes. Adjacent nodes of a relaxed packing are about 1.9r-2.1r apart; an edge that skips one
-  /// boundary node is at least about 3.3r, hence the default 1.5 (3r). 0 disables the rule.
-  /// With every rule disabled the triangles cover the convex hull of each face's nodes.
-  double maxBoundaryEdgeFactor = 1.5;
+  /// Cloud rule (an alpha shape by edge length): a Delaunay triangle is "long" when one of its
+  /// edges is longer than `cloudEdgeFactor * r`. Every long triangle reachable from the outside
+  /// of the hull across the edges of long triangles is removed (a flood fill); the triangles whose
+  /// three edges are all short are never removed, and neither are the long ones they enclose
+  /// (a vacancy inside the packing), so a face never gets a hole and every boundary edge of the
+  /// mesh is at most `cloudEdgeFactor * r`. A face whose short triangles form separate clusters
+  /// keeps them all (each cluster a piece of the mesh; two may touch at a vertex). A node in no
+  /// short triangle (an outlier more than the factor from its face's cloud, or a pair or chain of
+  /// such nodes) is in no triangle: it is counted per face in TriangulationReport::isolated and
+  /// MeshNetwork warns about it. 0 disables the rule: the triangles cover the convex hull.
+  ///
+  /// Default 3: relaxed neighbours are 1.9r-2.1r apart and an edge skipping a boundary node is
+  /// about 3.3r-4r. Measured on dfn128 (Paper, 67,996 relaxed nodes; docs/RELAXATION.md): 3r
+  /// keeps mean q 0.9876 and p01 q 0.73, 3.5r and 4r keep more hull slivers (p01 0.47).
+  double cloudEdgeFactor = 3.0;
+  /// Edge rule, after the cloud rule: a triangle whose exposed edge is longer than
+  /// `maxBoundaryEdgeFactor * r` goes, boundary inward, except where that would pinch the mesh or
+  /// drop a node (see the angle rule; an ear goes only when both its exposed edges are long).
+  double maxBoundaryEdgeFactor = 0.0;
   /// Polygon rule, off by default: a boundary triangle whose centroid lies outside the face
   /// polygon by more than `maxCentroidOutsideFactor * r` goes. It removes the triangles that close
   /// a reflex corner of a concave face across the outside with short edges (at a 90 degree notch
   /// their centroid is about 0.9r out) when the boundary nodes stay close to the polygon (0.5 is
   /// right for nodes within 0.3r of it). In paper mode the relaxed boundary particles wander up to
   /// several r in and out (measured: -3.7r..+7.9r on two_joints), and the rule would peel the
-  /// mesh off them, so it is off (negative) unless asked for.
+  /// mesh off them (on dfn128 with 0.5: 8,571 of 67,996 nodes in no triangle), so it is off
+  /// (negative) unless asked for.
   double maxCentroidOutsideFactor = -1.0;
-  /// Angle rule: a triangle with one exposed edge goes when its angle opposite that edge exceeds
-  /// this. Such a triangle closes the boundary over a node that drifted inward where the boundary
-  /// gaps are short (1-2r, near corners and on short polygon edges: the edge rule's 3r misses it);
-  /// in a packing a boundary edge faces an angle of about 60 degrees. 180 disables the rule.
+  /// Angle rule, after the cloud rule: a triangle with one exposed edge goes when its angle
+  /// opposite that edge exceeds this. Such a triangle closes the boundary over a node that drifted
+  /// inward where the boundary gaps are short (1-2r, near corners and on short polygon edges: the
+  /// cloud rule keeps it); in a packing a boundary edge faces an angle of about 60 degrees. A
+  /// triangle whose removal would pinch the mesh (its opposite vertex already on the boundary) is
+  /// kept, and ears are never removed by this rule, so no node leaves the mesh. 180 disables it.
   double maxBoundaryAngleDeg = 120.0;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
+};
+
+/// Nodes of one face that are in no triangle although they are not duplicates.
+struct IsolatedNodes {
+  int face = 0;           ///< face index
+  std::size_t nodes = 0;  ///< how many
 };
 
 /// What TriangulateFaces did, summed over faces.
 struct TriangulationReport {
   /// Triangles removed by the trimming rules.
   std::size_t trimmedTriangles = 0;
-  /// Nodes in no triangle: duplicates, peeled-off outliers, nodes of degenerate faces.
+  /// Nodes in no triangle: duplicates, isolated nodes, nodes of degenerate faces.
   std::size_t unusedNodes = 0;
   /// Nodes at the same 2D position as an earlier node of their face.
   std::size_t duplicateNodes = 0;
   /// Faces with nodes but no triangle (fewer than 3 nodes, or all collinear).
   std::vector<int> degenerateFaces;
+  /// Per face (increasing face index, faces with none left out): nodes that the cloud rule left
+  /// out of the mesh, i.e. in no Delaunay triangle with all edges within cloudEdgeFactor * r.
+  std::vector<IsolatedNodes> isolated;
 };
 
 /// Paper method (METHOD.md §5): triangulates each face's nodes in the face's own plane.
