@@ -121,8 +121,10 @@ std::size_t SisterOverlaps(const std::vector<PlanarPolygon>& faces, const std::v
         lo = lo.cwiseMin(t2[k][v]);
         hi = hi.cwiseMax(t2[k][v]);
       }
-      for (long a = static_cast<long>(std::floor(lo.x() / cell)); a <= static_cast<long>(std::floor(hi.x() / cell)); ++a)
-        for (long b = static_cast<long>(std::floor(lo.y() / cell)); b <= static_cast<long>(std::floor(hi.y() / cell)); ++b)
+      for (long a = static_cast<long>(std::floor(lo.x() / cell));
+           a <= static_cast<long>(std::floor(hi.x() / cell)); ++a)
+        for (long b = static_cast<long>(std::floor(lo.y() / cell));
+             b <= static_cast<long>(std::floor(hi.y() / cell)); ++b)
           grid[{a, b}].push_back(k);
     }
     std::set<std::pair<std::size_t, std::size_t>> seen;
@@ -146,8 +148,8 @@ std::size_t SisterOverlaps(const std::vector<PlanarPolygon>& faces, const std::v
 // Writes the faces of one joint as SVG (plane coordinates of `face`, in r): polygons, kept
 // triangles (one colour per face), nodes (boundary particles red, interior green; large rings:
 // nodes in no triangle).
-void WriteSvg(const std::string& path, const std::vector<PlanarPolygon>& faces, const std::vector<int>& jointOf,
-              const Particles& p, const TriangleMesh& mesh, int face) {
+void WriteSvg(const std::string& path, const std::vector<PlanarPolygon>& faces,
+              const std::vector<int>& jointOf, const Particles& p, const TriangleMesh& mesh, int face) {
   const double r = p.radius;
   const Plane& plane = faces[face].plane;
   auto inJoint = [&](int f) { return jointOf[f] == jointOf[face]; };
@@ -192,8 +194,7 @@ void WriteSvg(const std::string& path, const std::vector<PlanarPolygon>& faces, 
 }
 
 void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jointOf, const Particles& p,
-             double factor, double edge, int svgFace,
-             const std::string& svgPath) {
+             double factor, double edge, int svgFace, const std::string& svgPath) {
   const double r = p.radius;
   TriangulationOptions o;
   o.cloudEdgeFactor = factor;
@@ -216,9 +217,9 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
     const double d = factor * r, d2 = d * d;
     std::map<std::array<long, 4>, std::vector<int>> grid;
     auto key = [&](std::size_t i) {
-      return std::array<long, 4>{static_cast<long>(std::floor(nodes[i].x() / d)),
-                                 static_cast<long>(std::floor(nodes[i].y() / d)),
-                                 static_cast<long>(std::floor(nodes[i].z() / d)), static_cast<long>(p.face[i])};
+      return std::array<long, 4>{
+          static_cast<long>(std::floor(nodes[i].x() / d)), static_cast<long>(std::floor(nodes[i].y() / d)),
+          static_cast<long>(std::floor(nodes[i].z() / d)), static_cast<long>(p.face[i])};
     };
     for (std::size_t i = 0; i < p.Size(); ++i) grid[key(i)].push_back(static_cast<int>(i));
     for (std::size_t i = 0; i < p.Size() && factor > 0.0; ++i) {
@@ -231,17 +232,20 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
             const auto it = grid.find({k[0] + a, k[1] + b, k[2] + c, k[3]});
             if (it == grid.end()) continue;
             for (int j : it->second)
-              if (j != static_cast<int>(i) && (nodes[static_cast<std::size_t>(j)] - nodes[i]).squaredNorm() <= d2)
+              if (j != static_cast<int>(i) &&
+                  (nodes[static_cast<std::size_t>(j)] - nodes[i]).squaredNorm() <= d2)
                 near.push_back(j);
           }
       bool found = false;
       for (std::size_t a = 0; a < near.size() && !found; ++a)
         for (std::size_t b = a + 1; b < near.size() && !found; ++b)
-          found = (nodes[static_cast<std::size_t>(near[a])] - nodes[static_cast<std::size_t>(near[b])]).squaredNorm() <= d2;
+          found = (nodes[static_cast<std::size_t>(near[a])] - nodes[static_cast<std::size_t>(near[b])])
+                      .squaredNorm() <= d2;
       if (found) ++unusedInShortTriangle;
     }
   }
-  std::printf("  unused nodes in a short triangle of same-face nodes (brute force): %zu\n", unusedInShortTriangle);
+  std::printf("  unused nodes in a short triangle of same-face nodes (brute force): %zu\n",
+              unusedInShortTriangle);
   std::size_t unused = 0, unusedNear = 0, far = 0;
   std::map<int, int> unusedNearByFace;
   for (std::size_t i = 0; i < p.Size(); ++i) {
@@ -310,7 +314,8 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
   std::sort(top.begin(), top.end(), [](const IsolatedNodes& a, const IsolatedNodes& b) {
     return a.nodes > b.nodes || (a.nodes == b.nodes && a.face < b.face);
   });
-  std::printf("  overlapping triangle pairs between faces of one joint: %zu\n", SisterOverlaps(faces, jointOf, p, mesh));
+  std::printf("  overlapping triangle pairs between faces of one joint: %zu\n",
+              SisterOverlaps(faces, jointOf, p, mesh));
   std::printf("  most isolated nodes:");
   for (std::size_t k = 0; k < std::min<std::size_t>(8, top.size()); ++k) {
     std::size_t n = 0;
@@ -319,15 +324,18 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
   }
   std::printf("\n");
   std::printf(
-      "cloud %.2f r, boundary edge %.2f r: %.3f s, triangles %zu, trimmed %zu, no triangle %zu (of which with a neighbour within "
+      "cloud %.2f r, boundary edge %.2f r: %.3f s, triangles %zu, trimmed %zu, no triangle %zu (of which "
+      "with a neighbour within "
       "%.2f r: %zu, on %zu faces), nodes without such a neighbour %zu\n"
-      "  faces not a disk %zu (extra pieces %zu), pinched vertices %zu, boundary edges > factor %zu, edges in > 2 "
+      "  faces not a disk %zu (extra pieces %zu), pinched vertices %zu, boundary edges > factor %zu, edges "
+      "in > 2 "
       "triangles %zu, area / hull: total %.4f, worst %.4f (face %d)\n"
       "  isolated (report) %zu on %zu faces\n"
       "  mean q %.4f, p01 q %.4f, min q %.4f, angles < 20: %zu, < 10: %zu\n",
       factor, edge, seconds, mesh.triangles.size(), rep.trimmedTriangles, unused, factor, unusedNear,
-      unusedNearByFace.size(), far, notDisk, pieces, pinched, longBoundary, overused, areaSum / hullSum, worst, worstFace, isolatedTotal, rep.isolated.size(), q.meanQ, q.p01Q,
-      q.minQ, q.anglesUnder20, q.anglesUnder10);
+      unusedNearByFace.size(), far, notDisk, pieces, pinched, longBoundary, overused, areaSum / hullSum,
+      worst, worstFace, isolatedTotal, rep.isolated.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20,
+      q.anglesUnder10);
 }
 
 }  // namespace
@@ -381,8 +389,8 @@ int main(int argc, char** argv) {
         maxOff = std::max(maxOff, std::abs(off[f] / cnt[f]) / p.radius);
         maxShift = std::max(maxShift, (mean[f] / cnt[f] - c).norm() / p.radius);
         if (static_cast<int>(f) == 94 || static_cast<int>(f) < 3)
-          std::printf("face %zu: normal offset %.3f r, centroid shift %.3f r\n", f, off[f] / cnt[f] / p.radius,
-                      (mean[f] / cnt[f] - c).norm() / p.radius);
+          std::printf("face %zu: normal offset %.3f r, centroid shift %.3f r\n", f,
+                      off[f] / cnt[f] / p.radius, (mean[f] / cnt[f] - c).norm() / p.radius);
       }
       std::printf("largest mean normal offset %.3f r, largest centroid shift %.3f r\n", maxOff, maxShift);
     }

@@ -159,7 +159,8 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
         total += entry.nodes;
         if (!list.empty()) list += ", ";
         list += "face " + std::to_string(entry.face) + " (joint " +
-                std::to_string(geometry.joints[split.faces[entry.face].joint].id) + "): " + std::to_string(entry.nodes);
+                std::to_string(geometry.joints[split.faces[entry.face].joint].id) +
+                "): " + std::to_string(entry.nodes);
       }
       char factor[32];
       std::snprintf(factor, sizeof factor, "%g", triangulationOptions.cloudEdgeFactor);

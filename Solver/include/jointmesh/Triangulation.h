@@ -39,13 +39,19 @@ struct TriangulationOptions {
   /// such nodes) is in no triangle: it is counted per face in TriangulationReport::isolated and
   /// MeshNetwork warns about it. 0 disables the rule: the triangles cover the convex hull.
   ///
-  /// Default 3: relaxed neighbours are 1.9r-2.1r apart and an edge skipping a boundary node is
-  /// about 3.3r-4r. Measured on dfn128 (Paper, 67,996 relaxed nodes; docs/RELAXATION.md): 3r
-  /// keeps mean q 0.9876 and p01 q 0.73, 3.5r and 4r keep more hull slivers (p01 0.47).
+  /// Default 3: relaxed neighbours are 1.9r-2.1r apart and an edge that skips a node is about
+  /// 3.3r-4r. Measured on dfn128 (Paper, 67,996 relaxed nodes; docs/RELAXATION.md,
+  /// "Triangulation"): at 3r mean q 0.9926, p01 q 0.83, no angle under 20 degrees, 1,192 nodes in
+  /// no triangle (boundary rows pushed across an intersection line, loose small faces); at 3.5r
+  /// and 4r the boundary slivers over inward-drifted nodes stay (p01 q 0.47), at 4r also the
+  /// degenerate triangles of faces thinner than r.
   double cloudEdgeFactor = 3.0;
-  /// Edge rule, after the cloud rule: a triangle whose exposed edge is longer than
-  /// `maxBoundaryEdgeFactor * r` goes, boundary inward, except where that would pinch the mesh or
-  /// drop a node (see the angle rule; an ear goes only when both its exposed edges are long).
+  /// Edge rule, off by default (0), after the cloud rule: a triangle whose exposed edge is longer
+  /// than `maxBoundaryEdgeFactor * r` goes, boundary inward, except where that would pinch the
+  /// mesh (see the angle rule); an ear goes only when both its exposed edges are long, and its apex
+  /// node then leaves the mesh. Only useful with a cloud rule above it (e.g. cloud 4r, edge 3r, as
+  /// the former default peel did at 3r); with the default cloud rule every boundary edge is already
+  /// at most 3r.
   double maxBoundaryEdgeFactor = 0.0;
   /// Polygon rule, off by default: a boundary triangle whose centroid lies outside the face
   /// polygon by more than `maxCentroidOutsideFactor * r` goes. It removes the triangles that close
@@ -66,7 +72,7 @@ struct TriangulationOptions {
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
-/// Nodes of one face that are in no triangle although they are not duplicates.
+/// Nodes of one face in no triangle although they are not duplicates (the cloud rule's outliers).
 struct IsolatedNodes {
   int face = 0;           ///< face index
   std::size_t nodes = 0;  ///< how many
@@ -94,9 +100,12 @@ struct TriangulationReport {
 /// triangles oriented counter-clockwise around `faces[f].plane.normal`, then trimmed by the rules
 /// of TriangulationOptions with r = `particles.radius`. Paper-mode boundary particles drift off
 /// the polygon edges, and the mesh follows the nodes: the polygon only serves for its plane and
-/// the (opt-in) polygon rule. Faces are processed in parallel; the output lists the faces in order,
-/// each face's triangles sorted (each rotated to start at its smallest node index, then
-/// lexicographically), so it is identical for any thread count.
+/// the (opt-in) polygon rule. Faces of different joints meet without sharing nodes (the paper's
+/// gap) and lie in different planes; faces of one joint are coplanar and are triangulated each on
+/// its own, so where the relaxation lets their clouds overlap their triangles overlap too (the
+/// triangulation does not look across faces; docs/RELAXATION.md, "Known limits"). Faces are processed in
+/// parallel; the output lists the faces in order, each face's triangles sorted (each rotated to start at its
+/// smallest node index, then lexicographically), so it is identical for any thread count.
 /// @param faces #F faces
 /// @param particles nodes with face indices in [0, #F) and finite positions (throws JointMeshError otherwise)
 /// @param options trimming and threads
