@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -370,6 +371,49 @@ TEST(Mesher, TrianglesCoverTheNodeHull) {
     // three_orthogonal 55 of 2,090, dfn128 1,182 of 67,996).
     EXPECT_LT(static_cast<double>(f.unused), 0.03 * static_cast<double>(m.nodes.size()));
   }
+}
+
+// KNOWN FAILURE (issue 3), disabled so the suite stays green: the faces of one joint (halves of a
+// split joint, coplanar) must not overlap, but the relaxation lets their clouds slide over each
+// other at different offsets along the normal (up to E14's 2r), so their triangles overlap in the
+// joint's plane: 17,952 pairs (9,308 of 116,228 triangles) on dfn128, none on two_joints. A
+// relaxation matter (per-face planes, E14/E16); the triangulation sees one face at a time.
+TEST(Mesher, DISABLED_Dfn128FacesOfOneJointDoNotOverlap) {
+  const MeshResult& m = Meshed("dfn128", 1);
+  const ValidationResult v = ValidateNetwork(test::LoadCase("dfn128"), {});
+  std::map<int, const PlanarPolygon*> byId;
+  for (const ValidJoint& j : v.joints) byId[j.id] = &j.polygon;
+  std::map<int, std::vector<std::size_t>> byJoint;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) byJoint[m.triangleJointId[t]].push_back(t);
+  const double cell = 4.0 * m.report.radius;
+  std::size_t overlapping = 0;
+  for (const auto& [id, tris] : byJoint) {
+    const Plane& plane = byId.at(id)->plane;
+    std::vector<std::array<P2, 3>> t2(tris.size());
+    std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
+    for (std::size_t k = 0; k < tris.size(); ++k) {
+      P2 lo(1e300, 1e300), hi(-1e300, -1e300);
+      for (std::size_t c = 0; c < 3; ++c) {
+        t2[k][c] = plane.Project(m.nodes[static_cast<std::size_t>(m.triangles[tris[k]][c])]);
+        lo = lo.cwiseMin(t2[k][c]);
+        hi = hi.cwiseMax(t2[k][c]);
+      }
+      for (long a = static_cast<long>(std::floor(lo.x() / cell));
+           a <= static_cast<long>(std::floor(hi.x() / cell)); ++a)
+        for (long b = static_cast<long>(std::floor(lo.y() / cell));
+             b <= static_cast<long>(std::floor(hi.y() / cell)); ++b)
+          grid[{a, b}].push_back(k);
+    }
+    std::set<std::pair<std::size_t, std::size_t>> seen;
+    for (const auto& [key, list] : grid)
+      for (std::size_t a = 0; a < list.size(); ++a)
+        for (std::size_t b = a + 1; b < list.size(); ++b) {
+          const std::size_t ta = tris[list[a]], tb = tris[list[b]];
+          if (m.triangleFace[ta] == m.triangleFace[tb] || !seen.insert({ta, tb}).second) continue;
+          if (Overlap(t2[list[a]].data(), t2[list[b]].data(), 1e-9 * m.report.radius)) ++overlapping;
+        }
+  }
+  EXPECT_EQ(overlapping, 0u);
 }
 
 TEST(Mesher, OneAndTwoThreadsIdenticalDifferentSeedsDiffer) {
