@@ -196,6 +196,7 @@ void WriteSvg(const std::string& path, const std::vector<PlanarPolygon>& faces,
 void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jointOf, const Particles& p,
              double factor, double edge, int svgFace, const std::string& svgPath) {
   const double r = p.radius;
+  std::printf("cloud rule %.2f r, boundary edge rule %.2f r:\n", factor, edge);
   TriangulationOptions o;
   o.cloudEdgeFactor = factor;
   o.maxBoundaryEdgeFactor = edge;
@@ -246,6 +247,32 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
   }
   std::printf("  unused nodes in a short triangle of same-face nodes (brute force): %zu\n",
               unusedInShortTriangle);
+  // Where the nodes in no triangle are: inside their face polygon, or outside it and how far.
+  {
+    std::vector<double> outside;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < p.Size(); ++i) {
+      if (used[i]) continue;
+      const PlanarPolygon& poly = faces[static_cast<std::size_t>(p.face[i])];
+      const Vec2 at = poly.plane.Project(nodes[i]);
+      if (poly.Contains2d(at)) {
+        ++inside;
+        continue;
+      }
+      double d = 1e300;
+      for (std::size_t k = 0; k < poly.Size(); ++k) {
+        const Vec2 a = poly.vertices2d[k], ab = poly.vertices2d[(k + 1) % poly.Size()] - a;
+        const double t = std::clamp((at - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        d = std::min(d, (a + t * ab - at).norm());
+      }
+      outside.push_back(d / r);
+    }
+    std::sort(outside.begin(), outside.end());
+    std::printf(
+        "  nodes in no triangle: %zu inside their polygon, %zu outside (median %.2f r out, max %.2f r)\n",
+        inside, outside.size(), outside.empty() ? 0.0 : outside[outside.size() / 2],
+        outside.empty() ? 0.0 : outside.back());
+  }
   std::size_t unused = 0, unusedNear = 0, far = 0;
   std::map<int, int> unusedNearByFace;
   for (std::size_t i = 0; i < p.Size(); ++i) {
@@ -324,7 +351,7 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
   }
   std::printf("\n");
   std::printf(
-      "cloud %.2f r, boundary edge %.2f r: %.3f s, triangles %zu, trimmed %zu, no triangle %zu (of which "
+      "  %.3f s, triangles %zu, trimmed %zu, no triangle %zu (of which "
       "with a neighbour within "
       "%.2f r: %zu, on %zu faces), nodes without such a neighbour %zu\n"
       "  faces not a disk %zu (extra pieces %zu), pinched vertices %zu, boundary edges > factor %zu, edges "
@@ -332,7 +359,7 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
       "triangles %zu, area / hull: total %.4f, worst %.4f (face %d)\n"
       "  isolated (report) %zu on %zu faces\n"
       "  mean q %.4f, p01 q %.4f, min q %.4f, angles < 20: %zu, < 10: %zu\n",
-      factor, edge, seconds, mesh.triangles.size(), rep.trimmedTriangles, unused, factor, unusedNear,
+      seconds, mesh.triangles.size(), rep.trimmedTriangles, unused, factor, unusedNear,
       unusedNearByFace.size(), far, notDisk, pieces, pinched, longBoundary, overused, areaSum / hullSum,
       worst, worstFace, isolatedTotal, rep.isolated.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20,
       q.anglesUnder10);
