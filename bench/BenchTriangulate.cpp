@@ -50,6 +50,11 @@ void Run(const char* name, const std::vector<PlanarPolygon>& faces, const Partic
   for (int threads : {1, 2}) {
     TriangulationOptions o;
     o.numberOfThreads = threads;
+    // The synthetic boundary rows sit up to about 3.4r from the lattice (wider than a relaxed
+    // packing): the cloud rule at 4r and the boundary edge rule at 3r keep them, as in the
+    // triangulation tests (the default 3r would leave about 0.1% of the nodes out).
+    o.cloudEdgeFactor = 4.0;
+    o.maxBoundaryEdgeFactor = 3.0;
     TriangleMesh mesh;
     auto t0 = std::chrono::steady_clock::now();
     const TriangulationReport rep = TriangulateFaces(faces, p, o, mesh);

@@ -72,7 +72,7 @@ struct TriangulationOptions {
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
-/// Nodes of one face in no triangle although they are not duplicates (the cloud rule's outliers).
+/// Nodes of one face left out of the mesh by the trimming (the cloud rule's outliers).
 struct IsolatedNodes {
   int face = 0;           ///< face index
   std::size_t nodes = 0;  ///< how many
@@ -88,8 +88,9 @@ struct TriangulationReport {
   std::size_t duplicateNodes = 0;
   /// Faces with nodes but no triangle (fewer than 3 nodes, or all collinear).
   std::vector<int> degenerateFaces;
-  /// Per face (increasing face index, faces with none left out): nodes that the cloud rule left
-  /// out of the mesh, i.e. in no Delaunay triangle with all edges within cloudEdgeFactor * r.
+  /// Per face (increasing face index, faces with none left out): nodes that the trimming left out
+  /// of the mesh (not duplicates, not on degenerate faces). With the default rules: the nodes in no
+  /// Delaunay triangle of their face with all edges within cloudEdgeFactor * r.
   std::vector<IsolatedNodes> isolated;
 };
 
@@ -103,9 +104,10 @@ struct TriangulationReport {
 /// the (opt-in) polygon rule. Faces of different joints meet without sharing nodes (the paper's
 /// gap) and lie in different planes; faces of one joint are coplanar and are triangulated each on
 /// its own, so where the relaxation lets their clouds overlap their triangles overlap too (the
-/// triangulation does not look across faces; docs/RELAXATION.md, "Known limits"). Faces are processed in
-/// parallel; the output lists the faces in order, each face's triangles sorted (each rotated to start at its
-/// smallest node index, then lexicographically), so it is identical for any thread count.
+/// triangulation does not look across faces; docs/RELAXATION.md, "Known limits"). Faces are
+/// processed in parallel; the output lists the faces in order, each face's triangles sorted (each
+/// rotated to start at its smallest node index, then lexicographically), so it is identical for
+/// any thread count.
 /// @param faces #F faces
 /// @param particles nodes with face indices in [0, #F) and finite positions (throws JointMeshError otherwise)
 /// @param options trimming and threads
