@@ -4,7 +4,8 @@
 // about 1,000,000 particles. Not a test: it only prints figures.
 //
 // Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
-//                        [clearance=0.5] [hexagons=0] [threads=0]
+//                        [clearance=0.5] [hexagons=0] [threads=0] [refineRounds] [refineAngleDeg]
+//                        [grading]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "RandomHexagons.h"
 #include "jointmesh/ConformingMesher.h"
@@ -70,6 +71,9 @@ int main(int argc, char** argv) {
   co.edgeClearance = arg(6, co.edgeClearance);
   const int hexagons = static_cast<int>(arg(7, 0));
   mo.numberOfThreads = static_cast<int>(arg(8, 0));
+  co.refineRounds = static_cast<int>(arg(9, co.refineRounds));
+  co.refineAngleDeg = arg(10, co.refineAngleDeg);
+  co.grading = arg(11, co.grading);
   if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
   if (hexagons > 0)
     Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);

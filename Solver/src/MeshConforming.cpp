@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 
 #include <omp.h>
 
@@ -69,12 +71,227 @@ double DistanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
 // What one joint's interior meshing produced.
 struct JointMesh {
   std::vector<Vec2> interior;                 // interior node positions (2D)
+  std::vector<char> interiorOnBoundary;       // per interior node: 1 for a boundary split node
   std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
   std::size_t requested = 0, seeded = 0, removed = 0;
   RelaxReport relax;
   double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
   std::vector<Diagnostic> diagnostics;
 };
+
+// Circumcentre of the triangle (a, b, c); its circumradius in `radius`.
+Vec2 Circumcentre(const Vec2& a, const Vec2& b, const Vec2& c, double& radius) {
+  const Vec2 ab = b - a, ac = c - a;
+  const double d = 2.0 * (ab.x() * ac.y() - ab.y() * ac.x());
+  const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
+  const Vec2 o(a.x() + (ac.y() * ab2 - ab.y() * ac2) / d, a.y() + (ab.x() * ac2 - ac.x() * ab2) / d);
+  radius = (o - a).norm();
+  return o;
+}
+
+// Angle at p of the triangle (p, q, s), radians.
+double AngleAt(const Vec2& p, const Vec2& q, const Vec2& s) {
+  const Vec2 u = q - p, v = s - p;
+  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+}
+
+// Local Delaunay refinement (Ruppert-like) of one joint's constrained triangulation, for the
+// triangles with an angle under conf.refineAngleDeg that the 1D discretisation leaves at small
+// features. The circumcentre of each such triangle (worst first) is inserted unless it encroaches
+// a constraint piece (lies inside its diametral circle); an encroached boundary piece that no
+// other joint uses is split at its midpoint instead (the new node belongs to this joint only),
+// and an encroached shared piece (an intersection, or a boundary piece another joint has too)
+// cancels the insertion, so every 1D node shared by joints, and every graph vertex, stays as it
+// is. The triangle at an acute angle of the graph (both its edges at the smallest angle are
+// constraints) is left alone: no point inside the joint improves it. `pts`: the joint's 1D nodes
+// then its interior nodes (new nodes appended); out.triangles is re-triangulated.
+void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std::vector<char>& boundaryShared,
+                   double r, const ConformingOptions& conf, std::vector<Vec2>& pts, JointMesh& out) {
+  const std::size_t n1 = jn.nodes.size();
+  struct Piece {
+    int a = 0, b = 0;
+    bool boundary = false, splittable = false, alive = true;
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t e = 0; e < jn.boundaryEdges.size(); ++e)
+    pieces.push_back({jn.boundaryEdges[e][0], jn.boundaryEdges[e][1], true, !boundaryShared[e], true});
+  for (const auto& e : jn.innerEdges) pieces.push_back({e[0], e[1], false, false, true});
+  Vec2 lo = poly.vertices2d[0], hi = poly.vertices2d[0];
+  for (const Vec2& q : poly.vertices2d) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  Grid2 pieceGrid(lo, hi, 2 * r), pointGrid(lo, hi, r);
+  auto addPiece = [&](const Piece& p) {
+    pieceGrid.Add(pts[static_cast<std::size_t>(p.a)], pts[static_cast<std::size_t>(p.b)],
+                  static_cast<int>(pieces.size()));
+    pieces.push_back(p);
+  };
+  {
+    std::vector<Piece> initial;
+    initial.swap(pieces);
+    for (const Piece& p : initial) addPiece(p);
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) pointGrid.Add(pts[i], pts[i], static_cast<int>(i));
+  auto key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  std::set<std::pair<int, int>> constrained;
+  for (const Piece& p : pieces) constrained.insert(key(p.a, p.b));
+  out.interiorOnBoundary.resize(pts.size() - n1, 0);
+  auto addPoint = [&](const Vec2& q, char onBoundary) {
+    const int id = static_cast<int>(pts.size());
+    pts.push_back(q);
+    pointGrid.Add(q, q, id);
+    out.interiorOnBoundary.push_back(onBoundary);
+    return id;
+  };
+  const double threshold = conf.refineAngleDeg * M_PI / 180.0;
+  for (int round = 0; round < conf.refineRounds; ++round) {
+    struct Bad {
+      double angle;
+      std::size_t t;
+    };
+    std::vector<Bad> bad;
+    for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+      const auto& tri = out.triangles[t];
+      double best = INFINITY;
+      int apex = 0;
+      for (int c = 0; c < 3; ++c) {
+        const double a = AngleAt(pts[static_cast<std::size_t>(tri[static_cast<std::size_t>(c)])],
+                                 pts[static_cast<std::size_t>(tri[static_cast<std::size_t>((c + 1) % 3)])],
+                                 pts[static_cast<std::size_t>(tri[static_cast<std::size_t>((c + 2) % 3)])]);
+        if (a < best) {
+          best = a;
+          apex = c;
+        }
+      }
+      if (best >= threshold) continue;
+      const int v = tri[static_cast<std::size_t>(apex)];
+      if (constrained.count(key(v, tri[static_cast<std::size_t>((apex + 1) % 3)])) &&
+          constrained.count(key(v, tri[static_cast<std::size_t>((apex + 2) % 3)])))
+        continue;
+      bad.push_back({best, t});
+    }
+    std::sort(bad.begin(), bad.end(), [](const Bad& x, const Bad& y) {
+      return x.angle < y.angle || (x.angle == y.angle && x.t < y.t);
+    });
+    bool changed = false;
+    std::vector<int> encroached;
+    for (const Bad& b : bad) {
+      const auto& tri = out.triangles[b.t];
+      double radius = 0;
+      const Vec2 c = Circumcentre(pts[static_cast<std::size_t>(tri[0])], pts[static_cast<std::size_t>(tri[1])],
+                                  pts[static_cast<std::size_t>(tri[2])], radius);
+      if (!std::isfinite(radius)) continue;
+      encroached.clear();
+      pieceGrid.Visit(c, 2 * r, [&](int i) {
+        const Piece& p = pieces[static_cast<std::size_t>(i)];
+        if (!p.alive) return;
+        const Vec2& a = pts[static_cast<std::size_t>(p.a)];
+        const Vec2& e = pts[static_cast<std::size_t>(p.b)];
+        if ((c - 0.5 * (a + e)).norm() < 0.5 * (e - a).norm() &&
+            std::find(encroached.begin(), encroached.end(), i) == encroached.end())
+          encroached.push_back(i);
+      });
+      if (!encroached.empty()) {
+        for (int i : encroached) {
+          Piece p = pieces[static_cast<std::size_t>(i)];
+          if (!p.splittable) continue;
+          pieces[static_cast<std::size_t>(i)].alive = false;
+          const int m = addPoint(0.5 * (pts[static_cast<std::size_t>(p.a)] + pts[static_cast<std::size_t>(p.b)]), 1);
+          constrained.erase(key(p.a, p.b));
+          constrained.insert(key(p.a, m));
+          constrained.insert(key(m, p.b));
+          addPiece({p.a, m, true, true, true});
+          addPiece({m, p.b, true, true, true});
+          changed = true;
+        }
+        continue;
+      }
+      if (!poly.Contains2d(c)) continue;
+      bool room = true;
+      pointGrid.Visit(c, 0.5 * radius, [&](int i) {
+        room = room && (pts[static_cast<std::size_t>(i)] - c).norm() >= 0.5 * radius;
+      });
+      if (!room) continue;
+      addPoint(c, 0);
+      changed = true;
+    }
+    if (!changed) break;
+    std::vector<std::array<int, 2>> boundary, inner;
+    for (const Piece& p : pieces)
+      if (p.alive) (p.boundary ? boundary : inner).push_back({p.a, p.b});
+    TriangulateConstrained(pts, boundary, inner, out.triangles);
+  }
+}
+
+// Radius ratio of the 2D triangle (a, b, c), negative when it is not counter-clockwise.
+double SignedQuality(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  if (!(area2 > 0)) return -1.0;
+  const double x = (b - c).norm(), y = (c - a).norm(), z = (a - b).norm();
+  return (y + z - x) * (z + x - y) * (x + y - z) / (x * y * z);
+}
+
+// Quality smoothing on a fixed connectivity: every free node (index >= n1 and not `fixed`)
+// whose incident triangles have a radius ratio under `below` moves to the best of a few
+// candidate positions (the mean of its neighbours, the area-weighted mean of its triangles'
+// centroids, and halfway to each) when that raises the smallest radius ratio of its incident
+// triangles; no triangle can fold. `sweeps` passes in node order (deterministic).
+void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char>& fixed,
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below) {
+  const std::size_t n = pts.size();
+  std::vector<std::vector<int>> star(n);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int c : tris[t]) star[static_cast<std::size_t>(c)].push_back(static_cast<int>(t));
+  auto starMin = [&](std::size_t i, const Vec2& q) {
+    const Vec2 keep = pts[i];
+    pts[i] = q;
+    double m = INFINITY;
+    for (int t : star[i]) {
+      const auto& tr = tris[static_cast<std::size_t>(t)];
+      m = std::min(m, SignedQuality(pts[static_cast<std::size_t>(tr[0])], pts[static_cast<std::size_t>(tr[1])],
+                                    pts[static_cast<std::size_t>(tr[2])]));
+    }
+    pts[i] = keep;
+    return m;
+  };
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    bool moved = false;
+    for (std::size_t i = n1; i < n; ++i) {
+      if (fixed[i - n1] || star[i].empty()) continue;
+      const double current = starMin(i, pts[i]);
+      if (current >= below) continue;
+      Vec2 mean = Vec2::Zero(), centroid = Vec2::Zero();
+      double area = 0;
+      for (int t : star[i]) {
+        const auto& tr = tris[static_cast<std::size_t>(t)];
+        const Vec2 &a = pts[static_cast<std::size_t>(tr[0])], &b = pts[static_cast<std::size_t>(tr[1])],
+                   &c = pts[static_cast<std::size_t>(tr[2])];
+        for (int v : tr)
+          if (static_cast<std::size_t>(v) != i) mean += pts[static_cast<std::size_t>(v)];
+        const double w = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+        centroid += w * (a + b + c) / 3.0;
+        area += w;
+      }
+      mean /= 2.0 * static_cast<double>(star[i].size());
+      if (area > 0) centroid /= area;
+      double best = current;
+      Vec2 bestQ = pts[i];
+      for (const Vec2& q : {mean, centroid, Vec2(0.5 * (mean + pts[i])), Vec2(0.5 * (centroid + pts[i]))}) {
+        const double m = starMin(i, q);
+        if (m > best + 1e-12) {
+          best = m;
+          bestQ = q;
+        }
+      }
+      if (best > current) {
+        pts[i] = bestQ;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+}
 
 std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary,
                             std::size_t nInner) {
@@ -92,7 +309,8 @@ std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size
 // Interior nodes of one joint: seeding, relaxation with the 1D nodes fixed, clean-up, then the
 // constrained Delaunay triangulation of the joint's graph.
 JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, const Discretization1D& d,
-                            const std::vector<JointNodes1D>& jn1d, double r, double dMax,
+                            const std::vector<JointNodes1D>& jn1d, const std::vector<char>& boundaryShared,
+                            double r, double dMax,
                             const MeshOptions& options, const ConformingOptions& conf,
                             const std::function<bool()>& keepGoing) {
   JointMesh out;
@@ -338,6 +556,11 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     }
     out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   }
+  if (conf.refineRounds > 0) RefineLocally(poly, jn, boundaryShared, r, conf, kept, out);
+  out.interiorOnBoundary.resize(kept.size() - n1, 0);
+  if (conf.starSweeps > 0)
+    ImproveStars(kept, n1, out.interiorOnBoundary, out.triangles, conf.starSweeps, conf.starBelow);
+  out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   out.secondsTriangulate = Seconds(t0);
   return out;
 }
@@ -361,6 +584,23 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   report.faces = nJoints;
   double dMax = 0;
   for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
+
+  // --- Boundary pieces another joint uses too (a T-junction: one joint's boundary piece on the
+  // other's intersection or boundary): local refinement must not split them.
+  std::vector<std::vector<char>> boundaryShared(nJoints);
+  {
+    std::map<std::pair<int, int>, int> users;
+    auto key = [&](const JointNodes1D& jn, const std::array<int, 2>& e) {
+      const int a = jn.nodes[static_cast<std::size_t>(e[0])], b = jn.nodes[static_cast<std::size_t>(e[1])];
+      return std::make_pair(std::min(a, b), std::max(a, b));
+    };
+    for (const JointNodes1D& jn : d.joints) {
+      for (const auto& e : jn.boundaryEdges) ++users[key(jn, e)];
+      for (const auto& e : jn.innerEdges) ++users[key(jn, e)];
+    }
+    for (std::size_t k = 0; k < nJoints; ++k)
+      for (const auto& e : d.joints[k].boundaryEdges) boundaryShared[k].push_back(users[key(d.joints[k], e)] > 1);
+  }
 
   // --- Interior of every joint, in parallel over joints (each joint is independent, so the
   // result does not depend on the thread count). Progress from the calling thread only.
@@ -389,7 +629,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     try {
       if (!aborted.load())
         meshes[k] =
-            MeshJointInterior(geometry.joints[k], k, d, d.joints, radius, dMax, options, conf, keepGoing);
+            MeshJointInterior(geometry.joints[k], k, d, d.joints, boundaryShared[k], radius, dMax, options,
+                              conf, keepGoing);
     } catch (...) {
 #pragma omp critical(jointmesh_conforming_failure)
       if (!failure) failure = std::current_exception();
@@ -423,7 +664,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       result.nodes.push_back(joint.polygon.plane.Lift(q));
       result.nodeFace.push_back(static_cast<int>(k));
       result.nodeJointId.push_back(joint.id);
-      result.nodeBoundary.push_back(0);
+      result.nodeBoundary.push_back(m.interiorOnBoundary[static_cast<std::size_t>(&q - m.interior.data())]);
       result.nodeOnIntersection.push_back(0);
     }
     const int nLocal1D = static_cast<int>(jn.nodes.size());

@@ -120,6 +120,17 @@ struct ConformingOptions {
   /// Corner nodes: split every angle >= 75 degrees at a graph vertex into ~60-degree sectors
   /// with fixed interior nodes (see MeshConforming.cpp). Slightly worse on dfn128, so off.
   bool cornerNodes = false;
+  /// Local Delaunay refinement after the smoothing: up to this many rounds of inserting the
+  /// circumcentre of every triangle with an angle under refineAngleDeg (or splitting a boundary
+  /// piece no other joint uses, when the circumcentre encroaches it); shared 1D nodes and graph
+  /// vertices never move. 0 disables it.
+  int refineRounds = 0;
+  double refineAngleDeg = 20.0;
+  /// Quality smoothing last, on the final connectivity: up to this many sweeps moving each free
+  /// node whose incident triangles have q < starBelow where the smallest q of those triangles
+  /// rises (see MeshConforming.cpp). 0 disables it.
+  int starSweeps = 0;
+  double starBelow = 0.9;
 };
 
 /// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
