@@ -72,6 +72,8 @@ double DistanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
 struct JointMesh {
   std::vector<Vec2> interior;                 // interior node positions (2D)
   std::vector<char> interiorOnBoundary;       // per interior node: 1 for a boundary split node
+  std::vector<Vec2> smoothed;                 // interior nodes after relaxation and smoothing
+  std::vector<std::array<int, 2>> requests;   // shared 1D pieces (global ids) refinement would split
   std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
   std::size_t requested = 0, seeded = 0, removed = 0;
   RelaxReport relax;
@@ -106,7 +108,8 @@ double AngleAt(const Vec2& p, const Vec2& q, const Vec2& s) {
 // constraints) is left alone: no point inside the joint improves it. `pts`: the joint's 1D nodes
 // then its interior nodes (new nodes appended); out.triangles is re-triangulated.
 void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std::vector<char>& boundaryShared,
-                   double r, const ConformingOptions& conf, std::vector<Vec2>& pts, JointMesh& out) {
+                   const std::vector<std::pair<Vec2, double>>& acute, double r, const ConformingOptions& conf,
+                   std::vector<Vec2>& pts, std::vector<std::array<int, 2>>& boundary, JointMesh& out) {
   const std::size_t n1 = jn.nodes.size();
   struct Piece {
     int a = 0, b = 0;
@@ -182,6 +185,11 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
       const Vec2 c = Circumcentre(pts[static_cast<std::size_t>(tri[0])], pts[static_cast<std::size_t>(tri[1])],
                                   pts[static_cast<std::size_t>(tri[2])], radius);
       if (!std::isfinite(radius)) continue;
+      // Inside the wedge of an acute graph angle, where it is narrower than 2r, every triangle
+      // across it is thin whatever is done: refining there only makes more of them.
+      bool inWedge = false;
+      for (const auto& [apex, reach] : acute) inWedge = inWedge || (c - apex).norm() < reach;
+      if (inWedge) continue;
       encroached.clear();
       pieceGrid.Visit(c, 2 * r, [&](int i) {
         const Piece& p = pieces[static_cast<std::size_t>(i)];
@@ -195,7 +203,14 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
       if (!encroached.empty()) {
         for (int i : encroached) {
           Piece p = pieces[static_cast<std::size_t>(i)];
-          if (!p.splittable) continue;
+          if (!p.splittable) {
+            // A shared piece: split by every joint at once, between passes (MeshConforming).
+            if (static_cast<std::size_t>(p.a) < n1 && static_cast<std::size_t>(p.b) < n1 &&
+                (pts[static_cast<std::size_t>(p.a)] - pts[static_cast<std::size_t>(p.b)]).norm() >
+                    conf.minSplitLength * r)
+              out.requests.push_back({jn.nodes[static_cast<std::size_t>(p.a)], jn.nodes[static_cast<std::size_t>(p.b)]});
+            continue;
+          }
           pieces[static_cast<std::size_t>(i)].alive = false;
           const int m = addPoint(0.5 * (pts[static_cast<std::size_t>(p.a)] + pts[static_cast<std::size_t>(p.b)]), 1);
           constrained.erase(key(p.a, p.b));
@@ -217,10 +232,10 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
       changed = true;
     }
     if (!changed) break;
-    std::vector<std::array<int, 2>> boundary, inner;
+    boundary.clear();
     for (const Piece& p : pieces)
-      if (p.alive) (p.boundary ? boundary : inner).push_back({p.a, p.b});
-    TriangulateConstrained(pts, boundary, inner, out.triangles);
+      if (p.alive && p.boundary) boundary.push_back({p.a, p.b});
+    TriangulateConstrained(pts, boundary, jn.innerEdges, out.triangles);
   }
 }
 
@@ -293,6 +308,33 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
   }
 }
 
+// One joint's final triangulation from its smoothed interior nodes (out.smoothed) and the
+// current 1D nodes: constrained Delaunay, local refinement, quality smoothing. Fills
+// out.interior, out.interiorOnBoundary, out.triangles and out.requests.
+void FinishJoint(const PlanarPolygon& poly, const JointNodes1D& jn, const std::vector<char>& boundaryShared,
+                 const std::vector<std::pair<Vec2, double>>& acute, double r, const ConformingOptions& conf,
+                 JointMesh& out) {
+  const std::size_t n1 = jn.nodes.size();
+  std::vector<Vec2> pts(jn.nodes2d.begin(), jn.nodes2d.end());
+  pts.insert(pts.end(), out.smoothed.begin(), out.smoothed.end());
+  TriangulateConstrained(pts, jn.boundaryEdges, jn.innerEdges, out.triangles);
+  out.interiorOnBoundary.assign(out.smoothed.size(), 0);
+  out.requests.clear();
+  std::vector<std::array<int, 2>> boundary = jn.boundaryEdges;  // as split by the refinement
+  if (conf.refineRounds > 0) RefineLocally(poly, jn, boundaryShared, acute, r, conf, pts, boundary, out);
+  // Quality smoothing, then Delaunay again (its flips undo some of the needles the moves leave),
+  // a few times; the last smoothing is on the final connectivity.
+  for (int cycle = 0; conf.starSweeps > 0 && cycle < conf.starCycles; ++cycle) {
+    ImproveStars(pts, n1, out.interiorOnBoundary, out.triangles, conf.starSweeps, conf.starBelow);
+    if (cycle + 1 < conf.starCycles) {
+      TriangulateConstrained(pts, boundary, jn.innerEdges, out.triangles);
+    }
+  }
+  out.interior.assign(pts.begin() + static_cast<std::ptrdiff_t>(n1), pts.end());
+  std::sort(out.requests.begin(), out.requests.end());
+  out.requests.erase(std::unique(out.requests.begin(), out.requests.end()), out.requests.end());
+}
+
 std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary,
                             std::size_t nInner) {
   const double pi = 3.14159265358979323846;
@@ -310,7 +352,7 @@ std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size
 // constrained Delaunay triangulation of the joint's graph.
 JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, const Discretization1D& d,
                             const std::vector<JointNodes1D>& jn1d, const std::vector<char>& boundaryShared,
-                            double r, double dMax,
+                            const std::vector<std::pair<Vec2, double>>& acute, double r, double dMax,
                             const MeshOptions& options, const ConformingOptions& conf,
                             const std::function<bool()>& keepGoing) {
   JointMesh out;
@@ -556,11 +598,11 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     }
     out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   }
-  if (conf.refineRounds > 0) RefineLocally(poly, jn, boundaryShared, r, conf, kept, out);
-  out.interiorOnBoundary.resize(kept.size() - n1, 0);
-  if (conf.starSweeps > 0)
-    ImproveStars(kept, n1, out.interiorOnBoundary, out.triangles, conf.starSweeps, conf.starBelow);
-  out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
+  out.smoothed = out.interior;
+  if (conf.refineRounds > 0 || conf.starSweeps > 0)
+    FinishJoint(poly, jn, boundaryShared, acute, r, conf, out);
+  else
+    out.interiorOnBoundary.assign(out.interior.size(), 0);
   out.secondsTriangulate = Seconds(t0);
   return out;
 }
@@ -577,7 +619,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   auto t0 = std::chrono::steady_clock::now();
 
   const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
-  const Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, conf.grading);
+  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, conf.grading);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + Seconds(t0);
   const std::size_t nJoints = geometry.joints.size();
@@ -588,7 +630,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   // --- Boundary pieces another joint uses too (a T-junction: one joint's boundary piece on the
   // other's intersection or boundary): local refinement must not split them.
   std::vector<std::vector<char>> boundaryShared(nJoints);
-  {
+  auto findShared = [&]() {
     std::map<std::pair<int, int>, int> users;
     auto key = [&](const JointNodes1D& jn, const std::array<int, 2>& e) {
       const int a = jn.nodes[static_cast<std::size_t>(e[0])], b = jn.nodes[static_cast<std::size_t>(e[1])];
@@ -598,9 +640,22 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       for (const auto& e : jn.boundaryEdges) ++users[key(jn, e)];
       for (const auto& e : jn.innerEdges) ++users[key(jn, e)];
     }
-    for (std::size_t k = 0; k < nJoints; ++k)
+    for (std::size_t k = 0; k < nJoints; ++k) {
+      boundaryShared[k].clear();
       for (const auto& e : d.joints[k].boundaryEdges) boundaryShared[k].push_back(users[key(d.joints[k], e)] > 1);
-  }
+    }
+  };
+  findShared();
+  // Acute graph angles of each joint (2D apex, and the distance from it within which the wedge
+  // is narrower than 2r): refinement leaves those wedges alone.
+  std::vector<std::vector<std::pair<Vec2, double>>> acute(nJoints);
+  for (const SmallFeature& f : d.features)
+    if (f.kind == SmallFeature::Kind::AcuteAngle) {
+      const double theta = std::max(f.size, 0.5) * M_PI / 180.0;
+      acute[static_cast<std::size_t>(f.joint)].emplace_back(
+          geometry.joints[static_cast<std::size_t>(f.joint)].polygon.plane.Project(f.where),
+          2 * radius / std::tan(theta));
+    }
 
   // --- Interior of every joint, in parallel over joints (each joint is independent, so the
   // result does not depend on the thread count). Progress from the calling thread only.
@@ -629,8 +684,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     try {
       if (!aborted.load())
         meshes[k] =
-            MeshJointInterior(geometry.joints[k], k, d, d.joints, boundaryShared[k], radius, dMax, options,
-                              conf, keepGoing);
+            MeshJointInterior(geometry.joints[k], k, d, d.joints, boundaryShared[k], acute[k], radius, dMax,
+                              options, conf, keepGoing);
     } catch (...) {
 #pragma omp critical(jointmesh_conforming_failure)
       if (!failure) failure = std::current_exception();
@@ -639,6 +694,73 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   }
   if (failure) std::rethrow_exception(failure);
   report.aborted = aborted.load();
+
+  // --- Shared pieces the local refinement of some joint wanted split: split them in every
+  // joint that has them (one new 1D node at the 3D midpoint, each joint's 2D position the
+  // midpoint of its own 2D ends, the intersection polylines too), then finish the joints that
+  // changed again from their smoothed interior nodes. Repeated while requests come.
+  std::size_t globalSplits = 0;
+  for (int pass = 0; pass < conf.splitPasses && !report.aborted; ++pass) {
+    std::vector<std::array<int, 2>> requests;
+    for (const JointMesh& m : meshes) requests.insert(requests.end(), m.requests.begin(), m.requests.end());
+    for (auto& q : requests)
+      if (q[0] > q[1]) std::swap(q[0], q[1]);
+    std::sort(requests.begin(), requests.end());
+    requests.erase(std::unique(requests.begin(), requests.end()), requests.end());
+    if (requests.empty()) break;
+    std::vector<char> changed(nJoints, 0);
+    for (const auto& q : requests) {
+      const int id = static_cast<int>(d.nodes.size());
+      const Vec3 mid = 0.5 * (d.nodes[static_cast<std::size_t>(q[0])] + d.nodes[static_cast<std::size_t>(q[1])]);
+      bool inner = false, boundary = false, used = false;
+      for (std::size_t k = 0; k < nJoints; ++k) {
+        JointNodes1D& jn = d.joints[k];
+        for (int list = 0; list < 2; ++list) {
+          auto& edges = list == 0 ? jn.boundaryEdges : jn.innerEdges;
+          for (std::size_t e = 0; e < edges.size(); ++e) {
+            const int a = jn.nodes[static_cast<std::size_t>(edges[e][0])];
+            const int b = jn.nodes[static_cast<std::size_t>(edges[e][1])];
+            if (std::min(a, b) != q[0] || std::max(a, b) != q[1]) continue;
+            const int lm = static_cast<int>(jn.nodes.size());
+            jn.nodes.push_back(id);
+            jn.nodes2d.push_back(0.5 * (jn.nodes2d[static_cast<std::size_t>(edges[e][0])] +
+                                        jn.nodes2d[static_cast<std::size_t>(edges[e][1])]));
+            const int second = edges[e][1];
+            edges[e][1] = lm;
+            edges.push_back({lm, second});
+            (list == 0 ? boundary : inner) = true;
+            used = true;
+            changed[k] = 1;
+            break;
+          }
+        }
+      }
+      if (!used) continue;
+      d.nodes.push_back(mid);
+      d.onBoundary.push_back(boundary ? 1 : 0);
+      d.onIntersection.push_back(inner ? 1 : 0);
+      d.isVertex.push_back(0);
+      d.nodeSize.push_back(0.5 * (d.nodes[static_cast<std::size_t>(q[0])] - d.nodes[static_cast<std::size_t>(q[1])]).norm());
+      for (IntersectionPolyline& pl : d.polylines)
+        for (std::size_t i = 0; i + 1 < pl.nodes.size(); ++i)
+          if (std::min(pl.nodes[i], pl.nodes[i + 1]) == q[0] && std::max(pl.nodes[i], pl.nodes[i + 1]) == q[1]) {
+            pl.nodes.insert(pl.nodes.begin() + static_cast<std::ptrdiff_t>(i) + 1, id);
+            d.onIntersection.back() = 1;
+            break;
+          }
+      ++globalSplits;
+    }
+    findShared();
+    for (JointMesh& m : meshes) m.requests.clear();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
+    for (int o = 0; o < static_cast<int>(nJoints); ++o) {
+      const std::size_t k = static_cast<std::size_t>(order[static_cast<std::size_t>(o)]);
+      if (!changed[k]) continue;
+      auto t1 = std::chrono::steady_clock::now();
+      FinishJoint(geometry.joints[k].polygon, d.joints[k], boundaryShared[k], acute[k], radius, conf, meshes[k]);
+      meshes[k].secondsTriangulate += Seconds(t1);
+    }
+  }
 
   // --- Assembly: the 1D nodes once, then each joint's interior nodes.
   const std::size_t n1 = d.nodes.size();
@@ -710,7 +832,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   Diagnostic summary;
   summary.message = "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
                     std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
-                    " removed after relaxation (outside the joint or closer than the clearance to an edge)";
+                    " removed after relaxation (outside the joint or closer than the clearance to an edge), " +
+                    std::to_string(globalSplits) + " shared 1D pieces split by the local refinement";
   report.diagnostics.push_back(std::move(summary));
   return result;
 }

@@ -230,9 +230,9 @@ TEST(Conforming, Dfn128) {
   EXPECT_EQ(SharpAwayFromFeatures(run, r), 0u);
 }
 
-// The last quality target, not met yet (docs/CONFORMING.md: 154 triangles under 20
-// degrees, nearly all at reported small features).
-TEST(Conforming, DISABLED_Dfn128FewerThan125Under20Degrees) {
+// The last quality target: fewer triangles under 20 degrees than gmsh's 125 at the same
+// spacing (docs/CONFORMING.md: the local refinement and the shared splits bring 154 down).
+TEST(Conforming, Dfn128FewerThan125Under20Degrees) {
   const Meshed run = MeshIt(test::LoadCase("dfn128"), 0.06);
   EXPECT_LT(run.mesh.report.quality.anglesUnder20, 125u);
 }

@@ -124,13 +124,20 @@ struct ConformingOptions {
   /// circumcentre of every triangle with an angle under refineAngleDeg (or splitting a boundary
   /// piece no other joint uses, when the circumcentre encroaches it); shared 1D nodes and graph
   /// vertices never move. 0 disables it.
-  int refineRounds = 0;
+  int refineRounds = 10;
   double refineAngleDeg = 20.0;
   /// Quality smoothing last, on the final connectivity: up to this many sweeps moving each free
   /// node whose incident triangles have q < starBelow where the smallest q of those triangles
   /// rises (see MeshConforming.cpp). 0 disables it.
-  int starSweeps = 0;
+  int starSweeps = 10;
+  /// Shared pieces (intersections, boundary pieces of several joints) that the local refinement
+  /// needs split are split in every joint that has them between passes, then those joints are
+  /// finished again; at most this many passes (0: shared pieces are never split). Pieces shorter
+  /// than minSplitLength r are not split.
+  int splitPasses = 1;
+  double minSplitLength = 0.02;
   double starBelow = 0.9;
+  int starCycles = 1;  ///< quality smoothing then constrained Delaunay again, this many times
 };
 
 /// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
