@@ -6,7 +6,7 @@
 // graph vertex, and the nearest reported small feature (kind, size, distance in r); then a
 // summary by class. Not a test: it only prints figures.
 //
-// Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps] [starBelow] [splitPasses] [starCycles] [refineAngleDeg]
+// Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps] [starBelow] [splitPasses] [starCycles] [refineAngleDeg] [seed]
 #include "jointmesh/ConformingMesher.h"
 #include "jointmesh/NetworkReaders.h"
 #include "jointmesh/Quality.h"
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   if (argc > 8) co.splitPasses = std::atoi(argv[8]);
   if (argc > 9) co.starCycles = std::atoi(argv[9]);
   if (argc > 10) co.refineAngleDeg = std::atof(argv[10]);
+  if (argc > 11) mo.randomSeed = static_cast<std::uint64_t>(std::atoll(argv[11]));
   const MeshResult m = MeshConforming(g, mo, r, {}, co);
   const Discretization1D d = DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r);
   const std::size_t n1 = d.nodes.size();

@@ -588,13 +588,18 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
         force[static_cast<std::size_t>(edges[e][0])] += f;
         force[static_cast<std::size_t>(edges[e][1])] -= f;
       }
+      double largest = 0;
       for (std::size_t i = n1; i < kept.size(); ++i) {
         if (keptPinned[i]) continue;
         const Vec2 q = kept[i] + conf.smoothingStep * force[i];
         const double c = conf.edgeClearance * 0.5 * (sources.empty() ? h0 : sizeAt(q));
-        if (poly.Contains2d(q) && edgeDistance(q, c) >= c) kept[i] = q;
+        if (poly.Contains2d(q) && edgeDistance(q, c) >= c) {
+          largest = std::max(largest, (q - kept[i]).norm());
+          kept[i] = q;
+        }
       }
       TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
+      if (largest < conf.smoothingTolerance * r) break;
     }
     out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   }

@@ -101,7 +101,7 @@ struct ConformingOptions {
   /// MeshOptions::maximumNumberOfSteps). The fixed 1D nodes keep some overlap above the paper's
   /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 5000 steps
   /// gave the same quality as 2000 (docs/CONFORMING.md).
-  int maxRelaxSteps = 2000;
+  int maxRelaxSteps = 500;
   /// Interior particles closer than this times r to a constraint edge after relaxation are
   /// removed (they would make slivers against the fixed 1D nodes).
   double edgeClearance = 0.5;
@@ -112,6 +112,10 @@ struct ConformingOptions {
   double smoothingScale = 1.2;
   /// Smoothing step: a node moves by this times the sum of its spring forces (DistMesh's deltat).
   double smoothingStep = 0.3;
+  /// The smoothing stops after a sweep in which no node moved more than this times r; 0 runs
+  /// every sweep.
+  double smoothingTolerance = 0.01;
+
   /// Local refinement near small features (DiscretizeGraphs' grading): the size grows by this
   /// per unit length away from a feature; the refined interior particles are seeded at the local
   /// size and held fixed in the relaxation (which knows one radius), then smoothed. 0 disables it;
