@@ -306,6 +306,42 @@ TEST(ConformingSmallFeatures, SliverOfAHundredthOfR) {
   EXPECT_TRUE(Reported(run.mesh, 1));
 }
 
+// Local refinement: joint 2 crosses the 4 x 4 host diagonally (45 degrees to its edges) and
+// meets the host's top edge 0.2 r from the corner (2, 2) and its left edge 0.2 r from (-2, -2).
+// With the 1D nodes alone the corner triangle (corner, segment end, the next node 2r down the
+// right edge) has an angle of atan(0.2 r / 2 r) = 5.7 degrees; no graph angle is under 45
+// degrees, so the refinement (boundary splits near the corners, shared splits on the segment,
+// circumcentres) must leave no triangle under 20 degrees, and the mesh stays conforming.
+std::size_t TrianglesUnder20(const MeshResult& m) {
+  std::size_t n = 0;
+  for (const auto& t : m.triangles)
+    n += MinimumAngleDeg(m.nodes[static_cast<std::size_t>(t[0])], m.nodes[static_cast<std::size_t>(t[1])],
+                         m.nodes[static_cast<std::size_t>(t[2])]) < 20.0;
+  return n;
+}
+
+TEST(ConformingRefinement, SegmentEndsNearTwoCorners) {
+  JointNetwork net = Host();
+  const Vec3 p(2 - 0.2 * kR, 2, 0), d = Vec3(-1, -1, 0).normalized();
+  const Vec3 a = p - 0.5 * d, b = p + 6.5 * d;
+  net.joints.push_back(MakeJoint(2, {a.x(), a.y(), -1, b.x(), b.y(), -1, b.x(), b.y(), 1, a.x(), a.y(), 1}));
+  Meshed run;
+  run.geometry = PrepareNetwork(net, {});
+  MeshOptions mo;
+  mo.method = Method::Conforming;
+  ConformingOptions off;
+  off.refineRounds = 0;
+  off.starSweeps = 0;
+  off.splitPasses = 0;
+  run.mesh = MeshConforming(run.geometry, mo, kR, {}, off);
+  ExpectConforming(run, net);
+  EXPECT_GT(TrianglesUnder20(run.mesh), 0u);  // the corner slivers, without refinement
+  run.mesh = MeshConforming(run.geometry, mo, kR);
+  ExpectConforming(run, net);
+  EXPECT_EQ(TrianglesUnder20(run.mesh), 0u);
+  EXPECT_TRUE(Reported(run.mesh, 1));
+}
+
 }  // namespace
 }  // namespace jointmesh
 
