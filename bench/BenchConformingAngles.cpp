@@ -6,7 +6,7 @@
 // graph vertex, and the nearest reported small feature (kind, size, distance in r); then a
 // summary by class. Not a test: it only prints figures.
 //
-// Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps] [starBelow] [splitPasses] [starCycles] [refineAngleDeg] [seed]
+// Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps] [starBelow] [splitPasses] [unused] [refineAngleDeg] [seed]
 #include "jointmesh/ConformingMesher.h"
 #include "jointmesh/NetworkReaders.h"
 #include "jointmesh/Quality.h"
@@ -54,7 +54,6 @@ int main(int argc, char** argv) {
   if (argc > 6) co.starSweeps = std::atoi(argv[6]);
   if (argc > 7) co.starBelow = std::atof(argv[7]);
   if (argc > 8) co.splitPasses = std::atoi(argv[8]);
-  if (argc > 9) co.starCycles = std::atoi(argv[9]);
   if (argc > 10) co.refineAngleDeg = std::atof(argv[10]);
   if (argc > 11) mo.randomSeed = static_cast<std::uint64_t>(std::atoll(argv[11]));
   const MeshResult m = MeshConforming(g, mo, r, {}, co);

@@ -109,7 +109,7 @@ double AngleAt(const Vec2& p, const Vec2& q, const Vec2& s) {
 // then its interior nodes (new nodes appended); out.triangles is re-triangulated.
 void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std::vector<char>& boundaryShared,
                    const std::vector<std::pair<Vec2, double>>& acute, double r, const ConformingOptions& conf,
-                   std::vector<Vec2>& pts, std::vector<std::array<int, 2>>& boundary, JointMesh& out) {
+                   std::vector<Vec2>& pts, JointMesh& out) {
   const std::size_t n1 = jn.nodes.size();
   struct Piece {
     int a = 0, b = 0;
@@ -232,7 +232,7 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
       changed = true;
     }
     if (!changed) break;
-    boundary.clear();
+    std::vector<std::array<int, 2>> boundary;
     for (const Piece& p : pieces)
       if (p.alive && p.boundary) boundary.push_back({p.a, p.b});
     TriangulateConstrained(pts, boundary, jn.innerEdges, out.triangles);
@@ -320,16 +320,9 @@ void FinishJoint(const PlanarPolygon& poly, const JointNodes1D& jn, const std::v
   TriangulateConstrained(pts, jn.boundaryEdges, jn.innerEdges, out.triangles);
   out.interiorOnBoundary.assign(out.smoothed.size(), 0);
   out.requests.clear();
-  std::vector<std::array<int, 2>> boundary = jn.boundaryEdges;  // as split by the refinement
-  if (conf.refineRounds > 0) RefineLocally(poly, jn, boundaryShared, acute, r, conf, pts, boundary, out);
-  // Quality smoothing, then Delaunay again (its flips undo some of the needles the moves leave),
-  // a few times; the last smoothing is on the final connectivity.
-  for (int cycle = 0; conf.starSweeps > 0 && cycle < conf.starCycles; ++cycle) {
+  if (conf.refineRounds > 0) RefineLocally(poly, jn, boundaryShared, acute, r, conf, pts, out);
+  if (conf.starSweeps > 0)
     ImproveStars(pts, n1, out.interiorOnBoundary, out.triangles, conf.starSweeps, conf.starBelow);
-    if (cycle + 1 < conf.starCycles) {
-      TriangulateConstrained(pts, boundary, jn.innerEdges, out.triangles);
-    }
-  }
   out.interior.assign(pts.begin() + static_cast<std::ptrdiff_t>(n1), pts.end());
   std::sort(out.requests.begin(), out.requests.end());
   out.requests.erase(std::unique(out.requests.begin(), out.requests.end()), out.requests.end());

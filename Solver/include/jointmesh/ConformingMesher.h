@@ -10,7 +10,10 @@
 ///    that has it (1D nodes).
 /// 2. Interior particles per joint, relaxed with the 1D nodes held fixed.
 /// 3. Constrained Delaunay triangulation per joint, every graph edge (split at its 1D nodes) a
-///    constraint.
+///    constraint, DistMesh-style smoothing.
+/// 4. Local Delaunay refinement of the triangles under 20 degrees at small features: boundary
+///    pieces of one joint split at once, shared pieces split in every joint that has them between
+///    passes; then a quality smoothing of the free nodes on the final connectivity.
 
 #include "jointmesh/Diagnostics.h"
 #include "jointmesh/Geometry.h"
@@ -99,8 +102,8 @@ struct ConformingOptions {
   InteriorCount count = InteriorCount::E3;
   /// Relaxation step limit of the conforming method (the smaller of this and
   /// MeshOptions::maximumNumberOfSteps). The fixed 1D nodes keep some overlap above the paper's
-  /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 5000 steps
-  /// gave the same quality as 2000 (docs/CONFORMING.md).
+  /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 500 steps
+  /// gave the quality of 2000 and 5000 within 0.001 (docs/CONFORMING.md).
   int maxRelaxSteps = 500;
   /// Interior particles closer than this times r to a constraint edge after relaxation are
   /// removed (they would make slivers against the fixed 1D nodes).
@@ -134,14 +137,13 @@ struct ConformingOptions {
   /// node whose incident triangles have q < starBelow where the smallest q of those triangles
   /// rises (see MeshConforming.cpp). 0 disables it.
   int starSweeps = 10;
+  double starBelow = 0.9;
   /// Shared pieces (intersections, boundary pieces of several joints) that the local refinement
   /// needs split are split in every joint that has them between passes, then those joints are
   /// finished again; at most this many passes (0: shared pieces are never split). Pieces shorter
   /// than minSplitLength r are not split.
   int splitPasses = 1;
   double minSplitLength = 0.02;
-  double starBelow = 0.9;
-  int starCycles = 1;  ///< quality smoothing then constrained Delaunay again, this many times
 };
 
 /// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
