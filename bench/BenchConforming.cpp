@@ -6,7 +6,7 @@
 // Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
 //                        [clearance=0.5] [hexagons=0] [threads=0] [refineRounds] [refineAngleDeg]
 //                        [grading] [smoothingTolerance] [splitPasses]
-//                        [starSweeps]
+//                        [starSweeps] [splitAngleDeg]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "RandomHexagons.h"
 #include "jointmesh/ConformingMesher.h"
@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   co.smoothingTolerance = arg(12, co.smoothingTolerance);
   co.splitPasses = static_cast<int>(arg(13, co.splitPasses));
   co.starSweeps = static_cast<int>(arg(14, co.starSweeps));
+  co.splitAngleDeg = arg(15, co.splitAngleDeg);
   if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
   if (hexagons > 0)
     Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);

@@ -205,7 +205,8 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
           Piece p = pieces[static_cast<std::size_t>(i)];
           if (!p.splittable) {
             // A shared piece: split by every joint at once, between passes (MeshConforming).
-            if (static_cast<std::size_t>(p.a) < n1 && static_cast<std::size_t>(p.b) < n1 &&
+            if (b.angle < conf.splitAngleDeg * M_PI / 180.0 && static_cast<std::size_t>(p.a) < n1 &&
+                static_cast<std::size_t>(p.b) < n1 &&
                 (pts[static_cast<std::size_t>(p.a)] - pts[static_cast<std::size_t>(p.b)]).norm() >
                     conf.minSplitLength * r)
               out.requests.push_back({jn.nodes[static_cast<std::size_t>(p.a)], jn.nodes[static_cast<std::size_t>(p.b)]});

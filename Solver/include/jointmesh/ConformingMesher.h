@@ -142,8 +142,10 @@ struct ConformingOptions {
   /// needs split are split in every joint that has them between passes, then those joints are
   /// finished again; at most this many passes (0: shared pieces are never split). Pieces shorter
   /// than minSplitLength r are not split.
-  int splitPasses = 1;
+  int splitPasses = 2;
   double minSplitLength = 0.02;
+  /// Only triangles with an angle under this request shared splits.
+  double splitAngleDeg = 10.0;
 };
 
 /// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
