@@ -129,8 +129,8 @@ struct ConformingOptions {
   bool cornerNodes = false;
   /// Local Delaunay refinement after the smoothing: up to this many rounds of inserting the
   /// circumcentre of every triangle with an angle under refineAngleDeg (or splitting a boundary
-  /// piece no other joint uses, when the circumcentre encroaches it); shared 1D nodes and graph
-  /// vertices never move. 0 disables it.
+  /// piece no other joint uses, when the circumcentre encroaches it), except at and inside acute
+  /// graph angles; shared 1D nodes and graph vertices never move. 0 disables it.
   int refineRounds = 10;
   double refineAngleDeg = 20.0;
   /// Quality smoothing last, on the final connectivity: up to this many sweeps moving each free
@@ -144,7 +144,8 @@ struct ConformingOptions {
   /// than minSplitLength r are not split.
   int splitPasses = 2;
   double minSplitLength = 0.02;
-  /// Only triangles with an angle under this request shared splits.
+  /// Only triangles with an angle under this request shared splits (a split makes a graded
+  /// transition on the other joint too; 20 degrees cost p01 on dfn128, docs/CONFORMING.md).
   double splitAngleDeg = 10.0;
 };
 
