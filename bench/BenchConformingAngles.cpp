@@ -6,7 +6,8 @@
 // graph vertex, and the nearest reported small feature (kind, size, distance in r); then a
 // summary by class. Not a test: it only prints figures.
 //
-// Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps] [starBelow] [splitPasses] [unused] [refineAngleDeg] [seed]
+// Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps]
+// [starBelow] [splitPasses] [unused] [refineAngleDeg] [seed]
 #include "jointmesh/ConformingMesher.h"
 #include "jointmesh/NetworkReaders.h"
 #include "jointmesh/Quality.h"
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
   if (verbose)
     for (const SmallFeature& f : d.features)
       if (f.kind == SmallFeature::Kind::AcuteAngle)
-        std::printf("  acute: joint %d other %d at (%.4f %.4f %.4f) %.2f deg\n", g.joints[static_cast<std::size_t>(f.joint)].id,
+        std::printf("  acute: joint %d other %d at (%.4f %.4f %.4f) %.2f deg\n",
+                    g.joints[static_cast<std::size_t>(f.joint)].id,
                     f.otherJoint >= 0 ? g.joints[static_cast<std::size_t>(f.otherJoint)].id : -1, f.where.x(),
                     f.where.y(), f.where.z(), f.size);
 
@@ -110,12 +112,16 @@ int main(int argc, char** argv) {
     ++nearestKind[nearest ? std::string(ToString(nearest->kind)) + (best <= 4 * r ? "" : " (far)") : "none"];
     ++byJoint[m.triangleJointId[t]];
     if (verbose)
-      std::printf("  tri joint %d: min %.2f deg, 1D %d, apex at vertex %d, centre (%.4f %.4f %.4f), nearest %s %.3g at %.2f r\n",
-                  m.triangleJointId[t], minAngle, n1d, atVertex ? 1 : 0, centre.x(), centre.y(), centre.z(),
-                  nearest ? ToString(nearest->kind) : "-", nearest ? nearest->size : 0.0, best / r);
+      std::printf(
+          "  tri joint %d: min %.2f deg, 1D %d, apex at vertex %d, centre (%.4f %.4f %.4f), nearest %s %.3g "
+          "at %.2f r\n",
+          m.triangleJointId[t], minAngle, n1d, atVertex ? 1 : 0, centre.x(), centre.y(), centre.z(),
+          nearest ? ToString(nearest->kind) : "-", nearest ? nearest->size : 0.0, best / r);
   }
-  std::printf("triangles under 20 deg: %zu (under 10: %zu), all three vertices 1D %zu, smallest angle at a graph vertex %zu, centre within 4 r of a feature %zu\n",
-              under20, under10, all1D, apexAtVertex, near4);
+  std::printf(
+      "triangles under 20 deg: %zu (under 10: %zu), all three vertices 1D %zu, smallest angle at a graph "
+      "vertex %zu, centre within 4 r of a feature %zu\n",
+      under20, under10, all1D, apexAtVertex, near4);
   for (const auto& [k, n] : nearestKind) std::printf("  nearest feature %s: %zu\n", k.c_str(), n);
   // Triangles under q = 0.85 by the number of their vertices on 1D nodes.
   std::array<std::size_t, 4> lowQ{};
@@ -128,7 +134,8 @@ int main(int argc, char** argv) {
   std::printf("triangles under q 0.85 with 0/1/2/3 vertices on 1D nodes: %zu %zu %zu %zu (1%% of all: %zu)\n",
               lowQ[0], lowQ[1], lowQ[2], lowQ[3], m.triangles.size() / 100);
   const QualityStats& q = m.report.quality;
-  std::printf("quality: %zu triangles, mean q %.4f, p01 q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",
-              m.triangles.size(), q.meanQ, q.p01Q, q.minAngleDeg, q.anglesUnder20, q.anglesUnder10);
+  std::printf(
+      "quality: %zu triangles, mean q %.4f, p01 q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",
+      m.triangles.size(), q.meanQ, q.p01Q, q.minAngleDeg, q.anglesUnder20, q.anglesUnder10);
   return 0;
 }

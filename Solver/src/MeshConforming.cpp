@@ -103,10 +103,13 @@ double AngleAt(const Vec2& p, const Vec2& q, const Vec2& s) {
 // a constraint piece (lies inside its diametral circle); an encroached boundary piece that no
 // other joint uses is split at its midpoint instead (the new node belongs to this joint only),
 // and an encroached shared piece (an intersection, or a boundary piece another joint has too)
-// cancels the insertion, so every 1D node shared by joints, and every graph vertex, stays as it
-// is. The triangle at an acute angle of the graph (both its edges at the smallest angle are
-// constraints) is left alone: no point inside the joint improves it. `pts`: the joint's 1D nodes
-// then its interior nodes (new nodes appended); out.triangles is re-triangulated.
+// cancels the insertion and, for a triangle under conf.splitAngleDeg, is added to out.requests
+// (MeshConforming splits it in every joint that has it), so every shared 1D node, and every graph
+// vertex, stays as it is here. Left alone: the triangle at an acute angle of the graph (both its
+// edges at the smallest angle are constraints: no point inside the joint improves it) and
+// circumcentres in an acute wedge where it is narrower than 2r (`acute`: apex, reach). `pts`:
+// the joint's 1D nodes then its interior nodes (new nodes appended); out.triangles is
+// re-triangulated after every round.
 void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std::vector<char>& boundaryShared,
                    const std::vector<std::pair<Vec2, double>>& acute, double r, const ConformingOptions& conf,
                    std::vector<Vec2>& pts, JointMesh& out) {
@@ -182,8 +185,9 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
     for (const Bad& b : bad) {
       const auto& tri = out.triangles[b.t];
       double radius = 0;
-      const Vec2 c = Circumcentre(pts[static_cast<std::size_t>(tri[0])], pts[static_cast<std::size_t>(tri[1])],
-                                  pts[static_cast<std::size_t>(tri[2])], radius);
+      const Vec2 c =
+          Circumcentre(pts[static_cast<std::size_t>(tri[0])], pts[static_cast<std::size_t>(tri[1])],
+                       pts[static_cast<std::size_t>(tri[2])], radius);
       if (!std::isfinite(radius)) continue;
       // Inside the wedge of an acute graph angle, where it is narrower than 2r, every triangle
       // across it is thin whatever is done: refining there only makes more of them.
@@ -209,11 +213,13 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
                 static_cast<std::size_t>(p.b) < n1 &&
                 (pts[static_cast<std::size_t>(p.a)] - pts[static_cast<std::size_t>(p.b)]).norm() >
                     conf.minSplitLength * r)
-              out.requests.push_back({jn.nodes[static_cast<std::size_t>(p.a)], jn.nodes[static_cast<std::size_t>(p.b)]});
+              out.requests.push_back(
+                  {jn.nodes[static_cast<std::size_t>(p.a)], jn.nodes[static_cast<std::size_t>(p.b)]});
             continue;
           }
           pieces[static_cast<std::size_t>(i)].alive = false;
-          const int m = addPoint(0.5 * (pts[static_cast<std::size_t>(p.a)] + pts[static_cast<std::size_t>(p.b)]), 1);
+          const int m =
+              addPoint(0.5 * (pts[static_cast<std::size_t>(p.a)] + pts[static_cast<std::size_t>(p.b)]), 1);
           constrained.erase(key(p.a, p.b));
           constrained.insert(key(p.a, m));
           constrained.insert(key(m, p.b));
@@ -265,8 +271,9 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
     double m = INFINITY;
     for (int t : star[i]) {
       const auto& tr = tris[static_cast<std::size_t>(t)];
-      m = std::min(m, SignedQuality(pts[static_cast<std::size_t>(tr[0])], pts[static_cast<std::size_t>(tr[1])],
-                                    pts[static_cast<std::size_t>(tr[2])]));
+      m = std::min(m,
+                   SignedQuality(pts[static_cast<std::size_t>(tr[0])], pts[static_cast<std::size_t>(tr[1])],
+                                 pts[static_cast<std::size_t>(tr[2])]));
     }
     pts[i] = keep;
     return m;
@@ -641,7 +648,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     }
     for (std::size_t k = 0; k < nJoints; ++k) {
       boundaryShared[k].clear();
-      for (const auto& e : d.joints[k].boundaryEdges) boundaryShared[k].push_back(users[key(d.joints[k], e)] > 1);
+      for (const auto& e : d.joints[k].boundaryEdges)
+        boundaryShared[k].push_back(users[key(d.joints[k], e)] > 1);
     }
   };
   findShared();
@@ -682,9 +690,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     };
     try {
       if (!aborted.load())
-        meshes[k] =
-            MeshJointInterior(geometry.joints[k], k, d, d.joints, boundaryShared[k], acute[k], radius, dMax,
-                              options, conf, keepGoing);
+        meshes[k] = MeshJointInterior(geometry.joints[k], k, d, d.joints, boundaryShared[k], acute[k], radius,
+                                      dMax, options, conf, keepGoing);
     } catch (...) {
 #pragma omp critical(jointmesh_conforming_failure)
       if (!failure) failure = std::current_exception();
@@ -710,7 +717,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     std::vector<char> changed(nJoints, 0);
     for (const auto& q : requests) {
       const int id = static_cast<int>(d.nodes.size());
-      const Vec3 mid = 0.5 * (d.nodes[static_cast<std::size_t>(q[0])] + d.nodes[static_cast<std::size_t>(q[1])]);
+      const Vec3 mid =
+          0.5 * (d.nodes[static_cast<std::size_t>(q[0])] + d.nodes[static_cast<std::size_t>(q[1])]);
       bool inner = false, boundary = false, used = false;
       for (std::size_t k = 0; k < nJoints; ++k) {
         JointNodes1D& jn = d.joints[k];
@@ -739,10 +747,12 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       d.onBoundary.push_back(boundary ? 1 : 0);
       d.onIntersection.push_back(inner ? 1 : 0);
       d.isVertex.push_back(0);
-      d.nodeSize.push_back(0.5 * (d.nodes[static_cast<std::size_t>(q[0])] - d.nodes[static_cast<std::size_t>(q[1])]).norm());
+      d.nodeSize.push_back(
+          0.5 * (d.nodes[static_cast<std::size_t>(q[0])] - d.nodes[static_cast<std::size_t>(q[1])]).norm());
       for (IntersectionPolyline& pl : d.polylines)
         for (std::size_t i = 0; i + 1 < pl.nodes.size(); ++i)
-          if (std::min(pl.nodes[i], pl.nodes[i + 1]) == q[0] && std::max(pl.nodes[i], pl.nodes[i + 1]) == q[1]) {
+          if (std::min(pl.nodes[i], pl.nodes[i + 1]) == q[0] &&
+              std::max(pl.nodes[i], pl.nodes[i + 1]) == q[1]) {
             pl.nodes.insert(pl.nodes.begin() + static_cast<std::ptrdiff_t>(i) + 1, id);
             d.onIntersection.back() = 1;
             break;
@@ -756,7 +766,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       const std::size_t k = static_cast<std::size_t>(order[static_cast<std::size_t>(o)]);
       if (!changed[k]) continue;
       auto t1 = std::chrono::steady_clock::now();
-      FinishJoint(geometry.joints[k].polygon, d.joints[k], boundaryShared[k], acute[k], radius, conf, meshes[k]);
+      FinishJoint(geometry.joints[k].polygon, d.joints[k], boundaryShared[k], acute[k], radius, conf,
+                  meshes[k]);
       meshes[k].secondsTriangulate += Seconds(t1);
     }
   }
@@ -829,10 +840,11 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   result.triangleQuality = RadiusRatios(result.nodes, result.triangles);
   report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
   Diagnostic summary;
-  summary.message = "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
-                    std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
-                    " removed after relaxation (outside the joint or closer than the clearance to an edge), " +
-                    std::to_string(globalSplits) + " shared 1D pieces split by the local refinement";
+  summary.message =
+      "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
+      std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
+      " removed after relaxation (outside the joint or closer than the clearance to an edge), " +
+      std::to_string(globalSplits) + " shared 1D pieces split by the local refinement";
   report.diagnostics.push_back(std::move(summary));
   return result;
 }
