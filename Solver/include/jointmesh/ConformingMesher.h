@@ -10,7 +10,10 @@
 ///    that has it (1D nodes).
 /// 2. Interior particles per joint, relaxed with the 1D nodes held fixed.
 /// 3. Constrained Delaunay triangulation per joint, every graph edge (split at its 1D nodes) a
-///    constraint.
+///    constraint, DistMesh-style smoothing.
+/// 4. Local Delaunay refinement of the triangles under 20 degrees at small features: boundary
+///    pieces of one joint split at once, shared pieces split in every joint that has them between
+///    passes; then a quality smoothing of the free nodes on the final connectivity.
 
 #include "jointmesh/Diagnostics.h"
 #include "jointmesh/Geometry.h"
@@ -99,9 +102,9 @@ struct ConformingOptions {
   InteriorCount count = InteriorCount::E3;
   /// Relaxation step limit of the conforming method (the smaller of this and
   /// MeshOptions::maximumNumberOfSteps). The fixed 1D nodes keep some overlap above the paper's
-  /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 5000 steps
-  /// gave the same quality as 2000 (docs/CONFORMING.md).
-  int maxRelaxSteps = 2000;
+  /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 500 steps
+  /// gave the quality of 2000 and 5000 within 0.001 (docs/CONFORMING.md).
+  int maxRelaxSteps = 500;
   /// Interior particles closer than this times r to a constraint edge after relaxation are
   /// removed (they would make slivers against the fixed 1D nodes).
   double edgeClearance = 0.5;
@@ -112,6 +115,10 @@ struct ConformingOptions {
   double smoothingScale = 1.2;
   /// Smoothing step: a node moves by this times the sum of its spring forces (DistMesh's deltat).
   double smoothingStep = 0.3;
+  /// The smoothing stops after a sweep in which no node moved more than this times r; 0 runs
+  /// every sweep.
+  double smoothingTolerance = 0.01;
+
   /// Local refinement near small features (DiscretizeGraphs' grading): the size grows by this
   /// per unit length away from a feature; the refined interior particles are seeded at the local
   /// size and held fixed in the relaxation (which knows one radius), then smoothed. 0 disables it;
@@ -120,6 +127,26 @@ struct ConformingOptions {
   /// Corner nodes: split every angle >= 75 degrees at a graph vertex into ~60-degree sectors
   /// with fixed interior nodes (see MeshConforming.cpp). Slightly worse on dfn128, so off.
   bool cornerNodes = false;
+  /// Local Delaunay refinement after the smoothing: up to this many rounds of inserting the
+  /// circumcentre of every triangle with an angle under refineAngleDeg (or splitting a boundary
+  /// piece no other joint uses, when the circumcentre encroaches it), except at and inside acute
+  /// graph angles; shared 1D nodes and graph vertices never move. 0 disables it.
+  int refineRounds = 10;
+  double refineAngleDeg = 20.0;
+  /// Quality smoothing last, on the final connectivity: up to this many sweeps moving each free
+  /// node whose incident triangles have q < starBelow where the smallest q of those triangles
+  /// rises (see MeshConforming.cpp). 0 disables it.
+  int starSweeps = 10;
+  double starBelow = 0.9;
+  /// Shared pieces (intersections, boundary pieces of several joints) that the local refinement
+  /// needs split are split in every joint that has them between passes, then those joints are
+  /// finished again; at most this many passes (0: shared pieces are never split). Pieces shorter
+  /// than minSplitLength r are not split.
+  int splitPasses = 2;
+  double minSplitLength = 0.02;
+  /// Only triangles with an angle under this request shared splits (a split makes a graded
+  /// transition on the other joint too; 20 degrees cost p01 on dfn128, docs/CONFORMING.md).
+  double splitAngleDeg = 10.0;
 };
 
 /// The conforming pipeline on prepared geometry, at particle radius `radius`. Nodes: the 1D
