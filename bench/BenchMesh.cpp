@@ -1,8 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end figures of MeshNetwork: time per phase, steps, particle-steps per second, quality.
-// Usage: BenchMesh [--paper] network.csv [radius=0 (automatic)] [threads...]
+// Usage: BenchMesh [--paper] network.csv|hexagons:N [radius=0 (automatic)] [threads...]
+// hexagons:N is bench/RandomHexagons.h's network of N hexagons (circumradius 0.75-1.25, each
+// meeting about 4 others): at the automatic radius (E1: 0.04) its faces are as wide in units of r
+// as dfn128's, so N scales the particle count the way a bigger network does (N = 1900: about
+// 1,000,000 particles), unlike a smaller radius, which makes every face wider.
 #include "jointmesh/Mesher.h"
 #include "jointmesh/NetworkCsv.h"
+
+#include "RandomHexagons.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +27,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const jointmesh::JointNetwork network = jointmesh::ReadNetworkCsv(argv[1]);
+    const std::string source = argv[1];
+    const std::string prefix = "hexagons:";
+    jointmesh::JointNetwork network;
+    if (source.rfind(prefix, 0) == 0) {
+      const int n = std::atoi(source.c_str() + prefix.size());
+      network = jointmesh::bench::RandomHexagons(n, jointmesh::bench::DefaultSide(n), 7);
+    } else {
+      network = jointmesh::ReadNetworkCsv(source);
+    }
     const double radius = argc > 2 ? std::atof(argv[2]) : 0.0;
     std::vector<int> threads;
     for (int i = 3; i < argc; ++i) threads.push_back(std::atoi(argv[i]));
@@ -35,19 +49,18 @@ int main(int argc, char** argv) {
       options.numberOfThreads = t;
       const jointmesh::MeshResult m = jointmesh::MeshNetwork(network, options);
       const jointmesh::RunReport& r = m.report;
-      const double total = r.secondsGeometry + r.secondsSeed + r.secondsRelax + r.secondsTriangulate;
       std::printf(
           "%s, threads %d: r %.4g, faces %zu, particles %zu, triangles %zu, steps %d (%s, max overlap %.3f "
           "r)\n"
           "  geometry %.3f s, seed %.3f s, relax %.3f s (%.1f M particle-steps/s), triangulate %.3f s, "
-          "total %.3f s\n"
+          "total %.3f s wall\n"
           "  quality: mean q %.4f, p01 q %.4f, min q %.4f, angles<20: %zu, <10: %zu, spacing %.4f r (cv "
           "%.4f)\n",
           method == jointmesh::Method::Paper ? "paper" : "conforming", t, r.radius, r.faces, r.particles,
           m.triangles.size(), r.steps, r.converged ? "converged" : "NOT converged", r.maxOverlap,
           r.secondsGeometry, r.secondsSeed, r.secondsRelax,
           r.secondsRelax > 0 ? 1e-6 * double(r.particles) * r.steps / r.secondsRelax : 0.0,
-          r.secondsTriangulate, total, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
+          r.secondsTriangulate, r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
           r.quality.anglesUnder20, r.quality.anglesUnder10, r.quality.spacingMean / r.radius,
           r.quality.spacingCV);
     }
