@@ -34,6 +34,36 @@ void CheckOptions(const MeshOptions& o) {
 
 }  // namespace
 
+SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads) {
+  SeedOptions o;
+  o.radius = radius;
+  o.seed = seed;
+  o.threads = threads;
+  // A start near the crystalline minimum, without the two rows of a split chord on top of each
+  // other: the random start quenches into a disordered packing whose force chains keep the max
+  // overlap near 0.2 r for thousands of steps (docs/RELAXATION.md).
+  o.interior = SeedOptions::Interior::JitteredHexagonal;
+  o.sharedEdgeOffset = 1.0;
+  return o;
+}
+
+RelaxOptions PaperMethodRelaxOptions() {
+  RelaxOptions o;
+  // FIRE keeps the collective motion that spreads the crowded faces, which damping or
+  // per-particle quenching kill; dt 0.6 measured best (0.8 restarts often). Contact and global
+  // damping off: FIRE's restarts take the energy out.
+  o.integrator = RelaxOptions::Integrator::Fire;
+  o.normalDamping = 0.0;
+  o.globalDamping = 0.0;
+  o.fireMaxTimeStep = 0.6;
+  // Split faces: boundary particles that reach E15 slide along it; E14 holds after the plane
+  // projection; small faces squeezed between crossing faces do not tumble (< 4 degrees).
+  o.slideAtInPlaneLimit = true;
+  o.enforceNormalLimitInPlane = true;
+  o.maxNormalTurn = 3.0;
+  return o;
+}
+
 double AutomaticRadius(double dMax) {
   const double r = dMax / 60.0;
   if (!(r > 0.0) || !std::isfinite(r)) return 0.0;
@@ -93,10 +123,7 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   report.secondsGeometry = SecondsSince(start);
 
   start = Clock::now();
-  SeedOptions seedOptions;
-  seedOptions.radius = r;
-  seedOptions.seed = options.randomSeed;
-  seedOptions.threads = options.numberOfThreads;
+  const SeedOptions seedOptions = PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
   SeedReport seedReport;
   Particles particles = SeedParticles(faces, seedOptions, seedReport);
   report.particles = particles.Size();
@@ -104,18 +131,11 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   report.secondsSeed = SecondsSince(start);
 
   start = Clock::now();
-  RelaxOptions relaxOptions;
+  RelaxOptions relaxOptions = PaperMethodRelaxOptions();
   relaxOptions.maxSteps = options.maximumNumberOfSteps;
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
-  // Split faces (paper mode): the boundary particles of the two halves of a split joint start on
-  // top of each other and on the whole face they touch; the energetic first steps throw some of
-  // them to their E15 limit, and the crowded spots oscillate. Sliding along the limit and
-  // per-particle velocity quenching make dfn128 converge into a dense, fully triangulated
-  // packing (docs/RELAXATION.md, split-face table).
-  relaxOptions.slideAtInPlaneLimit = true;
-  relaxOptions.quenchVelocity = true;
   const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
   report.steps = relax.steps;
   report.converged = relax.converged;

@@ -212,6 +212,115 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     for (int a = 0; a < 3; ++a) nrm[a] = sgn * fs[static_cast<std::size_t>(fmin)].u[a];
   };
 
+  // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
+  // start from (qx, qy, qz): Euler step with time step h, quenching, step cap, E14/E15 clamps;
+  // writes the next state.
+  auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx, double qy,
+                     double qz, double h, bool quench, std::size_t& clampN, std::size_t& clampP) {
+    const double xi = st.x[ui], yi = st.y[ui], zi = st.z[ui];
+    qx += fx * (h / mass);
+    qy += fy * (h / mass);
+    qz += fz * (h / mass);
+    // Velocity quenching (FIRE-style, per particle): a particle moving against its force
+    // is stopped, so kinetic energy cannot pile up in crowded spots.
+    if (quench && qx * fx + qy * fy + qz * fz < 0.0) {
+      qx = 0.0;
+      qy = 0.0;
+      qz = 0.0;
+    }
+    const double q2 = qx * qx + qy * qy + qz * qz;
+    const double cap2 = o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2;
+    if (q2 > cap2) {
+      const double s = std::sqrt(cap2 / q2);
+      qx *= s;
+      qy *= s;
+      qz *= s;
+    }
+    double px = xi + qx * h;
+    double py = yi + qy * h;
+    double pz = zi + qz * h;
+    // E14 / E15 from x_0 along / across n_0.
+    double ex = px - st.x0[ui], ey = py - st.y0[ui], ez = pz - st.z0[ui];
+    double en = ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2];
+    if (std::abs(en) > normalLim) {
+      const double cut = en - std::copysign(normalLim, en);
+      px -= cut * F.n0[0];
+      py -= cut * F.n0[1];
+      pz -= cut * F.n0[2];
+      en -= cut;
+      ++clampN;
+    }
+    const double tx = ex - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[0];
+    const double ty = ey - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[1];
+    const double tz = ez - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[2];
+    const double tl = std::sqrt(tx * tx + ty * ty + tz * tz);
+    if (tl > inPlaneLim) {
+      const double s = inPlaneLim / tl;
+      px = st.x0[ui] + en * F.n0[0] + s * tx;
+      py = st.y0[ui] + en * F.n0[1] + s * ty;
+      pz = st.z0[ui] + en * F.n0[2] + s * tz;
+      ++clampP;
+      if (o.slideAtInPlaneLimit) {
+        // Slide along the limit: drop the outward radial velocity, so a clamped particle
+        // does not keep pushing (and keep being pushed back) at the 10 r circle.
+        const double vr = (qx * tx + qy * ty + qz * tz) / tl;
+        if (vr > 0.0) {
+          qx -= vr * tx / tl;
+          qy -= vr * ty / tl;
+          qz -= vr * tz / tl;
+        }
+      }
+    }
+    st.xn[ui] = px;
+    st.yn[ui] = py;
+    st.zn[ui] = pz;
+    st.vxn[ui] = qx;
+    st.vyn[ui] = qy;
+    st.vzn[ui] = qz;
+  };
+  auto addPlane = [&](std::size_t ui, const FaceState& F, PlaneSums& ps) {
+    const double ax = st.xn[ui] - F.point[0], ay = st.yn[ui] - F.point[1], az = st.zn[ui] - F.point[2];
+    ps.s[0] += ax;
+    ps.s[1] += ay;
+    ps.s[2] += az;
+    ps.S[0] += ax * ax;
+    ps.S[1] += ax * ay;
+    ps.S[2] += ax * az;
+    ps.S[3] += ay * ay;
+    ps.S[4] += ay * az;
+    ps.S[5] += az * az;
+    ++ps.count;
+  };
+
+  // FIRE state: forces of the current step, per-chunk power sums (added in chunk order).
+  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
+  struct PowerSums {
+    double fv = 0.0, ff = 0.0, vv = 0.0;
+  };
+  std::vector<PowerSums> power;
+  std::vector<double> fxs, fys, fzs;
+  if (fire) {
+    power.resize(static_cast<std::size_t>(nChunks));
+    fxs.assign(n, 0.0);
+    fys.assign(n, 0.0);
+    fzs.assign(n, 0.0);
+  }
+  double dtNow = dt;
+  struct FireState {
+    double dt = 0.0, alpha = 0.0, keep = 1.0, toForce = 0.0;
+    int positiveSteps = 0;
+    bool zero = false;
+  };
+  std::vector<FireState> fire_(o.firePerFace ? static_cast<std::size_t>(std::max(1, nFaces)) : 1);
+  for (FireState& S : fire_) {
+    S.dt = dt;
+    S.alpha = o.fireAlphaStart;
+  }
+  const double turnLimit = o.maxNormalTurn * kPi / 180.0;
+  const double cosTurnLimit = std::cos(turnLimit), sinTurnLimit = std::sin(turnLimit);
+  const double dtMax = std::max(o.fireMaxTimeStep, o.timeStep) * tUnit;
+  const double dtMin = std::min(o.fireMinTimeStep, o.timeStep) * tUnit;
+
   bool first = true;
   int step = 0;
   for (;; ++step) {
@@ -222,8 +331,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const bool check = step % checkInterval == 0 || step == o.maxSteps;
     const bool last = step >= o.maxSteps;
 
-    // --- Pass 1 (gather): forces on each particle from its own list, integration, E14/E15,
-    // and the partial plane-fit sums of each chunk. Also the largest overlap of the state.
+    // --- Pass 1 (gather): forces on each particle from its own list and the largest overlap of
+    // the state. Damped: integration, E14/E15 and the partial plane-fit sums of each chunk in
+    // the same pass. FIRE: the forces and the chunk's power sums are kept for pass 1b.
     const int* start = list.Start().data();
     const int* nb = list.Index().data();
     const double* X = st.x.data();
@@ -239,6 +349,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
       PlaneSums ps;
+      PowerSums pw;
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
         const double xi = X[ui], yi = Y[ui], zi = Z[ui];
@@ -262,83 +373,37 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           fy += f * nrm[1];
           fz += f * nrm[2];
         }
-        double px = xi, py = yi, pz = zi, qx = 0.0, qy = 0.0, qz = 0.0;
-        if (!fixedI) {
-          fx += kg * (F.centre[0] - xi) - cg * vxi;
-          fy += kg * (F.centre[1] - yi) - cg * vyi;
-          fz += kg * (F.centre[2] - zi) - cg * vzi;
-          qx = vxi + fx * (dt / mass);
-          qy = vyi + fy * (dt / mass);
-          qz = vzi + fz * (dt / mass);
-          // Velocity quenching (FIRE-style, per particle): a particle moving against its force
-          // is stopped, so kinetic energy cannot pile up in crowded spots.
-          if (o.quenchVelocity && qx * fx + qy * fy + qz * fz < 0.0) {
-            qx = 0.0;
-            qy = 0.0;
-            qz = 0.0;
+        if (fixedI) {
+          if (!fire) {
+            st.xn[ui] = xi;
+            st.yn[ui] = yi;
+            st.zn[ui] = zi;
+            st.vxn[ui] = 0.0;
+            st.vyn[ui] = 0.0;
+            st.vzn[ui] = 0.0;
+            addPlane(ui, F, ps);
           }
-          const double q2 = qx * qx + qy * qy + qz * qz;
-          if (q2 > vcap2) {
-            const double s = std::sqrt(vcap2 / q2);
-            qx *= s;
-            qy *= s;
-            qz *= s;
-          }
-          px = xi + qx * dt;
-          py = yi + qy * dt;
-          pz = zi + qz * dt;
-          // E14 / E15 from x_0 along / across n_0.
-          double ex = px - st.x0[ui], ey = py - st.y0[ui], ez = pz - st.z0[ui];
-          double en = ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2];
-          if (std::abs(en) > normalLim) {
-            const double cut = en - std::copysign(normalLim, en);
-            px -= cut * F.n0[0];
-            py -= cut * F.n0[1];
-            pz -= cut * F.n0[2];
-            en -= cut;
-            ++clampN;
-          }
-          const double tx = ex - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[0];
-          const double ty = ey - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[1];
-          const double tz = ez - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[2];
-          const double tl = std::sqrt(tx * tx + ty * ty + tz * tz);
-          if (tl > inPlaneLim) {
-            const double s = inPlaneLim / tl;
-            px = st.x0[ui] + en * F.n0[0] + s * tx;
-            py = st.y0[ui] + en * F.n0[1] + s * ty;
-            pz = st.z0[ui] + en * F.n0[2] + s * tz;
-            ++clampP;
-            if (o.slideAtInPlaneLimit) {
-              // Slide along the limit: drop the outward radial velocity, so a clamped particle
-              // does not keep pushing (and keep being pushed back) at the 10 r circle.
-              const double vr = (qx * tx + qy * ty + qz * tz) / tl;
-              if (vr > 0.0) {
-                qx -= vr * tx / tl;
-                qy -= vr * ty / tl;
-                qz -= vr * tz / tl;
-              }
-            }
-          }
+          continue;
         }
-        st.xn[ui] = px;
-        st.yn[ui] = py;
-        st.zn[ui] = pz;
-        st.vxn[ui] = qx;
-        st.vyn[ui] = qy;
-        st.vzn[ui] = qz;
-        const double ax = px - F.point[0], ay = py - F.point[1], az = pz - F.point[2];
-        ps.s[0] += ax;
-        ps.s[1] += ay;
-        ps.s[2] += az;
-        ps.S[0] += ax * ax;
-        ps.S[1] += ax * ay;
-        ps.S[2] += ax * az;
-        ps.S[3] += ay * ay;
-        ps.S[4] += ay * az;
-        ps.S[5] += az * az;
-        ++ps.count;
+        fx += kg * (F.centre[0] - xi) - cg * vxi;
+        fy += kg * (F.centre[1] - yi) - cg * vyi;
+        fz += kg * (F.centre[2] - zi) - cg * vzi;
+        if (fire) {
+          fxs[ui] = fx;
+          fys[ui] = fy;
+          fzs[ui] = fz;
+          pw.fv += fx * vxi + fy * vyi + fz * vzi;
+          pw.ff += fx * fx + fy * fy + fz * fz;
+          pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
+          continue;
+        }
+        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dt, o.quenchVelocity, clampN, clampP);
+        addPlane(ui, F, ps);
       }
-      sums[static_cast<std::size_t>(c)] = ps;
+      if (fire)
+        power[static_cast<std::size_t>(c)] = pw;
+      else
+        sums[static_cast<std::size_t>(c)] = ps;
     }
     if (first) {
       report.initialMaxOverlap = maxDelta / r;
@@ -360,6 +425,76 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           !progress(static_cast<double>(step) / static_cast<double>(std::max(1, o.maxSteps)), maxDelta / r)) {
         report.aborted = true;
         break;
+      }
+    }
+
+    // --- Pass 1b (FIRE): global power, time step and mixing, then the Euler step.
+    if (fire) {
+      // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
+      // nearly independent systems, and one face's P <= 0 need not stop the others.
+      const int groups = o.firePerFace ? nFaces : 1;
+      for (int g = 0; g < groups; ++g) {
+        PowerSums t;
+        const int c0 = o.firePerFace ? fs[static_cast<std::size_t>(g)].firstChunk : 0;
+        const int c1 = o.firePerFace ? fs[static_cast<std::size_t>(g)].endChunk : nChunks;
+        for (int c = c0; c < c1; ++c) {
+          const PowerSums& pw = power[static_cast<std::size_t>(c)];
+          t.fv += pw.fv;
+          t.ff += pw.ff;
+          t.vv += pw.vv;
+        }
+        FireState& S = fire_[static_cast<std::size_t>(g)];
+        S.zero = false;
+        S.keep = 1.0;
+        S.toForce = 0.0;
+        if (t.vv > 0.0) {
+          if (t.fv > 0.0) {
+            if (++S.positiveSteps > o.fireDelay) {
+              S.dt = std::min(S.dt * o.fireIncrease, dtMax);
+              S.alpha *= o.fireAlphaDecay;
+            }
+            S.keep = 1.0 - S.alpha;
+            S.toForce = t.ff > 0.0 ? S.alpha * std::sqrt(t.vv / t.ff) : 0.0;
+          } else {
+            S.positiveSteps = 0;
+            S.dt = std::max(S.dt * o.fireDecrease, dtMin);
+            S.alpha = o.fireAlphaStart;
+            S.zero = true;
+            ++report.fireRestarts;
+          }
+        }
+      }
+      dtNow = fire_[0].dt;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
+      for (int c = 0; c < nChunks; ++c) {
+        const Chunk ch = chunks[static_cast<std::size_t>(c)];
+        const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+        const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
+        const bool zero = S.zero;
+        const double keep = S.keep, toForce = S.toForce, h = S.dt;
+        PlaneSums ps;
+        for (int i = ch.begin; i < ch.end; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) {
+            st.xn[ui] = st.x[ui];
+            st.yn[ui] = st.y[ui];
+            st.zn[ui] = st.z[ui];
+            st.vxn[ui] = 0.0;
+            st.vyn[ui] = 0.0;
+            st.vzn[ui] = 0.0;
+          } else {
+            const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
+            double qx = 0.0, qy = 0.0, qz = 0.0;
+            if (!zero) {
+              qx = keep * st.vx[ui] + toForce * fx;
+              qy = keep * st.vy[ui] + toForce * fy;
+              qz = keep * st.vz[ui] + toForce * fz;
+            }
+            advance(ui, F, fx, fy, fz, qx, qy, qz, h, false, clampN, clampP);
+          }
+          addPlane(ui, F, ps);
+        }
+        sums[static_cast<std::size_t>(c)] = ps;
       }
     }
     report.normalClamps += clampN;
@@ -393,16 +528,32 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       if (!(ev(1) > 1e-12 * ev(2))) continue;  // collinear: keep the previous normal
       Eigen::Vector3d nv = es.eigenvectors().col(0).normalized();
       if (nv.dot(Eigen::Vector3d(F.normal[0], F.normal[1], F.normal[2])) < 0.0) nv = -nv;
+      if (turnLimit > 0.0) {
+        // Keep the normal within the cone of half-angle turnLimit around n_0.
+        const Eigen::Vector3d n0(F.n0[0], F.n0[1], F.n0[2]);
+        const double c = nv.dot(n0);
+        if (c < cosTurnLimit) {
+          const Eigen::Vector3d w = nv - c * n0;
+          const double wl = w.norm();
+          nv = wl > 0.0 ? (cosTurnLimit * n0 + sinTurnLimit * (w / wl)).normalized() : n0;
+        }
+      }
       for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
     }
 
     // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
     double disp2 = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) num_threads(threads)
+    std::size_t restores = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) reduction(+ : restores) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
       const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
+      // In-plane direction along which the offset along n_0 changes fastest (|t|^2 = sin^2 of
+      // the normal's turn), for the E14 restore.
+      const double cn0 = nx * F.n0[0] + ny * F.n0[1] + nz * F.n0[2];
+      const double t0[3] = {F.n0[0] - cn0 * nx, F.n0[1] - cn0 * ny, F.n0[2] - cn0 * nz};
+      const double tt = t0[0] * t0[0] + t0[1] * t0[1] + t0[2] * t0[2];
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
         if (st.fixed[ui]) continue;
@@ -415,10 +566,30 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         st.vxn[ui] -= w * nx;
         st.vyn[ui] -= w * ny;
         st.vzn[ui] -= w * nz;
+        if (o.enforceNormalLimitInPlane && tt > 1e-24) {
+          const double en = (st.xn[ui] - st.x0[ui]) * F.n0[0] + (st.yn[ui] - st.y0[ui]) * F.n0[1] +
+                            (st.zn[ui] - st.z0[ui]) * F.n0[2];
+          if (std::abs(en) > normalLim) {
+            // Back inside the limit within the plane: moving by s t changes en by s |t|^2.
+            const double s = -(en - std::copysign(normalLim, en)) / tt;
+            st.xn[ui] += s * t0[0];
+            st.yn[ui] += s * t0[1];
+            st.zn[ui] += s * t0[2];
+            // Slide at the limit: no velocity component that carries it back out.
+            const double vt = (st.vxn[ui] * t0[0] + st.vyn[ui] * t0[1] + st.vzn[ui] * t0[2]) / tt;
+            if (vt * en > 0.0) {
+              st.vxn[ui] -= vt * t0[0];
+              st.vyn[ui] -= vt * t0[1];
+              st.vzn[ui] -= vt * t0[2];
+            }
+            ++restores;
+          }
+        }
         const double dx = st.xn[ui] - st.xb[ui], dy = st.yn[ui] - st.yb[ui], dz = st.zn[ui] - st.zb[ui];
         disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
       }
     }
+    report.normalRestores += restores;
     maxDisp2 = disp2;
     st.x.swap(st.xn);
     st.y.swap(st.yn);
@@ -428,6 +599,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     st.vz.swap(st.vzn);
   }
   report.steps = step;
+  report.finalTimeStep = dtNow / tUnit;
   // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
   // is exact.
   for (const FaceState& F : fs) {

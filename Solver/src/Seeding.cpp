@@ -2,8 +2,12 @@
 #include "jointmesh/Seeding.h"
 
 #include <omp.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
+#include <memory>
+#include <utility>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -86,24 +90,18 @@ class SeedGrid {
   std::vector<Vec2> pts_;
 };
 
-FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o) {
-  FaceSeed out;
-  const double r = o.radius;
+// Boundary particles of a face: n_edge points at arc length k L / n_edge from vertex 0,
+// counter-clockwise, with the edge each lies on and its parameter along that edge.
+struct BoundarySeed {
+  std::vector<Vec2> points;
+  std::vector<int> edge;
+  std::vector<double> t;
+};
+
+BoundarySeed SeedBoundary(const PlanarPolygon& face, double r) {
+  BoundarySeed out;
   const std::size_t nEdge = BoundaryParticleCount(face, r);
-  const std::size_t n = ParticleCount(face, r);
-  out.requested = n;
-  out.points.reserve(n);
   const std::size_t nv = face.Size();
-
-  Vec2 lo = face.vertices2d.front(), hi = lo;
-  for (const Vec2& q : face.vertices2d) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
-  double rmin = o.minDistanceFactor * r;
-  SeedGrid grid(lo, hi, std::max(rmin, 0.1 * r), n);
-
-  // Boundary: n_edge points at arc length k L / n_edge from vertex 0, counter-clockwise.
   const double perimeter = face.Perimeter();
   std::size_t edge = 0;
   double edgeStart = 0.0;
@@ -118,14 +116,223 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
     const Vec2& a = face.vertices2d[edge];
     const Vec2& b = face.vertices2d[(edge + 1) % nv];
     const double t = edgeLen > 0.0 ? std::clamp((s - edgeStart) / edgeLen, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + t * (b - a);
+    out.points.push_back(a + t * (b - a));
+    out.edge.push_back(static_cast<int>(edge));
+    out.t.push_back(t);
+  }
+  return out;
+}
+
+// Boundary particles of all faces in a sorted 3D cell list, for the cross-face distance check.
+class CrossFaceGrid {
+ public:
+  CrossFaceGrid(std::vector<Vec3> points, std::vector<int> face, double cell)
+      : points_(std::move(points)), face_(std::move(face)), h_(cell) {
+    order_.resize(points_.size());
+    for (std::size_t i = 0; i < points_.size(); ++i) order_[i] = {Key(Cell(points_[i])), static_cast<int>(i)};
+    std::sort(order_.begin(), order_.end());
+  }
+  // True when no boundary particle of another face than `face` is closer than d (d <= cell).
+  bool Clear(const Vec3& q, int face, double d) const {
+    const std::array<long long, 3> c = Cell(q);
+    const double d2 = d * d;
+    for (long long z = c[2] - 1; z <= c[2] + 1; ++z)
+      for (long long y = c[1] - 1; y <= c[1] + 1; ++y)
+        for (long long x = c[0] - 1; x <= c[0] + 1; ++x) {
+          const long long k = Key({x, y, z});
+          auto it = std::lower_bound(order_.begin(), order_.end(), std::make_pair(k, -1));
+          for (; it != order_.end() && it->first == k; ++it) {
+            const std::size_t j = static_cast<std::size_t>(it->second);
+            if (face_[j] != face && (points_[j] - q).squaredNorm() < d2) return false;
+          }
+        }
+    return true;
+  }
+
+ private:
+  std::array<long long, 3> Cell(const Vec3& q) const {
+    return {static_cast<long long>(std::floor(q.x() / h_)), static_cast<long long>(std::floor(q.y() / h_)),
+            static_cast<long long>(std::floor(q.z() / h_))};
+  }
+  // Cells are hashed into one integer; distinct cells may share a key (the distance test
+  // then rejects the far points), so this is exact.
+  static long long Key(const std::array<long long, 3>& c) {
+    return (c[0] * 73856093LL) ^ (c[1] * 19349663LL) ^ (c[2] * 83492791LL);
+  }
+  std::vector<Vec3> points_;
+  std::vector<int> face_;
+  double h_;
+  std::vector<std::pair<long long, int>> order_;
+};
+
+// Moves the boundary particles that lie on an edge shared with another coplanar face (the chord
+// of a split joint) `offset` into their own face, along the edge's inward normal.
+void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset, int threads,
+                         std::vector<BoundarySeed>& seeds) {
+  const std::size_t nf = faces.size();
+  std::vector<Vec3> lo(nf), hi(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    lo[f] = hi[f] = faces[f].vertices.front();
+    for (const Vec3& v : faces[f].vertices) {
+      lo[f] = lo[f].cwiseMin(v);
+      hi[f] = hi[f].cwiseMax(v);
+    }
+  }
+  const int n = static_cast<int>(nf);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int fi = 0; fi < n; ++fi) {
+    const std::size_t f = static_cast<std::size_t>(fi);
+    const PlanarPolygon& A = faces[f];
+    const double tol = 1e-9 * std::max(1.0, A.Diameter());
+    const std::size_t na = A.Size();
+    // Shared parameter intervals per edge of A.
+    std::vector<std::vector<std::pair<double, double>>> shared(na);
+    for (std::size_t g = 0; g < nf; ++g) {
+      if (g == f) continue;
+      if ((lo[g].array() > hi[f].array() + tol).any() || (hi[g].array() < lo[f].array() - tol).any()) continue;
+      const PlanarPolygon& B = faces[g];
+      if (std::abs(A.plane.normal.dot(B.plane.normal)) < 1.0 - 1e-9) continue;
+      if (std::abs(B.plane.SignedDistance(A.vertices.front())) > tol) continue;
+      for (std::size_t e = 0; e < na; ++e) {
+        const Vec3 a = A.vertices[e], b = A.vertices[(e + 1) % na];
+        const Vec3 d = b - a;
+        const double len2 = d.squaredNorm();
+        if (!(len2 > 0.0)) continue;
+        for (std::size_t k = 0; k < B.Size(); ++k) {
+          const Vec3 c = B.vertices[k], c2 = B.vertices[(k + 1) % B.Size()];
+          // Collinear: both ends of B's edge on A's edge line.
+          if (d.cross(c - a).norm() > tol * std::sqrt(len2) || d.cross(c2 - a).norm() > tol * std::sqrt(len2))
+            continue;
+          double t0 = (c - a).dot(d) / len2, t1 = (c2 - a).dot(d) / len2;
+          if (t0 > t1) std::swap(t0, t1);
+          t0 = std::max(t0, 0.0);
+          t1 = std::min(t1, 1.0);
+          if (t1 - t0 > 1e-9) shared[e].push_back({t0, t1});
+        }
+      }
+    }
+    BoundarySeed& s = seeds[f];
+    auto inwardOf = [&](std::size_t e) {
+      const Vec2 d = A.vertices2d[(e + 1) % na] - A.vertices2d[e];
+      return Vec2(-d.y(), d.x()).normalized();  // counter-clockwise: left is inside
+    };
+    auto sharedAt = [&](std::size_t e, double t) {
+      for (const auto& [t0, t1] : shared[e])
+        if (t >= t0 - 1e-9 && t <= t1 + 1e-9) return true;
+      return false;
+    };
+    for (std::size_t k = 0; k < s.points.size(); ++k) {
+      const std::size_t e = static_cast<std::size_t>(s.edge[k]);
+      // A particle on a vertex also belongs to the neighbouring edge (the chord's end points
+      // are vertices of both halves: their particles coincide there).
+      Vec2 dir = Vec2::Zero();
+      if (sharedAt(e, s.t[k])) dir += inwardOf(e);
+      if (s.t[k] < 1e-9 && sharedAt((e + na - 1) % na, 1.0)) dir += inwardOf((e + na - 1) % na);
+      if (s.t[k] > 1.0 - 1e-9 && sharedAt((e + 1) % na, 0.0)) dir += inwardOf((e + 1) % na);
+      if (dir.squaredNorm() > 1e-12) s.points[k] += offset * dir.normalized();
+    }
+  }
+}
+
+FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o, const BoundarySeed& boundary,
+                  const CrossFaceGrid* cross) {
+  FaceSeed out;
+  const double r = o.radius;
+  const std::size_t nEdge = boundary.points.size();
+  const std::size_t n = ParticleCount(face, r);
+  out.requested = n;
+  out.points.reserve(n);
+
+  Vec2 lo = face.vertices2d.front(), hi = lo;
+  for (const Vec2& q : face.vertices2d) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  double rmin = o.minDistanceFactor * r;
+  SeedGrid grid(lo, hi, std::max(rmin, 0.1 * r), n);
+  for (const Vec2& q : boundary.points) {
     grid.Insert(q);
     out.points.push_back(face.plane.Lift(q));
   }
   out.boundary = nEdge;
+  const double crossDistance = o.crossFaceDistance * r;
+  auto crossClear = [&](const Vec2& q) {
+    return cross == nullptr || cross->Clear(face.plane.Lift(q), faceIndex, crossDistance);
+  };
 
-  // Interior: the paper's rejection sampling, with bounded tries and the r_min fallback.
   std::mt19937_64 gen(Mix(Mix(o.seed) ^ static_cast<std::uint64_t>(faceIndex)));
+  if (o.interior == SeedOptions::Interior::JitteredHexagonal && n > nEdge) {
+    // Lattice spacing from the count, corrected a few times by the count of usable points.
+    constexpr double kPi = 3.14159265358979323846;
+    const std::size_t needed = n - nEdge;
+    const double theta = 2.0 * kPi * Uniform01(gen);
+    const Vec2 e1(std::cos(theta), std::sin(theta)), e2(std::cos(theta + kPi / 3), std::sin(theta + kPi / 3));
+    const double fu = Uniform01(gen), fv = Uniform01(gen);
+    const Vec2 centre = 0.5 * (lo + hi);
+    const double half = 0.5 * (hi - lo).norm();
+    const double jitter = std::max(0.0, o.latticeJitter) * r;
+    auto lattice = [&](double a, std::vector<Vec2>& pts) {
+      pts.clear();
+      // Jitter from a generator of its own, restarted for every spacing tried, so the draws do
+      // not depend on how many spacings were tried.
+      std::mt19937_64 jg(Mix(Mix(o.seed + 0x5bd1e995u) ^ static_cast<std::uint64_t>(faceIndex)));
+      const long k = static_cast<long>(std::ceil(2.0 * half / a)) + 2;
+      const Vec2 origin = centre + a * (fu * e1 + fv * e2);
+      for (long j = -k; j <= k; ++j)
+        for (long i = -k; i <= k; ++i) {
+          const Vec2 base = origin + a * (static_cast<double>(i) * e1 + static_cast<double>(j) * e2);
+          const double ja = 2.0 * kPi * Uniform01(jg), jr = jitter * std::sqrt(Uniform01(jg));
+          if ((base - centre).norm() > half + a) continue;
+          const Vec2 q = base + jr * Vec2(std::cos(ja), std::sin(ja));
+          if (face.Contains2d(q) && grid.Clear(q, rmin) && crossClear(q)) pts.push_back(q);
+        }
+    };
+    double a = std::sqrt(2.0 * face.Area() / (std::sqrt(3.0) * static_cast<double>(needed)));
+    std::vector<Vec2> pts, best;
+    double bestA = a;
+    for (int iter = 0; iter < 12; ++iter) {
+      lattice(a, pts);
+      out.tries += pts.size();
+      const bool enough = pts.size() >= needed;
+      if (enough && (best.size() < needed || pts.size() < best.size())) {
+        best = pts;
+        bestA = a;
+      } else if (!enough && best.size() < needed && pts.size() > best.size()) {
+        best = pts;
+        bestA = a;
+      }
+      if (enough && pts.size() <= needed + needed / 100 + 1) break;
+      // The usable count scales about as 1 / a^2; aim slightly above the count.
+      const double ratio = static_cast<double>(std::max<std::size_t>(pts.size(), 1)) /
+                           (static_cast<double>(needed) * 1.005 + 0.5);
+      a *= std::clamp(std::sqrt(ratio), 0.9, 1.1);
+      if (a < rmin + 2.0 * jitter) a = rmin + 2.0 * jitter;  // never closer than r_min
+    }
+    (void)bestA;
+    // Drop the surplus at random (partial Fisher-Yates), keep the rest in lattice order.
+    if (best.size() > needed) {
+      std::vector<std::size_t> idx(best.size());
+      for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+      for (std::size_t i = 0; i < best.size() - needed; ++i) {
+        const std::size_t j = i + static_cast<std::size_t>(Uniform01(gen) * static_cast<double>(idx.size() - i));
+        std::swap(idx[i], idx[std::min(j, idx.size() - 1)]);
+      }
+      std::vector<std::size_t> keep(idx.begin() + static_cast<long>(best.size() - needed), idx.end());
+      std::sort(keep.begin(), keep.end());
+      std::vector<Vec2> kept;
+      kept.reserve(needed);
+      for (std::size_t i : keep) kept.push_back(best[i]);
+      best.swap(kept);
+    }
+    for (const Vec2& q : best)
+      if (out.points.size() < n && grid.Clear(q, rmin)) {
+        grid.Insert(q);
+        out.points.push_back(face.plane.Lift(q));
+      }
+  }
+
+  // Interior (the rest of it, for the lattice): the paper's rejection sampling, with bounded
+  // tries and the r_min fallback.
   const Vec3 centre = face.Centroid();
   const double side = face.Diameter();
   int failures = 0;
@@ -133,7 +340,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
     const Vec3 p = centre + side * Vec3(Uniform01(gen) - 0.5, Uniform01(gen) - 0.5, Uniform01(gen) - 0.5);
     const Vec2 q = face.plane.Project(p);
     ++out.tries;
-    if (face.Contains2d(q) && grid.Clear(q, rmin)) {
+    if (face.Contains2d(q) && grid.Clear(q, rmin) && crossClear(q)) {
       grid.Insert(q);
       out.points.push_back(face.plane.Lift(q));
       failures = 0;
@@ -182,9 +389,26 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
   std::vector<FaceSeed> seeds(faces.size());
   const int nFaces = static_cast<int>(faces.size());
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  std::vector<BoundarySeed> boundary(faces.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int f = 0; f < nFaces; ++f)
-    seeds[static_cast<std::size_t>(f)] = SeedFace(faces[static_cast<std::size_t>(f)], f, options);
+    boundary[static_cast<std::size_t>(f)] = SeedBoundary(faces[static_cast<std::size_t>(f)], options.radius);
+  if (options.sharedEdgeOffset > 0.0) SeparateSharedEdges(faces, options.sharedEdgeOffset * options.radius, threads, boundary);
+  std::unique_ptr<CrossFaceGrid> cross;
+  if (options.crossFaceDistance > 0.0) {
+    std::vector<Vec3> pts;
+    std::vector<int> owner;
+    for (int f = 0; f < nFaces; ++f)
+      for (const Vec2& q : boundary[static_cast<std::size_t>(f)].points) {
+        pts.push_back(faces[static_cast<std::size_t>(f)].plane.Lift(q));
+        owner.push_back(f);
+      }
+    cross = std::make_unique<CrossFaceGrid>(std::move(pts), std::move(owner), options.crossFaceDistance * options.radius);
+  }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int f = 0; f < nFaces; ++f)
+    seeds[static_cast<std::size_t>(f)] = SeedFace(faces[static_cast<std::size_t>(f)], f, options,
+                                                  boundary[static_cast<std::size_t>(f)], cross.get());
 
   report = SeedReport{};
   report.minDistanceUsed = options.minDistanceFactor;

@@ -205,11 +205,41 @@ TEST(Mesher, ThreeOrthogonalEndToEnd) { CheckMesh(Meshed("three_orthogonal", 0))
 
 TEST(Mesher, Dfn128EndToEnd) { CheckMesh(Meshed("dfn128", 1)); }
 
+// The issue's packing bounds on the split faces: nearest same-face node spacing mean in
+// [1.8 r, 2.0 r] with a coefficient of variation under 0.08; and every face's fitted normal
+// within 4 degrees of its joint's normal (the paper's bound).
+TEST(Mesher, Dfn128DenseEvenAndNormalsTurnLessThanFourDegrees) {
+  const MeshResult& m = Meshed("dfn128", 1);
+  const double r = m.report.radius;
+  EXPECT_GE(m.report.quality.spacingMean, 1.8 * r);
+  EXPECT_LE(m.report.quality.spacingMean, 2.0 * r);
+  EXPECT_LT(m.report.quality.spacingCV, 0.08);
+  const ValidationResult v = ValidateNetwork(test::LoadCase("dfn128"), {});
+  std::map<int, const PlanarPolygon*> byId;
+  for (const ValidJoint& j : v.joints) byId[j.id] = &j.polygon;
+  std::map<int, std::vector<std::size_t>> nodesOf;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) nodesOf[m.nodeFace[i]].push_back(i);
+  double worst = 0.0;
+  for (const auto& [face, ids] : nodesOf) {
+    if (ids.size() < 3) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t i : ids) mean += m.nodes[i];
+    mean /= static_cast<double>(ids.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t i : ids) cov += (m.nodes[i] - mean) * (m.nodes[i] - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    if (!(es.eigenvalues()(1) > 1e-12 * es.eigenvalues()(2))) continue;  // collinear nodes: no plane
+    const Vec3 n0 = byId.at(m.nodeJointId[ids.front()])->plane.normal;
+    const double c = std::min(1.0, std::abs(es.eigenvectors().col(0).dot(n0)));
+    worst = std::max(worst, std::acos(c) * 180.0 / 3.14159265358979);
+  }
+  EXPECT_LT(worst, 4.0);
+}
+
 // E14 bounds a node's offset along its joint's normal by 2r (nodes are seeded on the joint).
-// Known defect (issue 3): the plane projection after the E14 clamp lets split-face nodes exceed
-// it (2.06 r at r = 0.2 through the filter); restoring the bound after the projection stops the
-// convergence on dfn128. Disabled until the relaxer honours both.
-TEST(Mesher, DISABLED_Dfn128NodesWithinE14OfTheirJointPlane) {
+// The plane projection after the E14 clamp used to let split-face nodes exceed it (2.06 r);
+// the Paper method restores it within the plane (RelaxOptions::enforceNormalLimitInPlane).
+TEST(Mesher, Dfn128NodesWithinE14OfTheirJointPlane) {
   const MeshResult& m = Meshed("dfn128", 1);
   const ValidationResult v = ValidateNetwork(test::LoadCase("dfn128"), {});
   std::map<int, const PlanarPolygon*> byId;

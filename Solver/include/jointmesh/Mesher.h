@@ -7,6 +7,8 @@
 #include "jointmesh/Diagnostics.h"
 #include "jointmesh/Geometry.h"
 #include "jointmesh/Quality.h"
+#include "jointmesh/Relaxation.h"
+#include "jointmesh/Seeding.h"
 #include "jointmesh/Types.h"
 
 #include <cstdint>
@@ -82,6 +84,19 @@ struct MeshResult {
 /// an abort from `progress` returns the state reached with report.aborted set.
 MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
                        const ProgressCallback& progress = {});
+
+/// The seeding options of MeshNetwork's Paper method: the paper's E2-E4 counts and r_min, with
+/// the project's gentler start (docs/RELAXATION.md, "Paper method defaults"): interior from a
+/// jittered hexagonal lattice and the two halves' rows on a split chord moved 1 r apart into
+/// their own faces. SeedOptions{} (radius and seed set) is the paper's random placement.
+SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads);
+
+/// The relaxation options of MeshNetwork's Paper method: E5-E16 with the paper's k_g, limits
+/// and convergence rule, integrated by FIRE (no contact or global damping, dt up to 0.6),
+/// sliding at the E15 limit, E14 restored after the plane projection and face normals kept
+/// within 3 degrees of their initial direction (docs/RELAXATION.md). RelaxOptions{} is the
+/// plain damped integrator (what the conforming method uses).
+RelaxOptions PaperMethodRelaxOptions();
 
 /// E1: D_max / 60 rounded down to one significant digit (0.1273 -> 0.1).
 double AutomaticRadius(double dMax);

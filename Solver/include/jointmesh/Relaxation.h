@@ -80,6 +80,44 @@ struct RelaxOptions {
   /// removes the energy of local oscillations (hot spots at the damping stability edge) and of
   /// particles thrown out at the start. Off by default; MeshNetwork turns it on (split faces).
   bool quenchVelocity = false;
+  /// Time integration. `Damped` (default): semi-implicit Euler with the damping terms above, a
+  /// fixed time step. `Fire` (project addition, Bitzek et al. 2006, FIRE): the same Euler step,
+  /// but before it the velocities are mixed toward the force direction,
+  /// v <- (1 - alpha) v + alpha |v| F / |F| (norms over all free particles), the time step grows
+  /// by fireIncrease (up to fireMaxTimeStep) and alpha decays by fireAlphaDecay while the global
+  /// power P = F . v stays positive for more than fireDelay steps; when P <= 0 every velocity is
+  /// zeroed, the time step is multiplied by fireDecrease and alpha restarts at fireAlphaStart.
+  /// It keeps the collective (long-wave) motion that spreads a crowded cloud, which per-particle
+  /// damping or quenching kills. The global sums are taken per fixed chunk and the chunks added
+  /// in order, so the result stays bitwise independent of the thread count. MeshNetwork's paper
+  /// path uses it (docs/RELAXATION.md); quenchVelocity is ignored with it.
+  enum class Integrator { Damped, Fire };
+  Integrator integrator = Integrator::Damped;
+  /// FIRE: largest time step, in units of sqrt(m / k_n) (timeStep is the starting one).
+  double fireMaxTimeStep = 0.8;
+  /// FIRE: smallest time step after repeated P <= 0 restarts, in units of sqrt(m / k_n).
+  double fireMinTimeStep = 0.02;
+  double fireAlphaStart = 0.1;   ///< FIRE: mixing factor alpha after a restart
+  double fireAlphaDecay = 0.99;  ///< FIRE: alpha multiplier per step of positive power
+  double fireIncrease = 1.1;     ///< FIRE: time-step multiplier per step of positive power
+  double fireDecrease = 0.5;     ///< FIRE: time-step multiplier at a restart (P <= 0)
+  int fireDelay = 5;             ///< FIRE: steps of positive power before dt grows again
+  /// FIRE: one controller (power, time step, alpha, restarts) per face instead of one for the
+  /// whole run. The faces are nearly independent systems: with one global controller a P <= 0
+  /// anywhere stops every face.
+  bool firePerFace = false;
+  /// E14 after E16 (project addition, off by default): the plane projection moves a particle
+  /// along the face's current normal, which has turned from n_0, so a particle clamped at the
+  /// E14 limit can end up beyond it. When on, such a particle is moved back inside the limit
+  /// within the current plane (along the in-plane direction of n_0) and loses the velocity
+  /// component that pushes it outward (it slides at the limit, as slideAtInPlaneLimit does at
+  /// E15), so E14 holds exactly for the returned state.
+  bool enforceNormalLimitInPlane = false;
+  /// E16 with a bound on the turn (project addition, degrees, 0 = off): a face's fitted normal
+  /// is kept within this angle of its initial normal n_0 (rotated back onto the cone). The paper
+  /// reports turns below 4 degrees; small split faces (a few particles between crossing faces)
+  /// otherwise tumble by tens of degrees.
+  double maxNormalTurn = 0.0;
   /// Verlet skin of the neighbour list, in r: pairs closer than (2 + skin) r are listed from a
   /// cell grid (cells >= (2 + skin) r, 27 neighbours, counting sort), and the list is rebuilt
   /// when some particle has moved more than skin r / 2 since the last build. Only speed depends
@@ -100,6 +138,9 @@ struct RelaxReport {
   int neighbourBuilds = 0;         ///< neighbour-list (cell grid) builds
   std::size_t normalClamps = 0;    ///< times E14 clamped a particle
   std::size_t inPlaneClamps = 0;   ///< times E15 clamped a particle
+  std::size_t normalRestores = 0;  ///< times E14 was restored after the projection (enforceNormalLimitInPlane)
+  int fireRestarts = 0;            ///< FIRE: steps with P <= 0 (velocities zeroed)
+  double finalTimeStep = 0.0;      ///< the time step of the last step, in units of sqrt(m / k_n)
 };
 
 /// Relaxes `particles` (#P entries, any order; particle i lives on faces[particles.face[i]] and

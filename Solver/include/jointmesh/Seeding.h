@@ -40,6 +40,30 @@ struct SeedOptions {
   double minDistanceFloor = 0.5;
   /// OpenMP threads over faces; 0 = all cores. The result does not depend on it.
   int threads = 0;
+
+  /// How the interior particles are placed (the E3 count and E4's r_min hold for both).
+  enum class Interior {
+    /// The paper's random placement (default): uniform points in the cube of side D around the
+    /// centroid, projected, kept when inside and r_min clear.
+    PaperRandom,
+    /// Project addition: a hexagonal lattice with a random orientation and offset (from the
+    /// seed), every point jittered by up to `latticeJitter` r, its spacing chosen so that the
+    /// r_min-clear points inside the face just exceed the count; the surplus is dropped at random
+    /// and any shortfall is filled by the paper's random placement. The relaxation then starts
+    /// near the crystalline minimum instead of a random jammed state (docs/RELAXATION.md).
+    JitteredHexagonal,
+  };
+  Interior interior = Interior::PaperRandom;
+  /// JitteredHexagonal: largest random offset of a lattice point, in r.
+  double latticeJitter = 0.1;
+  /// Project addition, 0 = off (the paper): boundary particles on an edge that an edge of another
+  /// coplanar face overlaps (the two halves of a split joint share their chord) are moved this
+  /// far (in r) into their own face, so the two rows do not start on top of each other.
+  double sharedEdgeOffset = 0.0;
+  /// Project addition, 0 = off (the paper): interior particles also keep this distance (in r)
+  /// from the boundary particles of every other face (the split chords that lie on a face where
+  /// another joint meets it), so the paper's gap between faces is partly open from the start.
+  double crossFaceDistance = 0.0;
 };
 
 struct SeedReport {
@@ -59,6 +83,8 @@ struct SeedReport {
 /// (the face diameter) centred on the face centroid, projected onto the face plane, kept if it is
 /// inside the face and at least r_min from every particle of the face placed so far (a 2D cell
 /// grid answers the distance check). Bounded tries and the r_min fallback of `SeedOptions`.
+/// The project additions of SeedOptions (lattice interior, shared-edge offset, cross-face
+/// distance) are off by default.
 /// Output: particles ordered face by face (#P entries), `face` = index into `faces`,
 /// `fixed` = 0, `radius` = options.radius. Throws std::invalid_argument for radius <= 0.
 Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptions& options,

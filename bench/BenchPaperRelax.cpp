@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tuning bench for the Paper method's relaxation of split faces: SplitPaper -> SeedParticles ->
+// RelaxParticles (options from the command line) -> TriangulateFaces, with a trace of the max
+// overlap and figures on what is left at the end (worst pairs, E14 excess, spacing, quality).
+//
+// Usage: BenchPaperRelax network.csv radius threads [key=value ...]
+//   base: MeshNetwork's Paper-method options (PaperMethodSeedOptions / PaperMethodRelaxOptions),
+//         or with paper=1 SeedOptions{} and RelaxOptions{} (the paper's placement, damped relaxer)
+//   relax keys: steps dt cn cg quench slide fire dtmax dtmin alpha falpha finc fdec delay
+//         perface e14 turn kg e15
+//   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
+//   output: trace=N (max overlap every N checks) worst=N faces=N
+#include "jointmesh/Geometry.h"
+#include "jointmesh/Mesher.h"
+#include "jointmesh/NetworkCsv.h"
+#include "jointmesh/Quality.h"
+#include "jointmesh/Relaxation.h"
+#include "jointmesh/Seeding.h"
+#include "jointmesh/Triangulation.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+using namespace jointmesh;
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s network.csv radius threads [key=value ...]\n", argv[0]);
+    return 2;
+  }
+  std::map<std::string, double> kv;
+  for (int i = 4; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) continue;
+    kv[a.substr(0, eq)] = std::atof(a.substr(eq + 1).c_str());
+  }
+  auto get = [&](const char* k, double d) { return kv.count(k) ? kv[k] : d; };
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+
+  const JointNetwork network = ReadNetworkCsv(argv[1]);
+  const double r = std::atof(argv[2]);
+  const int threads = std::atoi(argv[3]);
+  const NetworkGeometry geometry = PrepareNetwork(network, GeometryOptions{});
+  const SplitResult split = SplitPaper(geometry, SplitOptions{});
+  std::vector<PlanarPolygon> faces;
+  for (const Face& f : split.faces) faces.push_back(f.polygon);
+  double dMax = 0.0;
+  for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
+
+  SeedOptions so = PaperMethodSeedOptions(r, 1, threads);
+  if (get("paper", 0) > 0.5) {  // the paper's own seeding and the plain damped relaxer as the base
+    so = SeedOptions{};
+    so.radius = r;
+  }
+  so.seed = static_cast<std::uint32_t>(get("seed", so.seed));
+  so.threads = threads;
+  so.minDistanceFactor = get("rmin", so.minDistanceFactor);
+  so.interior = get("hex", so.interior == SeedOptions::Interior::JitteredHexagonal) > 0.5
+                    ? SeedOptions::Interior::JitteredHexagonal
+                    : SeedOptions::Interior::PaperRandom;
+  so.latticeJitter = get("jitter", so.latticeJitter);
+  so.sharedEdgeOffset = get("chord", so.sharedEdgeOffset);
+  so.crossFaceDistance = get("cross", so.crossFaceDistance);
+  SeedReport sr;
+  double t0 = Now();
+  Particles p = SeedParticles(faces, so, sr);
+  const double tSeed = Now() - t0;
+
+  RelaxOptions ro = get("paper", 0) > 0.5 ? RelaxOptions{} : PaperMethodRelaxOptions();
+  ro.threads = threads;
+  ro.maxDiameter = dMax;
+  ro.maxSteps = static_cast<int>(get("steps", ro.maxSteps));
+  ro.timeStep = get("dt", ro.timeStep);
+  ro.normalDamping = get("cn", ro.normalDamping);
+  ro.globalDamping = get("cg", ro.globalDamping);
+  ro.quenchVelocity = get("quench", ro.quenchVelocity) > 0.5;
+  ro.slideAtInPlaneLimit = get("slide", ro.slideAtInPlaneLimit) > 0.5;
+  ro.integrator = get("fire", ro.integrator == RelaxOptions::Integrator::Fire) > 0.5 ? RelaxOptions::Integrator::Fire
+                                                                                     : RelaxOptions::Integrator::Damped;
+  ro.fireMaxTimeStep = get("dtmax", ro.fireMaxTimeStep);
+  ro.fireMinTimeStep = get("dtmin", ro.fireMinTimeStep);
+  ro.fireAlphaStart = get("alpha", ro.fireAlphaStart);
+  ro.fireAlphaDecay = get("falpha", ro.fireAlphaDecay);
+  ro.fireIncrease = get("finc", ro.fireIncrease);
+  ro.fireDecrease = get("fdec", ro.fireDecrease);
+  ro.fireDelay = static_cast<int>(get("delay", ro.fireDelay));
+  ro.firePerFace = get("perface", ro.firePerFace) > 0.5;
+  ro.maxNormalTurn = get("turn", ro.maxNormalTurn);
+  ro.tractionFactor = get("kg", ro.tractionFactor);
+  ro.inPlaneLimit = get("e15", ro.inPlaneLimit);
+  ro.enforceNormalLimitInPlane = get("e14", ro.enforceNormalLimitInPlane) > 0.5;
+  const int trace = static_cast<int>(get("trace", 0));
+  const Particles initial = p;
+  int calls = 0;
+  t0 = Now();
+  const RelaxReport rr = RelaxParticles(faces, p, ro, [&](double, double m) {
+    ++calls;
+    if (trace > 0 && calls % trace == 0) std::printf("  step %d: max overlap %.3f r\n", calls * ro.checkInterval, m);
+    return true;
+  });
+  const double tRelax = Now() - t0;
+
+  std::printf("faces %zu, particles %zu, seed %.3f s (fallbacks %zu)\n", faces.size(), p.Size(), tSeed,
+              sr.fallbacks);
+  std::printf(
+      "relax: %d steps (%s), max overlap %.3f r (initial %.3f), %.3f s, %.1f M particle-steps/s, builds %d, "
+      "E14 clamps %zu, E14 restores %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal turn %.2f deg\n",
+      rr.steps, rr.converged ? "converged" : "NOT converged", rr.maxOverlap, rr.initialMaxOverlap, tRelax,
+      1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.normalRestores,
+      rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn);
+
+  // E14 against the joint plane, E15 from the start, and the worst pairs.
+  double e14 = 0.0, e15 = 0.0;
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    const PlanarPolygon& jp = geometry.joints[static_cast<std::size_t>(split.faces[p.face[i]].joint)].polygon;
+    e14 = std::max(e14, std::abs(jp.plane.SignedDistance(p.Position(i))) / r);
+    const Vec3 e = p.Position(i) - initial.Position(i);
+    const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
+    e15 = std::max(e15, (e - e.dot(n0) * n0).norm() / r);
+  }
+  using Key = std::tuple<long, long, long>;
+  std::map<Key, std::vector<std::size_t>> cells;
+  const double h = 2.0 * r;
+  auto key = [&](std::size_t i) {
+    return Key{static_cast<long>(std::floor(p.x[i] / h)), static_cast<long>(std::floor(p.y[i] / h)),
+               static_cast<long>(std::floor(p.z[i] / h))};
+  };
+  for (std::size_t i = 0; i < p.Size(); ++i) cells[key(i)].push_back(i);
+  std::vector<int> contacts(p.Size(), 0);
+  struct Pair {
+    double delta;
+    std::size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  std::map<int, double> faceMax;
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    const auto [cx, cy, cz] = key(i);
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long c = -1; c <= 1; ++c) {
+          const auto it = cells.find({cx + a, cy + b, cz + c});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) {
+            if (j == i) continue;
+            const double d = (p.Position(i) - p.Position(j)).norm();
+            if (d >= 2 * r) continue;
+            ++contacts[i];
+            if (j < i) continue;
+            const double delta = (2 * r - d) / r;
+            faceMax[p.face[i]] = std::max(faceMax[p.face[i]], delta);
+            if (delta > 0.15) pairs.push_back({delta, i, j});
+          }
+        }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.delta > b.delta; });
+  std::printf("E14 max %.4f r (joint plane), E15 max %.3f r; pairs > 0.15 r: %zu\n", e14, e15, pairs.size());
+  for (std::size_t k = 0; k < std::min<std::size_t>(pairs.size(), get("worst", 8)); ++k) {
+    const Pair& q = pairs[k];
+    std::printf("  %.3f r: faces %d/%d (joints %d/%d), boundary %d/%d, contacts %d/%d\n", q.delta, p.face[q.i],
+                p.face[q.j], geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.i]].joint)].id,
+                geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.j]].joint)].id, p.boundary[q.i],
+                p.boundary[q.j], contacts[q.i], contacts[q.j]);
+  }
+
+  {
+    // Faces by their max overlap: particle count, area, and the area fraction they would pack.
+    std::map<int, std::size_t> count;
+    for (std::size_t i = 0; i < p.Size(); ++i) ++count[p.face[i]];
+    std::vector<std::pair<double, int>> worstFaces;
+    for (const auto& [f, m] : faceMax) worstFaces.push_back({m, f});
+    std::sort(worstFaces.rbegin(), worstFaces.rend());
+    for (std::size_t k = 0; k < std::min<std::size_t>(worstFaces.size(), get("faces", 6)); ++k) {
+      const int f = worstFaces[k].second;
+      const PlanarPolygon& poly = faces[static_cast<std::size_t>(f)];
+      std::printf("  face %d (joint %d): max overlap %.3f r, %zu particles, area %.1f r^2, diameter %.1f r, "
+                  "N pi r^2 / S %.3f, normal turn %.2f deg\n",
+                  f, geometry.joints[static_cast<std::size_t>(split.faces[f].joint)].id, worstFaces[k].first,
+                  count[f], poly.Area() / (r * r), poly.Diameter() / r,
+                  double(count[f]) * 3.14159265 * r * r / poly.Area(), 0.0);
+    }
+  }
+  {
+    // Faces whose fitted normal turned most.
+    std::map<int, std::vector<std::size_t>> ids;
+    for (std::size_t i = 0; i < p.Size(); ++i) ids[p.face[i]].push_back(i);
+    std::vector<std::tuple<double, int, std::size_t>> turns;
+    for (const auto& [f, v] : ids) {
+      if (v.size() < 3) continue;
+      Vec3 mean = Vec3::Zero();
+      for (std::size_t i : v) mean += p.Position(i);
+      mean /= double(v.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (std::size_t i : v) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      const double c = std::min(1.0, std::abs(es.eigenvectors().col(0).dot(faces[static_cast<std::size_t>(f)].plane.normal)));
+      turns.push_back({std::acos(c) * 180 / 3.14159265358979, f, v.size()});
+    }
+    std::sort(turns.rbegin(), turns.rend());
+    std::size_t over4 = 0;
+    for (const auto& t : turns) over4 += std::get<0>(t) >= 4.0;
+    std::printf("faces turned >= 4 deg: %zu;", over4);
+    for (std::size_t k = 0; k < std::min<std::size_t>(turns.size(), 5); ++k)
+      std::printf(" face %d (%zu particles, area %.1f r^2): %.2f deg;", std::get<1>(turns[k]), std::get<2>(turns[k]),
+                  faces[static_cast<std::size_t>(std::get<1>(turns[k]))].Area() / (r * r), std::get<0>(turns[k]));
+    std::printf("\n");
+  }
+  t0 = Now();
+  TriangleMesh mesh;
+  TriangulationOptions to;
+  to.numberOfThreads = threads;
+  TriangulateFaces(faces, p, to, mesh);
+  const double tTri = Now() - t0;
+  std::vector<Vec3> nodes(p.Size());
+  for (std::size_t i = 0; i < p.Size(); ++i) nodes[i] = p.Position(i);
+  const QualityStats q = ComputeQuality(nodes, mesh.triangles, p.face);
+  std::printf("triangulate %.3f s: mean q %.4f, p01 q %.4f, min q %.4f, <20: %zu, <10: %zu, spacing %.4f r (cv %.4f)\n",
+              tTri, q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10, q.spacingMean / r, q.spacingCV);
+  return 0;
+}
