@@ -105,8 +105,9 @@ int main(int argc, char** argv) {
   ro.firePerFace = get("perface", ro.firePerFace) > 0.5;
   ro.maxNormalTurn = get("turn", ro.maxNormalTurn);
   ro.tractionFactor = get("kg", ro.tractionFactor);
+  ro.convergenceOverlap = get("conv", ro.convergenceOverlap);
   ro.inPlaneLimit = get("e15", ro.inPlaneLimit);
-  ro.enforceNormalLimitInPlane = get("e14", ro.enforceNormalLimitInPlane) > 0.5;
+  ro.keepPlaneWithinNormalLimit = get("e14", ro.keepPlaneWithinNormalLimit) > 0.5;
   const int trace = static_cast<int>(get("trace", 0));
   const Particles initial = p;
   int calls = 0;
@@ -122,9 +123,9 @@ int main(int argc, char** argv) {
               sr.fallbacks);
   std::printf(
       "relax: %d steps (%s), max overlap %.3f r (initial %.3f), %.3f s, %.1f M particle-steps/s, builds %d, "
-      "E14 clamps %zu, E14 restores %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal turn %.2f deg\n",
+      "E14 clamps %zu, E14 plane corrections %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal turn %.2f deg\n",
       rr.steps, rr.converged ? "converged" : "NOT converged", rr.maxOverlap, rr.initialMaxOverlap, tRelax,
-      1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.normalRestores,
+      1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
       rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn);
 
   // E14 against the joint plane, E15 from the start, and the worst pairs.

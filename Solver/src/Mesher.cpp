@@ -59,7 +59,7 @@ RelaxOptions PaperMethodRelaxOptions() {
   // Split faces: boundary particles that reach E15 slide along it; E14 holds after the plane
   // projection; small faces squeezed between crossing faces do not tumble (< 4 degrees).
   o.slideAtInPlaneLimit = true;
-  o.enforceNormalLimitInPlane = true;
+  o.keepPlaneWithinNormalLimit = true;
   o.maxNormalTurn = 3.0;
   return o;
 }

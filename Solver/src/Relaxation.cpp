@@ -168,6 +168,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   }
   const int nChunks = static_cast<int>(chunks.size());
   std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
+  std::vector<std::pair<double, double>> range(o.keepPlaneWithinNormalLimit ? static_cast<std::size_t>(nChunks) : 0);
 
   const double diam = 2.0 * r, diam2 = diam * diam;
   const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
@@ -541,19 +542,59 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
     }
 
+    // --- Pass 2b (keepPlaneWithinNormalLimit): E14 for the projected positions. A particle's
+    // offset along n_0 after the projection is affine in the plane, so the range over each face
+    // is measured for the fitted plane, and a plane that leaves the E14 slab somewhere is shifted
+    // back along n_0 (or, when its tilt alone spans more than the slab, laid flat at n_0).
+    if (o.keepPlaneWithinNormalLimit) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+      for (int c = 0; c < nChunks; ++c) {
+        const Chunk ch = chunks[static_cast<std::size_t>(c)];
+        const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+        const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
+        double lo = 1e300, hi = -1e300;
+        for (int i = ch.begin; i < ch.end; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) continue;
+          const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
+                            (st.zn[ui] - F.centre[2]) * F.n0[2];
+          const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
+                            (st.zn[ui] - F.point[2]) * F.normal[2];
+          const double h = h0 - hp * cn0;
+          lo = std::min(lo, h);
+          hi = std::max(hi, h);
+        }
+        range[static_cast<std::size_t>(c)] = {lo, hi};
+      }
+      for (int f = 0; f < nFaces; ++f) {
+        FaceState& F = fs[static_cast<std::size_t>(f)];
+        double lo = 1e300, hi = -1e300;
+        for (int c = F.firstChunk; c < F.endChunk; ++c) {
+          lo = std::min(lo, range[static_cast<std::size_t>(c)].first);
+          hi = std::max(hi, range[static_cast<std::size_t>(c)].second);
+        }
+        if (!(hi >= lo) || (hi <= normalLim && lo >= -normalLim)) continue;
+        ++report.planeCorrections;
+        if (hi - lo > 2.0 * normalLim) {
+          // Flat at n_0 through the mean point: every offset equals the mean's, which lies inside.
+          for (int a = 0; a < 3; ++a) F.normal[a] = F.n0[a];
+          continue;
+        }
+        // Moving the plane's point by t n_0 changes every projected offset by t (n . n_0)^2.
+        const double shift = hi > normalLim ? normalLim - hi : -normalLim - lo;
+        const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
+        const double t = shift / (cn0 * cn0);
+        for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
+      }
+    }
+
     // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
     double disp2 = 0.0;
-    std::size_t restores = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) reduction(+ : restores) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
       const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
-      // In-plane direction along which the offset along n_0 changes fastest (|t|^2 = sin^2 of
-      // the normal's turn), for the E14 restore.
-      const double cn0 = nx * F.n0[0] + ny * F.n0[1] + nz * F.n0[2];
-      const double t0[3] = {F.n0[0] - cn0 * nx, F.n0[1] - cn0 * ny, F.n0[2] - cn0 * nz};
-      const double tt = t0[0] * t0[0] + t0[1] * t0[1] + t0[2] * t0[2];
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
         if (st.fixed[ui]) continue;
@@ -566,30 +607,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         st.vxn[ui] -= w * nx;
         st.vyn[ui] -= w * ny;
         st.vzn[ui] -= w * nz;
-        if (o.enforceNormalLimitInPlane && tt > 1e-24) {
-          const double en = (st.xn[ui] - st.x0[ui]) * F.n0[0] + (st.yn[ui] - st.y0[ui]) * F.n0[1] +
-                            (st.zn[ui] - st.z0[ui]) * F.n0[2];
-          if (std::abs(en) > normalLim) {
-            // Back inside the limit within the plane: moving by s t changes en by s |t|^2.
-            const double s = -(en - std::copysign(normalLim, en)) / tt;
-            st.xn[ui] += s * t0[0];
-            st.yn[ui] += s * t0[1];
-            st.zn[ui] += s * t0[2];
-            // Slide at the limit: no velocity component that carries it back out.
-            const double vt = (st.vxn[ui] * t0[0] + st.vyn[ui] * t0[1] + st.vzn[ui] * t0[2]) / tt;
-            if (vt * en > 0.0) {
-              st.vxn[ui] -= vt * t0[0];
-              st.vyn[ui] -= vt * t0[1];
-              st.vzn[ui] -= vt * t0[2];
-            }
-            ++restores;
-          }
-        }
         const double dx = st.xn[ui] - st.xb[ui], dy = st.yn[ui] - st.yb[ui], dz = st.zn[ui] - st.zb[ui];
         disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
       }
     }
-    report.normalRestores += restores;
     maxDisp2 = disp2;
     st.x.swap(st.xn);
     st.y.swap(st.yn);

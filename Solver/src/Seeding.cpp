@@ -289,17 +289,14 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
     };
     double a = std::sqrt(2.0 * face.Area() / (std::sqrt(3.0) * static_cast<double>(needed)));
     std::vector<Vec2> pts, best;
-    double bestA = a;
     for (int iter = 0; iter < 12; ++iter) {
       lattice(a, pts);
       out.tries += pts.size();
       const bool enough = pts.size() >= needed;
       if (enough && (best.size() < needed || pts.size() < best.size())) {
         best = pts;
-        bestA = a;
       } else if (!enough && best.size() < needed && pts.size() > best.size()) {
         best = pts;
-        bestA = a;
       }
       if (enough && pts.size() <= needed + needed / 100 + 1) break;
       // The usable count scales about as 1 / a^2; aim slightly above the count.
@@ -308,7 +305,6 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
       a *= std::clamp(std::sqrt(ratio), 0.9, 1.1);
       if (a < rmin + 2.0 * jitter) a = rmin + 2.0 * jitter;  // never closer than r_min
     }
-    (void)bestA;
     // Drop the surplus at random (partial Fisher-Yates), keep the rest in lattice order.
     if (best.size() > needed) {
       std::vector<std::size_t> idx(best.size());

@@ -108,11 +108,13 @@ struct RelaxOptions {
   bool firePerFace = false;
   /// E14 after E16 (project addition, off by default): the plane projection moves a particle
   /// along the face's current normal, which has turned from n_0, so a particle clamped at the
-  /// E14 limit can end up beyond it. When on, such a particle is moved back inside the limit
-  /// within the current plane (along the in-plane direction of n_0) and loses the velocity
-  /// component that pushes it outward (it slides at the limit, as slideAtInPlaneLimit does at
-  /// E15), so E14 holds exactly for the returned state.
-  bool enforceNormalLimitInPlane = false;
+  /// E14 limit can end up beyond it (2.06 r measured on split dfn128). When on, a fitted plane
+  /// that would put some particle of its face beyond the limit is shifted back along n_0 (or,
+  /// if its tilt alone spans more than the 2 x 2r slab over the face, laid flat at n_0) before
+  /// the projection, so E14 holds for every returned particle. (Moving the offending particles
+  /// back within the plane instead needs in-plane moves of excess / sin(turn), tens of r, and
+  /// was measured to blow faces apart in long runs.)
+  bool keepPlaneWithinNormalLimit = false;
   /// E16 with a bound on the turn (project addition, degrees, 0 = off): a face's fitted normal
   /// is kept within this angle of its initial normal n_0 (rotated back onto the cone). The paper
   /// reports turns below 4 degrees; small split faces (a few particles between crossing faces)
@@ -138,7 +140,7 @@ struct RelaxReport {
   int neighbourBuilds = 0;         ///< neighbour-list (cell grid) builds
   std::size_t normalClamps = 0;    ///< times E14 clamped a particle
   std::size_t inPlaneClamps = 0;   ///< times E15 clamped a particle
-  std::size_t normalRestores = 0;  ///< times E14 was restored after the projection (enforceNormalLimitInPlane)
+  std::size_t planeCorrections = 0;  ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
   int fireRestarts = 0;            ///< FIRE: steps with P <= 0 (velocities zeroed)
   double finalTimeStep = 0.0;      ///< the time step of the last step, in units of sqrt(m / k_n)
 };
