@@ -4,6 +4,7 @@
 
 #include "TestSupport.h"
 
+#include "jointmesh/Mesher.h"
 #include "jointmesh/Relaxation.h"
 #include "jointmesh/Seeding.h"
 #include "jointmesh/Validation.h"
@@ -265,4 +266,61 @@ TEST(Relaxation, StepLimitIsReported) {
   EXPECT_EQ(rep.steps, 5);
   EXPECT_TRUE(rep.stepLimitReached);
   EXPECT_FALSE(rep.converged);
+}
+
+namespace {
+
+// Seeding and relaxation as MeshNetwork's Paper method does them (FIRE, lattice start,
+// separated chord rows, plane kept inside E14, normal turn bounded).
+Relaxed SeedAndRelaxPaperMethod(std::vector<PlanarPolygon> faces, double r, int threads) {
+  Relaxed out;
+  out.faces = std::move(faces);
+  SeedReport sr;
+  out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(r, 1, threads), sr);
+  out.p = out.initial;
+  RelaxOptions ro = PaperMethodRelaxOptions();
+  ro.threads = threads;
+  out.report = RelaxParticles(out.faces, out.p, ro);
+  return out;
+}
+
+}  // namespace
+
+TEST(Relaxation, PaperMethodOptionsConvergeKeepTheGapAndAreThreadIndependent) {
+  const Relaxed two = SeedAndRelaxPaperMethod(TwoJointsFaces(), 0.1, 0);
+  CheckInvariants(two);
+  double closest = 1e300;
+  ForPairsCloser(two.p, 4 * two.p.radius, [&](std::size_t i, std::size_t j, double d) {
+    if (two.p.face[i] != two.p.face[j]) closest = std::min(closest, d);
+  });
+  EXPECT_GE(closest, 1.5 * two.p.radius);
+
+  const Relaxed a = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1);
+  const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2);
+  CheckInvariants(a);
+  EXPECT_GT(a.report.steps, 0);
+  EXPECT_EQ(a.report.steps, b.report.steps);
+  EXPECT_EQ(a.p.x, b.p.x);
+  EXPECT_EQ(a.p.y, b.p.y);
+  EXPECT_EQ(a.p.z, b.p.z);
+}
+
+TEST(Relaxation, FirePerFaceIsThreadIndependentToo) {
+  auto run = [](int threads) {
+    Relaxed out;
+    out.faces = ThreeOrthogonalFaces();
+    SeedReport sr;
+    out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(0.1, 1, threads), sr);
+    out.p = out.initial;
+    RelaxOptions ro = PaperMethodRelaxOptions();
+    ro.firePerFace = true;
+    ro.threads = threads;
+    out.report = RelaxParticles(out.faces, out.p, ro);
+    return out;
+  };
+  const Relaxed a = run(1), b = run(2);
+  CheckInvariants(a);
+  EXPECT_EQ(a.p.x, b.p.x);
+  EXPECT_EQ(a.p.y, b.p.y);
+  EXPECT_EQ(a.p.z, b.p.z);
 }

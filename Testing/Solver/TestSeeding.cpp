@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace jointmesh;
 
@@ -175,4 +176,155 @@ TEST(Seeding, RejectsNonPositiveRadius) {
   SeedReport rep;
   SeedOptions o;
   EXPECT_THROW(SeedParticles({}, o, rep), std::invalid_argument);
+}
+
+namespace {
+
+// Nearest-neighbour distance of every interior particle to any other particle of its face.
+std::vector<double> InteriorNearest(const Particles& p) {
+  std::vector<double> d(p.Size(), 1e300);
+  for (std::size_t i = 0; i < p.Size(); ++i)
+    for (std::size_t j = 0; j < p.Size(); ++j)
+      if (j != i && p.face[j] == p.face[i]) d[i] = std::min(d[i], (p.Position(i) - p.Position(j)).norm());
+  std::vector<double> out;
+  for (std::size_t i = 0; i < p.Size(); ++i)
+    if (!p.boundary[i]) out.push_back(d[i]);
+  return out;
+}
+
+double Cv(const std::vector<double>& v) {
+  double s = 0.0, s2 = 0.0;
+  for (double x : v) {
+    s += x;
+    s2 += x * x;
+  }
+  const double n = static_cast<double>(v.size()), mean = s / n;
+  return std::sqrt(std::max(0.0, s2 / n - mean * mean)) / mean;
+}
+
+}  // namespace
+
+TEST(Seeding, JitteredHexagonalKeepsTheCountsRminAndIsALattice) {
+  const JointNetwork net = test::LoadCase("two_joints");
+  std::vector<PlanarPolygon> faces;
+  for (const Joint& j : net.joints) faces.push_back(Face(j));
+  SeedOptions o;
+  o.radius = 0.1;
+  o.interior = SeedOptions::Interior::JitteredHexagonal;
+  SeedReport rep;
+  const Particles p = SeedParticles(faces, o, rep);
+  // E3 is unchanged: 1206 + 550 (the 4 x 4 joint keeps its 550).
+  EXPECT_EQ(rep.requested, 1206u + 550u);
+  EXPECT_EQ(rep.placed, rep.requested);
+  std::size_t onB = 0;
+  for (std::size_t i = 0; i < p.Size(); ++i) onB += p.face[i] == 1;
+  EXPECT_EQ(onB, 550u);
+  EXPECT_EQ(rep.fallbacks, 0u);
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    const PlanarPolygon& f = faces[static_cast<std::size_t>(p.face[i])];
+    EXPECT_TRUE(f.Contains2d(f.plane.Project(p.Position(i))));
+    EXPECT_NEAR(f.plane.SignedDistance(p.Position(i)), 0.0, 1e-12);
+  }
+  // E4 holds between any two particles of a face, at least one of them interior.
+  for (std::size_t i = 0; i < p.Size(); ++i)
+    for (std::size_t j = i + 1; j < p.Size(); ++j)
+      if (p.face[i] == p.face[j] && !(p.boundary[i] && p.boundary[j])) {
+        ASSERT_GE((p.Position(i) - p.Position(j)).norm(), 1.3 * 0.1 * (1 - 1e-12)) << i << " " << j;
+      }
+  // A lattice: the nearest-neighbour distances of the interior particles are nearly equal
+  // (jitter 0.1 r), unlike the paper's random placement.
+  const std::vector<double> lattice = InteriorNearest(p);
+  o.interior = SeedOptions::Interior::PaperRandom;
+  SeedReport repRandom;
+  const std::vector<double> random = InteriorNearest(SeedParticles(faces, o, repRandom));
+  std::printf("nearest-neighbour CV of the interior: lattice %.4f, random %.4f\n", Cv(lattice), Cv(random));
+  EXPECT_LT(Cv(lattice), 0.5 * Cv(random));
+
+  // Reproducible, and the seed matters.
+  o.interior = SeedOptions::Interior::JitteredHexagonal;
+  SeedReport r2, r3;
+  o.threads = 1;
+  const Particles again = SeedParticles(faces, o, r2);
+  EXPECT_EQ(again.x, p.x);
+  EXPECT_EQ(again.y, p.y);
+  EXPECT_EQ(again.z, p.z);
+  o.seed = 2;
+  const Particles other = SeedParticles(faces, o, r3);
+  ASSERT_EQ(other.Size(), p.Size());
+  EXPECT_NE(other.x, p.x);
+}
+
+TEST(Seeding, SharedEdgeOffsetSeparatesTheRowsOfCoplanarNeighboursOnly) {
+  // A and B: coplanar squares sharing the edge x = 2 (the two halves of a split joint); C: a
+  // perpendicular square on the same line (another joint), which must not count as shared.
+  const std::vector<PlanarPolygon> faces = {Face(test::MakeJoint(1, {0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0})),
+                                            Face(test::MakeJoint(2, {2, 0, 0, 4, 0, 0, 4, 2, 0, 2, 2, 0})),
+                                            Face(test::MakeJoint(3, {2, 0, 0, 2, 2, 0, 2, 2, 2, 2, 0, 2}))};
+  const double r = 0.1;
+  SeedOptions o;
+  o.radius = r;
+  SeedReport r0, r1;
+  const Particles before = SeedParticles(faces, o, r0);
+  o.sharedEdgeOffset = 1.0;
+  const Particles after = SeedParticles(faces, o, r1);
+  ASSERT_EQ(after.Size(), before.Size());
+  EXPECT_EQ(r1.placed, r1.requested);
+  std::size_t onLine[3] = {0, 0, 0}, moved[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < before.Size(); ++i) {
+    if (!before.boundary[i]) continue;
+    const int f = before.face[i];
+    const Vec3 b = before.Position(i), a = after.Position(i);
+    const bool line = std::abs(b.x() - 2.0) < 1e-12 && std::abs(b.z()) < 1e-12;
+    if (line) ++onLine[f];
+    if ((a - b).norm() > 1e-12) {
+      ++moved[f];
+      // Moved by exactly r, across the line, into its own face.
+      EXPECT_TRUE(line) << "face " << f;
+      EXPECT_NEAR((a - b).norm(), r, 1e-12);
+      EXPECT_NEAR(std::abs(a.x() - 2.0), r, 1e-12);
+      EXPECT_NEAR(a.z(), 0.0, 1e-12);
+      EXPECT_TRUE(faces[static_cast<std::size_t>(f)].Contains2d(faces[static_cast<std::size_t>(f)].plane.Project(a)));
+    }
+  }
+  EXPECT_GT(onLine[0], 0u);
+  EXPECT_EQ(moved[0], onLine[0]);
+  EXPECT_EQ(moved[1], onLine[1]);
+  EXPECT_GT(onLine[2], 0u);
+  EXPECT_EQ(moved[2], 0u);  // C is not coplanar with A or B
+}
+
+TEST(Seeding, CrossFaceDistanceKeepsInteriorsAwayFromOtherFacesBoundaries) {
+  // The paper's split of two_joints: joint A (x = 0) in two halves at z = 0, joint B (z = 0)
+  // whole, crossed by the halves' shared chord.
+  const std::vector<PlanarPolygon> faces = {
+      Face(test::MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
+      Face(test::MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
+      Face(test::MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+  const double r = 0.1;
+  SeedOptions o;
+  o.radius = r;
+  o.crossFaceDistance = 1.8;
+  SeedReport rep;
+  const Particles p = SeedParticles(faces, o, rep);
+  EXPECT_EQ(rep.placed, rep.requested);
+  double closest = 1e300;
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    if (p.boundary[i]) continue;
+    for (std::size_t j = 0; j < p.Size(); ++j)
+      if (p.boundary[j] && p.face[j] != p.face[i])
+        closest = std::min(closest, (p.Position(i) - p.Position(j)).norm());
+  }
+  EXPECT_GE(closest, 1.8 * r * (1 - 1e-12));
+  // Without the option, B's interior reaches the chord (closer than 1.8 r).
+  o.crossFaceDistance = 0.0;
+  SeedReport rep0;
+  const Particles q = SeedParticles(faces, o, rep0);
+  double closest0 = 1e300;
+  for (std::size_t i = 0; i < q.Size(); ++i) {
+    if (q.boundary[i]) continue;
+    for (std::size_t j = 0; j < q.Size(); ++j)
+      if (q.boundary[j] && q.face[j] != q.face[i])
+        closest0 = std::min(closest0, (q.Position(i) - q.Position(j)).norm());
+  }
+  EXPECT_LT(closest0, 1.8 * r);
 }
