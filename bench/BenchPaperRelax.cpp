@@ -175,7 +175,14 @@ int main(int argc, char** argv) {
   std::printf("E14 max %.4f r (joint plane), E15 max %.3f r; pairs > 0.15 r: %zu\n", e14, e15, pairs.size());
   for (std::size_t k = 0; k < std::min<std::size_t>(pairs.size(), get("worst", 8)); ++k) {
     const Pair& q = pairs[k];
-    std::printf("  %.3f r: faces %d/%d (joints %d/%d), boundary %d/%d, contacts %d/%d\n", q.delta, p.face[q.i],
+    auto disp = [&](std::size_t i, bool normal) {
+      const Vec3 e = p.Position(i) - initial.Position(i);
+      const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
+      return (normal ? std::abs(e.dot(n0)) : (e - e.dot(n0) * n0).norm()) / r;
+    };
+    std::printf("  %.3f r: moved %.2f/%.2f r, normal %.2f/%.2f r; ", q.delta, disp(q.i, false), disp(q.j, false),
+                disp(q.i, true), disp(q.j, true));
+    std::printf("faces %d/%d (joints %d/%d), boundary %d/%d, contacts %d/%d\n", p.face[q.i],
                 p.face[q.j], geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.i]].joint)].id,
                 geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.j]].joint)].id, p.boundary[q.i],
                 p.boundary[q.j], contacts[q.i], contacts[q.j]);
@@ -222,6 +229,25 @@ int main(int argc, char** argv) {
       std::printf(" face %d (%zu particles, area %.1f r^2): %.2f deg;", std::get<1>(turns[k]), std::get<2>(turns[k]),
                   faces[static_cast<std::size_t>(std::get<1>(turns[k]))].Area() / (r * r), std::get<0>(turns[k]));
     std::printf("\n");
+  }
+  if (!pairs.empty() && get("detail", 0) > 0.5) {
+    // Every contact of the two particles of the worst pair.
+    for (std::size_t i : {pairs.front().i, pairs.front().j}) {
+      std::printf("  particle %zu (face %d, boundary %d):", i, p.face[i], p.boundary[i]);
+      const auto [cx, cy, cz] = key(i);
+      for (long a = -1; a <= 1; ++a)
+        for (long b = -1; b <= 1; ++b)
+          for (long c = -1; c <= 1; ++c) {
+            const auto it = cells.find({cx + a, cy + b, cz + c});
+            if (it == cells.end()) continue;
+            for (std::size_t j : it->second) {
+              const double d = (p.Position(i) - p.Position(j)).norm();
+              if (j != i && d < 2 * r)
+                std::printf(" [%zu face %d b%d %.3f r]", j, p.face[j], p.boundary[j], (2 * r - d) / r);
+            }
+          }
+      std::printf("\n");
+    }
   }
   t0 = Now();
   TriangleMesh mesh;

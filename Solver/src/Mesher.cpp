@@ -50,12 +50,14 @@ SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int thread
 RelaxOptions PaperMethodRelaxOptions() {
   RelaxOptions o;
   // FIRE keeps the collective motion that spreads the crowded faces, which damping or
-  // per-particle quenching kill; dt 0.6 measured best (0.8 restarts often). Contact and global
-  // damping off: FIRE's restarts take the energy out.
+  // per-particle quenching kill; dt up to 0.6 and alpha 0.2 measured best on dfn128 (median
+  // 175 steps over six seeds, against 370 with Bitzek's alpha 0.1). Contact and global damping
+  // off: FIRE's mixing and restarts take the energy out.
   o.integrator = RelaxOptions::Integrator::Fire;
   o.normalDamping = 0.0;
   o.globalDamping = 0.0;
   o.fireMaxTimeStep = 0.6;
+  o.fireAlphaStart = 0.2;
   // Split faces: boundary particles that reach E15 slide along it; E14 holds after the plane
   // projection; small faces squeezed between crossing faces do not tumble (< 4 degrees).
   o.slideAtInPlaneLimit = true;

@@ -92,7 +92,7 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
 SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads);
 
 /// The relaxation options of MeshNetwork's Paper method: E5-E16 with the paper's k_g, limits
-/// and convergence rule, integrated by FIRE (no contact or global damping, dt up to 0.6),
+/// and convergence rule, integrated by FIRE (no contact or global damping, dt up to 0.6, alpha 0.2),
 /// sliding at the E15 limit, E14 restored after the plane projection and face normals kept
 /// within 3 degrees of their initial direction (docs/RELAXATION.md). RelaxOptions{} is the
 /// plain damped integrator (what the conforming method uses).
