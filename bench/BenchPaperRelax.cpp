@@ -119,8 +119,10 @@ int main(int argc, char** argv) {
   });
   const double tRelax = Now() - t0;
 
-  std::printf("faces %zu, particles %zu, seed %.3f s (fallbacks %zu)\n", faces.size(), p.Size(), tSeed,
-              sr.fallbacks);
+  std::printf("faces %zu, particles %zu, seed %.3f s (fallbacks %zu, faces warned %zu, smallest r_min %.3f r)\n",
+              faces.size(), p.Size(), tSeed, sr.fallbacks, sr.warnings.size(), sr.minDistanceUsed);
+  if (get("warnings", 0) > 0.5)
+    for (const Diagnostic& d : sr.warnings) std::printf("  %s\n", d.message.c_str());
   std::printf(
       "relax: %d steps (%s), max overlap %.3f r (initial %.3f), %.3f s, %.1f M particle-steps/s, builds %d, "
       "E14 clamps %zu, E14 plane corrections %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal turn %.2f deg\n",

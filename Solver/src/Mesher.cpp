@@ -129,7 +129,22 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   SeedReport seedReport;
   Particles particles = SeedParticles(faces, seedOptions, seedReport);
   report.particles = particles.Size();
-  report.diagnostics.insert(report.diagnostics.end(), seedReport.warnings.begin(), seedReport.warnings.end());
+  // Faces that missed particles are named one by one; the r_min fallback (common with the
+  // split-chord offset: the offset rows take room on small faces) is summed up in one warning.
+  std::size_t lowered = 0;
+  for (const Diagnostic& d : seedReport.warnings) {
+    if (d.message.find("r_min lowered") != std::string::npos) {
+      ++lowered;
+      continue;
+    }
+    report.diagnostics.push_back(d);
+  }
+  if (lowered > 0) {
+    report.diagnostics.push_back({Severity::Warning, -1, -1,
+                                  "seeding lowered r_min (E4) on " + std::to_string(lowered) + " of " +
+                                      std::to_string(faces.size()) + " faces to place every particle, down to " +
+                                      std::to_string(seedReport.minDistanceUsed) + " r"});
+  }
   report.secondsSeed = SecondsSince(start);
 
   start = Clock::now();

@@ -281,8 +281,12 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
       for (long j = -k; j <= k; ++j)
         for (long i = -k; i <= k; ++i) {
           const Vec2 base = origin + a * (static_cast<double>(i) * e1 + static_cast<double>(j) * e2);
+          // Only points near the face's bounding box draw a jitter (the draws stay a function
+          // of the spacing alone, so the result is reproducible).
+          if (base.x() < lo.x() - jitter || base.y() < lo.y() - jitter || base.x() > hi.x() + jitter ||
+              base.y() > hi.y() + jitter)
+            continue;
           const double ja = 2.0 * kPi * Uniform01(jg), jr = jitter * std::sqrt(Uniform01(jg));
-          if ((base - centre).norm() > half + a) continue;
           const Vec2 q = base + jr * Vec2(std::cos(ja), std::sin(ja));
           if (face.Contains2d(q) && grid.Clear(q, rmin) && crossClear(q)) pts.push_back(q);
         }

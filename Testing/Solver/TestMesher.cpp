@@ -234,6 +234,14 @@ TEST(Mesher, Dfn128DenseEvenAndNormalsTurnLessThanFourDegrees) {
     worst = std::max(worst, std::acos(c) * 180.0 / 3.14159265358979);
   }
   EXPECT_LT(worst, 4.0);
+  // The seeding's r_min fallbacks come as one summary warning, not one per face.
+  std::size_t perFace = 0, summary = 0;
+  for (const Diagnostic& d : m.report.diagnostics) {
+    perFace += d.message.find("r_min lowered to") != std::string::npos;
+    summary += d.message.find("seeding lowered r_min") != std::string::npos;
+  }
+  EXPECT_EQ(perFace, 0u);
+  EXPECT_LE(summary, 1u);
 }
 
 // E14 bounds a node's offset along its joint's normal by 2r (nodes are seeded on the joint).
