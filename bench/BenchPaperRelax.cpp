@@ -93,8 +93,9 @@ int main(int argc, char** argv) {
   ro.globalDamping = get("cg", ro.globalDamping);
   ro.quenchVelocity = get("quench", ro.quenchVelocity) > 0.5;
   ro.slideAtInPlaneLimit = get("slide", ro.slideAtInPlaneLimit) > 0.5;
-  ro.integrator = get("fire", ro.integrator == RelaxOptions::Integrator::Fire) > 0.5 ? RelaxOptions::Integrator::Fire
-                                                                                     : RelaxOptions::Integrator::Damped;
+  ro.integrator = get("fire", ro.integrator == RelaxOptions::Integrator::Fire) > 0.5
+                      ? RelaxOptions::Integrator::Fire
+                      : RelaxOptions::Integrator::Damped;
   ro.fireMaxTimeStep = get("dtmax", ro.fireMaxTimeStep);
   ro.fireMinTimeStep = get("dtmin", ro.fireMinTimeStep);
   ro.fireAlphaStart = get("alpha", ro.fireAlphaStart);
@@ -114,18 +115,21 @@ int main(int argc, char** argv) {
   t0 = Now();
   const RelaxReport rr = RelaxParticles(faces, p, ro, [&](double, double m) {
     ++calls;
-    if (trace > 0 && calls % trace == 0) std::printf("  step %d: max overlap %.3f r\n", calls * ro.checkInterval, m);
+    if (trace > 0 && calls % trace == 0)
+      std::printf("  step %d: max overlap %.3f r\n", calls * ro.checkInterval, m);
     return true;
   });
   const double tRelax = Now() - t0;
 
-  std::printf("faces %zu, particles %zu, seed %.3f s (fallbacks %zu, faces warned %zu, smallest r_min %.3f r)\n",
-              faces.size(), p.Size(), tSeed, sr.fallbacks, sr.warnings.size(), sr.minDistanceUsed);
+  std::printf(
+      "faces %zu, particles %zu, seed %.3f s (fallbacks %zu, faces warned %zu, smallest r_min %.3f r)\n",
+      faces.size(), p.Size(), tSeed, sr.fallbacks, sr.warnings.size(), sr.minDistanceUsed);
   if (get("warnings", 0) > 0.5)
     for (const Diagnostic& d : sr.warnings) std::printf("  %s\n", d.message.c_str());
   std::printf(
       "relax: %d steps (%s), max overlap %.3f r (initial %.3f), %.3f s, %.1f M particle-steps/s, builds %d, "
-      "E14 clamps %zu, E14 plane corrections %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal turn %.2f deg\n",
+      "E14 clamps %zu, E14 plane corrections %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal "
+      "turn %.2f deg\n",
       rr.steps, rr.converged ? "converged" : "NOT converged", rr.maxOverlap, rr.initialMaxOverlap, tRelax,
       1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
       rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn);
@@ -182,10 +186,10 @@ int main(int argc, char** argv) {
       const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
       return (normal ? std::abs(e.dot(n0)) : (e - e.dot(n0) * n0).norm()) / r;
     };
-    std::printf("  %.3f r: moved %.2f/%.2f r, normal %.2f/%.2f r; ", q.delta, disp(q.i, false), disp(q.j, false),
-                disp(q.i, true), disp(q.j, true));
-    std::printf("faces %d/%d (joints %d/%d), boundary %d/%d, contacts %d/%d\n", p.face[q.i],
-                p.face[q.j], geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.i]].joint)].id,
+    std::printf("  %.3f r: moved %.2f/%.2f r, normal %.2f/%.2f r; ", q.delta, disp(q.i, false),
+                disp(q.j, false), disp(q.i, true), disp(q.j, true));
+    std::printf("faces %d/%d (joints %d/%d), boundary %d/%d, contacts %d/%d\n", p.face[q.i], p.face[q.j],
+                geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.i]].joint)].id,
                 geometry.joints[static_cast<std::size_t>(split.faces[p.face[q.j]].joint)].id, p.boundary[q.i],
                 p.boundary[q.j], contacts[q.i], contacts[q.j]);
   }
@@ -200,11 +204,12 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < std::min<std::size_t>(worstFaces.size(), get("faces", 6)); ++k) {
       const int f = worstFaces[k].second;
       const PlanarPolygon& poly = faces[static_cast<std::size_t>(f)];
-      std::printf("  face %d (joint %d): max overlap %.3f r, %zu particles, area %.1f r^2, diameter %.1f r, "
-                  "N pi r^2 / S %.3f, normal turn %.2f deg\n",
-                  f, geometry.joints[static_cast<std::size_t>(split.faces[f].joint)].id, worstFaces[k].first,
-                  count[f], poly.Area() / (r * r), poly.Diameter() / r,
-                  double(count[f]) * 3.14159265 * r * r / poly.Area(), 0.0);
+      std::printf(
+          "  face %d (joint %d): max overlap %.3f r, %zu particles, area %.1f r^2, diameter %.1f r, "
+          "N pi r^2 / S %.3f, normal turn %.2f deg\n",
+          f, geometry.joints[static_cast<std::size_t>(split.faces[f].joint)].id, worstFaces[k].first,
+          count[f], poly.Area() / (r * r), poly.Diameter() / r,
+          double(count[f]) * 3.14159265 * r * r / poly.Area(), 0.0);
     }
   }
   {
@@ -220,7 +225,8 @@ int main(int argc, char** argv) {
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
       for (std::size_t i : v) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-      const double c = std::min(1.0, std::abs(es.eigenvectors().col(0).dot(faces[static_cast<std::size_t>(f)].plane.normal)));
+      const double c = std::min(
+          1.0, std::abs(es.eigenvectors().col(0).dot(faces[static_cast<std::size_t>(f)].plane.normal)));
       turns.push_back({std::acos(c) * 180 / 3.14159265358979, f, v.size()});
     }
     std::sort(turns.rbegin(), turns.rend());
@@ -228,8 +234,9 @@ int main(int argc, char** argv) {
     for (const auto& t : turns) over4 += std::get<0>(t) >= 4.0;
     std::printf("faces turned >= 4 deg: %zu;", over4);
     for (std::size_t k = 0; k < std::min<std::size_t>(turns.size(), 5); ++k)
-      std::printf(" face %d (%zu particles, area %.1f r^2): %.2f deg;", std::get<1>(turns[k]), std::get<2>(turns[k]),
-                  faces[static_cast<std::size_t>(std::get<1>(turns[k]))].Area() / (r * r), std::get<0>(turns[k]));
+      std::printf(
+          " face %d (%zu particles, area %.1f r^2): %.2f deg;", std::get<1>(turns[k]), std::get<2>(turns[k]),
+          faces[static_cast<std::size_t>(std::get<1>(turns[k]))].Area() / (r * r), std::get<0>(turns[k]));
     std::printf("\n");
   }
   if (!pairs.empty() && get("detail", 0) > 0.5) {
@@ -260,7 +267,9 @@ int main(int argc, char** argv) {
   std::vector<Vec3> nodes(p.Size());
   for (std::size_t i = 0; i < p.Size(); ++i) nodes[i] = p.Position(i);
   const QualityStats q = ComputeQuality(nodes, mesh.triangles, p.face);
-  std::printf("triangulate %.3f s: mean q %.4f, p01 q %.4f, min q %.4f, <20: %zu, <10: %zu, spacing %.4f r (cv %.4f)\n",
-              tTri, q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10, q.spacingMean / r, q.spacingCV);
+  std::printf(
+      "triangulate %.3f s: mean q %.4f, p01 q %.4f, min q %.4f, <20: %zu, <10: %zu, spacing %.4f r (cv "
+      "%.4f)\n",
+      tTri, q.meanQ, q.p01Q, q.minQ, q.anglesUnder20, q.anglesUnder10, q.spacingMean / r, q.spacingCV);
   return 0;
 }

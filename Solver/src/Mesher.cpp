@@ -140,10 +140,10 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
     report.diagnostics.push_back(d);
   }
   if (lowered > 0) {
-    report.diagnostics.push_back({Severity::Warning, -1, -1,
-                                  "seeding lowered r_min (E4) on " + std::to_string(lowered) + " of " +
-                                      std::to_string(faces.size()) + " faces to place every particle, down to " +
-                                      std::to_string(seedReport.minDistanceUsed) + " r"});
+    report.diagnostics.push_back(
+        {Severity::Warning, -1, -1,
+         "seeding lowered r_min (E4) on " + std::to_string(lowered) + " of " + std::to_string(faces.size()) +
+             " faces to place every particle, down to " + std::to_string(seedReport.minDistanceUsed) + " r"});
   }
   report.secondsSeed = SecondsSince(start);
 

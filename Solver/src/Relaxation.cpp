@@ -168,7 +168,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   }
   const int nChunks = static_cast<int>(chunks.size());
   std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
-  std::vector<std::pair<double, double>> range(o.keepPlaneWithinNormalLimit ? static_cast<std::size_t>(nChunks) : 0);
+  std::vector<std::pair<double, double>> range(
+      o.keepPlaneWithinNormalLimit ? static_cast<std::size_t>(nChunks) : 0);
 
   const double diam = 2.0 * r, diam2 = diam * diam;
   const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
@@ -216,8 +217,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
   // start from (qx, qy, qz): Euler step with time step h, quenching, step cap, E14/E15 clamps;
   // writes the next state.
-  auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx, double qy,
-                     double qz, double h, bool quench, std::size_t& clampN, std::size_t& clampP) {
+  auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx,
+                     double qy, double qz, double h, bool quench, std::size_t& clampN, std::size_t& clampP) {
     const double xi = st.x[ui], yi = st.y[ui], zi = st.z[ui];
     qx += fx * (h / mass);
     qy += fy * (h / mass);

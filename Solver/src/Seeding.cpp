@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
-#include <utility>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace jointmesh {
 
@@ -189,7 +189,8 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
     std::vector<std::vector<std::pair<double, double>>> shared(na);
     for (std::size_t g = 0; g < nf; ++g) {
       if (g == f) continue;
-      if ((lo[g].array() > hi[f].array() + tol).any() || (hi[g].array() < lo[f].array() - tol).any()) continue;
+      if ((lo[g].array() > hi[f].array() + tol).any() || (hi[g].array() < lo[f].array() - tol).any())
+        continue;
       const PlanarPolygon& B = faces[g];
       if (std::abs(A.plane.normal.dot(B.plane.normal)) < 1.0 - 1e-9) continue;
       if (std::abs(B.plane.SignedDistance(A.vertices.front())) > tol) continue;
@@ -234,8 +235,8 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
   }
 }
 
-FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o, const BoundarySeed& boundary,
-                  const CrossFaceGrid* cross) {
+FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o,
+                  const BoundarySeed& boundary, const CrossFaceGrid* cross) {
   FaceSeed out;
   const double r = o.radius;
   const std::size_t nEdge = boundary.points.size();
@@ -314,7 +315,8 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
       std::vector<std::size_t> idx(best.size());
       for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
       for (std::size_t i = 0; i < best.size() - needed; ++i) {
-        const std::size_t j = i + static_cast<std::size_t>(Uniform01(gen) * static_cast<double>(idx.size() - i));
+        const std::size_t j =
+            i + static_cast<std::size_t>(Uniform01(gen) * static_cast<double>(idx.size() - i));
         std::swap(idx[i], idx[std::min(j, idx.size() - 1)]);
       }
       std::vector<std::size_t> keep(idx.begin() + static_cast<long>(best.size() - needed), idx.end());
@@ -393,7 +395,8 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int f = 0; f < nFaces; ++f)
     boundary[static_cast<std::size_t>(f)] = SeedBoundary(faces[static_cast<std::size_t>(f)], options.radius);
-  if (options.sharedEdgeOffset > 0.0) SeparateSharedEdges(faces, options.sharedEdgeOffset * options.radius, threads, boundary);
+  if (options.sharedEdgeOffset > 0.0)
+    SeparateSharedEdges(faces, options.sharedEdgeOffset * options.radius, threads, boundary);
   std::unique_ptr<CrossFaceGrid> cross;
   if (options.crossFaceDistance > 0.0) {
     std::vector<Vec3> pts;
@@ -403,7 +406,8 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
         pts.push_back(faces[static_cast<std::size_t>(f)].plane.Lift(q));
         owner.push_back(f);
       }
-    cross = std::make_unique<CrossFaceGrid>(std::move(pts), std::move(owner), options.crossFaceDistance * options.radius);
+    cross = std::make_unique<CrossFaceGrid>(std::move(pts), std::move(owner),
+                                            options.crossFaceDistance * options.radius);
   }
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int f = 0; f < nFaces; ++f)

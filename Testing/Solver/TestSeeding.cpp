@@ -283,7 +283,8 @@ TEST(Seeding, SharedEdgeOffsetSeparatesTheRowsOfCoplanarNeighboursOnly) {
       EXPECT_NEAR((a - b).norm(), r, 1e-12);
       EXPECT_NEAR(std::abs(a.x() - 2.0), r, 1e-12);
       EXPECT_NEAR(a.z(), 0.0, 1e-12);
-      EXPECT_TRUE(faces[static_cast<std::size_t>(f)].Contains2d(faces[static_cast<std::size_t>(f)].plane.Project(a)));
+      EXPECT_TRUE(
+          faces[static_cast<std::size_t>(f)].Contains2d(faces[static_cast<std::size_t>(f)].plane.Project(a)));
     }
   }
   EXPECT_GT(onLine[0], 0u);

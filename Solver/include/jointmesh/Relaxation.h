@@ -129,20 +129,20 @@ struct RelaxOptions {
 };
 
 struct RelaxReport {
-  int steps = 0;                   ///< steps performed
-  bool converged = false;          ///< max overlap < convergenceOverlap r at a check
-  bool aborted = false;            ///< the progress callback returned false
-  bool stepLimitReached = false;   ///< maxSteps performed without convergence
-  double maxOverlap = 0.0;         ///< max(delta) / r of the returned state (exact)
-  double initialMaxOverlap = 0.0;  ///< max(delta) / r of the input state
-  double maxNormalTurn = 0.0;      ///< largest angle (degrees) between a face's fitted and initial normal
-  double tractionStiffness = 0.0;  ///< the k_g used (E13)
-  int neighbourBuilds = 0;         ///< neighbour-list (cell grid) builds
-  std::size_t normalClamps = 0;    ///< times E14 clamped a particle
-  std::size_t inPlaneClamps = 0;   ///< times E15 clamped a particle
+  int steps = 0;                     ///< steps performed
+  bool converged = false;            ///< max overlap < convergenceOverlap r at a check
+  bool aborted = false;              ///< the progress callback returned false
+  bool stepLimitReached = false;     ///< maxSteps performed without convergence
+  double maxOverlap = 0.0;           ///< max(delta) / r of the returned state (exact)
+  double initialMaxOverlap = 0.0;    ///< max(delta) / r of the input state
+  double maxNormalTurn = 0.0;        ///< largest angle (degrees) between a face's fitted and initial normal
+  double tractionStiffness = 0.0;    ///< the k_g used (E13)
+  int neighbourBuilds = 0;           ///< neighbour-list (cell grid) builds
+  std::size_t normalClamps = 0;      ///< times E14 clamped a particle
+  std::size_t inPlaneClamps = 0;     ///< times E15 clamped a particle
   std::size_t planeCorrections = 0;  ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
-  int fireRestarts = 0;            ///< FIRE: steps with P <= 0 (velocities zeroed)
-  double finalTimeStep = 0.0;      ///< the time step of the last step, in units of sqrt(m / k_n)
+  int fireRestarts = 0;              ///< FIRE: steps with P <= 0 (velocities zeroed)
+  double finalTimeStep = 0.0;        ///< the time step of the last step, in units of sqrt(m / k_n)
 };
 
 /// Relaxes `particles` (#P entries, any order; particle i lives on faces[particles.face[i]] and
