@@ -123,47 +123,72 @@ BoundarySeed SeedBoundary(const PlanarPolygon& face, double r) {
   return out;
 }
 
-// Boundary particles of all faces in a sorted 3D cell list, for the cross-face distance check.
-class CrossFaceGrid {
+// The boundary particles of other faces near one face, in that face's plane coordinates with
+// their squared distance from the plane, in a 2D cell grid (cells of the check distance), for
+// the cross-face distance check.
+class NearbyBoundary {
  public:
-  CrossFaceGrid(std::vector<Vec3> points, std::vector<int> face, double cell)
-      : points_(std::move(points)), face_(std::move(face)), h_(cell) {
-    order_.resize(points_.size());
-    for (std::size_t i = 0; i < points_.size(); ++i) order_[i] = {Key(Cell(points_[i])), static_cast<int>(i)};
-    std::sort(order_.begin(), order_.end());
+  NearbyBoundary(const Vec2& lo, const Vec2& hi, double d) : lo_(lo), h_(d) {
+    nx_ = std::max<long>(1, static_cast<long>(std::ceil((hi.x() - lo.x()) / h_)) + 1);
+    ny_ = std::max<long>(1, static_cast<long>(std::ceil((hi.y() - lo.y()) / h_)) + 1);
+    head_.assign(static_cast<std::size_t>(nx_ * ny_), -1);
   }
-  // True when no boundary particle of another face than `face` is closer than d (d <= cell).
-  bool Clear(const Vec3& q, int face, double d) const {
-    const std::array<long long, 3> c = Cell(q);
+  void Insert(const Vec2& q, double h2) {
+    const std::size_t c = static_cast<std::size_t>(CellY(q) * nx_ + CellX(q));
+    next_.push_back(head_[c]);
+    head_[c] = static_cast<int>(pts_.size());
+    pts_.push_back(q);
+    h2_.push_back(h2);
+  }
+  bool Empty() const { return pts_.empty(); }
+  // True when no stored particle is closer than d (in 3D) to the in-plane point q.
+  bool Clear(const Vec2& q, double d) const {
+    const long cx = CellX(q), cy = CellY(q);
     const double d2 = d * d;
-    for (long long z = c[2] - 1; z <= c[2] + 1; ++z)
-      for (long long y = c[1] - 1; y <= c[1] + 1; ++y)
-        for (long long x = c[0] - 1; x <= c[0] + 1; ++x) {
-          const long long k = Key({x, y, z});
-          auto it = std::lower_bound(order_.begin(), order_.end(), std::make_pair(k, -1));
-          for (; it != order_.end() && it->first == k; ++it) {
-            const std::size_t j = static_cast<std::size_t>(it->second);
-            if (face_[j] != face && (points_[j] - q).squaredNorm() < d2) return false;
-          }
-        }
+    for (long y = std::max(0L, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
+      for (long x = std::max(0L, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
+        for (int k = head_[static_cast<std::size_t>(y * nx_ + x)]; k >= 0;
+             k = next_[static_cast<std::size_t>(k)])
+          if ((pts_[static_cast<std::size_t>(k)] - q).squaredNorm() + h2_[static_cast<std::size_t>(k)] < d2)
+            return false;
     return true;
   }
 
  private:
-  std::array<long long, 3> Cell(const Vec3& q) const {
-    return {static_cast<long long>(std::floor(q.x() / h_)), static_cast<long long>(std::floor(q.y() / h_)),
-            static_cast<long long>(std::floor(q.z() / h_))};
+  long CellX(const Vec2& q) const {
+    return std::clamp(static_cast<long>(std::floor((q.x() - lo_.x()) / h_)), 0L, nx_ - 1);
   }
-  // Cells are hashed into one integer; distinct cells may share a key (the distance test
-  // then rejects the far points), so this is exact.
-  static long long Key(const std::array<long long, 3>& c) {
-    return (c[0] * 73856093LL) ^ (c[1] * 19349663LL) ^ (c[2] * 83492791LL);
+  long CellY(const Vec2& q) const {
+    return std::clamp(static_cast<long>(std::floor((q.y() - lo_.y()) / h_)), 0L, ny_ - 1);
   }
-  std::vector<Vec3> points_;
-  std::vector<int> face_;
+  Vec2 lo_;
   double h_;
-  std::vector<std::pair<long long, int>> order_;
+  long nx_ = 1, ny_ = 1;
+  std::vector<int> head_, next_;
+  std::vector<Vec2> pts_;
+  std::vector<double> h2_;
 };
+
+// Collects into `out` the boundary particles of faces other than f within d of face f's plane
+// and of its bounding box (boxes first, so this is cheap for far faces).
+void CollectNearbyBoundary(const std::vector<PlanarPolygon>& faces,
+                           const std::vector<std::vector<Vec3>>& points,
+                           const std::vector<std::pair<Vec3, Vec3>>& boxes, std::size_t f, double d,
+                           const Vec2& lo2, const Vec2& hi2, NearbyBoundary& out) {
+  const PlanarPolygon& face = faces[f];
+  const Vec3 lo = boxes[f].first - Vec3::Constant(d), hi = boxes[f].second + Vec3::Constant(d);
+  for (std::size_t g = 0; g < faces.size(); ++g) {
+    if (g == f || (boxes[g].first.array() > hi.array()).any() || (boxes[g].second.array() < lo.array()).any())
+      continue;
+    for (const Vec3& p : points[g]) {
+      const double h = face.plane.SignedDistance(p);
+      if (std::abs(h) >= d) continue;
+      const Vec2 q = face.plane.Project(p);
+      if (q.x() < lo2.x() - d || q.y() < lo2.y() - d || q.x() > hi2.x() + d || q.y() > hi2.y() + d) continue;
+      out.Insert(q, h * h);
+    }
+  }
+}
 
 // Moves the boundary particles that lie on an edge shared with another coplanar face (the chord
 // of a split joint) `offset` into their own face, along the edge's inward normal.
@@ -236,7 +261,7 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
 }
 
 FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o,
-                  const BoundarySeed& boundary, const CrossFaceGrid* cross) {
+                  const BoundarySeed& boundary, const NearbyBoundary* cross) {
   FaceSeed out;
   const double r = o.radius;
   const std::size_t nEdge = boundary.points.size();
@@ -257,9 +282,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
   }
   out.boundary = nEdge;
   const double crossDistance = o.crossFaceDistance * r;
-  auto crossClear = [&](const Vec2& q) {
-    return cross == nullptr || cross->Clear(face.plane.Lift(q), faceIndex, crossDistance);
-  };
+  auto crossClear = [&](const Vec2& q) { return cross == nullptr || cross->Clear(q, crossDistance); };
 
   std::mt19937_64 gen(Mix(Mix(o.seed) ^ static_cast<std::uint64_t>(faceIndex)));
   if (o.interior == SeedOptions::Interior::JitteredHexagonal && n > nEdge) {
@@ -397,22 +420,42 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
     boundary[static_cast<std::size_t>(f)] = SeedBoundary(faces[static_cast<std::size_t>(f)], options.radius);
   if (options.sharedEdgeOffset > 0.0)
     SeparateSharedEdges(faces, options.sharedEdgeOffset * options.radius, threads, boundary);
-  std::unique_ptr<CrossFaceGrid> cross;
-  if (options.crossFaceDistance > 0.0) {
-    std::vector<Vec3> pts;
-    std::vector<int> owner;
-    for (int f = 0; f < nFaces; ++f)
-      for (const Vec2& q : boundary[static_cast<std::size_t>(f)].points) {
-        pts.push_back(faces[static_cast<std::size_t>(f)].plane.Lift(q));
-        owner.push_back(f);
+  // Cross-face distance: each face gets the boundary particles of the other faces near it.
+  std::vector<std::vector<Vec3>> points3(faces.size());
+  std::vector<std::pair<Vec3, Vec3>> boxes(faces.size());
+  const double crossDistance = options.crossFaceDistance * options.radius;
+  if (crossDistance > 0.0) {
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      for (const Vec2& q : boundary[f].points) points3[f].push_back(faces[f].plane.Lift(q));
+      Vec3 lo = faces[f].vertices.front(), hi = lo;
+      for (const Vec3& v : faces[f].vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
       }
-    cross = std::make_unique<CrossFaceGrid>(std::move(pts), std::move(owner),
-                                            options.crossFaceDistance * options.radius);
+      for (const Vec3& v : points3[f]) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      boxes[f] = {lo, hi};
+    }
   }
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int f = 0; f < nFaces; ++f)
-    seeds[static_cast<std::size_t>(f)] = SeedFace(faces[static_cast<std::size_t>(f)], f, options,
-                                                  boundary[static_cast<std::size_t>(f)], cross.get());
+  for (int f = 0; f < nFaces; ++f) {
+    const std::size_t uf = static_cast<std::size_t>(f);
+    const PlanarPolygon& face = faces[uf];
+    std::unique_ptr<NearbyBoundary> cross;
+    if (crossDistance > 0.0) {
+      Vec2 lo2 = face.vertices2d.front(), hi2 = lo2;
+      for (const Vec2& q : face.vertices2d) {
+        lo2 = lo2.cwiseMin(q);
+        hi2 = hi2.cwiseMax(q);
+      }
+      cross = std::make_unique<NearbyBoundary>(lo2, hi2, crossDistance);
+      CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, lo2, hi2, *cross);
+      if (cross->Empty()) cross.reset();
+    }
+    seeds[uf] = SeedFace(face, f, options, boundary[uf], cross.get());
+  }
 
   report = SeedReport{};
   report.minDistanceUsed = options.minDistanceFactor;

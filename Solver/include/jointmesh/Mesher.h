@@ -87,8 +87,9 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
 
 /// The seeding options of MeshNetwork's Paper method: the paper's E2-E4 counts and r_min, with
 /// the project's gentler start (docs/RELAXATION.md, "Paper method defaults"): interior from a
-/// jittered hexagonal lattice and the two halves' rows on a split chord moved 1 r apart into
-/// their own faces. SeedOptions{} (radius and seed set) is the paper's random placement.
+/// jittered hexagonal lattice, the two halves' rows on a split chord moved 1 r into their own
+/// faces, and interior particles kept 1.4 r from other faces' boundary particles. SeedOptions{}
+/// (radius and seed set) is the paper's random placement.
 SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads);
 
 /// The relaxation options of MeshNetwork's Paper method: E5-E16 with the paper's k_g, limits
