@@ -55,8 +55,9 @@ RelaxOptions PaperMethodRelaxOptions() {
   RelaxOptions o;
   // FIRE keeps the collective motion that spreads the crowded faces, which damping or
   // per-particle quenching kill; dt up to 0.6 and alpha 0.2 measured best on dfn128 (median
-  // 175 steps over six seeds, against 370 with Bitzek's alpha 0.1). Contact and global damping
-  // off: FIRE's mixing and restarts take the energy out.
+  // steps over six seeds 175 against 370 with Bitzek's alpha 0.1 on one lattice realisation,
+  // 275 against 305 on another). Contact and global damping off: FIRE's mixing and restarts
+  // take the energy out.
   o.integrator = RelaxOptions::Integrator::Fire;
   o.normalDamping = 0.0;
   o.globalDamping = 0.0;
