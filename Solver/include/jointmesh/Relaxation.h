@@ -104,7 +104,7 @@ struct RelaxOptions {
   int fireDelay = 5;             ///< FIRE: steps of positive power before dt grows again
   /// FIRE: one controller (power, time step, alpha, restarts) per face instead of one for the
   /// whole run. The faces are nearly independent systems: with one global controller a P <= 0
-  /// anywhere stops every face.
+  /// anywhere stops every face. Measured on split dfn128: no faster (docs/RELAXATION.md).
   bool firePerFace = false;
   /// E14 after E16 (project addition, off by default): the plane projection moves a particle
   /// along the face's current normal, which has turned from n_0, so a particle clamped at the
