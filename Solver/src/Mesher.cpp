@@ -36,6 +36,43 @@ void CheckOptions(const MeshOptions& o) {
 
 }  // namespace
 
+SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads) {
+  SeedOptions o;
+  o.radius = radius;
+  o.seed = seed;
+  o.threads = threads;
+  // A start near the crystalline minimum, without the two rows of a split chord on top of each
+  // other: the random start quenches into a disordered packing whose force chains keep the max
+  // overlap near 0.2 r for thousands of steps (docs/RELAXATION.md).
+  o.interior = SeedOptions::Interior::JitteredHexagonal;
+  o.sharedEdgeOffset = 1.0;
+  // The whole face that a split chord crosses starts with its particles 1.4 r (3D) from the
+  // chord's rows, so they do not sit on the line between the two rows (a saddle they leave
+  // slowly): median 170 steps on dfn128 over nine runs against about 260 without.
+  o.crossFaceDistance = 1.4;
+  return o;
+}
+
+RelaxOptions PaperMethodRelaxOptions() {
+  RelaxOptions o;
+  // FIRE keeps the collective motion that spreads the crowded faces, which damping or
+  // per-particle quenching kill; dt up to 0.6 and alpha 0.2 measured best on dfn128 (median
+  // steps over six seeds 175 against 370 with Bitzek's alpha 0.1 on one lattice realisation,
+  // 275 against 305 on another). Contact and global damping off: FIRE's mixing and restarts
+  // take the energy out.
+  o.integrator = RelaxOptions::Integrator::Fire;
+  o.normalDamping = 0.0;
+  o.globalDamping = 0.0;
+  o.fireMaxTimeStep = 0.6;
+  o.fireAlphaStart = 0.2;
+  // Split faces: boundary particles that reach E15 slide along it; E14 holds after the plane
+  // projection; small faces squeezed between crossing faces do not tumble (< 4 degrees).
+  o.slideAtInPlaneLimit = true;
+  o.keepPlaneWithinNormalLimit = true;
+  o.maxNormalTurn = 3.0;
+  return o;
+}
+
 double AutomaticRadius(double dMax) {
   const double r = dMax / 60.0;
   if (!(r > 0.0) || !std::isfinite(r)) return 0.0;
@@ -96,29 +133,34 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   report.secondsGeometry = SecondsSince(start);
 
   start = Clock::now();
-  SeedOptions seedOptions;
-  seedOptions.radius = r;
-  seedOptions.seed = options.randomSeed;
-  seedOptions.threads = options.numberOfThreads;
+  const SeedOptions seedOptions = PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
   SeedReport seedReport;
   Particles particles = SeedParticles(faces, seedOptions, seedReport);
   report.particles = particles.Size();
-  report.diagnostics.insert(report.diagnostics.end(), seedReport.warnings.begin(), seedReport.warnings.end());
+  // Faces that missed particles are named one by one; the r_min fallback (common with the
+  // split-chord offset: the offset rows take room on small faces) is summed up in one warning.
+  std::size_t lowered = 0;
+  for (const Diagnostic& d : seedReport.warnings) {
+    if (d.message.find("r_min lowered") != std::string::npos) {
+      ++lowered;
+      continue;
+    }
+    report.diagnostics.push_back(d);
+  }
+  if (lowered > 0) {
+    report.diagnostics.push_back(
+        {Severity::Warning, -1, -1,
+         "seeding lowered r_min (E4) on " + std::to_string(lowered) + " of " + std::to_string(faces.size()) +
+             " faces to place every particle, down to " + std::to_string(seedReport.minDistanceUsed) + " r"});
+  }
   report.secondsSeed = SecondsSince(start);
 
   start = Clock::now();
-  RelaxOptions relaxOptions;
+  RelaxOptions relaxOptions = PaperMethodRelaxOptions();
   relaxOptions.maxSteps = options.maximumNumberOfSteps;
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
-  // Split faces (paper mode): the boundary particles of the two halves of a split joint start on
-  // top of each other and on the whole face they touch; the energetic first steps throw some of
-  // them to their E15 limit, and the crowded spots oscillate. Sliding along the limit and
-  // per-particle velocity quenching make dfn128 converge into a dense, fully triangulated
-  // packing (docs/RELAXATION.md, split-face table).
-  relaxOptions.slideAtInPlaneLimit = true;
-  relaxOptions.quenchVelocity = true;
   const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
   report.steps = relax.steps;
   report.converged = relax.converged;
