@@ -1,29 +1,16 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Benchmark programs: they print figures; nothing here is a test.
-add_executable(BenchNetworkInputs BenchNetworkInputs.cpp)
-target_link_libraries(BenchNetworkInputs PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchNetworkInputs)
-add_executable(BenchSplit BenchSplit.cpp)
-target_link_libraries(BenchSplit PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchSplit)
-add_executable(BenchRelax BenchRelax.cpp)
-target_link_libraries(BenchRelax PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchRelax)
-add_executable(BenchTriangulate BenchTriangulate.cpp)
-target_link_libraries(BenchTriangulate PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchTriangulate)
-add_executable(BenchMesh BenchMesh.cpp)
-target_link_libraries(BenchMesh PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchMesh)
-add_executable(BenchConforming BenchConforming.cpp)
-target_link_libraries(BenchConforming PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchConforming)
-add_executable(BenchPaperTrim BenchPaperTrim.cpp)
-target_link_libraries(BenchPaperTrim PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchPaperTrim)
-add_executable(BenchConformingAngles BenchConformingAngles.cpp)
-target_link_libraries(BenchConformingAngles PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchConformingAngles)
-add_executable(BenchPaperRelax BenchPaperRelax.cpp)
-target_link_libraries(BenchPaperRelax PRIVATE JointMesh::Solver)
-jointmesh_warnings(BenchPaperRelax)
+# Benchmark programs: they print figures; nothing here is a test. One program per source file.
+foreach(bench
+    BenchNetworkInputs
+    BenchSplit
+    BenchRelax
+    BenchTriangulate
+    BenchMesh
+    BenchConforming
+    BenchPaperTrim
+    BenchConformingAngles
+    BenchPaperRelax)
+  add_executable(${bench} ${bench}.cpp)
+  target_link_libraries(${bench} PRIVATE JointMesh::Solver)
+  jointmesh_warnings(${bench})
+endforeach()
