@@ -164,6 +164,7 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->ConvergenceOverlap = defaults.convergenceOverlap;
   this->NumberOfThreads = defaults.numberOfThreads;
   this->RemoveSmallFaces = defaults.removeSmallFaces;
+  this->FaithfulPaper = defaults.faithfulPaper;
   // The geometry properties are the base's; the solver's MeshOptions must agree with it.
   this->ClipToDomain = defaults.clipToDomain;
   this->SkipBadJoints = defaults.skipBadJoints;
@@ -185,6 +186,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "ConvergenceOverlap: " << this->ConvergenceOverlap << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "RemoveSmallFaces: " << (this->RemoveSmallFaces ? "On" : "Off") << "\n";
+  os << indent << "FaithfulPaper: " << (this->FaithfulPaper ? "On" : "Off") << "\n";
 }
 
 int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* info) {
@@ -236,6 +238,10 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     vtkWarningMacro(
         "RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
         "every joint and reports its small features (NumberOfSmallFeatures).");
+  }
+  options.faithfulPaper = this->FaithfulPaper;
+  if (this->FaithfulPaper && this->Method == CONFORMING) {
+    vtkWarningMacro("FaithfulPaper applies to the Paper method only: ignored for Conforming.");
   }
   options.skipBadJoints = this->SkipBadJoints;
   options.planarityTolerance = this->PlanarityTolerance;

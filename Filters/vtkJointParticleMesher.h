@@ -143,7 +143,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 
   ///@{
   /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); reaching
-  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 2000 steps per
+  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 500 steps per
   /// joint (its fixed intersection nodes keep some overlap, so it always runs to its limit).
   /// Default 20000.
   vtkSetClampMacro(MaximumNumberOfSteps, int, 0, VTK_INT_MAX);
@@ -161,6 +161,15 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   /// Threads of the solver; 0 uses every core. The result does not depend on it. Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// PAPER only: the paper's own start and dynamics (random placement, damped integrator), to
+  /// reproduce its examples, instead of the project's lattice start and FIRE (about 20 times
+  /// fewer steps). jointmesh::MeshOptions::faithfulPaper. Default off.
+  vtkSetMacro(FaithfulPaper, bool);
+  vtkGetMacro(FaithfulPaper, bool);
+  vtkBooleanMacro(FaithfulPaper, bool);
   ///@}
 
   ///@{
@@ -188,6 +197,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   double ConvergenceOverlap;
   int NumberOfThreads;
   bool RemoveSmallFaces;
+  bool FaithfulPaper;
 
  private:
   vtkJointParticleMesher(const vtkJointParticleMesher&) = delete;

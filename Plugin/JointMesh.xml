@@ -88,6 +88,16 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="FaithfulPaper" command="SetFaithfulPaper" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Method Paper only: start and relax the particles as the paper does (random placement,
+          damped dynamics) to reproduce its examples, instead of the project's lattice start and
+          FIRE integrator. About 20 times more relaxation steps.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
                          default_values="1">
         <IntRangeDomain name="range" min="0" />
@@ -101,7 +111,7 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>
           Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
-          0 triangulates the seeded particles without relaxing them. Conforming uses at most 2000
+          0 triangulates the seeded particles without relaxing them. Conforming uses at most 500
           steps per joint and always runs to its limit.
         </Documentation>
       </IntVectorProperty>
@@ -150,6 +160,7 @@
       </PropertyGroup>
       <PropertyGroup label="Relaxation">
         <Property name="RandomSeed" />
+        <Property name="FaithfulPaper" />
         <Property name="MaximumNumberOfSteps" />
         <Property name="ConvergenceOverlap" />
       </PropertyGroup>

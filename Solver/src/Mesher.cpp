@@ -73,6 +73,23 @@ RelaxOptions PaperMethodRelaxOptions() {
   return o;
 }
 
+SeedOptions FaithfulPaperSeedOptions(double radius, std::uint32_t seed, int threads) {
+  SeedOptions o;
+  o.radius = radius;
+  o.seed = seed;
+  o.threads = threads;
+  return o;
+}
+
+RelaxOptions FaithfulPaperRelaxOptions() {
+  RelaxOptions o;
+  // The split chords' coincident rows throw particles to their E15 limit, and the crowded spots
+  // oscillate at the damping's stability edge: without these two the run never converges.
+  o.slideAtInPlaneLimit = true;
+  o.quenchVelocity = true;
+  return o;
+}
+
 double AutomaticRadius(double dMax) {
   const double r = dMax / 60.0;
   if (!(r > 0.0) || !std::isfinite(r)) return 0.0;
@@ -133,7 +150,9 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   report.secondsGeometry = SecondsSince(start);
 
   start = Clock::now();
-  const SeedOptions seedOptions = PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
+  const SeedOptions seedOptions =
+      options.faithfulPaper ? FaithfulPaperSeedOptions(r, options.randomSeed, options.numberOfThreads)
+                            : PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
   SeedReport seedReport;
   Particles particles = SeedParticles(faces, seedOptions, seedReport);
   report.particles = particles.Size();
@@ -156,7 +175,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   report.secondsSeed = SecondsSince(start);
 
   start = Clock::now();
-  RelaxOptions relaxOptions = PaperMethodRelaxOptions();
+  RelaxOptions relaxOptions = options.faithfulPaper ? FaithfulPaperRelaxOptions() : PaperMethodRelaxOptions();
   relaxOptions.maxSteps = options.maximumNumberOfSteps;
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;

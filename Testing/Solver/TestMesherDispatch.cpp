@@ -5,6 +5,7 @@
 
 #include "jointmesh/ConformingMesher.h"
 #include "jointmesh/Mesher.h"
+#include "jointmesh/Seeding.h"
 
 #include <gtest/gtest.h>
 
@@ -78,6 +79,41 @@ TEST(MesherDispatch, AbsurdOptionsAreRefusedWithTheirName) {
   o.particleRadius = 0;
   o.numberOfThreads = -2;
   EXPECT_NE(message(o).find("NumberOfThreads"), std::string::npos);
+}
+
+// FaithfulPaper: the seeded nodes (no relaxation) are exactly the paper's random placement of
+// SeedOptions{} on the split faces, the default start is not, and both relax to convergence.
+TEST(MesherDispatch, FaithfulPaperStartsFromThePapersPlacement) {
+  const JointNetwork net = test::LoadCase("two_joints");
+  MeshOptions o;
+  o.method = Method::Paper;
+  o.maximumNumberOfSteps = 0;
+  o.faithfulPaper = true;
+  const MeshResult faithful = MeshNetwork(net, o);
+  o.faithfulPaper = false;
+  const MeshResult lattice = MeshNetwork(net, o);
+
+  const NetworkGeometry geometry = PrepareNetwork(net, {});
+  std::vector<PlanarPolygon> faces;
+  for (const Face& f : SplitPaper(geometry, {}).faces) faces.push_back(f.polygon);
+  SeedOptions paper;
+  paper.radius = 0.1;  // E1 on two_joints
+  paper.seed = o.randomSeed;
+  SeedReport seedReport;
+  const Particles seeded = SeedParticles(faces, paper, seedReport);
+  ASSERT_EQ(faithful.nodes.size(), seeded.Size());
+  for (std::size_t i = 0; i < seeded.Size(); ++i) EXPECT_EQ(faithful.nodes[i], seeded.Position(i)) << i;
+  ASSERT_EQ(lattice.nodes.size(), faithful.nodes.size());  // both keep E3's count
+  EXPECT_NE(lattice.nodes, faithful.nodes);
+
+  for (bool f : {true, false}) {
+    MeshOptions relaxed;
+    relaxed.method = Method::Paper;
+    relaxed.faithfulPaper = f;
+    const MeshResult m = MeshNetwork(net, relaxed);
+    EXPECT_TRUE(m.report.converged) << f;
+    EXPECT_LT(m.report.maxOverlap, 0.2) << f;
+  }
 }
 
 }  // namespace

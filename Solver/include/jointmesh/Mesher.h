@@ -43,6 +43,12 @@ struct MeshOptions {
   bool removeSmallFaces = false;     ///< paper rule: drop faces with an edge < 4r (reported)
   bool skipBadJoints = false;        ///< mesh the valid joints, report the invalid ones
   double planarityTolerance = 1e-6;  ///< relative to the joint's diameter
+  /// Paper method only: the paper's own start and dynamics, to reproduce its examples: random
+  /// interior placement (E4) and the damped explicit integrator, with the project's sliding at the
+  /// E15 limit and per-particle velocity quenching (split faces do not converge without them),
+  /// instead of PaperMethodSeedOptions / PaperMethodRelaxOptions. Needs about 20 times more steps
+  /// (dfn128: about 6000 instead of 120-340; docs/RELAXATION.md).
+  bool faithfulPaper = false;
 };
 
 /// Fraction done in [0, 1] and the current max overlap / r; return false to abort.
@@ -101,6 +107,11 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
 /// faces, and interior particles kept 1.4 r from other faces' boundary particles. SeedOptions{}
 /// (radius and seed set) is the paper's random placement.
 SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads);
+
+/// The options of MeshNetwork's Paper method with MeshOptions::faithfulPaper: the paper's random
+/// placement and the damped integrator with sliding at E15 and velocity quenching.
+SeedOptions FaithfulPaperSeedOptions(double radius, std::uint32_t seed, int threads);
+RelaxOptions FaithfulPaperRelaxOptions();
 
 /// The relaxation options of MeshNetwork's Paper method: E5-E16 with the paper's k_g, limits
 /// and convergence rule, integrated by FIRE (no contact or global damping, dt up to 0.6, alpha 0.2),
