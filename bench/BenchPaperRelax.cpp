@@ -3,7 +3,8 @@
 // RelaxParticles (options from the command line) -> TriangulateFaces, with a trace of the max
 // overlap and figures on what is left at the end (worst pairs, E14 excess, spacing, quality).
 //
-// Usage: BenchPaperRelax network.csv radius threads [key=value ...]
+// Usage: BenchPaperRelax network.csv|hexagons:N radius threads [key=value ...]
+//   hexagons:N is BenchMesh's synthetic network (bench/RandomHexagons.h); radius 0 = E1's.
 //   base: MeshNetwork's Paper-method options (PaperMethodSeedOptions / PaperMethodRelaxOptions),
 //         or with paper=1 SeedOptions{} and RelaxOptions{} (the paper's placement, damped relaxer)
 //   relax keys: steps dt cn cg quench slide fire dtmax dtmin alpha falpha finc fdec delay
@@ -17,6 +18,8 @@
 #include "jointmesh/Relaxation.h"
 #include "jointmesh/Seeding.h"
 #include "jointmesh/Triangulation.h"
+
+#include "RandomHexagons.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -55,8 +58,15 @@ int main(int argc, char** argv) {
   auto get = [&](const char* k, double d) { return kv.count(k) ? kv[k] : d; };
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
-  const JointNetwork network = ReadNetworkCsv(argv[1]);
-  const double r = std::atof(argv[2]);
+  const std::string source = argv[1];
+  const std::string prefix = "hexagons:";
+  JointNetwork network;
+  if (source.rfind(prefix, 0) == 0) {
+    const int count = std::atoi(source.c_str() + prefix.size());
+    network = bench::RandomHexagons(count, bench::DefaultSide(count), 7);  // as BenchMesh
+  } else {
+    network = ReadNetworkCsv(source);
+  }
   const int threads = std::atoi(argv[3]);
   const NetworkGeometry geometry = PrepareNetwork(network, GeometryOptions{});
   const SplitResult split = SplitPaper(geometry, SplitOptions{});
@@ -64,6 +74,8 @@ int main(int argc, char** argv) {
   for (const Face& f : split.faces) faces.push_back(f.polygon);
   double dMax = 0.0;
   for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
+  const double r = std::atof(argv[2]) > 0.0 ? std::atof(argv[2]) : AutomaticRadius(dMax);
+  std::printf("%s: %zu joints, r %.4g, D_max %.4g\n", argv[1], network.joints.size(), r, dMax);
 
   SeedOptions so = PaperMethodSeedOptions(r, 1, threads);
   if (get("paper", 0) > 0.5) {  // the paper's own seeding and the plain damped relaxer as the base
@@ -239,6 +251,52 @@ int main(int argc, char** argv) {
           faces[static_cast<std::size_t>(std::get<1>(turns[k]))].Area() / (r * r), std::get<0>(turns[k]));
     std::printf("\n");
   }
+  {
+    // Pairs above the criterion by kind, and how many faces they touch: same face (interior,
+    // with a boundary particle), the other half of a split joint, another joint; members at the
+    // E15 limit (offset >= 9.9 r) and on faces held at the normal-turn bound.
+    const double crit = ro.convergenceOverlap;
+    std::map<int, std::vector<std::size_t>> ids;
+    for (std::size_t i = 0; i < p.Size(); ++i) ids[p.face[i]].push_back(i);
+    std::map<int, bool> atTurn;
+    for (const auto& [f, v] : ids) {
+      if (v.size() < 3 || ro.maxNormalTurn <= 0) continue;
+      Vec3 mean = Vec3::Zero();
+      for (std::size_t i : v) mean += p.Position(i);
+      mean /= double(v.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (std::size_t i : v) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      const double c = std::min(
+          1.0, std::abs(es.eigenvectors().col(0).dot(faces[static_cast<std::size_t>(f)].plane.normal)));
+      atTurn[f] = std::acos(c) * 180 / 3.14159265358979 > ro.maxNormalTurn - 0.01;
+    }
+    auto atE15 = [&](std::size_t i) {
+      const Vec3 e = p.Position(i) - initial.Position(i);
+      const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
+      return (e - e.dot(n0) * n0).norm() / r >= 9.9;
+    };
+    std::size_t interior = 0, withBoundary = 0, sameJoint = 0, otherJoint = 0, clamped = 0, turned = 0;
+    std::map<int, int> faceHits;
+    for (const Pair& q : pairs) {
+      if (q.delta < crit) continue;
+      const int fi = p.face[q.i], fj = p.face[q.j];
+      if (fi == fj)
+        (p.boundary[q.i] || p.boundary[q.j] ? withBoundary : interior)++;
+      else if (split.faces[fi].joint == split.faces[fj].joint)
+        ++sameJoint;
+      else
+        ++otherJoint;
+      clamped += atE15(q.i) || atE15(q.j);
+      turned += atTurn[fi] || atTurn[fj];
+      ++faceHits[fi];
+      ++faceHits[fj];
+    }
+    std::printf(
+        "pairs >= %.2f r: same face interior %zu, same face with boundary %zu, split halves %zu, other joints %zu; "
+        "with an E15-limit member %zu, on a face at the turn bound %zu; faces involved %zu\n",
+        crit, interior, withBoundary, sameJoint, otherJoint, clamped, turned, faceHits.size());
+  }
   if (!pairs.empty() && get("detail", 0) > 0.5) {
     // Every contact of the two particles of the worst pair.
     for (std::size_t i : {pairs.front().i, pairs.front().j}) {
@@ -256,6 +314,53 @@ int main(int argc, char** argv) {
             }
           }
       std::printf("\n");
+    }
+  }
+  if (!pairs.empty() && get("chain", 0) > 0.5) {
+    // The force chain through the worst pair: from each end, follow the most overlapped contact
+    // that continues the line (direction within 35 degrees), and say what every member is.
+    auto contactsOf = [&](std::size_t i) {
+      std::vector<std::size_t> out;
+      const auto [cx, cy, cz] = key(i);
+      for (long a = -1; a <= 1; ++a)
+        for (long b = -1; b <= 1; ++b)
+          for (long c = -1; c <= 1; ++c) {
+            const auto it = cells.find({cx + a, cy + b, cz + c});
+            if (it == cells.end()) continue;
+            for (std::size_t j : it->second)
+              if (j != i && (p.Position(i) - p.Position(j)).norm() < 2 * r) out.push_back(j);
+          }
+      return out;
+    };
+    auto describe = [&](std::size_t i, double delta) {
+      const Vec3 e = p.Position(i) - initial.Position(i);
+      const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
+      std::printf("    %zu: face %d b%d, overlap %.3f r, E15 offset %.2f r, E14 offset %.2f r, contacts %d\n", i,
+                  p.face[i], p.boundary[i], delta, (e - e.dot(n0) * n0).norm() / r, e.dot(n0) / r, contacts[i]);
+    };
+    const Pair& w = pairs.front();
+    for (int side = 0; side < 2; ++side) {
+      std::size_t prev = side == 0 ? w.i : w.j, cur = side == 0 ? w.j : w.i;
+      std::printf("  chain from %zu through %zu:\n", prev, cur);
+      describe(prev, w.delta);
+      describe(cur, w.delta);
+      for (int k = 0; k < 30; ++k) {
+        const Vec3 dir = (p.Position(cur) - p.Position(prev)).normalized();
+        std::size_t best = cur;
+        double bestDelta = 0.02;
+        for (std::size_t j : contactsOf(cur)) {
+          const Vec3 e = p.Position(j) - p.Position(cur);
+          const double delta = (2 * r - e.norm()) / r;
+          if (e.normalized().dot(dir) > 0.82 && delta > bestDelta) {
+            bestDelta = delta;
+            best = j;
+          }
+        }
+        if (best == cur) break;
+        describe(best, bestDelta);
+        prev = cur;
+        cur = best;
+      }
     }
   }
   t0 = Now();
