@@ -8,7 +8,7 @@
 //   base: MeshNetwork's Paper-method options (PaperMethodSeedOptions / PaperMethodRelaxOptions),
 //         or with paper=1 SeedOptions{} and RelaxOptions{} (the paper's placement, damped relaxer)
 //   relax keys: steps dt cn cg quench slide fire dtmax dtmin alpha falpha finc fdec delay
-//         perface e14 turn kg e15
+//         perface e14 turn kg e15 skin conv
 //   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
 #include "jointmesh/Geometry.h"
@@ -121,6 +121,7 @@ int main(int argc, char** argv) {
   ro.convergenceOverlap = get("conv", ro.convergenceOverlap);
   ro.inPlaneLimit = get("e15", ro.inPlaneLimit);
   ro.keepPlaneWithinNormalLimit = get("e14", ro.keepPlaneWithinNormalLimit) > 0.5;
+  ro.skin = get("skin", ro.skin);
   const int trace = static_cast<int>(get("trace", 0));
   const Particles initial = p;
   int calls = 0;
@@ -146,6 +147,12 @@ int main(int argc, char** argv) {
       1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
       rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn);
 
+  {
+    // Checksum of the relaxed positions (for bitwise comparisons of code changes).
+    double sum = 0.0;
+    for (std::size_t i = 0; i < p.Size(); ++i) sum += (p.x[i] + 2.0 * p.y[i] + 3.0 * p.z[i]) * double(i % 7 + 1);
+    std::printf("position checksum %.17g\n", sum);
+  }
   // E14 against the joint plane, E15 from the start, and the worst pairs.
   double e14 = 0.0, e15 = 0.0;
   for (std::size_t i = 0; i < p.Size(); ++i) {

@@ -70,6 +70,9 @@ RelaxOptions PaperMethodRelaxOptions() {
   o.slideAtInPlaneLimit = true;
   o.keepPlaneWithinNormalLimit = true;
   o.maxNormalTurn = 3.0;
+  // Short runs: the list build is cheap next to the steps it covers; a 1 r skin (57 builds in
+  // dfn128's 330 steps instead of 36 with 1.5 r) was 7-10% faster there, 6% on 1 M particles.
+  o.skin = 1.0;
   return o;
 }
 

@@ -168,8 +168,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   }
   const int nChunks = static_cast<int>(chunks.size());
   std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
-  std::vector<std::pair<double, double>> range(
-      o.keepPlaneWithinNormalLimit ? static_cast<std::size_t>(nChunks) : 0);
 
   const double diam = 2.0 * r, diam2 = diam * diam;
   const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
@@ -502,10 +500,13 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     report.normalClamps += clampN;
     report.inPlaneClamps += clampP;
 
-    // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16).
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int f = 0; f < nFaces; ++f) {
-      FaceState& F = fs[static_cast<std::size_t>(f)];
+    // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16), then
+    // (keepPlaneWithinNormalLimit) E14 for the projected positions. A particle's offset along n_0
+    // after the projection is affine in the plane, so the range over the face is measured for the
+    // fitted plane, and a plane that leaves the E14 slab somewhere is shifted back along n_0 (or,
+    // when its tilt alone spans more than the slab, laid flat at n_0). One pass per face: the
+    // range needs only the face's own plane (min / max are exact in any order).
+    auto fitPlane = [&](FaceState& F) {
       PlaneSums t;
       for (int c = F.firstChunk; c < F.endChunk; ++c) {
         const PlaneSums& ps = sums[static_cast<std::size_t>(c)];
@@ -513,7 +514,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         for (int a = 0; a < 6; ++a) t.S[a] += ps.S[a];
         t.count += ps.count;
       }
-      if (t.count == 0) continue;
+      if (t.count == 0) return;
       const double inv = 1.0 / t.count;
       const double m[3] = {t.s[0] * inv, t.s[1] * inv, t.s[2] * inv};
       Eigen::Matrix3d cov;
@@ -524,10 +525,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       cov(1, 2) = cov(2, 1) = t.S[4] * inv - m[1] * m[2];
       cov(2, 2) = t.S[5] * inv - m[2] * m[2];
       for (int a = 0; a < 3; ++a) F.point[a] += m[a];
-      if (t.count < 3) continue;
+      if (t.count < 3) return;
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
       const Eigen::Vector3d ev = es.eigenvalues();
-      if (!(ev(1) > 1e-12 * ev(2))) continue;  // collinear: keep the previous normal
+      if (!(ev(1) > 1e-12 * ev(2))) return;  // collinear: keep the previous normal
       Eigen::Vector3d nv = es.eigenvectors().col(0).normalized();
       if (nv.dot(Eigen::Vector3d(F.normal[0], F.normal[1], F.normal[2])) < 0.0) nv = -nv;
       if (turnLimit > 0.0) {
@@ -541,53 +542,45 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         }
       }
       for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
-    }
-
-    // --- Pass 2b (keepPlaneWithinNormalLimit): E14 for the projected positions. A particle's
-    // offset along n_0 after the projection is affine in the plane, so the range over each face
-    // is measured for the fitted plane, and a plane that leaves the E14 slab somewhere is shifted
-    // back along n_0 (or, when its tilt alone spans more than the slab, laid flat at n_0).
-    if (o.keepPlaneWithinNormalLimit) {
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-      for (int c = 0; c < nChunks; ++c) {
-        const Chunk ch = chunks[static_cast<std::size_t>(c)];
-        const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-        const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
-        double lo = 1e300, hi = -1e300;
-        for (int i = ch.begin; i < ch.end; ++i) {
-          const std::size_t ui = static_cast<std::size_t>(i);
-          if (st.fixed[ui]) continue;
-          const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
-                            (st.zn[ui] - F.centre[2]) * F.n0[2];
-          const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
-                            (st.zn[ui] - F.point[2]) * F.normal[2];
-          const double h = h0 - hp * cn0;
-          lo = std::min(lo, h);
-          hi = std::max(hi, h);
-        }
-        range[static_cast<std::size_t>(c)] = {lo, hi};
+    };
+    // Returns whether the plane was moved.
+    auto keepWithinNormalLimit = [&](FaceState& F) {
+      if (F.firstChunk == F.endChunk) return false;
+      const int b = chunks[static_cast<std::size_t>(F.firstChunk)].begin;
+      const int e = chunks[static_cast<std::size_t>(F.endChunk - 1)].end;
+      const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
+      double lo = 1e300, hi = -1e300;
+      for (int i = b; i < e; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        if (st.fixed[ui]) continue;
+        const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
+                          (st.zn[ui] - F.centre[2]) * F.n0[2];
+        const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
+                          (st.zn[ui] - F.point[2]) * F.normal[2];
+        const double h = h0 - hp * cn0;
+        lo = std::min(lo, h);
+        hi = std::max(hi, h);
       }
-      for (int f = 0; f < nFaces; ++f) {
-        FaceState& F = fs[static_cast<std::size_t>(f)];
-        double lo = 1e300, hi = -1e300;
-        for (int c = F.firstChunk; c < F.endChunk; ++c) {
-          lo = std::min(lo, range[static_cast<std::size_t>(c)].first);
-          hi = std::max(hi, range[static_cast<std::size_t>(c)].second);
-        }
-        if (!(hi >= lo) || (hi <= normalLim && lo >= -normalLim)) continue;
-        ++report.planeCorrections;
-        if (hi - lo > 2.0 * normalLim) {
-          // Flat at n_0 through the mean point: every offset equals the mean's, which lies inside.
-          for (int a = 0; a < 3; ++a) F.normal[a] = F.n0[a];
-          continue;
-        }
-        // Moving the plane's point by t n_0 changes every projected offset by t (n . n_0)^2.
-        const double shift = hi > normalLim ? normalLim - hi : -normalLim - lo;
-        const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
-        const double t = shift / (cn0 * cn0);
-        for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
+      if (!(hi >= lo) || (hi <= normalLim && lo >= -normalLim)) return false;
+      if (hi - lo > 2.0 * normalLim) {
+        // Flat at n_0 through the mean point: every offset equals the mean's, which lies inside.
+        for (int a = 0; a < 3; ++a) F.normal[a] = F.n0[a];
+        return true;
       }
+      // Moving the plane's point by t n_0 changes every projected offset by t (n . n_0)^2.
+      const double shift = hi > normalLim ? normalLim - hi : -normalLim - lo;
+      const double t = shift / (cn0 * cn0);
+      for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
+      return true;
+    };
+    std::size_t corrections = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) num_threads(threads)
+    for (int f = 0; f < nFaces; ++f) {
+      FaceState& F = fs[static_cast<std::size_t>(f)];
+      fitPlane(F);
+      if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(F)) ++corrections;
     }
+    report.planeCorrections += corrections;
 
     // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
     double disp2 = 0.0;
