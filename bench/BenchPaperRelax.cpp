@@ -150,7 +150,8 @@ int main(int argc, char** argv) {
   {
     // Checksum of the relaxed positions (for bitwise comparisons of code changes).
     double sum = 0.0;
-    for (std::size_t i = 0; i < p.Size(); ++i) sum += (p.x[i] + 2.0 * p.y[i] + 3.0 * p.z[i]) * double(i % 7 + 1);
+    for (std::size_t i = 0; i < p.Size(); ++i)
+      sum += (p.x[i] + 2.0 * p.y[i] + 3.0 * p.z[i]) * double(i % 7 + 1);
     std::printf("position checksum %.17g\n", sum);
   }
   // E14 against the joint plane, E15 from the start, and the worst pairs.
@@ -300,7 +301,8 @@ int main(int argc, char** argv) {
       ++faceHits[fj];
     }
     std::printf(
-        "pairs >= %.2f r: same face interior %zu, same face with boundary %zu, split halves %zu, other joints %zu; "
+        "pairs >= %.2f r: same face interior %zu, same face with boundary %zu, split halves %zu, other "
+        "joints %zu; "
         "with an E15-limit member %zu, on a face at the turn bound %zu; faces involved %zu\n",
         crit, interior, withBoundary, sameJoint, otherJoint, clamped, turned, faceHits.size());
   }
@@ -342,8 +344,9 @@ int main(int argc, char** argv) {
     auto describe = [&](std::size_t i, double delta) {
       const Vec3 e = p.Position(i) - initial.Position(i);
       const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
-      std::printf("    %zu: face %d b%d, overlap %.3f r, E15 offset %.2f r, E14 offset %.2f r, contacts %d\n", i,
-                  p.face[i], p.boundary[i], delta, (e - e.dot(n0) * n0).norm() / r, e.dot(n0) / r, contacts[i]);
+      std::printf("    %zu: face %d b%d, overlap %.3f r, E15 offset %.2f r, E14 offset %.2f r, contacts %d\n",
+                  i, p.face[i], p.boundary[i], delta, (e - e.dot(n0) * n0).norm() / r, e.dot(n0) / r,
+                  contacts[i]);
     };
     const Pair& w = pairs.front();
     for (int side = 0; side < 2; ++side) {
