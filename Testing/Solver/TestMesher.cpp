@@ -414,7 +414,8 @@ TEST(Mesher, TrianglesCoverTheNodeHull) {
 // KNOWN FAILURE (issue 3), disabled so the suite stays green: the faces of one joint (halves of a
 // split joint, coplanar) must not overlap, but the relaxation lets their clouds slide over each
 // other at different offsets along the normal (up to E14's 2r), so their triangles overlap in the
-// joint's plane: 17,952 pairs (9,308 of 116,228 triangles) on dfn128, none on two_joints. A
+// joint's plane: 1,345 pairs on dfn128 with the FIRE path (17,952 with the quenching path before
+// it), none on two_joints. A
 // relaxation matter (per-face planes, E14/E16); the triangulation sees one face at a time.
 TEST(Mesher, DISABLED_Dfn128FacesOfOneJointDoNotOverlap) {
   const MeshResult& m = Meshed("dfn128", 1);
