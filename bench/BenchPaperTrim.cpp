@@ -7,6 +7,8 @@
 // Prints per factor: triangles, nodes in no triangle (all, and those with a same-face neighbour
 // within the factor), faces that are not one disk, mean / p01 q, angles under 20 degrees, and
 // triangle area against the convex hull of each face's nodes.
+#include "PlanarChecks.h"
+
 #include "jointmesh/Geometry.h"
 #include "jointmesh/Mesher.h"
 #include "jointmesh/NetworkCsv.h"
@@ -59,47 +61,8 @@ void WriteNodes(const std::string& path, const MeshResult& m) {
   }
 }
 
-double Cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-double HullArea(std::vector<Vec2> p) {
-  if (p.size() < 3) return 0.0;
-  std::sort(p.begin(), p.end(),
-            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::vector<Vec2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && Cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && Cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  double a = 0.0;
-  for (std::size_t i = 0; i + 1 < k; ++i) a += h[i].x() * h[i + 1].y() - h[i + 1].x() * h[i].y();
-  return 0.5 * std::abs(a);
-}
-
-// Interiors of two triangles overlap by more than eps along every candidate separating axis.
-bool Overlap(const Vec2 a[3], const Vec2 b[3], double eps) {
-  const Vec2* tri[2] = {a, b};
-  for (int s = 0; s < 2; ++s)
-    for (int e = 0; e < 3; ++e) {
-      const Vec2 d = tri[s][(e + 1) % 3] - tri[s][e];
-      const Vec2 nrm(-d.y(), d.x());
-      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-      for (int t = 0; t < 2; ++t)
-        for (int v = 0; v < 3; ++v) {
-          const double x = nrm.dot(tri[t][v]);
-          lo[t] = std::min(lo[t], x);
-          hi[t] = std::max(hi[t], x);
-        }
-      if (std::min(hi[0], hi[1]) - std::max(lo[0], lo[1]) <= eps * nrm.norm()) return false;
-    }
-  return true;
-}
+using test::ConvexHullArea;
+using test::Cross;
 
 // Pairs of overlapping triangles of different faces of one joint (coplanar halves of a split
 // joint), measured in the plane of the first face of the joint.
@@ -113,33 +76,16 @@ std::size_t SisterOverlaps(const std::vector<PlanarPolygon>& faces, const std::v
   for (const auto& [joint, tris] : byJoint) {
     const Plane& plane = faces[mesh.face[tris.front()]].plane;
     std::vector<std::array<Vec2, 3>> t2(tris.size());
-    std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
-    for (std::size_t k = 0; k < tris.size(); ++k) {
-      Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
-      for (int v = 0; v < 3; ++v) {
+    for (std::size_t k = 0; k < tris.size(); ++k)
+      for (int v = 0; v < 3; ++v)
         t2[k][v] = plane.Project(p.Position(static_cast<std::size_t>(mesh.triangles[tris[k]][v])));
-        lo = lo.cwiseMin(t2[k][v]);
-        hi = hi.cwiseMax(t2[k][v]);
-      }
-      for (long a = static_cast<long>(std::floor(lo.x() / cell));
-           a <= static_cast<long>(std::floor(hi.x() / cell)); ++a)
-        for (long b = static_cast<long>(std::floor(lo.y() / cell));
-             b <= static_cast<long>(std::floor(hi.y() / cell)); ++b)
-          grid[{a, b}].push_back(k);
-    }
-    std::set<std::pair<std::size_t, std::size_t>> seen;
-    for (const auto& [key, list] : grid)
-      for (std::size_t a = 0; a < list.size(); ++a)
-        for (std::size_t b = a + 1; b < list.size(); ++b) {
-          const std::size_t ta = tris[list[a]], tb = tris[list[b]];
-          if (mesh.face[ta] == mesh.face[tb] || seen.count({ta, tb})) continue;
-          if (Overlap(t2[list[a]].data(), t2[list[b]].data(), 1e-9 * p.radius)) {
-            seen.insert({ta, tb});
-            ++count;
-            involved.insert(ta);
-            involved.insert(tb);
-          }
-        }
+    count += test::ForEachOverlappingPair(
+        t2, cell, 1e-9 * p.radius,
+        [&](std::size_t i, std::size_t j) { return mesh.face[tris[i]] != mesh.face[tris[j]]; },
+        [&](std::size_t i, std::size_t j) {
+          involved.insert(tris[i]);
+          involved.insert(tris[j]);
+        });
   }
   std::printf("  triangles in an overlapping pair: %zu\n", involved.size());
   return count;
@@ -325,7 +271,7 @@ void Measure(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jo
     pieces += euler > 1 ? static_cast<std::size_t>(euler - 1) : 0;
     std::vector<Vec2> pts;
     for (int i : nodesOf[f]) pts.push_back(faces[f].plane.Project(nodes[static_cast<std::size_t>(i)]));
-    const double hull = HullArea(pts);
+    const double hull = ConvexHullArea(pts);
     areaSum += area;
     hullSum += hull;
     if (hull > 0.0 && area / hull < worst) {

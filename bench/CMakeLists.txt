@@ -14,3 +14,5 @@ foreach(bench
   target_link_libraries(${bench} PRIVATE JointMesh::Solver)
   jointmesh_warnings(${bench})
 endforeach()
+# BenchPaperTrim measures the invariants the solver tests check, with the same independent checks.
+target_include_directories(BenchPaperTrim PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Solver")

@@ -4,6 +4,7 @@
 // (independent separating-axis check), triangle area against the node hull, thread
 // independence, seeds, abort.
 
+#include "PlanarChecks.h"
 #include "TestSupport.h"
 
 #include "jointmesh/Geometry.h"
@@ -46,50 +47,8 @@ const MeshResult& Meshed(const std::string& name, int threads) {
 }
 
 using P2 = Eigen::Vector2d;
-
-double Cross(const P2& o, const P2& a, const P2& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-// Area of the convex hull (Andrew's monotone chain).
-double HullArea(std::vector<P2> p) {
-  std::sort(p.begin(), p.end(),
-            [](const P2& a, const P2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  if (p.size() < 3) return 0.0;
-  std::vector<P2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && Cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && Cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  double a = 0.0;
-  for (std::size_t i = 0; i + 1 < k; ++i) a += h[i].x() * h[i + 1].y() - h[i + 1].x() * h[i].y();
-  return 0.5 * std::abs(a);
-}
-
-// Interiors of two triangles overlap by more than `eps` along every separating axis candidate
-// (the 6 edge normals). Triangles sharing an edge or a vertex only touch (separation 0).
-bool Overlap(const P2 a[3], const P2 b[3], double eps) {
-  const P2* tri[2] = {a, b};
-  for (int s = 0; s < 2; ++s)
-    for (int e = 0; e < 3; ++e) {
-      const P2 d = tri[s][(e + 1) % 3] - tri[s][e];
-      const P2 nrm(-d.y(), d.x());
-      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-      for (int t = 0; t < 2; ++t)
-        for (int v = 0; v < 3; ++v) {
-          const double x = nrm.dot(tri[t][v]);
-          lo[t] = std::min(lo[t], x);
-          hi[t] = std::max(hi[t], x);
-        }
-      if (std::min(hi[0], hi[1]) - std::max(lo[0], lo[1]) <= eps * nrm.norm()) return false;
-    }
-  return true;
-}
+using test::ConvexHullArea;
+using test::Cross;
 
 // Fraction of the node hull area covered by triangles: the whole run, and the worst face.
 struct Coverage {
@@ -143,7 +102,7 @@ Coverage CheckMesh(const MeshResult& m) {
     };
     std::vector<P2> pts;
     for (int i : ids) pts.push_back(to2(i));
-    const double hull = HullArea(pts);
+    const double hull = ConvexHullArea(pts);
 
     // Triangles: area against the hull; no two overlap (candidates from a grid of 2r cells).
     const auto tit = trianglesOf.find(face);
@@ -171,27 +130,9 @@ Coverage CheckMesh(const MeshResult& m) {
     worstArea = std::min(worstArea, area / hull);
     hullSum += hull;
     areaSum += area;
-    const double cell = 2.0 * r;
-    std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
-    for (std::size_t k = 0; k < t2.size(); ++k) {
-      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-      for (const P2& p : t2[k]) {
-        x0 = std::min(x0, p.x());
-        y0 = std::min(y0, p.y());
-        x1 = std::max(x1, p.x());
-        y1 = std::max(y1, p.y());
-      }
-      for (long a = static_cast<long>(std::floor(x0 / cell)); a <= static_cast<long>(std::floor(x1 / cell));
-           ++a)
-        for (long b = static_cast<long>(std::floor(y0 / cell)); b <= static_cast<long>(std::floor(y1 / cell));
-             ++b)
-          grid[{a, b}].push_back(k);
-    }
-    std::size_t overlapping = 0;
-    for (const auto& [key, list] : grid)
-      for (std::size_t a = 0; a < list.size(); ++a)
-        for (std::size_t b = a + 1; b < list.size(); ++b)
-          if (Overlap(t2[list[a]].data(), t2[list[b]].data(), 1e-9 * r)) ++overlapping;
+    const std::size_t overlapping = test::ForEachOverlappingPair(
+        t2, 2.0 * r, 1e-9 * r, [](std::size_t, std::size_t) { return true; },
+        [](std::size_t, std::size_t) {});
     EXPECT_EQ(overlapping, 0u) << "face " << face;
   }
   // The trimming only peels bridging triangles off the hull: the mesh covers most of it.
@@ -372,7 +313,7 @@ CloudFigures CheckCloud(const std::string& name, const MeshResult& m, double min
         const auto& tri = m.triangles[static_cast<std::size_t>(t)];
         area += 0.5 * std::abs(Cross(to2(tri[0]), to2(tri[1]), to2(tri[2])));
       }
-      const double cover = area / HullArea(pts);
+      const double cover = area / ConvexHullArea(pts);
       out.worstCover = std::min(out.worstCover, cover);
       EXPECT_GE(cover, minCover) << "face " << face;
     }
@@ -429,28 +370,13 @@ TEST(Mesher, DISABLED_Dfn128FacesOfOneJointDoNotOverlap) {
   for (const auto& [id, tris] : byJoint) {
     const Plane& plane = byId.at(id)->plane;
     std::vector<std::array<P2, 3>> t2(tris.size());
-    std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
-    for (std::size_t k = 0; k < tris.size(); ++k) {
-      P2 lo(1e300, 1e300), hi(-1e300, -1e300);
-      for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < tris.size(); ++k)
+      for (std::size_t c = 0; c < 3; ++c)
         t2[k][c] = plane.Project(m.nodes[static_cast<std::size_t>(m.triangles[tris[k]][c])]);
-        lo = lo.cwiseMin(t2[k][c]);
-        hi = hi.cwiseMax(t2[k][c]);
-      }
-      for (long a = static_cast<long>(std::floor(lo.x() / cell));
-           a <= static_cast<long>(std::floor(hi.x() / cell)); ++a)
-        for (long b = static_cast<long>(std::floor(lo.y() / cell));
-             b <= static_cast<long>(std::floor(hi.y() / cell)); ++b)
-          grid[{a, b}].push_back(k);
-    }
-    std::set<std::pair<std::size_t, std::size_t>> seen;
-    for (const auto& [key, list] : grid)
-      for (std::size_t a = 0; a < list.size(); ++a)
-        for (std::size_t b = a + 1; b < list.size(); ++b) {
-          const std::size_t ta = tris[list[a]], tb = tris[list[b]];
-          if (m.triangleFace[ta] == m.triangleFace[tb] || !seen.insert({ta, tb}).second) continue;
-          if (Overlap(t2[list[a]].data(), t2[list[b]].data(), 1e-9 * m.report.radius)) ++overlapping;
-        }
+    overlapping += test::ForEachOverlappingPair(
+        t2, cell, 1e-9 * m.report.radius,
+        [&](std::size_t i, std::size_t j) { return m.triangleFace[tris[i]] != m.triangleFace[tris[j]]; },
+        [](std::size_t, std::size_t) {});
   }
   EXPECT_EQ(overlapping, 0u);
 }
