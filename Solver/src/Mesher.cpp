@@ -183,6 +183,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
+
   const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
   report.steps = relax.steps;
   report.converged = relax.converged;

@@ -3,13 +3,18 @@
 
 #include "NeighbourList.h"
 
+#include "jointmesh/Diagnostics.h"
+
 #include <omp.h>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace jointmesh {
 
@@ -168,6 +173,33 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   }
   const int nChunks = static_cast<int>(chunks.size());
   std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
+  // E16 plane groups, faces in increasing order (the sums are added in that order); every face of
+  // a group starts on its first face's plane, so the sums of all of them share one reference point.
+  std::vector<std::vector<int>> groups;
+  if (o.planeGroup.empty()) {
+    for (int f = 0; f < nFaces; ++f) groups.push_back({f});
+  } else {
+    if (o.planeGroup.size() != static_cast<std::size_t>(nFaces))
+      throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(o.planeGroup.size()) +
+                           " entries for " + std::to_string(nFaces) + " faces");
+    std::map<int, std::size_t> index;
+    for (int f = 0; f < nFaces; ++f) {
+      const auto it = index.emplace(o.planeGroup[static_cast<std::size_t>(f)], groups.size()).first;
+      if (it->second == groups.size()) groups.emplace_back();
+      groups[it->second].push_back(f);
+    }
+    for (const std::vector<int>& g : groups) {
+      const FaceState& lead = fs[static_cast<std::size_t>(g.front())];
+      for (int f : g) {
+        FaceState& F = fs[static_cast<std::size_t>(f)];
+        for (int a = 0; a < 3; ++a) {
+          F.point[a] = lead.point[a];
+          F.normal[a] = lead.normal[a];
+        }
+      }
+    }
+  }
+  const int nGroups = static_cast<int>(groups.size());
 
   const double diam = 2.0 * r, diam2 = diam * diam;
   const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
@@ -432,8 +464,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     if (fire) {
       // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
       // nearly independent systems, and one face's P <= 0 need not stop the others.
-      const int groups = o.firePerFace ? nFaces : 1;
-      for (int g = 0; g < groups; ++g) {
+      const int controllers = o.firePerFace ? nFaces : 1;
+      for (int g = 0; g < controllers; ++g) {
         PowerSums t;
         const int c0 = o.firePerFace ? fs[static_cast<std::size_t>(g)].firstChunk : 0;
         const int c1 = o.firePerFace ? fs[static_cast<std::size_t>(g)].endChunk : nChunks;
@@ -506,13 +538,17 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     // fitted plane, and a plane that leaves the E14 slab somewhere is shifted back along n_0 (or,
     // when its tilt alone spans more than the slab, laid flat at n_0). One pass per face: the
     // range needs only the face's own plane (min / max are exact in any order).
-    auto fitPlane = [&](FaceState& F) {
+    auto fitPlane = [&](const std::vector<int>& group) {
+      FaceState& F = fs[static_cast<std::size_t>(group.front())];
       PlaneSums t;
-      for (int c = F.firstChunk; c < F.endChunk; ++c) {
-        const PlaneSums& ps = sums[static_cast<std::size_t>(c)];
-        for (int a = 0; a < 3; ++a) t.s[a] += ps.s[a];
-        for (int a = 0; a < 6; ++a) t.S[a] += ps.S[a];
-        t.count += ps.count;
+      for (int f : group) {
+        const FaceState& G = fs[static_cast<std::size_t>(f)];
+        for (int c = G.firstChunk; c < G.endChunk; ++c) {
+          const PlaneSums& ps = sums[static_cast<std::size_t>(c)];
+          for (int a = 0; a < 3; ++a) t.s[a] += ps.s[a];
+          for (int a = 0; a < 6; ++a) t.S[a] += ps.S[a];
+          t.count += ps.count;
+        }
       }
       if (t.count == 0) return;
       const double inv = 1.0 / t.count;
@@ -544,22 +580,27 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
     };
     // Returns whether the plane was moved.
-    auto keepWithinNormalLimit = [&](FaceState& F) {
-      if (F.firstChunk == F.endChunk) return false;
-      const int b = chunks[static_cast<std::size_t>(F.firstChunk)].begin;
-      const int e = chunks[static_cast<std::size_t>(F.endChunk - 1)].end;
+    auto keepWithinNormalLimit = [&](const std::vector<int>& group) {
+      FaceState& F = fs[static_cast<std::size_t>(group.front())];
       const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
       double lo = 1e300, hi = -1e300;
-      for (int i = b; i < e; ++i) {
-        const std::size_t ui = static_cast<std::size_t>(i);
-        if (st.fixed[ui]) continue;
-        const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
-                          (st.zn[ui] - F.centre[2]) * F.n0[2];
-        const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
-                          (st.zn[ui] - F.point[2]) * F.normal[2];
-        const double h = h0 - hp * cn0;
-        lo = std::min(lo, h);
-        hi = std::max(hi, h);
+      for (int f : group) {
+        const FaceState& G = fs[static_cast<std::size_t>(f)];
+        if (G.firstChunk == G.endChunk) continue;
+        const int b = chunks[static_cast<std::size_t>(G.firstChunk)].begin;
+        const int e = chunks[static_cast<std::size_t>(G.endChunk - 1)].end;
+        // Offsets along the group's n_0 from the group's initial plane (the faces start on it).
+        for (int i = b; i < e; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) continue;
+          const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
+                            (st.zn[ui] - F.centre[2]) * F.n0[2];
+          const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
+                            (st.zn[ui] - F.point[2]) * F.normal[2];
+          const double h = h0 - hp * cn0;
+          lo = std::min(lo, h);
+          hi = std::max(hi, h);
+        }
       }
       if (!(hi >= lo) || (hi <= normalLim && lo >= -normalLim)) return false;
       if (hi - lo > 2.0 * normalLim) {
@@ -575,10 +616,18 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     };
     std::size_t corrections = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) num_threads(threads)
-    for (int f = 0; f < nFaces; ++f) {
-      FaceState& F = fs[static_cast<std::size_t>(f)];
-      fitPlane(F);
-      if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(F)) ++corrections;
+    for (int g = 0; g < nGroups; ++g) {
+      const std::vector<int>& group = groups[static_cast<std::size_t>(g)];
+      fitPlane(group);
+      if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
+      const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
+      for (std::size_t k = 1; k < group.size(); ++k) {
+        FaceState& F = fs[static_cast<std::size_t>(group[k])];
+        for (int a = 0; a < 3; ++a) {
+          F.point[a] = lead.point[a];
+          F.normal[a] = lead.normal[a];
+        }
+      }
     }
     report.planeCorrections += corrections;
 

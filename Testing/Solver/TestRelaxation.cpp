@@ -324,3 +324,55 @@ TEST(Relaxation, FirePerFaceIsThreadIndependentToo) {
   EXPECT_EQ(a.p.y, b.p.y);
   EXPECT_EQ(a.p.z, b.p.z);
 }
+
+namespace jointmesh {
+namespace {
+
+// Largest distance of the group's particles from their own least-squares plane.
+double OffPlane(const Particles& p, const std::vector<int>& faceGroup, int group) {
+  std::vector<Vec3> pts;
+  for (std::size_t i = 0; i < p.Size(); ++i)
+    if (faceGroup[static_cast<std::size_t>(p.face[i])] == group) pts.push_back(p.Position(i));
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& q : pts) cov += (q - mean) * (q - mean).transpose();
+  const Vec3 n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+  double worst = 0.0;
+  for (const Vec3& q : pts) worst = std::max(worst, std::abs((q - mean).dot(n)));
+  return worst;
+}
+
+}  // namespace
+
+// RelaxOptions::planeGroup: the split faces of one joint share one E16 plane, so after relaxing
+// every particle of a joint lies on one plane; the same on 1 and 2 threads.
+TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
+  const std::vector<int> jointOfFace = {0, 0, 0, 0, 1, 1, 2};  // three_orthogonal's split
+  auto run = [&](int threads) {
+    Relaxed out;
+    out.faces = ThreeOrthogonalFaces();
+    SeedReport sr;
+    out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(0.1, 1, threads), sr);
+    out.p = out.initial;
+    RelaxOptions ro = PaperMethodRelaxOptions();
+    ro.planeGroup = jointOfFace;
+    ro.threads = threads;
+    out.report = RelaxParticles(out.faces, out.p, ro);
+    return out;
+  };
+  const Relaxed a = run(1), b = run(2);
+  CheckInvariants(a);
+  for (int g = 0; g < 3; ++g) EXPECT_LT(OffPlane(a.p, jointOfFace, g), 1e-12 * 4.0) << "joint " << g;
+  EXPECT_EQ(a.p.x, b.p.x);
+  EXPECT_EQ(a.p.y, b.p.y);
+  EXPECT_EQ(a.p.z, b.p.z);
+
+  Particles p = a.initial;
+  RelaxOptions wrong = PaperMethodRelaxOptions();
+  wrong.planeGroup = {0, 0, 1};  // 3 entries for 7 faces
+  EXPECT_THROW(RelaxParticles(ThreeOrthogonalFaces(), p, wrong), JointMeshError);
+}
+
+}  // namespace jointmesh

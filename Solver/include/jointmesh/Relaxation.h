@@ -115,6 +115,12 @@ struct RelaxOptions {
   /// back within the plane instead needs in-plane moves of excess / sin(turn), tens of r, and
   /// was measured to blow faces apart in long runs.)
   bool keepPlaneWithinNormalLimit = false;
+  /// E16 per joint instead of per face (project addition; empty = the paper's one plane per
+  /// face): faces with the same `planeGroup[f]` share one least-squares plane, E14 check and turn
+  /// bound. The halves of a split joint are one plane; with a plane each they settle at
+  /// different offsets along the normal and slide over each other. Faces of a group must start
+  /// coplanar (#faces entries).
+  std::vector<int> planeGroup;
   /// E16 with a bound on the turn (project addition, degrees, 0 = off): a face's fitted normal
   /// is kept within this angle of its initial normal n_0 (rotated back onto the cone). The paper
   /// reports turns below 4 degrees; small split faces (a few particles between crossing faces)
