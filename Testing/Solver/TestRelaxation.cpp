@@ -104,6 +104,19 @@ Relaxed SeedAndRelax(std::vector<PlanarPolygon> faces, double r, int threads = 0
   return out;
 }
 
+// Independent least-squares plane: mean point and the eigenvector of the smallest eigenvalue.
+struct FittedPlane {
+  Vec3 mean, normal;
+};
+FittedPlane FitPlane(const std::vector<Vec3>& pts) {
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& q : pts) cov += (q - mean) * (q - mean).transpose();
+  return {mean, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0)};
+}
+
 // Convergence, planarity to 1e-9 relative, normal turn < 4 degrees, E14 and E15.
 void CheckInvariants(const Relaxed& run) {
   const Particles& p = run.p;
@@ -113,20 +126,15 @@ void CheckInvariants(const Relaxed& run) {
   EXPECT_LT(run.report.maxOverlap, 0.2);
   EXPECT_NEAR(MaxOverlap(p), run.report.maxOverlap, 1e-12);
   for (std::size_t f = 0; f < run.faces.size(); ++f) {
-    // Independent least-squares plane of the face's relaxed particles.
     std::vector<std::size_t> ids;
-    Vec3 mean = Vec3::Zero();
+    std::vector<Vec3> pts;
     for (std::size_t i = 0; i < p.Size(); ++i)
       if (p.face[i] == static_cast<int>(f)) {
         ids.push_back(i);
-        mean += p.Position(i);
+        pts.push_back(p.Position(i));
       }
     ASSERT_GE(ids.size(), 3u);
-    mean /= static_cast<double>(ids.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::size_t i : ids) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-    const Vec3 n = es.eigenvectors().col(0);
+    const auto [mean, n] = FitPlane(pts);
     const double d = run.faces[f].Diameter();
     for (std::size_t i : ids) ASSERT_LT(std::abs((p.Position(i) - mean).dot(n)), 1e-9 * d) << "face " << f;
     const double turn =
@@ -272,13 +280,13 @@ namespace {
 
 // Seeding and relaxation as MeshNetwork's Paper method does them (FIRE, lattice start,
 // separated chord rows, plane kept inside E14, normal turn bounded).
-Relaxed SeedAndRelaxPaperMethod(std::vector<PlanarPolygon> faces, double r, int threads) {
+Relaxed SeedAndRelaxPaperMethod(std::vector<PlanarPolygon> faces, double r, int threads,
+                                RelaxOptions ro = PaperMethodRelaxOptions()) {
   Relaxed out;
   out.faces = std::move(faces);
   SeedReport sr;
   out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(r, 1, threads), sr);
   out.p = out.initial;
-  RelaxOptions ro = PaperMethodRelaxOptions();
   ro.threads = threads;
   out.report = RelaxParticles(out.faces, out.p, ro);
   return out;
@@ -306,26 +314,16 @@ TEST(Relaxation, PaperMethodOptionsConvergeKeepTheGapAndAreThreadIndependent) {
 }
 
 TEST(Relaxation, FirePerFaceIsThreadIndependentToo) {
-  auto run = [](int threads) {
-    Relaxed out;
-    out.faces = ThreeOrthogonalFaces();
-    SeedReport sr;
-    out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(0.1, 1, threads), sr);
-    out.p = out.initial;
-    RelaxOptions ro = PaperMethodRelaxOptions();
-    ro.firePerFace = true;
-    ro.threads = threads;
-    out.report = RelaxParticles(out.faces, out.p, ro);
-    return out;
-  };
-  const Relaxed a = run(1), b = run(2);
+  RelaxOptions ro = PaperMethodRelaxOptions();
+  ro.firePerFace = true;
+  const Relaxed a = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
+  const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2, ro);
   CheckInvariants(a);
   EXPECT_EQ(a.p.x, b.p.x);
   EXPECT_EQ(a.p.y, b.p.y);
   EXPECT_EQ(a.p.z, b.p.z);
 }
 
-namespace jointmesh {
 namespace {
 
 // Largest distance of the group's particles from their own least-squares plane.
@@ -333,12 +331,7 @@ double OffPlane(const Particles& p, const std::vector<int>& faceGroup, int group
   std::vector<Vec3> pts;
   for (std::size_t i = 0; i < p.Size(); ++i)
     if (faceGroup[static_cast<std::size_t>(p.face[i])] == group) pts.push_back(p.Position(i));
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const Vec3& q : pts) cov += (q - mean) * (q - mean).transpose();
-  const Vec3 n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+  const auto [mean, n] = FitPlane(pts);
   double worst = 0.0;
   for (const Vec3& q : pts) worst = std::max(worst, std::abs((q - mean).dot(n)));
   return worst;
@@ -350,19 +343,10 @@ double OffPlane(const Particles& p, const std::vector<int>& faceGroup, int group
 // every particle of a joint lies on one plane; the same on 1 and 2 threads.
 TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
   const std::vector<int> jointOfFace = {0, 0, 0, 0, 1, 1, 2};  // three_orthogonal's split
-  auto run = [&](int threads) {
-    Relaxed out;
-    out.faces = ThreeOrthogonalFaces();
-    SeedReport sr;
-    out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(0.1, 1, threads), sr);
-    out.p = out.initial;
-    RelaxOptions ro = PaperMethodRelaxOptions();
-    ro.planeGroup = jointOfFace;
-    ro.threads = threads;
-    out.report = RelaxParticles(out.faces, out.p, ro);
-    return out;
-  };
-  const Relaxed a = run(1), b = run(2);
+  RelaxOptions ro = PaperMethodRelaxOptions();
+  ro.planeGroup = jointOfFace;
+  const Relaxed a = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
+  const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2, ro);
   CheckInvariants(a);
   for (int g = 0; g < 3; ++g) EXPECT_LT(OffPlane(a.p, jointOfFace, g), 1e-12 * 4.0) << "joint " << g;
   EXPECT_EQ(a.p.x, b.p.x);
@@ -374,5 +358,3 @@ TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
   wrong.planeGroup = {0, 0, 1};  // 3 entries for 7 faces
   EXPECT_THROW(RelaxParticles(ThreeOrthogonalFaces(), p, wrong), JointMeshError);
 }
-
-}  // namespace jointmesh
