@@ -46,7 +46,9 @@ struct FaceSeed {
   std::vector<Diagnostic> warnings;
 };
 
-// A 2D cell grid of singly linked lists over the face's bounding box, for the r_min check.
+// A 2D cell grid of singly linked lists over the face's bounding box, for the r_min check; it
+// also holds the boundary particles of other faces near the face (cross-face distance), in the
+// face's plane coordinates with their squared distance from the plane.
 class SeedGrid {
  public:
   SeedGrid(const Vec2& lo, const Vec2& hi, double cell, std::size_t capacity) : lo_(lo), h_(cell) {
@@ -55,14 +57,17 @@ class SeedGrid {
     head_.assign(static_cast<std::size_t>(nx_ * ny_), -1);
     next_.reserve(capacity);
     pts_.reserve(capacity);
+    h2_.reserve(capacity);
   }
-  void Insert(const Vec2& q) {
+  void Insert(const Vec2& q, double h2 = 0.0) {
     const std::size_t c = Cell(q);
     next_.push_back(head_[c]);
     head_[c] = static_cast<int>(pts_.size());
     pts_.push_back(q);
+    h2_.push_back(h2);
   }
-  // True when no stored point is closer than d (d <= cell size, so the 3 x 3 cells suffice).
+  bool Empty() const { return pts_.empty(); }
+  // True when no stored point is closer than d in 3D (d <= cell size, so the 3 x 3 cells suffice).
   bool Clear(const Vec2& q, double d) const {
     const long cx = CellX(q), cy = CellY(q);
     const double d2 = d * d;
@@ -70,7 +75,8 @@ class SeedGrid {
       for (long x = std::max(0L, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
         for (int k = head_[static_cast<std::size_t>(y * nx_ + x)]; k >= 0;
              k = next_[static_cast<std::size_t>(k)])
-          if ((pts_[static_cast<std::size_t>(k)] - q).squaredNorm() < d2) return false;
+          if ((pts_[static_cast<std::size_t>(k)] - q).squaredNorm() + h2_[static_cast<std::size_t>(k)] < d2)
+            return false;
     return true;
   }
 
@@ -88,6 +94,7 @@ class SeedGrid {
   long nx_ = 1, ny_ = 1;
   std::vector<int> head_, next_;
   std::vector<Vec2> pts_;
+  std::vector<double> h2_;
 };
 
 // Boundary particles of a face: n_edge points at arc length k L / n_edge from vertex 0,
@@ -123,58 +130,12 @@ BoundarySeed SeedBoundary(const PlanarPolygon& face, double r) {
   return out;
 }
 
-// The boundary particles of other faces near one face, in that face's plane coordinates with
-// their squared distance from the plane, in a 2D cell grid (cells of the check distance), for
-// the cross-face distance check.
-class NearbyBoundary {
- public:
-  NearbyBoundary(const Vec2& lo, const Vec2& hi, double d) : lo_(lo), h_(d) {
-    nx_ = std::max<long>(1, static_cast<long>(std::ceil((hi.x() - lo.x()) / h_)) + 1);
-    ny_ = std::max<long>(1, static_cast<long>(std::ceil((hi.y() - lo.y()) / h_)) + 1);
-    head_.assign(static_cast<std::size_t>(nx_ * ny_), -1);
-  }
-  void Insert(const Vec2& q, double h2) {
-    const std::size_t c = static_cast<std::size_t>(CellY(q) * nx_ + CellX(q));
-    next_.push_back(head_[c]);
-    head_[c] = static_cast<int>(pts_.size());
-    pts_.push_back(q);
-    h2_.push_back(h2);
-  }
-  bool Empty() const { return pts_.empty(); }
-  // True when no stored particle is closer than d (in 3D) to the in-plane point q.
-  bool Clear(const Vec2& q, double d) const {
-    const long cx = CellX(q), cy = CellY(q);
-    const double d2 = d * d;
-    for (long y = std::max(0L, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
-      for (long x = std::max(0L, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
-        for (int k = head_[static_cast<std::size_t>(y * nx_ + x)]; k >= 0;
-             k = next_[static_cast<std::size_t>(k)])
-          if ((pts_[static_cast<std::size_t>(k)] - q).squaredNorm() + h2_[static_cast<std::size_t>(k)] < d2)
-            return false;
-    return true;
-  }
-
- private:
-  long CellX(const Vec2& q) const {
-    return std::clamp(static_cast<long>(std::floor((q.x() - lo_.x()) / h_)), 0L, nx_ - 1);
-  }
-  long CellY(const Vec2& q) const {
-    return std::clamp(static_cast<long>(std::floor((q.y() - lo_.y()) / h_)), 0L, ny_ - 1);
-  }
-  Vec2 lo_;
-  double h_;
-  long nx_ = 1, ny_ = 1;
-  std::vector<int> head_, next_;
-  std::vector<Vec2> pts_;
-  std::vector<double> h2_;
-};
-
 // Collects into `out` the boundary particles of faces other than f within d of face f's plane
 // and of its bounding box (boxes first, so this is cheap for far faces).
 void CollectNearbyBoundary(const std::vector<PlanarPolygon>& faces,
                            const std::vector<std::vector<Vec3>>& points,
                            const std::vector<std::pair<Vec3, Vec3>>& boxes, std::size_t f, double d,
-                           const Vec2& lo2, const Vec2& hi2, NearbyBoundary& out) {
+                           const Vec2& lo2, const Vec2& hi2, SeedGrid& out) {
   const PlanarPolygon& face = faces[f];
   const Vec3 lo = boxes[f].first - Vec3::Constant(d), hi = boxes[f].second + Vec3::Constant(d);
   for (std::size_t g = 0; g < faces.size(); ++g) {
@@ -261,7 +222,7 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
 }
 
 FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o,
-                  const BoundarySeed& boundary, const NearbyBoundary* cross) {
+                  const BoundarySeed& boundary, const SeedGrid* cross) {
   FaceSeed out;
   const double r = o.radius;
   const std::size_t nEdge = boundary.points.size();
@@ -443,14 +404,14 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
   for (int f = 0; f < nFaces; ++f) {
     const std::size_t uf = static_cast<std::size_t>(f);
     const PlanarPolygon& face = faces[uf];
-    std::unique_ptr<NearbyBoundary> cross;
+    std::unique_ptr<SeedGrid> cross;
     if (crossDistance > 0.0) {
       Vec2 lo2 = face.vertices2d.front(), hi2 = lo2;
       for (const Vec2& q : face.vertices2d) {
         lo2 = lo2.cwiseMin(q);
         hi2 = hi2.cwiseMax(q);
       }
-      cross = std::make_unique<NearbyBoundary>(lo2, hi2, crossDistance);
+      cross = std::make_unique<SeedGrid>(lo2, hi2, crossDistance, 0);
       CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, lo2, hi2, *cross);
       if (cross->Empty()) cross.reset();
     }
