@@ -6,18 +6,39 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <gtest/gtest.h>
 
 #include <array>
 #include <string>
 #include <vector>
 
 namespace jointmesh_test {
+
+/// Reads a bundled case, JOINTMESH_CASES_DIR/<name>.vtp.
+inline vtkSmartPointer<vtkPolyData> ReadCase(const std::string& name) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(JOINTMESH_CASES_DIR) + "/" + name + ".vtp").c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  return pd;
+}
+
+/// The first value of a field array of `pd` (a failure and -1 when it is missing).
+inline double Field(vtkPolyData* pd, const char* name) {
+  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetTuple1(0) : -1;
+}
 
 /// Collects the error and warning messages an object emits (and keeps them off stderr).
 class MessageLog : public vtkCommand {

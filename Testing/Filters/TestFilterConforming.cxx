@@ -13,9 +13,7 @@
 #include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDataArray.h>
-#include <vtkFieldData.h>
 #include <vtkPointData.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
 
@@ -26,25 +24,13 @@
 #include <set>
 #include <utility>
 
+using jointmesh_test::Field;
 using jointmesh_test::MessageLog;
+using jointmesh_test::ReadCase;
 
 namespace {
 
 using Self = vtkJointParticleMesher;
-
-vtkSmartPointer<vtkPolyData> ReadCase(const std::string& name) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((std::string(JOINTMESH_CASES_DIR) + "/" + name + ".vtp").c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
-  return pd;
-}
-
-double Field(vtkPolyData* pd, const char* name) {
-  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
-  EXPECT_NE(a, nullptr) << name;
-  return a ? a->GetTuple1(0) : -1;
-}
 
 struct Plane {
   std::array<double, 3> n{}, c{};

@@ -8,31 +8,17 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkFieldData.h>
 #include <vtkPointData.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
 
 #include <map>
 
+using jointmesh_test::Field;
 using jointmesh_test::MessageLog;
+using jointmesh_test::ReadCase;
 
 namespace {
-
-vtkSmartPointer<vtkPolyData> ReadCase(const std::string& name) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((std::string(JOINTMESH_CASES_DIR) + "/" + name + ".vtp").c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
-  return pd;
-}
-
-double Field(vtkPolyData* pd, const char* name) {
-  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
-  EXPECT_NE(a, nullptr) << name;
-  return a ? a->GetTuple1(0) : -1;
-}
 
 /// Counts ProgressEvents and aborts at the first one when asked.
 class ProgressWatch : public vtkCommand {

@@ -20,12 +20,7 @@ using namespace jointmesh;
 
 namespace {
 
-PlanarPolygon Face(const Joint& j) {
-  PlanarPolygon poly;
-  std::vector<Diagnostic> diags;
-  EXPECT_TRUE(ValidateJoint(j, ValidationOptions{}, poly, diags));
-  return poly;
-}
+PlanarPolygon Face(const Joint& j) { return test::ValidFace(j); }
 
 PlanarPolygon Rect(std::initializer_list<double> xyz) { return Face(test::MakeJoint(1, xyz)); }
 

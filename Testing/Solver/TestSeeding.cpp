@@ -16,12 +16,7 @@ using namespace jointmesh;
 
 namespace {
 
-PlanarPolygon Face(const Joint& j) {
-  PlanarPolygon poly;
-  std::vector<Diagnostic> diags;
-  EXPECT_TRUE(ValidateJoint(j, ValidationOptions{}, poly, diags));
-  return poly;
-}
+PlanarPolygon Face(const Joint& j) { return test::ValidFace(j); }
 
 // Distance from q to the polygon boundary, in plane coordinates, and the arc length of the
 // closest boundary point from vertex 0.

@@ -2,6 +2,9 @@
 #include "TestSupport.h"
 
 #include "jointmesh/NetworkCsv.h"
+#include "jointmesh/Validation.h"
+
+#include <gtest/gtest.h>
 
 #include <vector>
 
@@ -19,6 +22,13 @@ Joint MakeJoint(int id, std::initializer_list<double> xyz, int setId) {
   const std::vector<double> c(xyz);
   for (std::size_t i = 0; i + 2 < c.size(); i += 3) j.vertices.emplace_back(c[i], c[i + 1], c[i + 2]);
   return j;
+}
+
+PlanarPolygon ValidFace(const Joint& j) {
+  PlanarPolygon poly;
+  std::vector<Diagnostic> diags;
+  EXPECT_TRUE(ValidateJoint(j, ValidationOptions{}, poly, diags));
+  return poly;
 }
 
 }  // namespace jointmesh::test

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Shared helpers of the solver tests: loading the bundled cases.
+// Shared helpers of the solver tests: loading the bundled cases, making joints and faces.
 
+#include "jointmesh/PlanarPolygon.h"
 #include "jointmesh/Types.h"
 
 #include <string>
@@ -16,5 +17,7 @@ std::string TestDataPath(const std::string& file);
 JointNetwork LoadCase(const std::string& name);
 /// A joint from a flat coordinate list.
 Joint MakeJoint(int id, std::initializer_list<double> xyz, int setId = 0);
+/// The validated polygon of a joint (a test failure if the joint is invalid).
+PlanarPolygon ValidFace(const Joint& j);
 
 }  // namespace jointmesh::test
