@@ -11,6 +11,8 @@
 //         perface e14 turn kg e15 group (1: one E16 plane per joint; 0: per face, the default) skin conv
 //   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
+#include "IndependentChecks.h"
+
 #include "jointmesh/Geometry.h"
 #include "jointmesh/Mesher.h"
 #include "jointmesh/NetworkCsv.h"
@@ -165,39 +167,35 @@ int main(int argc, char** argv) {
     const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
     e15 = std::max(e15, (e - e.dot(n0) * n0).norm() / r);
   }
-  using Key = std::tuple<long, long, long>;
-  std::map<Key, std::vector<std::size_t>> cells;
-  const double h = 2.0 * r;
-  auto key = [&](std::size_t i) {
-    return Key{static_cast<long>(std::floor(p.x[i] / h)), static_cast<long>(std::floor(p.y[i] / h)),
-               static_cast<long>(std::floor(p.z[i] / h))};
-  };
-  for (std::size_t i = 0; i < p.Size(); ++i) cells[key(i)].push_back(i);
-  std::vector<int> contacts(p.Size(), 0);
+  // Every contact once (the independent pair search of the tests), kept per particle for the
+  // worst-pair details and the force chain below.
+  std::vector<std::vector<std::size_t>> contactsOf(p.Size());
   struct Pair {
     double delta;
     std::size_t i, j;
   };
   std::vector<Pair> pairs;
   std::map<int, double> faceMax;
-  for (std::size_t i = 0; i < p.Size(); ++i) {
-    const auto [cx, cy, cz] = key(i);
-    for (long a = -1; a <= 1; ++a)
-      for (long b = -1; b <= 1; ++b)
-        for (long c = -1; c <= 1; ++c) {
-          const auto it = cells.find({cx + a, cy + b, cz + c});
-          if (it == cells.end()) continue;
-          for (std::size_t j : it->second) {
-            if (j == i) continue;
-            const double d = (p.Position(i) - p.Position(j)).norm();
-            if (d >= 2 * r) continue;
-            ++contacts[i];
-            if (j < i) continue;
-            const double delta = (2 * r - d) / r;
-            faceMax[p.face[i]] = std::max(faceMax[p.face[i]], delta);
-            if (delta > 0.15) pairs.push_back({delta, i, j});
-          }
-        }
+  test::ForPairsCloser(p, 2 * r, [&](std::size_t i, std::size_t j, double d) {
+    contactsOf[i].push_back(j);
+    contactsOf[j].push_back(i);
+    const double delta = (2 * r - d) / r;
+    faceMax[p.face[i]] = std::max(faceMax[p.face[i]], delta);
+    if (delta > 0.15) pairs.push_back({delta, i, j});
+  });
+  std::vector<int> contacts(p.Size(), 0);
+  for (std::size_t i = 0; i < p.Size(); ++i) contacts[i] = static_cast<int>(contactsOf[i].size());
+  // Each face's fitted normal against its initial one, in degrees (faces of at least 3 particles).
+  std::map<int, double> turnOf;
+  {
+    std::map<int, std::vector<Vec3>> pts;
+    for (std::size_t i = 0; i < p.Size(); ++i) pts[p.face[i]].push_back(p.Position(i));
+    for (const auto& [f, v] : pts) {
+      if (v.size() < 3) continue;
+      const double c = std::min(
+          1.0, std::abs(test::FitPlane(v).normal.dot(faces[static_cast<std::size_t>(f)].plane.normal)));
+      turnOf[f] = std::acos(c) * 180 / 3.14159265358979;
+    }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.delta > b.delta; });
   std::printf("E14 max %.4f r (joint plane), E15 max %.3f r; pairs > 0.15 r: %zu\n", e14, e15, pairs.size());
@@ -231,26 +229,15 @@ int main(int argc, char** argv) {
           "N pi r^2 / S %.3f, normal turn %.2f deg\n",
           f, geometry.joints[static_cast<std::size_t>(split.faces[f].joint)].id, worstFaces[k].first,
           count[f], poly.Area() / (r * r), poly.Diameter() / r,
-          double(count[f]) * 3.14159265 * r * r / poly.Area(), 0.0);
+          double(count[f]) * 3.14159265 * r * r / poly.Area(), turnOf.count(f) ? turnOf.at(f) : 0.0);
     }
   }
   {
     // Faces whose fitted normal turned most.
-    std::map<int, std::vector<std::size_t>> ids;
-    for (std::size_t i = 0; i < p.Size(); ++i) ids[p.face[i]].push_back(i);
+    std::map<int, std::size_t> sizes;
+    for (std::size_t i = 0; i < p.Size(); ++i) ++sizes[p.face[i]];
     std::vector<std::tuple<double, int, std::size_t>> turns;
-    for (const auto& [f, v] : ids) {
-      if (v.size() < 3) continue;
-      Vec3 mean = Vec3::Zero();
-      for (std::size_t i : v) mean += p.Position(i);
-      mean /= double(v.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (std::size_t i : v) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-      const double c = std::min(
-          1.0, std::abs(es.eigenvectors().col(0).dot(faces[static_cast<std::size_t>(f)].plane.normal)));
-      turns.push_back({std::acos(c) * 180 / 3.14159265358979, f, v.size()});
-    }
+    for (const auto& [f, t] : turnOf) turns.push_back({t, f, sizes[f]});
     std::sort(turns.rbegin(), turns.rend());
     std::size_t over4 = 0;
     for (const auto& t : turns) over4 += std::get<0>(t) >= 4.0;
@@ -266,21 +253,9 @@ int main(int argc, char** argv) {
     // with a boundary particle), the other half of a split joint, another joint; members at the
     // E15 limit (offset >= 9.9 r) and on faces held at the normal-turn bound.
     const double crit = ro.convergenceOverlap;
-    std::map<int, std::vector<std::size_t>> ids;
-    for (std::size_t i = 0; i < p.Size(); ++i) ids[p.face[i]].push_back(i);
     std::map<int, bool> atTurn;
-    for (const auto& [f, v] : ids) {
-      if (v.size() < 3 || ro.maxNormalTurn <= 0) continue;
-      Vec3 mean = Vec3::Zero();
-      for (std::size_t i : v) mean += p.Position(i);
-      mean /= double(v.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (std::size_t i : v) cov += (p.Position(i) - mean) * (p.Position(i) - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-      const double c = std::min(
-          1.0, std::abs(es.eigenvectors().col(0).dot(faces[static_cast<std::size_t>(f)].plane.normal)));
-      atTurn[f] = std::acos(c) * 180 / 3.14159265358979 > ro.maxNormalTurn - 0.01;
-    }
+    if (ro.maxNormalTurn > 0)
+      for (const auto& [f, t] : turnOf) atTurn[f] = t > ro.maxNormalTurn - 0.01;
     auto atE15 = [&](std::size_t i) {
       const Vec3 e = p.Position(i) - initial.Position(i);
       const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
@@ -312,37 +287,16 @@ int main(int argc, char** argv) {
     // Every contact of the two particles of the worst pair.
     for (std::size_t i : {pairs.front().i, pairs.front().j}) {
       std::printf("  particle %zu (face %d, boundary %d):", i, p.face[i], p.boundary[i]);
-      const auto [cx, cy, cz] = key(i);
-      for (long a = -1; a <= 1; ++a)
-        for (long b = -1; b <= 1; ++b)
-          for (long c = -1; c <= 1; ++c) {
-            const auto it = cells.find({cx + a, cy + b, cz + c});
-            if (it == cells.end()) continue;
-            for (std::size_t j : it->second) {
-              const double d = (p.Position(i) - p.Position(j)).norm();
-              if (j != i && d < 2 * r)
-                std::printf(" [%zu face %d b%d %.3f r]", j, p.face[j], p.boundary[j], (2 * r - d) / r);
-            }
-          }
+      for (std::size_t j : contactsOf[i]) {
+        const double d = (p.Position(i) - p.Position(j)).norm();
+        std::printf(" [%zu face %d b%d %.3f r]", j, p.face[j], p.boundary[j], (2 * r - d) / r);
+      }
       std::printf("\n");
     }
   }
   if (!pairs.empty() && get("chain", 0) > 0.5) {
     // The force chain through the worst pair: from each end, follow the most overlapped contact
     // that continues the line (direction within 35 degrees), and say what every member is.
-    auto contactsOf = [&](std::size_t i) {
-      std::vector<std::size_t> out;
-      const auto [cx, cy, cz] = key(i);
-      for (long a = -1; a <= 1; ++a)
-        for (long b = -1; b <= 1; ++b)
-          for (long c = -1; c <= 1; ++c) {
-            const auto it = cells.find({cx + a, cy + b, cz + c});
-            if (it == cells.end()) continue;
-            for (std::size_t j : it->second)
-              if (j != i && (p.Position(i) - p.Position(j)).norm() < 2 * r) out.push_back(j);
-          }
-      return out;
-    };
     auto describe = [&](std::size_t i, double delta) {
       const Vec3 e = p.Position(i) - initial.Position(i);
       const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
@@ -360,7 +314,7 @@ int main(int argc, char** argv) {
         const Vec3 dir = (p.Position(cur) - p.Position(prev)).normalized();
         std::size_t best = cur;
         double bestDelta = 0.02;
-        for (std::size_t j : contactsOf(cur)) {
+        for (std::size_t j : contactsOf[cur]) {
           const Vec3 e = p.Position(j) - p.Position(cur);
           const double delta = (2 * r - e.norm()) / r;
           if (e.normalized().dot(dir) > 0.82 && delta > bestDelta) {

@@ -7,7 +7,7 @@
 // Prints per factor: triangles, nodes in no triangle (all, and those with a same-face neighbour
 // within the factor), faces that are not one disk, mean / p01 q, angles under 20 degrees, and
 // triangle area against the convex hull of each face's nodes.
-#include "PlanarChecks.h"
+#include "IndependentChecks.h"
 
 #include "jointmesh/Geometry.h"
 #include "jointmesh/Mesher.h"

@@ -14,5 +14,7 @@ foreach(bench
   target_link_libraries(${bench} PRIVATE JointMesh::Solver)
   jointmesh_warnings(${bench})
 endforeach()
-# BenchPaperTrim measures the invariants the solver tests check, with the same independent checks.
-target_include_directories(BenchPaperTrim PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Solver")
+# These two measure invariants the solver tests check, with the same independent checks.
+foreach(bench BenchPaperTrim BenchPaperRelax)
+  target_include_directories(${bench} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Solver")
+endforeach()

@@ -4,7 +4,7 @@
 // (independent separating-axis check), triangle area against the node hull, thread
 // independence, seeds, abort.
 
-#include "PlanarChecks.h"
+#include "IndependentChecks.h"
 #include "TestSupport.h"
 
 #include "jointmesh/Geometry.h"

@@ -2,6 +2,7 @@
 // The relaxer (E5-E16): convergence on the bundled cases, planarity, range limits, the paper's
 // gap, packing density and evenness, thread independence, abort.
 
+#include "IndependentChecks.h"
 #include "TestSupport.h"
 
 #include "jointmesh/Mesher.h"
@@ -45,32 +46,8 @@ std::vector<PlanarPolygon> Dfn128Faces() {
   return faces;
 }
 
-using CellKey = std::tuple<long, long, long>;
-
-// Every pair closer than `dist`, by a hashed cell grid independent of the solver's.
-template <class F>
-void ForPairsCloser(const Particles& p, double dist, F&& f) {
-  std::map<CellKey, std::vector<std::size_t>> cells;
-  auto key = [&](std::size_t i) {
-    return CellKey{static_cast<long>(std::floor(p.x[i] / dist)), static_cast<long>(std::floor(p.y[i] / dist)),
-                   static_cast<long>(std::floor(p.z[i] / dist))};
-  };
-  for (std::size_t i = 0; i < p.Size(); ++i) cells[key(i)].push_back(i);
-  for (std::size_t i = 0; i < p.Size(); ++i) {
-    const auto [cx, cy, cz] = key(i);
-    for (long a = -1; a <= 1; ++a)
-      for (long b = -1; b <= 1; ++b)
-        for (long c = -1; c <= 1; ++c) {
-          const auto it = cells.find({cx + a, cy + b, cz + c});
-          if (it == cells.end()) continue;
-          for (std::size_t j : it->second) {
-            if (j <= i) continue;
-            const double d = (p.Position(i) - p.Position(j)).norm();
-            if (d < dist) f(i, j, d);
-          }
-        }
-  }
-}
+using test::FitPlane;
+using test::ForPairsCloser;
 
 double MaxOverlap(const Particles& p) {
   double m = 0.0;
@@ -97,19 +74,6 @@ Relaxed SeedAndRelax(std::vector<PlanarPolygon> faces, double r, int threads = 0
   ro.threads = threads;
   out.report = RelaxParticles(out.faces, out.p, ro);
   return out;
-}
-
-// Independent least-squares plane: mean point and the eigenvector of the smallest eigenvalue.
-struct FittedPlane {
-  Vec3 mean, normal;
-};
-FittedPlane FitPlane(const std::vector<Vec3>& pts) {
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const Vec3& q : pts) cov += (q - mean) * (q - mean).transpose();
-  return {mean, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0)};
 }
 
 // Convergence, planarity to 1e-9 relative, normal turn < 4 degrees, E14 and E15.

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Independent planar checks shared by the solver tests and the benchmarks that measure the same
-// invariants (bench/BenchPaperTrim): convex hull area and overlapping triangles, by brute force
-// and without the solver's or CGAL's code.
+// Independent checks shared by the solver tests and the benchmarks that measure the same
+// invariants (bench/BenchPaperTrim, bench/BenchPaperRelax): close particle pairs, least-squares
+// planes, convex hull area and overlapping triangles, by brute force and without the solver's or
+// CGAL's code.
 
+#include "jointmesh/Particles.h"
 #include "jointmesh/Types.h"
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
@@ -12,10 +16,51 @@
 #include <cstddef>
 #include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace jointmesh::test {
+
+/// Calls f(i, j, d) once for every pair i < j of particles closer than `dist` (d their distance),
+/// from a hashed 3D cell grid independent of the solver's.
+template <class F>
+void ForPairsCloser(const Particles& p, double dist, F&& f) {
+  using CellKey = std::tuple<long, long, long>;
+  std::map<CellKey, std::vector<std::size_t>> cells;
+  auto key = [&](std::size_t i) {
+    return CellKey{static_cast<long>(std::floor(p.x[i] / dist)), static_cast<long>(std::floor(p.y[i] / dist)),
+                   static_cast<long>(std::floor(p.z[i] / dist))};
+  };
+  for (std::size_t i = 0; i < p.Size(); ++i) cells[key(i)].push_back(i);
+  for (std::size_t i = 0; i < p.Size(); ++i) {
+    const auto [cx, cy, cz] = key(i);
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long c = -1; c <= 1; ++c) {
+          const auto it = cells.find({cx + a, cy + b, cz + c});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) {
+            if (j <= i) continue;
+            const double d = (p.Position(i) - p.Position(j)).norm();
+            if (d < dist) f(i, j, d);
+          }
+        }
+  }
+}
+
+/// Least-squares plane of points: mean point and the eigenvector of the smallest eigenvalue.
+struct FittedPlane {
+  Vec3 mean, normal;
+};
+inline FittedPlane FitPlane(const std::vector<Vec3>& pts) {
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& q : pts) cov += (q - mean) * (q - mean).transpose();
+  return {mean, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0)};
+}
 
 inline double Cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
