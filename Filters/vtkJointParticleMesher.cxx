@@ -214,8 +214,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   }
 
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
-  if (!this->ReportCellsThatAreNotJoints(
-          joints.errors.empty() ? std::string() : jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
+  if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
     return 0;
   }
 

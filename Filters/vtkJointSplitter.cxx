@@ -112,8 +112,7 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
-  if (!this->ReportCellsThatAreNotJoints(
-          joints.errors.empty() ? std::string() : jointmesh_vtk::JoinMessages(joints.errors), "split")) {
+  if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "split")) {
     return 0;
   }
 

@@ -36,11 +36,16 @@ void CheckOptions(const MeshOptions& o) {
 
 }  // namespace
 
-SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads) {
+SeedOptions FaithfulPaperSeedOptions(double radius, std::uint32_t seed, int threads) {
   SeedOptions o;
   o.radius = radius;
   o.seed = seed;
   o.threads = threads;
+  return o;
+}
+
+SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads) {
+  SeedOptions o = FaithfulPaperSeedOptions(radius, seed, threads);
   // A start near the crystalline minimum, without the two rows of a split chord on top of each
   // other: the random start quenches into a disordered packing whose force chains keep the max
   // overlap near 0.2 r for thousands of steps (docs/RELAXATION.md).
@@ -73,14 +78,6 @@ RelaxOptions PaperMethodRelaxOptions() {
   // Short runs: the list build is cheap next to the steps it covers; a 1 r skin (57 builds in
   // dfn128's 330 steps instead of 36 with 1.5 r) was 7-10% faster there, 6% on 1 M particles.
   o.skin = 1.0;
-  return o;
-}
-
-SeedOptions FaithfulPaperSeedOptions(double radius, std::uint32_t seed, int threads) {
-  SeedOptions o;
-  o.radius = radius;
-  o.seed = seed;
-  o.threads = threads;
   return o;
 }
 
