@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -166,6 +167,25 @@ int main(int argc, char** argv) {
     const Vec3 e = p.Position(i) - initial.Position(i);
     const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
     e15 = std::max(e15, (e - e.dot(n0) * n0).norm() / r);
+  }
+  {
+    // Particles held at the E15 limit (offset >= 9.9 r), by face: where the in-plane slack ran out.
+    std::map<int, int> atLimit;
+    int boundaryAtLimit = 0, total = 0;
+    for (std::size_t i = 0; i < p.Size(); ++i) {
+      const Vec3 e = p.Position(i) - initial.Position(i);
+      const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;
+      if ((e - e.dot(n0) * n0).norm() / r < 9.9) continue;
+      ++atLimit[p.face[i]];
+      ++total;
+      boundaryAtLimit += p.boundary[i] ? 1 : 0;
+    }
+    std::printf("at the E15 limit: %d particles (%d boundary) on %zu faces:", total, boundaryAtLimit,
+                atLimit.size());
+    int shown = 0;
+    for (const auto& [f, count] : atLimit)
+      if (shown++ < 12) std::printf(" face %d: %d", f, count);
+    std::printf("\n");
   }
   // Every contact once (the independent pair search of the tests), kept per particle for the
   // worst-pair details and the force chain below.
@@ -338,6 +358,19 @@ int main(int argc, char** argv) {
   std::vector<Vec3> nodes(p.Size());
   for (std::size_t i = 0; i < p.Size(); ++i) nodes[i] = p.Position(i);
   const QualityStats q = ComputeQuality(nodes, mesh.triangles, p.face);
+  {
+    std::vector<int> triangleJoint(mesh.face.size());
+    for (std::size_t t = 0; t < mesh.face.size(); ++t) triangleJoint[t] = split.faces[mesh.face[t]].joint;
+    std::set<std::size_t> involved;
+    const std::size_t overlaps = test::CountSameJointOverlaps(
+        nodes, mesh.triangles, mesh.face, triangleJoint, r,
+        [&](int joint) -> const Plane& {
+          return geometry.joints[static_cast<std::size_t>(joint)].polygon.plane;
+        },
+        [&](std::size_t t) { involved.insert(t); });
+    std::printf("overlapping triangle pairs between faces of one joint: %zu (%zu triangles)\n", overlaps,
+                involved.size());
+  }
   std::printf(
       "triangulate %.3f s: mean q %.4f, p01 q %.4f, min q %.4f, <20: %zu, <10: %zu, spacing %.4f r (cv "
       "%.4f)\n",

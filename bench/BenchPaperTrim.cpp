@@ -68,25 +68,17 @@ using test::Cross;
 // joint), measured in the plane of the first face of the joint.
 std::size_t SisterOverlaps(const std::vector<PlanarPolygon>& faces, const std::vector<int>& jointOf,
                            const Particles& p, const TriangleMesh& mesh) {
-  std::map<int, std::vector<std::size_t>> byJoint;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) byJoint[jointOf[mesh.face[t]]].push_back(t);
-  std::size_t count = 0;
+  std::vector<Vec3> nodes(p.Size());
+  for (std::size_t i = 0; i < p.Size(); ++i) nodes[i] = p.Position(i);
+  std::vector<int> triangleJoint(mesh.face.size());
+  for (std::size_t t = 0; t < mesh.face.size(); ++t) triangleJoint[t] = jointOf[mesh.face[t]];
+  std::map<int, int> firstFace;
+  for (int f = 0; f < static_cast<int>(jointOf.size()); ++f) firstFace.emplace(jointOf[f], f);
   std::set<std::size_t> involved;
-  const double cell = 4.0 * p.radius;
-  for (const auto& [joint, tris] : byJoint) {
-    const Plane& plane = faces[mesh.face[tris.front()]].plane;
-    std::vector<std::array<Vec2, 3>> t2(tris.size());
-    for (std::size_t k = 0; k < tris.size(); ++k)
-      for (int v = 0; v < 3; ++v)
-        t2[k][v] = plane.Project(p.Position(static_cast<std::size_t>(mesh.triangles[tris[k]][v])));
-    count += test::ForEachOverlappingPair(
-        t2, cell, 1e-9 * p.radius,
-        [&](std::size_t i, std::size_t j) { return mesh.face[tris[i]] != mesh.face[tris[j]]; },
-        [&](std::size_t i, std::size_t j) {
-          involved.insert(tris[i]);
-          involved.insert(tris[j]);
-        });
-  }
+  const std::size_t count = test::CountSameJointOverlaps(
+      nodes, mesh.triangles, mesh.face, triangleJoint, p.radius,
+      [&](int joint) -> const Plane& { return faces[firstFace.at(joint)].plane; },
+      [&](std::size_t t) { involved.insert(t); });
   std::printf("  triangles in an overlapping pair: %zu\n", involved.size());
   return count;
 }

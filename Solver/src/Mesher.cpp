@@ -180,6 +180,11 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
+  // One E16 plane per joint: with a plane per face the halves of a split joint settle at
+  // different offsets along the normal and slide over each other (dfn128: 1,345 overlapping
+  // triangle pairs). The faithful path keeps the paper's plane per face.
+  if (!options.faithfulPaper)
+    for (const Face& f : split.faces) relaxOptions.planeGroup.push_back(f.joint);
 
   const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
   report.steps = relax.steps;

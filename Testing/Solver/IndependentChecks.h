@@ -6,6 +6,7 @@
 // CGAL's code.
 
 #include "jointmesh/Particles.h"
+#include "jointmesh/PlanarPolygon.h"
 #include "jointmesh/Types.h"
 
 #include <Eigen/Eigenvalues>
@@ -139,6 +140,36 @@ std::size_t ForEachOverlappingPair(const std::vector<std::array<Vec2, 3>>& trian
       }
   }
   return seen.size();
+}
+
+/// Pairs of triangles of different faces of one joint that overlap in the joint's plane (the
+/// halves of a split joint must cover it once). `nodes` #N, `triangles` #T with `triangleFace`
+/// and `triangleJoint` (#T); `planeOfJoint(joint)` gives the plane to project onto. Calls
+/// onTriangle(t) for every triangle in such a pair (possibly more than once).
+template <class PlaneOf, class OnTriangle>
+std::size_t CountSameJointOverlaps(const std::vector<Vec3>& nodes,
+                                   const std::vector<std::array<int, 3>>& triangles,
+                                   const std::vector<int>& triangleFace,
+                                   const std::vector<int>& triangleJoint, double radius, PlaneOf planeOfJoint,
+                                   OnTriangle onTriangle) {
+  std::map<int, std::vector<std::size_t>> byJoint;
+  for (std::size_t t = 0; t < triangles.size(); ++t) byJoint[triangleJoint[t]].push_back(t);
+  std::size_t count = 0;
+  for (const auto& [joint, tris] : byJoint) {
+    const Plane& plane = planeOfJoint(joint);
+    std::vector<std::array<Vec2, 3>> t2(tris.size());
+    for (std::size_t k = 0; k < tris.size(); ++k)
+      for (std::size_t c = 0; c < 3; ++c)
+        t2[k][c] = plane.Project(nodes[static_cast<std::size_t>(triangles[tris[k]][c])]);
+    count += ForEachOverlappingPair(
+        t2, 4.0 * radius, 1e-9 * radius,
+        [&](std::size_t i, std::size_t j) { return triangleFace[tris[i]] != triangleFace[tris[j]]; },
+        [&](std::size_t i, std::size_t j) {
+          onTriangle(tris[i]);
+          onTriangle(tris[j]);
+        });
+  }
+  return count;
 }
 
 }  // namespace jointmesh::test
