@@ -51,10 +51,12 @@ SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int thread
   // overlap near 0.2 r for thousands of steps (docs/RELAXATION.md).
   o.interior = SeedOptions::Interior::JitteredHexagonal;
   o.sharedEdgeOffset = 1.0;
-  // The whole face that a split chord crosses starts with its particles 1.4 r (3D) from the
+  // The whole face that a split chord crosses starts with its particles 1.8 r (3D) from the
   // chord's rows, so they do not sit on the line between the two rows (a saddle they leave
-  // slowly): median 170 steps on dfn128 over nine runs against about 260 without.
-  o.crossFaceDistance = 1.4;
+  // slowly) and the gap is nearly open from the start. With one plane per joint (the faces of a
+  // joint can no longer dodge along the normal) dfn128 needs a median of 280 steps over 16
+  // seeds (170-1020) against 410 (200-1300, 14 seeds) with 1.4 r (docs/RELAXATION.md).
+  o.crossFaceDistance = 1.8;
   return o;
 }
 

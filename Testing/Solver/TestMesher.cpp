@@ -343,12 +343,11 @@ TEST(Mesher, TrianglesCoverTheNodeHull) {
     SCOPED_TRACE(name);
     const MeshResult& m = Meshed(name, 1);
     CheckMesh(m);
-    // The clouds' outlines are ragged (measured worst: two_joints 0.910, three_orthogonal 0.892,
-    // dfn128 0.560: face 51, a strip about 7 r wide between two chords, whose middle the gaps of
-    // the crossing joints eat into); the polygon rule left one face 1% of its hull.
-    const CloudFigures f = CheckCloud(name, m, 0.5);
-    // Thrown-out nodes are few: under 3% of the nodes (measured: two_joints 0 of 1,786,
-    // three_orthogonal 55 of 2,090, dfn128 1,182 of 67,996).
+    // The clouds' outlines are ragged (measured worst: two_joints 0.931, three_orthogonal 0.863,
+    // dfn128 0.630); the polygon rule left one face 1% of its hull.
+    const CloudFigures f = CheckCloud(name, m, 0.6);
+    // Thrown-out nodes are few: under 3% of the nodes (measured: two_joints 1 of 1,786,
+    // three_orthogonal 0 of 2,090, dfn128 794 of 67,996).
     EXPECT_LT(static_cast<double>(f.unused), 0.03 * static_cast<double>(m.nodes.size()));
   }
 }
