@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
   ro.inPlaneLimit = get("e15", ro.inPlaneLimit);
   ro.keepPlaneWithinNormalLimit = get("e14", ro.keepPlaneWithinNormalLimit) > 0.5;
   ro.skin = get("skin", ro.skin);
+  ro.sleepingFaces = get("sleep", ro.sleepingFaces) > 0.5;
   const int trace = static_cast<int>(get("trace", 0));
   const Particles initial = p;
   int calls = 0;
@@ -147,10 +148,11 @@ int main(int argc, char** argv) {
   std::printf(
       "relax: %d steps (%s), max overlap %.3f r (initial %.3f), %.3f s, %.1f M particle-steps/s, builds %d, "
       "E14 clamps %zu, E14 plane corrections %zu, E15 clamps %zu, FIRE restarts %d, final dt %.3f, normal "
-      "turn %.2f deg\n",
+      "turn %.2f deg, awake particle-steps %.1f%%\n",
       rr.steps, rr.converged ? "converged" : "NOT converged", rr.maxOverlap, rr.initialMaxOverlap, tRelax,
       1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
-      rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn);
+      rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn,
+      100.0 * rr.awakeParticleSteps / std::max(1.0, double(p.Size()) * rr.steps));
 
   {
     // Checksum of the relaxed positions (for bitwise comparisons of code changes).

@@ -212,8 +212,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double cutoff = diam + skin;
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   detail::NeighbourList list;
+  std::vector<double>* displacementSinceBuild = nullptr;  // per chunk, reset by a build
   auto build = [&]() {
     list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads);
+    if (displacementSinceBuild)
+      std::fill(displacementSinceBuild->begin(), displacementSinceBuild->end(), 0.0);
     st.xb = st.x;
     st.yb = st.y;
     st.zb = st.z;
@@ -353,6 +356,61 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double dtMax = std::max(o.fireMaxTimeStep, o.timeStep) * tUnit;
   const double dtMin = std::min(o.fireMinTimeStep, o.timeStep) * tUnit;
 
+  // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
+  // chunk sleeps) and the largest displacement since the last list build; per face awake or not;
+  // per face its plane group.
+  std::vector<double> chunkMax(static_cast<std::size_t>(nChunks), 0.0);
+  std::vector<double> chunkDisp2(static_cast<std::size_t>(nChunks), 0.0);
+  displacementSinceBuild = &chunkDisp2;
+  std::vector<char> awake(static_cast<std::size_t>(nFaces), 1);
+  std::vector<int> groupOf(static_cast<std::size_t>(nFaces), 0);
+  for (int g = 0; g < nGroups; ++g)
+    for (int f : groups[static_cast<std::size_t>(g)]) groupOf[static_cast<std::size_t>(f)] = g;
+  auto chunkAwake = [&](int c) {
+    return awake[static_cast<std::size_t>(chunks[static_cast<std::size_t>(c)].face)] != 0;
+  };
+  // At a check: hot faces (a contact above the criterion), the faces touching them, their whole
+  // plane groups stay awake; every other group sleeps, its next state equal to its current one.
+  auto updateSleeping = [&]() {
+    const double limit = o.convergenceOverlap * r;
+    std::vector<char> keep(static_cast<std::size_t>(nFaces), 0);
+    for (int c = 0; c < nChunks; ++c) {
+      if (chunkMax[static_cast<std::size_t>(c)] < limit) continue;
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      keep[static_cast<std::size_t>(ch.face)] = 1;
+      for (int i = ch.begin; i < ch.end; ++i)
+        for (int k = list.Start()[static_cast<std::size_t>(i)];
+             k < list.Start()[static_cast<std::size_t>(i) + 1]; ++k) {
+          const std::size_t uj = static_cast<std::size_t>(list.Index()[static_cast<std::size_t>(k)]);
+          const std::size_t ui = static_cast<std::size_t>(i);
+          const double dx = st.x[uj] - st.x[ui], dy = st.y[uj] - st.y[ui], dz = st.z[uj] - st.z[ui];
+          if (dx * dx + dy * dy + dz * dz < diam2) keep[static_cast<std::size_t>(st.face[uj])] = 1;
+        }
+    }
+    std::vector<char> groupKeep(static_cast<std::size_t>(nGroups), 0);
+    for (int f = 0; f < nFaces; ++f)
+      if (keep[static_cast<std::size_t>(f)])
+        groupKeep[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])] = 1;
+    for (int f = 0; f < nFaces; ++f) {
+      const char now = groupKeep[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])];
+      if (awake[static_cast<std::size_t>(f)] && !now) {
+        const FaceState& F = fs[static_cast<std::size_t>(f)];
+        for (int c = F.firstChunk; c < F.endChunk; ++c)
+          for (int i = chunks[static_cast<std::size_t>(c)].begin; i < chunks[static_cast<std::size_t>(c)].end;
+               ++i) {
+            const std::size_t ui = static_cast<std::size_t>(i);
+            st.xn[ui] = st.x[ui];
+            st.yn[ui] = st.y[ui];
+            st.zn[ui] = st.z[ui];
+            st.vx[ui] = st.vy[ui] = st.vz[ui] = 0.0;
+            st.vxn[ui] = st.vyn[ui] = st.vzn[ui] = 0.0;
+          }
+      }
+      awake[static_cast<std::size_t>(f)] = now;
+    }
+  };
+  bool sleeping = false;  // sleepingFaces has started
+
   bool first = true;
   int step = 0;
   for (;; ++step) {
@@ -376,12 +434,17 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const double* VZ = st.vz.data();
     double maxDelta = 0.0;
     std::size_t clampN = 0, clampP = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : maxDelta) reduction(+ : clampN, clampP) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
       PlaneSums ps;
       PowerSums pw;
+      if (!chunkAwake(c)) {
+        if (fire) power[static_cast<std::size_t>(c)] = pw;
+        continue;
+      }
+      double chunkDelta = 0.0;
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
         const double xi = X[ui], yi = Y[ui], zi = Z[ui];
@@ -396,7 +459,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           if (d2 >= diam2) continue;
           const double d = std::sqrt(d2);
           const double delta = diam - d;
-          if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
+          if (!(fixedI && st.fixed[uj])) chunkDelta = std::max(chunkDelta, delta);
           double nrm[3];
           direction(i, j, dx, dy, dz, d, nrm);
           const double vrel = (VX[uj] - vxi) * nrm[0] + (VY[uj] - vyi) * nrm[1] + (VZ[uj] - vzi) * nrm[2];
@@ -436,7 +499,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         power[static_cast<std::size_t>(c)] = pw;
       else
         sums[static_cast<std::size_t>(c)] = ps;
+      chunkMax[static_cast<std::size_t>(c)] = chunkDelta;
     }
+    // Sleeping chunks keep the overlap measured when they fell asleep (their contacts with awake
+    // particles are measured from the awake side).
+    for (int c = 0; c < nChunks; ++c) maxDelta = std::max(maxDelta, chunkMax[static_cast<std::size_t>(c)]);
     if (first) {
       report.initialMaxOverlap = maxDelta / r;
       first = false;
@@ -457,6 +524,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           !progress(static_cast<double>(step) / static_cast<double>(std::max(1, o.maxSteps)), maxDelta / r)) {
         report.aborted = true;
         break;
+      }
+      if (o.sleepingFaces && (sleeping || maxDelta < 2.0 * o.convergenceOverlap * r)) {
+        sleeping = true;
+        updateSleeping();
       }
     }
 
@@ -501,6 +572,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int c = 0; c < nChunks; ++c) {
         const Chunk ch = chunks[static_cast<std::size_t>(c)];
         const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+        if (!chunkAwake(c)) continue;
         const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
         const bool zero = S.zero;
         const double keep = S.keep, toForce = S.toForce, h = S.dt;
@@ -618,6 +690,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) num_threads(threads)
     for (int g = 0; g < nGroups; ++g) {
       const std::vector<int>& group = groups[static_cast<std::size_t>(g)];
+      if (!awake[static_cast<std::size_t>(group.front())]) continue;
       fitPlane(group);
       if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
       const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
@@ -632,12 +705,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     report.planeCorrections += corrections;
 
     // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
-    double disp2 = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) num_threads(threads)
+    double awakeParticles = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : awakeParticles) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
+      if (!chunkAwake(c)) continue;
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
       const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
+      double disp2 = 0.0;
+      awakeParticles += ch.end - ch.begin;
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
         if (st.fixed[ui]) continue;
@@ -653,8 +729,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const double dx = st.xn[ui] - st.xb[ui], dy = st.yn[ui] - st.yb[ui], dz = st.zn[ui] - st.zb[ui];
         disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
       }
+      chunkDisp2[static_cast<std::size_t>(c)] = disp2;
     }
-    maxDisp2 = disp2;
+    report.awakeParticleSteps += awakeParticles;
+    maxDisp2 = 0.0;
+    for (double d2 : chunkDisp2) maxDisp2 = std::max(maxDisp2, d2);
     st.x.swap(st.xn);
     st.y.swap(st.yn);
     st.z.swap(st.zn);

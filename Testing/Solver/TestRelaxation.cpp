@@ -317,3 +317,29 @@ TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
   wrong.planeGroup = {0, 0, 1};  // 3 entries for 7 faces
   EXPECT_THROW(RelaxParticles(ThreeOrthogonalFaces(), p, wrong), JointMeshError);
 }
+
+// RelaxOptions::sleepingFaces: the faces without a hot contact stop moving; the run still
+// converges with every invariant, the reported max overlap is the exact one of the returned state
+// (independent pair search, in CheckInvariants), something did sleep, and 1 and 2 threads agree.
+TEST(Relaxation, SleepingFacesConvergeExactlyAndAreThreadIndependent) {
+  // dfn128's 128 whole joints: many faces, hot spots where they cross.
+  RelaxOptions ro = PaperMethodRelaxOptions();
+  ro.sleepingFaces = true;
+  const Relaxed a = SeedAndRelaxPaperMethod(Dfn128Faces(), 0.06, 1, ro);
+  const Relaxed b = SeedAndRelaxPaperMethod(Dfn128Faces(), 0.06, 2, ro);
+  CheckInvariants(a);
+  const double all = static_cast<double>(a.p.Size()) * a.report.steps;
+  EXPECT_GT(a.report.awakeParticleSteps, 0.0);
+  EXPECT_LT(a.report.awakeParticleSteps, all);
+  EXPECT_EQ(a.report.steps, b.report.steps);
+  EXPECT_EQ(a.report.awakeParticleSteps, b.report.awakeParticleSteps);
+  EXPECT_EQ(a.p.x, b.p.x);
+  EXPECT_EQ(a.p.y, b.p.y);
+  EXPECT_EQ(a.p.z, b.p.z);
+
+  // Without sleeping every particle is integrated at every step.
+  ro.sleepingFaces = false;
+  ro.planeGroup = {0, 0, 0, 0, 1, 1, 2};
+  const Relaxed c = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
+  EXPECT_EQ(c.report.awakeParticleSteps, static_cast<double>(c.p.Size()) * c.report.steps);
+}

@@ -126,6 +126,15 @@ struct RelaxOptions {
   /// reports turns below 4 degrees; small split faces (a few particles between crossing faces)
   /// otherwise tumble by tens of degrees.
   double maxNormalTurn = 0.0;
+  /// Sleeping faces (project addition, off by default; the "sleeping bodies" of physics
+  /// engines): once the max overlap is below twice the criterion, at every check a plane group
+  /// (a face, or the faces of one planeGroup) sleeps unless one of its faces holds a contact
+  /// above the criterion or touches a particle of a face that does. A sleeping group does not
+  /// move (its particles act as fixed, velocities zero) until that changes. The last part of a
+  /// run is a few hot spots in an otherwise balanced network, so the steps then cost a fraction
+  /// of a full step. The convergence check stays exact: contacts between two sleeping particles
+  /// have not changed since they were measured, all others are measured every step.
+  bool sleepingFaces = false;
   /// Verlet skin of the neighbour list, in r: pairs closer than (2 + skin) r are listed from a
   /// cell grid (cells >= (2 + skin) r, 27 neighbours, counting sort), and the list is rebuilt
   /// when some particle has moved more than skin r / 2 since the last build. Only speed depends
@@ -148,7 +157,10 @@ struct RelaxReport {
   std::size_t inPlaneClamps = 0;     ///< times E15 clamped a particle
   std::size_t planeCorrections = 0;  ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
   int fireRestarts = 0;              ///< FIRE: steps with P <= 0 (velocities zeroed)
-  double finalTimeStep = 0.0;        ///< the time step of the last step, in units of sqrt(m / k_n)
+  /// Particle-steps actually integrated (sleeping particles not counted): steps x particles
+  /// without sleepingFaces.
+  double awakeParticleSteps = 0.0;
+  double finalTimeStep = 0.0;  ///< the time step of the last step, in units of sqrt(m / k_n)
 };
 
 /// Relaxes `particles` (#P entries, any order; particle i lives on faces[particles.face[i]] and
