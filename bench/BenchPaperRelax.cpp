@@ -8,7 +8,8 @@
 //   base: MeshNetwork's Paper-method options (PaperMethodSeedOptions / PaperMethodRelaxOptions),
 //         or with paper=1 SeedOptions{} and RelaxOptions{} (the paper's placement, damped relaxer)
 //   relax keys: steps dt cn cg quench slide fire dtmax dtmin alpha falpha finc fdec delay
-//         perface e14 turn kg e15 group (1: one E16 plane per joint; 0: per face, the default) skin conv
+//         perface e14 turn kg e15 group (1: one E16 plane per joint, the default; 0: per face, the
+//         default with paper=1) sleep skin conv
 //   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
 #include "IndependentChecks.h"
@@ -121,7 +122,9 @@ int main(int argc, char** argv) {
   ro.firePerFace = get("perface", ro.firePerFace) > 0.5;
   ro.maxNormalTurn = get("turn", ro.maxNormalTurn);
   ro.tractionFactor = get("kg", ro.tractionFactor);
-  if (get("group", 0) != 0)  // one E16 plane per joint (RelaxOptions::planeGroup; MeshNetwork: per face)
+  // One E16 plane per joint (RelaxOptions::planeGroup), as MeshNetwork's Paper method; group=0:
+  // the paper's plane per face (the faithful path's).
+  if (get("group", get("paper", 0) > 0.5 ? 0 : 1) != 0)
     for (const Face& f : split.faces) ro.planeGroup.push_back(f.joint);
   ro.convergenceOverlap = get("conv", ro.convergenceOverlap);
   ro.inPlaneLimit = get("e15", ro.inPlaneLimit);
