@@ -11,6 +11,7 @@
 //         perface e14 turn kg e15 group (1: one E16 plane per joint, the default; 0: per face, the
 //         default with paper=1) sleep skin conv
 //   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
+//   split key: small (1: the paper's small-face rule, faces with an edge under 4 r removed)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
 #include "IndependentChecks.h"
 
@@ -73,13 +74,16 @@ int main(int argc, char** argv) {
   }
   const int threads = std::atoi(argv[3]);
   const NetworkGeometry geometry = PrepareNetwork(network, GeometryOptions{});
-  const SplitResult split = SplitPaper(geometry, SplitOptions{});
-  std::vector<PlanarPolygon> faces;
-  for (const Face& f : split.faces) faces.push_back(f.polygon);
   double dMax = 0.0;
   for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
   const double r = std::atof(argv[2]) > 0.0 ? std::atof(argv[2]) : AutomaticRadius(dMax);
-  std::printf("%s: %zu joints, r %.4g, D_max %.4g\n", argv[1], network.joints.size(), r, dMax);
+  SplitOptions splitOptions;
+  if (get("small", 0) > 0.5) splitOptions.smallFaceEdge = 4.0 * r;  // the paper's small-face rule
+  const SplitResult split = SplitPaper(geometry, splitOptions);
+  std::vector<PlanarPolygon> faces;
+  for (const Face& f : split.faces) faces.push_back(f.polygon);
+  std::printf("%s: %zu joints, r %.4g, D_max %.4g, faces removed by the small-face rule %zu\n", argv[1],
+              network.joints.size(), r, dMax, split.removed.size());
 
   SeedOptions so = PaperMethodSeedOptions(r, 1, threads);
   if (get("paper", 0) > 0.5) {  // the paper's own seeding and the plain damped relaxer as the base
