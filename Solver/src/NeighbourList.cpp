@@ -7,7 +7,7 @@
 namespace jointmesh::detail {
 
 void NeighbourList::Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
-                          int threads) {
+                          int threads, const char* listed) {
   start_.assign(n + 1, 0);
   index_.clear();
   if (n == 0) return;
@@ -96,7 +96,7 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
     const std::size_t end = std::min(n, static_cast<std::size_t>(c + 1) * kChunk);
     for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i) {
       const std::size_t before = buf.size();
-      visit(i, [&](int j) { buf.push_back(j); });
+      if (listed == nullptr || listed[i]) visit(i, [&](int j) { buf.push_back(j); });
       start_[i + 1] = static_cast<int>(buf.size() - before);
     }
   }

@@ -14,8 +14,11 @@ namespace jointmesh::detail {
 class NeighbourList {
  public:
   /// Builds from #N positions (x, y, z arrays). Cells are enlarged when the box holds more than
-  /// 4 N + 4096 of them, so memory stays linear in N for sparse (planar) clouds.
-  void Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff, int threads);
+  /// 4 N + 4096 of them, so memory stays linear in N for sparse (planar) clouds. With `listed`
+  /// (#N flags), only the particles flagged get a list (the others an empty one), but every
+  /// particle can appear in a list.
+  void Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff, int threads,
+             const char* listed = nullptr);
 
   const std::vector<int>& Start() const { return start_; }
   const std::vector<int>& Index() const { return index_; }

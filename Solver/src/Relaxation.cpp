@@ -213,8 +213,17 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   detail::NeighbourList list;
   std::vector<double>* displacementSinceBuild = nullptr;  // per chunk, reset by a build
+  // Sleeping faces: only awake particles need a list (sleeping ones compute no force); a face
+  // that wakes needs a rebuild first. Empty = every particle listed.
+  std::vector<char> listed;
+  std::vector<char>* awakeFaces = nullptr;  // set once sleeping starts
   auto build = [&]() {
-    list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads);
+    if (awakeFaces) {
+      listed.resize(n);
+      for (std::size_t i = 0; i < n; ++i) listed[i] = (*awakeFaces)[static_cast<std::size_t>(st.face[i])];
+    }
+    list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads,
+               listed.empty() ? nullptr : listed.data());
     if (displacementSinceBuild)
       std::fill(displacementSinceBuild->begin(), displacementSinceBuild->end(), 0.0);
     st.xb = st.x;
@@ -371,6 +380,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   };
   // At a check: hot faces (a contact above the criterion), the faces touching them, their whole
   // plane groups stay awake; every other group sleeps, its next state equal to its current one.
+  // At a check: hot faces (a contact above the criterion), the faces touching them and their
+  // whole plane groups stay awake, every other group falls asleep at once (its next state equal
+  // to its current one); groups that wake do so at the start of the next step, so their first
+  // step is integrated from forces computed for them.
+  std::vector<char> waking(static_cast<std::size_t>(nFaces), 0);
   auto updateSleeping = [&]() {
     const double limit = o.convergenceOverlap * r;
     std::vector<char> keep(static_cast<std::size_t>(nFaces), 0);
@@ -378,23 +392,24 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       if (chunkMax[static_cast<std::size_t>(c)] < limit) continue;
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       keep[static_cast<std::size_t>(ch.face)] = 1;
-      for (int i = ch.begin; i < ch.end; ++i)
-        for (int k = list.Start()[static_cast<std::size_t>(i)];
-             k < list.Start()[static_cast<std::size_t>(i) + 1]; ++k) {
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        for (int k = list.Start()[ui]; k < list.Start()[ui + 1]; ++k) {
           const std::size_t uj = static_cast<std::size_t>(list.Index()[static_cast<std::size_t>(k)]);
-          const std::size_t ui = static_cast<std::size_t>(i);
           const double dx = st.x[uj] - st.x[ui], dy = st.y[uj] - st.y[ui], dz = st.z[uj] - st.z[ui];
           if (dx * dx + dy * dy + dz * dz < diam2) keep[static_cast<std::size_t>(st.face[uj])] = 1;
         }
+      }
     }
     std::vector<char> groupKeep(static_cast<std::size_t>(nGroups), 0);
     for (int f = 0; f < nFaces; ++f)
       if (keep[static_cast<std::size_t>(f)])
         groupKeep[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])] = 1;
     for (int f = 0; f < nFaces; ++f) {
-      const char now = groupKeep[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])];
-      if (awake[static_cast<std::size_t>(f)] && !now) {
-        const FaceState& F = fs[static_cast<std::size_t>(f)];
+      const std::size_t uf = static_cast<std::size_t>(f);
+      const char next = groupKeep[static_cast<std::size_t>(groupOf[uf])];
+      if (awake[uf] && !next) {
+        const FaceState& F = fs[uf];
         for (int c = F.firstChunk; c < F.endChunk; ++c)
           for (int i = chunks[static_cast<std::size_t>(c)].begin; i < chunks[static_cast<std::size_t>(c)].end;
                ++i) {
@@ -405,16 +420,34 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
             st.vx[ui] = st.vy[ui] = st.vz[ui] = 0.0;
             st.vxn[ui] = st.vyn[ui] = st.vzn[ui] = 0.0;
           }
+        awake[uf] = 0;
       }
-      awake[static_cast<std::size_t>(f)] = now;
+      waking[uf] = !awake[uf] && next;
     }
+  };
+  // Start of a step: the waking groups join; the neighbour list is rebuilt when one of their
+  // particles has no list (built while it slept). Returns whether a rebuild is needed.
+  auto wakeUp = [&]() {
+    bool rebuild = false;
+    for (int f = 0; f < nFaces; ++f) {
+      const std::size_t uf = static_cast<std::size_t>(f);
+      if (!waking[uf]) continue;
+      awake[uf] = 1;
+      waking[uf] = 0;
+      const FaceState& F = fs[uf];
+      if (F.firstChunk < F.endChunk && !listed.empty() &&
+          !listed[static_cast<std::size_t>(chunks[static_cast<std::size_t>(F.firstChunk)].begin)])
+        rebuild = true;
+    }
+    return rebuild;
   };
   bool sleeping = false;  // sleepingFaces has started
 
   bool first = true;
   int step = 0;
   for (;; ++step) {
-    if (maxDisp2 > rebuild2) {
+    const bool woken = sleeping && wakeUp();
+    if (maxDisp2 > rebuild2 || woken) {
       build();
       maxDisp2 = 0.0;
     }
@@ -527,6 +560,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       }
       if (o.sleepingFaces && (sleeping || maxDelta < 2.0 * o.convergenceOverlap * r)) {
         sleeping = true;
+        awakeFaces = &awake;
         updateSleeping();
       }
     }
