@@ -242,7 +242,8 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
     out.points.push_back(face.plane.Lift(q));
   }
   out.boundary = nEdge;
-  const double crossDistance = o.crossFaceDistance * r;
+  // The cross-face distance shrinks with r_min in the fallback: E3's count comes first.
+  double crossDistance = o.crossFaceDistance * r;
   auto crossClear = [&](const Vec2& q) { return cross == nullptr || cross->Clear(q, crossDistance); };
 
   std::mt19937_64 gen(Mix(Mix(o.seed) ^ static_cast<std::uint64_t>(faceIndex)));
@@ -335,6 +336,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
     if (++failures < o.maxTriesPerParticle) continue;
     failures = 0;
     rmin *= o.fallbackFactor;
+    crossDistance *= o.fallbackFactor;
     ++out.fallbacks;
     if (rmin < o.minDistanceFloor * r) {
       out.warnings.push_back({Severity::Warning, -1, -1,
@@ -343,6 +345,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
                                   " particles (r_min fell below the floor " +
                                   std::to_string(o.minDistanceFloor) + " r)"});
       rmin /= o.fallbackFactor;
+      crossDistance /= o.fallbackFactor;
       break;
     }
   }

@@ -324,3 +324,22 @@ TEST(Seeding, CrossFaceDistanceKeepsInteriorsAwayFromOtherFacesBoundaries) {
   }
   EXPECT_LT(closest0, 1.8 * r);
 }
+
+TEST(Seeding, CrossFaceDistanceGivesWayToTheCount) {
+  // The same split with a cross-face distance (3 units) that leaves joint B almost no room: the
+  // fallback shrinks it with r_min, so E3's count still holds, and the face says so.
+  const std::vector<PlanarPolygon> faces = {
+      Face(test::MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
+      Face(test::MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
+      Face(test::MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+  SeedOptions o;
+  o.radius = 0.1;
+  o.crossFaceDistance = 30.0;
+  SeedReport rep;
+  const Particles p = SeedParticles(faces, o, rep);
+  EXPECT_EQ(rep.placed, rep.requested);
+  EXPECT_EQ(p.Size(), rep.requested);
+  bool named = false;
+  for (const Diagnostic& d : rep.warnings) named = named || d.message.rfind("face 2: r_min lowered", 0) == 0;
+  EXPECT_TRUE(named);
+}
