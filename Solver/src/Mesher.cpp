@@ -81,7 +81,7 @@ RelaxOptions PaperMethodRelaxOptions() {
   // dfn128's 330 steps instead of 36 with 1.5 r) was 7-10% faster there, 6% on 1 M particles.
   o.skin = 1.0;
   // The last part of a run is a few hot spots where faces meet: the balanced faces around them
-  // sleep. dfn128 over 16 seeds: a median of 124 full-step equivalents (98-191) against 280
+  // sleep. dfn128 over 16 seeds: a median of 121 full-step equivalents (100-162) against 280
   // steps (170-1020) awake (docs/RELAXATION.md).
   o.sleepingFaces = true;
   return o;
