@@ -49,17 +49,26 @@ int main(int argc, char** argv) {
       options.numberOfThreads = t;
       const jointmesh::MeshResult m = jointmesh::MeshNetwork(network, options);
       const jointmesh::RunReport& r = m.report;
+      // Sleeping faces: the share of the particle-steps integrated, and their rate.
+      std::string awake;
+      if (r.awakeParticleSteps > 0 && r.steps > 0 && r.secondsRelax > 0) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "; %.0f%% awake, %.1f M integrated/s",
+                      100.0 * r.awakeParticleSteps / (double(r.particles) * r.steps),
+                      1e-6 * r.awakeParticleSteps / r.secondsRelax);
+        awake = buf;
+      }
       std::printf(
           "%s, threads %d: r %.4g, faces %zu, particles %zu, triangles %zu, steps %d (%s, max overlap %.3f "
           "r)\n"
-          "  geometry %.3f s, seed %.3f s, relax %.3f s (%.1f M particle-steps/s), triangulate %.3f s, "
+          "  geometry %.3f s, seed %.3f s, relax %.3f s (%.1f M particle-steps/s%s), triangulate %.3f s, "
           "total %.3f s wall\n"
           "  quality: mean q %.4f, p01 q %.4f, min q %.4f, angles<20: %zu, <10: %zu, spacing %.4f r (cv "
           "%.4f)\n",
           method == jointmesh::Method::Paper ? "paper" : "conforming", t, r.radius, r.faces, r.particles,
           m.triangles.size(), r.steps, r.converged ? "converged" : "NOT converged", r.maxOverlap,
           r.secondsGeometry, r.secondsSeed, r.secondsRelax,
-          r.secondsRelax > 0 ? 1e-6 * double(r.particles) * r.steps / r.secondsRelax : 0.0,
+          r.secondsRelax > 0 ? 1e-6 * double(r.particles) * r.steps / r.secondsRelax : 0.0, awake.c_str(),
           r.secondsTriangulate, r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
           r.quality.anglesUnder20, r.quality.anglesUnder10, r.quality.spacingMean / r.radius,
           r.quality.spacingCV);

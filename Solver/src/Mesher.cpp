@@ -197,6 +197,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   report.converged = relax.converged;
   report.aborted = relax.aborted;
   report.maxOverlap = relax.maxOverlap;
+  report.awakeParticleSteps = relax.awakeParticleSteps;
   if (!relax.converged && !relax.aborted) {
     report.diagnostics.push_back({Severity::Warning, -1, -1,
                                   "relaxation hit the step limit (" + std::to_string(relax.steps) +

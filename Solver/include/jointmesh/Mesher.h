@@ -62,6 +62,9 @@ struct RunReport {
   bool converged = false;
   bool aborted = false;
   double maxOverlap = 0;  ///< max overlap / r at the end
+  /// Paper: particle-steps integrated; below particles x steps when faces slept
+  /// (RelaxOptions::sleepingFaces). 0 for the conforming method.
+  double awakeParticleSteps = 0;
   /// Per phase. Paper: wall seconds. Conforming: geometry in wall seconds; seed, relax and
   /// triangulate (with the smoothing) summed over the joints, which run in parallel
   /// (thread-seconds, so they can exceed secondsTotal).
