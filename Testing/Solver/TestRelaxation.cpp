@@ -108,6 +108,13 @@ void CheckInvariants(const Relaxed& run) {
   }
 }
 
+// Bit for bit the same relaxed positions (the 1- and 2-thread runs).
+void ExpectSamePositions(const Relaxed& a, const Relaxed& b) {
+  EXPECT_EQ(a.p.x, b.p.x);
+  EXPECT_EQ(a.p.y, b.p.y);
+  EXPECT_EQ(a.p.z, b.p.z);
+}
+
 }  // namespace
 
 TEST(Relaxation, TwoJointsConvergesWithThePapersGap) {
@@ -162,9 +169,7 @@ TEST(Relaxation, OneAndTwoThreadsBitwiseEqualDifferentSeedsDiffer) {
   const Relaxed a = SeedAndRelax(ThreeOrthogonalFaces(), 0.1, 1);
   const Relaxed b = SeedAndRelax(ThreeOrthogonalFaces(), 0.1, 2);
   EXPECT_EQ(a.report.steps, b.report.steps);
-  EXPECT_EQ(a.p.x, b.p.x);
-  EXPECT_EQ(a.p.y, b.p.y);
-  EXPECT_EQ(a.p.z, b.p.z);
+  ExpectSamePositions(a, b);
   Relaxed c;
   c.faces = ThreeOrthogonalFaces();
   SeedOptions so;
@@ -267,9 +272,7 @@ TEST(Relaxation, PaperMethodOptionsConvergeKeepTheGapAndAreThreadIndependent) {
   CheckInvariants(a);
   EXPECT_GT(a.report.steps, 0);
   EXPECT_EQ(a.report.steps, b.report.steps);
-  EXPECT_EQ(a.p.x, b.p.x);
-  EXPECT_EQ(a.p.y, b.p.y);
-  EXPECT_EQ(a.p.z, b.p.z);
+  ExpectSamePositions(a, b);
 }
 
 TEST(Relaxation, FirePerFaceIsThreadIndependentToo) {
@@ -278,9 +281,7 @@ TEST(Relaxation, FirePerFaceIsThreadIndependentToo) {
   const Relaxed a = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
   const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2, ro);
   CheckInvariants(a);
-  EXPECT_EQ(a.p.x, b.p.x);
-  EXPECT_EQ(a.p.y, b.p.y);
-  EXPECT_EQ(a.p.z, b.p.z);
+  ExpectSamePositions(a, b);
 }
 
 namespace {
@@ -308,9 +309,7 @@ TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
   const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2, ro);
   CheckInvariants(a);
   for (int g = 0; g < 3; ++g) EXPECT_LT(OffPlane(a.p, jointOfFace, g), 1e-12 * 4.0) << "joint " << g;
-  EXPECT_EQ(a.p.x, b.p.x);
-  EXPECT_EQ(a.p.y, b.p.y);
-  EXPECT_EQ(a.p.z, b.p.z);
+  ExpectSamePositions(a, b);
 
   Particles p = a.initial;
   RelaxOptions wrong = PaperMethodRelaxOptions();
@@ -333,9 +332,7 @@ TEST(Relaxation, SleepingFacesConvergeExactlyAndAreThreadIndependent) {
   EXPECT_LT(a.report.awakeParticleSteps, all);
   EXPECT_EQ(a.report.steps, b.report.steps);
   EXPECT_EQ(a.report.awakeParticleSteps, b.report.awakeParticleSteps);
-  EXPECT_EQ(a.p.x, b.p.x);
-  EXPECT_EQ(a.p.y, b.p.y);
-  EXPECT_EQ(a.p.z, b.p.z);
+  ExpectSamePositions(a, b);
 
   // Without sleeping every particle is integrated at every step.
   ro.sleepingFaces = false;
