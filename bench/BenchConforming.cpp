@@ -6,7 +6,8 @@
 // Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
 //                        [clearance=0.5] [hexagons=0] [threads=0] [refineRounds] [refineAngleDeg]
 //                        [grading] [smoothingTolerance] [splitPasses]
-//                        [starSweeps] [splitAngleDeg]
+//                        [starSweeps] [splitAngleDeg] [fire=0|1] [stallChecks] [stallImprovement]
+//                        [maxRelaxSteps] [smoothingRetriangulate]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "RandomHexagons.h"
 #include "jointmesh/ConformingMesher.h"
@@ -79,6 +80,12 @@ int main(int argc, char** argv) {
   co.splitPasses = static_cast<int>(arg(13, co.splitPasses));
   co.starSweeps = static_cast<int>(arg(14, co.starSweeps));
   co.splitAngleDeg = arg(15, co.splitAngleDeg);
+  if (argc > 16)
+    co.relaxIntegrator = arg(16, 0) != 0 ? RelaxOptions::Integrator::Fire : RelaxOptions::Integrator::Damped;
+  co.stallChecks = static_cast<int>(arg(17, co.stallChecks));
+  co.stallImprovement = arg(18, co.stallImprovement);
+  co.maxRelaxSteps = static_cast<int>(arg(19, co.maxRelaxSteps));
+  co.smoothingRetriangulate = arg(20, co.smoothingRetriangulate);
   if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
   if (hexagons > 0)
     Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);

@@ -77,7 +77,9 @@ struct JointMesh {
   std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
   std::size_t requested = 0, seeded = 0, removed = 0;
   RelaxReport relax;
-  double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
+  bool stalled = false;  // the relaxation stopped on ConformingOptions' stall criterion
+  int sweeps = 0, triangulations = 0;  // smoothing sweeps done, triangulations during them
+  double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0, secondsSmooth = 0;
   std::vector<Diagnostic> diagnostics;
 };
 
@@ -523,11 +525,32 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     for (std::size_t i = n1; i < pts.size(); ++i)
       p.Add(poly.plane.Lift(pts[i]), 0, false, pinned[i] || ptSize[i] < 0.95 * h0);
     RelaxOptions ro;
+    if (conf.relaxIntegrator == RelaxOptions::Integrator::Fire) {
+      ro.integrator = RelaxOptions::Integrator::Fire;
+      ro.normalDamping = 0.0;
+      ro.globalDamping = 0.0;
+      ro.fireMaxTimeStep = 0.6;
+      ro.fireAlphaStart = 0.2;
+    }
     ro.maxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
     ro.convergenceOverlap = options.convergenceOverlap;
     ro.threads = 1;  // joints run in parallel
     ro.maxDiameter = dMax;
-    out.relax = RelaxParticles({poly}, p, ro, [&](double, double) { return keepGoing(); });
+    // Stall: the max overlap (one value per check) has not fallen below (1 - stallImprovement)
+    // times the best of the checks before the last stallChecks ones.
+    std::vector<double> history;
+    out.relax = RelaxParticles({poly}, p, ro, [&](double, double overlap) {
+      if (!keepGoing()) return false;
+      history.push_back(overlap);
+      const std::size_t w = static_cast<std::size_t>(std::max(conf.stallChecks, 0));
+      if (w == 0 || history.size() <= w) return true;
+      const double before = *std::min_element(history.begin(), history.end() - static_cast<std::ptrdiff_t>(w));
+      const double recent = *std::min_element(history.end() - static_cast<std::ptrdiff_t>(w), history.end());
+      if (recent < (1.0 - conf.stallImprovement) * before) return true;
+      out.stalled = true;
+      return false;
+    });
+    if (out.stalled) out.relax.aborted = false;
     for (std::size_t i = n1; i < pts.size(); ++i) pts[i] = poly.plane.Project(p.Position(i));
   }
   // Clean-up: interior particles pushed outside the joint or onto a constraint edge go.
@@ -554,21 +577,27 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   // the edges: the nodes spread to fill the joint); a move is refused when it would leave the
   // joint or come closer than the clearance to a constraint edge; re-triangulated every sweep.
   if (conf.smoothingIterations > 0 && kept.size() > n1) {
+    const auto ts = std::chrono::steady_clock::now();
     std::vector<Vec2> force(kept.size());
+    std::vector<Vec2> atTriangulation(kept);  // positions at the last triangulation
     std::vector<std::array<int, 2>> edges;
     std::vector<double> hMid;
+    bool edgesStale = true;  // the edge list follows the last triangulation
     for (int it = 0; it < conf.smoothingIterations; ++it) {
-      edges.clear();
-      for (const auto& t : out.triangles)
-        for (int c = 0; c < 3; ++c) {
-          const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
-          if (a < b)
-            edges.push_back({a, b});
-          else
-            edges.push_back({b, a});
-        }
-      std::sort(edges.begin(), edges.end());
-      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      if (edgesStale) {
+        edges.clear();
+        for (const auto& t : out.triangles)
+          for (int c = 0; c < 3; ++c) {
+            const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
+            if (a < b)
+              edges.push_back({a, b});
+            else
+              edges.push_back({b, a});
+          }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        edgesStale = false;
+      }
       double sumL2 = 0, sumH2 = 0;
       hMid.resize(edges.size());
       for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -589,7 +618,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
         force[static_cast<std::size_t>(edges[e][0])] += f;
         force[static_cast<std::size_t>(edges[e][1])] -= f;
       }
-      double largest = 0;
+      double largest = 0, drift = 0;
       for (std::size_t i = n1; i < kept.size(); ++i) {
         if (keptPinned[i]) continue;
         const Vec2 q = kept[i] + conf.smoothingStep * force[i];
@@ -598,10 +627,22 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
           largest = std::max(largest, (q - kept[i]).norm());
           kept[i] = q;
         }
+        drift = std::max(drift, (kept[i] - atTriangulation[i]).norm());
       }
-      TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
-      if (largest < conf.smoothingTolerance * r) break;
+      ++out.sweeps;
+      const bool last = largest < conf.smoothingTolerance * r || it + 1 == conf.smoothingIterations;
+      // The connectivity changes only once nodes have moved a fair part of an edge; the final
+      // triangulation is made in FinishJoint from the smoothed nodes anyway.
+      const bool finish = conf.refineRounds > 0 || conf.starSweeps > 0;  // FinishJoint triangulates
+      if (last ? !finish && drift > 0 : drift > conf.smoothingRetriangulate * r) {
+        TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
+        atTriangulation = kept;
+        ++out.triangulations;
+        edgesStale = true;
+      }
+      if (last) break;
     }
+    out.secondsSmooth = Seconds(ts);
     out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   }
   out.smoothed = out.interior;
@@ -786,7 +827,9 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
         result.nodeJointId[static_cast<std::size_t>(id)] = geometry.joints[k].id;
       }
   report.converged = true;
-  std::size_t requested = 0, seeded = 0, removed = 0;
+  std::size_t requested = 0, seeded = 0, removed = 0, stalledJoints = 0, limitJoints = 0;
+  std::size_t relaxSteps = 0, sweeps = 0, triangulations = 0;
+  double secondsSmooth = 0;
   for (std::size_t k = 0; k < nJoints; ++k) {
     const ValidJoint& joint = geometry.joints[k];
     const JointMesh& m = meshes[k];
@@ -822,12 +865,28 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       Diagnostic dg;
       dg.severity = Severity::Info;
       dg.jointId = joint.id;
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit (max overlap %.3g r)",
-                    m.relax.maxOverlap);
+      char buf[192];
+      if (m.stalled) {
+        ++stalledJoints;
+        std::snprintf(buf, sizeof buf,
+                      "relaxation stopped after %d steps, not converged: the max overlap (%.3g r) fell by less "
+                      "than %g%% in the last %d checks",
+                      m.relax.steps, m.relax.maxOverlap, 100.0 * conf.stallImprovement, conf.stallChecks);
+      } else if (m.relax.aborted) {
+        std::snprintf(buf, sizeof buf, "relaxation aborted after %d steps (max overlap %.3g r)", m.relax.steps,
+                      m.relax.maxOverlap);
+      } else {
+        ++limitJoints;
+        std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit, %d steps (max overlap %.3g r)",
+                      m.relax.steps, m.relax.maxOverlap);
+      }
       dg.message = buf;
       report.diagnostics.push_back(std::move(dg));
     }
+    relaxSteps += static_cast<std::size_t>(m.relax.steps);
+    sweeps += static_cast<std::size_t>(m.sweeps);
+    triangulations += static_cast<std::size_t>(m.triangulations);
+    secondsSmooth += m.secondsSmooth;
     report.diagnostics.insert(report.diagnostics.end(), m.diagnostics.begin(), m.diagnostics.end());
     report.secondsSeed += m.secondsSeed;
     report.secondsRelax += m.secondsRelax;
@@ -844,7 +903,11 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
       std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
       " removed after relaxation (outside the joint or closer than the clearance to an edge), " +
-      std::to_string(globalSplits) + " shared 1D pieces split by the local refinement";
+      std::to_string(globalSplits) + " shared 1D pieces split by the local refinement; relaxation " +
+      std::to_string(relaxSteps) + " steps over " + std::to_string(nJoints) + " joints (" +
+      std::to_string(stalledJoints) + " stopped on the stall criterion, " + std::to_string(limitJoints) +
+      " at the step limit); smoothing " + std::to_string(sweeps) + " sweeps, " + std::to_string(triangulations) +
+      " triangulations, " + std::to_string(secondsSmooth) + " thread-s";
   report.diagnostics.push_back(std::move(summary));
   return result;
 }

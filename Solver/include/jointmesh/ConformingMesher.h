@@ -105,6 +105,18 @@ struct ConformingOptions {
   /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 500 steps
   /// gave the quality of 2000 and 5000 within 0.001 (docs/CONFORMING.md).
   int maxRelaxSteps = 500;
+  /// Relaxation integrator of the conforming method (RelaxOptions::integrator). With Fire the
+  /// contact and global damping are off and FIRE's dt reaches 0.6, alpha restarts at 0.2, as on
+  /// MeshNetwork's paper path.
+  RelaxOptions::Integrator relaxIntegrator = RelaxOptions::Integrator::Damped;
+  /// Stall criterion (0 = off): the relaxation of a joint stops when its max overlap has not
+  /// fallen below (1 - stallImprovement) times its best value of stallChecks checks earlier
+  /// (a check every 10 steps). The run is then reported as stopped on the stall, not converged.
+  int stallChecks = 0;
+  double stallImprovement = 0.01;
+  /// Smoothing: the joint is re-triangulated only once some node has moved more than this times
+  /// r since the last triangulation (0: after every sweep, as before).
+  double smoothingRetriangulate = 0.0;
   /// Interior particles closer than this times r to a constraint edge after relaxation are
   /// removed (they would make slivers against the fixed 1D nodes).
   double edgeClearance = 0.5;
