@@ -7,7 +7,8 @@
 //                        [clearance=0.5] [hexagons=0] [threads=0] [refineRounds] [refineAngleDeg]
 //                        [grading] [smoothingTolerance] [splitPasses]
 //                        [starSweeps] [splitAngleDeg] [fire=0|1] [stallChecks] [stallImprovement]
-//                        [maxRelaxSteps] [smoothingRetriangulate]
+//                        [maxRelaxSteps] [smoothingRetriangulate] [seeding=0 random|1 lattice]
+//                        [seed] [latticeFit=0|1] [smoothingStep]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "RandomHexagons.h"
 #include "jointmesh/ConformingMesher.h"
@@ -86,6 +87,10 @@ int main(int argc, char** argv) {
   co.stallImprovement = arg(18, co.stallImprovement);
   co.maxRelaxSteps = static_cast<int>(arg(19, co.maxRelaxSteps));
   co.smoothingRetriangulate = arg(20, co.smoothingRetriangulate);
+  co.seeding = static_cast<ConformingSeeding>(static_cast<int>(arg(21, static_cast<int>(co.seeding))));
+  mo.randomSeed = static_cast<std::uint32_t>(arg(22, static_cast<double>(mo.randomSeed)));
+  co.latticeFit = arg(23, co.latticeFit ? 1 : 0) != 0;
+  co.smoothingStep = arg(24, co.smoothingStep);
   if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
   if (hexagons > 0)
     Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);

@@ -75,7 +75,7 @@ struct JointMesh {
   std::vector<Vec2> smoothed;                 // interior nodes after relaxation and smoothing
   std::vector<std::array<int, 2>> requests;   // shared 1D pieces (global ids) refinement would split
   std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
-  std::size_t requested = 0, seeded = 0, removed = 0;
+  std::size_t requested = 0, seeded = 0, removed = 0, onLattice = 0;
   RelaxReport relax;
   bool stalled = false;  // the relaxation stopped on ConformingOptions' stall criterion
   int sweeps = 0, triangulations = 0;  // smoothing sweeps done, triangulations during them
@@ -476,6 +476,69 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   }
   const std::size_t nCorner = pts.size() - n1;
   out.requested = out.requested > nCorner ? out.requested - nCorner : 0;
+  if (conf.seeding == ConformingSeeding::Lattice && out.requested > 0) {
+    // A hexagonal lattice at the density of the count (one node per S / requested), rows
+    // parallel to the joint's longest polygon edge and the first row one row height inside it,
+    // shifted along the rows by a random fraction of the spacing; kept where the random seeding
+    // would accept a point (inside, 1.3 r from the 1D nodes, 0.65 r from the constraints).
+    const std::size_t nv = poly.vertices2d.size();
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < nv; ++i)
+      if ((poly.vertices2d[(i + 1) % nv] - poly.vertices2d[i]).squaredNorm() >
+          (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).squaredNorm())
+        longest = i;
+    const Vec2 ex = (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).normalized();
+    Vec2 ey(-ex.y(), ex.x());
+    if (!poly.Contains2d(0.5 * (poly.vertices2d[longest] + poly.vertices2d[(longest + 1) % nv]) + 1e-6 * r * ey))
+      ey = -ey;  // inward
+    const double a = std::sqrt(2.0 * poly.Area() / (std::sqrt(3.0) * (static_cast<double>(out.requested + n1 - nB) +
+                                                                      0.5 * static_cast<double>(nB))));
+    const double shiftFraction = rng.Uniform();
+    // The lattice points at a given spacing that the random seeding would accept.
+    auto lattice = [&](double spacing) {
+      std::vector<Vec2> q;
+      const double rowH = 0.5 * std::sqrt(3.0) * spacing;
+      const Vec2 origin = poly.vertices2d[longest] + rowH * ey + shiftFraction * spacing * ex;
+      double u0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+      for (const Vec2& v : poly.vertices2d) {
+        u0 = std::min(u0, (v - origin).dot(ex));
+        u1 = std::max(u1, (v - origin).dot(ex));
+        v1 = std::max(v1, (v - origin).dot(ey));
+      }
+      for (int row = 0; row * rowH <= v1; ++row) {
+        const double shift = (row % 2) * 0.5 * spacing;
+        for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1; ++col) {
+          const Vec2 c = origin + (col * spacing + shift) * ex + (row * rowH) * ey;
+          if (!poly.Contains2d(c) || sizeAt(c) < 0.99 * h0 || edgeDistance(c, h0) < 0.65 * r) continue;
+          bool ok = true;
+          pointGrid.Visit(c, 2 * r,
+                          [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r; });
+          if (ok) q.push_back(c);
+        }
+      }
+      return q;
+    };
+    double spacing = std::clamp(a, conf.latticeSpacingMin * r, 2.0 * r);
+    std::vector<Vec2> grid = lattice(spacing);
+    // The band the 1D nodes keep free is not exactly the count's n_b / 2: one correction of the
+    // spacing for the count found (within the limits), then evenly spread points dropped if
+    // there are too many.
+    if (conf.latticeFit && !grid.empty() && grid.size() != out.requested) {
+      const double s2 = std::clamp(spacing * std::sqrt(static_cast<double>(grid.size()) /
+                                                       static_cast<double>(out.requested)),
+                                   conf.latticeSpacingMin * r, 2.0 * r);
+      if (s2 != spacing) grid = lattice(s2);
+    }
+    const std::size_t nGrid = grid.size(), take = std::min(nGrid, out.requested);
+    for (std::size_t j = 0; j < nGrid; ++j) {
+      if ((j + 1) * take / nGrid == j * take / nGrid) continue;  // keeps `take` of nGrid, evenly
+      pointGrid.Add(grid[j], grid[j], static_cast<int>(pts.size()));
+      pts.push_back(grid[j]);
+      ptSize.push_back(h0);
+      pinned.push_back(0);
+    }
+    out.onLattice = take;
+  }
   double factor = 0.65;
   int misses = 0;
   while (pts.size() - n1 - nCorner < out.requested) {
@@ -517,7 +580,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   // features (the relaxer knows one radius only), the others free. Joints are relaxed
   // independently (particles of different joints never interact, docs/CONFORMING.md).
   t0 = std::chrono::steady_clock::now();
-  if (out.seeded > 0) {
+  const int relaxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
+  if (out.seeded > 0 && relaxSteps > 0) {
     Particles p;
     p.radius = r;
     for (std::size_t i = 0; i < n1; ++i)
@@ -532,7 +596,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       ro.fireMaxTimeStep = 0.6;
       ro.fireAlphaStart = 0.2;
     }
-    ro.maxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
+    ro.maxSteps = relaxSteps;
     ro.convergenceOverlap = options.convergenceOverlap;
     ro.threads = 1;  // joints run in parallel
     ro.maxDiameter = dMax;
@@ -827,7 +891,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
         result.nodeJointId[static_cast<std::size_t>(id)] = geometry.joints[k].id;
       }
   report.converged = true;
-  std::size_t requested = 0, seeded = 0, removed = 0, stalledJoints = 0, limitJoints = 0;
+  std::size_t requested = 0, seeded = 0, removed = 0, onLattice = 0, stalledJoints = 0, limitJoints = 0;
   std::size_t relaxSteps = 0, sweeps = 0, triangulations = 0;
   double secondsSmooth = 0;
   for (std::size_t k = 0; k < nJoints; ++k) {
@@ -857,6 +921,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     }
     requested += m.requested;
     seeded += m.seeded;
+    onLattice += m.onLattice;
     removed += m.removed;
     report.steps = std::max(report.steps, m.relax.steps);
     report.maxOverlap = std::max(report.maxOverlap, m.relax.maxOverlap);
@@ -875,10 +940,14 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       } else if (m.relax.aborted) {
         std::snprintf(buf, sizeof buf, "relaxation aborted after %d steps (max overlap %.3g r)", m.relax.steps,
                       m.relax.maxOverlap);
+      } else if (m.relax.steps == 0) {
+        std::snprintf(buf, sizeof buf, "relaxation off (step limit 0): the seeded particles are smoothed as they are");
       } else {
         ++limitJoints;
-        std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit, %d steps (max overlap %.3g r)",
-                      m.relax.steps, m.relax.maxOverlap);
+        std::snprintf(buf, sizeof buf,
+                      "relaxation ran its %d steps (the step limit), not converged: max overlap %.3g r, above "
+                      "%g r",
+                      m.relax.steps, m.relax.maxOverlap, options.convergenceOverlap);
       }
       dg.message = buf;
       report.diagnostics.push_back(std::move(dg));
@@ -901,7 +970,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   Diagnostic summary;
   summary.message =
       "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
-      std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
+      std::to_string(requested) + " interior particles seeded (" + std::to_string(onLattice) +
+      " on the lattice), " + std::to_string(removed) +
       " removed after relaxation (outside the joint or closer than the clearance to an edge), " +
       std::to_string(globalSplits) + " shared 1D pieces split by the local refinement; relaxation " +
       std::to_string(relaxSteps) + " steps over " + std::to_string(nJoints) + " joints (" +

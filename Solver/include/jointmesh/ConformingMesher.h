@@ -97,26 +97,44 @@ enum class InteriorCount {
   Hexagonal = 1,  ///< round(S / (2 sqrt(3) r^2) - n_b / 2 - n_i): a hexagonal packing at spacing 2r
 };
 
+/// Where a joint's interior particles start.
+enum class ConformingSeeding {
+  Random = 0,   ///< uniform random points, 1.3 r apart (lowered after many misses)
+  Lattice = 1,  ///< a hexagonal lattice at the count's density, then random points for the rest
+};
+
 /// Options of the conforming pipeline beyond MeshOptions.
 struct ConformingOptions {
   InteriorCount count = InteriorCount::E3;
+  ConformingSeeding seeding = ConformingSeeding::Lattice;
+  /// Lattice seeding: the lattice spacing is the count's (about 1.9 r for E3), at least this
+  /// times r and at most 2 r.
+  double latticeSpacingMin = 1.7;
+  /// Lattice seeding: the spacing is corrected once so that the lattice holds the count (the
+  /// rest is seeded at random otherwise).
+  bool latticeFit = false;
   /// Relaxation step limit of the conforming method (the smaller of this and
-  /// MeshOptions::maximumNumberOfSteps). The fixed 1D nodes keep some overlap above the paper's
-  /// 0.2 r criterion for ever, so the relaxer always runs to its limit; on dfn128 500 steps
-  /// gave the quality of 2000 and 5000 within 0.001 (docs/CONFORMING.md).
-  int maxRelaxSteps = 500;
+  /// MeshOptions::maximumNumberOfSteps; 0 = no relaxation). The fixed 1D nodes keep some overlap
+  /// above the paper's 0.2 r criterion for ever, so the relaxer always runs to its limit (reported,
+  /// RunReport::converged = false). From the lattice start 20 steps give the quality of 500
+  /// (dfn128: mean q 0.9826 both, docs/CONFORMING.md); the smoothing does the rest.
+  int maxRelaxSteps = 20;
   /// Relaxation integrator of the conforming method (RelaxOptions::integrator). With Fire the
   /// contact and global damping are off and FIRE's dt reaches 0.6, alpha restarts at 0.2, as on
-  /// MeshNetwork's paper path.
+  /// MeshNetwork's paper path. Measured no better than Damped here (docs/CONFORMING.md).
   RelaxOptions::Integrator relaxIntegrator = RelaxOptions::Integrator::Damped;
   /// Stall criterion (0 = off): the relaxation of a joint stops when its max overlap has not
   /// fallen below (1 - stallImprovement) times its best value of stallChecks checks earlier
   /// (a check every 10 steps). The run is then reported as stopped on the stall, not converged.
+  /// Off: with the lattice start the 20-step budget ends the run first (measured from the random
+  /// start: 3 checks stop dfn128's joints after 40-160 steps, mean q 0.978, docs/CONFORMING.md).
   int stallChecks = 0;
   double stallImprovement = 0.01;
   /// Smoothing: the joint is re-triangulated only once some node has moved more than this times
-  /// r since the last triangulation (0: after every sweep, as before).
-  double smoothingRetriangulate = 0.0;
+  /// r since the last triangulation (0: after every sweep). The sweeps move nodes by a few
+  /// hundredths of r, so the connectivity rarely changes: on dfn128 0.5 r makes about 3
+  /// triangulations per joint instead of about 60, with the same quality.
+  double smoothingRetriangulate = 0.5;
   /// Interior particles closer than this times r to a constraint edge after relaxation are
   /// removed (they would make slivers against the fixed 1D nodes).
   double edgeClearance = 0.5;
