@@ -509,7 +509,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
         const double shift = (row % 2) * 0.5 * spacing;
         for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1; ++col) {
           const Vec2 c = origin + (col * spacing + shift) * ex + (row * rowH) * ey;
-          if (!poly.Contains2d(c) || sizeAt(c) < 0.99 * h0 || edgeDistance(c, h0) < 0.65 * r) continue;
+          if (!poly.Contains2d(c) || sizeAt(c) < 0.99 * h0 || edgeDistance(c, 0.65 * r) < 0.65 * r) continue;
           bool ok = true;
           pointGrid.Visit(c, 2 * r,
                           [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r; });
@@ -541,13 +541,16 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   }
   double factor = 0.65;
   int misses = 0;
+  // The farthest node that can reject a point q: factor (h_q + h_i) / 2 with h_q <= h0.
+  const double largestSize = std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
   while (pts.size() - n1 - nCorner < out.requested) {
     const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
     if (!poly.Contains2d(q)) continue;
     const double hq = sizeAt(q);
-    bool ok = edgeDistance(q, h0) >= std::max(0.5 * factor * hq, conf.edgeClearance * 0.5 * hq);
+    const double clearance = std::max(0.5 * factor * hq, conf.edgeClearance * 0.5 * hq);
+    bool ok = edgeDistance(q, clearance) >= clearance;  // every edge closer is in the cells visited
     if (ok)
-      pointGrid.Visit(q, factor * 2 * h0, [&](int i) {
+      pointGrid.Visit(q, factor * 0.5 * (hq + largestSize), [&](int i) {
         ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >=
                        factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
       });
@@ -644,6 +647,11 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     const auto ts = std::chrono::steady_clock::now();
     std::vector<Vec2> force(kept.size());
     std::vector<Vec2> atTriangulation(kept);  // positions at the last triangulation
+    // A node closer to `anchor` than `slack` is inside the joint and farther than the clearance
+    // from every constraint edge (the distance to the edges changes by at most the move, and the
+    // boundary is made of constraint edges), so the exact checks are skipped there.
+    std::vector<Vec2> anchor(kept);
+    std::vector<double> slack(kept.size(), -1.0);
     std::vector<std::array<int, 2>> edges;
     std::vector<double> hMid;
     bool edgesStale = true;  // the edge list follows the last triangulation
@@ -686,8 +694,22 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       for (std::size_t i = n1; i < kept.size(); ++i) {
         if (keptPinned[i]) continue;
         const Vec2 q = kept[i] + conf.smoothingStep * force[i];
-        const double c = conf.edgeClearance * 0.5 * (sources.empty() ? h0 : sizeAt(q));
-        if (poly.Contains2d(q) && edgeDistance(q, c) >= c) {
+        bool accept = false;
+        if (sources.empty() && (q - anchor[i]).norm() < slack[i]) {
+          accept = true;
+        } else {
+          const double c = conf.edgeClearance * 0.5 * (sources.empty() ? h0 : sizeAt(q));
+          if (poly.Contains2d(q)) {
+            const double within = std::max(c, r);
+            const double e = edgeDistance(q, within);
+            accept = e >= c;
+            if (accept && sources.empty()) {
+              anchor[i] = q;
+              slack[i] = std::min(e, within) - c;
+            }
+          }
+        }
+        if (accept) {
           largest = std::max(largest, (q - kept[i]).norm());
           kept[i] = q;
         }
