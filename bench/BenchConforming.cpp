@@ -3,7 +3,7 @@
 // (argv[1], e.g. Examples/Data/dfn128.csv) and for a generated network of hexagons sized for
 // about 1,000,000 particles. Not a test: it only prints figures.
 //
-// Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
+// Usage: BenchConforming [file.csv|hexagons:N|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
 //                        [clearance=0.5] [hexagons=0] [threads=0] [refineRounds] [refineAngleDeg]
 //                        [grading] [smoothingTolerance] [splitPasses]
 //                        [starSweeps] [splitAngleDeg] [fire=0|1] [stallChecks] [stallImprovement]
@@ -91,7 +91,13 @@ int main(int argc, char** argv) {
   mo.randomSeed = static_cast<std::uint32_t>(arg(22, static_cast<double>(mo.randomSeed)));
   co.latticeFit = arg(23, co.latticeFit ? 1 : 0) != 0;
   co.smoothingStep = arg(24, co.smoothingStep);
-  if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
+  const std::string source = argc > 1 ? argv[1] : "-";
+  if (source.rfind("hexagons:", 0) == 0) {  // BenchMesh's hexagons:N, at the radius given
+    const int n = std::atoi(source.c_str() + 9);
+    Bench(source.c_str(), bench::RandomHexagons(n, bench::DefaultSide(n), 7), r, mo, co);
+  } else if (source != "-") {
+    Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
+  }
   if (hexagons > 0)
     Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);
   return 0;

@@ -368,3 +368,91 @@ TEST(Conforming, AbortFromProgressStopsTheRun) {
 
 }  // namespace
 }  // namespace jointmesh
+
+namespace jointmesh {
+namespace {
+
+std::size_t CountContaining(const MeshResult& m, const std::string& text) {
+  std::size_t n = 0;
+  for (const Diagnostic& d : m.report.diagnostics) n += d.message.find(text) != std::string::npos;
+  return n;
+}
+
+// The fixed 1D nodes keep the max overlap above 0.2 r, so the default run ends at its step
+// limit on every joint: reported as such, never as converged.
+TEST(ConformingRelaxation, StepLimitIsReportedNotConverged) {
+  const JointNetwork net = test::LoadCase("three_orthogonal");
+  const Meshed run = MeshIt(net, 0.1);
+  EXPECT_FALSE(run.mesh.report.converged);
+  EXPECT_FALSE(run.mesh.report.aborted);
+  EXPECT_EQ(run.mesh.report.steps, ConformingOptions{}.maxRelaxSteps);
+  EXPECT_EQ(CountContaining(run.mesh, "(the step limit), not converged"), run.geometry.joints.size());
+  EXPECT_EQ(CountContaining(run.mesh, "0 stopped on the stall criterion, 3 at the step limit"), 1u);
+}
+
+// A stall criterion that can never be met (an improvement of 100%) stops every joint at the
+// second check (step 20 of 500): reported as a stall, not converged, not aborted, and the mesh
+// is still conforming.
+TEST(ConformingRelaxation, StallIsReportedNotConverged) {
+  const JointNetwork net = test::LoadCase("three_orthogonal");
+  Meshed run;
+  run.geometry = PrepareNetwork(net, {});
+  MeshOptions mo;
+  mo.method = Method::Conforming;
+  ConformingOptions co;
+  co.maxRelaxSteps = 500;
+  co.stallChecks = 1;
+  co.stallImprovement = 1.0;
+  run.mesh = MeshConforming(run.geometry, mo, 0.1, {}, co);
+  ExpectConforming(run, net);
+  EXPECT_FALSE(run.mesh.report.converged);
+  EXPECT_FALSE(run.mesh.report.aborted);
+  EXPECT_EQ(run.mesh.report.steps, 20);
+  EXPECT_EQ(CountContaining(run.mesh, "fell by less than 100% in the last 1 checks"), run.geometry.joints.size());
+  EXPECT_EQ(CountContaining(run.mesh, "step limit), not converged"), 0u);
+  EXPECT_EQ(CountContaining(run.mesh, "3 stopped on the stall criterion, 0 at the step limit"), 1u);
+}
+
+// Lattice seeding on a 2.4 x 2 rectangle at r = 0.1 with nothing after it (no relaxation,
+// smoothing or refinement): 44 boundary nodes (12 pieces of 0.2 on the x edges, 10 on the y
+// edges), E3 count ceil(4.8 / (pi 0.01) + 22) - 44 = 131, lattice spacing
+// a = sqrt(2 * 4.8 / (sqrt(3) (131 + 22))). Lattice nodes have their nearest neighbour at exactly
+// a, and their rows are parallel to a longest edge (y = 0 or y = 2), at multiples of the row
+// height sqrt(3) a / 2 from it (the first row one row height inside).
+TEST(ConformingSeeding, LatticeRowsAtTheCountsDensity) {
+  JointNetwork net;
+  net.joints.push_back(test::MakeJoint(1, {0, 0, 0, 2.4, 0, 0, 2.4, 2, 0, 0, 2, 0}));
+  const NetworkGeometry g = PrepareNetwork(net, {});
+  MeshOptions mo;
+  mo.method = Method::Conforming;
+  ConformingOptions co;
+  co.maxRelaxSteps = 0;
+  co.smoothingIterations = 0;
+  co.refineRounds = 0;
+  co.starSweeps = 0;
+  co.splitPasses = 0;
+  const MeshResult m = MeshConforming(g, mo, 0.1, {}, co);
+  std::size_t n1 = 0;
+  while (n1 < m.nodeBoundary.size() && m.nodeBoundary[n1]) ++n1;
+  ASSERT_EQ(n1, 44u);
+  ASSERT_EQ(m.nodes.size() - n1, 131u);
+  EXPECT_EQ(CountContaining(m, "relaxation off"), 1u);
+  const double a = std::sqrt(2.0 * 4.8 / (std::sqrt(3.0) * (131.0 + 22.0)));
+  const double rowH = 0.5 * std::sqrt(3.0) * a;
+  std::size_t onLattice = 0, fromBottom = 0, fromTop = 0;
+  for (std::size_t i = n1; i < m.nodes.size(); ++i) {
+    double nearest = INFINITY;
+    for (std::size_t j = n1; j < m.nodes.size(); ++j)
+      if (j != i) nearest = std::min(nearest, (m.nodes[i] - m.nodes[j]).norm());
+    if (std::abs(nearest - a) > 1e-9) continue;
+    ++onLattice;
+    const double up = m.nodes[i].y() / rowH, down = (2.0 - m.nodes[i].y()) / rowH;
+    fromBottom += std::abs(up - std::round(up)) < 1e-9 && std::round(up) >= 1.0;
+    fromTop += std::abs(down - std::round(down)) < 1e-9 && std::round(down) >= 1.0;
+  }
+  EXPECT_GE(onLattice, 100u);  // the random top-up fills the rest near the boundary
+  EXPECT_EQ(std::max(fromBottom, fromTop), onLattice);
+}
+
+}  // namespace
+}  // namespace jointmesh
