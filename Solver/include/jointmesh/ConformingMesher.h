@@ -8,7 +8,8 @@
 /// 1. DiscretizeGraphs: graph vertices of all joints matched in 3D (kNodeMatchTolerance), then
 ///    nodes along every graph edge, each edge discretised once in 3D and shared by every joint
 ///    that has it (1D nodes).
-/// 2. Interior particles per joint, relaxed with the 1D nodes held fixed.
+/// 2. Interior particles per joint, started on a hexagonal lattice, relaxed briefly with the 1D
+///    nodes held fixed.
 /// 3. Constrained Delaunay triangulation per joint, every graph edge (split at its 1D nodes) a
 ///    constraint, DistMesh-style smoothing.
 /// 4. Local Delaunay refinement of the triangles under 20 degrees at small features: boundary
