@@ -499,14 +499,15 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       std::vector<Vec2> q;
       const double rowH = 0.5 * std::sqrt(3.0) * spacing;
       const Vec2 origin = poly.vertices2d[longest] + rowH * ey + shiftFraction * spacing * ex;
-      double u0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+      double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
       for (const Vec2& v : poly.vertices2d) {
         u0 = std::min(u0, (v - origin).dot(ex));
         u1 = std::max(u1, (v - origin).dot(ex));
+        v0 = std::min(v0, (v - origin).dot(ey));  // below -rowH only for a non-convex joint
         v1 = std::max(v1, (v - origin).dot(ey));
       }
-      for (int row = 0; row * rowH <= v1; ++row) {
-        const double shift = (row % 2) * 0.5 * spacing;
+      for (int row = static_cast<int>(std::floor(v0 / rowH)); row * rowH <= v1; ++row) {
+        const double shift = ((row % 2 + 2) % 2) * 0.5 * spacing;
         for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1; ++col) {
           const Vec2 c = origin + (col * spacing + shift) * ex + (row * rowH) * ey;
           if (!poly.Contains2d(c) || sizeAt(c) < 0.99 * h0 || edgeDistance(c, 0.65 * r) < 0.65 * r) continue;
@@ -542,7 +543,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   double factor = 0.65;
   int misses = 0;
   // The farthest node that can reject a point q: factor (h_q + h_i) / 2 with h_q <= h0.
-  const double largestSize = std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
+  const double largestSize =
+      ptSize.empty() ? h0 : std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
   while (pts.size() - n1 - nCorner < out.requested) {
     const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
     if (!poly.Contains2d(q)) continue;
