@@ -3,10 +3,12 @@
 // (argv[1], e.g. Examples/Data/dfn128.csv) and for a generated network of hexagons sized for
 // about 1,000,000 particles. Not a test: it only prints figures.
 //
-// Usage: BenchConforming [file.csv|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
+// Usage: BenchConforming [file.csv|hexagons:N|-] [radius=0.06] [steps=20000] [smoothing=100] [count=0 (E3)]
 //                        [clearance=0.5] [hexagons=0] [threads=0] [refineRounds] [refineAngleDeg]
 //                        [grading] [smoothingTolerance] [splitPasses]
-//                        [starSweeps] [splitAngleDeg]
+//                        [starSweeps] [splitAngleDeg] [fire=0|1] [stallChecks] [stallImprovement]
+//                        [maxRelaxSteps] [smoothingRetriangulate] [seeding=0 random|1 lattice]
+//                        [seed] [latticeFit=0|1] [smoothingStep]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "RandomHexagons.h"
 #include "jointmesh/ConformingMesher.h"
@@ -79,7 +81,23 @@ int main(int argc, char** argv) {
   co.splitPasses = static_cast<int>(arg(13, co.splitPasses));
   co.starSweeps = static_cast<int>(arg(14, co.starSweeps));
   co.splitAngleDeg = arg(15, co.splitAngleDeg);
-  if (argc > 1 && std::string(argv[1]) != "-") Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
+  if (argc > 16)
+    co.relaxIntegrator = arg(16, 0) != 0 ? RelaxOptions::Integrator::Fire : RelaxOptions::Integrator::Damped;
+  co.stallChecks = static_cast<int>(arg(17, co.stallChecks));
+  co.stallImprovement = arg(18, co.stallImprovement);
+  co.maxRelaxSteps = static_cast<int>(arg(19, co.maxRelaxSteps));
+  co.smoothingRetriangulate = arg(20, co.smoothingRetriangulate);
+  co.seeding = static_cast<ConformingSeeding>(static_cast<int>(arg(21, static_cast<int>(co.seeding))));
+  mo.randomSeed = static_cast<std::uint32_t>(arg(22, static_cast<double>(mo.randomSeed)));
+  co.latticeFit = arg(23, co.latticeFit ? 1 : 0) != 0;
+  co.smoothingStep = arg(24, co.smoothingStep);
+  const std::string source = argc > 1 ? argv[1] : "-";
+  if (source.rfind("hexagons:", 0) == 0) {  // BenchMesh's hexagons:N, at the radius given
+    const int n = std::atoi(source.c_str() + 9);
+    Bench(source.c_str(), bench::RandomHexagons(n, bench::DefaultSide(n), 7), r, mo, co);
+  } else if (source != "-") {
+    Bench(argv[1], ReadNetworkFile(argv[1]).network, r, mo, co);
+  }
   if (hexagons > 0)
     Bench("hexagons", bench::RandomHexagons(hexagons, bench::DefaultSide(hexagons), 7), 0.05, mo, co);
   return 0;

@@ -75,9 +75,11 @@ struct JointMesh {
   std::vector<Vec2> smoothed;                 // interior nodes after relaxation and smoothing
   std::vector<std::array<int, 2>> requests;   // shared 1D pieces (global ids) refinement would split
   std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
-  std::size_t requested = 0, seeded = 0, removed = 0;
+  std::size_t requested = 0, seeded = 0, removed = 0, onLattice = 0;
   RelaxReport relax;
-  double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
+  bool stalled = false;  // the relaxation stopped on ConformingOptions' stall criterion
+  int sweeps = 0, triangulations = 0;  // smoothing sweeps done, triangulations during them
+  double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0, secondsSmooth = 0;
   std::vector<Diagnostic> diagnostics;
 };
 
@@ -474,15 +476,83 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   }
   const std::size_t nCorner = pts.size() - n1;
   out.requested = out.requested > nCorner ? out.requested - nCorner : 0;
+  if (conf.seeding == ConformingSeeding::Lattice && out.requested > 0) {
+    // A hexagonal lattice at the density of the count (one node per S / requested), rows
+    // parallel to the joint's longest polygon edge and the first row one row height inside it,
+    // shifted along the rows by a random fraction of the spacing; kept where the random seeding
+    // would accept a point (inside, 1.3 r from the 1D nodes, 0.65 r from the constraints).
+    const std::size_t nv = poly.vertices2d.size();
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < nv; ++i)
+      if ((poly.vertices2d[(i + 1) % nv] - poly.vertices2d[i]).squaredNorm() >
+          (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).squaredNorm())
+        longest = i;
+    const Vec2 ex = (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).normalized();
+    Vec2 ey(-ex.y(), ex.x());
+    if (!poly.Contains2d(0.5 * (poly.vertices2d[longest] + poly.vertices2d[(longest + 1) % nv]) + 1e-6 * r * ey))
+      ey = -ey;  // inward
+    const double a = std::sqrt(2.0 * poly.Area() / (std::sqrt(3.0) * (static_cast<double>(out.requested + n1 - nB) +
+                                                                      0.5 * static_cast<double>(nB))));
+    const double shiftFraction = rng.Uniform();
+    // The lattice points at a given spacing that the random seeding would accept.
+    auto lattice = [&](double spacing) {
+      std::vector<Vec2> q;
+      const double rowH = 0.5 * std::sqrt(3.0) * spacing;
+      const Vec2 origin = poly.vertices2d[longest] + rowH * ey + shiftFraction * spacing * ex;
+      double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
+      for (const Vec2& v : poly.vertices2d) {
+        u0 = std::min(u0, (v - origin).dot(ex));
+        u1 = std::max(u1, (v - origin).dot(ex));
+        v0 = std::min(v0, (v - origin).dot(ey));  // below -rowH only for a non-convex joint
+        v1 = std::max(v1, (v - origin).dot(ey));
+      }
+      for (int row = static_cast<int>(std::floor(v0 / rowH)); row * rowH <= v1; ++row) {
+        const double shift = ((row % 2 + 2) % 2) * 0.5 * spacing;
+        for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1; ++col) {
+          const Vec2 c = origin + (col * spacing + shift) * ex + (row * rowH) * ey;
+          if (!poly.Contains2d(c) || sizeAt(c) < 0.99 * h0 || edgeDistance(c, 0.65 * r) < 0.65 * r) continue;
+          bool ok = true;
+          pointGrid.Visit(c, 2 * r,
+                          [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r; });
+          if (ok) q.push_back(c);
+        }
+      }
+      return q;
+    };
+    double spacing = std::clamp(a, conf.latticeSpacingMin * r, 2.0 * r);
+    std::vector<Vec2> grid = lattice(spacing);
+    // The band the 1D nodes keep free is not exactly the count's n_b / 2: one correction of the
+    // spacing for the count found (within the limits), then evenly spread points dropped if
+    // there are too many.
+    if (conf.latticeFit && !grid.empty() && grid.size() != out.requested) {
+      const double s2 = std::clamp(spacing * std::sqrt(static_cast<double>(grid.size()) /
+                                                       static_cast<double>(out.requested)),
+                                   conf.latticeSpacingMin * r, 2.0 * r);
+      if (s2 != spacing) grid = lattice(s2);
+    }
+    const std::size_t nGrid = grid.size(), take = std::min(nGrid, out.requested);
+    for (std::size_t j = 0; j < nGrid; ++j) {
+      if ((j + 1) * take / nGrid == j * take / nGrid) continue;  // keeps `take` of nGrid, evenly
+      pointGrid.Add(grid[j], grid[j], static_cast<int>(pts.size()));
+      pts.push_back(grid[j]);
+      ptSize.push_back(h0);
+      pinned.push_back(0);
+    }
+    out.onLattice = take;
+  }
   double factor = 0.65;
   int misses = 0;
+  // The farthest node that can reject a point q: factor (h_q + h_i) / 2 with h_q <= h0.
+  const double largestSize =
+      ptSize.empty() ? h0 : std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
   while (pts.size() - n1 - nCorner < out.requested) {
     const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
     if (!poly.Contains2d(q)) continue;
     const double hq = sizeAt(q);
-    bool ok = edgeDistance(q, h0) >= std::max(0.5 * factor * hq, conf.edgeClearance * 0.5 * hq);
+    const double clearance = std::max(0.5 * factor * hq, conf.edgeClearance * 0.5 * hq);
+    bool ok = edgeDistance(q, clearance) >= clearance;  // every edge closer is in the cells visited
     if (ok)
-      pointGrid.Visit(q, factor * 2 * h0, [&](int i) {
+      pointGrid.Visit(q, factor * 0.5 * (hq + largestSize), [&](int i) {
         ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >=
                        factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
       });
@@ -515,7 +585,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   // features (the relaxer knows one radius only), the others free. Joints are relaxed
   // independently (particles of different joints never interact, docs/CONFORMING.md).
   t0 = std::chrono::steady_clock::now();
-  if (out.seeded > 0) {
+  const int relaxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
+  if (out.seeded > 0 && relaxSteps > 0) {
     Particles p;
     p.radius = r;
     for (std::size_t i = 0; i < n1; ++i)
@@ -523,11 +594,32 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     for (std::size_t i = n1; i < pts.size(); ++i)
       p.Add(poly.plane.Lift(pts[i]), 0, false, pinned[i] || ptSize[i] < 0.95 * h0);
     RelaxOptions ro;
-    ro.maxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
+    if (conf.relaxIntegrator == RelaxOptions::Integrator::Fire) {
+      ro.integrator = RelaxOptions::Integrator::Fire;
+      ro.normalDamping = 0.0;
+      ro.globalDamping = 0.0;
+      ro.fireMaxTimeStep = 0.6;
+      ro.fireAlphaStart = 0.2;
+    }
+    ro.maxSteps = relaxSteps;
     ro.convergenceOverlap = options.convergenceOverlap;
     ro.threads = 1;  // joints run in parallel
     ro.maxDiameter = dMax;
-    out.relax = RelaxParticles({poly}, p, ro, [&](double, double) { return keepGoing(); });
+    // Stall: the max overlap (one value per check) has not fallen below (1 - stallImprovement)
+    // times the best of the checks before the last stallChecks ones.
+    std::vector<double> history;
+    out.relax = RelaxParticles({poly}, p, ro, [&](double, double overlap) {
+      if (!keepGoing()) return false;
+      history.push_back(overlap);
+      const std::size_t w = static_cast<std::size_t>(std::max(conf.stallChecks, 0));
+      if (w == 0 || history.size() <= w) return true;
+      const double before = *std::min_element(history.begin(), history.end() - static_cast<std::ptrdiff_t>(w));
+      const double recent = *std::min_element(history.end() - static_cast<std::ptrdiff_t>(w), history.end());
+      if (recent < (1.0 - conf.stallImprovement) * before) return true;
+      out.stalled = true;
+      return false;
+    });
+    if (out.stalled) out.relax.aborted = false;
     for (std::size_t i = n1; i < pts.size(); ++i) pts[i] = poly.plane.Project(p.Position(i));
   }
   // Clean-up: interior particles pushed outside the joint or onto a constraint edge go.
@@ -554,21 +646,32 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   // the edges: the nodes spread to fill the joint); a move is refused when it would leave the
   // joint or come closer than the clearance to a constraint edge; re-triangulated every sweep.
   if (conf.smoothingIterations > 0 && kept.size() > n1) {
+    const auto ts = std::chrono::steady_clock::now();
     std::vector<Vec2> force(kept.size());
+    std::vector<Vec2> atTriangulation(kept);  // positions at the last triangulation
+    // A node closer to `anchor` than `slack` is inside the joint and farther than the clearance
+    // from every constraint edge (the distance to the edges changes by at most the move, and the
+    // boundary is made of constraint edges), so the exact checks are skipped there.
+    std::vector<Vec2> anchor(kept);
+    std::vector<double> slack(kept.size(), -1.0);
     std::vector<std::array<int, 2>> edges;
     std::vector<double> hMid;
+    bool edgesStale = true;  // the edge list follows the last triangulation
     for (int it = 0; it < conf.smoothingIterations; ++it) {
-      edges.clear();
-      for (const auto& t : out.triangles)
-        for (int c = 0; c < 3; ++c) {
-          const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
-          if (a < b)
-            edges.push_back({a, b});
-          else
-            edges.push_back({b, a});
-        }
-      std::sort(edges.begin(), edges.end());
-      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      if (edgesStale) {
+        edges.clear();
+        for (const auto& t : out.triangles)
+          for (int c = 0; c < 3; ++c) {
+            const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
+            if (a < b)
+              edges.push_back({a, b});
+            else
+              edges.push_back({b, a});
+          }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        edgesStale = false;
+      }
       double sumL2 = 0, sumH2 = 0;
       hMid.resize(edges.size());
       for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -589,19 +692,45 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
         force[static_cast<std::size_t>(edges[e][0])] += f;
         force[static_cast<std::size_t>(edges[e][1])] -= f;
       }
-      double largest = 0;
+      double largest = 0, drift = 0;
       for (std::size_t i = n1; i < kept.size(); ++i) {
         if (keptPinned[i]) continue;
         const Vec2 q = kept[i] + conf.smoothingStep * force[i];
-        const double c = conf.edgeClearance * 0.5 * (sources.empty() ? h0 : sizeAt(q));
-        if (poly.Contains2d(q) && edgeDistance(q, c) >= c) {
+        bool accept = false;
+        if (sources.empty() && (q - anchor[i]).norm() < slack[i]) {
+          accept = true;
+        } else {
+          const double c = conf.edgeClearance * 0.5 * (sources.empty() ? h0 : sizeAt(q));
+          if (poly.Contains2d(q)) {
+            const double within = std::max(c, r);
+            const double e = edgeDistance(q, within);
+            accept = e >= c;
+            if (accept && sources.empty()) {
+              anchor[i] = q;
+              slack[i] = std::min(e, within) - c;
+            }
+          }
+        }
+        if (accept) {
           largest = std::max(largest, (q - kept[i]).norm());
           kept[i] = q;
         }
+        drift = std::max(drift, (kept[i] - atTriangulation[i]).norm());
       }
-      TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
-      if (largest < conf.smoothingTolerance * r) break;
+      ++out.sweeps;
+      const bool last = largest < conf.smoothingTolerance * r || it + 1 == conf.smoothingIterations;
+      // The connectivity changes only once nodes have moved a fair part of an edge; the final
+      // triangulation is made in FinishJoint from the smoothed nodes anyway.
+      const bool finish = conf.refineRounds > 0 || conf.starSweeps > 0;  // FinishJoint triangulates
+      if (last ? !finish && drift > 0 : drift > conf.smoothingRetriangulate * r) {
+        TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
+        atTriangulation = kept;
+        ++out.triangulations;
+        edgesStale = true;
+      }
+      if (last) break;
     }
+    out.secondsSmooth = Seconds(ts);
     out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   }
   out.smoothed = out.interior;
@@ -786,7 +915,9 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
         result.nodeJointId[static_cast<std::size_t>(id)] = geometry.joints[k].id;
       }
   report.converged = true;
-  std::size_t requested = 0, seeded = 0, removed = 0;
+  std::size_t requested = 0, seeded = 0, removed = 0, onLattice = 0, stalledJoints = 0, limitJoints = 0;
+  std::size_t relaxSteps = 0, sweeps = 0, triangulations = 0;
+  double secondsSmooth = 0;
   for (std::size_t k = 0; k < nJoints; ++k) {
     const ValidJoint& joint = geometry.joints[k];
     const JointMesh& m = meshes[k];
@@ -814,6 +945,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     }
     requested += m.requested;
     seeded += m.seeded;
+    onLattice += m.onLattice;
     removed += m.removed;
     report.steps = std::max(report.steps, m.relax.steps);
     report.maxOverlap = std::max(report.maxOverlap, m.relax.maxOverlap);
@@ -822,12 +954,32 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       Diagnostic dg;
       dg.severity = Severity::Info;
       dg.jointId = joint.id;
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "relaxation stopped at the step limit (max overlap %.3g r)",
-                    m.relax.maxOverlap);
+      char buf[192];
+      if (m.stalled) {
+        ++stalledJoints;
+        std::snprintf(buf, sizeof buf,
+                      "relaxation stopped after %d steps, not converged: the max overlap (%.3g r) fell by less "
+                      "than %g%% in the last %d checks",
+                      m.relax.steps, m.relax.maxOverlap, 100.0 * conf.stallImprovement, conf.stallChecks);
+      } else if (m.relax.aborted) {
+        std::snprintf(buf, sizeof buf, "relaxation aborted after %d steps (max overlap %.3g r)", m.relax.steps,
+                      m.relax.maxOverlap);
+      } else if (m.relax.steps == 0) {
+        std::snprintf(buf, sizeof buf, "relaxation off (step limit 0): the seeded particles are smoothed as they are");
+      } else {
+        ++limitJoints;
+        std::snprintf(buf, sizeof buf,
+                      "relaxation ran its %d steps (the step limit), not converged: max overlap %.3g r, above "
+                      "%g r",
+                      m.relax.steps, m.relax.maxOverlap, options.convergenceOverlap);
+      }
       dg.message = buf;
       report.diagnostics.push_back(std::move(dg));
     }
+    relaxSteps += static_cast<std::size_t>(m.relax.steps);
+    sweeps += static_cast<std::size_t>(m.sweeps);
+    triangulations += static_cast<std::size_t>(m.triangulations);
+    secondsSmooth += m.secondsSmooth;
     report.diagnostics.insert(report.diagnostics.end(), m.diagnostics.begin(), m.diagnostics.end());
     report.secondsSeed += m.secondsSeed;
     report.secondsRelax += m.secondsRelax;
@@ -842,9 +994,14 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   Diagnostic summary;
   summary.message =
       "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(seeded) + " of " +
-      std::to_string(requested) + " interior particles seeded, " + std::to_string(removed) +
+      std::to_string(requested) + " interior particles seeded (" + std::to_string(onLattice) +
+      " on the lattice), " + std::to_string(removed) +
       " removed after relaxation (outside the joint or closer than the clearance to an edge), " +
-      std::to_string(globalSplits) + " shared 1D pieces split by the local refinement";
+      std::to_string(globalSplits) + " shared 1D pieces split by the local refinement; relaxation " +
+      std::to_string(relaxSteps) + " steps over " + std::to_string(nJoints) + " joints (" +
+      std::to_string(stalledJoints) + " stopped on the stall criterion, " + std::to_string(limitJoints) +
+      " at the step limit); smoothing " + std::to_string(sweeps) + " sweeps, " + std::to_string(triangulations) +
+      " triangulations, " + std::to_string(secondsSmooth) + " thread-s";
   report.diagnostics.push_back(std::move(summary));
   return result;
 }
