@@ -143,8 +143,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 
   ///@{
   /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); reaching
-  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 500 steps per
-  /// joint (its fixed intersection nodes keep some overlap, so it always runs to its limit).
+  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 20 steps per
+  /// joint from its lattice start (its fixed intersection nodes keep some overlap, so it always
+  /// runs to its limit; smoothing follows).
   /// Default 20000.
   vtkSetClampMacro(MaximumNumberOfSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSteps, int);

@@ -111,8 +111,8 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>
           Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
-          0 triangulates the seeded particles without relaxing them. Conforming uses at most 500
-          steps per joint and always runs to its limit.
+          0 triangulates the seeded particles without relaxing them. Conforming uses at most 20
+          steps per joint (from a lattice start, smoothing follows) and always runs to its limit.
         </Documentation>
       </IntVectorProperty>
 
