@@ -6,11 +6,7 @@
 
 namespace jointmesh::detail {
 
-void NeighbourList::Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
-                          int threads) {
-  start_.assign(n + 1, 0);
-  index_.clear();
-  if (n == 0) return;
+void NeighbourList::SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff) {
   double lo[3] = {x[0], y[0], z[0]}, hi[3] = {x[0], y[0], z[0]};
   for (std::size_t i = 0; i < n; ++i) {
     const double p[3] = {x[i], y[i], z[i]};
@@ -22,22 +18,21 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
   // Cell size >= cutoff; enlarged when the dense grid would be much bigger than the cloud.
   const double cap = 4.0 * static_cast<double>(n) + 4096.0;
   double h = cutoff;
-  long long dim[3];
   for (int pass = 0; pass < 8; ++pass) {
     double cells = 1.0;
     for (int a = 0; a < 3; ++a) {
-      dim[a] = std::max(1LL, static_cast<long long>(std::floor((hi[a] - lo[a]) / h)) + 1);
-      cells *= static_cast<double>(dim[a]);
+      dim_[a] = std::max(1LL, static_cast<long long>(std::floor((hi[a] - lo[a]) / h)) + 1);
+      cells *= static_cast<double>(dim_[a]);
     }
     if (cells <= cap) break;
     h *= std::cbrt(cells / cap) * 1.01;
   }
   cell_ = h;
-  const long long nx = dim[0], ny = dim[1], nz = dim[2];
+  const long long nx = dim_[0], ny = dim_[1], nz = dim_[2];
   const std::size_t nCells = static_cast<std::size_t>(nx * ny * nz);
   const double inv = 1.0 / h;
 
-  // Counting sort of the particles by cell.
+  // Counting sort by cell, stable (by index inside a cell).
   cellOf_.resize(n);
   cellStart_.assign(nCells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -50,63 +45,116 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
   }
   for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
   sorted_.resize(n);
-  {
-    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[i])]++)] = static_cast<int>(i);
-  }
-  // Coordinates in cell order, so the candidate scan reads contiguous memory.
   xs_.resize(n);
   ys_.resize(n);
   zs_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = static_cast<std::size_t>(sorted_[k]);
+  // cellStart_[c] serves as cell c's fill cursor (it ends at cell c + 1's start), then every
+  // start is shifted back one cell: no second array of cursors. The coordinates are copied in
+  // sorted order, so the scan reads contiguous memory.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(cellOf_[i])]++);
+    sorted_[k] = static_cast<int>(i);
     xs_[k] = x[i];
     ys_[k] = y[i];
     zs_[k] = z[i];
   }
+  for (std::size_t c = nCells; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
+  cellStart_[0] = 0;
+}
 
-  const double cut2 = cutoff * cutoff;
-  // Visits the candidates of particle i in a fixed order (cells by z, y, x; particles by index).
-  auto visit = [&](std::size_t i, auto&& emit) {
-    const long long c = cellOf_[i];
-    const long long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
-    const double xi = x[i], yi = y[i], zi = z[i];
-    for (long long zz = std::max(0LL, cz - 1); zz <= std::min(nz - 1, cz + 1); ++zz)
-      for (long long yy = std::max(0LL, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy)
-        for (long long xx = std::max(0LL, cx - 1); xx <= std::min(nx - 1, cx + 1); ++xx) {
-          const std::size_t cc = static_cast<std::size_t>((zz * ny + yy) * nx + xx);
-          for (int k = cellStart_[cc]; k < cellStart_[cc + 1]; ++k) {
-            const std::size_t uk = static_cast<std::size_t>(k);
-            const double dx = xs_[uk] - xi, dy = ys_[uk] - yi, dz = zs_[uk] - zi;
-            if (dx * dx + dy * dy + dz * dz < cut2 && static_cast<std::size_t>(sorted_[uk]) != i)
-              emit(sorted_[uk]);
-          }
-        }
-  };
-  // One pass: fixed chunks of particles append to their own buffer, then the buffers are
-  // concatenated in chunk order (the result does not depend on the thread count).
-  constexpr std::size_t kChunk = 1024;
-  const long long nChunks = static_cast<long long>((n + kChunk - 1) / kChunk);
+void NeighbourList::Scan(double cutoff, int threads) {
+  const long long nx = dim_[0], ny = dim_[1], nz = dim_[2];
+  const std::size_t nCells = static_cast<std::size_t>(nx * ny * nz);
+  // Cell by cell (the particles of a cell share their candidates, which stay in L1), in chunks
+  // of whole cells holding about kChunk particles; each chunk appends to its own buffer.
+  constexpr int kChunk = 1024;
+  chunkCell_.assign(1, 0);
+  for (std::size_t c = 0; c < nCells; ++c)
+    if (cellStart_[c + 1] - cellStart_[static_cast<std::size_t>(chunkCell_.back())] >= kChunk)
+      chunkCell_.push_back(static_cast<int>(c + 1));
+  if (chunkCell_.back() != static_cast<int>(nCells)) chunkCell_.push_back(static_cast<int>(nCells));
+  const long long nChunks = static_cast<long long>(chunkCell_.size()) - 1;
   if (buffers_.size() < static_cast<std::size_t>(nChunks)) buffers_.resize(static_cast<std::size_t>(nChunks));
+  const double cut2 = cutoff * cutoff;
+  const int* cellStart = cellStart_.data();
+  const int* sorted = sorted_.data();
+  const double* xs = xs_.data();
+  const double* ys = ys_.data();
+  const double* zs = zs_.data();
+  int* count = start_.data() + 1;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long long c = 0; c < nChunks; ++c) {
-    std::vector<int>& buf = buffers_[static_cast<std::size_t>(c)];
-    buf.clear();
-    const std::size_t end = std::min(n, static_cast<std::size_t>(c + 1) * kChunk);
-    for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i) {
-      const std::size_t before = buf.size();
-      visit(i, [&](int j) { buf.push_back(j); });
-      start_[i + 1] = static_cast<int>(buf.size() - before);
+  for (long long ch = 0; ch < nChunks; ++ch) {
+    std::vector<int>& buf = buffers_[static_cast<std::size_t>(ch)];
+    std::size_t used = 0;
+    for (long long c = chunkCell_[static_cast<std::size_t>(ch)]; c < chunkCell_[static_cast<std::size_t>(ch) + 1];
+         ++c) {
+      const int k0 = cellStart[c], k1 = cellStart[c + 1];
+      if (k0 == k1) continue;
+      // The 27 cells around c as 9 runs of x-consecutive cells, which are consecutive in the
+      // sorted order: the candidates come by cells in z, y, x order and by index inside a cell.
+      const long long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+      const long long x0 = std::max(0LL, cx - 1), x1 = std::min(nx - 1, cx + 1);
+      int runBegin[9], runEnd[9], runs = 0, candidates = 0;
+      for (long long zz = std::max(0LL, cz - 1); zz <= std::min(nz - 1, cz + 1); ++zz)
+        for (long long yy = std::max(0LL, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy) {
+          const long long row = (zz * ny + yy) * nx;
+          const int b = cellStart[row + x0], e = cellStart[row + x1 + 1];
+          if (b == e) continue;
+          runBegin[runs] = b;
+          runEnd[runs] = e;
+          ++runs;
+          candidates += e - b;
+        }
+      const std::size_t need = used + static_cast<std::size_t>(k1 - k0) * static_cast<std::size_t>(candidates);
+      if (buf.size() < need) buf.resize(std::max(2 * buf.size(), need));
+      int* out = buf.data();
+      for (int ki = k0; ki < k1; ++ki) {
+        const double xi = xs[ki], yi = ys[ki], zi = zs[ki];
+        const std::size_t before = used;
+        for (int q = 0; q < runs; ++q)
+          for (int k = runBegin[q]; k < runEnd[q]; ++k) {
+            const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
+            // Branch-free append (the test is unpredictable): every candidate is stored, and
+            // kept only when it qualifies.
+            out[used] = sorted[k];
+            used += (dx * dx + dy * dy + dz * dz < cut2) & (k != ki);
+          }
+        count[sorted[ki]] = static_cast<int>(used - before);
+      }
+    }
+    buf.resize(used);
+  }
+}
+
+void NeighbourList::Gather(int threads) {
+  index_.resize(static_cast<std::size_t>(start_.back()));
+  const long long nChunks = static_cast<long long>(chunkCell_.size()) - 1;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long ch = 0; ch < nChunks; ++ch) {
+    // The buffer holds its particles' lists in sorted order.
+    const int* src = buffers_[static_cast<std::size_t>(ch)].data();
+    const int k0 = cellStart_[static_cast<std::size_t>(chunkCell_[static_cast<std::size_t>(ch)])];
+    const int k1 = cellStart_[static_cast<std::size_t>(chunkCell_[static_cast<std::size_t>(ch) + 1])];
+    for (int k = k0; k < k1; ++k) {
+      const std::size_t i = static_cast<std::size_t>(sorted_[static_cast<std::size_t>(k)]);
+      const int m = start_[i + 1] - start_[i];
+      std::copy(src, src + m, index_.begin() + start_[i]);
+      src += m;
     }
   }
-  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
-  index_.resize(static_cast<std::size_t>(start_[n]));
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long c = 0; c < nChunks; ++c) {
-    const std::vector<int>& buf = buffers_[static_cast<std::size_t>(c)];
-    std::copy(buf.begin(), buf.end(), index_.begin() + start_[static_cast<std::size_t>(c) * kChunk]);
+}
+
+void NeighbourList::Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
+                          int threads) {
+  start_.assign(n + 1, 0);
+  if (n == 0) {
+    index_.clear();
+    return;
   }
+  SortByCell(x, y, z, n, cutoff);
+  Scan(cutoff, threads);
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  Gather(threads);
 }
 
 }  // namespace jointmesh::detail

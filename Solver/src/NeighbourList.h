@@ -9,8 +9,9 @@ namespace jointmesh::detail {
 
 /// For every particle i, the particles j != i closer than `cutoff`, in CSR form:
 /// neighbours [start[i], start[i+1]) of `index`. Built from a cell grid of cells >= cutoff (the
-/// 27 cells around a particle's cell are searched), filled by a counting sort; the order of each
-/// list depends only on the positions, never on the thread count.
+/// 27 cells around a particle's cell are searched), filled by a counting sort; each list holds
+/// its particles by cells in z, y, x order and by index inside a cell, so it depends only on the
+/// positions, never on the thread count.
 class NeighbourList {
  public:
   /// Builds from #N positions (x, y, z arrays). Cells are enlarged when the box holds more than
@@ -22,11 +23,20 @@ class NeighbourList {
   double CellSize() const { return cell_; }
 
  private:
+  // The grid (cell_, dim_) and the particles sorted by cell (cellStart_, sorted_, xs_ ys_ zs_).
+  void SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff);
+  // Every particle's neighbour count (in start_[i + 1]) and list (in its chunk's buffer).
+  void Scan(double cutoff, int threads);
+  // The buffers' lists to their particles' places in index_ (start_ already summed).
+  void Gather(int threads);
+
   std::vector<int> start_, index_;
-  std::vector<int> cellOf_, cellStart_, sorted_;
-  std::vector<std::vector<int>> buffers_;
-  std::vector<double> xs_, ys_, zs_;
+  long long dim_[3] = {1, 1, 1};
   double cell_ = 0.0;
+  std::vector<int> cellOf_, cellStart_, sorted_;
+  std::vector<double> xs_, ys_, zs_;  // coordinates in sorted order
+  std::vector<int> chunkCell_;        // first cell of each scan chunk, and the end
+  std::vector<std::vector<int>> buffers_;
 };
 
 }  // namespace jointmesh::detail
