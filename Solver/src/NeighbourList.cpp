@@ -6,7 +6,8 @@
 
 namespace jointmesh::detail {
 
-void NeighbourList::SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff) {
+void NeighbourList::SortByCell(const double* x, const double* y, const double* z, std::size_t n,
+                               double cutoff) {
   double lo[3] = {x[0], y[0], z[0]}, hi[3] = {x[0], y[0], z[0]};
   for (std::size_t i = 0; i < n; ++i) {
     const double p[3] = {x[i], y[i], z[i]};
@@ -86,8 +87,8 @@ void NeighbourList::Scan(double cutoff, int threads) {
   for (long long ch = 0; ch < nChunks; ++ch) {
     std::vector<int>& buf = buffers_[static_cast<std::size_t>(ch)];
     std::size_t used = 0;
-    for (long long c = chunkCell_[static_cast<std::size_t>(ch)]; c < chunkCell_[static_cast<std::size_t>(ch) + 1];
-         ++c) {
+    for (long long c = chunkCell_[static_cast<std::size_t>(ch)];
+         c < chunkCell_[static_cast<std::size_t>(ch) + 1]; ++c) {
       const int k0 = cellStart[c], k1 = cellStart[c + 1];
       if (k0 == k1) continue;
       // The 27 cells around c as 9 runs of x-consecutive cells, which are consecutive in the
@@ -105,7 +106,8 @@ void NeighbourList::Scan(double cutoff, int threads) {
           ++runs;
           candidates += e - b;
         }
-      const std::size_t need = used + static_cast<std::size_t>(k1 - k0) * static_cast<std::size_t>(candidates);
+      const std::size_t need =
+          used + static_cast<std::size_t>(k1 - k0) * static_cast<std::size_t>(candidates);
       if (buf.size() < need) buf.resize(std::max(2 * buf.size(), need));
       int* out = buf.data();
       for (int ki = k0; ki < k1; ++ki) {

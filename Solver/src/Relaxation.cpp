@@ -212,12 +212,24 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double cutoff = diam + skin;
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   detail::NeighbourList list;
+  // Per-thread scratch of the gather: one particle's contacts (at most its list's length).
+  struct Contacts {
+    std::vector<int> j;
+    std::vector<double> dx, dy, dz, d2;
+  };
+  std::vector<Contacts> contacts(static_cast<std::size_t>(threads));
   auto build = [&]() {
     list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads);
     st.xb = st.x;
     st.yb = st.y;
     st.zb = st.z;
     ++report.neighbourBuilds;
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      longest = std::max(longest, static_cast<std::size_t>(list.Start()[i + 1] - list.Start()[i]));
+    for (Contacts& c : contacts)
+      for (auto* v : {&c.dx, &c.dy, &c.dz, &c.d2}) v->resize(longest);
+    for (Contacts& c : contacts) c.j.resize(longest);
   };
   build();
   double maxDisp2 = 0.0;
@@ -242,6 +254,53 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const int fmin = std::min(st.face[static_cast<std::size_t>(i)], st.face[static_cast<std::size_t>(j)]);
     const double sgn = i < j ? 1.0 : -1.0;
     for (int a = 0; a < 3; ++a) nrm[a] = sgn * fs[static_cast<std::size_t>(fmin)].u[a];
+  };
+
+  const bool contactDamping = cn != 0.0;
+  // Contact forces on particle i, added to (fx, fy, fz) in its list's order, and its largest
+  // overlap into maxDelta (pairs of two fixed particles left out). The list is filtered first,
+  // branch-free, so the loop with the sqrt, the division and the sums has no unpredictable branch.
+  auto contactForce = [&](int i, Contacts& c, double& fx, double& fy, double& fz, double& maxDelta) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    const int* nb = list.Index().data();
+    const double *X = st.x.data(), *Y = st.y.data(), *Z = st.z.data();
+    const double xi = X[ui], yi = Y[ui], zi = Z[ui];
+    const double limit2 = diam2;
+    int m = 0;
+    for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
+      const int j = nb[k];
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const std::size_t um = static_cast<std::size_t>(m);
+      c.j[um] = j;
+      c.dx[um] = dx;
+      c.dy[um] = dy;
+      c.dz[um] = dz;
+      c.d2[um] = d2;
+      m += d2 < limit2;
+    }
+    const bool fixedI = st.fixed[ui] != 0;
+    const double vxi = st.vx[ui], vyi = st.vy[ui], vzi = st.vz[ui];
+    for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
+      const int j = c.j[q];
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const double d = std::sqrt(c.d2[q]);
+      const double delta = diam - d;
+      if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
+      double nrm[3];
+      direction(i, j, c.dx[q], c.dy[q], c.dz[q], d, nrm);
+      double f = -kn * delta;  // along n, on i
+      // Without contact damping (the Paper method) this term is an exact zero: skipped.
+      if (contactDamping) {
+        const double vrel =
+            (st.vx[uj] - vxi) * nrm[0] + (st.vy[uj] - vyi) * nrm[1] + (st.vz[uj] - vzi) * nrm[2];
+        f += cn * vrel;
+      }
+      fx += f * nrm[0];
+      fy += f * nrm[1];
+      fz += f * nrm[2];
+    }
   };
 
   // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
@@ -366,8 +425,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     // --- Pass 1 (gather): forces on each particle from its own list and the largest overlap of
     // the state. Damped: integration, E14/E15 and the partial plane-fit sums of each chunk in
     // the same pass. FIRE: the forces and the chunk's power sums are kept for pass 1b.
-    const int* start = list.Start().data();
-    const int* nb = list.Index().data();
     const double* X = st.x.data();
     const double* Y = st.y.data();
     const double* Z = st.z.data();
@@ -380,6 +437,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     for (int c = 0; c < nChunks; ++c) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      Contacts& scratch = contacts[static_cast<std::size_t>(omp_get_thread_num())];
       PlaneSums ps;
       PowerSums pw;
       for (int i = ch.begin; i < ch.end; ++i) {
@@ -388,23 +446,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const double vxi = VX[ui], vyi = VY[ui], vzi = VZ[ui];
         const bool fixedI = st.fixed[ui] != 0;
         double fx = 0.0, fy = 0.0, fz = 0.0;
-        for (int k = start[ui]; k < start[ui + 1]; ++k) {
-          const int j = nb[k];
-          const std::size_t uj = static_cast<std::size_t>(j);
-          const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          if (d2 >= diam2) continue;
-          const double d = std::sqrt(d2);
-          const double delta = diam - d;
-          if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
-          double nrm[3];
-          direction(i, j, dx, dy, dz, d, nrm);
-          const double vrel = (VX[uj] - vxi) * nrm[0] + (VY[uj] - vyi) * nrm[1] + (VZ[uj] - vzi) * nrm[2];
-          const double f = -kn * delta + cn * vrel;  // along n, on i
-          fx += f * nrm[0];
-          fy += f * nrm[1];
-          fz += f * nrm[2];
-        }
+        contactForce(i, scratch, fx, fy, fz, maxDelta);
         if (fixedI) {
           if (!fire) {
             st.xn[ui] = xi;
