@@ -50,7 +50,7 @@ struct FaceState {
 struct State {
   std::size_t n = 0;
   std::vector<double> x, y, z, vx, vy, vz;        // current
-  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (written by the gather)
+  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (damped integrator: written by the gather)
   std::vector<double> x0, y0, z0;                 // initial positions
   std::vector<double> xb, yb, zb;                 // positions at the last neighbour-list build
   std::vector<int> face;
@@ -121,12 +121,25 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   st.vx.assign(n, 0.0);
   st.vy.assign(n, 0.0);
   st.vz.assign(n, 0.0);
-  st.xn = st.x;
-  st.yn = st.y;
-  st.zn = st.z;
-  st.vxn = st.vx;
-  st.vyn = st.vy;
-  st.vzn = st.vz;
+  // The next state: FIRE updates in place (after its gather, no pass reads another particle's
+  // state), which saves six arrays of memory traffic; the damped integrator integrates inside
+  // its gather, while the other particles' current state is still being read, so it writes a
+  // second buffer (swapped with the current one after each step).
+  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
+  if (!fire) {
+    st.xn = st.x;
+    st.yn = st.y;
+    st.zn = st.z;
+    st.vxn = st.vx;
+    st.vyn = st.vy;
+    st.vzn = st.vz;
+  }
+  std::vector<double>& xNext = fire ? st.x : st.xn;
+  std::vector<double>& yNext = fire ? st.y : st.yn;
+  std::vector<double>& zNext = fire ? st.z : st.zn;
+  std::vector<double>& vxNext = fire ? st.vx : st.vxn;
+  std::vector<double>& vyNext = fire ? st.vy : st.vyn;
+  std::vector<double>& vzNext = fire ? st.vz : st.vzn;
   st.x0 = st.x;
   st.y0 = st.y;
   st.z0 = st.z;
@@ -362,15 +375,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         }
       }
     }
-    st.xn[ui] = px;
-    st.yn[ui] = py;
-    st.zn[ui] = pz;
-    st.vxn[ui] = qx;
-    st.vyn[ui] = qy;
-    st.vzn[ui] = qz;
+    xNext[ui] = px;
+    yNext[ui] = py;
+    zNext[ui] = pz;
+    vxNext[ui] = qx;
+    vyNext[ui] = qy;
+    vzNext[ui] = qz;
   };
   auto addPlane = [&](std::size_t ui, const FaceState& F, PlaneSums& ps) {
-    const double ax = st.xn[ui] - F.point[0], ay = st.yn[ui] - F.point[1], az = st.zn[ui] - F.point[2];
+    const double ax = xNext[ui] - F.point[0], ay = yNext[ui] - F.point[1], az = zNext[ui] - F.point[2];
     ps.s[0] += ax;
     ps.s[1] += ay;
     ps.s[2] += az;
@@ -384,7 +397,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   };
 
   // FIRE state: forces of the current step, per-chunk power sums (added in chunk order).
-  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
   struct PowerSums {
     double fv = 0.0, ff = 0.0, vv = 0.0;
   };
@@ -449,12 +461,12 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         contactForce(i, scratch, fx, fy, fz, maxDelta);
         if (fixedI) {
           if (!fire) {
-            st.xn[ui] = xi;
-            st.yn[ui] = yi;
-            st.zn[ui] = zi;
-            st.vxn[ui] = 0.0;
-            st.vyn[ui] = 0.0;
-            st.vzn[ui] = 0.0;
+            xNext[ui] = xi;
+            yNext[ui] = yi;
+            zNext[ui] = zi;
+            vxNext[ui] = 0.0;
+            vyNext[ui] = 0.0;
+            vzNext[ui] = 0.0;
             addPlane(ui, F, ps);
           }
           continue;
@@ -550,12 +562,12 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         for (int i = ch.begin; i < ch.end; ++i) {
           const std::size_t ui = static_cast<std::size_t>(i);
           if (st.fixed[ui]) {
-            st.xn[ui] = st.x[ui];
-            st.yn[ui] = st.y[ui];
-            st.zn[ui] = st.z[ui];
-            st.vxn[ui] = 0.0;
-            st.vyn[ui] = 0.0;
-            st.vzn[ui] = 0.0;
+            xNext[ui] = st.x[ui];
+            yNext[ui] = st.y[ui];
+            zNext[ui] = st.z[ui];
+            vxNext[ui] = 0.0;
+            vyNext[ui] = 0.0;
+            vzNext[ui] = 0.0;
           } else {
             const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
             double qx = 0.0, qy = 0.0, qz = 0.0;
@@ -635,10 +647,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         for (int i = b; i < e; ++i) {
           const std::size_t ui = static_cast<std::size_t>(i);
           if (st.fixed[ui]) continue;
-          const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
-                            (st.zn[ui] - F.centre[2]) * F.n0[2];
-          const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
-                            (st.zn[ui] - F.point[2]) * F.normal[2];
+          const double h0 = (xNext[ui] - F.centre[0]) * F.n0[0] + (yNext[ui] - F.centre[1]) * F.n0[1] +
+                            (zNext[ui] - F.centre[2]) * F.n0[2];
+          const double hp = (xNext[ui] - F.point[0]) * F.normal[0] + (yNext[ui] - F.point[1]) * F.normal[1] +
+                            (zNext[ui] - F.point[2]) * F.normal[2];
           const double h = h0 - hp * cn0;
           lo = std::min(lo, h);
           hi = std::max(hi, h);
@@ -684,25 +696,27 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const std::size_t ui = static_cast<std::size_t>(i);
         if (st.fixed[ui]) continue;
         const double h =
-            (st.xn[ui] - F.point[0]) * nx + (st.yn[ui] - F.point[1]) * ny + (st.zn[ui] - F.point[2]) * nz;
-        st.xn[ui] -= h * nx;
-        st.yn[ui] -= h * ny;
-        st.zn[ui] -= h * nz;
-        const double w = st.vxn[ui] * nx + st.vyn[ui] * ny + st.vzn[ui] * nz;
-        st.vxn[ui] -= w * nx;
-        st.vyn[ui] -= w * ny;
-        st.vzn[ui] -= w * nz;
-        const double dx = st.xn[ui] - st.xb[ui], dy = st.yn[ui] - st.yb[ui], dz = st.zn[ui] - st.zb[ui];
+            (xNext[ui] - F.point[0]) * nx + (yNext[ui] - F.point[1]) * ny + (zNext[ui] - F.point[2]) * nz;
+        xNext[ui] -= h * nx;
+        yNext[ui] -= h * ny;
+        zNext[ui] -= h * nz;
+        const double w = vxNext[ui] * nx + vyNext[ui] * ny + vzNext[ui] * nz;
+        vxNext[ui] -= w * nx;
+        vyNext[ui] -= w * ny;
+        vzNext[ui] -= w * nz;
+        const double dx = xNext[ui] - st.xb[ui], dy = yNext[ui] - st.yb[ui], dz = zNext[ui] - st.zb[ui];
         disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
       }
     }
     maxDisp2 = disp2;
-    st.x.swap(st.xn);
-    st.y.swap(st.yn);
-    st.z.swap(st.zn);
-    st.vx.swap(st.vxn);
-    st.vy.swap(st.vyn);
-    st.vz.swap(st.vzn);
+    if (!fire) {
+      st.x.swap(st.xn);
+      st.y.swap(st.yn);
+      st.z.swap(st.zn);
+      st.vx.swap(st.vxn);
+      st.vy.swap(st.vyn);
+      st.vz.swap(st.vzn);
+    }
   }
   report.steps = step;
   report.finalTimeStep = dtNow / tUnit;
