@@ -4,18 +4,54 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace jointmesh::detail {
 
-void NeighbourList::SortByCell(const double* x, const double* y, const double* z, std::size_t n,
-                               double cutoff) {
-  double lo[3] = {x[0], y[0], z[0]}, hi[3] = {x[0], y[0], z[0]};
-  for (std::size_t i = 0; i < n; ++i) {
-    const double p[3] = {x[i], y[i], z[i]};
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
+namespace {
+
+// In-place inclusive prefix sum of v[0, m), in blocks of threads in parallel (integers: the
+// same result in any order).
+void PrefixSum(int* v, std::size_t m, int threads) {
+  constexpr std::size_t kSerial = 1 << 16;
+  if (threads <= 1 || m < kSerial) {
+    for (std::size_t k = 1; k < m; ++k) v[k] += v[k - 1];
+    return;
   }
+  const std::size_t blocks = static_cast<std::size_t>(threads);
+  std::vector<int> total(blocks + 1, 0);
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t b = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t k0 = m * b / blocks, k1 = m * (b + 1) / blocks;
+    for (std::size_t k = k0 + 1; k < k1; ++k) v[k] += v[k - 1];
+    if (k1 > k0) total[b + 1] = v[k1 - 1];
+#pragma omp barrier
+#pragma omp single
+    for (std::size_t t = 1; t <= blocks; ++t) total[t] += total[t - 1];
+    for (std::size_t k = k0; k < k1; ++k) v[k] += total[b];
+  }
+}
+
+}  // namespace
+
+void NeighbourList::SortByCell(const double* x, const double* y, const double* z, std::size_t n,
+                               double cutoff, int threads) {
+  const long long sn = static_cast<long long>(n);
+  double lx = x[0], ly = y[0], lz = z[0], hx = x[0], hy = y[0], hz = z[0];
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(min           \
+                                                                         : lx, ly, lz) \
+    reduction(max                                                                      \
+              : hx, hy, hz)
+  for (long long i = 0; i < sn; ++i) {
+    lx = std::min(lx, x[i]);
+    ly = std::min(ly, y[i]);
+    lz = std::min(lz, z[i]);
+    hx = std::max(hx, x[i]);
+    hy = std::max(hy, y[i]);
+    hz = std::max(hz, z[i]);
+  }
+  const double lo[3] = {lx, ly, lz}, hi[3] = {hx, hy, hz};
   // Cell size >= cutoff; enlarged when the dense grid would be much bigger than the cloud.
   const double cap = 4.0 * static_cast<double>(n) + 4096.0;
   double h = cutoff;
@@ -33,34 +69,35 @@ void NeighbourList::SortByCell(const double* x, const double* y, const double* z
   const std::size_t nCells = static_cast<std::size_t>(nx * ny * nz);
   const double inv = 1.0 / h;
 
-  // Counting sort by cell, stable (by index inside a cell).
+  // Counting sort by cell, stable (by index inside a cell). Only the counting is serial: it
+  // gives every particle its rank inside its cell, so that the cells and the fill are parallel.
   cellOf_.resize(n);
-  cellStart_.assign(nCells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  rank_.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long i = 0; i < sn; ++i) {
     const long long cx = std::min(nx - 1, static_cast<long long>((x[i] - lo[0]) * inv));
     const long long cy = std::min(ny - 1, static_cast<long long>((y[i] - lo[1]) * inv));
     const long long cz = std::min(nz - 1, static_cast<long long>((z[i] - lo[2]) * inv));
-    const int c = static_cast<int>((cz * ny + cy) * nx + cx);
-    cellOf_[i] = c;
-    ++cellStart_[static_cast<std::size_t>(c) + 1];
+    cellOf_[static_cast<std::size_t>(i)] = static_cast<int>((cz * ny + cy) * nx + cx);
   }
-  for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
+  cellStart_.assign(nCells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) rank_[i] = cellStart_[static_cast<std::size_t>(cellOf_[i]) + 1]++;
+  PrefixSum(cellStart_.data(), nCells + 1, threads);
   sorted_.resize(n);
   xs_.resize(n);
   ys_.resize(n);
   zs_.resize(n);
-  // cellStart_[c] serves as cell c's fill cursor (it ends at cell c + 1's start), then every
-  // start is shifted back one cell: no second array of cursors. The coordinates are copied in
-  // sorted order, so the scan reads contiguous memory.
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(cellOf_[i])]++);
+  // The coordinates are copied in sorted order, so the scan reads contiguous memory.
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long i = 0; i < sn; ++i) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    const std::size_t k =
+        static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(cellOf_[ui])] + rank_[ui]);
     sorted_[k] = static_cast<int>(i);
     xs_[k] = x[i];
     ys_[k] = y[i];
     zs_[k] = z[i];
   }
-  for (std::size_t c = nCells; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
-  cellStart_[0] = 0;
 }
 
 void NeighbourList::Scan(double cutoff, int threads) {
@@ -83,7 +120,8 @@ void NeighbourList::Scan(double cutoff, int threads) {
   const double* ys = ys_.data();
   const double* zs = zs_.data();
   int* count = start_.data() + 1;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  int longest = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : longest) num_threads(threads)
   for (long long ch = 0; ch < nChunks; ++ch) {
     std::vector<int>& buf = buffers_[static_cast<std::size_t>(ch)];
     std::size_t used = 0;
@@ -122,10 +160,12 @@ void NeighbourList::Scan(double cutoff, int threads) {
             used += (dx * dx + dy * dy + dz * dz < cut2) & (k != ki);
           }
         count[sorted[ki]] = static_cast<int>(used - before);
+        longest = std::max(longest, count[sorted[ki]]);
       }
     }
     buf.resize(used);
   }
+  longest_ = static_cast<std::size_t>(longest);
 }
 
 void NeighbourList::Gather(int threads) {
@@ -151,11 +191,12 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
   start_.assign(n + 1, 0);
   if (n == 0) {
     index_.clear();
+    longest_ = 0;
     return;
   }
-  SortByCell(x, y, z, n, cutoff);
+  SortByCell(x, y, z, n, cutoff, threads);
   Scan(cutoff, threads);
-  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  PrefixSum(start_.data() + 1, n, threads);
   Gather(threads);
 }
 

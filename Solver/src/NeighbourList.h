@@ -21,10 +21,13 @@ class NeighbourList {
   const std::vector<int>& Start() const { return start_; }
   const std::vector<int>& Index() const { return index_; }
   double CellSize() const { return cell_; }
+  /// The longest list's length.
+  std::size_t Longest() const { return longest_; }
 
  private:
   // The grid (cell_, dim_) and the particles sorted by cell (cellStart_, sorted_, xs_ ys_ zs_).
-  void SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff);
+  void SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
+                  int threads);
   // Every particle's neighbour count (in start_[i + 1]) and list (in its chunk's buffer).
   void Scan(double cutoff, int threads);
   // The buffers' lists to their particles' places in index_ (start_ already summed).
@@ -33,7 +36,8 @@ class NeighbourList {
   std::vector<int> start_, index_;
   long long dim_[3] = {1, 1, 1};
   double cell_ = 0.0;
-  std::vector<int> cellOf_, cellStart_, sorted_;
+  std::size_t longest_ = 0;
+  std::vector<int> cellOf_, rank_, cellStart_, sorted_;
   std::vector<double> xs_, ys_, zs_;  // coordinates in sorted order
   std::vector<int> chunkCell_;        // first cell of each scan chunk, and the end
   std::vector<std::vector<int>> buffers_;

@@ -237,9 +237,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     st.yb = st.y;
     st.zb = st.z;
     ++report.neighbourBuilds;
-    std::size_t longest = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      longest = std::max(longest, static_cast<std::size_t>(list.Start()[i + 1] - list.Start()[i]));
+    const std::size_t longest = list.Longest();
     for (Contacts& c : contacts)
       for (auto* v : {&c.dx, &c.dy, &c.dz, &c.d2}) v->resize(longest);
     for (Contacts& c : contacts) c.j.resize(longest);
