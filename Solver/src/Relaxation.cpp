@@ -317,12 +317,21 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
   // start from (qx, qy, qz): Euler step with time step h, quenching, step cap, E14/E15 clamps;
   // writes the next state.
+  // The time step's constants, computed once per chunk rather than per particle (two divisions).
+  struct StepSize {
+    double h, hOverMass, cap2;
+  };
+  auto stepSize = [&](double h) {
+    return StepSize{h, h / mass, o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
+  };
   auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx,
-                     double qy, double qz, double h, bool quench, std::size_t& clampN, std::size_t& clampP) {
+                     double qy, double qz, const StepSize& hs, bool quench, std::size_t& clampN,
+                     std::size_t& clampP) {
+    const double h = hs.h;
     const double xi = st.x[ui], yi = st.y[ui], zi = st.z[ui];
-    qx += fx * (h / mass);
-    qy += fy * (h / mass);
-    qz += fz * (h / mass);
+    qx += fx * hs.hOverMass;
+    qy += fy * hs.hOverMass;
+    qz += fz * hs.hOverMass;
     // Velocity quenching (FIRE-style, per particle): a particle moving against its force
     // is stopped, so kinetic energy cannot pile up in crowded spots.
     if (quench && qx * fx + qy * fy + qz * fz < 0.0) {
@@ -331,7 +340,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       qz = 0.0;
     }
     const double q2 = qx * qx + qy * qy + qz * qz;
-    const double cap2 = o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2;
+    const double cap2 = hs.cap2;
     if (q2 > cap2) {
       const double s = std::sqrt(cap2 / q2);
       qx *= s;
@@ -442,6 +451,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const double* VY = st.vy.data();
     const double* VZ = st.vz.data();
     double maxDelta = 0.0;
+    const StepSize dampedStep = stepSize(dt);
     std::size_t clampN = 0, clampP = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : maxDelta) reduction(+ : clampN, clampP) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
@@ -481,7 +491,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
           continue;
         }
-        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dt, o.quenchVelocity, clampN, clampP);
+        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dampedStep, o.quenchVelocity, clampN, clampP);
         addPlane(ui, F, ps);
       }
       if (fire)
@@ -555,7 +565,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
         const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
         const bool zero = S.zero;
-        const double keep = S.keep, toForce = S.toForce, h = S.dt;
+        const double keep = S.keep, toForce = S.toForce;
+        const StepSize hs = stepSize(S.dt);
         PlaneSums ps;
         for (int i = ch.begin; i < ch.end; ++i) {
           const std::size_t ui = static_cast<std::size_t>(i);
@@ -574,7 +585,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
               qy = keep * st.vy[ui] + toForce * fy;
               qz = keep * st.vz[ui] + toForce * fz;
             }
-            advance(ui, F, fx, fy, fz, qx, qy, qz, h, false, clampN, clampP);
+            advance(ui, F, fx, fy, fz, qx, qy, qz, hs, false, clampN, clampP);
           }
           addPlane(ui, F, ps);
         }
