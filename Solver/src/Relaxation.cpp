@@ -268,10 +268,14 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   };
 
   const bool contactDamping = cn != 0.0;
-  // Contact forces on particle i, added to (fx, fy, fz) in its list's order, and its largest
-  // overlap into maxDelta (pairs of two fixed particles left out). The list is filtered first,
-  // branch-free, so the loop with the sqrt, the division and the sums has no unpredictable branch.
-  auto contactForce = [&](int i, Contacts& c, double& fx, double& fy, double& fz, double& maxDelta) {
+  // Contact force on particle i, summed in its list's order, and its largest overlap (pairs of
+  // two fixed particles left out). The list is filtered first, branch-free, so the loop with the
+  // sqrt, the division and the sums has no unpredictable branch; the sums and the max are locals
+  // returned by value, so they stay in registers (through references they went to memory).
+  struct ContactSum {
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+  };
+  auto contactForce = [&](int i, Contacts& c) {
     const std::size_t ui = static_cast<std::size_t>(i);
     const int* nb = list.Index().data();
     const double *X = st.x.data(), *Y = st.y.data(), *Z = st.z.data();
@@ -293,6 +297,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     }
     const bool fixedI = st.fixed[ui] != 0;
     const double vxi = st.vx[ui], vyi = st.vy[ui], vzi = st.vz[ui];
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
     for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
       const int j = c.j[q];
       const std::size_t uj = static_cast<std::size_t>(j);
@@ -312,6 +317,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       fy += f * nrm[1];
       fz += f * nrm[2];
     }
+    return ContactSum{fx, fy, fz, maxDelta};
   };
 
   // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
@@ -465,8 +471,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const double xi = X[ui], yi = Y[ui], zi = Z[ui];
         const double vxi = VX[ui], vyi = VY[ui], vzi = VZ[ui];
         const bool fixedI = st.fixed[ui] != 0;
-        double fx = 0.0, fy = 0.0, fz = 0.0;
-        contactForce(i, scratch, fx, fy, fz, maxDelta);
+        const ContactSum contact = contactForce(i, scratch);
+        double fx = contact.fx, fy = contact.fy, fz = contact.fz;
+        maxDelta = std::max(maxDelta, contact.maxDelta);  // max: exact in any order
         if (fixedI) {
           if (!fire) {
             xNext[ui] = xi;
