@@ -150,6 +150,8 @@ int main(int argc, char** argv) {
       rr.steps, rr.converged ? "converged" : "NOT converged", rr.maxOverlap, rr.initialMaxOverlap, tRelax,
       1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
       rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn);
+  std::printf("neighbour builds: %.3f s, %.0f%% of the relaxation\n", rr.neighbourBuildSeconds,
+              100.0 * rr.neighbourBuildSeconds / tRelax);
 
   {
     // Checksum of the relaxed positions (for bitwise comparisons of code changes).

@@ -232,6 +232,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   };
   std::vector<Contacts> contacts(static_cast<std::size_t>(threads));
   auto build = [&]() {
+    const double t0 = omp_get_wtime();
     list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads);
     st.xb = st.x;
     st.yb = st.y;
@@ -241,6 +242,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     for (Contacts& c : contacts)
       for (auto* v : {&c.dx, &c.dy, &c.dz, &c.d2}) v->resize(longest);
     for (Contacts& c : contacts) c.j.resize(longest);
+    report.neighbourBuildSeconds += omp_get_wtime() - t0;
   };
   build();
   double maxDisp2 = 0.0;

@@ -144,6 +144,7 @@ struct RelaxReport {
   double maxNormalTurn = 0.0;        ///< largest angle (degrees) between a face's fitted and initial normal
   double tractionStiffness = 0.0;    ///< the k_g used (E13)
   int neighbourBuilds = 0;           ///< neighbour-list (cell grid) builds
+  double neighbourBuildSeconds = 0.0;  ///< wall time of those builds
   std::size_t normalClamps = 0;      ///< times E14 clamped a particle
   std::size_t inPlaneClamps = 0;     ///< times E15 clamped a particle
   std::size_t planeCorrections = 0;  ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
