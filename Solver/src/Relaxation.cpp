@@ -609,7 +609,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     // after the projection is affine in the plane, so the range over the face is measured for the
     // fitted plane, and a plane that leaves the E14 slab somewhere is shifted back along n_0 (or,
     // when its tilt alone spans more than the slab, laid flat at n_0). One pass per face: the
-    // range needs only the face's own plane (min / max are exact in any order).
+    // range needs only the face's own plane (min / max are exact in any order). Pass 3 (the
+    // projection) follows in the same loop over the groups.
     auto fitPlane = [&](const std::vector<int>& group) {
       FaceState& F = fs[static_cast<std::size_t>(group.front())];
       PlaneSums t;
@@ -686,8 +687,36 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
       return true;
     };
+    // Pass 3 of a face: projection onto its plane, normal velocity removed; returns the
+    // largest squared displacement since the last list build.
+    auto projectFace = [&](const FaceState& F) {
+      double disp2 = 0.0;
+      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
+      for (int c = F.firstChunk; c < F.endChunk; ++c) {
+        const Chunk ch = chunks[static_cast<std::size_t>(c)];
+        for (int i = ch.begin; i < ch.end; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) continue;
+          const double h =
+              (xNext[ui] - F.point[0]) * nx + (yNext[ui] - F.point[1]) * ny + (zNext[ui] - F.point[2]) * nz;
+          xNext[ui] -= h * nx;
+          yNext[ui] -= h * ny;
+          zNext[ui] -= h * nz;
+          const double w = vxNext[ui] * nx + vyNext[ui] * ny + vzNext[ui] * nz;
+          vxNext[ui] -= w * nx;
+          vyNext[ui] -= w * ny;
+          vzNext[ui] -= w * nz;
+          const double dx = xNext[ui] - st.xb[ui], dy = yNext[ui] - st.yb[ui], dz = zNext[ui] - st.zb[ui];
+          disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
+        }
+      }
+      return disp2;
+    };
+    // Each group's plane and its faces' projection in one parallel pass: the projection needs
+    // only its own face's plane, and the E14 range just read the same particles (in cache).
     std::size_t corrections = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) num_threads(threads)
+    double disp2 = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) reduction(max : disp2) num_threads(threads)
     for (int g = 0; g < nGroups; ++g) {
       const std::vector<int>& group = groups[static_cast<std::size_t>(g)];
       fitPlane(group);
@@ -700,32 +729,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           F.normal[a] = lead.normal[a];
         }
       }
+      for (int f : group) disp2 = std::max(disp2, projectFace(fs[static_cast<std::size_t>(f)]));
     }
     report.planeCorrections += corrections;
 
-    // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
-    double disp2 = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : disp2) num_threads(threads)
-    for (int c = 0; c < nChunks; ++c) {
-      const Chunk ch = chunks[static_cast<std::size_t>(c)];
-      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
-      for (int i = ch.begin; i < ch.end; ++i) {
-        const std::size_t ui = static_cast<std::size_t>(i);
-        if (st.fixed[ui]) continue;
-        const double h =
-            (xNext[ui] - F.point[0]) * nx + (yNext[ui] - F.point[1]) * ny + (zNext[ui] - F.point[2]) * nz;
-        xNext[ui] -= h * nx;
-        yNext[ui] -= h * ny;
-        zNext[ui] -= h * nz;
-        const double w = vxNext[ui] * nx + vyNext[ui] * ny + vzNext[ui] * nz;
-        vxNext[ui] -= w * nx;
-        vyNext[ui] -= w * ny;
-        vzNext[ui] -= w * nz;
-        const double dx = xNext[ui] - st.xb[ui], dy = yNext[ui] - st.yb[ui], dz = zNext[ui] - st.zb[ui];
-        disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
-      }
-    }
     maxDisp2 = disp2;
     if (!fire) {
       st.x.swap(st.xn);
