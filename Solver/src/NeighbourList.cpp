@@ -10,7 +10,7 @@ namespace jointmesh::detail {
 
 namespace {
 
-// In-place inclusive prefix sum of v[0, m), in blocks of threads in parallel (integers: the
+// In-place inclusive prefix sum of v[0, m), one block per thread in parallel (integers: the
 // same result in any order).
 void PrefixSum(int* v, std::size_t m, int threads) {
   constexpr std::size_t kSerial = 1 << 16;
@@ -18,11 +18,14 @@ void PrefixSum(int* v, std::size_t m, int threads) {
     for (std::size_t k = 1; k < m; ++k) v[k] += v[k - 1];
     return;
   }
-  const std::size_t blocks = static_cast<std::size_t>(threads);
-  std::vector<int> total(blocks + 1, 0);
+  std::vector<int> total;
 #pragma omp parallel num_threads(threads)
   {
+    // Blocks per thread actually running (the runtime may give fewer than asked for).
+    const std::size_t blocks = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t b = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+    total.assign(blocks + 1, 0);
     const std::size_t k0 = m * b / blocks, k1 = m * (b + 1) / blocks;
     for (std::size_t k = k0 + 1; k < k1; ++k) v[k] += v[k - 1];
     if (k1 > k0) total[b + 1] = v[k1 - 1];

@@ -322,9 +322,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     return ContactSum{fx, fy, fz, maxDelta};
   };
 
-  // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
-  // start from (qx, qy, qz): Euler step with time step h, quenching, step cap, E14/E15 clamps;
-  // writes the next state.
   // The time step's constants, computed once per chunk rather than per particle (two divisions).
   struct StepSize {
     double h, hOverMass, cap2;
@@ -332,6 +329,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   auto stepSize = [&](double h) {
     return StepSize{h, h / mass, o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
   };
+  // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
+  // start from (qx, qy, qz): Euler step with time step hs.h, quenching, step cap, E14/E15 clamps;
+  // writes the next state.
   auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx,
                      double qy, double qz, const StepSize& hs, bool quench, std::size_t& clampN,
                      std::size_t& clampP) {
