@@ -531,7 +531,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       }
     }
 
-    // --- Pass 1b (FIRE): global power, time step and mixing, then the Euler step.
+    // --- FIRE controller: global power, time step and mixing (the Euler step, pass 1b, runs
+    // group by group below).
     if (fire) {
       // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
       // nearly independent systems, and one face's P <= 0 need not stop the others.
@@ -568,41 +569,40 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         }
       }
       dtNow = fire_[0].dt;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
-      for (int c = 0; c < nChunks; ++c) {
-        const Chunk ch = chunks[static_cast<std::size_t>(c)];
-        const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-        const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
-        const bool zero = S.zero;
-        const double keep = S.keep, toForce = S.toForce;
-        const StepSize hs = stepSize(S.dt);
-        PlaneSums ps;
-        for (int i = ch.begin; i < ch.end; ++i) {
-          const std::size_t ui = static_cast<std::size_t>(i);
-          if (st.fixed[ui]) {
-            xNext[ui] = st.x[ui];
-            yNext[ui] = st.y[ui];
-            zNext[ui] = st.z[ui];
-            vxNext[ui] = 0.0;
-            vyNext[ui] = 0.0;
-            vzNext[ui] = 0.0;
-          } else {
-            const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
-            double qx = 0.0, qy = 0.0, qz = 0.0;
-            if (!zero) {
-              qx = keep * st.vx[ui] + toForce * fx;
-              qy = keep * st.vy[ui] + toForce * fy;
-              qz = keep * st.vz[ui] + toForce * fz;
-            }
-            advance(ui, F, fx, fy, fz, qx, qy, qz, hs, false, clampN, clampP);
-          }
-          addPlane(ui, F, ps);
-        }
-        sums[static_cast<std::size_t>(c)] = ps;
-      }
     }
-    report.normalClamps += clampN;
-    report.inPlaneClamps += clampP;
+
+    // --- Pass 1b (FIRE) of one chunk: mixing, then the Euler step; the chunk's plane-fit sums.
+    auto fireUpdate = [&](int c, std::size_t& normalClamps, std::size_t& inPlaneClamps) {
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
+      const bool zero = S.zero;
+      const double keep = S.keep, toForce = S.toForce;
+      const StepSize hs = stepSize(S.dt);
+      PlaneSums ps;
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        if (st.fixed[ui]) {
+          xNext[ui] = st.x[ui];
+          yNext[ui] = st.y[ui];
+          zNext[ui] = st.z[ui];
+          vxNext[ui] = 0.0;
+          vyNext[ui] = 0.0;
+          vzNext[ui] = 0.0;
+        } else {
+          const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
+          double qx = 0.0, qy = 0.0, qz = 0.0;
+          if (!zero) {
+            qx = keep * st.vx[ui] + toForce * fx;
+            qy = keep * st.vy[ui] + toForce * fy;
+            qz = keep * st.vz[ui] + toForce * fz;
+          }
+          advance(ui, F, fx, fy, fz, qx, qy, qz, hs, false, normalClamps, inPlaneClamps);
+        }
+        addPlane(ui, F, ps);
+      }
+      sums[static_cast<std::size_t>(c)] = ps;
+    };
 
     // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16), then
     // (keepPlaneWithinNormalLimit) E14 for the projected positions. A particle's offset along n_0
@@ -712,13 +712,19 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       }
       return disp2;
     };
-    // Each group's plane and its faces' projection in one parallel pass: the projection needs
-    // only its own face's plane, and the E14 range just read the same particles (in cache).
+    // Passes 1b (FIRE), 2 and 3 group by group in one parallel loop: each needs only the
+    // group's own particles and plane (the FIRE mixing only the controller above), so a face's
+    // particles stay in cache from the update through the E14 range to the projection.
     std::size_t corrections = 0;
     double disp2 = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) reduction(max : disp2) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections, clampN, clampP) reduction(max : disp2) \
+    num_threads(threads)
     for (int g = 0; g < nGroups; ++g) {
       const std::vector<int>& group = groups[static_cast<std::size_t>(g)];
+      if (fire)
+        for (int f : group)
+          for (int c = fs[static_cast<std::size_t>(f)].firstChunk; c < fs[static_cast<std::size_t>(f)].endChunk; ++c)
+            fireUpdate(c, clampN, clampP);
       fitPlane(group);
       if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
       const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
@@ -732,6 +738,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int f : group) disp2 = std::max(disp2, projectFace(fs[static_cast<std::size_t>(f)]));
     }
     report.planeCorrections += corrections;
+    report.normalClamps += clampN;
+    report.inPlaneClamps += clampP;
 
     maxDisp2 = disp2;
     if (!fire) {
