@@ -160,6 +160,8 @@ int main(int argc, char** argv) {
       1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
       rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn,
       100.0 * rr.awakeParticleSteps / std::max(1.0, double(p.Size()) * rr.steps));
+  std::printf("neighbour builds: %.3f s, %.0f%% of the relaxation\n", rr.neighbourBuildSeconds,
+              100.0 * rr.neighbourBuildSeconds / tRelax);
 
   {
     // Checksum of the relaxed positions (for bitwise comparisons of code changes).

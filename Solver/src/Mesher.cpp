@@ -77,9 +77,10 @@ RelaxOptions PaperMethodRelaxOptions() {
   o.slideAtInPlaneLimit = true;
   o.keepPlaneWithinNormalLimit = true;
   o.maxNormalTurn = 3.0;
-  // Short runs: the list build is cheap next to the steps it covers; a 1 r skin (57 builds in
-  // dfn128's 330 steps instead of 36 with 1.5 r) was 7-10% faster there, 6% on 1 M particles.
-  o.skin = 1.0;
+  // Verlet skin 1.5 r: with sleeping faces the steps got cheap and the list builds dominated;
+  // dfn128 (seeds 1 and 10, 180 and 240 steps): 49-51 builds and 0.97-1.08 s of relaxation
+  // with 1 r, 32-33 builds and 0.64-0.65 s with 1.5 r, 24-26 builds and 0.59-0.64 s with 2 r.
+  o.skin = 1.5;
   // The last part of a run is a few hot spots where faces meet: the balanced faces around them
   // sleep. dfn128 over 16 seeds: a median of 121 full-step equivalents (100-162) against 280
   // steps (170-1020) awake (docs/RELAXATION.md).

@@ -50,7 +50,7 @@ struct FaceState {
 struct State {
   std::size_t n = 0;
   std::vector<double> x, y, z, vx, vy, vz;        // current
-  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (written by the gather)
+  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (damped integrator: written by the gather)
   std::vector<double> x0, y0, z0;                 // initial positions
   std::vector<double> xb, yb, zb;                 // positions at the last neighbour-list build
   std::vector<int> face;
@@ -121,12 +121,25 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   st.vx.assign(n, 0.0);
   st.vy.assign(n, 0.0);
   st.vz.assign(n, 0.0);
-  st.xn = st.x;
-  st.yn = st.y;
-  st.zn = st.z;
-  st.vxn = st.vx;
-  st.vyn = st.vy;
-  st.vzn = st.vz;
+  // The next state: FIRE updates in place (after its gather, no pass reads another particle's
+  // state), which saves six arrays of memory traffic; the damped integrator integrates inside
+  // its gather, while the other particles' current state is still being read, so it writes a
+  // second buffer (swapped with the current one after each step).
+  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
+  if (!fire) {
+    st.xn = st.x;
+    st.yn = st.y;
+    st.zn = st.z;
+    st.vxn = st.vx;
+    st.vyn = st.vy;
+    st.vzn = st.vz;
+  }
+  std::vector<double>& xNext = fire ? st.x : st.xn;
+  std::vector<double>& yNext = fire ? st.y : st.yn;
+  std::vector<double>& zNext = fire ? st.z : st.zn;
+  std::vector<double>& vxNext = fire ? st.vx : st.vxn;
+  std::vector<double>& vyNext = fire ? st.vy : st.vyn;
+  std::vector<double>& vzNext = fire ? st.vz : st.vzn;
   st.x0 = st.x;
   st.y0 = st.y;
   st.z0 = st.z;
@@ -212,24 +225,37 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double cutoff = diam + skin;
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   detail::NeighbourList list;
-  std::vector<double>* displacementSinceBuild = nullptr;  // per chunk, reset by a build
-  // Sleeping faces: only awake particles need a list (sleeping ones compute no force); a face
-  // that wakes needs a rebuild first. Empty = every particle listed.
-  std::vector<char> listed;
-  std::vector<char>* awakeFaces = nullptr;  // set once sleeping starts
+  // Per-thread scratch of the gather: one particle's contacts (at most its list's length).
+  struct Contacts {
+    std::vector<int> j;
+    std::vector<double> dx, dy, dz, d2;
+  };
+  std::vector<Contacts> contacts(static_cast<std::size_t>(threads));
+  // Sleeping faces (sleepingFaces): per face awake or not; per group its largest displacement
+  // since the last list build (kept while it sleeps). Only awake particles need a list
+  // (sleeping ones compute no force); a face that wakes without one needs a rebuild.
+  std::vector<char> awake(static_cast<std::size_t>(nFaces), 1);
+  std::vector<double> groupDisp2(static_cast<std::size_t>(nGroups), 0.0);
+  std::vector<char> listed;  // empty: every particle listed
+  bool sleeping = false;     // sleepingFaces has started
   auto build = [&]() {
-    if (awakeFaces) {
+    const double t0 = omp_get_wtime();
+    if (sleeping) {
       listed.resize(n);
-      for (std::size_t i = 0; i < n; ++i) listed[i] = (*awakeFaces)[static_cast<std::size_t>(st.face[i])];
+      for (std::size_t i = 0; i < n; ++i) listed[i] = awake[static_cast<std::size_t>(st.face[i])];
     }
+    std::fill(groupDisp2.begin(), groupDisp2.end(), 0.0);
     list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads,
                listed.empty() ? nullptr : listed.data());
-    if (displacementSinceBuild)
-      std::fill(displacementSinceBuild->begin(), displacementSinceBuild->end(), 0.0);
     st.xb = st.x;
     st.yb = st.y;
     st.zb = st.z;
     ++report.neighbourBuilds;
+    const std::size_t longest = list.Longest();
+    for (Contacts& c : contacts)
+      for (auto* v : {&c.dx, &c.dy, &c.dz, &c.d2}) v->resize(longest);
+    for (Contacts& c : contacts) c.j.resize(longest);
+    report.neighbourBuildSeconds += omp_get_wtime() - t0;
   };
   build();
   double maxDisp2 = 0.0;
@@ -256,15 +282,77 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     for (int a = 0; a < 3; ++a) nrm[a] = sgn * fs[static_cast<std::size_t>(fmin)].u[a];
   };
 
+  const bool contactDamping = cn != 0.0;
+  // Contact force on particle i, summed in its list's order, and its largest overlap (pairs of
+  // two fixed particles left out). The list is filtered first, branch-free, so the loop with the
+  // sqrt, the division and the sums has no unpredictable branch; the sums and the max are locals
+  // returned by value, so they stay in registers (through references they went to memory).
+  struct ContactSum {
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+  };
+  auto contactForce = [&](int i, Contacts& c) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    const int* nb = list.Index().data();
+    const double *X = st.x.data(), *Y = st.y.data(), *Z = st.z.data();
+    const double xi = X[ui], yi = Y[ui], zi = Z[ui];
+    const double limit2 = diam2;
+    int m = 0;
+    for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
+      const int j = nb[k];
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const std::size_t um = static_cast<std::size_t>(m);
+      c.j[um] = j;
+      c.dx[um] = dx;
+      c.dy[um] = dy;
+      c.dz[um] = dz;
+      c.d2[um] = d2;
+      m += d2 < limit2;
+    }
+    const bool fixedI = st.fixed[ui] != 0;
+    const double vxi = st.vx[ui], vyi = st.vy[ui], vzi = st.vz[ui];
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+    for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
+      const int j = c.j[q];
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const double d = std::sqrt(c.d2[q]);
+      const double delta = diam - d;
+      if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
+      double nrm[3];
+      direction(i, j, c.dx[q], c.dy[q], c.dz[q], d, nrm);
+      double f = -kn * delta;  // along n, on i
+      // Without contact damping (the Paper method) this term is an exact zero: skipped.
+      if (contactDamping) {
+        const double vrel =
+            (st.vx[uj] - vxi) * nrm[0] + (st.vy[uj] - vyi) * nrm[1] + (st.vz[uj] - vzi) * nrm[2];
+        f += cn * vrel;
+      }
+      fx += f * nrm[0];
+      fy += f * nrm[1];
+      fz += f * nrm[2];
+    }
+    return ContactSum{fx, fy, fz, maxDelta};
+  };
+
+  // The time step's constants, computed once per chunk rather than per particle (two divisions).
+  struct StepSize {
+    double h, hOverMass, cap2;
+  };
+  auto stepSize = [&](double h) {
+    return StepSize{h, h / mass, o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
+  };
   // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
-  // start from (qx, qy, qz): Euler step with time step h, quenching, step cap, E14/E15 clamps;
+  // start from (qx, qy, qz): Euler step with time step hs.h, quenching, step cap, E14/E15 clamps;
   // writes the next state.
   auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx,
-                     double qy, double qz, double h, bool quench, std::size_t& clampN, std::size_t& clampP) {
+                     double qy, double qz, const StepSize& hs, bool quench, std::size_t& clampN,
+                     std::size_t& clampP) {
+    const double h = hs.h;
     const double xi = st.x[ui], yi = st.y[ui], zi = st.z[ui];
-    qx += fx * (h / mass);
-    qy += fy * (h / mass);
-    qz += fz * (h / mass);
+    qx += fx * hs.hOverMass;
+    qy += fy * hs.hOverMass;
+    qz += fz * hs.hOverMass;
     // Velocity quenching (FIRE-style, per particle): a particle moving against its force
     // is stopped, so kinetic energy cannot pile up in crowded spots.
     if (quench && qx * fx + qy * fy + qz * fz < 0.0) {
@@ -273,7 +361,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       qz = 0.0;
     }
     const double q2 = qx * qx + qy * qy + qz * qz;
-    const double cap2 = o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2;
+    const double cap2 = hs.cap2;
     if (q2 > cap2) {
       const double s = std::sqrt(cap2 / q2);
       qx *= s;
@@ -315,15 +403,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         }
       }
     }
-    st.xn[ui] = px;
-    st.yn[ui] = py;
-    st.zn[ui] = pz;
-    st.vxn[ui] = qx;
-    st.vyn[ui] = qy;
-    st.vzn[ui] = qz;
+    xNext[ui] = px;
+    yNext[ui] = py;
+    zNext[ui] = pz;
+    vxNext[ui] = qx;
+    vyNext[ui] = qy;
+    vzNext[ui] = qz;
   };
   auto addPlane = [&](std::size_t ui, const FaceState& F, PlaneSums& ps) {
-    const double ax = st.xn[ui] - F.point[0], ay = st.yn[ui] - F.point[1], az = st.zn[ui] - F.point[2];
+    const double ax = xNext[ui] - F.point[0], ay = yNext[ui] - F.point[1], az = zNext[ui] - F.point[2];
     ps.s[0] += ax;
     ps.s[1] += ay;
     ps.s[2] += az;
@@ -337,7 +425,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   };
 
   // FIRE state: forces of the current step, per-chunk power sums (added in chunk order).
-  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
   struct PowerSums {
     double fv = 0.0, ff = 0.0, vv = 0.0;
   };
@@ -366,20 +453,14 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double dtMin = std::min(o.fireMinTimeStep, o.timeStep) * tUnit;
 
   // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
-  // chunk sleeps) and the largest displacement since the last list build; per face awake or not;
-  // per face its plane group.
+  // chunk sleeps); per face its plane group.
   std::vector<double> chunkMax(static_cast<std::size_t>(nChunks), 0.0);
-  std::vector<double> chunkDisp2(static_cast<std::size_t>(nChunks), 0.0);
-  displacementSinceBuild = &chunkDisp2;
-  std::vector<char> awake(static_cast<std::size_t>(nFaces), 1);
   std::vector<int> groupOf(static_cast<std::size_t>(nFaces), 0);
   for (int g = 0; g < nGroups; ++g)
     for (int f : groups[static_cast<std::size_t>(g)]) groupOf[static_cast<std::size_t>(f)] = g;
   auto chunkAwake = [&](int c) {
     return awake[static_cast<std::size_t>(chunks[static_cast<std::size_t>(c)].face)] != 0;
   };
-  // At a check: hot faces (a contact above the criterion), the faces touching them, their whole
-  // plane groups stay awake; every other group sleeps, its next state equal to its current one.
   // At a check: hot faces (a contact above the criterion), the faces touching them and their
   // whole plane groups stay awake, every other group falls asleep at once (its next state equal
   // to its current one); groups that wake do so at the start of the next step, so their first
@@ -414,19 +495,19 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           for (int i = chunks[static_cast<std::size_t>(c)].begin; i < chunks[static_cast<std::size_t>(c)].end;
                ++i) {
             const std::size_t ui = static_cast<std::size_t>(i);
-            st.xn[ui] = st.x[ui];
-            st.yn[ui] = st.y[ui];
-            st.zn[ui] = st.z[ui];
+            xNext[ui] = st.x[ui];
+            yNext[ui] = st.y[ui];
+            zNext[ui] = st.z[ui];
             st.vx[ui] = st.vy[ui] = st.vz[ui] = 0.0;
-            st.vxn[ui] = st.vyn[ui] = st.vzn[ui] = 0.0;
+            vxNext[ui] = vyNext[ui] = vzNext[ui] = 0.0;
           }
         awake[uf] = 0;
       }
       waking[uf] = !awake[uf] && next;
     }
   };
-  // Start of a step: the waking groups join; the neighbour list is rebuilt when one of their
-  // particles has no list (built while it slept). Returns whether a rebuild is needed.
+  // Start of a step: the waking groups join; returns whether one of their particles has no
+  // list (built while it slept).
   auto wakeUp = [&]() {
     bool rebuild = false;
     for (int f = 0; f < nFaces; ++f) {
@@ -441,7 +522,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     }
     return rebuild;
   };
-  bool sleeping = false;  // sleepingFaces has started
 
   bool first = true;
   int step = 0;
@@ -457,8 +537,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     // --- Pass 1 (gather): forces on each particle from its own list and the largest overlap of
     // the state. Damped: integration, E14/E15 and the partial plane-fit sums of each chunk in
     // the same pass. FIRE: the forces and the chunk's power sums are kept for pass 1b.
-    const int* start = list.Start().data();
-    const int* nb = list.Index().data();
     const double* X = st.x.data();
     const double* Y = st.y.data();
     const double* Z = st.z.data();
@@ -466,11 +544,13 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const double* VY = st.vy.data();
     const double* VZ = st.vz.data();
     double maxDelta = 0.0;
+    const StepSize dampedStep = stepSize(dt);
     std::size_t clampN = 0, clampP = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      Contacts& scratch = contacts[static_cast<std::size_t>(omp_get_thread_num())];
       PlaneSums ps;
       PowerSums pw;
       if (!chunkAwake(c)) {
@@ -483,32 +563,17 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const double xi = X[ui], yi = Y[ui], zi = Z[ui];
         const double vxi = VX[ui], vyi = VY[ui], vzi = VZ[ui];
         const bool fixedI = st.fixed[ui] != 0;
-        double fx = 0.0, fy = 0.0, fz = 0.0;
-        for (int k = start[ui]; k < start[ui + 1]; ++k) {
-          const int j = nb[k];
-          const std::size_t uj = static_cast<std::size_t>(j);
-          const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          if (d2 >= diam2) continue;
-          const double d = std::sqrt(d2);
-          const double delta = diam - d;
-          if (!(fixedI && st.fixed[uj])) chunkDelta = std::max(chunkDelta, delta);
-          double nrm[3];
-          direction(i, j, dx, dy, dz, d, nrm);
-          const double vrel = (VX[uj] - vxi) * nrm[0] + (VY[uj] - vyi) * nrm[1] + (VZ[uj] - vzi) * nrm[2];
-          const double f = -kn * delta + cn * vrel;  // along n, on i
-          fx += f * nrm[0];
-          fy += f * nrm[1];
-          fz += f * nrm[2];
-        }
+        const ContactSum contact = contactForce(i, scratch);
+        double fx = contact.fx, fy = contact.fy, fz = contact.fz;
+        chunkDelta = std::max(chunkDelta, contact.maxDelta);  // max: exact in any order
         if (fixedI) {
           if (!fire) {
-            st.xn[ui] = xi;
-            st.yn[ui] = yi;
-            st.zn[ui] = zi;
-            st.vxn[ui] = 0.0;
-            st.vyn[ui] = 0.0;
-            st.vzn[ui] = 0.0;
+            xNext[ui] = xi;
+            yNext[ui] = yi;
+            zNext[ui] = zi;
+            vxNext[ui] = 0.0;
+            vyNext[ui] = 0.0;
+            vzNext[ui] = 0.0;
             addPlane(ui, F, ps);
           }
           continue;
@@ -525,7 +590,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
           continue;
         }
-        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dt, o.quenchVelocity, clampN, clampP);
+        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dampedStep, o.quenchVelocity, clampN, clampP);
         addPlane(ui, F, ps);
       }
       if (fire)
@@ -560,12 +625,12 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       }
       if (o.sleepingFaces && (sleeping || maxDelta < 2.0 * o.convergenceOverlap * r)) {
         sleeping = true;
-        awakeFaces = &awake;
         updateSleeping();
       }
     }
 
-    // --- Pass 1b (FIRE): global power, time step and mixing, then the Euler step.
+    // --- FIRE controller: global power, time step and mixing (the Euler step, pass 1b, runs
+    // group by group below).
     if (fire) {
       // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
       // nearly independent systems, and one face's P <= 0 need not stop the others.
@@ -602,48 +667,48 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         }
       }
       dtNow = fire_[0].dt;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
-      for (int c = 0; c < nChunks; ++c) {
-        const Chunk ch = chunks[static_cast<std::size_t>(c)];
-        const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-        if (!chunkAwake(c)) continue;
-        const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
-        const bool zero = S.zero;
-        const double keep = S.keep, toForce = S.toForce, h = S.dt;
-        PlaneSums ps;
-        for (int i = ch.begin; i < ch.end; ++i) {
-          const std::size_t ui = static_cast<std::size_t>(i);
-          if (st.fixed[ui]) {
-            st.xn[ui] = st.x[ui];
-            st.yn[ui] = st.y[ui];
-            st.zn[ui] = st.z[ui];
-            st.vxn[ui] = 0.0;
-            st.vyn[ui] = 0.0;
-            st.vzn[ui] = 0.0;
-          } else {
-            const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
-            double qx = 0.0, qy = 0.0, qz = 0.0;
-            if (!zero) {
-              qx = keep * st.vx[ui] + toForce * fx;
-              qy = keep * st.vy[ui] + toForce * fy;
-              qz = keep * st.vz[ui] + toForce * fz;
-            }
-            advance(ui, F, fx, fy, fz, qx, qy, qz, h, false, clampN, clampP);
-          }
-          addPlane(ui, F, ps);
-        }
-        sums[static_cast<std::size_t>(c)] = ps;
-      }
     }
-    report.normalClamps += clampN;
-    report.inPlaneClamps += clampP;
+
+    // --- Pass 1b (FIRE) of one chunk: mixing, then the Euler step; the chunk's plane-fit sums.
+    auto fireUpdate = [&](int c, std::size_t& normalClamps, std::size_t& inPlaneClamps) {
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
+      const bool zero = S.zero;
+      const double keep = S.keep, toForce = S.toForce;
+      const StepSize hs = stepSize(S.dt);
+      PlaneSums ps;
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        if (st.fixed[ui]) {
+          xNext[ui] = st.x[ui];
+          yNext[ui] = st.y[ui];
+          zNext[ui] = st.z[ui];
+          vxNext[ui] = 0.0;
+          vyNext[ui] = 0.0;
+          vzNext[ui] = 0.0;
+        } else {
+          const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
+          double qx = 0.0, qy = 0.0, qz = 0.0;
+          if (!zero) {
+            qx = keep * st.vx[ui] + toForce * fx;
+            qy = keep * st.vy[ui] + toForce * fy;
+            qz = keep * st.vz[ui] + toForce * fz;
+          }
+          advance(ui, F, fx, fy, fz, qx, qy, qz, hs, false, normalClamps, inPlaneClamps);
+        }
+        addPlane(ui, F, ps);
+      }
+      sums[static_cast<std::size_t>(c)] = ps;
+    };
 
     // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16), then
     // (keepPlaneWithinNormalLimit) E14 for the projected positions. A particle's offset along n_0
     // after the projection is affine in the plane, so the range over the face is measured for the
     // fitted plane, and a plane that leaves the E14 slab somewhere is shifted back along n_0 (or,
     // when its tilt alone spans more than the slab, laid flat at n_0). One pass per face: the
-    // range needs only the face's own plane (min / max are exact in any order).
+    // range needs only the face's own plane (min / max are exact in any order). Pass 3 (the
+    // projection) follows in the same loop over the groups.
     auto fitPlane = [&](const std::vector<int>& group) {
       FaceState& F = fs[static_cast<std::size_t>(group.front())];
       PlaneSums t;
@@ -699,10 +764,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         for (int i = b; i < e; ++i) {
           const std::size_t ui = static_cast<std::size_t>(i);
           if (st.fixed[ui]) continue;
-          const double h0 = (st.xn[ui] - F.centre[0]) * F.n0[0] + (st.yn[ui] - F.centre[1]) * F.n0[1] +
-                            (st.zn[ui] - F.centre[2]) * F.n0[2];
-          const double hp = (st.xn[ui] - F.point[0]) * F.normal[0] + (st.yn[ui] - F.point[1]) * F.normal[1] +
-                            (st.zn[ui] - F.point[2]) * F.normal[2];
+          const double h0 = (xNext[ui] - F.centre[0]) * F.n0[0] + (yNext[ui] - F.centre[1]) * F.n0[1] +
+                            (zNext[ui] - F.centre[2]) * F.n0[2];
+          const double hp = (xNext[ui] - F.point[0]) * F.normal[0] + (yNext[ui] - F.point[1]) * F.normal[1] +
+                            (zNext[ui] - F.point[2]) * F.normal[2];
           const double h = h0 - hp * cn0;
           lo = std::min(lo, h);
           hi = std::max(hi, h);
@@ -720,11 +785,46 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
       return true;
     };
+    // Pass 3 of a face: projection onto its plane, normal velocity removed; returns the
+    // largest squared displacement since the last list build.
+    auto projectFace = [&](const FaceState& F) {
+      double disp2 = 0.0;
+      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
+      for (int c = F.firstChunk; c < F.endChunk; ++c) {
+        const Chunk ch = chunks[static_cast<std::size_t>(c)];
+        for (int i = ch.begin; i < ch.end; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) continue;
+          const double h =
+              (xNext[ui] - F.point[0]) * nx + (yNext[ui] - F.point[1]) * ny + (zNext[ui] - F.point[2]) * nz;
+          xNext[ui] -= h * nx;
+          yNext[ui] -= h * ny;
+          zNext[ui] -= h * nz;
+          const double w = vxNext[ui] * nx + vyNext[ui] * ny + vzNext[ui] * nz;
+          vxNext[ui] -= w * nx;
+          vyNext[ui] -= w * ny;
+          vzNext[ui] -= w * nz;
+          const double dx = xNext[ui] - st.xb[ui], dy = yNext[ui] - st.yb[ui], dz = zNext[ui] - st.zb[ui];
+          disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
+        }
+      }
+      return disp2;
+    };
+    // Passes 1b (FIRE), 2 and 3 group by group in one parallel loop: each needs only the
+    // group's own particles and plane (the FIRE mixing only the controller above), so a face's
+    // particles stay in cache from the update through the E14 range to the projection.
     std::size_t corrections = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections) num_threads(threads)
+    double awakeParticles = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections, clampN, clampP, awakeParticles) \
+    num_threads(threads)
     for (int g = 0; g < nGroups; ++g) {
       const std::vector<int>& group = groups[static_cast<std::size_t>(g)];
-      if (!awake[static_cast<std::size_t>(group.front())]) continue;
+      if (!awake[static_cast<std::size_t>(group.front())]) continue;  // asleep: nothing moves
+      if (fire)
+        for (int f : group)
+          for (int c = fs[static_cast<std::size_t>(f)].firstChunk;
+               c < fs[static_cast<std::size_t>(f)].endChunk; ++c)
+            fireUpdate(c, clampN, clampP);
       fitPlane(group);
       if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
       const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
@@ -735,45 +835,31 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           F.normal[a] = lead.normal[a];
         }
       }
-    }
-    report.planeCorrections += corrections;
-
-    // --- Pass 3: projection onto the face planes, normal velocity removed; list validity.
-    double awakeParticles = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : awakeParticles) num_threads(threads)
-    for (int c = 0; c < nChunks; ++c) {
-      if (!chunkAwake(c)) continue;
-      const Chunk ch = chunks[static_cast<std::size_t>(c)];
-      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
-      double disp2 = 0.0;
-      awakeParticles += ch.end - ch.begin;
-      for (int i = ch.begin; i < ch.end; ++i) {
-        const std::size_t ui = static_cast<std::size_t>(i);
-        if (st.fixed[ui]) continue;
-        const double h =
-            (st.xn[ui] - F.point[0]) * nx + (st.yn[ui] - F.point[1]) * ny + (st.zn[ui] - F.point[2]) * nz;
-        st.xn[ui] -= h * nx;
-        st.yn[ui] -= h * ny;
-        st.zn[ui] -= h * nz;
-        const double w = st.vxn[ui] * nx + st.vyn[ui] * ny + st.vzn[ui] * nz;
-        st.vxn[ui] -= w * nx;
-        st.vyn[ui] -= w * ny;
-        st.vzn[ui] -= w * nz;
-        const double dx = st.xn[ui] - st.xb[ui], dy = st.yn[ui] - st.yb[ui], dz = st.zn[ui] - st.zb[ui];
-        disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
+      double groupDisp = 0.0;
+      for (int f : group) {
+        const FaceState& F = fs[static_cast<std::size_t>(f)];
+        groupDisp = std::max(groupDisp, projectFace(F));
+        if (F.firstChunk < F.endChunk)
+          awakeParticles += chunks[static_cast<std::size_t>(F.endChunk - 1)].end -
+                            chunks[static_cast<std::size_t>(F.firstChunk)].begin;
       }
-      chunkDisp2[static_cast<std::size_t>(c)] = disp2;
+      groupDisp2[static_cast<std::size_t>(g)] = groupDisp;
     }
     report.awakeParticleSteps += awakeParticles;
+    report.planeCorrections += corrections;
+    report.normalClamps += clampN;
+    report.inPlaneClamps += clampP;
+
     maxDisp2 = 0.0;
-    for (double d2 : chunkDisp2) maxDisp2 = std::max(maxDisp2, d2);
-    st.x.swap(st.xn);
-    st.y.swap(st.yn);
-    st.z.swap(st.zn);
-    st.vx.swap(st.vxn);
-    st.vy.swap(st.vyn);
-    st.vz.swap(st.vzn);
+    for (double d2 : groupDisp2) maxDisp2 = std::max(maxDisp2, d2);
+    if (!fire) {
+      st.x.swap(st.xn);
+      st.y.swap(st.yn);
+      st.z.swap(st.zn);
+      st.vx.swap(st.vxn);
+      st.vy.swap(st.vyn);
+      st.vz.swap(st.vzn);
+    }
   }
   report.steps = step;
   report.finalTimeStep = dtNow / tUnit;
