@@ -344,7 +344,7 @@ TEST(Mesher, TrianglesCoverTheNodeHull) {
     const MeshResult& m = Meshed(name, 1);
     CheckMesh(m);
     // The clouds' outlines are ragged (measured worst: two_joints 0.931, three_orthogonal 0.863,
-    // dfn128 0.608); the polygon rule left one face 1% of its hull.
+    // dfn128 0.664); the polygon rule left one face 1% of its hull.
     const CloudFigures f = CheckCloud(name, m, 0.6);
     // Thrown-out nodes are few: under 3% of the nodes (measured: two_joints 1 of 1,786,
     // three_orthogonal 0 of 2,090, dfn128 783 of 67,996).
