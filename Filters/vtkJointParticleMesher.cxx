@@ -162,6 +162,7 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->RandomSeed = static_cast<int>(defaults.randomSeed);
   this->MaximumNumberOfSteps = defaults.maximumNumberOfSteps;
   this->ConvergenceOverlap = defaults.convergenceOverlap;
+  this->TractionFactor = defaults.tractionFactor;
   this->NumberOfThreads = defaults.numberOfThreads;
   this->RemoveSmallFaces = defaults.removeSmallFaces;
   this->FaithfulPaper = defaults.faithfulPaper;
@@ -184,6 +185,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "ConvergenceOverlap: " << this->ConvergenceOverlap << "\n";
+  os << indent << "TractionFactor: " << this->TractionFactor << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "RemoveSmallFaces: " << (this->RemoveSmallFaces ? "On" : "Off") << "\n";
   os << indent << "FaithfulPaper: " << (this->FaithfulPaper ? "On" : "Off") << "\n";
@@ -224,6 +226,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   options.randomSeed = static_cast<std::uint32_t>(this->RandomSeed);
   options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
   options.convergenceOverlap = this->ConvergenceOverlap;
+  options.tractionFactor = this->TractionFactor;
   options.numberOfThreads = this->NumberOfThreads;
   options.clipToDomain = this->ClipToDomain;
   options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);

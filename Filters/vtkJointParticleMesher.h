@@ -159,6 +159,13 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
+  /// PAPER only: the traction toward the face centre, E13's k_g = TractionFactor k_n r / D_max,
+  /// in [0, 0.2]. Default 0.02 (the paper's); 0.01 lets networks of thousands of faces converge.
+  vtkSetClampMacro(TractionFactor, double, 0.0, 0.2);
+  vtkGetMacro(TractionFactor, double);
+  ///@}
+
+  ///@{
   /// Threads of the solver; 0 uses every core. The result does not depend on it. Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -196,6 +203,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   int RandomSeed;
   int MaximumNumberOfSteps;
   double ConvergenceOverlap;
+  double TractionFactor;
   int NumberOfThreads;
   bool RemoveSmallFaces;
   bool FaithfulPaper;

@@ -125,6 +125,17 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="TractionFactor" command="SetTractionFactor"
+                            number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.2" />
+        <Documentation>
+          Method Paper only: the pull of every particle toward its face's centre, the paper's
+          k_g = TractionFactor k_n r / D_max (E13). 0.02 is the paper's value; with it the largest
+          networks (thousands of faces) keep a few contacts where joints cross just above the
+          convergence overlap, and 0.01 lets them converge.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024" />
@@ -163,6 +174,7 @@
         <Property name="FaithfulPaper" />
         <Property name="MaximumNumberOfSteps" />
         <Property name="ConvergenceOverlap" />
+        <Property name="TractionFactor" />
       </PropertyGroup>
       <PropertyGroup label="Advanced" panel_visibility="advanced">
         <Property name="NumberOfThreads" />

@@ -30,6 +30,9 @@ void CheckOptions(const MeshOptions& o) {
     bad("ConvergenceOverlap must be in [" + std::to_string(kMinConvergenceOverlap) + ", " +
         std::to_string(kMaxConvergenceOverlap) + "], got " + std::to_string(o.convergenceOverlap));
   if (o.numberOfThreads < 0) bad("NumberOfThreads must be >= 0");
+  if (!(o.tractionFactor >= kMinTractionFactor && o.tractionFactor <= kMaxTractionFactor))
+    bad("TractionFactor must be in [" + std::to_string(kMinTractionFactor) + ", " +
+        std::to_string(kMaxTractionFactor) + "], got " + std::to_string(o.tractionFactor));
   if (!(o.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
   if (o.clipToDomain && o.domain && !o.domain->IsValid()) bad("DomainBounds must have min <= max");
 }
@@ -187,6 +190,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   relaxOptions.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.threads = options.numberOfThreads;
   relaxOptions.maxDiameter = dMax;  // E13 uses D_max of the input joints
+  relaxOptions.tractionFactor = options.tractionFactor;
   // One E16 plane per joint: with a plane per face the halves of a split joint settle at
   // different offsets along the normal and slide over each other (dfn128: 1,345 overlapping
   // triangle pairs). The faithful path keeps the paper's plane per face.

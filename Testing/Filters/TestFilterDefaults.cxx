@@ -163,6 +163,9 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
       {"ConvergenceOverlap",
        {[m](double v) { m->SetConvergenceOverlap(v); }, [m] { return m->GetConvergenceOverlap(); },
         o.convergenceOverlap}},
+      {"TractionFactor",
+       {[m](double v) { m->SetTractionFactor(v); }, [m] { return m->GetTractionFactor(); },
+        o.tractionFactor}},
       {"NumberOfThreads",
        {[m](double v) { m->SetNumberOfThreads(static_cast<int>(v)); },
         [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads)}},
@@ -193,6 +196,13 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
             std::vector<double>{jointmesh::kMinConvergenceOverlap});
   EXPECT_EQ(Numbers(overlapRange->GetAttribute("max")),
             std::vector<double>{jointmesh::kMaxConvergenceOverlap});
+
+  vtkXMLDataElement* traction = Find(xml.root, "DoubleVectorProperty", "TractionFactor");
+  ASSERT_NE(traction, nullptr);
+  vtkXMLDataElement* tractionRange = Child(traction, "DoubleRangeDomain");
+  ASSERT_NE(tractionRange, nullptr);
+  EXPECT_EQ(Numbers(tractionRange->GetAttribute("min")), std::vector<double>{jointmesh::kMinTractionFactor});
+  EXPECT_EQ(Numbers(tractionRange->GetAttribute("max")), std::vector<double>{jointmesh::kMaxTractionFactor});
 
   vtkXMLDataElement* bounds = Find(xml.root, "DoubleVectorProperty", "DomainBounds");
   ASSERT_NE(bounds, nullptr);

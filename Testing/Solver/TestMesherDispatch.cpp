@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -74,6 +76,15 @@ TEST(MesherDispatch, AbsurdOptionsAreRefusedWithTheirName) {
   EXPECT_EQ(message(o), "");
   o.convergenceOverlap = kMinConvergenceOverlap;
   EXPECT_EQ(message(o), "");
+  for (double traction : {-0.001, 0.21, std::nan("")}) {
+    MeshOptions t;
+    t.tractionFactor = traction;
+    EXPECT_NE(message(t).find("TractionFactor"), std::string::npos) << traction;
+  }
+  o.tractionFactor = kMinTractionFactor;
+  EXPECT_EQ(message(o), "");
+  o.tractionFactor = kMaxTractionFactor;
+  EXPECT_EQ(message(o), "");
   o.particleRadius = -1;
   EXPECT_NE(message(o).find("ParticleRadius"), std::string::npos);
   o.particleRadius = 0;
@@ -114,6 +125,37 @@ TEST(MesherDispatch, FaithfulPaperStartsFromThePapersPlacement) {
     EXPECT_TRUE(m.report.converged) << f;
     EXPECT_LT(m.report.maxOverlap, 0.2) << f;
   }
+}
+
+// TractionFactor reaches the Paper method's relaxation: with no pull (0) and with ten times the
+// paper's (0.2, the range's ends) the nodes differ, and the strong pull draws every face's cloud
+// closer to its centre (mean distance of the nodes from their face's mean node).
+TEST(MesherDispatch, TractionFactorReachesThePaperRelaxation) {
+  const JointNetwork net = test::LoadCase("three_orthogonal");
+  const auto meanRadius = [](const MeshResult& m) {
+    std::map<int, std::pair<Vec3, int>> centre;
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      auto& [sum, count] = centre.try_emplace(m.nodeFace[i], Vec3::Zero(), 0).first->second;
+      sum += m.nodes[i];
+      ++count;
+    }
+    double total = 0.0;
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      const auto& [sum, count] = centre.at(m.nodeFace[i]);
+      total += (m.nodes[i] - sum / count).norm();
+    }
+    return total / static_cast<double>(m.nodes.size());
+  };
+  MeshOptions o;
+  o.method = Method::Paper;
+  o.maximumNumberOfSteps = 500;  // the strong pull does not converge (measured 0.61 r at 20,000)
+  o.tractionFactor = kMinTractionFactor;
+  const MeshResult none = MeshNetwork(net, o);
+  o.tractionFactor = kMaxTractionFactor;
+  const MeshResult strong = MeshNetwork(net, o);
+  ASSERT_EQ(none.nodes.size(), strong.nodes.size());  // E3's count either way
+  EXPECT_NE(none.nodes, strong.nodes);
+  EXPECT_LT(meanRadius(strong), meanRadius(none));
 }
 
 }  // namespace

@@ -29,6 +29,11 @@ enum class Method {
 constexpr double kMinConvergenceOverlap = 0.001;
 constexpr double kMaxConvergenceOverlap = 1.0;
 
+/// The accepted range of MeshOptions::tractionFactor: 0 (no pull toward the face centre) to ten
+/// times the paper's 0.02. The filter clamps to the same range.
+constexpr double kMinTractionFactor = 0.0;
+constexpr double kMaxTractionFactor = 0.2;
+
 /// Every option with its default. The filter's C++ initialisers and the ParaView XML use the
 /// same defaults (Testing checks they agree).
 struct MeshOptions {
@@ -49,6 +54,10 @@ struct MeshOptions {
   /// instead of PaperMethodSeedOptions / PaperMethodRelaxOptions. Needs about 20 times more steps
   /// (dfn128: about 6000 instead of 120-340; docs/RELAXATION.md).
   bool faithfulPaper = false;
+  /// Paper method only: E13's traction k_g = tractionFactor k_n r / D_max. The paper's 0.02 is
+  /// the default; with it the largest networks (5,000 faces) keep a few contacts where joints
+  /// cross just above the 0.2 r criterion, and 0.01 converges them (docs/RELAXATION.md).
+  double tractionFactor = 0.02;
 };
 
 /// Fraction done in [0, 1] and the current max overlap / r; return false to abort.
