@@ -77,7 +77,7 @@ struct JointMesh {
   std::vector<std::array<int, 3>> triangles;  // local: [0, n1D) the joint's 1D nodes, then interior
   std::size_t requested = 0, seeded = 0, removed = 0, onLattice = 0;
   RelaxReport relax;
-  bool stalled = false;  // the relaxation stopped on ConformingOptions' stall criterion
+  bool stalled = false;                // the relaxation stopped on ConformingOptions' stall criterion
   int sweeps = 0, triangulations = 0;  // smoothing sweeps done, triangulations during them
   double secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0, secondsSmooth = 0;
   std::vector<Diagnostic> diagnostics;
@@ -489,10 +489,12 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
         longest = i;
     const Vec2 ex = (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).normalized();
     Vec2 ey(-ex.y(), ex.x());
-    if (!poly.Contains2d(0.5 * (poly.vertices2d[longest] + poly.vertices2d[(longest + 1) % nv]) + 1e-6 * r * ey))
+    if (!poly.Contains2d(0.5 * (poly.vertices2d[longest] + poly.vertices2d[(longest + 1) % nv]) +
+                         1e-6 * r * ey))
       ey = -ey;  // inward
-    const double a = std::sqrt(2.0 * poly.Area() / (std::sqrt(3.0) * (static_cast<double>(out.requested + n1 - nB) +
-                                                                      0.5 * static_cast<double>(nB))));
+    const double a = std::sqrt(
+        2.0 * poly.Area() /
+        (std::sqrt(3.0) * (static_cast<double>(out.requested + n1 - nB) + 0.5 * static_cast<double>(nB))));
     const double shiftFraction = rng.Uniform();
     // The lattice points at a given spacing that the random seeding would accept.
     auto lattice = [&](double spacing) {
@@ -508,12 +510,13 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       }
       for (int row = static_cast<int>(std::floor(v0 / rowH)); row * rowH <= v1; ++row) {
         const double shift = ((row % 2 + 2) % 2) * 0.5 * spacing;
-        for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1; ++col) {
+        for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1;
+             ++col) {
           const Vec2 c = origin + (col * spacing + shift) * ex + (row * rowH) * ey;
           if (!poly.Contains2d(c) || sizeAt(c) < 0.99 * h0 || edgeDistance(c, 0.65 * r) < 0.65 * r) continue;
           bool ok = true;
-          pointGrid.Visit(c, 2 * r,
-                          [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r; });
+          pointGrid.Visit(
+              c, 2 * r, [&](int i) { ok = ok && (pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r; });
           if (ok) q.push_back(c);
         }
       }
@@ -525,9 +528,9 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     // spacing for the count found (within the limits), then evenly spread points dropped if
     // there are too many.
     if (conf.latticeFit && !grid.empty() && grid.size() != out.requested) {
-      const double s2 = std::clamp(spacing * std::sqrt(static_cast<double>(grid.size()) /
-                                                       static_cast<double>(out.requested)),
-                                   conf.latticeSpacingMin * r, 2.0 * r);
+      const double s2 = std::clamp(
+          spacing * std::sqrt(static_cast<double>(grid.size()) / static_cast<double>(out.requested)),
+          conf.latticeSpacingMin * r, 2.0 * r);
       if (s2 != spacing) grid = lattice(s2);
     }
     const std::size_t nGrid = grid.size(), take = std::min(nGrid, out.requested);
@@ -594,13 +597,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     for (std::size_t i = n1; i < pts.size(); ++i)
       p.Add(poly.plane.Lift(pts[i]), 0, false, pinned[i] || ptSize[i] < 0.95 * h0);
     RelaxOptions ro;
-    if (conf.relaxIntegrator == RelaxOptions::Integrator::Fire) {
-      ro.integrator = RelaxOptions::Integrator::Fire;
-      ro.normalDamping = 0.0;
-      ro.globalDamping = 0.0;
-      ro.fireMaxTimeStep = 0.6;
-      ro.fireAlphaStart = 0.2;
-    }
+    if (conf.relaxIntegrator == RelaxOptions::Integrator::Fire) UseMeasuredFire(ro);
     ro.maxSteps = relaxSteps;
     ro.convergenceOverlap = options.convergenceOverlap;
     ro.threads = 1;  // joints run in parallel
@@ -613,7 +610,8 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       history.push_back(overlap);
       const std::size_t w = static_cast<std::size_t>(std::max(conf.stallChecks, 0));
       if (w == 0 || history.size() <= w) return true;
-      const double before = *std::min_element(history.begin(), history.end() - static_cast<std::ptrdiff_t>(w));
+      const double before =
+          *std::min_element(history.begin(), history.end() - static_cast<std::ptrdiff_t>(w));
       const double recent = *std::min_element(history.end() - static_cast<std::ptrdiff_t>(w), history.end());
       if (recent < (1.0 - conf.stallImprovement) * before) return true;
       out.stalled = true;
@@ -957,21 +955,24 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       char buf[192];
       if (m.stalled) {
         ++stalledJoints;
-        std::snprintf(buf, sizeof buf,
-                      "relaxation stopped after %d steps, not converged: the max overlap (%.3g r) fell by less "
-                      "than %g%% in the last %d checks",
-                      m.relax.steps, m.relax.maxOverlap, 100.0 * conf.stallImprovement, conf.stallChecks);
+        std::snprintf(
+            buf, sizeof buf,
+            "relaxation stopped after %d steps, not converged: the max overlap (%.3g r) fell by less "
+            "than %g%% in the last %d checks",
+            m.relax.steps, m.relax.maxOverlap, 100.0 * conf.stallImprovement, conf.stallChecks);
       } else if (m.relax.aborted) {
-        std::snprintf(buf, sizeof buf, "relaxation aborted after %d steps (max overlap %.3g r)", m.relax.steps,
-                      m.relax.maxOverlap);
+        std::snprintf(buf, sizeof buf, "relaxation aborted after %d steps (max overlap %.3g r)",
+                      m.relax.steps, m.relax.maxOverlap);
       } else if (m.relax.steps == 0) {
-        std::snprintf(buf, sizeof buf, "relaxation off (step limit 0): the seeded particles are smoothed as they are");
+        std::snprintf(buf, sizeof buf,
+                      "relaxation off (step limit 0): the seeded particles are smoothed as they are");
       } else {
         ++limitJoints;
-        std::snprintf(buf, sizeof buf,
-                      "relaxation ran its %d steps (the step limit), not converged: max overlap %.3g r, above "
-                      "%g r",
-                      m.relax.steps, m.relax.maxOverlap, options.convergenceOverlap);
+        std::snprintf(
+            buf, sizeof buf,
+            "relaxation ran its %d steps (the step limit), not converged: max overlap %.3g r, above "
+            "%g r",
+            m.relax.steps, m.relax.maxOverlap, options.convergenceOverlap);
       }
       dg.message = buf;
       report.diagnostics.push_back(std::move(dg));
@@ -1000,8 +1001,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       std::to_string(globalSplits) + " shared 1D pieces split by the local refinement; relaxation " +
       std::to_string(relaxSteps) + " steps over " + std::to_string(nJoints) + " joints (" +
       std::to_string(stalledJoints) + " stopped on the stall criterion, " + std::to_string(limitJoints) +
-      " at the step limit); smoothing " + std::to_string(sweeps) + " sweeps, " + std::to_string(triangulations) +
-      " triangulations, " + std::to_string(secondsSmooth) + " thread-s";
+      " at the step limit); smoothing " + std::to_string(sweeps) + " sweeps, " +
+      std::to_string(triangulations) + " triangulations, " + std::to_string(secondsSmooth) + " thread-s";
   report.diagnostics.push_back(std::move(summary));
   return result;
 }

@@ -70,11 +70,7 @@ RelaxOptions PaperMethodRelaxOptions() {
   // steps over six seeds 175 against 370 with Bitzek's alpha 0.1 on one lattice realisation,
   // 275 against 305 on another). Contact and global damping off: FIRE's mixing and restarts
   // take the energy out.
-  o.integrator = RelaxOptions::Integrator::Fire;
-  o.normalDamping = 0.0;
-  o.globalDamping = 0.0;
-  o.fireMaxTimeStep = 0.6;
-  o.fireAlphaStart = 0.2;
+  UseMeasuredFire(o);
   // Split faces: boundary particles that reach E15 slide along it; E14 holds after the plane
   // projection; small faces squeezed between crossing faces do not tumble (< 4 degrees).
   o.slideAtInPlaneLimit = true;

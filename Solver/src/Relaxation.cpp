@@ -60,6 +60,14 @@ struct State {
 
 }  // namespace
 
+void UseMeasuredFire(RelaxOptions& o) {
+  o.integrator = RelaxOptions::Integrator::Fire;
+  o.normalDamping = 0.0;
+  o.globalDamping = 0.0;
+  o.fireMaxTimeStep = 0.6;
+  o.fireAlphaStart = 0.2;
+}
+
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
                            const RelaxOptions& o,
                            const std::function<bool(double fraction, double maxOverlap)>& progress) {

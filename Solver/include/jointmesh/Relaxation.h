@@ -144,25 +144,29 @@ struct RelaxOptions {
 };
 
 struct RelaxReport {
-  int steps = 0;                     ///< steps performed
-  bool converged = false;            ///< max overlap < convergenceOverlap r at a check
-  bool aborted = false;              ///< the progress callback returned false
-  bool stepLimitReached = false;     ///< maxSteps performed without convergence
-  double maxOverlap = 0.0;           ///< max(delta) / r of the returned state (exact)
-  double initialMaxOverlap = 0.0;    ///< max(delta) / r of the input state
-  double maxNormalTurn = 0.0;        ///< largest angle (degrees) between a face's fitted and initial normal
-  double tractionStiffness = 0.0;    ///< the k_g used (E13)
-  int neighbourBuilds = 0;           ///< neighbour-list (cell grid) builds
+  int steps = 0;                       ///< steps performed
+  bool converged = false;              ///< max overlap < convergenceOverlap r at a check
+  bool aborted = false;                ///< the progress callback returned false
+  bool stepLimitReached = false;       ///< maxSteps performed without convergence
+  double maxOverlap = 0.0;             ///< max(delta) / r of the returned state (exact)
+  double initialMaxOverlap = 0.0;      ///< max(delta) / r of the input state
+  double maxNormalTurn = 0.0;          ///< largest angle (degrees) between a face's fitted and initial normal
+  double tractionStiffness = 0.0;      ///< the k_g used (E13)
+  int neighbourBuilds = 0;             ///< neighbour-list (cell grid) builds
   double neighbourBuildSeconds = 0.0;  ///< wall time of those builds
-  std::size_t normalClamps = 0;      ///< times E14 clamped a particle
-  std::size_t inPlaneClamps = 0;     ///< times E15 clamped a particle
-  std::size_t planeCorrections = 0;  ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
-  int fireRestarts = 0;              ///< FIRE: steps with P <= 0 (velocities zeroed)
+  std::size_t normalClamps = 0;        ///< times E14 clamped a particle
+  std::size_t inPlaneClamps = 0;       ///< times E15 clamped a particle
+  std::size_t planeCorrections = 0;    ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
+  int fireRestarts = 0;                ///< FIRE: steps with P <= 0 (velocities zeroed)
   /// Particle-steps actually integrated (sleeping particles not counted): steps x particles
   /// without sleepingFaces.
   double awakeParticleSteps = 0.0;
   double finalTimeStep = 0.0;  ///< the time step of the last step, in units of sqrt(m / k_n)
 };
+
+/// Switches `o` to the FIRE integrator with the settings measured best on split dfn128 (no
+/// contact or global damping, time step up to 0.6, alpha 0.2; docs/RELAXATION.md).
+void UseMeasuredFire(RelaxOptions& o);
 
 /// Relaxes `particles` (#P entries, any order; particle i lives on faces[particles.face[i]] and
 /// its input position is its x_0) in place. Particles with fixed = 1 never move. `progress`, when
