@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
           "  quality: mean q %.4f, p01 q %.4f, min q %.4f, angles<20: %zu, <10: %zu, spacing %.4f r (cv "
           "%.4f)\n",
           method == jointmesh::Method::Paper ? "paper" : "conforming", t, r.radius, r.faces, r.particles,
-          m.triangles.size(), r.steps, r.converged ? "converged" : "NOT converged", r.maxOverlap,
+          m.triangles.size(), r.steps,
+          r.converged ? "converged" : (r.stalled ? "NOT converged, stalled" : "NOT converged"), r.maxOverlap,
           r.secondsGeometry, r.secondsSeed, r.secondsRelax,
           r.secondsRelax > 0 ? 1e-6 * double(r.particles) * r.steps / r.secondsRelax : 0.0, awake.c_str(),
           r.secondsTriangulate, r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,

@@ -6,6 +6,7 @@
 #include "jointmesh/Triangulation.h"
 
 #include "Random.h"
+#include "StallWatch.h"
 
 #include <algorithm>
 #include <atomic>
@@ -604,16 +605,10 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     ro.maxDiameter = dMax;
     // Stall: the max overlap (one value per check) has not fallen below (1 - stallImprovement)
     // times the best of the checks before the last stallChecks ones.
-    std::vector<double> history;
+    detail::StallWatch stall(conf.stallChecks, conf.stallImprovement);
     out.relax = RelaxParticles({poly}, p, ro, [&](double, double overlap) {
       if (!keepGoing()) return false;
-      history.push_back(overlap);
-      const std::size_t w = static_cast<std::size_t>(std::max(conf.stallChecks, 0));
-      if (w == 0 || history.size() <= w) return true;
-      const double before =
-          *std::min_element(history.begin(), history.end() - static_cast<std::ptrdiff_t>(w));
-      const double recent = *std::min_element(history.end() - static_cast<std::ptrdiff_t>(w), history.end());
-      if (recent < (1.0 - conf.stallImprovement) * before) return true;
+      if (!stall.Stalled(overlap)) return true;
       out.stalled = true;
       return false;
     });

@@ -7,6 +7,8 @@
 #include "jointmesh/Seeding.h"
 #include "jointmesh/Triangulation.h"
 
+#include "StallWatch.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,6 +32,7 @@ void CheckOptions(const MeshOptions& o) {
     bad("ConvergenceOverlap must be in [" + std::to_string(kMinConvergenceOverlap) + ", " +
         std::to_string(kMaxConvergenceOverlap) + "], got " + std::to_string(o.convergenceOverlap));
   if (o.numberOfThreads < 0) bad("NumberOfThreads must be >= 0");
+  if (o.stallSteps < 0) bad("StallSteps must be >= 0");
   if (!(o.tractionFactor >= kMinTractionFactor && o.tractionFactor <= kMaxTractionFactor))
     bad("TractionFactor must be in [" + std::to_string(kMinTractionFactor) + ", " +
         std::to_string(kMaxTractionFactor) + "], got " + std::to_string(o.tractionFactor));
@@ -193,13 +196,29 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   if (!options.faithfulPaper)
     for (const Face& f : split.faces) relaxOptions.planeGroup.push_back(f.joint);
 
-  const RelaxReport relax = RelaxParticles(faces, particles, relaxOptions, progress);
+  // The stall criterion rides on the progress call (one max overlap per check).
+  detail::StallWatch stall(options.stallSteps / std::max(1, relaxOptions.checkInterval), 0.01);
+  bool stalled = false;
+  const RelaxReport relax =
+      RelaxParticles(faces, particles, relaxOptions, [&](double fraction, double overlap) {
+        if (progress && !progress(fraction, overlap)) return false;
+        stalled = options.stallSteps > 0 && stall.Stalled(overlap);
+        return !stalled;
+      });
   report.steps = relax.steps;
   report.converged = relax.converged;
-  report.aborted = relax.aborted;
+  report.aborted = relax.aborted && !stalled;
+  report.stalled = stalled;
   report.maxOverlap = relax.maxOverlap;
   report.awakeParticleSteps = relax.awakeParticleSteps;
-  if (!relax.converged && !relax.aborted) {
+  if (stalled) {
+    report.diagnostics.push_back({Severity::Warning, -1, -1,
+                                  "relaxation stalled: its max overlap did not improve by 1% in " +
+                                      std::to_string(options.stallSteps) + " steps; stopped after " +
+                                      std::to_string(relax.steps) + " steps at " +
+                                      std::to_string(relax.maxOverlap) + " r, above " +
+                                      std::to_string(options.convergenceOverlap) + " r"});
+  } else if (!relax.converged && !relax.aborted) {
     report.diagnostics.push_back({Severity::Warning, -1, -1,
                                   "relaxation hit the step limit (" + std::to_string(relax.steps) +
                                       " steps) with max overlap " + std::to_string(relax.maxOverlap) +
@@ -217,7 +236,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
     result.nodes[i] = particles.Position(i);
     result.nodeJointId[i] = geometry.joints[split.faces[particles.face[i]].joint].id;
   }
-  if (!relax.aborted) {
+  if (!report.aborted) {
     TriangleMesh mesh;
     TriangulationOptions triangulationOptions;
     triangulationOptions.numberOfThreads = options.numberOfThreads;

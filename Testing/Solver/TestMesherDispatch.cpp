@@ -158,5 +158,37 @@ TEST(MesherDispatch, TractionFactorReachesThePaperRelaxation) {
   EXPECT_LT(meanRadius(strong), meanRadius(none));
 }
 
+// StallSteps: a Paper run whose criterion is out of reach (0.001 r) stops once its max overlap
+// has not improved by 1% in that many steps, reported as a stall (not converged, not aborted,
+// a warning saying so); with 0 it runs to the step limit.
+TEST(MesherDispatch, PaperStallIsReportedNotConverged) {
+  const JointNetwork net = test::LoadCase("two_joints");
+  MeshOptions o;
+  o.method = Method::Paper;
+  o.convergenceOverlap = kMinConvergenceOverlap;
+  o.maximumNumberOfSteps = 3000;
+  o.stallSteps = 100;
+  const MeshResult stalled = MeshNetwork(net, o);
+  EXPECT_TRUE(stalled.report.stalled);
+  EXPECT_FALSE(stalled.report.converged);
+  EXPECT_FALSE(stalled.report.aborted);
+  EXPECT_GT(stalled.report.steps, 100);
+  EXPECT_LT(stalled.report.steps, o.maximumNumberOfSteps);
+  bool warned = false;
+  for (const Diagnostic& d : stalled.report.diagnostics)
+    warned = warned || d.message.rfind("relaxation stalled", 0) == 0;
+  EXPECT_TRUE(warned);
+  EXPECT_FALSE(stalled.triangles.empty());  // the mesh is built from the stalled state
+
+  o.stallSteps = 0;
+  o.maximumNumberOfSteps = 300;
+  const MeshResult limit = MeshNetwork(net, o);
+  EXPECT_FALSE(limit.report.stalled);
+  EXPECT_EQ(limit.report.steps, 300);
+
+  o.stallSteps = -1;
+  EXPECT_THROW(MeshNetwork(net, o), JointMeshError);
+}
+
 }  // namespace
 }  // namespace jointmesh

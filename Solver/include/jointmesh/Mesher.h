@@ -58,6 +58,11 @@ struct MeshOptions {
   /// the default; with it the largest networks (5,000 faces) keep a few contacts where joints
   /// cross just above the 0.2 r criterion, and 0.01 converges them (docs/RELAXATION.md).
   double tractionFactor = 0.02;
+  /// Paper method only: stop the relaxation when its max overlap has not improved by 1% in this
+  /// many steps (reported as a stall, not converged); 0: only the step limit stops it. A run that
+  /// cannot reach the criterion (the paper's traction on thousands of faces) then ends after a
+  /// few thousand steps instead of running to the 20,000-step limit.
+  int stallSteps = 2000;
 };
 
 /// Fraction done in [0, 1] and the current max overlap / r; return false to abort.
@@ -70,6 +75,7 @@ struct RunReport {
   int steps = 0;
   bool converged = false;
   bool aborted = false;
+  bool stalled = false;   ///< Paper: stopped on MeshOptions::stallSteps (not converged)
   double maxOverlap = 0;  ///< max overlap / r at the end
   /// Paper: particle-steps integrated; below particles x steps when faces slept
   /// (RelaxOptions::sleepingFaces). 0 for the conforming method.
