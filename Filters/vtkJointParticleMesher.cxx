@@ -161,6 +161,7 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->ParticleRadius = defaults.particleRadius;
   this->RandomSeed = static_cast<int>(defaults.randomSeed);
   this->MaximumNumberOfSteps = defaults.maximumNumberOfSteps;
+  this->StallSteps = defaults.stallSteps;
   this->ConvergenceOverlap = defaults.convergenceOverlap;
   this->TractionFactor = defaults.tractionFactor;
   this->NumberOfThreads = defaults.numberOfThreads;
@@ -184,6 +185,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "ParticleRadius: " << this->ParticleRadius << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
+  os << indent << "StallSteps: " << this->StallSteps << "\n";
   os << indent << "ConvergenceOverlap: " << this->ConvergenceOverlap << "\n";
   os << indent << "TractionFactor: " << this->TractionFactor << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
@@ -225,6 +227,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   options.particleRadius = this->ParticleRadius;
   options.randomSeed = static_cast<std::uint32_t>(this->RandomSeed);
   options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
+  options.stallSteps = this->StallSteps;
   options.convergenceOverlap = this->ConvergenceOverlap;
   options.tractionFactor = this->TractionFactor;
   options.numberOfThreads = this->NumberOfThreads;

@@ -152,6 +152,13 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
+  /// PAPER only: stop the relaxation when its max overlap has not improved by 1% in this many
+  /// steps (reported as a stall, Converged = 0, with a warning); 0 turns it off. Default 2000.
+  vtkSetClampMacro(StallSteps, int, 0, VTK_INT_MAX);
+  vtkGetMacro(StallSteps, int);
+  ///@}
+
+  ///@{
   /// The relaxation has converged when the largest overlap divided by r is below this, in
   /// [0.001, 1]. Default 0.2.
   vtkSetClampMacro(ConvergenceOverlap, double, 0.001, 1.0);
@@ -202,6 +209,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   double ParticleRadius;
   int RandomSeed;
   int MaximumNumberOfSteps;
+  int StallSteps;
   double ConvergenceOverlap;
   double TractionFactor;
   int NumberOfThreads;

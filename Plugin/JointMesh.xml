@@ -116,6 +116,16 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="StallSteps" command="SetStallSteps" number_of_elements="1"
+                         default_values="2000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Method Paper only: stop the relaxation when its largest overlap has not improved by 1%
+          in this many steps (reported as a stall with a warning, Converged = 0); the mesh is
+          built from that state. 0: only the step limit stops it.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="ConvergenceOverlap" command="SetConvergenceOverlap"
                             number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0.001" max="1" />
@@ -173,6 +183,7 @@
         <Property name="RandomSeed" />
         <Property name="FaithfulPaper" />
         <Property name="MaximumNumberOfSteps" />
+        <Property name="StallSteps" />
         <Property name="ConvergenceOverlap" />
         <Property name="TractionFactor" />
       </PropertyGroup>
