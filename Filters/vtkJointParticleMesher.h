@@ -152,8 +152,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
-  /// PAPER only: stop the relaxation when its max overlap has not improved by 1% in this many
-  /// steps (reported as a stall, Converged = 0, with a warning); 0 turns it off. Default 2000.
+  /// PAPER only, not with FaithfulPaper: stop the relaxation when its max overlap has not
+  /// improved by 1% in this many steps (reported as a stall, Converged = 0, with a warning); 0
+  /// turns it off. Default 2000.
   vtkSetClampMacro(StallSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(StallSteps, int);
   ///@}

@@ -120,8 +120,9 @@
                          default_values="2000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          Method Paper only: stop the relaxation when its largest overlap has not improved by 1%
-          in this many steps (reported as a stall with a warning, Converged = 0); the mesh is
+          Method Paper only, not with Faithful Paper (whose damped dynamics plateau for thousands
+          of steps before they converge): stop the relaxation when its largest overlap has not
+          improved by 1% in this many steps (reported as a stall with a warning, Converged = 0); the mesh is
           built from that state. 0: only the step limit stops it.
         </Documentation>
       </IntVectorProperty>

@@ -196,13 +196,16 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   if (!options.faithfulPaper)
     for (const Face& f : split.faces) relaxOptions.planeGroup.push_back(f.joint);
 
-  // The stall criterion rides on the progress call (one max overlap per check).
-  detail::StallWatch stall(options.stallSteps / std::max(1, relaxOptions.checkInterval), 0.01);
+  // The stall criterion rides on the progress call (one max overlap per check). Not on the
+  // faithful path: the paper's damped dynamics plateau for thousands of steps and then converge
+  // (dfn128 stalled at 4000 steps, 0.216 r).
+  const int stallSteps = options.faithfulPaper ? 0 : options.stallSteps;
+  detail::StallWatch stall(stallSteps / std::max(1, relaxOptions.checkInterval), 0.01);
   bool stalled = false;
   const RelaxReport relax =
       RelaxParticles(faces, particles, relaxOptions, [&](double fraction, double overlap) {
         if (progress && !progress(fraction, overlap)) return false;
-        stalled = options.stallSteps > 0 && stall.Stalled(overlap);
+        stalled = stallSteps > 0 && stall.Stalled(overlap);
         return !stalled;
       });
   report.steps = relax.steps;

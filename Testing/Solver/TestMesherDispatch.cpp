@@ -160,7 +160,7 @@ TEST(MesherDispatch, TractionFactorReachesThePaperRelaxation) {
 
 // StallSteps: a Paper run whose criterion is out of reach (0.001 r) stops once its max overlap
 // has not improved by 1% in that many steps, reported as a stall (not converged, not aborted,
-// a warning saying so); with 0 it runs to the step limit.
+// a warning saying so); with 0, or on the faithful path, it runs to the step limit.
 TEST(MesherDispatch, PaperStallIsReportedNotConverged) {
   const JointNetwork net = test::LoadCase("two_joints");
   MeshOptions o;
@@ -185,6 +185,13 @@ TEST(MesherDispatch, PaperStallIsReportedNotConverged) {
   const MeshResult limit = MeshNetwork(net, o);
   EXPECT_FALSE(limit.report.stalled);
   EXPECT_EQ(limit.report.steps, 300);
+
+  // The faithful path (the paper's dynamics) is stopped by the step limit only.
+  o.stallSteps = 100;
+  o.faithfulPaper = true;
+  const MeshResult faithful = MeshNetwork(net, o);
+  EXPECT_FALSE(faithful.report.stalled);
+  EXPECT_EQ(faithful.report.steps, 300);
 
   o.stallSteps = -1;
   EXPECT_THROW(MeshNetwork(net, o), JointMeshError);

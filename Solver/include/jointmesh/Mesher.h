@@ -52,14 +52,15 @@ struct MeshOptions {
   /// interior placement (E4) and the damped explicit integrator, with the project's sliding at the
   /// E15 limit and per-particle velocity quenching (split faces do not converge without them),
   /// instead of PaperMethodSeedOptions / PaperMethodRelaxOptions. Needs about 20 times more steps
-  /// (dfn128: about 6000 instead of 120-340; docs/RELAXATION.md).
+  /// (dfn128: about 6000 instead of 140-580; docs/RELAXATION.md).
   bool faithfulPaper = false;
   /// Paper method only: E13's traction k_g = tractionFactor k_n r / D_max. The paper's 0.02 is
   /// the default; with it the largest networks (5,000 faces) keep a few contacts where joints
   /// cross just above the 0.2 r criterion, and 0.01 converges them (docs/RELAXATION.md).
   double tractionFactor = 0.02;
-  /// Paper method only: stop the relaxation when its max overlap has not improved by 1% in this
-  /// many steps (reported as a stall, not converged); 0: only the step limit stops it. A run that
+  /// Paper method only, not with faithfulPaper (whose damped dynamics plateau for thousands of
+  /// steps before they converge): stop the relaxation when its max overlap has not improved by
+  /// 1% in this many steps (reported as a stall, not converged); 0: only the step limit stops it. A run that
   /// cannot reach the criterion (the paper's traction on thousands of faces) then ends after a
   /// few thousand steps instead of running to the 20,000-step limit.
   int stallSteps = 2000;
