@@ -123,7 +123,7 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
 /// The seeding options of MeshNetwork's Paper method: the paper's E2-E4 counts and r_min, with
 /// the project's gentler start (docs/RELAXATION.md, "Paper method defaults"): interior from a
 /// jittered hexagonal lattice, the two halves' rows on a split chord moved 1 r into their own
-/// faces, and interior particles kept 1.4 r from other faces' boundary particles. SeedOptions{}
+/// faces, and interior particles kept 1.8 r from other faces' boundary particles. SeedOptions{}
 /// (radius and seed set) is the paper's random placement.
 SeedOptions PaperMethodSeedOptions(double radius, std::uint32_t seed, int threads);
 
@@ -134,9 +134,10 @@ RelaxOptions FaithfulPaperRelaxOptions();
 
 /// The relaxation options of MeshNetwork's Paper method: E5-E16 with the paper's k_g, limits
 /// and convergence rule, integrated by FIRE (no contact or global damping, dt up to 0.6, alpha 0.2),
-/// sliding at the E15 limit, E14 restored after the plane projection and face normals kept
-/// within 3 degrees of their initial direction (docs/RELAXATION.md). RelaxOptions{} is the
-/// plain damped integrator (what the conforming method uses).
+/// sliding at the E15 limit, E14 restored after the plane projection, face normals kept
+/// within 3 degrees of their initial direction, sleeping faces and a 1.5 r skin
+/// (docs/RELAXATION.md). MeshNetwork adds one E16 plane per joint (planeGroup). RelaxOptions{} is
+/// the plain damped integrator (what the conforming method uses).
 RelaxOptions PaperMethodRelaxOptions();
 
 /// E1: D_max / 60 rounded down to one significant digit (0.1273 -> 0.1).
