@@ -10,6 +10,7 @@
 
 #include "RandomHexagons.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -73,6 +74,14 @@ int main(int argc, char** argv) {
           r.secondsTriangulate, r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
           r.quality.anglesUnder20, r.quality.anglesUnder10, r.quality.spacingMean / r.radius,
           r.quality.spacingCV);
+      // FNV-1a over the node coordinates' bits and the triangles: equal checksums, identical mesh.
+      std::uint64_t h = 1469598103934665603ull;
+      auto mix = [&](const void* p, std::size_t n) {
+        for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<const unsigned char*>(p)[k]) * 1099511628211ull;
+      };
+      for (const auto& x : m.nodes) mix(x.data(), 3 * sizeof(double));
+      for (const auto& tr : m.triangles) mix(tr.data(), 3 * sizeof(int));
+      std::printf("  mesh checksum %016llx\n", static_cast<unsigned long long>(h));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

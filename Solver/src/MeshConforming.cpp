@@ -100,6 +100,17 @@ double AngleAt(const Vec2& p, const Vec2& q, const Vec2& s) {
   return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
 }
 
+// True when the smallest angle of the triangle (a, b, c) is certainly above the angle whose sine is
+// `sinAngle` (an angle under 60 degrees, plus a margin): the sine of the smallest angle, opposite
+// the shortest side, is twice the area over the product of the two longer sides.
+bool ClearlyNotThin(const Vec2& a, const Vec2& b, const Vec2& c, double sinAngle) {
+  const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+  const double shortest = std::min({ab, bc, ca});
+  const double product2 = ab * bc * ca / shortest;  // squared product of the two longer sides
+  const double area2 = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+  return product2 > 0 && area2 * area2 > sinAngle * sinAngle * product2;
+}
+
 // Local Delaunay refinement (Ruppert-like) of one joint's constrained triangulation, for the
 // triangles with an angle under conf.refineAngleDeg that the 1D discretisation leaves at small
 // features. The circumcentre of each such triangle (worst first) is inserted unless it encroaches
@@ -154,6 +165,8 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
     return id;
   };
   const double threshold = conf.refineAngleDeg * M_PI / 180.0;
+  // Cheap pre-test (no atan2) for the many triangles far above the threshold; margin for rounding.
+  const double sinThreshold = threshold < M_PI / 3 ? std::sin(threshold) * (1 + 1e-6) : 2.0;
   for (int round = 0; round < conf.refineRounds; ++round) {
     struct Bad {
       double angle;
@@ -162,6 +175,9 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
     std::vector<Bad> bad;
     for (std::size_t t = 0; t < out.triangles.size(); ++t) {
       const auto& tri = out.triangles[t];
+      if (ClearlyNotThin(pts[static_cast<std::size_t>(tri[0])], pts[static_cast<std::size_t>(tri[1])],
+                         pts[static_cast<std::size_t>(tri[2])], sinThreshold))
+        continue;
       double best = INFINITY;
       int apex = 0;
       for (int c = 0; c < 3; ++c) {
@@ -249,6 +265,37 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
   }
 }
 
+// The distinct edges {a < b} of the triangles, sorted lexicographically (what sorting every
+// triangle side and removing duplicates gives), by buckets of the smaller end: linear, where a
+// sort of the 3 #T sides was a noticeable part of the smoothing on a million nodes.
+void UniqueEdges(const std::vector<std::array<int, 3>>& tris, std::size_t nNodes,
+                 std::vector<std::array<int, 2>>& edges) {
+  std::vector<int> start(nNodes + 1, 0);
+  for (const auto& t : tris)
+    for (int c = 0; c < 3; ++c)
+      ++start[static_cast<std::size_t>(
+                  std::min(t[static_cast<std::size_t>(c)], t[static_cast<std::size_t>((c + 1) % 3)])) +
+              1];
+  for (std::size_t i = 0; i < nNodes; ++i) start[i + 1] += start[i];
+  std::vector<int> other(static_cast<std::size_t>(start[nNodes]));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& t : tris)
+      for (int c = 0; c < 3; ++c) {
+        const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
+        other[static_cast<std::size_t>(fill[static_cast<std::size_t>(std::min(a, b))]++)] = std::max(a, b);
+      }
+  }
+  edges.clear();
+  edges.reserve(other.size() / 2 + nNodes);
+  for (std::size_t i = 0; i < nNodes; ++i) {
+    const auto b = other.begin() + start[i], e = other.begin() + start[i + 1];
+    std::sort(b, e);
+    for (auto it = b; it != e; ++it)
+      if (it == b || *it != *(it - 1)) edges.push_back({static_cast<int>(i), *it});
+  }
+}
+
 // Radius ratio of the 2D triangle (a, b, c), negative when it is not counter-clockwise.
 double SignedQuality(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
@@ -265,14 +312,32 @@ double SignedQuality(const Vec2& a, const Vec2& b, const Vec2& c) {
 void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char>& fixed,
                   const std::vector<std::array<int, 3>>& tris, int sweeps, double below) {
   const std::size_t n = pts.size();
-  std::vector<std::vector<int>> star(n);
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int c : tris[t]) star[static_cast<std::size_t>(c)].push_back(static_cast<int>(t));
+  // Incident triangles of every node, increasing, in one array (no allocation per node).
+  std::vector<int> starStart(n + 1, 0), starTris(3 * tris.size());
+  for (const auto& tr : tris)
+    for (int c : tr) ++starStart[static_cast<std::size_t>(c) + 1];
+  for (std::size_t i = 0; i < n; ++i) starStart[i + 1] += starStart[i];
+  {
+    std::vector<int> fill(starStart.begin(), starStart.end() - 1);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      for (int c : tris[t])
+        starTris[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(t);
+  }
+  struct Star {
+    const int *b, *e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+    bool empty() const { return b == e; }
+    std::size_t size() const { return static_cast<std::size_t>(e - b); }
+  };
+  auto starOf = [&](std::size_t i) {
+    return Star{starTris.data() + starStart[i], starTris.data() + starStart[i + 1]};
+  };
   auto starMin = [&](std::size_t i, const Vec2& q) {
     const Vec2 keep = pts[i];
     pts[i] = q;
     double m = INFINITY;
-    for (int t : star[i]) {
+    for (int t : starOf(i)) {
       const auto& tr = tris[static_cast<std::size_t>(t)];
       m = std::min(m,
                    SignedQuality(pts[static_cast<std::size_t>(tr[0])], pts[static_cast<std::size_t>(tr[1])],
@@ -284,12 +349,12 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     bool moved = false;
     for (std::size_t i = n1; i < n; ++i) {
-      if (fixed[i - n1] || star[i].empty()) continue;
+      if (fixed[i - n1] || starOf(i).empty()) continue;
       const double current = starMin(i, pts[i]);
       if (current >= below) continue;
       Vec2 mean = Vec2::Zero(), centroid = Vec2::Zero();
       double area = 0;
-      for (int t : star[i]) {
+      for (int t : starOf(i)) {
         const auto& tr = tris[static_cast<std::size_t>(t)];
         const Vec2 &a = pts[static_cast<std::size_t>(tr[0])], &b = pts[static_cast<std::size_t>(tr[1])],
                    &c = pts[static_cast<std::size_t>(tr[2])];
@@ -299,7 +364,7 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
         centroid += w * (a + b + c) / 3.0;
         area += w;
       }
-      mean /= 2.0 * static_cast<double>(star[i].size());
+      mean /= 2.0 * static_cast<double>(starOf(i).size());
       if (area > 0) centroid /= area;
       double best = current;
       Vec2 bestQ = pts[i];
@@ -652,17 +717,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     bool edgesStale = true;  // the edge list follows the last triangulation
     for (int it = 0; it < conf.smoothingIterations; ++it) {
       if (edgesStale) {
-        edges.clear();
-        for (const auto& t : out.triangles)
-          for (int c = 0; c < 3; ++c) {
-            const int a = t[static_cast<std::size_t>(c)], b = t[static_cast<std::size_t>((c + 1) % 3)];
-            if (a < b)
-              edges.push_back({a, b});
-            else
-              edges.push_back({b, a});
-          }
-        std::sort(edges.begin(), edges.end());
-        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        UniqueEdges(out.triangles, kept.size(), edges);
         edgesStale = false;
       }
       double sumL2 = 0, sumH2 = 0;

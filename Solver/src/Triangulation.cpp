@@ -54,9 +54,27 @@ std::array<int, 3> Canonical(const std::array<int, 3>& t) {
   return t;
 }
 
+// Canonical triangles in lexicographic order: a counting sort on the first (smallest) index,
+// then a small sort within each bucket; the same order as std::sort, in linear time (the sort of
+// every re-triangulation was a few percent of the conforming method on a million nodes).
 void SortCanonical(Triangles& tris) {
-  for (auto& t : tris) t = Canonical(t);
-  std::sort(tris.begin(), tris.end());
+  if (tris.empty()) return;
+  int top = 0;
+  for (auto& t : tris) {
+    t = Canonical(t);
+    top = std::max(top, t[0]);
+  }
+  std::vector<int> start(static_cast<std::size_t>(top) + 2, 0);
+  for (const auto& t : tris) ++start[static_cast<std::size_t>(t[0]) + 1];
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  Triangles sorted(tris.size());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& t : tris) sorted[static_cast<std::size_t>(fill[static_cast<std::size_t>(t[0])]++)] = t;
+  }
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    if (start[i + 1] - start[i] > 1) std::sort(sorted.begin() + start[i], sorted.begin() + start[i + 1]);
+  tris.swap(sorted);
 }
 
 // Inserts points one by one in spatial-sort order, so duplicates are detected and the vertex
