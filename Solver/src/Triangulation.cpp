@@ -422,9 +422,19 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
     auto found = splitPieces.find(key);
     if (found != splitPieces.end()) return found->second;
     bool piece = false;
+    const Point &pa = va->point(), &pb = vb->point();
     for (const auto& e : boundaryEdges) {
-      const K::Segment_2 s(handles[e[0]]->point(), handles[e[1]]->point());
-      if (s.has_on(va->point()) && s.has_on(vb->point())) {
+      const Point &s0 = handles[e[0]]->point(), &s1 = handles[e[1]]->point();
+      // Exact bounding-box rejection first: has_on needs both points in the segment's box, and
+      // the exact collinearity test of every inner edge against every boundary edge was a few
+      // percent of the conforming method.
+      auto inBox = [&](const Point& q) {
+        return std::min(s0.x(), s1.x()) <= q.x() && q.x() <= std::max(s0.x(), s1.x()) &&
+               std::min(s0.y(), s1.y()) <= q.y() && q.y() <= std::max(s0.y(), s1.y());
+      };
+      if (!inBox(pa) || !inBox(pb)) continue;
+      const K::Segment_2 s(s0, s1);
+      if (s.has_on(pa) && s.has_on(pb)) {
         piece = true;
         break;
       }
