@@ -892,12 +892,40 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     requests.erase(std::unique(requests.begin(), requests.end()), requests.end());
     if (requests.empty()) break;
     std::vector<char> changed(nJoints, 0);
-    for (const auto& q : requests) {
+    // Which joints and polylines have each requested piece (increasing index): a split only
+    // touches those, instead of every edge of every joint per request. Splitting one piece never
+    // creates or removes another requested one (new pieces end at new nodes), so the lists hold.
+    auto requestIndex = [&](int a, int b) -> std::ptrdiff_t {
+      const std::array<int, 2> q{std::min(a, b), std::max(a, b)};
+      const auto it = std::lower_bound(requests.begin(), requests.end(), q);
+      return it != requests.end() && *it == q ? it - requests.begin() : -1;
+    };
+    std::vector<std::vector<std::size_t>> jointsWith(requests.size()), polylinesWith(requests.size());
+    for (std::size_t k = 0; k < nJoints; ++k) {
+      const JointNodes1D& jn = d.joints[k];
+      for (const auto* edges : {&jn.boundaryEdges, &jn.innerEdges})
+        for (const auto& e : *edges) {
+          const std::ptrdiff_t r = requestIndex(jn.nodes[static_cast<std::size_t>(e[0])],
+                                                jn.nodes[static_cast<std::size_t>(e[1])]);
+          auto& list = jointsWith[static_cast<std::size_t>(std::max<std::ptrdiff_t>(r, 0))];
+          if (r >= 0 && (list.empty() || list.back() != k)) list.push_back(k);
+        }
+    }
+    for (std::size_t l = 0; l < d.polylines.size(); ++l) {
+      const auto& nodes = d.polylines[l].nodes;
+      for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+        const std::ptrdiff_t r = requestIndex(nodes[i], nodes[i + 1]);
+        auto& list = polylinesWith[static_cast<std::size_t>(std::max<std::ptrdiff_t>(r, 0))];
+        if (r >= 0 && (list.empty() || list.back() != l)) list.push_back(l);
+      }
+    }
+    for (std::size_t qi = 0; qi < requests.size(); ++qi) {
+      const auto& q = requests[qi];
       const int id = static_cast<int>(d.nodes.size());
       const Vec3 mid =
           0.5 * (d.nodes[static_cast<std::size_t>(q[0])] + d.nodes[static_cast<std::size_t>(q[1])]);
       bool inner = false, boundary = false, used = false;
-      for (std::size_t k = 0; k < nJoints; ++k) {
+      for (std::size_t k : jointsWith[qi]) {
         JointNodes1D& jn = d.joints[k];
         for (int list = 0; list < 2; ++list) {
           auto& edges = list == 0 ? jn.boundaryEdges : jn.innerEdges;
@@ -926,7 +954,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
       d.isVertex.push_back(0);
       d.nodeSize.push_back(
           0.5 * (d.nodes[static_cast<std::size_t>(q[0])] - d.nodes[static_cast<std::size_t>(q[1])]).norm());
-      for (IntersectionPolyline& pl : d.polylines)
+      for (std::size_t l : polylinesWith[qi]) {
+        IntersectionPolyline& pl = d.polylines[l];
         for (std::size_t i = 0; i + 1 < pl.nodes.size(); ++i)
           if (std::min(pl.nodes[i], pl.nodes[i + 1]) == q[0] &&
               std::max(pl.nodes[i], pl.nodes[i + 1]) == q[1]) {
@@ -934,6 +963,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
             d.onIntersection.back() = 1;
             break;
           }
+      }
       ++globalSplits;
     }
     findShared();

@@ -157,20 +157,27 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<st
   s.triangles = triangles.size();
   double edgeSum = 0.0;
   if (!triangles.empty()) {
-    std::vector<double> q(triangles.size());
-    double qSum = 0.0;
-    s.minAngleDeg = 180.0;
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
+    std::vector<double> q(triangles.size()), angle(triangles.size()), edges(triangles.size());
+    // Per triangle in parallel, summed in triangle order below: the same sums for any thread count.
+    const std::int64_t nt = static_cast<std::int64_t>(triangles.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < nt; ++k) {
+      const std::size_t t = static_cast<std::size_t>(k);
       const Vec3& a = nodes[triangles[t][0]];
       const Vec3& b = nodes[triangles[t][1]];
       const Vec3& c = nodes[triangles[t][2]];
       q[t] = RadiusRatio(a, b, c);
+      angle[t] = MinimumAngleDeg(a, b, c);
+      edges[t] = (a - b).norm() + (b - c).norm() + (c - a).norm();
+    }
+    double qSum = 0.0;
+    s.minAngleDeg = 180.0;
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
       qSum += q[t];
-      const double angle = MinimumAngleDeg(a, b, c);
-      s.minAngleDeg = std::min(s.minAngleDeg, angle);
-      if (angle < 20.0) ++s.anglesUnder20;
-      if (angle < 10.0) ++s.anglesUnder10;
-      edgeSum += (a - b).norm() + (b - c).norm() + (c - a).norm();
+      s.minAngleDeg = std::min(s.minAngleDeg, angle[t]);
+      if (angle[t] < 20.0) ++s.anglesUnder20;
+      if (angle[t] < 10.0) ++s.anglesUnder10;
+      edgeSum += edges[t];
     }
     s.meanQ = qSum / static_cast<double>(q.size());
     const std::size_t rank = static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(q.size()))) - 1;
