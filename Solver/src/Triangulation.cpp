@@ -81,19 +81,12 @@ void SortCanonical(Triangles& tris) {
 // keeps the smallest input index whatever the sort order. Returns the vertex of every point.
 template <class Tr>
 std::vector<typename Tr::Vertex_handle> InsertPoints(const std::vector<Point>& pts, Tr& tr,
-                                                     std::size_t& duplicates, bool middlePolicy = false) {
+                                                     std::size_t& duplicates) {
   std::vector<std::size_t> order(pts.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   using Map = CGAL::Pointer_property_map<Point>::const_type;
-  const CGAL::Spatial_sort_traits_adapter_2<K, Map> traits(CGAL::make_property_map(pts));
-  // The median policy (CGAL's default) partitions by nth_element at every level; the middle one
-  // halves the bounding box, cheaper (it was ~5% of the conforming method on a million nodes).
-  // Only the order of insertion changes, which matters only for exactly cocircular points; the
-  // conforming checksums (hexagons:1800, dfn128) are unchanged. The Paper path keeps the median.
-  if (middlePolicy)
-    CGAL::spatial_sort(order.begin(), order.end(), traits, CGAL::Hilbert_sort_middle_policy());
-  else
-    CGAL::spatial_sort(order.begin(), order.end(), traits);
+  CGAL::spatial_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_2<K, Map>(CGAL::make_property_map(pts)));
   std::vector<typename Tr::Vertex_handle> handles(pts.size());
   typename Tr::Vertex_handle hint;
   for (std::size_t k : order) {
@@ -389,7 +382,7 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
     pts[k] = Point(points[k].x(), points[k].y());
   }
   CDT cdt;
-  const auto handles = InsertPoints(pts, cdt, report.duplicatePoints, true);
+  const auto handles = InsertPoints(pts, cdt, report.duplicatePoints);
 
   // Constraints, each checked on its own so an error names the edge.
   auto insertAll = [&](const std::vector<std::array<int, 2>>& edges, const char* kind) {
