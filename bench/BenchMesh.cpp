@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
       // FNV-1a over the node coordinates' bits and the triangles: equal checksums, identical mesh.
       std::uint64_t h = 1469598103934665603ull;
       auto mix = [&](const void* p, std::size_t n) {
-        for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<const unsigned char*>(p)[k]) * 1099511628211ull;
+        const unsigned char* bytes = static_cast<const unsigned char*>(p);
+        for (std::size_t k = 0; k < n; ++k) h = (h ^ bytes[k]) * 1099511628211ull;
       };
       for (const auto& x : m.nodes) mix(x.data(), 3 * sizeof(double));
       for (const auto& tr : m.triangles) mix(tr.data(), 3 * sizeof(int));
