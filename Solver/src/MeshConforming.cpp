@@ -346,11 +346,21 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
     pts[i] = keep;
     return m;
   };
+  // Radius ratio of every triangle at the current positions (updated around each moved node),
+  // so a node's current smallest ratio is not recomputed every sweep: the same values.
+  auto triangleQ = [&](int t) {
+    const auto& tr = tris[static_cast<std::size_t>(t)];
+    return SignedQuality(pts[static_cast<std::size_t>(tr[0])], pts[static_cast<std::size_t>(tr[1])],
+                         pts[static_cast<std::size_t>(tr[2])]);
+  };
+  std::vector<double> triQ(tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t) triQ[t] = triangleQ(static_cast<int>(t));
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     bool moved = false;
     for (std::size_t i = n1; i < n; ++i) {
       if (fixed[i - n1] || starOf(i).empty()) continue;
-      const double current = starMin(i, pts[i]);
+      double current = INFINITY;
+      for (int t : starOf(i)) current = std::min(current, triQ[static_cast<std::size_t>(t)]);
       if (current >= below) continue;
       Vec2 mean = Vec2::Zero(), centroid = Vec2::Zero();
       double area = 0;
@@ -377,6 +387,7 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
       }
       if (best > current) {
         pts[i] = bestQ;
+        for (int t : starOf(i)) triQ[static_cast<std::size_t>(t)] = triangleQ(t);
         moved = true;
       }
     }
