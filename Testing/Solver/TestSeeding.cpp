@@ -11,12 +11,28 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 using namespace jointmesh;
 
 namespace {
 
 PlanarPolygon Face(const Joint& j) { return test::ValidFace(j); }
+
+// The whole joints of a case as faces.
+std::vector<PlanarPolygon> CaseFaces(const std::string& name) {
+  std::vector<PlanarPolygon> faces;
+  for (const Joint& j : test::LoadCase(name).joints) faces.push_back(Face(j));
+  return faces;
+}
+
+// The paper's split of two_joints: joint A (x = 0) in two halves at z = 0, joint B (z = 0)
+// whole, crossed by the halves' shared chord.
+std::vector<PlanarPolygon> SplitTwoJoints() {
+  return {Face(test::MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
+          Face(test::MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
+          Face(test::MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+}
 
 // Distance from q to the polygon boundary, in plane coordinates, and the arc length of the
 // closest boundary point from vertex 0.
@@ -78,9 +94,7 @@ TEST(Seeding, BoundaryParticlesOnTheBoundaryEvenlySpaced) {
 }
 
 TEST(Seeding, InteriorInsideAndAtLeastRminApart) {
-  const JointNetwork net = test::LoadCase("two_joints");
-  std::vector<PlanarPolygon> faces;
-  for (const Joint& j : net.joints) faces.push_back(Face(j));
+  const std::vector<PlanarPolygon> faces = CaseFaces("two_joints");
   SeedOptions o;
   o.radius = 0.1;
   SeedReport rep;
@@ -103,9 +117,7 @@ TEST(Seeding, InteriorInsideAndAtLeastRminApart) {
 }
 
 TEST(Seeding, SameSeedSameParticlesOtherSeedOther) {
-  const JointNetwork net = test::LoadCase("three_orthogonal");
-  std::vector<PlanarPolygon> faces;
-  for (const Joint& j : net.joints) faces.push_back(Face(j));
+  const std::vector<PlanarPolygon> faces = CaseFaces("three_orthogonal");
   SeedOptions o;
   o.radius = 0.1;
   SeedReport r1, r2, r3;
@@ -200,9 +212,7 @@ double Cv(const std::vector<double>& v) {
 }  // namespace
 
 TEST(Seeding, JitteredHexagonalKeepsTheCountsRminAndIsALattice) {
-  const JointNetwork net = test::LoadCase("two_joints");
-  std::vector<PlanarPolygon> faces;
-  for (const Joint& j : net.joints) faces.push_back(Face(j));
+  const std::vector<PlanarPolygon> faces = CaseFaces("two_joints");
   SeedOptions o;
   o.radius = 0.1;
   o.interior = SeedOptions::Interior::JitteredHexagonal;
@@ -290,12 +300,7 @@ TEST(Seeding, SharedEdgeOffsetSeparatesTheRowsOfCoplanarNeighboursOnly) {
 }
 
 TEST(Seeding, CrossFaceDistanceKeepsInteriorsAwayFromOtherFacesBoundaries) {
-  // The paper's split of two_joints: joint A (x = 0) in two halves at z = 0, joint B (z = 0)
-  // whole, crossed by the halves' shared chord.
-  const std::vector<PlanarPolygon> faces = {
-      Face(test::MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
-      Face(test::MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
-      Face(test::MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+  const std::vector<PlanarPolygon> faces = SplitTwoJoints();
   const double r = 0.1;
   SeedOptions o;
   o.radius = r;
@@ -328,10 +333,7 @@ TEST(Seeding, CrossFaceDistanceKeepsInteriorsAwayFromOtherFacesBoundaries) {
 TEST(Seeding, CrossFaceDistanceGivesWayToTheCount) {
   // The same split with a cross-face distance (3 units) that leaves joint B almost no room: the
   // fallback shrinks it with r_min, so E3's count still holds, and the face says so.
-  const std::vector<PlanarPolygon> faces = {
-      Face(test::MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
-      Face(test::MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
-      Face(test::MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+  const std::vector<PlanarPolygon> faces = SplitTwoJoints();
   SeedOptions o;
   o.radius = 0.1;
   o.crossFaceDistance = 30.0;
