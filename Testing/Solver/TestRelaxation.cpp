@@ -25,12 +25,6 @@ PlanarPolygon Face(const Joint& j) { return test::ValidFace(j); }
 
 PlanarPolygon Rect(std::initializer_list<double> xyz) { return Face(test::MakeJoint(1, xyz)); }
 
-// The paper's 3 faces of two_joints: joint A (x = 0, 6 x 6) split at z = 0, joint B (z = 0) whole.
-std::vector<PlanarPolygon> TwoJointsFaces() {
-  return {Rect({0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3}), Rect({0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0}),
-          Rect({2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0})};
-}
-
 // three_orthogonal split as the paper would: x = 0 in 4 quadrants, y = 0 in 2 halves, z = 0 whole.
 std::vector<PlanarPolygon> ThreeOrthogonalFaces() {
   return {Rect({0, 0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2}),     Rect({0, -2, 0, 0, 0, 0, 0, 0, 2, 0, -2, 2}),
@@ -118,7 +112,7 @@ void ExpectSamePositions(const Relaxed& a, const Relaxed& b) {
 }  // namespace
 
 TEST(Relaxation, TwoJointsConvergesWithThePapersGap) {
-  const Relaxed run = SeedAndRelax(TwoJointsFaces(), 0.1);
+  const Relaxed run = SeedAndRelax(test::SplitTwoJoints(), 0.1);
   CheckInvariants(run);
   EXPECT_GT(run.report.initialMaxOverlap, 0.5);  // the crossing faces start overlapping
   // The paper's gap: no node of one face closer than 1.5 r to a node of another face.
@@ -183,7 +177,7 @@ TEST(Relaxation, OneAndTwoThreadsBitwiseEqualDifferentSeedsDiffer) {
 }
 
 TEST(Relaxation, FixedParticlesNeverMove) {
-  std::vector<PlanarPolygon> faces = TwoJointsFaces();
+  std::vector<PlanarPolygon> faces = test::SplitTwoJoints();
   SeedOptions so;
   so.radius = 0.1;
   SeedReport sr;
@@ -205,7 +199,7 @@ TEST(Relaxation, FixedParticlesNeverMove) {
 }
 
 TEST(Relaxation, AbortStopsWithinOneCheckInterval) {
-  std::vector<PlanarPolygon> faces = TwoJointsFaces();
+  std::vector<PlanarPolygon> faces = test::SplitTwoJoints();
   SeedOptions so;
   so.radius = 0.1;
   SeedReport sr;
@@ -227,7 +221,7 @@ TEST(Relaxation, AbortStopsWithinOneCheckInterval) {
 }
 
 TEST(Relaxation, StepLimitIsReported) {
-  std::vector<PlanarPolygon> faces = TwoJointsFaces();
+  std::vector<PlanarPolygon> faces = test::SplitTwoJoints();
   SeedOptions so;
   so.radius = 0.1;
   SeedReport sr;
@@ -259,7 +253,7 @@ Relaxed SeedAndRelaxPaperMethod(std::vector<PlanarPolygon> faces, double r, int 
 }  // namespace
 
 TEST(Relaxation, PaperMethodOptionsConvergeKeepTheGapAndAreThreadIndependent) {
-  const Relaxed two = SeedAndRelaxPaperMethod(TwoJointsFaces(), 0.1, 0);
+  const Relaxed two = SeedAndRelaxPaperMethod(test::SplitTwoJoints(), 0.1, 0);
   CheckInvariants(two);
   double closest = 1e300;
   ForPairsCloser(two.p, 4 * two.p.radius, [&](std::size_t i, std::size_t j, double d) {

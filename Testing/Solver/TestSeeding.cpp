@@ -26,14 +26,6 @@ std::vector<PlanarPolygon> CaseFaces(const std::string& name) {
   return faces;
 }
 
-// The paper's split of two_joints: joint A (x = 0) in two halves at z = 0, joint B (z = 0)
-// whole, crossed by the halves' shared chord.
-std::vector<PlanarPolygon> SplitTwoJoints() {
-  return {Face(test::MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
-          Face(test::MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
-          Face(test::MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
-}
-
 // Distance from q to the polygon boundary, in plane coordinates, and the arc length of the
 // closest boundary point from vertex 0.
 double BoundaryDistance(const PlanarPolygon& f, const Vec2& q, double& arc) {
@@ -300,7 +292,7 @@ TEST(Seeding, SharedEdgeOffsetSeparatesTheRowsOfCoplanarNeighboursOnly) {
 }
 
 TEST(Seeding, CrossFaceDistanceKeepsInteriorsAwayFromOtherFacesBoundaries) {
-  const std::vector<PlanarPolygon> faces = SplitTwoJoints();
+  const std::vector<PlanarPolygon> faces = test::SplitTwoJoints();
   const double r = 0.1;
   SeedOptions o;
   o.radius = r;
@@ -333,7 +325,7 @@ TEST(Seeding, CrossFaceDistanceKeepsInteriorsAwayFromOtherFacesBoundaries) {
 TEST(Seeding, CrossFaceDistanceGivesWayToTheCount) {
   // The same split with a cross-face distance (3 units) that leaves joint B almost no room: the
   // fallback shrinks it with r_min, so E3's count still holds, and the face says so.
-  const std::vector<PlanarPolygon> faces = SplitTwoJoints();
+  const std::vector<PlanarPolygon> faces = test::SplitTwoJoints();
   SeedOptions o;
   o.radius = 0.1;
   o.crossFaceDistance = 30.0;

@@ -31,4 +31,10 @@ PlanarPolygon ValidFace(const Joint& j) {
   return poly;
 }
 
+std::vector<PlanarPolygon> SplitTwoJoints() {
+  return {ValidFace(MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
+          ValidFace(MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
+          ValidFace(MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+}
+
 }  // namespace jointmesh::test

@@ -6,6 +6,7 @@
 #include "jointmesh/Types.h"
 
 #include <string>
+#include <vector>
 
 namespace jointmesh::test {
 
@@ -19,5 +20,8 @@ JointNetwork LoadCase(const std::string& name);
 Joint MakeJoint(int id, std::initializer_list<double> xyz, int setId = 0);
 /// The validated polygon of a joint (a test failure if the joint is invalid).
 PlanarPolygon ValidFace(const Joint& j);
+/// The paper's 3 faces of two_joints (a smaller copy): joint A (x = 0, 6 x 6) split at z = 0 into
+/// two halves, joint B (z = 0, 4 x 4) whole, crossed by the halves' shared chord.
+std::vector<PlanarPolygon> SplitTwoJoints();
 
 }  // namespace jointmesh::test
