@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end figures of MeshNetwork: time per phase, steps, particle-steps per second, quality.
-// Usage: BenchMesh [--paper] network.csv|hexagons:N [radius=0 (automatic)] [threads...]
+// Usage: BenchMesh [--paper] [--seed N] network.csv|hexagons:N [radius=0 (automatic)] [threads...]
 // hexagons:N is bench/RandomHexagons.h's network of N hexagons (circumradius 0.75-1.25, each
 // meeting about 4 others): at the automatic radius (E1: 0.04) its faces are as wide in units of r
 // as dfn128's, so N scales the particle count the way a bigger network does (N = 1900: about
@@ -23,8 +23,14 @@ int main(int argc, char** argv) {
     ++argv;
     --argc;
   }
+  std::uint32_t seed = jointmesh::MeshOptions{}.randomSeed;
+  if (argc > 2 && std::string(argv[1]) == "--seed") {
+    seed = static_cast<std::uint32_t>(std::strtoul(argv[2], nullptr, 10));
+    argv += 2;
+    argc -= 2;
+  }
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s [--paper] network.csv [radius] [threads...]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [--paper] [--seed N] network.csv [radius] [threads...]\n", argv[0]);
     return 2;
   }
   try {
@@ -46,6 +52,7 @@ int main(int argc, char** argv) {
     for (int t : threads) {
       jointmesh::MeshOptions options;
       options.method = method;
+      options.randomSeed = seed;
       options.particleRadius = radius;
       options.numberOfThreads = t;
       const jointmesh::MeshResult m = jointmesh::MeshNetwork(network, options);
