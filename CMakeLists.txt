@@ -21,6 +21,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(JointMeshWarnings)
 
 add_subdirectory(Solver)
+if(JOINTMESH_BUILD_TESTING OR JOINTMESH_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Support)
+endif()
 
 set(JOINTMESH_HAVE_PARAVIEW OFF)
 if(JOINTMESH_ENABLE_PARAVIEW)

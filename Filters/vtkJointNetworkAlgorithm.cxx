@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointNetworkAlgorithm.h"
 
-#include "jointmesh/Geometry.h"
+#include "jointmesh/geometry/PrepareNetwork.h"
 
 vtkJointNetworkAlgorithm::vtkJointNetworkAlgorithm() {
   const jointmesh::GeometryOptions defaults;

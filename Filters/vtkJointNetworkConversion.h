@@ -7,8 +7,8 @@
 #ifndef vtkJointNetworkConversion_h
 #define vtkJointNetworkConversion_h
 
-#include "jointmesh/Diagnostics.h"
-#include "jointmesh/Types.h"
+#include "jointmesh/core/Diagnostics.h"
+#include "jointmesh/core/Types.h"
 
 #include <vtkSmartPointer.h>
 

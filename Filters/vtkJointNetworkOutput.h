@@ -8,7 +8,7 @@
 #ifndef vtkJointNetworkOutput_h
 #define vtkJointNetworkOutput_h
 
-#include "jointmesh/Types.h"
+#include "jointmesh/core/Types.h"
 
 #include <map>
 #include <string>

@@ -4,7 +4,7 @@
 #include "vtkJointNetworkConversion.h"
 #include "vtkJointNetworkOutput.h"
 
-#include "jointmesh/NetworkReaders.h"
+#include "jointmesh/inputs/NetworkReaders.h"
 
 #include <vtkFieldData.h>
 #include <vtkInformation.h>

@@ -3,7 +3,7 @@
 
 #include "vtkJointNetworkOutput.h"
 
-#include "jointmesh/StochasticNetwork.h"
+#include "jointmesh/inputs/StochasticNetwork.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>

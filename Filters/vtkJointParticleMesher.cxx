@@ -3,7 +3,7 @@
 
 #include "vtkJointNetworkConversion.h"
 
-#include "jointmesh/Mesher.h"
+#include "jointmesh/MeshNetwork.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -161,16 +161,16 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->ParticleRadius = defaults.particleRadius;
   this->RandomSeed = static_cast<int>(defaults.randomSeed);
   this->MaximumNumberOfSteps = defaults.maximumNumberOfSteps;
-  this->StallSteps = defaults.stallSteps;
+  this->StallSteps = defaults.paper.stallSteps;
   this->ConvergenceOverlap = defaults.convergenceOverlap;
-  this->TractionFactor = defaults.tractionFactor;
+  this->TractionFactor = defaults.paper.tractionFactor;
   this->NumberOfThreads = defaults.numberOfThreads;
-  this->RemoveSmallFaces = defaults.removeSmallFaces;
-  this->FaithfulPaper = defaults.faithfulPaper;
+  this->RemoveSmallFaces = defaults.paper.removeSmallFaces;
+  this->FaithfulPaper = defaults.paper.faithfulPaper;
   // The geometry properties are the base's; the solver's MeshOptions must agree with it.
-  this->ClipToDomain = defaults.clipToDomain;
-  this->SkipBadJoints = defaults.skipBadJoints;
-  this->PlanarityTolerance = defaults.planarityTolerance;
+  this->ClipToDomain = defaults.geometry.clipToDomain;
+  this->SkipBadJoints = defaults.geometry.skipBadJoints;
+  this->PlanarityTolerance = defaults.geometry.validation.planarityTolerance;
 }
 
 vtkJointParticleMesher::~vtkJointParticleMesher() = default;
@@ -227,29 +227,29 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   options.particleRadius = this->ParticleRadius;
   options.randomSeed = static_cast<std::uint32_t>(this->RandomSeed);
   options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
-  options.stallSteps = this->StallSteps;
+  options.paper.stallSteps = this->StallSteps;
   options.convergenceOverlap = this->ConvergenceOverlap;
-  options.tractionFactor = this->TractionFactor;
+  options.paper.tractionFactor = this->TractionFactor;
   options.numberOfThreads = this->NumberOfThreads;
-  options.clipToDomain = this->ClipToDomain;
-  options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
-  if (this->ClipToDomain && !options.domain && !joints.network.domain) {
+  options.geometry.clipToDomain = this->ClipToDomain;
+  options.geometry.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
+  if (this->ClipToDomain && !options.geometry.domain && !joints.network.domain) {
     vtkWarningMacro(
         "ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "
         "field array gives a domain: the joints are not clipped.");
   }
-  options.removeSmallFaces = this->RemoveSmallFaces;
+  options.paper.removeSmallFaces = this->RemoveSmallFaces;
   if (this->RemoveSmallFaces && this->Method == CONFORMING) {
     vtkWarningMacro(
         "RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
         "every joint and reports its small features (NumberOfSmallFeatures).");
   }
-  options.faithfulPaper = this->FaithfulPaper;
+  options.paper.faithfulPaper = this->FaithfulPaper;
   if (this->FaithfulPaper && this->Method == CONFORMING) {
     vtkWarningMacro("FaithfulPaper applies to the Paper method only: ignored for Conforming.");
   }
-  options.skipBadJoints = this->SkipBadJoints;
-  options.planarityTolerance = this->PlanarityTolerance;
+  options.geometry.skipBadJoints = this->SkipBadJoints;
+  options.geometry.validation.planarityTolerance = this->PlanarityTolerance;
 
   // The solver may call back from its worker threads: only the calling thread touches the
   // pipeline's progress; every thread may read the abort flag.

@@ -3,7 +3,7 @@
 
 #include "vtkJointNetworkConversion.h"
 
-#include "jointmesh/Geometry.h"
+#include "jointmesh/paper/SplitPaper.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

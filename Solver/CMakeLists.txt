@@ -1,50 +1,63 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The VTK-free solver: geometry, seeding, relaxation, triangulation (C++17, Eigen, CGAL, OpenMP).
+# The VTK-free solver (C++17, Eigen, CGAL, OpenMP), one folder a wing; a wing uses only the wings
+# before it: core <- geometry <- {inputs, relax, mesh} <- {paper, conforming} <- MeshNetwork.
+# Public headers: include/jointmesh/<wing>/X.h (installed); private ones sit beside their source.
+# CGAL only in geometry/ExactPredicates.cpp and mesh/ (scripts/check-style.sh checks it).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(JointMeshSolver STATIC
-  # input and geometry
-  src/Types.cpp
-  src/Diagnostics.cpp
-  src/PlanarPolygon.cpp
-  src/Validation.cpp
-  src/NetworkCsv.cpp
-  # network inputs: file readers and the stochastic generator (no CGAL)
-  src/TextParsing.cpp
-  src/NetworkReaders.cpp
-  src/ReadFracManFab.cpp
-  src/ReadDfnWorksDat.cpp
-  src/ReadPorePyCsv.cpp
-  src/ReadDiskCsv.cpp
-  src/Orientation.cpp
-  src/ClipPolygonToBox.cpp
-  src/StochasticNetwork.cpp
-  src/ExactPredicates.cpp
-  src/IntersectPolygons.cpp
-  src/ClipToBox.cpp
-  src/FindOverlappingBoxes.cpp
-  src/PrepareNetwork.cpp
-  src/SplitPaper.cpp
-  src/BuildJointGraphs.cpp
-  # particles: seeding (E2-E4) and the relaxer (E5-E16)
-  src/Seeding.cpp
-  src/NeighbourList.cpp
-  src/Relaxation.cpp
-  # triangulation and quality
-  src/Triangulation.cpp
-  src/Quality.cpp
-  # the entry point
-  src/Mesher.cpp
-  # conforming method (issue 5)
-  src/DiscretizeGraphs.cpp
-  src/MeshConforming.cpp
+  src/core/Types.cpp
+  src/core/Diagnostics.cpp
+
+  src/geometry/PlanarPolygon.cpp
+  src/geometry/Orientation.cpp
+  src/geometry/Validation.cpp
+  src/geometry/ClipPolygonToBox.cpp
+  src/geometry/ClipToBox.cpp
+  src/geometry/FindOverlappingBoxes.cpp
+  src/geometry/ExactPredicates.cpp
+  src/geometry/IntersectPolygons.cpp
+  src/geometry/PrepareNetwork.cpp
+
+  src/inputs/TextParsing.cpp
+  src/inputs/NetworkCsv.cpp
+  src/inputs/NetworkReaders.cpp
+  src/inputs/ReadFracManFab.cpp
+  src/inputs/ReadDfnWorksDat.cpp
+  src/inputs/ReadPorePyCsv.cpp
+  src/inputs/ReadDiskCsv.cpp
+  src/inputs/StochasticNetwork.cpp
+
+  src/relax/NeighbourList.cpp
+  src/relax/RelaxParticles.cpp
+
+  src/mesh/TriangulateFaces.cpp
+  src/mesh/TriangulateConstrained.cpp
+  src/mesh/Quality.cpp
+
+  src/paper/SplitPaper.cpp
+  src/paper/Seeding.cpp
+  src/paper/PaperRecipes.cpp
+  src/paper/MeshPaper.cpp
+
+  src/conforming/BuildJointGraphs.cpp
+  src/conforming/DiscretizeGraphs.cpp
+  src/conforming/MeshConforming.cpp
+
+  src/MeshNetwork.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
-target_include_directories(JointMeshSolver PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(JointMeshSolver
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(JointMeshSolver PUBLIC cxx_std_17)
 target_link_libraries(JointMeshSolver PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
 jointmesh_warnings(JointMeshSolver)
+
+# The private headers, for the solver's own tests and benchmarks only (never installed).
+add_library(JointMeshSolverInternals INTERFACE)
+add_library(JointMesh::SolverInternals ALIAS JointMeshSolverInternals)
+target_include_directories(JointMeshSolverInternals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(JointMeshSolverInternals INTERFACE JointMeshSolver)

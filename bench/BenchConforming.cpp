@@ -11,8 +11,8 @@
 //                        [seed] [latticeFit=0|1] [smoothingStep]
 // hexagons > 0 also meshes that many random hexagons (3300 gives about 1e6 particles at r = 0.05).
 #include "RandomHexagons.h"
-#include "jointmesh/ConformingMesher.h"
-#include "jointmesh/NetworkReaders.h"
+#include "conforming/MeshConforming.h"
+#include "jointmesh/inputs/NetworkReaders.h"
 
 #include <Eigen/Geometry>
 
@@ -37,7 +37,9 @@ void Bench(const char* name, const JointNetwork& net, double r, const MeshOption
   go.clipToDomain = net.domain.has_value();
   const NetworkGeometry g = PrepareNetwork(net, go);
   const double t1 = Now();
-  const MeshResult m = MeshConforming(g, mo, r, {}, co);
+  MeshOptions withConforming = mo;
+  withConforming.conforming = co;
+  const MeshResult m = MeshConforming(g, withConforming, r);
   const double t2 = Now();
   std::size_t features = 0, oneD = 0;
   for (const Diagnostic& d : m.report.diagnostics)

@@ -8,9 +8,11 @@
 //
 // Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps]
 // [starBelow] [splitPasses] [unused] [refineAngleDeg] [seed]
-#include "jointmesh/ConformingMesher.h"
-#include "jointmesh/NetworkReaders.h"
-#include "jointmesh/Quality.h"
+#include "conforming/BuildJointGraphs.h"
+#include "conforming/DiscretizeGraphs.h"
+#include "conforming/MeshConforming.h"
+#include "jointmesh/inputs/NetworkReaders.h"
+#include "jointmesh/mesh/Quality.h"
 
 #include <Eigen/Geometry>
 
@@ -57,7 +59,9 @@ int main(int argc, char** argv) {
   if (argc > 8) co.splitPasses = std::atoi(argv[8]);
   if (argc > 10) co.refineAngleDeg = std::atof(argv[10]);
   if (argc > 11) mo.randomSeed = static_cast<std::uint64_t>(std::atoll(argv[11]));
-  const MeshResult m = MeshConforming(g, mo, r, {}, co);
+  MeshOptions withConforming = mo;
+  withConforming.conforming = co;
+  const MeshResult m = MeshConforming(g, withConforming, r);
   const Discretization1D d = DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r);
   const std::size_t n1 = d.nodes.size();
 

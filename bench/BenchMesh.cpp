@@ -5,10 +5,9 @@
 // meeting about 4 others): at the automatic radius (E1: 0.04) its faces are as wide in units of r
 // as dfn128's, so N scales the particle count the way a bigger network does (N = 1900: about
 // 1,000,000 particles), unlike a smaller radius, which makes every face wider.
-#include "jointmesh/Mesher.h"
-#include "jointmesh/NetworkCsv.h"
-
 #include "RandomHexagons.h"
+#include "jointmesh/MeshNetwork.h"
+#include "jointmesh/inputs/NetworkCsv.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -2,9 +2,9 @@
 // Prints figures for the network inputs: generation time and realised statistics of stochastic
 // networks of growing size, and the time to write and read them back through the file readers.
 // Usage: BenchNetworkInputs [largest joint count, default 100000]
-#include "jointmesh/NetworkCsv.h"
-#include "jointmesh/NetworkReaders.h"
-#include "jointmesh/StochasticNetwork.h"
+#include "jointmesh/inputs/NetworkCsv.h"
+#include "jointmesh/inputs/NetworkReaders.h"
+#include "jointmesh/inputs/StochasticNetwork.h"
 
 #include <Eigen/Geometry>
 

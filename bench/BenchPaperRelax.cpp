@@ -14,16 +14,16 @@
 //   split key: small (1: the paper's small-face rule, faces with an edge under 4 r removed)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
 #include "IndependentChecks.h"
-
-#include "jointmesh/Geometry.h"
-#include "jointmesh/Mesher.h"
-#include "jointmesh/NetworkCsv.h"
-#include "jointmesh/Quality.h"
-#include "jointmesh/Relaxation.h"
-#include "jointmesh/Seeding.h"
-#include "jointmesh/Triangulation.h"
-
 #include "RandomHexagons.h"
+#include "jointmesh/MeshNetwork.h"
+#include "jointmesh/geometry/PrepareNetwork.h"
+#include "jointmesh/inputs/NetworkCsv.h"
+#include "jointmesh/mesh/Quality.h"
+#include "jointmesh/paper/SplitPaper.h"
+#include "mesh/TriangulateFaces.h"
+#include "paper/PaperRecipes.h"
+#include "paper/Seeding.h"
+#include "relax/RelaxParticles.h"
 
 #include <Eigen/Eigenvalues>
 

@@ -8,12 +8,12 @@
 // within the factor), faces that are not one disk, mean / p01 q, angles under 20 degrees, and
 // triangle area against the convex hull of each face's nodes.
 #include "IndependentChecks.h"
-
-#include "jointmesh/Geometry.h"
-#include "jointmesh/Mesher.h"
-#include "jointmesh/NetworkCsv.h"
-#include "jointmesh/Quality.h"
-#include "jointmesh/Triangulation.h"
+#include "jointmesh/MeshNetwork.h"
+#include "jointmesh/geometry/PrepareNetwork.h"
+#include "jointmesh/inputs/NetworkCsv.h"
+#include "jointmesh/mesh/Quality.h"
+#include "jointmesh/paper/SplitPaper.h"
+#include "mesh/TriangulateFaces.h"
 
 #include <algorithm>
 #include <chrono>

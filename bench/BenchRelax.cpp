@@ -6,10 +6,10 @@
 // Usage: BenchRelax path/to/dfn128.csv [r_big (default 0.015)] [big max steps (default 20000)]
 //        [dt] [c_n] [c_g]   (the last three override the relaxer defaults, for tuning)
 
-#include "jointmesh/NetworkCsv.h"
-#include "jointmesh/Relaxation.h"
-#include "jointmesh/Seeding.h"
-#include "jointmesh/Validation.h"
+#include "jointmesh/geometry/Validation.h"
+#include "jointmesh/inputs/NetworkCsv.h"
+#include "paper/Seeding.h"
+#include "relax/RelaxParticles.h"
 
 #include <chrono>
 #include <cmath>

@@ -2,8 +2,11 @@
 // Prints the time of pair search, intersection and paper splitting for dfn128 (path as argv[1])
 // and for a generated network of 10,000 hexagons. Not a test: it only prints figures.
 #include "RandomHexagons.h"
-#include "jointmesh/Geometry.h"
-#include "jointmesh/NetworkCsv.h"
+#include "conforming/BuildJointGraphs.h"
+#include "geometry/FindOverlappingBoxes.h"
+#include "jointmesh/geometry/PrepareNetwork.h"
+#include "jointmesh/inputs/NetworkCsv.h"
+#include "jointmesh/paper/SplitPaper.h"
 
 #include <Eigen/Geometry>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Triangulation and quality timing: prints seconds per 100k nodes for many faces (parallel over
 // faces) and for one large face, on 1 and 2 threads. Usage: BenchTriangulate [total nodes]
-#include "jointmesh/Quality.h"
-#include "jointmesh/Triangulation.h"
+#include "jointmesh/mesh/Quality.h"
+#include "mesh/TriangulateFaces.h"
 
 #include <Eigen/Geometry>
 

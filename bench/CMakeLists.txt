@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmark programs: they print figures; nothing here is a test. One program per source file.
+# They link the test support library (Testing/Support): its independent checks measure the
+# invariants the tests assert, and it gives the solver's private headers.
 foreach(bench
     BenchNetworkInputs
     BenchSplit
@@ -11,10 +13,6 @@ foreach(bench
     BenchConformingAngles
     BenchPaperRelax)
   add_executable(${bench} ${bench}.cpp)
-  target_link_libraries(${bench} PRIVATE JointMesh::Solver)
+  target_link_libraries(${bench} PRIVATE JointMeshTestSupport)
   jointmesh_warnings(${bench})
-endforeach()
-# These two measure invariants the solver tests check, with the same independent checks.
-foreach(bench BenchPaperTrim BenchPaperRelax)
-  target_include_directories(${bench} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Solver")
 endforeach()

@@ -4,7 +4,7 @@
 // centres in [0, side]^3 and isotropic normals. For thin disks of radius R a disk meets on average
 // N pi^2 R^3 / side^3 others (excluded volume pi^2 R^3): DefaultSide(N) gives about 4.
 
-#include "jointmesh/Types.h"
+#include "jointmesh/core/Types.h"
 
 #include <Eigen/Geometry>
 

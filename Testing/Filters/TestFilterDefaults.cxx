@@ -5,8 +5,8 @@
 #include "vtkJointParticleMesher.h"
 #include "vtkJointSplitter.h"
 
-#include "jointmesh/Geometry.h"
-#include "jointmesh/Mesher.h"
+#include "jointmesh/MeshNetwork.h"
+#include "jointmesh/geometry/PrepareNetwork.h"
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -162,31 +162,31 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
         [m] { return double(m->GetMaximumNumberOfSteps()); }, double(o.maximumNumberOfSteps)}},
       {"StallSteps",
        {[m](double v) { m->SetStallSteps(static_cast<int>(v)); }, [m] { return double(m->GetStallSteps()); },
-        double(o.stallSteps)}},
+        double(o.paper.stallSteps)}},
       {"ConvergenceOverlap",
        {[m](double v) { m->SetConvergenceOverlap(v); }, [m] { return m->GetConvergenceOverlap(); },
         o.convergenceOverlap}},
       {"TractionFactor",
        {[m](double v) { m->SetTractionFactor(v); }, [m] { return m->GetTractionFactor(); },
-        o.tractionFactor}},
+        o.paper.tractionFactor}},
       {"NumberOfThreads",
        {[m](double v) { m->SetNumberOfThreads(static_cast<int>(v)); },
         [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads)}},
       {"ClipToDomain",
        {[m](double v) { m->SetClipToDomain(v != 0); }, [m] { return double(m->GetClipToDomain()); },
-        double(o.clipToDomain)}},
+        double(o.geometry.clipToDomain)}},
       {"RemoveSmallFaces",
        {[m](double v) { m->SetRemoveSmallFaces(v != 0); }, [m] { return double(m->GetRemoveSmallFaces()); },
-        double(o.removeSmallFaces)}},
+        double(o.paper.removeSmallFaces)}},
       {"FaithfulPaper",
        {[m](double v) { m->SetFaithfulPaper(v != 0); }, [m] { return double(m->GetFaithfulPaper()); },
-        double(o.faithfulPaper)}},
+        double(o.paper.faithfulPaper)}},
       {"SkipBadJoints",
        {[m](double v) { m->SetSkipBadJoints(v != 0); }, [m] { return double(m->GetSkipBadJoints()); },
-        double(o.skipBadJoints)}},
+        double(o.geometry.skipBadJoints)}},
       {"PlanarityTolerance",
        {[m](double v) { m->SetPlanarityTolerance(v); }, [m] { return m->GetPlanarityTolerance(); },
-        o.planarityTolerance}},
+        o.geometry.validation.planarityTolerance}},
   };
   CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs, {"Input", "DomainBounds"});
 
@@ -212,7 +212,7 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
   const std::vector<double> xmlBounds = Numbers(bounds->GetAttribute("default_values"));
   const double* cxxBounds = m->GetDomainBounds();
   EXPECT_EQ(xmlBounds, std::vector<double>(cxxBounds, cxxBounds + 6));
-  EXPECT_EQ(xmlBounds, DomainDefault(o.domain));
+  EXPECT_EQ(xmlBounds, DomainDefault(o.geometry.domain));
 }
 
 TEST(FilterDefaults, SplitterXmlCxxAndSolverAgree) {

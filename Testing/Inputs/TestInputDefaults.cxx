@@ -6,8 +6,8 @@
 #include "vtkJointNetworkReader.h"
 #include "vtkJointNetworkSource.h"
 
-#include "jointmesh/NetworkReaders.h"
-#include "jointmesh/StochasticNetwork.h"
+#include "jointmesh/inputs/NetworkReaders.h"
+#include "jointmesh/inputs/StochasticNetwork.h"
 
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file MeshResult.h
+/// @brief What MeshNetwork returns: nodes and triangles as structures of arrays, the
+/// intersection lines, and the run report.
+
+#include "jointmesh/core/Diagnostics.h"
+#include "jointmesh/core/Types.h"
+#include "jointmesh/mesh/Quality.h"
+#include "jointmesh/paper/SplitPaper.h"
+
+#include <array>
+#include <vector>
+
+namespace jointmesh {
+
+struct RunReport {
+  double radius = 0;
+  std::size_t particles = 0;
+  std::size_t faces = 0;
+  int steps = 0;
+  bool converged = false;
+  bool aborted = false;
+  bool stalled = false;   ///< Paper: stopped on MeshOptions::stallSteps (not converged)
+  double maxOverlap = 0;  ///< max overlap / r at the end
+  /// Paper: particle-steps integrated; below particles x steps when faces slept
+  /// (RelaxOptions::sleepingFaces). 0 for the conforming method.
+  double awakeParticleSteps = 0;
+  /// Per phase. Paper: wall seconds. Conforming: geometry in wall seconds; seed, relax and
+  /// triangulate (with the smoothing) summed over the joints, which run in parallel
+  /// (thread-seconds, so they can exceed secondsTotal).
+  double secondsGeometry = 0, secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
+  double secondsTotal = 0;  ///< wall seconds of the whole MeshNetwork call
+  QualityStats quality;
+  std::vector<RemovedFace> removedFaces;
+  std::vector<Diagnostic> diagnostics;
+};
+
+/// An intersection line of the conforming method as a chain of mesh nodes.
+struct IntersectionLine {
+  int jointIdA = 0, jointIdB = 0;  ///< user joint ids of the two joints
+  std::vector<int> nodes;          ///< node indices in order along the line
+};
+
+/// Structure of arrays: node i is (position[i], face[i], joint[i], ...).
+struct MeshResult {
+  std::vector<Vec3> nodes;
+  std::vector<int> nodeFace;       ///< face index
+  std::vector<int> nodeJointId;    ///< user joint id
+  std::vector<char> nodeBoundary;  ///< 1 for a boundary particle
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> triangleFace;
+  std::vector<int> triangleJointId;
+  std::vector<int> triangleSetId;
+  std::vector<double> triangleQuality;  ///< radius ratio
+  /// Conforming method: 1 for a node on an intersection (empty for the Paper method).
+  std::vector<char> nodeOnIntersection;
+  /// Conforming method: every intersection segment as a polyline of nodes (empty for Paper).
+  std::vector<IntersectionLine> intersections;
+  RunReport report;
+};
+
+}  // namespace jointmesh

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "inputs/TextParsing.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+namespace jointmesh::detail {
+
+void Fail(const std::string& name, std::size_t line, const std::string& why) {
+  throw JointMeshError(name + ":" + std::to_string(line) + ": " + why);
+}
+
+bool LineReader::Next(std::string& line) {
+  if (!std::getline(in_, line)) {
+    if (in_.bad()) detail::Fail(name_, line_ + 1, "read error");
+    return false;
+  }
+  ++line_;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  // A UTF-8 byte order mark (spreadsheet exports) is not content.
+  if (line_ == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+  return true;
+}
+
+bool LineReader::NextContent(std::string& line) {
+  while (Next(line)) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line[first] != '#') return true;
+  }
+  return false;
+}
+
+bool IsBlank(const std::string& text) { return text.find_first_not_of(" \t\r") == std::string::npos; }
+
+std::string Trim(const std::string& text) {
+  const std::size_t b = text.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const std::size_t e = text.find_last_not_of(" \t\r");
+  return text.substr(b, e - b + 1);
+}
+
+std::vector<std::string> SplitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream s(line);
+  while (std::getline(s, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+std::vector<std::string> SplitWhitespace(const std::string& line) {
+  std::vector<std::string> tokens;
+  std::istringstream s(line);
+  std::string t;
+  while (s >> t) tokens.push_back(t);
+  return tokens;
+}
+
+bool TryParseNumber(const std::string& text, double& value) {
+  const char* begin = text.c_str();
+  while (*begin == ' ' || *begin == '\t') ++begin;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  if (end == begin || errno == ERANGE) return false;
+  while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
+  // strtod accepts "nan" and "inf": a coordinate or property must be finite.
+  return *end == '\0' && std::isfinite(value);
+}
+
+bool TryParseInt(const std::string& text, int& value) {
+  double v = 0;
+  if (!TryParseNumber(text, v)) return false;
+  if (v != std::floor(v) || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    return false;
+  value = static_cast<int>(v);
+  return true;
+}
+
+double ParseNumber(const std::string& text, const std::string& name, std::size_t line,
+                   const std::string& what) {
+  double v = 0;
+  if (!TryParseNumber(text, v)) Fail(name, line, what + " is not a number: '" + Trim(text) + "'");
+  return v;
+}
+
+int ParseInt(const std::string& text, const std::string& name, std::size_t line, const std::string& what) {
+  const double v = ParseNumber(text, name, line, what);
+  int i = 0;
+  if (!TryParseInt(text, i)) Fail(name, line, what + " is not an integer: '" + Trim(text) + "'");
+  (void)v;
+  return i;
+}
+
+}  // namespace jointmesh::detail

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "jointmesh/mesh/Quality.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace jointmesh {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Angle at vertex p between the edges to q and r, in radians, robust near 0 and pi.
+double AngleAt(const Vec3& p, const Vec3& q, const Vec3& r) {
+  const Vec3 e1 = q - p;
+  const Vec3 e2 = r - p;
+  return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+}
+
+}  // namespace
+
+double RadiusRatio(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double la = (b - c).norm();  // edge opposite a
+  const double lb = (c - a).norm();
+  const double lc = (a - b).norm();
+  const double denom = la * lb * lc;
+  if (!(denom > 0.0)) return 0.0;
+  // 2 r_in / R = 8 A^2 / (s a b c) with Heron's 16 A^2 = (a+b+c)(b+c-a)(c+a-b)(a+b-c).
+  const double q = (lb + lc - la) * (lc + la - lb) * (la + lb - lc) / denom;
+  return std::clamp(q, 0.0, 1.0);
+}
+
+double MinimumAngleDeg(const Vec3& a, const Vec3& b, const Vec3& c) {
+  if ((a - b).squaredNorm() == 0.0 || (b - c).squaredNorm() == 0.0 || (c - a).squaredNorm() == 0.0)
+    return 0.0;
+  const double m = std::min({AngleAt(a, b, c), AngleAt(b, c, a), AngleAt(c, a, b)});
+  return m * 180.0 / kPi;
+}
+
+std::vector<double> RadiusRatios(const std::vector<Vec3>& nodes,
+                                 const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<double> q(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& tri = triangles[t];
+    q[t] = RadiusRatio(nodes[tri[0]], nodes[tri[1]], nodes[tri[2]]);
+  }
+  return q;
+}
+
+std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
+                                              const std::vector<int>& nodeGroup, double cellSize) {
+  const std::size_t n = nodes.size();
+  std::vector<double> nearest(n, -1.0);
+  if (n < 2) return nearest;
+  const bool grouped = !nodeGroup.empty();
+
+  Vec3 lo = nodes[0], hi = nodes[0];
+  for (const Vec3& p : nodes) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 extent = hi - lo;
+  double h = cellSize;
+  if (!(h > 0.0)) {
+    // About one node per cell for a cloud spread over the two largest extents.
+    Vec3 e = extent;
+    std::sort(e.data(), e.data() + 3);
+    h = std::sqrt(std::max(e[1] * e[2], e[2] * e[2] / static_cast<double>(n)) / static_cast<double>(n));
+  }
+  if (!(h > 0.0) || !std::isfinite(h)) h = 1.0;
+  // Keep the cell count representable (and the grid not absurdly fine).
+  const double maxCellsPerAxis = 1 << 20;
+  h = std::max(h, extent.maxCoeff() / maxCellsPerAxis);
+
+  std::array<std::int64_t, 3> dims{};
+  for (int a = 0; a < 3; ++a) dims[a] = static_cast<std::int64_t>(std::floor(extent[a] / h)) + 1;
+  auto cellOf = [&](const Vec3& p) {
+    std::array<std::int64_t, 3> c{};
+    for (int a = 0; a < 3; ++a)
+      c[a] =
+          std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((p[a] - lo[a]) / h)), 0, dims[a] - 1);
+    return c;
+  };
+  auto keyOf = [&](const std::array<std::int64_t, 3>& c) { return (c[0] * dims[1] + c[1]) * dims[2] + c[2]; };
+
+  // Nodes sorted by cell key (ties by index: deterministic), cells found by binary search.
+  std::vector<std::pair<std::int64_t, int>> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = {keyOf(cellOf(nodes[i])), static_cast<int>(i)};
+  std::sort(order.begin(), order.end());
+  std::vector<std::int64_t> keys(n);
+  for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
+  const std::int64_t maxShell = std::max({dims[0], dims[1], dims[2]});
+  // Growing shells cost more than scanning every node once they have looked up more cells than
+  // there are occupied ones (a grid much finer than the spacing, or an isolated group member).
+  const std::int64_t occupied =
+      static_cast<std::int64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+  keys.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
+
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
+    const int i = order[s].second;
+    const Vec3& p = nodes[i];
+    const auto c = cellOf(p);
+    double best2 = std::numeric_limits<double>::infinity();
+    // Cells (x, y, z0..z1) are consecutive in key order: one binary search per column.
+    auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z0, std::int64_t z1) {
+      if (x < 0 || y < 0 || x >= dims[0] || y >= dims[1]) return;
+      z0 = std::max<std::int64_t>(z0, 0);
+      z1 = std::min<std::int64_t>(z1, dims[2] - 1);
+      if (z0 > z1) return;
+      const std::int64_t base = (x * dims[1] + y) * dims[2];
+      for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0);
+           it != keys.end() && *it <= base + z1; ++it) {
+        const int j = order[it - keys.begin()].second;
+        if (j == i || (grouped && nodeGroup[j] != nodeGroup[i])) continue;
+        best2 = std::min(best2, (nodes[j] - p).squaredNorm());
+      }
+    };
+    std::int64_t visited = 0;
+    // Shell 1 includes shell 0: the first pass visits the whole 3 x 3 x 3 block.
+    for (std::int64_t k = 1; k <= std::max<std::int64_t>(maxShell, 1); ++k) {
+      const std::int64_t side = 2 * k + 1;
+      visited += side * side * side - (k > 1 ? (side - 2) * (side - 2) * (side - 2) : 0);
+      if (visited > 4 * occupied + 27) {
+        for (std::size_t j = 0; j < n; ++j)
+          if (static_cast<int>(j) != i && (!grouped || nodeGroup[j] == nodeGroup[i]))
+            best2 = std::min(best2, (nodes[j] - p).squaredNorm());
+        break;
+      }
+      for (std::int64_t dx = -k; dx <= k; ++dx)
+        for (std::int64_t dy = -k; dy <= k; ++dy) {
+          if (k == 1 || std::abs(dx) == k || std::abs(dy) == k) {
+            visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] + k);
+          } else {
+            visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] - k);
+            visit(c[0] + dx, c[1] + dy, c[2] + k, c[2] + k);
+          }
+        }
+      // A node k+1 or more cells away is farther than k h along some axis.
+      const double reach = static_cast<double>(k) * h;
+      if (best2 <= reach * reach) break;
+    }
+    if (std::isfinite(best2)) nearest[i] = std::sqrt(best2);
+  }
+  return nearest;
+}
+
+QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
+                            const std::vector<int>& nodeGroup) {
+  QualityStats s;
+  s.triangles = triangles.size();
+  double edgeSum = 0.0;
+  if (!triangles.empty()) {
+    std::vector<double> q(triangles.size()), angle(triangles.size()), edges(triangles.size());
+    // Per triangle in parallel, summed in triangle order below: the same sums for any thread count.
+    const std::int64_t nt = static_cast<std::int64_t>(triangles.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < nt; ++k) {
+      const std::size_t t = static_cast<std::size_t>(k);
+      const Vec3& a = nodes[triangles[t][0]];
+      const Vec3& b = nodes[triangles[t][1]];
+      const Vec3& c = nodes[triangles[t][2]];
+      q[t] = RadiusRatio(a, b, c);
+      angle[t] = MinimumAngleDeg(a, b, c);
+      edges[t] = (a - b).norm() + (b - c).norm() + (c - a).norm();
+    }
+    double qSum = 0.0;
+    s.minAngleDeg = 180.0;
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      qSum += q[t];
+      s.minAngleDeg = std::min(s.minAngleDeg, angle[t]);
+      if (angle[t] < 20.0) ++s.anglesUnder20;
+      if (angle[t] < 10.0) ++s.anglesUnder10;
+      edgeSum += edges[t];
+    }
+    s.meanQ = qSum / static_cast<double>(q.size());
+    const std::size_t rank = static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(q.size()))) - 1;
+    std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank), q.end());
+    s.p01Q = q[rank];
+    s.minQ = *std::min_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank) + 1);
+  }
+
+  // Cells 1.5 mean edges wide: the nearest neighbour is almost always in the 3 x 3 x 3 block.
+  const double cell = triangles.empty() ? 0.0 : 1.5 * edgeSum / (3.0 * static_cast<double>(triangles.size()));
+  const std::vector<double> nearest = NearestNeighbourDistances(nodes, nodeGroup, cell);
+  double sum = 0.0, sum2 = 0.0;
+  for (double d : nearest) {
+    if (d < 0.0) continue;
+    ++s.spacingNodes;
+    sum += d;
+  }
+  if (s.spacingNodes > 0) {
+    s.spacingMean = sum / static_cast<double>(s.spacingNodes);
+    for (double d : nearest)
+      if (d >= 0.0) sum2 += (d - s.spacingMean) * (d - s.spacingMean);
+    const double sd = std::sqrt(sum2 / static_cast<double>(s.spacingNodes));
+    s.spacingCV = s.spacingMean > 0.0 ? sd / s.spacingMean : 0.0;
+  }
+  return s;
+}
+
+}  // namespace jointmesh

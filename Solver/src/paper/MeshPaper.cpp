@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "paper/MeshPaper.h"
+
+#include "core/StallWatch.h"
+#include "core/Stopwatch.h"
+#include "jointmesh/paper/SplitPaper.h"
+#include "mesh/TriangulateFaces.h"
+#include "paper/PaperRecipes.h"
+#include "paper/Seeding.h"
+#include "relax/RelaxParticles.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace jointmesh {
+namespace {
+
+// The faces after the paper's splitting, with their polygons for the particle phases.
+struct PaperFaces {
+  SplitResult split;
+  std::vector<PlanarPolygon> polygons;
+};
+
+PaperFaces SplitIntoFaces(const NetworkGeometry& geometry, const PaperOptions& paper, double r) {
+  SplitOptions splitOptions;
+  splitOptions.smallFaceEdge = paper.removeSmallFaces ? 4.0 * r : 0.0;
+  PaperFaces faces{SplitPaper(geometry, splitOptions), {}};
+  faces.polygons.reserve(faces.split.faces.size());
+  for (const Face& f : faces.split.faces) faces.polygons.push_back(f.polygon);
+  return faces;
+}
+
+Particles SeedFaces(const std::vector<PlanarPolygon>& faces, const MeshOptions& options, double r,
+                    RunReport& report) {
+  const SeedOptions seedOptions =
+      options.paper.faithfulPaper ? FaithfulPaperSeedOptions(r, options.randomSeed, options.numberOfThreads)
+                                  : PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
+  SeedReport seedReport;
+  Particles particles = SeedParticles(faces, seedOptions, seedReport);
+  report.particles = particles.Size();
+  // Faces that missed particles are named one by one; the r_min fallback (common with the
+  // split-chord offset: the offset rows take room on small faces) is summed up in one warning.
+  std::size_t lowered = 0;
+  for (const Diagnostic& d : seedReport.warnings) {
+    if (d.message.find("r_min lowered") != std::string::npos) {
+      ++lowered;
+      continue;
+    }
+    report.diagnostics.push_back(d);
+  }
+  if (lowered > 0) {
+    report.diagnostics.push_back(
+        {Severity::Warning, -1, -1,
+         "seeding lowered r_min (E4) on " + std::to_string(lowered) + " of " + std::to_string(faces.size()) +
+             " faces to place every particle, down to " + std::to_string(seedReport.minDistanceUsed) + " r"});
+  }
+  return particles;
+}
+
+RelaxOptions FaceRelaxOptions(const MeshOptions& options, const SplitResult& split, double maxDiameter) {
+  RelaxOptions relaxOptions =
+      options.paper.faithfulPaper ? FaithfulPaperRelaxOptions() : PaperMethodRelaxOptions();
+  relaxOptions.maxSteps = options.maximumNumberOfSteps;
+  relaxOptions.convergenceOverlap = options.convergenceOverlap;
+  relaxOptions.threads = options.numberOfThreads;
+  relaxOptions.maxDiameter = maxDiameter;  // E13 uses D_max of the input joints
+  relaxOptions.tractionFactor = options.paper.tractionFactor;
+  // One E16 plane per joint: with a plane per face the halves of a split joint settle at
+  // different offsets along the normal and slide over each other (dfn128: 1,345 overlapping
+  // triangle pairs). The faithful path keeps the paper's plane per face.
+  if (!options.paper.faithfulPaper)
+    for (const Face& f : split.faces) relaxOptions.planeGroup.push_back(f.joint);
+  return relaxOptions;
+}
+
+void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxDiameter,
+                const ProgressCallback& progress, Particles& particles, RunReport& report) {
+  const RelaxOptions relaxOptions = FaceRelaxOptions(options, faces.split, maxDiameter);
+  // The stall criterion rides on the progress call (one max overlap per check). Not on the
+  // faithful path: the paper's damped dynamics plateau for thousands of steps and then converge
+  // (dfn128 stalled at 4000 steps, 0.216 r).
+  const int stallSteps = options.paper.faithfulPaper ? 0 : options.paper.stallSteps;
+  detail::StallWatch stall(stallSteps / std::max(1, relaxOptions.checkInterval), 0.01);
+  bool stalled = false;
+  const RelaxReport relax =
+      RelaxParticles(faces.polygons, particles, relaxOptions, [&](double fraction, double overlap) {
+        if (progress && !progress(fraction, overlap)) return false;
+        stalled = stallSteps > 0 && stall.Stalled(overlap);
+        return !stalled;
+      });
+  report.steps = relax.steps;
+  report.converged = relax.converged;
+  report.aborted = relax.aborted && !stalled;
+  report.stalled = stalled;
+  report.maxOverlap = relax.maxOverlap;
+  report.awakeParticleSteps = relax.awakeParticleSteps;
+  if (stalled) {
+    report.diagnostics.push_back({Severity::Warning, -1, -1,
+                                  "relaxation stalled: its max overlap did not improve by 1% in " +
+                                      std::to_string(options.paper.stallSteps) + " steps; stopped after " +
+                                      std::to_string(relax.steps) + " steps at " +
+                                      std::to_string(relax.maxOverlap) + " r, above " +
+                                      std::to_string(options.convergenceOverlap) + " r"});
+  } else if (!relax.converged && !relax.aborted) {
+    report.diagnostics.push_back({Severity::Warning, -1, -1,
+                                  "relaxation hit the step limit (" + std::to_string(relax.steps) +
+                                      " steps) with max overlap " + std::to_string(relax.maxOverlap) +
+                                      " r, above " + std::to_string(options.convergenceOverlap) + " r"});
+  }
+}
+
+void StoreNodes(const NetworkGeometry& geometry, const SplitResult& split, const Particles& particles,
+                MeshResult& result) {
+  const std::size_t n = particles.Size();
+  result.nodes.resize(n);
+  result.nodeFace.assign(particles.face.begin(), particles.face.end());
+  result.nodeBoundary.assign(particles.boundary.begin(), particles.boundary.end());
+  result.nodeJointId.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    result.nodes[i] = particles.Position(i);
+    result.nodeJointId[i] = geometry.joints[split.faces[particles.face[i]].joint].id;
+  }
+}
+
+// Nodes the relaxation threw out of their face's node cloud (the cloud rule of
+// TriangulationOptions): kept as nodes, in no triangle. One warning for the run, listing the
+// faces, so a large network does not drown the report.
+void ReportIsolatedNodes(const NetworkGeometry& geometry, const SplitResult& split,
+                         const TriangulationReport& triangulation, double cloudEdgeFactor,
+                         RunReport& report) {
+  if (triangulation.isolated.empty()) return;
+  std::size_t total = 0;
+  std::string list;
+  for (const IsolatedNodes& entry : triangulation.isolated) {
+    total += entry.nodes;
+    if (!list.empty()) list += ", ";
+    list += "face " + std::to_string(entry.face) + " (joint " +
+            std::to_string(geometry.joints[split.faces[entry.face].joint].id) +
+            "): " + std::to_string(entry.nodes);
+  }
+  char factor[32];
+  std::snprintf(factor, sizeof factor, "%g", cloudEdgeFactor);
+  report.diagnostics.push_back(
+      {Severity::Warning, -1, -1,
+       std::to_string(total) + " nodes on " + std::to_string(triangulation.isolated.size()) +
+           " faces are in no triangle (no Delaunay triangle of their face with all edges within " + factor +
+           " r: thrown out of the node cloud by the relaxation): " + list});
+}
+
+void TriangulateNodes(const NetworkGeometry& geometry, const PaperFaces& faces, const Particles& particles,
+                      int threads, MeshResult& result) {
+  RunReport& report = result.report;
+  TriangleMesh mesh;
+  TriangulationOptions triangulationOptions;
+  triangulationOptions.numberOfThreads = threads;
+  const TriangulationReport triangulation =
+      TriangulateFaces(faces.polygons, particles, triangulationOptions, mesh);
+  for (int f : triangulation.degenerateFaces) {
+    report.diagnostics.push_back({Severity::Warning, geometry.joints[faces.split.faces[f].joint].id, -1,
+                                  "face " + std::to_string(f) + " got no triangle (too few nodes)"});
+  }
+  ReportIsolatedNodes(geometry, faces.split, triangulation, triangulationOptions.cloudEdgeFactor, report);
+  result.triangles = std::move(mesh.triangles);
+  result.triangleFace = std::move(mesh.face);
+  result.triangleJointId.resize(result.triangles.size());
+  result.triangleSetId.resize(result.triangles.size());
+  result.triangleQuality.resize(result.triangles.size());
+  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+    const ValidJoint& joint = geometry.joints[faces.split.faces[result.triangleFace[t]].joint];
+    result.triangleJointId[t] = joint.id;
+    result.triangleSetId[t] = joint.setId;
+    const auto& tri = result.triangles[t];
+    result.triangleQuality[t] = RadiusRatio(result.nodes[tri[0]], result.nodes[tri[1]], result.nodes[tri[2]]);
+  }
+  report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
+}
+
+}  // namespace
+
+MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
+                     double maxDiameter, const ProgressCallback& progress) {
+  MeshResult result;
+  RunReport& report = result.report;
+  report.radius = radius;
+  report.diagnostics = geometry.diagnostics;
+
+  detail::Stopwatch watch;
+  const PaperFaces faces = SplitIntoFaces(geometry, options.paper, radius);
+  report.removedFaces = faces.split.removed;
+  report.faces = faces.split.faces.size();
+  report.secondsGeometry = watch.Lap();
+
+  Particles particles = SeedFaces(faces.polygons, options, radius, report);
+  report.secondsSeed = watch.Lap();
+
+  RelaxFaces(faces, options, maxDiameter, progress, particles, report);
+  report.secondsRelax = watch.Lap();
+
+  StoreNodes(geometry, faces.split, particles, result);
+  if (!report.aborted) TriangulateNodes(geometry, faces, particles, options.numberOfThreads, result);
+  report.secondsTriangulate = watch.Lap();
+  return result;
+}
+
+}  // namespace jointmesh

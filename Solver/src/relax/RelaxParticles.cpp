@@ -1,0 +1,890 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "relax/RelaxParticles.h"
+
+#include "jointmesh/core/Diagnostics.h"
+#include "relax/NeighbourList.h"
+
+#include <omp.h>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace jointmesh {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Work is split into chunks of at most this many particles of one face. The chunking depends
+// only on the face sizes, so the plane-fit sums (added chunk by chunk, in order) do not depend on
+// the thread count.
+constexpr int kChunk = 1024;
+
+struct Chunk {
+  int begin = 0, end = 0, face = 0;
+};
+
+// Per-chunk partial sums of the least-squares plane fit, relative to the face's reference point.
+struct PlaneSums {
+  double s[3] = {0, 0, 0};
+  double S[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
+  int count = 0;
+};
+
+struct FaceState {
+  double centre[3];  // x_c of E9: the polygon centroid
+  double n0[3];      // initial normal (E14/E15)
+  double u[3];       // in-plane axis, for the coincident-pair fallback direction
+  double point[3];   // current plane: mean point
+  double normal[3];  // current plane: unit normal
+  int firstChunk = 0, endChunk = 0;
+};
+
+// The whole state in the working order (faces contiguous, spatially sorted inside a face).
+struct State {
+  std::size_t n = 0;
+  std::vector<double> x, y, z, vx, vy, vz;        // current
+  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (damped integrator: written by the gather)
+  std::vector<double> x0, y0, z0;                 // initial positions
+  std::vector<double> xb, yb, zb;                 // positions at the last neighbour-list build
+  std::vector<int> face;
+  std::vector<char> fixed;
+  std::vector<std::size_t> original;  // working index -> input index
+};
+
+}  // namespace
+
+void UseMeasuredFire(RelaxOptions& o) {
+  o.integrator = RelaxOptions::Integrator::Fire;
+  o.normalDamping = 0.0;
+  o.globalDamping = 0.0;
+  o.fireMaxTimeStep = 0.6;
+  o.fireAlphaStart = 0.2;
+}
+
+RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
+                           const RelaxOptions& o,
+                           const std::function<bool(double fraction, double maxOverlap)>& progress) {
+  RelaxReport report;
+  const double r = particles.radius;
+  if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("RelaxParticles: radius must be positive");
+  const std::size_t n = particles.Size();
+  const int nFaces = static_cast<int>(faces.size());
+  for (std::size_t i = 0; i < n; ++i)
+    if (particles.face[i] < 0 || particles.face[i] >= nFaces)
+      throw std::invalid_argument("RelaxParticles: particle face index out of range");
+  if (n == 0) return report;
+  // 0 = all cores, but at most one thread per 8192 particles: below that the per-step barriers
+  // cost more than the work (results are the same for any count).
+  const int threads =
+      o.threads > 0 ? o.threads : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
+  const int checkInterval = std::max(1, o.checkInterval);
+
+  // --- Working order: by face, then by a coarse 3D cell (cache locality of the gather).
+  State st;
+  st.n = n;
+  {
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    Vec3 lo = particles.Position(0), hi = lo;
+    for (std::size_t i = 0; i < n; ++i) {
+      lo = lo.cwiseMin(particles.Position(i));
+      hi = hi.cwiseMax(particles.Position(i));
+    }
+    const double h = 8.0 * r;
+    const Vec3 ext = (hi - lo) / h;
+    const long long nx = static_cast<long long>(ext.x()) + 1, ny = static_cast<long long>(ext.y()) + 1;
+    std::vector<long long> key(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 c = (particles.Position(i) - lo) / h;
+      key[i] = (static_cast<long long>(c.z()) * ny + static_cast<long long>(c.y())) * nx +
+               static_cast<long long>(c.x());
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (particles.face[a] != particles.face[b]) return particles.face[a] < particles.face[b];
+      if (key[a] != key[b]) return key[a] < key[b];
+      return a < b;
+    });
+    st.original = order;
+    auto gather = [&](const std::vector<double>& src, std::vector<double>& dst) {
+      dst.resize(n);
+      for (std::size_t k = 0; k < n; ++k) dst[k] = src[order[k]];
+    };
+    gather(particles.x, st.x);
+    gather(particles.y, st.y);
+    gather(particles.z, st.z);
+    st.face.resize(n);
+    st.fixed.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      st.face[k] = particles.face[order[k]];
+      st.fixed[k] = particles.fixed.size() == n ? particles.fixed[order[k]] : 0;
+    }
+  }
+  st.vx.assign(n, 0.0);
+  st.vy.assign(n, 0.0);
+  st.vz.assign(n, 0.0);
+  // The next state: FIRE updates in place (after its gather, no pass reads another particle's
+  // state), which saves six arrays of memory traffic; the damped integrator integrates inside
+  // its gather, while the other particles' current state is still being read, so it writes a
+  // second buffer (swapped with the current one after each step).
+  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
+  if (!fire) {
+    st.xn = st.x;
+    st.yn = st.y;
+    st.zn = st.z;
+    st.vxn = st.vx;
+    st.vyn = st.vy;
+    st.vzn = st.vz;
+  }
+  std::vector<double>& xNext = fire ? st.x : st.xn;
+  std::vector<double>& yNext = fire ? st.y : st.yn;
+  std::vector<double>& zNext = fire ? st.z : st.zn;
+  std::vector<double>& vxNext = fire ? st.vx : st.vxn;
+  std::vector<double>& vyNext = fire ? st.vy : st.vyn;
+  std::vector<double>& vzNext = fire ? st.vz : st.vzn;
+  st.x0 = st.x;
+  st.y0 = st.y;
+  st.z0 = st.z;
+  st.xb = st.x;
+  st.yb = st.y;
+  st.zb = st.z;
+
+  // --- Faces and chunks.
+  double dMax = o.maxDiameter;
+  if (!(dMax > 0.0))
+    for (const PlanarPolygon& f : faces) dMax = std::max(dMax, f.Diameter());
+  if (!(dMax > 0.0)) dMax = 1.0;
+  const double kn = o.normalStiffness;
+  const double mass = o.mass;
+  const double tUnit = std::sqrt(mass / kn);
+  const double dt = o.timeStep * tUnit;
+  const double cn = o.normalDamping * std::sqrt(mass * kn);
+  const double cg = o.globalDamping * std::sqrt(kn / mass) * mass;
+  const double kg = o.tractionFactor * kn * r / dMax;
+  report.tractionStiffness = kg;
+
+  std::vector<FaceState> fs(static_cast<std::size_t>(nFaces));
+  std::vector<Chunk> chunks;
+  {
+    std::size_t k = 0;
+    for (int f = 0; f < nFaces; ++f) {
+      FaceState& F = fs[static_cast<std::size_t>(f)];
+      const PlanarPolygon& poly = faces[static_cast<std::size_t>(f)];
+      const Vec3 c = poly.Centroid();
+      for (int a = 0; a < 3; ++a) {
+        F.centre[a] = c[a];
+        F.n0[a] = poly.plane.normal[a];
+        F.u[a] = poly.plane.u[a];
+        F.point[a] = c[a];
+        F.normal[a] = poly.plane.normal[a];
+      }
+      F.firstChunk = static_cast<int>(chunks.size());
+      const std::size_t b = k;
+      while (k < n && st.face[k] == f) ++k;
+      for (std::size_t s = b; s < k; s += kChunk)
+        chunks.push_back({static_cast<int>(s), static_cast<int>(std::min(k, s + kChunk)), f});
+      F.endChunk = static_cast<int>(chunks.size());
+    }
+  }
+  const int nChunks = static_cast<int>(chunks.size());
+  std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
+  // E16 plane groups, faces in increasing order (the sums are added in that order); every face of
+  // a group starts on its first face's plane, so the sums of all of them share one reference point.
+  std::vector<std::vector<int>> groups;
+  if (o.planeGroup.empty()) {
+    for (int f = 0; f < nFaces; ++f) groups.push_back({f});
+  } else {
+    if (o.planeGroup.size() != static_cast<std::size_t>(nFaces))
+      throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(o.planeGroup.size()) +
+                           " entries for " + std::to_string(nFaces) + " faces");
+    std::map<int, std::size_t> index;
+    for (int f = 0; f < nFaces; ++f) {
+      const auto it = index.emplace(o.planeGroup[static_cast<std::size_t>(f)], groups.size()).first;
+      if (it->second == groups.size()) groups.emplace_back();
+      groups[it->second].push_back(f);
+    }
+    for (const std::vector<int>& g : groups) {
+      const FaceState& lead = fs[static_cast<std::size_t>(g.front())];
+      for (int f : g) {
+        FaceState& F = fs[static_cast<std::size_t>(f)];
+        for (int a = 0; a < 3; ++a) {
+          F.point[a] = lead.point[a];
+          F.normal[a] = lead.normal[a];
+        }
+      }
+    }
+  }
+  const int nGroups = static_cast<int>(groups.size());
+
+  const double diam = 2.0 * r, diam2 = diam * diam;
+  const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
+  const double vcap2 = vcap * vcap;
+  const double tiny = 1e-9 * r;
+  // Clamped a hair inside the limits, so the plane projection that follows cannot push a
+  // particle over them.
+  const double normalLim = (1.0 - 1e-3) * o.normalLimit * r, inPlaneLim = (1.0 - 1e-3) * o.inPlaneLimit * r;
+  const double skin = std::max(0.05, o.skin) * r;
+  const double cutoff = diam + skin;
+  const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
+  detail::NeighbourList list;
+  // Per-thread scratch of the gather: one particle's contacts (at most its list's length).
+  struct Contacts {
+    std::vector<int> j;
+    std::vector<double> dx, dy, dz, d2;
+  };
+  std::vector<Contacts> contacts(static_cast<std::size_t>(threads));
+  // Sleeping faces (sleepingFaces): per face awake or not; per group its largest displacement
+  // since the last list build (kept while it sleeps). Only awake particles need a list
+  // (sleeping ones compute no force); a face that wakes without one needs a rebuild.
+  std::vector<char> awake(static_cast<std::size_t>(nFaces), 1);
+  std::vector<double> groupDisp2(static_cast<std::size_t>(nGroups), 0.0);
+  std::vector<char> listed;  // empty: every particle listed
+  bool sleeping = false;     // sleepingFaces has started
+  auto build = [&]() {
+    const double t0 = omp_get_wtime();
+    if (sleeping) {
+      listed.resize(n);
+      for (std::size_t i = 0; i < n; ++i) listed[i] = awake[static_cast<std::size_t>(st.face[i])];
+    }
+    std::fill(groupDisp2.begin(), groupDisp2.end(), 0.0);
+    list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads,
+               listed.empty() ? nullptr : listed.data());
+    st.xb = st.x;
+    st.yb = st.y;
+    st.zb = st.z;
+    ++report.neighbourBuilds;
+    const std::size_t longest = list.Longest();
+    for (Contacts& c : contacts)
+      for (auto* v : {&c.dx, &c.dy, &c.dz, &c.d2}) v->resize(longest);
+    for (Contacts& c : contacts) c.j.resize(longest);
+    report.neighbourBuildSeconds += omp_get_wtime() - t0;
+  };
+  build();
+  double maxDisp2 = 0.0;
+
+  // Contact direction from i to j; coincident centres get a deterministic antisymmetric one.
+  auto direction = [&](int i, int j, double dx, double dy, double dz, double d, double nrm[3]) {
+    if (d > tiny) {
+      const double inv = 1.0 / d;
+      nrm[0] = dx * inv;
+      nrm[1] = dy * inv;
+      nrm[2] = dz * inv;
+      return;
+    }
+    const FaceState& Fi = fs[static_cast<std::size_t>(st.face[static_cast<std::size_t>(i)])];
+    const FaceState& Fj = fs[static_cast<std::size_t>(st.face[static_cast<std::size_t>(j)])];
+    double e[3] = {Fj.centre[0] - Fi.centre[0], Fj.centre[1] - Fi.centre[1], Fj.centre[2] - Fi.centre[2]};
+    double len = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (len > tiny) {
+      for (int a = 0; a < 3; ++a) nrm[a] = e[a] / len;
+      return;
+    }
+    const int fmin = std::min(st.face[static_cast<std::size_t>(i)], st.face[static_cast<std::size_t>(j)]);
+    const double sgn = i < j ? 1.0 : -1.0;
+    for (int a = 0; a < 3; ++a) nrm[a] = sgn * fs[static_cast<std::size_t>(fmin)].u[a];
+  };
+
+  const bool contactDamping = cn != 0.0;
+  // Contact force on particle i, summed in its list's order, and its largest overlap (pairs of
+  // two fixed particles left out). The list is filtered first, branch-free, so the loop with the
+  // sqrt, the division and the sums has no unpredictable branch; the sums and the max are locals
+  // returned by value, so they stay in registers (through references they went to memory).
+  struct ContactSum {
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+  };
+  auto contactForce = [&](int i, Contacts& c) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    const int* nb = list.Index().data();
+    const double *X = st.x.data(), *Y = st.y.data(), *Z = st.z.data();
+    const double xi = X[ui], yi = Y[ui], zi = Z[ui];
+    const double limit2 = diam2;
+    int m = 0;
+    for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
+      const int j = nb[k];
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const std::size_t um = static_cast<std::size_t>(m);
+      c.j[um] = j;
+      c.dx[um] = dx;
+      c.dy[um] = dy;
+      c.dz[um] = dz;
+      c.d2[um] = d2;
+      m += d2 < limit2;
+    }
+    const bool fixedI = st.fixed[ui] != 0;
+    const double vxi = st.vx[ui], vyi = st.vy[ui], vzi = st.vz[ui];
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+    for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
+      const int j = c.j[q];
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const double d = std::sqrt(c.d2[q]);
+      const double delta = diam - d;
+      if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
+      double nrm[3];
+      direction(i, j, c.dx[q], c.dy[q], c.dz[q], d, nrm);
+      double f = -kn * delta;  // along n, on i
+      // Without contact damping (the Paper method) this term is an exact zero: skipped.
+      if (contactDamping) {
+        const double vrel =
+            (st.vx[uj] - vxi) * nrm[0] + (st.vy[uj] - vyi) * nrm[1] + (st.vz[uj] - vzi) * nrm[2];
+        f += cn * vrel;
+      }
+      fx += f * nrm[0];
+      fy += f * nrm[1];
+      fz += f * nrm[2];
+    }
+    return ContactSum{fx, fy, fz, maxDelta};
+  };
+
+  // The time step's constants, computed once per chunk rather than per particle (two divisions).
+  struct StepSize {
+    double h, hOverMass, cap2;
+  };
+  auto stepSize = [&](double h) {
+    return StepSize{h, h / mass, o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
+  };
+  // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
+  // start from (qx, qy, qz): Euler step with time step hs.h, quenching, step cap, E14/E15 clamps;
+  // writes the next state.
+  auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx,
+                     double qy, double qz, const StepSize& hs, bool quench, std::size_t& clampN,
+                     std::size_t& clampP) {
+    const double h = hs.h;
+    const double xi = st.x[ui], yi = st.y[ui], zi = st.z[ui];
+    qx += fx * hs.hOverMass;
+    qy += fy * hs.hOverMass;
+    qz += fz * hs.hOverMass;
+    // Velocity quenching (FIRE-style, per particle): a particle moving against its force
+    // is stopped, so kinetic energy cannot pile up in crowded spots.
+    if (quench && qx * fx + qy * fy + qz * fz < 0.0) {
+      qx = 0.0;
+      qy = 0.0;
+      qz = 0.0;
+    }
+    const double q2 = qx * qx + qy * qy + qz * qz;
+    const double cap2 = hs.cap2;
+    if (q2 > cap2) {
+      const double s = std::sqrt(cap2 / q2);
+      qx *= s;
+      qy *= s;
+      qz *= s;
+    }
+    double px = xi + qx * h;
+    double py = yi + qy * h;
+    double pz = zi + qz * h;
+    // E14 / E15 from x_0 along / across n_0.
+    double ex = px - st.x0[ui], ey = py - st.y0[ui], ez = pz - st.z0[ui];
+    double en = ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2];
+    if (std::abs(en) > normalLim) {
+      const double cut = en - std::copysign(normalLim, en);
+      px -= cut * F.n0[0];
+      py -= cut * F.n0[1];
+      pz -= cut * F.n0[2];
+      en -= cut;
+      ++clampN;
+    }
+    const double tx = ex - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[0];
+    const double ty = ey - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[1];
+    const double tz = ez - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[2];
+    const double tl = std::sqrt(tx * tx + ty * ty + tz * tz);
+    if (tl > inPlaneLim) {
+      const double s = inPlaneLim / tl;
+      px = st.x0[ui] + en * F.n0[0] + s * tx;
+      py = st.y0[ui] + en * F.n0[1] + s * ty;
+      pz = st.z0[ui] + en * F.n0[2] + s * tz;
+      ++clampP;
+      if (o.slideAtInPlaneLimit) {
+        // Slide along the limit: drop the outward radial velocity, so a clamped particle
+        // does not keep pushing (and keep being pushed back) at the 10 r circle.
+        const double vr = (qx * tx + qy * ty + qz * tz) / tl;
+        if (vr > 0.0) {
+          qx -= vr * tx / tl;
+          qy -= vr * ty / tl;
+          qz -= vr * tz / tl;
+        }
+      }
+    }
+    xNext[ui] = px;
+    yNext[ui] = py;
+    zNext[ui] = pz;
+    vxNext[ui] = qx;
+    vyNext[ui] = qy;
+    vzNext[ui] = qz;
+  };
+  auto addPlane = [&](std::size_t ui, const FaceState& F, PlaneSums& ps) {
+    const double ax = xNext[ui] - F.point[0], ay = yNext[ui] - F.point[1], az = zNext[ui] - F.point[2];
+    ps.s[0] += ax;
+    ps.s[1] += ay;
+    ps.s[2] += az;
+    ps.S[0] += ax * ax;
+    ps.S[1] += ax * ay;
+    ps.S[2] += ax * az;
+    ps.S[3] += ay * ay;
+    ps.S[4] += ay * az;
+    ps.S[5] += az * az;
+    ++ps.count;
+  };
+
+  // FIRE state: forces of the current step, per-chunk power sums (added in chunk order).
+  struct PowerSums {
+    double fv = 0.0, ff = 0.0, vv = 0.0;
+  };
+  std::vector<PowerSums> power;
+  std::vector<double> fxs, fys, fzs;
+  if (fire) {
+    power.resize(static_cast<std::size_t>(nChunks));
+    fxs.assign(n, 0.0);
+    fys.assign(n, 0.0);
+    fzs.assign(n, 0.0);
+  }
+  double dtNow = dt;
+  struct FireState {
+    double dt = 0.0, alpha = 0.0, keep = 1.0, toForce = 0.0;
+    int positiveSteps = 0;
+    bool zero = false;
+  };
+  std::vector<FireState> fire_(o.firePerFace ? static_cast<std::size_t>(std::max(1, nFaces)) : 1);
+  for (FireState& S : fire_) {
+    S.dt = dt;
+    S.alpha = o.fireAlphaStart;
+  }
+  const double turnLimit = o.maxNormalTurn * kPi / 180.0;
+  const double cosTurnLimit = std::cos(turnLimit), sinTurnLimit = std::sin(turnLimit);
+  const double dtMax = std::max(o.fireMaxTimeStep, o.timeStep) * tUnit;
+  const double dtMin = std::min(o.fireMinTimeStep, o.timeStep) * tUnit;
+
+  // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
+  // chunk sleeps); per face its plane group.
+  std::vector<double> chunkMax(static_cast<std::size_t>(nChunks), 0.0);
+  std::vector<int> groupOf(static_cast<std::size_t>(nFaces), 0);
+  for (int g = 0; g < nGroups; ++g)
+    for (int f : groups[static_cast<std::size_t>(g)]) groupOf[static_cast<std::size_t>(f)] = g;
+  auto chunkAwake = [&](int c) {
+    return awake[static_cast<std::size_t>(chunks[static_cast<std::size_t>(c)].face)] != 0;
+  };
+  // At a check: hot faces (a contact above the criterion), the faces touching them and their
+  // whole plane groups stay awake, every other group falls asleep at once (its next state equal
+  // to its current one); groups that wake do so at the start of the next step, so their first
+  // step is integrated from forces computed for them.
+  std::vector<char> waking(static_cast<std::size_t>(nFaces), 0);
+  auto updateSleeping = [&]() {
+    const double limit = o.convergenceOverlap * r;
+    std::vector<char> keep(static_cast<std::size_t>(nFaces), 0);
+    for (int c = 0; c < nChunks; ++c) {
+      if (chunkMax[static_cast<std::size_t>(c)] < limit) continue;
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      keep[static_cast<std::size_t>(ch.face)] = 1;
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        for (int k = list.Start()[ui]; k < list.Start()[ui + 1]; ++k) {
+          const std::size_t uj = static_cast<std::size_t>(list.Index()[static_cast<std::size_t>(k)]);
+          const double dx = st.x[uj] - st.x[ui], dy = st.y[uj] - st.y[ui], dz = st.z[uj] - st.z[ui];
+          if (dx * dx + dy * dy + dz * dz < diam2) keep[static_cast<std::size_t>(st.face[uj])] = 1;
+        }
+      }
+    }
+    std::vector<char> groupKeep(static_cast<std::size_t>(nGroups), 0);
+    for (int f = 0; f < nFaces; ++f)
+      if (keep[static_cast<std::size_t>(f)])
+        groupKeep[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])] = 1;
+    for (int f = 0; f < nFaces; ++f) {
+      const std::size_t uf = static_cast<std::size_t>(f);
+      const char next = groupKeep[static_cast<std::size_t>(groupOf[uf])];
+      if (awake[uf] && !next) {
+        const FaceState& F = fs[uf];
+        for (int c = F.firstChunk; c < F.endChunk; ++c)
+          for (int i = chunks[static_cast<std::size_t>(c)].begin; i < chunks[static_cast<std::size_t>(c)].end;
+               ++i) {
+            const std::size_t ui = static_cast<std::size_t>(i);
+            xNext[ui] = st.x[ui];
+            yNext[ui] = st.y[ui];
+            zNext[ui] = st.z[ui];
+            st.vx[ui] = st.vy[ui] = st.vz[ui] = 0.0;
+            vxNext[ui] = vyNext[ui] = vzNext[ui] = 0.0;
+          }
+        awake[uf] = 0;
+      }
+      waking[uf] = !awake[uf] && next;
+    }
+  };
+  // Start of a step: the waking groups join; returns whether one of their particles has no
+  // list (built while it slept).
+  auto wakeUp = [&]() {
+    bool rebuild = false;
+    for (int f = 0; f < nFaces; ++f) {
+      const std::size_t uf = static_cast<std::size_t>(f);
+      if (!waking[uf]) continue;
+      awake[uf] = 1;
+      waking[uf] = 0;
+      const FaceState& F = fs[uf];
+      if (F.firstChunk < F.endChunk && !listed.empty() &&
+          !listed[static_cast<std::size_t>(chunks[static_cast<std::size_t>(F.firstChunk)].begin)])
+        rebuild = true;
+    }
+    return rebuild;
+  };
+
+  bool first = true;
+  int step = 0;
+  for (;; ++step) {
+    const bool woken = sleeping && wakeUp();
+    if (maxDisp2 > rebuild2 || woken) {
+      build();
+      maxDisp2 = 0.0;
+    }
+    const bool check = step % checkInterval == 0 || step == o.maxSteps;
+    const bool last = step >= o.maxSteps;
+
+    // --- Pass 1 (gather): forces on each particle from its own list and the largest overlap of
+    // the state. Damped: integration, E14/E15 and the partial plane-fit sums of each chunk in
+    // the same pass. FIRE: the forces and the chunk's power sums are kept for pass 1b.
+    const double* X = st.x.data();
+    const double* Y = st.y.data();
+    const double* Z = st.z.data();
+    const double* VX = st.vx.data();
+    const double* VY = st.vy.data();
+    const double* VZ = st.vz.data();
+    double maxDelta = 0.0;
+    const StepSize dampedStep = stepSize(dt);
+    std::size_t clampN = 0, clampP = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
+    for (int c = 0; c < nChunks; ++c) {
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      Contacts& scratch = contacts[static_cast<std::size_t>(omp_get_thread_num())];
+      PlaneSums ps;
+      PowerSums pw;
+      if (!chunkAwake(c)) {
+        if (fire) power[static_cast<std::size_t>(c)] = pw;
+        continue;
+      }
+      double chunkDelta = 0.0;
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        const double xi = X[ui], yi = Y[ui], zi = Z[ui];
+        const double vxi = VX[ui], vyi = VY[ui], vzi = VZ[ui];
+        const bool fixedI = st.fixed[ui] != 0;
+        const ContactSum contact = contactForce(i, scratch);
+        double fx = contact.fx, fy = contact.fy, fz = contact.fz;
+        chunkDelta = std::max(chunkDelta, contact.maxDelta);  // max: exact in any order
+        if (fixedI) {
+          if (!fire) {
+            xNext[ui] = xi;
+            yNext[ui] = yi;
+            zNext[ui] = zi;
+            vxNext[ui] = 0.0;
+            vyNext[ui] = 0.0;
+            vzNext[ui] = 0.0;
+            addPlane(ui, F, ps);
+          }
+          continue;
+        }
+        fx += kg * (F.centre[0] - xi) - cg * vxi;
+        fy += kg * (F.centre[1] - yi) - cg * vyi;
+        fz += kg * (F.centre[2] - zi) - cg * vzi;
+        if (fire) {
+          fxs[ui] = fx;
+          fys[ui] = fy;
+          fzs[ui] = fz;
+          pw.fv += fx * vxi + fy * vyi + fz * vzi;
+          pw.ff += fx * fx + fy * fy + fz * fz;
+          pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
+          continue;
+        }
+        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dampedStep, o.quenchVelocity, clampN, clampP);
+        addPlane(ui, F, ps);
+      }
+      if (fire)
+        power[static_cast<std::size_t>(c)] = pw;
+      else
+        sums[static_cast<std::size_t>(c)] = ps;
+      chunkMax[static_cast<std::size_t>(c)] = chunkDelta;
+    }
+    // Sleeping chunks keep the overlap measured when they fell asleep (their contacts with awake
+    // particles are measured from the awake side).
+    for (int c = 0; c < nChunks; ++c) maxDelta = std::max(maxDelta, chunkMax[static_cast<std::size_t>(c)]);
+    if (first) {
+      report.initialMaxOverlap = maxDelta / r;
+      first = false;
+    }
+
+    // --- Convergence, progress, step limit (on the state before this step's update).
+    if (check) {
+      report.maxOverlap = maxDelta / r;
+      if (maxDelta < o.convergenceOverlap * r) {
+        report.converged = true;
+        break;
+      }
+      if (last) {
+        report.stepLimitReached = true;
+        break;
+      }
+      if (step > 0 && progress &&
+          !progress(static_cast<double>(step) / static_cast<double>(std::max(1, o.maxSteps)), maxDelta / r)) {
+        report.aborted = true;
+        break;
+      }
+      if (o.sleepingFaces && (sleeping || maxDelta < 2.0 * o.convergenceOverlap * r)) {
+        sleeping = true;
+        updateSleeping();
+      }
+    }
+
+    // --- FIRE controller: global power, time step and mixing (the Euler step, pass 1b, runs
+    // group by group below).
+    if (fire) {
+      // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
+      // nearly independent systems, and one face's P <= 0 need not stop the others.
+      const int controllers = o.firePerFace ? nFaces : 1;
+      for (int g = 0; g < controllers; ++g) {
+        PowerSums t;
+        const int c0 = o.firePerFace ? fs[static_cast<std::size_t>(g)].firstChunk : 0;
+        const int c1 = o.firePerFace ? fs[static_cast<std::size_t>(g)].endChunk : nChunks;
+        for (int c = c0; c < c1; ++c) {
+          const PowerSums& pw = power[static_cast<std::size_t>(c)];
+          t.fv += pw.fv;
+          t.ff += pw.ff;
+          t.vv += pw.vv;
+        }
+        FireState& S = fire_[static_cast<std::size_t>(g)];
+        S.zero = false;
+        S.keep = 1.0;
+        S.toForce = 0.0;
+        if (t.vv > 0.0) {
+          if (t.fv > 0.0) {
+            if (++S.positiveSteps > o.fireDelay) {
+              S.dt = std::min(S.dt * o.fireIncrease, dtMax);
+              S.alpha *= o.fireAlphaDecay;
+            }
+            S.keep = 1.0 - S.alpha;
+            S.toForce = t.ff > 0.0 ? S.alpha * std::sqrt(t.vv / t.ff) : 0.0;
+          } else {
+            S.positiveSteps = 0;
+            S.dt = std::max(S.dt * o.fireDecrease, dtMin);
+            S.alpha = o.fireAlphaStart;
+            S.zero = true;
+            ++report.fireRestarts;
+          }
+        }
+      }
+      dtNow = fire_[0].dt;
+    }
+
+    // --- Pass 1b (FIRE) of one chunk: mixing, then the Euler step; the chunk's plane-fit sums.
+    auto fireUpdate = [&](int c, std::size_t& normalClamps, std::size_t& inPlaneClamps) {
+      const Chunk ch = chunks[static_cast<std::size_t>(c)];
+      const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
+      const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
+      const bool zero = S.zero;
+      const double keep = S.keep, toForce = S.toForce;
+      const StepSize hs = stepSize(S.dt);
+      PlaneSums ps;
+      for (int i = ch.begin; i < ch.end; ++i) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        if (st.fixed[ui]) {
+          xNext[ui] = st.x[ui];
+          yNext[ui] = st.y[ui];
+          zNext[ui] = st.z[ui];
+          vxNext[ui] = 0.0;
+          vyNext[ui] = 0.0;
+          vzNext[ui] = 0.0;
+        } else {
+          const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
+          double qx = 0.0, qy = 0.0, qz = 0.0;
+          if (!zero) {
+            qx = keep * st.vx[ui] + toForce * fx;
+            qy = keep * st.vy[ui] + toForce * fy;
+            qz = keep * st.vz[ui] + toForce * fz;
+          }
+          advance(ui, F, fx, fy, fz, qx, qy, qz, hs, false, normalClamps, inPlaneClamps);
+        }
+        addPlane(ui, F, ps);
+      }
+      sums[static_cast<std::size_t>(c)] = ps;
+    };
+
+    // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16), then
+    // (keepPlaneWithinNormalLimit) E14 for the projected positions. A particle's offset along n_0
+    // after the projection is affine in the plane, so the range over the face is measured for the
+    // fitted plane, and a plane that leaves the E14 slab somewhere is shifted back along n_0 (or,
+    // when its tilt alone spans more than the slab, laid flat at n_0). One pass per face: the
+    // range needs only the face's own plane (min / max are exact in any order). Pass 3 (the
+    // projection) follows in the same loop over the groups.
+    auto fitPlane = [&](const std::vector<int>& group) {
+      FaceState& F = fs[static_cast<std::size_t>(group.front())];
+      PlaneSums t;
+      for (int f : group) {
+        const FaceState& G = fs[static_cast<std::size_t>(f)];
+        for (int c = G.firstChunk; c < G.endChunk; ++c) {
+          const PlaneSums& ps = sums[static_cast<std::size_t>(c)];
+          for (int a = 0; a < 3; ++a) t.s[a] += ps.s[a];
+          for (int a = 0; a < 6; ++a) t.S[a] += ps.S[a];
+          t.count += ps.count;
+        }
+      }
+      if (t.count == 0) return;
+      const double inv = 1.0 / t.count;
+      const double m[3] = {t.s[0] * inv, t.s[1] * inv, t.s[2] * inv};
+      Eigen::Matrix3d cov;
+      cov(0, 0) = t.S[0] * inv - m[0] * m[0];
+      cov(0, 1) = cov(1, 0) = t.S[1] * inv - m[0] * m[1];
+      cov(0, 2) = cov(2, 0) = t.S[2] * inv - m[0] * m[2];
+      cov(1, 1) = t.S[3] * inv - m[1] * m[1];
+      cov(1, 2) = cov(2, 1) = t.S[4] * inv - m[1] * m[2];
+      cov(2, 2) = t.S[5] * inv - m[2] * m[2];
+      for (int a = 0; a < 3; ++a) F.point[a] += m[a];
+      if (t.count < 3) return;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      const Eigen::Vector3d ev = es.eigenvalues();
+      if (!(ev(1) > 1e-12 * ev(2))) return;  // collinear: keep the previous normal
+      Eigen::Vector3d nv = es.eigenvectors().col(0).normalized();
+      if (nv.dot(Eigen::Vector3d(F.normal[0], F.normal[1], F.normal[2])) < 0.0) nv = -nv;
+      if (turnLimit > 0.0) {
+        // Keep the normal within the cone of half-angle turnLimit around n_0.
+        const Eigen::Vector3d n0(F.n0[0], F.n0[1], F.n0[2]);
+        const double c = nv.dot(n0);
+        if (c < cosTurnLimit) {
+          const Eigen::Vector3d w = nv - c * n0;
+          const double wl = w.norm();
+          nv = wl > 0.0 ? (cosTurnLimit * n0 + sinTurnLimit * (w / wl)).normalized() : n0;
+        }
+      }
+      for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
+    };
+    // Returns whether the plane was moved.
+    auto keepWithinNormalLimit = [&](const std::vector<int>& group) {
+      FaceState& F = fs[static_cast<std::size_t>(group.front())];
+      const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
+      double lo = 1e300, hi = -1e300;
+      for (int f : group) {
+        const FaceState& G = fs[static_cast<std::size_t>(f)];
+        if (G.firstChunk == G.endChunk) continue;
+        const int b = chunks[static_cast<std::size_t>(G.firstChunk)].begin;
+        const int e = chunks[static_cast<std::size_t>(G.endChunk - 1)].end;
+        // Offsets along the group's n_0 from the group's initial plane (the faces start on it).
+        for (int i = b; i < e; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) continue;
+          const double h0 = (xNext[ui] - F.centre[0]) * F.n0[0] + (yNext[ui] - F.centre[1]) * F.n0[1] +
+                            (zNext[ui] - F.centre[2]) * F.n0[2];
+          const double hp = (xNext[ui] - F.point[0]) * F.normal[0] + (yNext[ui] - F.point[1]) * F.normal[1] +
+                            (zNext[ui] - F.point[2]) * F.normal[2];
+          const double h = h0 - hp * cn0;
+          lo = std::min(lo, h);
+          hi = std::max(hi, h);
+        }
+      }
+      if (!(hi >= lo) || (hi <= normalLim && lo >= -normalLim)) return false;
+      if (hi - lo > 2.0 * normalLim) {
+        // Flat at n_0 through the mean point: every offset equals the mean's, which lies inside.
+        for (int a = 0; a < 3; ++a) F.normal[a] = F.n0[a];
+        return true;
+      }
+      // Moving the plane's point by t n_0 changes every projected offset by t (n . n_0)^2.
+      const double shift = hi > normalLim ? normalLim - hi : -normalLim - lo;
+      const double t = shift / (cn0 * cn0);
+      for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
+      return true;
+    };
+    // Pass 3 of a face: projection onto its plane, normal velocity removed; returns the
+    // largest squared displacement since the last list build.
+    auto projectFace = [&](const FaceState& F) {
+      double disp2 = 0.0;
+      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
+      for (int c = F.firstChunk; c < F.endChunk; ++c) {
+        const Chunk ch = chunks[static_cast<std::size_t>(c)];
+        for (int i = ch.begin; i < ch.end; ++i) {
+          const std::size_t ui = static_cast<std::size_t>(i);
+          if (st.fixed[ui]) continue;
+          const double h =
+              (xNext[ui] - F.point[0]) * nx + (yNext[ui] - F.point[1]) * ny + (zNext[ui] - F.point[2]) * nz;
+          xNext[ui] -= h * nx;
+          yNext[ui] -= h * ny;
+          zNext[ui] -= h * nz;
+          const double w = vxNext[ui] * nx + vyNext[ui] * ny + vzNext[ui] * nz;
+          vxNext[ui] -= w * nx;
+          vyNext[ui] -= w * ny;
+          vzNext[ui] -= w * nz;
+          const double dx = xNext[ui] - st.xb[ui], dy = yNext[ui] - st.yb[ui], dz = zNext[ui] - st.zb[ui];
+          disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
+        }
+      }
+      return disp2;
+    };
+    // Passes 1b (FIRE), 2 and 3 group by group in one parallel loop: each needs only the
+    // group's own particles and plane (the FIRE mixing only the controller above), so a face's
+    // particles stay in cache from the update through the E14 range to the projection.
+    std::size_t corrections = 0;
+    double awakeParticles = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections, clampN, clampP, awakeParticles) \
+    num_threads(threads)
+    for (int g = 0; g < nGroups; ++g) {
+      const std::vector<int>& group = groups[static_cast<std::size_t>(g)];
+      if (!awake[static_cast<std::size_t>(group.front())]) continue;  // asleep: nothing moves
+      if (fire)
+        for (int f : group)
+          for (int c = fs[static_cast<std::size_t>(f)].firstChunk;
+               c < fs[static_cast<std::size_t>(f)].endChunk; ++c)
+            fireUpdate(c, clampN, clampP);
+      fitPlane(group);
+      if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
+      const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
+      for (std::size_t k = 1; k < group.size(); ++k) {
+        FaceState& F = fs[static_cast<std::size_t>(group[k])];
+        for (int a = 0; a < 3; ++a) {
+          F.point[a] = lead.point[a];
+          F.normal[a] = lead.normal[a];
+        }
+      }
+      double groupDisp = 0.0;
+      for (int f : group) {
+        const FaceState& F = fs[static_cast<std::size_t>(f)];
+        groupDisp = std::max(groupDisp, projectFace(F));
+        if (F.firstChunk < F.endChunk)
+          awakeParticles += chunks[static_cast<std::size_t>(F.endChunk - 1)].end -
+                            chunks[static_cast<std::size_t>(F.firstChunk)].begin;
+      }
+      groupDisp2[static_cast<std::size_t>(g)] = groupDisp;
+    }
+    report.awakeParticleSteps += awakeParticles;
+    report.planeCorrections += corrections;
+    report.normalClamps += clampN;
+    report.inPlaneClamps += clampP;
+
+    maxDisp2 = 0.0;
+    for (double d2 : groupDisp2) maxDisp2 = std::max(maxDisp2, d2);
+    if (!fire) {
+      st.x.swap(st.xn);
+      st.y.swap(st.yn);
+      st.z.swap(st.zn);
+      st.vx.swap(st.vxn);
+      st.vy.swap(st.vyn);
+      st.vz.swap(st.vzn);
+    }
+  }
+  report.steps = step;
+  report.finalTimeStep = dtNow / tUnit;
+  // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
+  // is exact.
+  for (const FaceState& F : fs) {
+    const double c =
+        std::clamp(F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2], -1.0, 1.0);
+    report.maxNormalTurn = std::max(report.maxNormalTurn, std::acos(c) * 180.0 / kPi);
+  }
+
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = st.original[k];
+    particles.x[i] = st.x[k];
+    particles.y[i] = st.y[k];
+    particles.z[i] = st.z[k];
+  }
+  return report;
+}
+
+}  // namespace jointmesh

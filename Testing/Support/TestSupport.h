@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Shared helpers of the solver tests: loading the bundled cases, making joints and faces.
+
+#include "jointmesh/core/Types.h"
+#include "jointmesh/geometry/PlanarPolygon.h"
+
+#include <string>
+#include <vector>
+
+namespace jointmesh::test {
+
+/// Path of a bundled benchmark case file, e.g. CasePath("two_joints.csv").
+std::string CasePath(const std::string& file);
+/// Path of a file in Testing/Data.
+std::string TestDataPath(const std::string& file);
+/// Loads Examples/Data/<name>.csv.
+JointNetwork LoadCase(const std::string& name);
+/// A joint from a flat coordinate list.
+Joint MakeJoint(int id, std::initializer_list<double> xyz, int setId = 0);
+/// The validated polygon of a joint (a test failure if the joint is invalid).
+PlanarPolygon ValidFace(const Joint& j);
+/// The paper's 3 faces of two_joints (a smaller copy): joint A (x = 0, 6 x 6) split at z = 0 into
+/// two halves, joint B (z = 0, 4 x 4) whole, crossed by the halves' shared chord.
+std::vector<PlanarPolygon> SplitTwoJoints();
+
+}  // namespace jointmesh::test
