@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/Orientation.h"
 
+#include "core/Constants.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
 
 namespace jointmesh {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 constexpr double kDeg = kPi / 180.0;
 }  // namespace
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/mesh/Quality.h"
 
+#include "core/Constants.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -13,7 +15,7 @@ namespace jointmesh {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 // Angle at vertex p between the edges to q and r, in radians, robust near 0 and pi.
 double AngleAt(const Vec3& p, const Vec3& q, const Vec3& r) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The only translation unit that includes CGAL's 2D triangulations (they compile slowly).
+// CGAL 2D Delaunay per face (mesh/CgalTriangulation.h holds the CGAL types).
 #include "mesh/TriangulateFaces.h"
 
+#include "core/Constants.h"
 #include "jointmesh/core/Diagnostics.h"
 #include "mesh/CgalTriangulation.h"
 
@@ -239,9 +240,8 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
   rule.maxBoundaryEdge = options.maxBoundaryEdgeFactor * particles.radius;
   rule.maxOutside =
       options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
-  rule.minOppositeCos = options.maxBoundaryAngleDeg >= 180.0
-                            ? -1.0
-                            : std::cos(options.maxBoundaryAngleDeg * 3.14159265358979323846 / 180.0);
+  rule.minOppositeCos =
+      options.maxBoundaryAngleDeg >= 180.0 ? -1.0 : std::cos(options.maxBoundaryAngleDeg * kPi / 180.0);
   std::vector<FaceResult> results(faces.size());
   std::vector<std::exception_ptr> errors(faces.size());
   int threads = options.numberOfThreads;

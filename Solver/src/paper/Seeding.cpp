@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "paper/Seeding.h"
 
+#include "core/Constants.h"
+
 #include <omp.h>
 #include <Eigen/Geometry>
 
@@ -16,6 +18,8 @@
 namespace jointmesh {
 
 namespace {
+
+using detail::kPi;
 
 // ceil that treats values within a relative 1e-9 above an integer as that integer, so exact
 // multiples (L = 16, 2r = 0.2) are not pushed up by rounding in the division.
@@ -249,7 +253,6 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
   std::mt19937_64 gen(Mix(Mix(o.seed) ^ static_cast<std::uint64_t>(faceIndex)));
   if (o.interior == SeedOptions::Interior::JitteredHexagonal && n > nEdge) {
     // Lattice spacing from the count, corrected a few times by the count of usable points.
-    constexpr double kPi = 3.14159265358979323846;
     const std::size_t needed = n - nEdge;
     const double theta = 2.0 * kPi * Uniform01(gen);
     const Vec2 e1(std::cos(theta), std::sin(theta)), e2(std::cos(theta + kPi / 3), std::sin(theta + kPi / 3));
@@ -364,7 +367,6 @@ std::size_t BoundaryParticleCount(const PlanarPolygon& face, double r) {
 }
 
 std::size_t ParticleCount(const PlanarPolygon& face, double r) {
-  constexpr double kPi = 3.14159265358979323846;
   const double nEdge = static_cast<double>(BoundaryParticleCount(face, r));
   return std::max(TolerantCeil(face.Area() / (kPi * r * r) + 0.5 * nEdge), BoundaryParticleCount(face, r));
 }
