@@ -4,6 +4,8 @@
 // our own mappings to uniform and normal numbers, since the std distributions are
 // implementation-defined and would give different networks with different standard libraries.
 
+#include "core/Constants.h"
+
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -29,7 +31,7 @@ class Random {
   /// Standard normal by Box-Muller (one value per call, the sine twin is dropped for simplicity).
   double Normal() {
     const double r = std::sqrt(-2.0 * std::log(UniformOpenZero()));
-    return r * std::cos(2.0 * 3.14159265358979323846 * Uniform());
+    return r * std::cos(2.0 * kPi * Uniform());
   }
 
  private:

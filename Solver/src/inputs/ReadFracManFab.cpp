@@ -14,6 +14,7 @@
 //     the set id, and one diagnostic says the column was ambiguous (so nothing is lost either way);
 //   0 columns: set id 0, properties NaN (and one diagnostic when there are properties).
 // Other counts are an error.
+#include "core/Constants.h"
 #include "inputs/TextParsing.h"
 #include "jointmesh/inputs/NetworkReaders.h"
 
@@ -247,7 +248,7 @@ class FabParser {
       const double c = polygonNormal.norm() > 0 && normal.norm() > 0
                            ? std::abs(polygonNormal.normalized().dot(normal.normalized()))
                            : 0.0;
-      if (c < std::cos(1.0 * 3.14159265358979323846 / 180.0)) {
+      if (c < std::cos(1.0 * detail::kPi / 180.0)) {
         Note(joint.id, "line " + std::to_string(r_.LineNumber()) +
                            ": the file's normal differs by more than 1 degree from the polygon's; the "
                            "vertices are used");

@@ -13,7 +13,7 @@
 namespace jointmesh {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 [[noreturn]] void Invalid(std::size_t set, const std::string& why) {
   throw JointMeshError("network spec: set " + std::to_string(set + 1) + ": " + why);

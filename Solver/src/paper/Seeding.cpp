@@ -2,6 +2,7 @@
 #include "paper/Seeding.h"
 
 #include "core/Constants.h"
+#include "core/Random.h"
 
 #include <omp.h>
 #include <Eigen/Geometry>
@@ -10,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -27,18 +27,6 @@ std::size_t TolerantCeil(double x) {
   const double c = std::ceil(x - 1e-9 * std::max(1.0, std::abs(x)));
   return c <= 0.0 ? 0 : static_cast<std::size_t>(c);
 }
-
-// splitmix64 finaliser: decorrelates the per-face seeds derived from (seed, face index).
-std::uint64_t Mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// Uniform in [0, 1) from the top 53 bits: fixed by the standard's mt19937_64 sequence, unlike
-// std::uniform_real_distribution whose mapping is implementation-defined.
-double Uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
 
 struct FaceSeed {
   std::vector<Vec3> points;
@@ -250,13 +238,14 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
   double crossDistance = o.crossFaceDistance * r;
   auto crossClear = [&](const Vec2& q) { return cross == nullptr || cross->Clear(q, crossDistance); };
 
-  std::mt19937_64 gen(Mix(Mix(o.seed) ^ static_cast<std::uint64_t>(faceIndex)));
+  // Per face (seed, face index), so faces seeded in parallel draw the same numbers.
+  detail::Random gen(detail::SplitMix64(o.seed) ^ static_cast<std::uint64_t>(faceIndex));
   if (o.interior == SeedOptions::Interior::JitteredHexagonal && n > nEdge) {
     // Lattice spacing from the count, corrected a few times by the count of usable points.
     const std::size_t needed = n - nEdge;
-    const double theta = 2.0 * kPi * Uniform01(gen);
+    const double theta = 2.0 * kPi * gen.Uniform();
     const Vec2 e1(std::cos(theta), std::sin(theta)), e2(std::cos(theta + kPi / 3), std::sin(theta + kPi / 3));
-    const double fu = Uniform01(gen), fv = Uniform01(gen);
+    const double fu = gen.Uniform(), fv = gen.Uniform();
     const Vec2 centre = 0.5 * (lo + hi);
     const double half = 0.5 * (hi - lo).norm();
     const double jitter = std::max(0.0, o.latticeJitter) * r;
@@ -264,7 +253,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
       pts.clear();
       // Jitter from a generator of its own, restarted for every spacing tried, so the draws do
       // not depend on how many spacings were tried.
-      std::mt19937_64 jg(Mix(Mix(o.seed + 0x5bd1e995u) ^ static_cast<std::uint64_t>(faceIndex)));
+      detail::Random jg(detail::SplitMix64(o.seed + 0x5bd1e995u) ^ static_cast<std::uint64_t>(faceIndex));
       const long k = static_cast<long>(std::ceil(2.0 * half / a)) + 2;
       const Vec2 origin = centre + a * (fu * e1 + fv * e2);
       for (long j = -k; j <= k; ++j)
@@ -275,7 +264,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
           if (base.x() < lo.x() - jitter || base.y() < lo.y() - jitter || base.x() > hi.x() + jitter ||
               base.y() > hi.y() + jitter)
             continue;
-          const double ja = 2.0 * kPi * Uniform01(jg), jr = jitter * std::sqrt(Uniform01(jg));
+          const double ja = 2.0 * kPi * jg.Uniform(), jr = jitter * std::sqrt(jg.Uniform());
           const Vec2 q = base + jr * Vec2(std::cos(ja), std::sin(ja));
           if (face.Contains2d(q) && grid.Clear(q, rmin) && crossClear(q)) pts.push_back(q);
         }
@@ -304,7 +293,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
       for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
       for (std::size_t i = 0; i < best.size() - needed; ++i) {
         const std::size_t j =
-            i + static_cast<std::size_t>(Uniform01(gen) * static_cast<double>(idx.size() - i));
+            i + static_cast<std::size_t>(gen.Uniform() * static_cast<double>(idx.size() - i));
         std::swap(idx[i], idx[std::min(j, idx.size() - 1)]);
       }
       std::vector<std::size_t> keep(idx.begin() + static_cast<long>(best.size() - needed), idx.end());
@@ -327,7 +316,7 @@ FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o
   const double side = face.Diameter();
   int failures = 0;
   while (out.points.size() < n) {
-    const Vec3 p = centre + side * Vec3(Uniform01(gen) - 0.5, Uniform01(gen) - 0.5, Uniform01(gen) - 0.5);
+    const Vec3 p = centre + side * Vec3(gen.Uniform() - 0.5, gen.Uniform() - 0.5, gen.Uniform() - 0.5);
     const Vec2 q = face.plane.Project(p);
     ++out.tries;
     if (face.Contains2d(q) && grid.Clear(q, rmin) && crossClear(q)) {
