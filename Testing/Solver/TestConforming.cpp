@@ -408,7 +408,8 @@ TEST(ConformingRelaxation, StallIsReportedNotConverged) {
   EXPECT_FALSE(run.mesh.report.converged);
   EXPECT_FALSE(run.mesh.report.aborted);
   EXPECT_EQ(run.mesh.report.steps, 20);
-  EXPECT_EQ(CountContaining(run.mesh, "fell by less than 100% in the last 1 checks"), run.geometry.joints.size());
+  EXPECT_EQ(CountContaining(run.mesh, "fell by less than 100% in the last 1 checks"),
+            run.geometry.joints.size());
   EXPECT_EQ(CountContaining(run.mesh, "step limit), not converged"), 0u);
   EXPECT_EQ(CountContaining(run.mesh, "3 stopped on the stall criterion, 0 at the step limit"), 1u);
 }
