@@ -9,7 +9,10 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointNetworkSource
   PRIVATE_CLASSES
     vtkJointNetworkOutput
-    vtkJointNetworkConversion)
+    vtkJointNetworkConversion
+  # Installed with the module (the public headers include it); not wrapped (no class).
+  NOWRAP_HEADERS
+    vtkJointMeshArrayNames.h)
 vtk_module_link(JointMesh::Filters PRIVATE JointMesh::Solver)
 # VTK macros end in a ";" of their own, so no -Wpedantic here.
 target_compile_options(Filters PRIVATE -Wall -Wextra -Wshadow=local)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointNetworkConversion.h"
 
+#include "vtkJointMeshArrayNames.h"
+
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -19,6 +21,9 @@
 #include <sstream>
 
 namespace jointmesh_vtk {
+
+namespace names = vtkJointMeshArrayNames;
+
 namespace {
 
 /// A one-component cell array with one value per cell, or null.
@@ -47,8 +52,8 @@ void ReportNonPolygons(vtkCellArray* cells, vtkIdType firstCell, const char* wha
 InputJoints ReadJoints(vtkPolyData* input) {
   InputJoints out;
   if (!input) return out;
-  vtkDataArray* jointIds = CellIdArray(input, "JointId");
-  vtkDataArray* setIds = CellIdArray(input, "SetId");
+  vtkDataArray* jointIds = CellIdArray(input, names::JointId);
+  vtkDataArray* setIds = CellIdArray(input, names::SetId);
   vtkPoints* points = input->GetPoints();
   const vtkIdType numPoints = points ? points->GetNumberOfPoints() : 0;
 
@@ -94,7 +99,7 @@ InputJoints ReadJoints(vtkPolyData* input) {
   std::stable_sort(out.network.joints.begin(), out.network.joints.end(),
                    [](const jointmesh::Joint& a, const jointmesh::Joint& b) { return a.id < b.id; });
 
-  if (vtkDataArray* b = input->GetFieldData()->GetArray("DomainBounds")) {
+  if (vtkDataArray* b = input->GetFieldData()->GetArray(names::DomainBounds)) {
     if (b->GetNumberOfValues() == 6) {
       const int nc = b->GetNumberOfComponents();
       auto value = [b, nc](int i) { return b->GetComponent(i / nc, i % nc); };

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointNetworkOutput.h"
 
-#include "vtkJointNetworkReader.h"
+#include "vtkJointMeshArrayNames.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -16,10 +16,11 @@
 
 namespace jointmesh_vtk {
 
+namespace names = vtkJointMeshArrayNames;
+
 std::vector<std::string> NetworkToPolyData(const jointmesh::JointNetwork& network,
                                            const std::map<std::string, std::vector<double>>& properties,
                                            vtkPolyData* output) {
-  using Reader = vtkJointNetworkReader;
   const auto nJoints = static_cast<vtkIdType>(network.joints.size());
   vtkIdType nPoints = 0;
   for (const auto& joint : network.joints) nPoints += static_cast<vtkIdType>(joint.vertices.size());
@@ -30,10 +31,10 @@ std::vector<std::string> NetworkToPolyData(const jointmesh::JointNetwork& networ
   vtkNew<vtkCellArray> polys;
   polys->AllocateExact(nJoints, nPoints);
   vtkNew<vtkIntArray> jointIds;
-  jointIds->SetName(Reader::JOINT_ID);
+  jointIds->SetName(names::JointId);
   jointIds->SetNumberOfValues(nJoints);
   vtkNew<vtkIntArray> setIds;
-  setIds->SetName(Reader::SET_ID);
+  setIds->SetName(names::SetId);
   setIds->SetNumberOfValues(nJoints);
 
   vtkIdType p = 0;
@@ -55,7 +56,7 @@ std::vector<std::string> NetworkToPolyData(const jointmesh::JointNetwork& networ
 
   std::vector<std::string> skipped;
   for (const auto& [name, values] : properties) {
-    if (name == Reader::JOINT_ID || name == Reader::SET_ID || name.empty() ||
+    if (name == names::JointId || name == names::SetId || name.empty() ||
         static_cast<vtkIdType>(values.size()) != nJoints) {
       skipped.push_back(name);
       continue;
@@ -70,7 +71,7 @@ std::vector<std::string> NetworkToPolyData(const jointmesh::JointNetwork& networ
   if (network.domain) {
     const jointmesh::Box& b = *network.domain;
     vtkNew<vtkDoubleArray> bounds;
-    bounds->SetName(Reader::DOMAIN_BOUNDS);
+    bounds->SetName(names::DomainBounds);
     for (int axis = 0; axis < 3; ++axis) {
       bounds->InsertNextValue(b.lo[axis]);
       bounds->InsertNextValue(b.hi[axis]);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointNetworkReader.h"
 
+#include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
 #include "vtkJointNetworkOutput.h"
 
@@ -100,7 +101,7 @@ int vtkJointNetworkReader::RequestData(vtkInformation*, vtkInformationVector**,
   }
 
   vtkFieldData* fd = output->GetFieldData();
-  AddStrings(fd, NETWORK_FORMAT, {jointmesh::FormatName(file.format)});
+  AddStrings(fd, vtkJointMeshArrayNames::NetworkFormat, {jointmesh::FormatName(file.format)});
   if (!file.setNames.empty()) {
     std::vector<std::string> names;
     std::vector<int> ids;
@@ -108,15 +109,15 @@ int vtkJointNetworkReader::RequestData(vtkInformation*, vtkInformationVector**,
       ids.push_back(id);
       names.push_back(name);
     }
-    AddStrings(fd, SET_NAMES, names);
-    jointmesh_vtk::AddFieldValues(fd, SET_NAME_IDS, ids);
+    AddStrings(fd, vtkJointMeshArrayNames::SetNames, names);
+    jointmesh_vtk::AddFieldValues(fd, vtkJointMeshArrayNames::SetNameIds, ids);
   }
   if (!file.metadata.empty()) {
     std::vector<std::string> entries;
     for (const auto& [key, value] : file.metadata) {
       entries.push_back(key + " = " + value);
     }
-    AddStrings(fd, METADATA, entries);
+    AddStrings(fd, vtkJointMeshArrayNames::Metadata, entries);
   }
   output->Squeeze();
   return 1;

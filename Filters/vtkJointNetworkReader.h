@@ -51,20 +51,6 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkReader : public vtkPolyDataAlgorith
     DFNWORKS_DAT = 5
   };
 
-#if !defined(__VTK_WRAP__)
-  ///@{
-  /// Names of the output arrays, shared by C++, Python and the XML. JOINT_ID, SET_ID and
-  /// DOMAIN_BOUNDS are the names vtkJointParticleMesher reads.
-  static constexpr const char* JOINT_ID = "JointId";
-  static constexpr const char* SET_ID = "SetId";
-  static constexpr const char* DOMAIN_BOUNDS = "DomainBounds";
-  static constexpr const char* NETWORK_FORMAT = "NetworkFormat";
-  static constexpr const char* SET_NAMES = "SetNames";
-  static constexpr const char* SET_NAME_IDS = "SetNameIds";
-  static constexpr const char* METADATA = "Metadata";
-  ///@}
-#endif
-
   ///@{
   /// The file to read.
   vtkSetStdStringFromCharMacro(FileName);

@@ -57,16 +57,6 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   /// Joint shapes (jointmesh::JointShape).
   enum ShapeType { DISK = 0, RECTANGLE = 1 };
 
-#if !defined(__VTK_WRAP__)
-  ///@{
-  /// Names of the per-joint cell arrays added to the reader's (JointId, SetId, DomainBounds).
-  static constexpr const char* SIZE = "Size";
-  static constexpr const char* DIP_DIRECTION = "DipDirection";
-  static constexpr const char* DIP = "Dip";
-  static constexpr const char* AREA = "Area";
-  ///@}
-#endif
-
   /// Columns of a set's row (the order of AddSet's arguments and of the XML table).
   enum SetParameter {
     COUNT = 0,

@@ -26,7 +26,7 @@ vtkStandardNewMacro(vtkJointParticleMesher);
 
 namespace {
 
-using Self = vtkJointParticleMesher;
+namespace names = vtkJointMeshArrayNames;
 
 vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values) {
   auto a = vtkSmartPointer<vtkIntArray>::New();
@@ -39,7 +39,7 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& 
 /// OnIntersection: 1 for a node on an intersection line (all 0 when the solver gives none).
 vtkSmartPointer<vtkUnsignedCharArray> OnIntersectionArray(const jointmesh::MeshResult& r) {
   auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  a->SetName(Self::ON_INTERSECTION);
+  a->SetName(names::OnIntersection);
   const auto n = static_cast<vtkIdType>(r.nodes.size());
   a->SetNumberOfValues(n);
   const bool known = r.nodeOnIntersection.size() == r.nodes.size();
@@ -58,11 +58,11 @@ void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* me
   }
   mesh->SetPolys(polys);
   vtkCellData* cd = mesh->GetCellData();
-  cd->AddArray(IntArray(Self::JOINT_ID, r.triangleJointId));
-  cd->AddArray(IntArray(Self::SET_ID, r.triangleSetId));
-  cd->SetScalars(IntArray(Self::FACE_ID, r.triangleFace));
+  cd->AddArray(IntArray(names::JointId, r.triangleJointId));
+  cd->AddArray(IntArray(names::SetId, r.triangleSetId));
+  cd->SetScalars(IntArray(names::FaceId, r.triangleFace));
   vtkNew<vtkDoubleArray> quality;
-  quality->SetName(Self::QUALITY);
+  quality->SetName(names::Quality);
   quality->SetNumberOfValues(static_cast<vtkIdType>(r.triangleQuality.size()));
   std::copy(r.triangleQuality.begin(), r.triangleQuality.end(), quality->GetPointer(0));
   cd->AddArray(quality);
@@ -83,8 +83,8 @@ void FillIntersections(const jointmesh::MeshResult& r, vtkPoints* points, vtkPol
     jointB.push_back(line.jointIdB);
   }
   out->SetLines(lines);
-  out->GetCellData()->AddArray(IntArray(Self::JOINT_A, jointA));
-  out->GetCellData()->AddArray(IntArray(Self::JOINT_B, jointB));
+  out->GetCellData()->AddArray(IntArray(names::JointA, jointA));
+  out->GetCellData()->AddArray(IntArray(names::JointB, jointB));
 }
 
 /// Nodes: one vertex cell per node with the node arrays.
@@ -96,10 +96,10 @@ void FillNodes(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* n
   for (vtkIdType i = 0; i < n; ++i) verts->InsertNextCell(1, &i);
   nodes->SetVerts(verts);
   vtkPointData* pd = nodes->GetPointData();
-  pd->AddArray(IntArray(Self::JOINT_ID, r.nodeJointId));
-  pd->AddArray(IntArray(Self::FACE_ID, r.nodeFace));
+  pd->AddArray(IntArray(names::JointId, r.nodeJointId));
+  pd->AddArray(IntArray(names::FaceId, r.nodeFace));
   vtkNew<vtkUnsignedCharArray> boundary;
-  boundary->SetName(Self::BOUNDARY);
+  boundary->SetName(names::Boundary);
   boundary->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i) boundary->SetValue(i, r.nodeBoundary[i] ? 1 : 0);
   pd->AddArray(boundary);
@@ -110,39 +110,39 @@ void FillReport(const jointmesh::MeshResult& r, int method, const std::vector<in
                 vtkFieldData* fd) {
   using jointmesh_vtk::AddFieldValue;
   const jointmesh::RunReport& rep = r.report;
-  AddFieldValue(fd, Self::METHOD, method);
-  AddFieldValue(fd, Self::PARTICLE_RADIUS, rep.radius);
-  AddFieldValue(fd, Self::NUMBER_OF_PARTICLES, static_cast<int>(rep.particles));
-  AddFieldValue(fd, Self::NUMBER_OF_FACES, static_cast<int>(rep.faces));
-  AddFieldValue(fd, Self::NUMBER_OF_STEPS, rep.steps);
-  AddFieldValue(fd, Self::CONVERGED, rep.converged ? 1 : 0);
-  AddFieldValue(fd, Self::ABORTED, rep.aborted ? 1 : 0);
-  AddFieldValue(fd, Self::MAXIMUM_OVERLAP, rep.maxOverlap);
-  AddFieldValue(fd, Self::SECONDS_GEOMETRY, rep.secondsGeometry);
-  AddFieldValue(fd, Self::SECONDS_SEED, rep.secondsSeed);
-  AddFieldValue(fd, Self::SECONDS_RELAX, rep.secondsRelax);
-  AddFieldValue(fd, Self::SECONDS_TRIANGULATE, rep.secondsTriangulate);
-  AddFieldValue(fd, Self::SECONDS_TOTAL, rep.secondsTotal);
-  AddFieldValue(fd, Self::QUALITY_MINIMUM, rep.quality.minQ);
-  AddFieldValue(fd, Self::QUALITY_MEAN, rep.quality.meanQ);
-  AddFieldValue(fd, Self::QUALITY_P01, rep.quality.p01Q);
-  AddFieldValue(fd, Self::MINIMUM_ANGLE, rep.quality.minAngleDeg);
-  AddFieldValue(fd, Self::TRIANGLES_UNDER_20_DEGREES, static_cast<int>(rep.quality.anglesUnder20));
-  AddFieldValue(fd, Self::TRIANGLES_UNDER_10_DEGREES, static_cast<int>(rep.quality.anglesUnder10));
+  AddFieldValue(fd, names::Method, method);
+  AddFieldValue(fd, names::ParticleRadius, rep.radius);
+  AddFieldValue(fd, names::NumberOfParticles, static_cast<int>(rep.particles));
+  AddFieldValue(fd, names::NumberOfFaces, static_cast<int>(rep.faces));
+  AddFieldValue(fd, names::NumberOfSteps, rep.steps);
+  AddFieldValue(fd, names::Converged, rep.converged ? 1 : 0);
+  AddFieldValue(fd, names::Aborted, rep.aborted ? 1 : 0);
+  AddFieldValue(fd, names::MaximumOverlap, rep.maxOverlap);
+  AddFieldValue(fd, names::SecondsGeometry, rep.secondsGeometry);
+  AddFieldValue(fd, names::SecondsSeed, rep.secondsSeed);
+  AddFieldValue(fd, names::SecondsRelax, rep.secondsRelax);
+  AddFieldValue(fd, names::SecondsTriangulate, rep.secondsTriangulate);
+  AddFieldValue(fd, names::SecondsTotal, rep.secondsTotal);
+  AddFieldValue(fd, names::QualityMinimum, rep.quality.minQ);
+  AddFieldValue(fd, names::QualityMean, rep.quality.meanQ);
+  AddFieldValue(fd, names::QualityP01, rep.quality.p01Q);
+  AddFieldValue(fd, names::MinimumAngle, rep.quality.minAngleDeg);
+  AddFieldValue(fd, names::TrianglesUnder20Degrees, static_cast<int>(rep.quality.anglesUnder20));
+  AddFieldValue(fd, names::TrianglesUnder10Degrees, static_cast<int>(rep.quality.anglesUnder10));
   int lines = 0;
   for (const auto& line : r.intersections) lines += line.nodes.size() >= 2 ? 1 : 0;
-  AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_LINES, lines);
-  AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_NODES,
+  AddFieldValue(fd, names::NumberOfIntersectionLines, lines);
+  AddFieldValue(fd, names::NumberOfIntersectionNodes,
                 static_cast<int>(std::count(r.nodeOnIntersection.begin(), r.nodeOnIntersection.end(), 1)));
   // The conforming discretisation reports each small feature as a warning starting so.
   int small = 0;
   for (const auto& d : rep.diagnostics) small += d.message.rfind("small feature:", 0) == 0 ? 1 : 0;
-  AddFieldValue(fd, Self::NUMBER_OF_SMALL_FEATURES, small);
-  jointmesh_vtk::AddFieldValues(fd, Self::SKIPPED_JOINT_IDS, skipped);
+  AddFieldValue(fd, names::NumberOfSmallFeatures, small);
+  jointmesh_vtk::AddFieldValues(fd, names::SkippedJointIds, skipped);
   std::vector<int> removed;
   for (const auto& f : rep.removedFaces) removed.push_back(f.jointId);
-  jointmesh_vtk::AddFieldValues(fd, Self::REMOVED_FACE_JOINT_IDS, removed);
-  AddFieldValue(fd, Self::GATHERED_FROM_RANKS, ranks);
+  jointmesh_vtk::AddFieldValues(fd, names::RemovedFaceJointIds, removed);
+  AddFieldValue(fd, names::GatheredFromRanks, ranks);
 }
 
 std::string JoinIds(const std::vector<int>& ids) {

@@ -72,6 +72,7 @@
 
 #include "JointMeshFiltersModule.h"  // for export macro
 
+#include "vtkJointMeshArrayNames.h"  // for the array names
 #include "vtkJointNetworkAlgorithm.h"
 
 class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlgorithm {
@@ -85,40 +86,22 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 
 #if !defined(__VTK_WRAP__)
   ///@{
-  /// Names of the output arrays, shared by C++, Python and the XML.
-  static constexpr const char* JOINT_ID = "JointId";
-  static constexpr const char* SET_ID = "SetId";
-  static constexpr const char* FACE_ID = "FaceId";
-  static constexpr const char* QUALITY = "Quality";
-  static constexpr const char* BOUNDARY = "Boundary";
-  static constexpr const char* ON_INTERSECTION = "OnIntersection";
-  static constexpr const char* JOINT_A = "JointA";
-  static constexpr const char* JOINT_B = "JointB";
-  static constexpr const char* METHOD = "Method";
-  static constexpr const char* PARTICLE_RADIUS = "ParticleRadius";
-  static constexpr const char* NUMBER_OF_PARTICLES = "NumberOfParticles";
-  static constexpr const char* NUMBER_OF_FACES = "NumberOfFaces";
-  static constexpr const char* NUMBER_OF_STEPS = "NumberOfSteps";
-  static constexpr const char* CONVERGED = "Converged";
-  static constexpr const char* ABORTED = "Aborted";
-  static constexpr const char* MAXIMUM_OVERLAP = "MaximumOverlap";
-  static constexpr const char* SECONDS_GEOMETRY = "SecondsGeometry";
-  static constexpr const char* SECONDS_SEED = "SecondsSeed";
-  static constexpr const char* SECONDS_RELAX = "SecondsRelax";
-  static constexpr const char* SECONDS_TRIANGULATE = "SecondsTriangulate";
-  static constexpr const char* SECONDS_TOTAL = "SecondsTotal";
-  static constexpr const char* QUALITY_MINIMUM = "QualityMinimum";
-  static constexpr const char* QUALITY_MEAN = "QualityMean";
-  static constexpr const char* QUALITY_P01 = "QualityP01";
-  static constexpr const char* MINIMUM_ANGLE = "MinimumAngle";
-  static constexpr const char* TRIANGLES_UNDER_20_DEGREES = "TrianglesUnder20Degrees";
-  static constexpr const char* TRIANGLES_UNDER_10_DEGREES = "TrianglesUnder10Degrees";
-  static constexpr const char* NUMBER_OF_INTERSECTION_LINES = "NumberOfIntersectionLines";
-  static constexpr const char* NUMBER_OF_INTERSECTION_NODES = "NumberOfIntersectionNodes";
-  static constexpr const char* NUMBER_OF_SMALL_FEATURES = "NumberOfSmallFeatures";
-  static constexpr const char* SKIPPED_JOINT_IDS = "SkippedJointIds";
-  static constexpr const char* REMOVED_FACE_JOINT_IDS = "RemovedFaceJointIds";
-  static constexpr const char* GATHERED_FROM_RANKS = "GatheredFromRanks";
+  /// Names of output arrays, for C++ callers; vtkJointMeshArrayNames.h has every name.
+  static constexpr const char* JOINT_ID = vtkJointMeshArrayNames::JointId;
+  static constexpr const char* ON_INTERSECTION = vtkJointMeshArrayNames::OnIntersection;
+  static constexpr const char* JOINT_A = vtkJointMeshArrayNames::JointA;
+  static constexpr const char* JOINT_B = vtkJointMeshArrayNames::JointB;
+  static constexpr const char* METHOD = vtkJointMeshArrayNames::Method;
+  static constexpr const char* NUMBER_OF_PARTICLES = vtkJointMeshArrayNames::NumberOfParticles;
+  static constexpr const char* NUMBER_OF_FACES = vtkJointMeshArrayNames::NumberOfFaces;
+  static constexpr const char* QUALITY_P01 = vtkJointMeshArrayNames::QualityP01;
+  static constexpr const char* TRIANGLES_UNDER_20_DEGREES = vtkJointMeshArrayNames::TrianglesUnder20Degrees;
+  static constexpr const char* TRIANGLES_UNDER_10_DEGREES = vtkJointMeshArrayNames::TrianglesUnder10Degrees;
+  static constexpr const char* NUMBER_OF_INTERSECTION_LINES =
+      vtkJointMeshArrayNames::NumberOfIntersectionLines;
+  static constexpr const char* NUMBER_OF_INTERSECTION_NODES =
+      vtkJointMeshArrayNames::NumberOfIntersectionNodes;
+  static constexpr const char* NUMBER_OF_SMALL_FEATURES = vtkJointMeshArrayNames::NumberOfSmallFeatures;
   ///@}
 #endif
 

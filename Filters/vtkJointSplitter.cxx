@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointSplitter.h"
 
+#include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
 
 #include "jointmesh/Geometry.h"
@@ -19,6 +20,7 @@ vtkStandardNewMacro(vtkJointSplitter);
 
 namespace {
 
+namespace names = vtkJointMeshArrayNames;
 vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, vtkIdType n) {
   auto a = vtkSmartPointer<vtkIntArray>::New();
   a->SetName(name);
@@ -32,9 +34,9 @@ void FillFaces(const jointmesh::NetworkGeometry& geometry, const jointmesh::Spli
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> polys;
   const auto n = static_cast<vtkIdType>(split.faces.size());
-  auto jointId = NamedIntArray(vtkJointSplitter::JOINT_ID, n);
-  auto setId = NamedIntArray(vtkJointSplitter::SET_ID, n);
-  auto faceId = NamedIntArray(vtkJointSplitter::FACE_ID, n);
+  auto jointId = NamedIntArray(names::JointId, n);
+  auto setId = NamedIntArray(names::SetId, n);
+  auto faceId = NamedIntArray(names::FaceId, n);
   std::vector<vtkIdType> ids;
   for (vtkIdType f = 0; f < n; ++f) {
     const jointmesh::Face& face = split.faces[f];
@@ -58,9 +60,9 @@ void FillSegments(const jointmesh::NetworkGeometry& geometry, vtkPolyData* out) 
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
   const auto n = static_cast<vtkIdType>(geometry.segments.size());
-  auto jointA = NamedIntArray(vtkJointSplitter::JOINT_A, n);
-  auto jointB = NamedIntArray(vtkJointSplitter::JOINT_B, n);
-  auto kind = NamedIntArray(vtkJointSplitter::KIND, n);
+  auto jointA = NamedIntArray(names::JointA, n);
+  auto jointB = NamedIntArray(names::JointB, n);
+  auto kind = NamedIntArray(names::Kind, n);
   for (vtkIdType s = 0; s < n; ++s) {
     const jointmesh::IntersectionSegment& seg = geometry.segments[s];
     const vtkIdType ids[2] = {points->InsertNextPoint(seg.p0.x(), seg.p0.y(), seg.p0.z()),

@@ -35,18 +35,6 @@ class JOINTMESHFILTERS_EXPORT vtkJointSplitter : public vtkJointNetworkAlgorithm
   vtkTypeMacro(vtkJointSplitter, vtkJointNetworkAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-#if !defined(__VTK_WRAP__)
-  ///@{
-  /// Names of the output arrays.
-  static constexpr const char* JOINT_ID = "JointId";
-  static constexpr const char* SET_ID = "SetId";
-  static constexpr const char* FACE_ID = "FaceId";
-  static constexpr const char* JOINT_A = "JointA";
-  static constexpr const char* JOINT_B = "JointB";
-  static constexpr const char* KIND = "Kind";
-  ///@}
-#endif
-
   ///@{
   /// Remove faces with an edge shorter than this (the paper's 4r); 0 keeps every face.
   /// Default 0.

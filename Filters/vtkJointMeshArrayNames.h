@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file vtkJointMeshArrayNames.h
+ * @brief The names of every array and field of JointMesh::Filters, spelled once.
+ *
+ * Every filter and helper of the module reads and writes its cell, point and field arrays by
+ * these names; the class constants that tests use (vtkJointParticleMesher::JOINT_ID, ...) refer
+ * to them. Python and the plugin XML spell the same strings.
+ */
+#ifndef vtkJointMeshArrayNames_h
+#define vtkJointMeshArrayNames_h
+
+namespace vtkJointMeshArrayNames {
+
+///@{
+/// Cell and point arrays of the joints, faces, triangles and nodes.
+inline constexpr const char* JointId = "JointId";
+inline constexpr const char* SetId = "SetId";
+inline constexpr const char* FaceId = "FaceId";
+inline constexpr const char* Quality = "Quality";
+inline constexpr const char* Boundary = "Boundary";
+inline constexpr const char* OnIntersection = "OnIntersection";
+///@}
+
+///@{
+/// Cell arrays of the intersections (vtkJointSplitter, vtkJointParticleMesher port 2).
+inline constexpr const char* JointA = "JointA";
+inline constexpr const char* JointB = "JointB";
+inline constexpr const char* Kind = "Kind";
+///@}
+
+///@{
+/// Field arrays of a network (vtkJointNetworkReader, vtkJointNetworkSource); DomainBounds is also
+/// read by the filters for ClipToDomain.
+inline constexpr const char* DomainBounds = "DomainBounds";
+inline constexpr const char* NetworkFormat = "NetworkFormat";
+inline constexpr const char* SetNames = "SetNames";
+inline constexpr const char* SetNameIds = "SetNameIds";
+inline constexpr const char* Metadata = "Metadata";
+///@}
+
+///@{
+/// Per-joint cell arrays of vtkJointNetworkSource (named so by jointmesh::GenerateNetwork).
+inline constexpr const char* Size = "Size";
+inline constexpr const char* DipDirection = "DipDirection";
+inline constexpr const char* Dip = "Dip";
+inline constexpr const char* Area = "Area";
+///@}
+
+///@{
+/// The run report of vtkJointParticleMesher: field arrays of its Mesh output.
+inline constexpr const char* Method = "Method";
+inline constexpr const char* ParticleRadius = "ParticleRadius";
+inline constexpr const char* NumberOfParticles = "NumberOfParticles";
+inline constexpr const char* NumberOfFaces = "NumberOfFaces";
+inline constexpr const char* NumberOfSteps = "NumberOfSteps";
+inline constexpr const char* Converged = "Converged";
+inline constexpr const char* Aborted = "Aborted";
+inline constexpr const char* MaximumOverlap = "MaximumOverlap";
+inline constexpr const char* SecondsGeometry = "SecondsGeometry";
+inline constexpr const char* SecondsSeed = "SecondsSeed";
+inline constexpr const char* SecondsRelax = "SecondsRelax";
+inline constexpr const char* SecondsTriangulate = "SecondsTriangulate";
+inline constexpr const char* SecondsTotal = "SecondsTotal";
+inline constexpr const char* QualityMinimum = "QualityMinimum";
+inline constexpr const char* QualityMean = "QualityMean";
+inline constexpr const char* QualityP01 = "QualityP01";
+inline constexpr const char* MinimumAngle = "MinimumAngle";
+inline constexpr const char* TrianglesUnder20Degrees = "TrianglesUnder20Degrees";
+inline constexpr const char* TrianglesUnder10Degrees = "TrianglesUnder10Degrees";
+inline constexpr const char* NumberOfIntersectionLines = "NumberOfIntersectionLines";
+inline constexpr const char* NumberOfIntersectionNodes = "NumberOfIntersectionNodes";
+inline constexpr const char* NumberOfSmallFeatures = "NumberOfSmallFeatures";
+inline constexpr const char* SkippedJointIds = "SkippedJointIds";
+inline constexpr const char* RemovedFaceJointIds = "RemovedFaceJointIds";
+inline constexpr const char* GatheredFromRanks = "GatheredFromRanks";
+///@}
+
+}  // namespace vtkJointMeshArrayNames
+
+#endif
