@@ -151,6 +151,50 @@ std::string JoinIds(const std::vector<int>& ids) {
   return s;
 }
 
+/// The skipped joints: the input cells that are not joints and the joints the solver reports an
+/// error for; sorted, each once.
+std::vector<int> SkippedJointIds(const std::vector<int>& badJointIds, const jointmesh::MeshResult& result) {
+  std::vector<int> skipped = badJointIds;
+  for (const auto& d : result.report.diagnostics) {
+    if (d.severity == jointmesh::Severity::Error && d.jointId >= 0) skipped.push_back(d.jointId);
+  }
+  std::sort(skipped.begin(), skipped.end());
+  skipped.erase(std::unique(skipped.begin(), skipped.end()), skipped.end());
+  return skipped;
+}
+
+/// The three output ports.
+struct Outputs {
+  vtkPolyData* mesh;
+  vtkPolyData* nodes;
+  vtkPolyData* intersections;
+};
+
+Outputs GetOutputs(vtkInformationVector* outputVector) {
+  return {vtkPolyData::GetData(outputVector, 0), vtkPolyData::GetData(outputVector, 1),
+          vtkPolyData::GetData(outputVector, 2)};
+}
+
+/// Every output on the solver's nodes (one vtkPoints shared by the three), the run report as
+/// field data of the mesh.
+void WriteOutputs(const jointmesh::MeshResult& result, int method, const std::vector<int>& skipped, int ranks,
+                  const Outputs& out) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
+  for (std::size_t i = 0; i < result.nodes.size(); ++i) {
+    const auto& p = result.nodes[i];
+    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
+  }
+  FillMesh(result, points, out.mesh);
+  FillNodes(result, points, out.nodes);
+  FillIntersections(result, points, out.intersections);
+  FillReport(result, method, skipped, ranks, out.mesh->GetFieldData());
+  out.mesh->Squeeze();
+  out.nodes->Squeeze();
+  out.intersections->Squeeze();
+}
+
 }  // namespace
 
 vtkJointParticleMesher::vtkJointParticleMesher() {
@@ -167,10 +211,8 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->NumberOfThreads = defaults.numberOfThreads;
   this->RemoveSmallFaces = defaults.removeSmallFaces;
   this->FaithfulPaper = defaults.faithfulPaper;
-  // The geometry properties are the base's; the solver's MeshOptions must agree with it.
-  this->ClipToDomain = defaults.clipToDomain;
-  this->SkipBadJoints = defaults.skipBadJoints;
-  this->PlanarityTolerance = defaults.planarityTolerance;
+  // The geometry properties (DomainBounds, ClipToDomain, SkipBadJoints, PlanarityTolerance) and
+  // their defaults (jointmesh::GeometryOptions) are vtkJointNetworkAlgorithm's.
 }
 
 vtkJointParticleMesher::~vtkJointParticleMesher() = default;
@@ -199,29 +241,7 @@ int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* 
   return 1;
 }
 
-int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-                                        vtkInformationVector* outputVector) {
-  vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* nodes = vtkPolyData::GetData(outputVector, 1);
-  vtkPolyData* intersections = vtkPolyData::GetData(outputVector, 2);
-  if (!localInput || !mesh || !nodes || !intersections) {
-    vtkErrorMacro("Missing input or output poly data.");
-    return 0;
-  }
-
-  bool isRoot = true;
-  int ranks = 0;
-  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
-  if (!isRoot || input->GetNumberOfCells() == 0) {
-    return 1;  // empty outputs
-  }
-
-  jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
-  if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
-    return 0;
-  }
-
+jointmesh::MeshOptions vtkJointParticleMesher::MeshOptionsFromProperties() {
   jointmesh::MeshOptions options;
   options.method = static_cast<jointmesh::Method>(this->Method);
   options.particleRadius = this->ParticleRadius;
@@ -233,24 +253,32 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   options.numberOfThreads = this->NumberOfThreads;
   options.clipToDomain = this->ClipToDomain;
   options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
-  if (this->ClipToDomain && !options.domain && !joints.network.domain) {
+  options.removeSmallFaces = this->RemoveSmallFaces;
+  options.faithfulPaper = this->FaithfulPaper;
+  options.skipBadJoints = this->SkipBadJoints;
+  options.planarityTolerance = this->PlanarityTolerance;
+  return options;
+}
+
+void vtkJointParticleMesher::WarnAboutIgnoredProperties(const jointmesh::JointNetwork& network,
+                                                        const jointmesh::MeshOptions& options) {
+  if (this->ClipToDomain && !options.domain && !network.domain) {
     vtkWarningMacro(
         "ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "
         "field array gives a domain: the joints are not clipped.");
   }
-  options.removeSmallFaces = this->RemoveSmallFaces;
   if (this->RemoveSmallFaces && this->Method == CONFORMING) {
     vtkWarningMacro(
         "RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
         "every joint and reports its small features (NumberOfSmallFeatures).");
   }
-  options.faithfulPaper = this->FaithfulPaper;
   if (this->FaithfulPaper && this->Method == CONFORMING) {
     vtkWarningMacro("FaithfulPaper applies to the Paper method only: ignored for Conforming.");
   }
-  options.skipBadJoints = this->SkipBadJoints;
-  options.planarityTolerance = this->PlanarityTolerance;
+}
 
+bool vtkJointParticleMesher::RunSolver(const jointmesh::JointNetwork& network,
+                                       const jointmesh::MeshOptions& options, jointmesh::MeshResult& result) {
   // The solver may call back from its worker threads: only the calling thread touches the
   // pipeline's progress; every thread may read the abort flag.
   const std::thread::id caller = std::this_thread::get_id();
@@ -258,28 +286,24 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     if (std::this_thread::get_id() == caller) this->UpdateProgress(std::clamp(fraction, 0.0, 1.0));
     return !this->GetAbortExecute();
   };
-
-  jointmesh::MeshResult result;
   try {
-    result = jointmesh::MeshNetwork(joints.network, options, progress);
+    result = jointmesh::MeshNetwork(network, options, progress);
   } catch (const jointmesh::JointMeshError& e) {
     std::string text = e.what();
     if (!e.Diagnostics.empty() && text.find(e.Diagnostics.front().message) == std::string::npos) {
       text += "\n" + jointmesh_vtk::JoinMessages(e.Diagnostics);
     }
     vtkErrorMacro("Cannot mesh the network: " << text);
-    return 0;
+    return false;
   } catch (const std::exception& e) {
     vtkErrorMacro("Internal error of the solver: " << e.what());
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  std::vector<int> skipped = joints.badJointIds;
-  for (const auto& d : result.report.diagnostics) {
-    if (d.severity == jointmesh::Severity::Error && d.jointId >= 0) skipped.push_back(d.jointId);
-  }
-  std::sort(skipped.begin(), skipped.end());
-  skipped.erase(std::unique(skipped.begin(), skipped.end()), skipped.end());
+void vtkJointParticleMesher::WarnAboutRun(const std::vector<int>& skipped,
+                                          const jointmesh::MeshResult& result) {
   if (!skipped.empty()) {
     vtkWarningMacro("Skipped " << skipped.size() << " bad joint(s): " << JoinIds(skipped) << "\n"
                                << jointmesh_vtk::JoinMessages(result.report.diagnostics));
@@ -297,21 +321,37 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
                     << result.report.steps << " steps (max overlap / r = " << result.report.maxOverlap
                     << ").");
   }
+}
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
-  for (std::size_t i = 0; i < result.nodes.size(); ++i) {
-    const auto& p = result.nodes[i];
-    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
+int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                        vtkInformationVector* outputVector) {
+  vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
+  const Outputs out = GetOutputs(outputVector);
+  if (!localInput || !out.mesh || !out.nodes || !out.intersections) {
+    vtkErrorMacro("Missing input or output poly data.");
+    return 0;
   }
-  FillMesh(result, points, mesh);
-  FillNodes(result, points, nodes);
-  FillIntersections(result, points, intersections);
-  FillReport(result, this->Method, skipped, ranks, mesh->GetFieldData());
-  mesh->Squeeze();
-  nodes->Squeeze();
-  intersections->Squeeze();
+
+  bool isRoot = true;
+  int ranks = 0;
+  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
+  if (!isRoot || input->GetNumberOfCells() == 0) {
+    return 1;  // empty outputs
+  }
+
+  jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
+  if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
+    return 0;
+  }
+
+  const jointmesh::MeshOptions options = this->MeshOptionsFromProperties();
+  this->WarnAboutIgnoredProperties(joints.network, options);
+  jointmesh::MeshResult result;
+  if (!this->RunSolver(joints.network, options, result)) return 0;
+
+  const std::vector<int> skipped = SkippedJointIds(joints.badJointIds, result);
+  this->WarnAboutRun(skipped, result);
+  WriteOutputs(result, this->Method, skipped, ranks, out);
   this->UpdateProgress(1.0);
   return 1;
 }

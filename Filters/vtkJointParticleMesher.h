@@ -75,6 +75,16 @@
 #include "vtkJointMeshArrayNames.h"  // for the array names
 #include "vtkJointNetworkAlgorithm.h"
 
+#include <vector>  // for WarnAboutRun
+
+#if !defined(__VTK_WRAP__)
+namespace jointmesh {
+struct JointNetwork;
+struct MeshOptions;
+struct MeshResult;
+}  // namespace jointmesh
+#endif
+
 class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlgorithm {
  public:
   static vtkJointParticleMesher* New();
@@ -201,6 +211,21 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   bool FaithfulPaper;
 
  private:
+#if !defined(__VTK_WRAP__)
+  /// The solver's options from the properties.
+  jointmesh::MeshOptions MeshOptionsFromProperties();
+  /// Warns about properties that have no effect: ClipToDomain without a domain (`options`, or
+  /// the network's), RemoveSmallFaces and FaithfulPaper with CONFORMING.
+  void WarnAboutIgnoredProperties(const jointmesh::JointNetwork& network,
+                                  const jointmesh::MeshOptions& options);
+  /// Meshes `network`, reporting progress from the calling thread and stopping on abort; false
+  /// (after an error naming the cause) when the solver fails.
+  bool RunSolver(const jointmesh::JointNetwork& network, const jointmesh::MeshOptions& options,
+                 jointmesh::MeshResult& result);
+  /// Warns about the skipped joints, removed faces, an abort and, for PAPER, no convergence.
+  void WarnAboutRun(const std::vector<int>& skipped, const jointmesh::MeshResult& result);
+#endif
+
   vtkJointParticleMesher(const vtkJointParticleMesher&) = delete;
   void operator=(const vtkJointParticleMesher&) = delete;
 };
