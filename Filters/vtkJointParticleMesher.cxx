@@ -26,7 +26,7 @@ vtkStandardNewMacro(vtkJointParticleMesher);
 
 namespace {
 
-using Self = vtkJointParticleMesher;
+namespace names = vtkJointMeshArrayNames;
 
 vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values) {
   auto a = vtkSmartPointer<vtkIntArray>::New();
@@ -39,7 +39,7 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& 
 /// OnIntersection: 1 for a node on an intersection line (all 0 when the solver gives none).
 vtkSmartPointer<vtkUnsignedCharArray> OnIntersectionArray(const jointmesh::MeshResult& r) {
   auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  a->SetName(Self::ON_INTERSECTION);
+  a->SetName(names::OnIntersection);
   const auto n = static_cast<vtkIdType>(r.nodes.size());
   a->SetNumberOfValues(n);
   const bool known = r.nodeOnIntersection.size() == r.nodes.size();
@@ -58,11 +58,11 @@ void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* me
   }
   mesh->SetPolys(polys);
   vtkCellData* cd = mesh->GetCellData();
-  cd->AddArray(IntArray(Self::JOINT_ID, r.triangleJointId));
-  cd->AddArray(IntArray(Self::SET_ID, r.triangleSetId));
-  cd->SetScalars(IntArray(Self::FACE_ID, r.triangleFace));
+  cd->AddArray(IntArray(names::JointId, r.triangleJointId));
+  cd->AddArray(IntArray(names::SetId, r.triangleSetId));
+  cd->SetScalars(IntArray(names::FaceId, r.triangleFace));
   vtkNew<vtkDoubleArray> quality;
-  quality->SetName(Self::QUALITY);
+  quality->SetName(names::Quality);
   quality->SetNumberOfValues(static_cast<vtkIdType>(r.triangleQuality.size()));
   std::copy(r.triangleQuality.begin(), r.triangleQuality.end(), quality->GetPointer(0));
   cd->AddArray(quality);
@@ -83,8 +83,8 @@ void FillIntersections(const jointmesh::MeshResult& r, vtkPoints* points, vtkPol
     jointB.push_back(line.jointIdB);
   }
   out->SetLines(lines);
-  out->GetCellData()->AddArray(IntArray(Self::JOINT_A, jointA));
-  out->GetCellData()->AddArray(IntArray(Self::JOINT_B, jointB));
+  out->GetCellData()->AddArray(IntArray(names::JointA, jointA));
+  out->GetCellData()->AddArray(IntArray(names::JointB, jointB));
 }
 
 /// Nodes: one vertex cell per node with the node arrays.
@@ -96,10 +96,10 @@ void FillNodes(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* n
   for (vtkIdType i = 0; i < n; ++i) verts->InsertNextCell(1, &i);
   nodes->SetVerts(verts);
   vtkPointData* pd = nodes->GetPointData();
-  pd->AddArray(IntArray(Self::JOINT_ID, r.nodeJointId));
-  pd->AddArray(IntArray(Self::FACE_ID, r.nodeFace));
+  pd->AddArray(IntArray(names::JointId, r.nodeJointId));
+  pd->AddArray(IntArray(names::FaceId, r.nodeFace));
   vtkNew<vtkUnsignedCharArray> boundary;
-  boundary->SetName(Self::BOUNDARY);
+  boundary->SetName(names::Boundary);
   boundary->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i) boundary->SetValue(i, r.nodeBoundary[i] ? 1 : 0);
   pd->AddArray(boundary);
@@ -110,45 +110,89 @@ void FillReport(const jointmesh::MeshResult& r, int method, const std::vector<in
                 vtkFieldData* fd) {
   using jointmesh_vtk::AddFieldValue;
   const jointmesh::RunReport& rep = r.report;
-  AddFieldValue(fd, Self::METHOD, method);
-  AddFieldValue(fd, Self::PARTICLE_RADIUS, rep.radius);
-  AddFieldValue(fd, Self::NUMBER_OF_PARTICLES, static_cast<int>(rep.particles));
-  AddFieldValue(fd, Self::NUMBER_OF_FACES, static_cast<int>(rep.faces));
-  AddFieldValue(fd, Self::NUMBER_OF_STEPS, rep.steps);
-  AddFieldValue(fd, Self::CONVERGED, rep.converged ? 1 : 0);
-  AddFieldValue(fd, Self::ABORTED, rep.aborted ? 1 : 0);
-  AddFieldValue(fd, Self::MAXIMUM_OVERLAP, rep.maxOverlap);
-  AddFieldValue(fd, Self::SECONDS_GEOMETRY, rep.secondsGeometry);
-  AddFieldValue(fd, Self::SECONDS_SEED, rep.secondsSeed);
-  AddFieldValue(fd, Self::SECONDS_RELAX, rep.secondsRelax);
-  AddFieldValue(fd, Self::SECONDS_TRIANGULATE, rep.secondsTriangulate);
-  AddFieldValue(fd, Self::SECONDS_TOTAL, rep.secondsTotal);
-  AddFieldValue(fd, Self::QUALITY_MINIMUM, rep.quality.minQ);
-  AddFieldValue(fd, Self::QUALITY_MEAN, rep.quality.meanQ);
-  AddFieldValue(fd, Self::QUALITY_P01, rep.quality.p01Q);
-  AddFieldValue(fd, Self::MINIMUM_ANGLE, rep.quality.minAngleDeg);
-  AddFieldValue(fd, Self::TRIANGLES_UNDER_20_DEGREES, static_cast<int>(rep.quality.anglesUnder20));
-  AddFieldValue(fd, Self::TRIANGLES_UNDER_10_DEGREES, static_cast<int>(rep.quality.anglesUnder10));
+  AddFieldValue(fd, names::Method, method);
+  AddFieldValue(fd, names::ParticleRadius, rep.radius);
+  AddFieldValue(fd, names::NumberOfParticles, static_cast<int>(rep.particles));
+  AddFieldValue(fd, names::NumberOfFaces, static_cast<int>(rep.faces));
+  AddFieldValue(fd, names::NumberOfSteps, rep.steps);
+  AddFieldValue(fd, names::Converged, rep.converged ? 1 : 0);
+  AddFieldValue(fd, names::Aborted, rep.aborted ? 1 : 0);
+  AddFieldValue(fd, names::MaximumOverlap, rep.maxOverlap);
+  AddFieldValue(fd, names::SecondsGeometry, rep.secondsGeometry);
+  AddFieldValue(fd, names::SecondsSeed, rep.secondsSeed);
+  AddFieldValue(fd, names::SecondsRelax, rep.secondsRelax);
+  AddFieldValue(fd, names::SecondsTriangulate, rep.secondsTriangulate);
+  AddFieldValue(fd, names::SecondsTotal, rep.secondsTotal);
+  AddFieldValue(fd, names::QualityMinimum, rep.quality.minQ);
+  AddFieldValue(fd, names::QualityMean, rep.quality.meanQ);
+  AddFieldValue(fd, names::QualityP01, rep.quality.p01Q);
+  AddFieldValue(fd, names::MinimumAngle, rep.quality.minAngleDeg);
+  AddFieldValue(fd, names::TrianglesUnder20Degrees, static_cast<int>(rep.quality.anglesUnder20));
+  AddFieldValue(fd, names::TrianglesUnder10Degrees, static_cast<int>(rep.quality.anglesUnder10));
   int lines = 0;
   for (const auto& line : r.intersections) lines += line.nodes.size() >= 2 ? 1 : 0;
-  AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_LINES, lines);
-  AddFieldValue(fd, Self::NUMBER_OF_INTERSECTION_NODES,
+  AddFieldValue(fd, names::NumberOfIntersectionLines, lines);
+  AddFieldValue(fd, names::NumberOfIntersectionNodes,
                 static_cast<int>(std::count(r.nodeOnIntersection.begin(), r.nodeOnIntersection.end(), 1)));
   // The conforming discretisation reports each small feature as a warning starting so.
   int small = 0;
   for (const auto& d : rep.diagnostics) small += d.message.rfind("small feature:", 0) == 0 ? 1 : 0;
-  AddFieldValue(fd, Self::NUMBER_OF_SMALL_FEATURES, small);
-  jointmesh_vtk::AddFieldValues(fd, Self::SKIPPED_JOINT_IDS, skipped);
+  AddFieldValue(fd, names::NumberOfSmallFeatures, small);
+  jointmesh_vtk::AddFieldValues(fd, names::SkippedJointIds, skipped);
   std::vector<int> removed;
   for (const auto& f : rep.removedFaces) removed.push_back(f.jointId);
-  jointmesh_vtk::AddFieldValues(fd, Self::REMOVED_FACE_JOINT_IDS, removed);
-  AddFieldValue(fd, Self::GATHERED_FROM_RANKS, ranks);
+  jointmesh_vtk::AddFieldValues(fd, names::RemovedFaceJointIds, removed);
+  AddFieldValue(fd, names::GatheredFromRanks, ranks);
 }
 
 std::string JoinIds(const std::vector<int>& ids) {
   std::string s;
   for (std::size_t i = 0; i < ids.size(); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
   return s;
+}
+
+/// The skipped joints: the input cells that are not joints and the joints the solver reports an
+/// error for; sorted, each once.
+std::vector<int> SkippedJointIds(const std::vector<int>& badJointIds, const jointmesh::MeshResult& result) {
+  std::vector<int> skipped = badJointIds;
+  for (const auto& d : result.report.diagnostics) {
+    if (d.severity == jointmesh::Severity::Error && d.jointId >= 0) skipped.push_back(d.jointId);
+  }
+  std::sort(skipped.begin(), skipped.end());
+  skipped.erase(std::unique(skipped.begin(), skipped.end()), skipped.end());
+  return skipped;
+}
+
+/// The three output ports.
+struct Outputs {
+  vtkPolyData* mesh;
+  vtkPolyData* nodes;
+  vtkPolyData* intersections;
+};
+
+Outputs GetOutputs(vtkInformationVector* outputVector) {
+  return {vtkPolyData::GetData(outputVector, 0), vtkPolyData::GetData(outputVector, 1),
+          vtkPolyData::GetData(outputVector, 2)};
+}
+
+/// Every output on the solver's nodes (one vtkPoints shared by the three), the run report as
+/// field data of the mesh.
+void WriteOutputs(const jointmesh::MeshResult& result, int method, const std::vector<int>& skipped, int ranks,
+                  const Outputs& out) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
+  for (std::size_t i = 0; i < result.nodes.size(); ++i) {
+    const auto& p = result.nodes[i];
+    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
+  }
+  FillMesh(result, points, out.mesh);
+  FillNodes(result, points, out.nodes);
+  FillIntersections(result, points, out.intersections);
+  FillReport(result, method, skipped, ranks, out.mesh->GetFieldData());
+  out.mesh->Squeeze();
+  out.nodes->Squeeze();
+  out.intersections->Squeeze();
 }
 
 }  // namespace
@@ -167,10 +211,8 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->NumberOfThreads = defaults.numberOfThreads;
   this->RemoveSmallFaces = defaults.paper.removeSmallFaces;
   this->FaithfulPaper = defaults.paper.faithfulPaper;
-  // The geometry properties are the base's; the solver's MeshOptions must agree with it.
-  this->ClipToDomain = defaults.geometry.clipToDomain;
-  this->SkipBadJoints = defaults.geometry.skipBadJoints;
-  this->PlanarityTolerance = defaults.geometry.validation.planarityTolerance;
+  // The geometry properties (DomainBounds, ClipToDomain, SkipBadJoints, PlanarityTolerance) and
+  // their defaults (jointmesh::GeometryOptions) are vtkJointNetworkAlgorithm's.
 }
 
 vtkJointParticleMesher::~vtkJointParticleMesher() = default;
@@ -199,29 +241,7 @@ int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* 
   return 1;
 }
 
-int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-                                        vtkInformationVector* outputVector) {
-  vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* nodes = vtkPolyData::GetData(outputVector, 1);
-  vtkPolyData* intersections = vtkPolyData::GetData(outputVector, 2);
-  if (!localInput || !mesh || !nodes || !intersections) {
-    vtkErrorMacro("Missing input or output poly data.");
-    return 0;
-  }
-
-  bool isRoot = true;
-  int ranks = 0;
-  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
-  if (!isRoot || input->GetNumberOfCells() == 0) {
-    return 1;  // empty outputs
-  }
-
-  jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
-  if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
-    return 0;
-  }
-
+jointmesh::MeshOptions vtkJointParticleMesher::MeshOptionsFromProperties() {
   jointmesh::MeshOptions options;
   options.method = static_cast<jointmesh::Method>(this->Method);
   options.particleRadius = this->ParticleRadius;
@@ -233,24 +253,32 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   options.numberOfThreads = this->NumberOfThreads;
   options.geometry.clipToDomain = this->ClipToDomain;
   options.geometry.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
-  if (this->ClipToDomain && !options.geometry.domain && !joints.network.domain) {
+  options.paper.removeSmallFaces = this->RemoveSmallFaces;
+  options.paper.faithfulPaper = this->FaithfulPaper;
+  options.geometry.skipBadJoints = this->SkipBadJoints;
+  options.geometry.validation.planarityTolerance = this->PlanarityTolerance;
+  return options;
+}
+
+void vtkJointParticleMesher::WarnAboutIgnoredProperties(const jointmesh::JointNetwork& network,
+                                                        const jointmesh::MeshOptions& options) {
+  if (this->ClipToDomain && !options.geometry.domain && !network.domain) {
     vtkWarningMacro(
         "ClipToDomain is on but neither DomainBounds nor the input's DomainBounds "
         "field array gives a domain: the joints are not clipped.");
   }
-  options.paper.removeSmallFaces = this->RemoveSmallFaces;
   if (this->RemoveSmallFaces && this->Method == CONFORMING) {
     vtkWarningMacro(
         "RemoveSmallFaces applies to the Paper method only: the Conforming method keeps "
         "every joint and reports its small features (NumberOfSmallFeatures).");
   }
-  options.paper.faithfulPaper = this->FaithfulPaper;
   if (this->FaithfulPaper && this->Method == CONFORMING) {
     vtkWarningMacro("FaithfulPaper applies to the Paper method only: ignored for Conforming.");
   }
-  options.geometry.skipBadJoints = this->SkipBadJoints;
-  options.geometry.validation.planarityTolerance = this->PlanarityTolerance;
+}
 
+bool vtkJointParticleMesher::RunSolver(const jointmesh::JointNetwork& network,
+                                       const jointmesh::MeshOptions& options, jointmesh::MeshResult& result) {
   // The solver may call back from its worker threads: only the calling thread touches the
   // pipeline's progress; every thread may read the abort flag.
   const std::thread::id caller = std::this_thread::get_id();
@@ -258,28 +286,24 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     if (std::this_thread::get_id() == caller) this->UpdateProgress(std::clamp(fraction, 0.0, 1.0));
     return !this->GetAbortExecute();
   };
-
-  jointmesh::MeshResult result;
   try {
-    result = jointmesh::MeshNetwork(joints.network, options, progress);
+    result = jointmesh::MeshNetwork(network, options, progress);
   } catch (const jointmesh::JointMeshError& e) {
     std::string text = e.what();
     if (!e.Diagnostics.empty() && text.find(e.Diagnostics.front().message) == std::string::npos) {
       text += "\n" + jointmesh_vtk::JoinMessages(e.Diagnostics);
     }
     vtkErrorMacro("Cannot mesh the network: " << text);
-    return 0;
+    return false;
   } catch (const std::exception& e) {
     vtkErrorMacro("Internal error of the solver: " << e.what());
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  std::vector<int> skipped = joints.badJointIds;
-  for (const auto& d : result.report.diagnostics) {
-    if (d.severity == jointmesh::Severity::Error && d.jointId >= 0) skipped.push_back(d.jointId);
-  }
-  std::sort(skipped.begin(), skipped.end());
-  skipped.erase(std::unique(skipped.begin(), skipped.end()), skipped.end());
+void vtkJointParticleMesher::WarnAboutRun(const std::vector<int>& skipped,
+                                          const jointmesh::MeshResult& result) {
   if (!skipped.empty()) {
     vtkWarningMacro("Skipped " << skipped.size() << " bad joint(s): " << JoinIds(skipped) << "\n"
                                << jointmesh_vtk::JoinMessages(result.report.diagnostics));
@@ -297,21 +321,37 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
                     << result.report.steps << " steps (max overlap / r = " << result.report.maxOverlap
                     << ").");
   }
+}
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
-  for (std::size_t i = 0; i < result.nodes.size(); ++i) {
-    const auto& p = result.nodes[i];
-    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
+int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                        vtkInformationVector* outputVector) {
+  vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
+  const Outputs out = GetOutputs(outputVector);
+  if (!localInput || !out.mesh || !out.nodes || !out.intersections) {
+    vtkErrorMacro("Missing input or output poly data.");
+    return 0;
   }
-  FillMesh(result, points, mesh);
-  FillNodes(result, points, nodes);
-  FillIntersections(result, points, intersections);
-  FillReport(result, this->Method, skipped, ranks, mesh->GetFieldData());
-  mesh->Squeeze();
-  nodes->Squeeze();
-  intersections->Squeeze();
+
+  bool isRoot = true;
+  int ranks = 0;
+  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
+  if (!isRoot || input->GetNumberOfCells() == 0) {
+    return 1;  // empty outputs
+  }
+
+  jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
+  if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
+    return 0;
+  }
+
+  const jointmesh::MeshOptions options = this->MeshOptionsFromProperties();
+  this->WarnAboutIgnoredProperties(joints.network, options);
+  jointmesh::MeshResult result;
+  if (!this->RunSolver(joints.network, options, result)) return 0;
+
+  const std::vector<int> skipped = SkippedJointIds(joints.badJointIds, result);
+  this->WarnAboutRun(skipped, result);
+  WriteOutputs(result, this->Method, skipped, ranks, out);
   this->UpdateProgress(1.0);
   return 1;
 }
