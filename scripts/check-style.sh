@@ -17,14 +17,11 @@
 # size check with a warning (default: enforced).
 set -euo pipefail
 
-# Files that may include CGAL (globs from the root; `*` also matches `/`). The solver is being
-# moved into sub-folders: the first two are the new layout, the last two the old one (drop them
-# once the move is merged).
+# Files that may include CGAL (globs from the root; `*` also matches `/`): CGAL compiles slowly
+# and is GPL, so it stays in these corners.
 CGAL_ALLOWED=(
   'Solver/src/geometry/ExactPredicates.cpp'
   'Solver/src/mesh/*'
-  'Solver/src/ExactPredicates.cpp'
-  'Solver/src/Triangulation.cpp'
 )
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

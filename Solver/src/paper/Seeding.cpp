@@ -122,13 +122,24 @@ BoundarySeed SeedBoundary(const PlanarPolygon& face, double r) {
   return out;
 }
 
+// The box of a face's vertices in its plane frame.
+std::pair<Vec2, Vec2> Bounds2d(const PlanarPolygon& face) {
+  Vec2 lo = face.vertices2d.front(), hi = lo;
+  for (const Vec2& q : face.vertices2d) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  return {lo, hi};
+}
+
 // Collects into `out` the boundary particles of faces other than f within d of face f's plane
 // and of its bounding box (boxes first, so this is cheap for far faces).
 void CollectNearbyBoundary(const std::vector<PlanarPolygon>& faces,
                            const std::vector<std::vector<Vec3>>& points,
                            const std::vector<std::pair<Vec3, Vec3>>& boxes, std::size_t f, double d,
-                           const Vec2& lo2, const Vec2& hi2, SeedGrid& out) {
+                           SeedGrid& out) {
   const PlanarPolygon& face = faces[f];
+  const auto [lo2, hi2] = Bounds2d(face);
   const Vec3 lo = boxes[f].first - Vec3::Constant(d), hi = boxes[f].second + Vec3::Constant(d);
   for (std::size_t g = 0; g < faces.size(); ++g) {
     if (g == f || (boxes[g].first.array() > hi.array()).any() || (boxes[g].second.array() < lo.array()).any())
@@ -400,13 +411,9 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
     const PlanarPolygon& face = faces[uf];
     std::unique_ptr<SeedGrid> cross;
     if (crossDistance > 0.0) {
-      Vec2 lo2 = face.vertices2d.front(), hi2 = lo2;
-      for (const Vec2& q : face.vertices2d) {
-        lo2 = lo2.cwiseMin(q);
-        hi2 = hi2.cwiseMax(q);
-      }
+      const auto [lo2, hi2] = Bounds2d(face);
       cross = std::make_unique<SeedGrid>(lo2, hi2, crossDistance, 0);
-      CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, lo2, hi2, *cross);
+      CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, *cross);
       if (cross->Empty()) cross.reset();
     }
     seeds[uf] = SeedFace(face, f, options, boundary[uf], cross.get());
