@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/geometry/PrepareNetwork.h"
 
+#include "core/Stopwatch.h"
 #include "geometry/ClipToBox.h"
 #include "geometry/ExactPredicates.h"
 #include "geometry/FindOverlappingBoxes.h"
 #include "geometry/IntersectPolygons.h"
 
-#include <chrono>
 #include <sstream>
 
 namespace jointmesh {
@@ -28,10 +28,6 @@ const char* ToString(ContactKind kind) {
 }
 
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 
 // Validation lifts every vertex from plane coordinates, which moves exactly planar input by
 // rounding and would turn exact contacts (an edge lying in another joint's plane) into near
@@ -130,11 +126,10 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
     diameter[i] = g.joints[i].polygon.Diameter();
   }
 
-  auto start = std::chrono::steady_clock::now();
+  detail::Stopwatch watch;
   const auto pairs = FindOverlappingBoxes(boxes);
-  g.secondsPairSearch = Seconds(start);
+  g.secondsPairSearch = watch.Lap();
 
-  start = std::chrono::steady_clock::now();
   std::vector<Diagnostic> overlaps;
   std::vector<char> dropped(n, 0);  // with skipBadJoints: the later joint of an overlapping pair
   for (const auto& [a, b] : pairs) {
@@ -160,7 +155,7 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
       g.segments.push_back(s);
     }
   }
-  g.secondsIntersection = Seconds(start);
+  g.secondsIntersection = watch.Seconds();
   if (overlaps.empty()) return g;
   g.diagnostics.insert(g.diagnostics.end(), overlaps.begin(), overlaps.end());
   if (!options.skipBadJoints) {
