@@ -32,9 +32,9 @@ cp "$src/.clang-format" .
 mkdir -p Solver/src/mesh Solver/include/jointmesh Filters scripts
 : > scripts/size-exceptions.txt
 
-# Clean, formatted files: CGAL in the allowed places (old and new layout), a solver header, a
+# Clean, formatted files: CGAL in the allowed places, a solver header, a
 # filter including its own, public, VTK and export headers.
-cat > Solver/src/Triangulation.cpp << 'CPP'
+cat > Solver/src/mesh/Triangulate.cpp << 'CPP'
 #include <CGAL/Delaunay_triangulation_2.h>
 
 int Triangulate() { return 0; }
@@ -99,9 +99,9 @@ expect "badly formatted file" '^check-style: clang-format: Solver/src/Ugly.cpp: 
 expect "200-line function" '^check-style: size: Solver/src/Long.cpp:1: function Long: 201 lines'
 expect "8 parameters" '^check-style: size: Solver/src/Wide.cpp:1: function Wide: 8 parameters'
 expect "summary" '^check-style: FAILED: 8 violation\(s\)'
-expect_not "allowed CGAL includes" 'cgal-include: Solver/src/(Triangulation|mesh/Cdt)\.cpp'
+expect_not "allowed CGAL includes" 'cgal-include: Solver/src/(mesh/Triangulate|mesh/Cdt)\.cpp'
 expect_not "allowed Filters includes" 'filters-include: Filters/vtkGood'
-expect_not "formatted files" 'clang-format: .*(Long|Wide|UsesVtk|UsesCgal|vtkPrivate|Triangulation|Cdt|Api|vtkGood)'
+expect_not "formatted files" 'clang-format: .*(Long|Wide|UsesVtk|UsesCgal|vtkPrivate|Triangulate|Cdt|Api|vtkGood)'
 expect_not "7 parameters are allowed" 'function Api'
 
 run fail JOINTMESH_SKIP_SIZE_CHECK=1
