@@ -30,6 +30,7 @@ add_library(JointMeshSolver STATIC
   src/inputs/ReadDiskCsv.cpp
   src/inputs/StochasticNetwork.cpp
 
+  src/relax/RelaxOptions.cpp
   src/relax/NeighbourList.cpp
   src/relax/RelaxParticles.cpp
 

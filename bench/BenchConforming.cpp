@@ -83,8 +83,7 @@ int main(int argc, char** argv) {
   co.splitPasses = static_cast<int>(arg(13, co.splitPasses));
   co.starSweeps = static_cast<int>(arg(14, co.starSweeps));
   co.splitAngleDeg = arg(15, co.splitAngleDeg);
-  if (argc > 16)
-    co.relaxIntegrator = arg(16, 0) != 0 ? RelaxOptions::Integrator::Fire : RelaxOptions::Integrator::Damped;
+  if (argc > 16) co.relaxIntegrator = arg(16, 0) != 0 ? Integrator::Fire : Integrator::Damped;
   co.stallChecks = static_cast<int>(arg(17, co.stallChecks));
   co.stallImprovement = arg(18, co.stallImprovement);
   co.maxRelaxSteps = static_cast<int>(arg(19, co.maxRelaxSteps));

@@ -105,36 +105,35 @@ int main(int argc, char** argv) {
   const double tSeed = Now() - t0;
 
   RelaxOptions ro = get("paper", 0) > 0.5 ? RelaxOptions{} : PaperMethodRelaxOptions();
-  ro.threads = threads;
-  ro.maxDiameter = dMax;
-  ro.maxSteps = static_cast<int>(get("steps", ro.maxSteps));
-  ro.timeStep = get("dt", ro.timeStep);
-  ro.normalDamping = get("cn", ro.normalDamping);
-  ro.globalDamping = get("cg", ro.globalDamping);
-  ro.quenchVelocity = get("quench", ro.quenchVelocity) > 0.5;
-  ro.slideAtInPlaneLimit = get("slide", ro.slideAtInPlaneLimit) > 0.5;
-  ro.integrator = get("fire", ro.integrator == RelaxOptions::Integrator::Fire) > 0.5
-                      ? RelaxOptions::Integrator::Fire
-                      : RelaxOptions::Integrator::Damped;
-  ro.fireMaxTimeStep = get("dtmax", ro.fireMaxTimeStep);
-  ro.fireMinTimeStep = get("dtmin", ro.fireMinTimeStep);
-  ro.fireAlphaStart = get("alpha", ro.fireAlphaStart);
-  ro.fireAlphaDecay = get("falpha", ro.fireAlphaDecay);
-  ro.fireIncrease = get("finc", ro.fireIncrease);
-  ro.fireDecrease = get("fdec", ro.fireDecrease);
-  ro.fireDelay = static_cast<int>(get("delay", ro.fireDelay));
-  ro.firePerFace = get("perface", ro.firePerFace) > 0.5;
-  ro.maxNormalTurn = get("turn", ro.maxNormalTurn);
-  ro.tractionFactor = get("kg", ro.tractionFactor);
-  // One E16 plane per joint (RelaxOptions::planeGroup), as MeshNetwork's Paper method; group=0:
+  ro.run.threads = threads;
+  ro.traction.maxDiameter = dMax;
+  ro.run.maxSteps = static_cast<int>(get("steps", ro.run.maxSteps));
+  ro.integrator.timeStep = get("dt", ro.integrator.timeStep);
+  ro.contact.normalDamping = get("cn", ro.contact.normalDamping);
+  ro.contact.globalDamping = get("cg", ro.contact.globalDamping);
+  ro.integrator.quenchVelocity = get("quench", ro.integrator.quenchVelocity) > 0.5;
+  ro.limits.slideAtInPlaneLimit = get("slide", ro.limits.slideAtInPlaneLimit) > 0.5;
+  ro.integrator.kind =
+      get("fire", ro.integrator.kind == Integrator::Fire) > 0.5 ? Integrator::Fire : Integrator::Damped;
+  ro.integrator.fire.maxTimeStep = get("dtmax", ro.integrator.fire.maxTimeStep);
+  ro.integrator.fire.minTimeStep = get("dtmin", ro.integrator.fire.minTimeStep);
+  ro.integrator.fire.alphaStart = get("alpha", ro.integrator.fire.alphaStart);
+  ro.integrator.fire.alphaDecay = get("falpha", ro.integrator.fire.alphaDecay);
+  ro.integrator.fire.increase = get("finc", ro.integrator.fire.increase);
+  ro.integrator.fire.decrease = get("fdec", ro.integrator.fire.decrease);
+  ro.integrator.fire.delay = static_cast<int>(get("delay", ro.integrator.fire.delay));
+  ro.integrator.fire.perFace = get("perface", ro.integrator.fire.perFace) > 0.5;
+  ro.plane.maxNormalTurn = get("turn", ro.plane.maxNormalTurn);
+  ro.traction.factor = get("kg", ro.traction.factor);
+  // One E16 plane per joint (RelaxOptions::Plane::group), as MeshNetwork's Paper method; group=0:
   // the paper's plane per face (the faithful path's).
   if (get("group", get("paper", 0) > 0.5 ? 0 : 1) != 0)
-    for (const Face& f : split.faces) ro.planeGroup.push_back(f.joint);
-  ro.convergenceOverlap = get("conv", ro.convergenceOverlap);
-  ro.inPlaneLimit = get("e15", ro.inPlaneLimit);
-  ro.keepPlaneWithinNormalLimit = get("e14", ro.keepPlaneWithinNormalLimit) > 0.5;
-  ro.skin = get("skin", ro.skin);
-  ro.sleepingFaces = get("sleep", ro.sleepingFaces) > 0.5;
+    for (const Face& f : split.faces) ro.plane.group.push_back(f.joint);
+  ro.run.convergenceOverlap = get("conv", ro.run.convergenceOverlap);
+  ro.limits.inPlaneOffset = get("e15", ro.limits.inPlaneOffset);
+  ro.plane.keepWithinNormalLimit = get("e14", ro.plane.keepWithinNormalLimit) > 0.5;
+  ro.speed.skin = get("skin", ro.speed.skin);
+  ro.speed.sleepingFaces = get("sleep", ro.speed.sleepingFaces) > 0.5;
   const int trace = static_cast<int>(get("trace", 0));
   const Particles initial = p;
   int calls = 0;
@@ -142,7 +141,7 @@ int main(int argc, char** argv) {
   const RelaxReport rr = RelaxParticles(faces, p, ro, [&](double, double m) {
     ++calls;
     if (trace > 0 && calls % trace == 0)
-      std::printf("  step %d: max overlap %.3f r\n", calls * ro.checkInterval, m);
+      std::printf("  step %d: max overlap %.3f r\n", calls * ro.run.checkInterval, m);
     return true;
   });
   const double tRelax = Now() - t0;
@@ -283,10 +282,10 @@ int main(int argc, char** argv) {
     // Pairs above the criterion by kind, and how many faces they touch: same face (interior,
     // with a boundary particle), the other half of a split joint, another joint; members at the
     // E15 limit (offset >= 9.9 r) and on faces held at the normal-turn bound.
-    const double crit = ro.convergenceOverlap;
+    const double crit = ro.run.convergenceOverlap;
     std::map<int, bool> atTurn;
-    if (ro.maxNormalTurn > 0)
-      for (const auto& [f, t] : turnOf) atTurn[f] = t > ro.maxNormalTurn - 0.01;
+    if (ro.plane.maxNormalTurn > 0)
+      for (const auto& [f, t] : turnOf) atTurn[f] = t > ro.plane.maxNormalTurn - 0.01;
     auto atE15 = [&](std::size_t i) {
       const Vec3 e = p.Position(i) - initial.Position(i);
       const Vec3 n0 = faces[static_cast<std::size_t>(p.face[i])].plane.normal;

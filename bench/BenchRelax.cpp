@@ -74,11 +74,11 @@ void Run(const std::vector<PlanarPolygon>& faces, double r, int maxSteps, const 
     const double t1 = Now();
     const std::clock_t c1 = std::clock();
     RelaxOptions ro = base;
-    ro.threads = threads;
-    ro.maxSteps = maxSteps;
+    ro.run.threads = threads;
+    ro.run.maxSteps = maxSteps;
     const bool trace = std::getenv("JM_BENCH_TRACE") != nullptr;
     const RelaxReport rr = RelaxParticles(faces, p, ro, [&](double f, double m) {
-      if (trace) std::printf("      step %.0f max overlap %.4f\n", f * ro.maxSteps, m);
+      if (trace) std::printf("      step %.0f max overlap %.4f\n", f * ro.run.maxSteps, m);
       return true;
     });
     const double t2 = Now();
@@ -120,15 +120,15 @@ int main(int argc, char** argv) {
   const double rBig = argc > 2 ? std::atof(argv[2]) : 0.015;
   const int bigSteps = argc > 3 ? std::atoi(argv[3]) : 20000;
   RelaxOptions base;
-  if (argc > 4) base.timeStep = std::atof(argv[4]);
-  if (argc > 5) base.normalDamping = std::atof(argv[5]);
-  if (argc > 6) base.globalDamping = std::atof(argv[6]);
-  if (argc > 7) base.maxStepDisplacement = std::atof(argv[7]);
-  if (std::getenv("JM_BENCH_SKIN")) base.skin = std::atof(std::getenv("JM_BENCH_SKIN"));
+  if (argc > 4) base.integrator.timeStep = std::atof(argv[4]);
+  if (argc > 5) base.contact.normalDamping = std::atof(argv[5]);
+  if (argc > 6) base.contact.globalDamping = std::atof(argv[6]);
+  if (argc > 7) base.integrator.maxStepDisplacement = std::atof(argv[7]);
+  if (std::getenv("JM_BENCH_SKIN")) base.speed.skin = std::atof(std::getenv("JM_BENCH_SKIN"));
   const int smallSteps = std::getenv("JM_BENCH_STEPS") ? std::atoi(std::getenv("JM_BENCH_STEPS")) : 20000;
-  base.checkInterval = std::getenv("JM_BENCH_CHECK") ? std::atoi(std::getenv("JM_BENCH_CHECK")) : 10;
-  std::printf("dfn128: %zu faces (whole joints); dt %.3g, c_n %.3g, c_g %.3g\n", faces.size(), base.timeStep,
-              base.normalDamping, base.globalDamping);
+  base.run.checkInterval = std::getenv("JM_BENCH_CHECK") ? std::atoi(std::getenv("JM_BENCH_CHECK")) : 10;
+  std::printf("dfn128: %zu faces (whole joints); dt %.3g, c_n %.3g, c_g %.3g\n", faces.size(),
+              base.integrator.timeStep, base.contact.normalDamping, base.contact.globalDamping);
   Run(faces, 0.06, smallSteps, base, true);
   if (rBig > 0.0) {
     std::printf("dfn128 scaled (smaller radius):\n");

@@ -197,7 +197,7 @@ TEST(Mesher, Dfn128DenseEvenAndNormalsTurnLessThanFourDegrees) {
 
 // E14 bounds a node's offset along its joint's normal by 2r (nodes are seeded on the joint).
 // The plane projection after the E14 clamp used to let split-face nodes exceed it (2.06 r);
-// the Paper method keeps every face plane inside it (RelaxOptions::keepPlaneWithinNormalLimit).
+// the Paper method keeps every face plane inside it (RelaxOptions::Plane::keepWithinNormalLimit).
 TEST(Mesher, Dfn128NodesWithinE14OfTheirJointPlane) {
   const MeshResult& m = Meshed("dfn128", 1);
   const ValidationResult v = ValidateNetwork(test::LoadCase("dfn128"), {});

@@ -78,10 +78,10 @@ struct ConformingOptions {
   /// RunReport::converged = false). From the lattice start 20 steps give the quality of 500
   /// (dfn128: mean q 0.9826 both, docs/CONFORMING.md); the smoothing does the rest.
   int maxRelaxSteps = 20;
-  /// Relaxation integrator of the conforming method (RelaxOptions::integrator). With Fire the
+  /// Relaxation integrator of the conforming method (RelaxOptions::Integration::kind). With Fire the
   /// contact and global damping are off and FIRE's dt reaches 0.6, alpha restarts at 0.2, as on
   /// MeshNetwork's paper path. Measured no better than Damped here (docs/CONFORMING.md).
-  RelaxOptions::Integrator relaxIntegrator = RelaxOptions::Integrator::Damped;
+  Integrator relaxIntegrator = Integrator::Damped;
   /// Stall criterion (0 = off): the relaxation of a joint stops when its max overlap has not
   /// fallen below (1 - stallImprovement) times its best value of stallChecks checks earlier
   /// (a check every 10 steps). The run is then reported as stopped on the stall, not converged.

@@ -24,7 +24,7 @@ struct RunReport {
   bool stalled = false;   ///< Paper: stopped on MeshOptions::stallSteps (not converged)
   double maxOverlap = 0;  ///< max overlap / r at the end
   /// Paper: particle-steps integrated; below particles x steps when faces slept
-  /// (RelaxOptions::sleepingFaces). 0 for the conforming method.
+  /// (RelaxOptions::Speed::sleepingFaces). 0 for the conforming method.
   double awakeParticleSteps = 0;
   /// Per phase. Paper: wall seconds. Conforming: geometry in wall seconds; seed, relax and
   /// triangulate (with the smoothing) summed over the joints, which run in parallel

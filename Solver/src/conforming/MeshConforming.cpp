@@ -675,11 +675,11 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     for (std::size_t i = n1; i < pts.size(); ++i)
       p.Add(poly.plane.Lift(pts[i]), 0, false, pinned[i] || ptSize[i] < 0.95 * h0);
     RelaxOptions ro;
-    if (conf.relaxIntegrator == RelaxOptions::Integrator::Fire) UseMeasuredFire(ro);
-    ro.maxSteps = relaxSteps;
-    ro.convergenceOverlap = options.convergenceOverlap;
-    ro.threads = 1;  // joints run in parallel
-    ro.maxDiameter = dMax;
+    if (conf.relaxIntegrator == Integrator::Fire) UseMeasuredFire(ro);
+    ro.run.maxSteps = relaxSteps;
+    ro.run.convergenceOverlap = options.convergenceOverlap;
+    ro.run.threads = 1;  // joints run in parallel
+    ro.traction.maxDiameter = dMax;
     // Stall: the max overlap (one value per check) has not fallen below (1 - stallImprovement)
     // times the best of the checks before the last stallChecks ones.
     detail::StallWatch stall(conf.stallChecks, conf.stallImprovement);

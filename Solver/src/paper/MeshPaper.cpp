@@ -62,16 +62,16 @@ Particles SeedFaces(const std::vector<PlanarPolygon>& faces, const MeshOptions& 
 RelaxOptions FaceRelaxOptions(const MeshOptions& options, const SplitResult& split, double maxDiameter) {
   RelaxOptions relaxOptions =
       options.paper.faithfulPaper ? FaithfulPaperRelaxOptions() : PaperMethodRelaxOptions();
-  relaxOptions.maxSteps = options.maximumNumberOfSteps;
-  relaxOptions.convergenceOverlap = options.convergenceOverlap;
-  relaxOptions.threads = options.numberOfThreads;
-  relaxOptions.maxDiameter = maxDiameter;  // E13 uses D_max of the input joints
-  relaxOptions.tractionFactor = options.paper.tractionFactor;
+  relaxOptions.run.maxSteps = options.maximumNumberOfSteps;
+  relaxOptions.run.convergenceOverlap = options.convergenceOverlap;
+  relaxOptions.run.threads = options.numberOfThreads;
+  relaxOptions.traction.maxDiameter = maxDiameter;  // E13 uses D_max of the input joints
+  relaxOptions.traction.factor = options.paper.tractionFactor;
   // One E16 plane per joint: with a plane per face the halves of a split joint settle at
   // different offsets along the normal and slide over each other (dfn128: 1,345 overlapping
   // triangle pairs). The faithful path keeps the paper's plane per face.
   if (!options.paper.faithfulPaper)
-    for (const Face& f : split.faces) relaxOptions.planeGroup.push_back(f.joint);
+    for (const Face& f : split.faces) relaxOptions.plane.group.push_back(f.joint);
   return relaxOptions;
 }
 
@@ -82,7 +82,7 @@ void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxD
   // faithful path: the paper's damped dynamics plateau for thousands of steps and then converge
   // (dfn128 stalled at 4000 steps, 0.216 r).
   const int stallSteps = options.paper.faithfulPaper ? 0 : options.paper.stallSteps;
-  detail::StallWatch stall(stallSteps / std::max(1, relaxOptions.checkInterval), 0.01);
+  detail::StallWatch stall(stallSteps / std::max(1, relaxOptions.run.checkInterval), 0.01);
   bool stalled = false;
   const RelaxReport relax =
       RelaxParticles(faces.polygons, particles, relaxOptions, [&](double fraction, double overlap) {

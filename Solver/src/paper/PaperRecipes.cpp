@@ -37,17 +37,17 @@ RelaxOptions PaperMethodRelaxOptions() {
   UseMeasuredFire(o);
   // Split faces: boundary particles that reach E15 slide along it; E14 holds after the plane
   // projection; small faces squeezed between crossing faces do not tumble (< 4 degrees).
-  o.slideAtInPlaneLimit = true;
-  o.keepPlaneWithinNormalLimit = true;
-  o.maxNormalTurn = 3.0;
+  o.limits.slideAtInPlaneLimit = true;
+  o.plane.keepWithinNormalLimit = true;
+  o.plane.maxNormalTurn = 3.0;
   // Verlet skin 1.5 r: with sleeping faces the steps got cheap and the list builds dominated;
   // dfn128 (seeds 1 and 10, 180 and 240 steps): 49-51 builds and 0.97-1.08 s of relaxation
   // with 1 r, 32-33 builds and 0.64-0.65 s with 1.5 r, 24-26 builds and 0.59-0.64 s with 2 r.
-  o.skin = 1.5;
+  o.speed.skin = 1.5;
   // The last part of a run is a few hot spots where faces meet: the balanced faces around them
   // sleep. dfn128 over 16 seeds: a median of 121 full-step equivalents (100-162) against 280
   // steps (170-1020) awake (docs/RELAXATION.md).
-  o.sleepingFaces = true;
+  o.speed.sleepingFaces = true;
   return o;
 }
 
@@ -55,8 +55,8 @@ RelaxOptions FaithfulPaperRelaxOptions() {
   RelaxOptions o;
   // The split chords' coincident rows throw particles to their E15 limit, and the crowded spots
   // oscillate at the damping's stability edge: without these two the run never converges.
-  o.slideAtInPlaneLimit = true;
-  o.quenchVelocity = true;
+  o.limits.slideAtInPlaneLimit = true;
+  o.integrator.quenchVelocity = true;
   return o;
 }
 

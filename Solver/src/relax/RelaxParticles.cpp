@@ -59,14 +59,6 @@ struct State {
 
 }  // namespace
 
-void UseMeasuredFire(RelaxOptions& o) {
-  o.integrator = RelaxOptions::Integrator::Fire;
-  o.normalDamping = 0.0;
-  o.globalDamping = 0.0;
-  o.fireMaxTimeStep = 0.6;
-  o.fireAlphaStart = 0.2;
-}
-
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
                            const RelaxOptions& o,
                            const std::function<bool(double fraction, double maxOverlap)>& progress) {
@@ -81,9 +73,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   if (n == 0) return report;
   // 0 = all cores, but at most one thread per 8192 particles: below that the per-step barriers
   // cost more than the work (results are the same for any count).
-  const int threads =
-      o.threads > 0 ? o.threads : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
-  const int checkInterval = std::max(1, o.checkInterval);
+  const int threads = o.run.threads > 0
+                          ? o.run.threads
+                          : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
+  const int checkInterval = std::max(1, o.run.checkInterval);
 
   // --- Working order: by face, then by a coarse 3D cell (cache locality of the gather).
   State st;
@@ -132,7 +125,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // state), which saves six arrays of memory traffic; the damped integrator integrates inside
   // its gather, while the other particles' current state is still being read, so it writes a
   // second buffer (swapped with the current one after each step).
-  const bool fire = o.integrator == RelaxOptions::Integrator::Fire;
+  const bool fire = o.integrator.kind == Integrator::Fire;
   if (!fire) {
     st.xn = st.x;
     st.yn = st.y;
@@ -155,17 +148,17 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   st.zb = st.z;
 
   // --- Faces and chunks.
-  double dMax = o.maxDiameter;
+  double dMax = o.traction.maxDiameter;
   if (!(dMax > 0.0))
     for (const PlanarPolygon& f : faces) dMax = std::max(dMax, f.Diameter());
   if (!(dMax > 0.0)) dMax = 1.0;
-  const double kn = o.normalStiffness;
-  const double mass = o.mass;
+  const double kn = o.contact.normalStiffness;
+  const double mass = o.contact.mass;
   const double tUnit = std::sqrt(mass / kn);
-  const double dt = o.timeStep * tUnit;
-  const double cn = o.normalDamping * std::sqrt(mass * kn);
-  const double cg = o.globalDamping * std::sqrt(kn / mass) * mass;
-  const double kg = o.tractionFactor * kn * r / dMax;
+  const double dt = o.integrator.timeStep * tUnit;
+  const double cn = o.contact.normalDamping * std::sqrt(mass * kn);
+  const double cg = o.contact.globalDamping * std::sqrt(kn / mass) * mass;
+  const double kg = o.traction.factor * kn * r / dMax;
   report.tractionStiffness = kg;
 
   std::vector<FaceState> fs(static_cast<std::size_t>(nFaces));
@@ -196,15 +189,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // E16 plane groups, faces in increasing order (the sums are added in that order); every face of
   // a group starts on its first face's plane, so the sums of all of them share one reference point.
   std::vector<std::vector<int>> groups;
-  if (o.planeGroup.empty()) {
+  if (o.plane.group.empty()) {
     for (int f = 0; f < nFaces; ++f) groups.push_back({f});
   } else {
-    if (o.planeGroup.size() != static_cast<std::size_t>(nFaces))
-      throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(o.planeGroup.size()) +
+    if (o.plane.group.size() != static_cast<std::size_t>(nFaces))
+      throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(o.plane.group.size()) +
                            " entries for " + std::to_string(nFaces) + " faces");
     std::map<int, std::size_t> index;
     for (int f = 0; f < nFaces; ++f) {
-      const auto it = index.emplace(o.planeGroup[static_cast<std::size_t>(f)], groups.size()).first;
+      const auto it = index.emplace(o.plane.group[static_cast<std::size_t>(f)], groups.size()).first;
       if (it->second == groups.size()) groups.emplace_back();
       groups[it->second].push_back(f);
     }
@@ -222,13 +215,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const int nGroups = static_cast<int>(groups.size());
 
   const double diam = 2.0 * r, diam2 = diam * diam;
-  const double vcap = o.maxStepDisplacement > 0.0 ? o.maxStepDisplacement * r / dt : 1e300;
+  const double vcap =
+      o.integrator.maxStepDisplacement > 0.0 ? o.integrator.maxStepDisplacement * r / dt : 1e300;
   const double vcap2 = vcap * vcap;
   const double tiny = 1e-9 * r;
   // Clamped a hair inside the limits, so the plane projection that follows cannot push a
   // particle over them.
-  const double normalLim = (1.0 - 1e-3) * o.normalLimit * r, inPlaneLim = (1.0 - 1e-3) * o.inPlaneLimit * r;
-  const double skin = std::max(0.05, o.skin) * r;
+  const double normalLim = (1.0 - 1e-3) * o.limits.normalOffset * r,
+               inPlaneLim = (1.0 - 1e-3) * o.limits.inPlaneOffset * r;
+  const double skin = std::max(0.05, o.speed.skin) * r;
   const double cutoff = diam + skin;
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   detail::NeighbourList list;
@@ -347,7 +342,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     double h, hOverMass, cap2;
   };
   auto stepSize = [&](double h) {
-    return StepSize{h, h / mass, o.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
+    return StepSize{h, h / mass,
+                    o.integrator.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
   };
   // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
   // start from (qx, qy, qz): Euler step with time step hs.h, quenching, step cap, E14/E15 clamps;
@@ -399,7 +395,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       py = st.y0[ui] + en * F.n0[1] + s * ty;
       pz = st.z0[ui] + en * F.n0[2] + s * tz;
       ++clampP;
-      if (o.slideAtInPlaneLimit) {
+      if (o.limits.slideAtInPlaneLimit) {
         // Slide along the limit: drop the outward radial velocity, so a clamped particle
         // does not keep pushing (and keep being pushed back) at the 10 r circle.
         const double vr = (qx * tx + qy * ty + qz * tz) / tl;
@@ -449,15 +445,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     int positiveSteps = 0;
     bool zero = false;
   };
-  std::vector<FireState> fire_(o.firePerFace ? static_cast<std::size_t>(std::max(1, nFaces)) : 1);
+  std::vector<FireState> fire_(o.integrator.fire.perFace ? static_cast<std::size_t>(std::max(1, nFaces)) : 1);
   for (FireState& S : fire_) {
     S.dt = dt;
-    S.alpha = o.fireAlphaStart;
+    S.alpha = o.integrator.fire.alphaStart;
   }
-  const double turnLimit = o.maxNormalTurn * kPi / 180.0;
+  const double turnLimit = o.plane.maxNormalTurn * kPi / 180.0;
   const double cosTurnLimit = std::cos(turnLimit), sinTurnLimit = std::sin(turnLimit);
-  const double dtMax = std::max(o.fireMaxTimeStep, o.timeStep) * tUnit;
-  const double dtMin = std::min(o.fireMinTimeStep, o.timeStep) * tUnit;
+  const double dtMax = std::max(o.integrator.fire.maxTimeStep, o.integrator.timeStep) * tUnit;
+  const double dtMin = std::min(o.integrator.fire.minTimeStep, o.integrator.timeStep) * tUnit;
 
   // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
   // chunk sleeps); per face its plane group.
@@ -474,7 +470,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // step is integrated from forces computed for them.
   std::vector<char> waking(static_cast<std::size_t>(nFaces), 0);
   auto updateSleeping = [&]() {
-    const double limit = o.convergenceOverlap * r;
+    const double limit = o.run.convergenceOverlap * r;
     std::vector<char> keep(static_cast<std::size_t>(nFaces), 0);
     for (int c = 0; c < nChunks; ++c) {
       if (chunkMax[static_cast<std::size_t>(c)] < limit) continue;
@@ -538,8 +534,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       build();
       maxDisp2 = 0.0;
     }
-    const bool check = step % checkInterval == 0 || step == o.maxSteps;
-    const bool last = step >= o.maxSteps;
+    const bool check = step % checkInterval == 0 || step == o.run.maxSteps;
+    const bool last = step >= o.run.maxSteps;
 
     // --- Pass 1 (gather): forces on each particle from its own list and the largest overlap of
     // the state. Damped: integration, E14/E15 and the partial plane-fit sums of each chunk in
@@ -597,7 +593,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
           continue;
         }
-        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dampedStep, o.quenchVelocity, clampN, clampP);
+        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dampedStep, o.integrator.quenchVelocity, clampN, clampP);
         addPlane(ui, F, ps);
       }
       if (fire)
@@ -617,7 +613,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     // --- Convergence, progress, step limit (on the state before this step's update).
     if (check) {
       report.maxOverlap = maxDelta / r;
-      if (maxDelta < o.convergenceOverlap * r) {
+      if (maxDelta < o.run.convergenceOverlap * r) {
         report.converged = true;
         break;
       }
@@ -626,11 +622,12 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         break;
       }
       if (step > 0 && progress &&
-          !progress(static_cast<double>(step) / static_cast<double>(std::max(1, o.maxSteps)), maxDelta / r)) {
+          !progress(static_cast<double>(step) / static_cast<double>(std::max(1, o.run.maxSteps)),
+                    maxDelta / r)) {
         report.aborted = true;
         break;
       }
-      if (o.sleepingFaces && (sleeping || maxDelta < 2.0 * o.convergenceOverlap * r)) {
+      if (o.speed.sleepingFaces && (sleeping || maxDelta < 2.0 * o.run.convergenceOverlap * r)) {
         sleeping = true;
         updateSleeping();
       }
@@ -641,11 +638,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     if (fire) {
       // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
       // nearly independent systems, and one face's P <= 0 need not stop the others.
-      const int controllers = o.firePerFace ? nFaces : 1;
+      const int controllers = o.integrator.fire.perFace ? nFaces : 1;
       for (int g = 0; g < controllers; ++g) {
         PowerSums t;
-        const int c0 = o.firePerFace ? fs[static_cast<std::size_t>(g)].firstChunk : 0;
-        const int c1 = o.firePerFace ? fs[static_cast<std::size_t>(g)].endChunk : nChunks;
+        const int c0 = o.integrator.fire.perFace ? fs[static_cast<std::size_t>(g)].firstChunk : 0;
+        const int c1 = o.integrator.fire.perFace ? fs[static_cast<std::size_t>(g)].endChunk : nChunks;
         for (int c = c0; c < c1; ++c) {
           const PowerSums& pw = power[static_cast<std::size_t>(c)];
           t.fv += pw.fv;
@@ -658,16 +655,16 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         S.toForce = 0.0;
         if (t.vv > 0.0) {
           if (t.fv > 0.0) {
-            if (++S.positiveSteps > o.fireDelay) {
-              S.dt = std::min(S.dt * o.fireIncrease, dtMax);
-              S.alpha *= o.fireAlphaDecay;
+            if (++S.positiveSteps > o.integrator.fire.delay) {
+              S.dt = std::min(S.dt * o.integrator.fire.increase, dtMax);
+              S.alpha *= o.integrator.fire.alphaDecay;
             }
             S.keep = 1.0 - S.alpha;
             S.toForce = t.ff > 0.0 ? S.alpha * std::sqrt(t.vv / t.ff) : 0.0;
           } else {
             S.positiveSteps = 0;
-            S.dt = std::max(S.dt * o.fireDecrease, dtMin);
-            S.alpha = o.fireAlphaStart;
+            S.dt = std::max(S.dt * o.integrator.fire.decrease, dtMin);
+            S.alpha = o.integrator.fire.alphaStart;
             S.zero = true;
             ++report.fireRestarts;
           }
@@ -680,7 +677,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     auto fireUpdate = [&](int c, std::size_t& normalClamps, std::size_t& inPlaneClamps) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-      const FireState& S = fire_[o.firePerFace ? static_cast<std::size_t>(ch.face) : 0];
+      const FireState& S = fire_[o.integrator.fire.perFace ? static_cast<std::size_t>(ch.face) : 0];
       const bool zero = S.zero;
       const double keep = S.keep, toForce = S.toForce;
       const StepSize hs = stepSize(S.dt);
@@ -833,7 +830,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
                c < fs[static_cast<std::size_t>(f)].endChunk; ++c)
             fireUpdate(c, clampN, clampP);
       fitPlane(group);
-      if (o.keepPlaneWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
+      if (o.plane.keepWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
       const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
       for (std::size_t k = 1; k < group.size(); ++k) {
         FaceState& F = fs[static_cast<std::size_t>(group[k])];

@@ -65,7 +65,7 @@ Relaxed SeedAndRelax(std::vector<PlanarPolygon> faces, double r, int threads = 0
   out.initial = SeedParticles(out.faces, so, sr);
   out.p = out.initial;
   RelaxOptions ro;
-  ro.threads = threads;
+  ro.run.threads = threads;
   out.report = RelaxParticles(out.faces, out.p, ro);
   return out;
 }
@@ -185,7 +185,7 @@ TEST(Relaxation, FixedParticlesNeverMove) {
   for (std::size_t i = 0; i < p.Size(); i += 7) p.fixed[i] = 1;
   const Particles before = p;
   RelaxOptions ro;
-  ro.maxSteps = 50;
+  ro.run.maxSteps = 50;
   RelaxParticles(faces, p, ro);
   std::size_t moved = 0;
   for (std::size_t i = 0; i < p.Size(); ++i) {
@@ -205,7 +205,7 @@ TEST(Relaxation, AbortStopsWithinOneCheckInterval) {
   SeedReport sr;
   Particles p = SeedParticles(faces, so, sr);
   RelaxOptions ro;
-  ro.checkInterval = 10;
+  ro.run.checkInterval = 10;
   int calls = 0;
   const RelaxReport rep = RelaxParticles(faces, p, ro, [&](double fraction, double overlap) {
     ++calls;
@@ -227,7 +227,7 @@ TEST(Relaxation, StepLimitIsReported) {
   SeedReport sr;
   Particles p = SeedParticles(faces, so, sr);
   RelaxOptions ro;
-  ro.maxSteps = 5;
+  ro.run.maxSteps = 5;
   const RelaxReport rep = RelaxParticles(faces, p, ro);
   EXPECT_EQ(rep.steps, 5);
   EXPECT_TRUE(rep.stepLimitReached);
@@ -245,7 +245,7 @@ Relaxed SeedAndRelaxPaperMethod(std::vector<PlanarPolygon> faces, double r, int 
   SeedReport sr;
   out.initial = SeedParticles(out.faces, PaperMethodSeedOptions(r, 1, threads), sr);
   out.p = out.initial;
-  ro.threads = threads;
+  ro.run.threads = threads;
   out.report = RelaxParticles(out.faces, out.p, ro);
   return out;
 }
@@ -271,7 +271,7 @@ TEST(Relaxation, PaperMethodOptionsConvergeKeepTheGapAndAreThreadIndependent) {
 
 TEST(Relaxation, FirePerFaceIsThreadIndependentToo) {
   RelaxOptions ro = PaperMethodRelaxOptions();
-  ro.firePerFace = true;
+  ro.integrator.fire.perFace = true;
   const Relaxed a = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
   const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2, ro);
   CheckInvariants(a);
@@ -293,12 +293,12 @@ double OffPlane(const Particles& p, const std::vector<int>& faceGroup, int group
 
 }  // namespace
 
-// RelaxOptions::planeGroup: the split faces of one joint share one E16 plane, so after relaxing
+// RelaxOptions::Plane::group: the split faces of one joint share one E16 plane, so after relaxing
 // every particle of a joint lies on one plane; the same on 1 and 2 threads.
 TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
   const std::vector<int> jointOfFace = {0, 0, 0, 0, 1, 1, 2};  // three_orthogonal's split
   RelaxOptions ro = PaperMethodRelaxOptions();
-  ro.planeGroup = jointOfFace;
+  ro.plane.group = jointOfFace;
   const Relaxed a = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
   const Relaxed b = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 2, ro);
   CheckInvariants(a);
@@ -307,17 +307,17 @@ TEST(Relaxation, PlaneGroupKeepsTheFacesOfAJointOnOnePlane) {
 
   Particles p = a.initial;
   RelaxOptions wrong = PaperMethodRelaxOptions();
-  wrong.planeGroup = {0, 0, 1};  // 3 entries for 7 faces
+  wrong.plane.group = {0, 0, 1};  // 3 entries for 7 faces
   EXPECT_THROW(RelaxParticles(ThreeOrthogonalFaces(), p, wrong), JointMeshError);
 }
 
-// RelaxOptions::sleepingFaces: the faces without a hot contact stop moving; the run still
+// RelaxOptions::Speed::sleepingFaces: the faces without a hot contact stop moving; the run still
 // converges with every invariant, the reported max overlap is the exact one of the returned state
 // (independent pair search, in CheckInvariants), something did sleep, and 1 and 2 threads agree.
 TEST(Relaxation, SleepingFacesConvergeExactlyAndAreThreadIndependent) {
   // dfn128's 128 whole joints: many faces, hot spots where they cross.
   RelaxOptions ro = PaperMethodRelaxOptions();
-  ro.sleepingFaces = true;
+  ro.speed.sleepingFaces = true;
   const Relaxed a = SeedAndRelaxPaperMethod(Dfn128Faces(), 0.06, 1, ro);
   const Relaxed b = SeedAndRelaxPaperMethod(Dfn128Faces(), 0.06, 2, ro);
   CheckInvariants(a);
@@ -329,8 +329,8 @@ TEST(Relaxation, SleepingFacesConvergeExactlyAndAreThreadIndependent) {
   ExpectSamePositions(a, b);
 
   // Without sleeping every particle is integrated at every step.
-  ro.sleepingFaces = false;
-  ro.planeGroup = {0, 0, 0, 0, 1, 1, 2};
+  ro.speed.sleepingFaces = false;
+  ro.plane.group = {0, 0, 0, 0, 1, 1, 2};
   const Relaxed c = SeedAndRelaxPaperMethod(ThreeOrthogonalFaces(), 0.1, 1, ro);
   EXPECT_EQ(c.report.awakeParticleSteps, static_cast<double>(c.p.Size()) * c.report.steps);
 }
