@@ -31,6 +31,7 @@ add_library(JointMeshSolver STATIC
   src/inputs/StochasticNetwork.cpp
 
   src/relax/RelaxOptions.cpp
+  src/relax/RelaxState.cpp
   src/relax/NeighbourList.cpp
   src/relax/RelaxParticles.cpp
 

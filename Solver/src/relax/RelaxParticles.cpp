@@ -1,60 +1,30 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relax/RelaxParticles.h"
 
-#include "jointmesh/core/Diagnostics.h"
 #include "relax/NeighbourList.h"
+#include "relax/RelaxState.h"
 
 #include <omp.h>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numeric>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 namespace jointmesh {
 
+using namespace detail;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Work is split into chunks of at most this many particles of one face. The chunking depends
-// only on the face sizes, so the plane-fit sums (added chunk by chunk, in order) do not depend on
-// the thread count.
-constexpr int kChunk = 1024;
-
-struct Chunk {
-  int begin = 0, end = 0, face = 0;
-};
 
 // Per-chunk partial sums of the least-squares plane fit, relative to the face's reference point.
 struct PlaneSums {
   double s[3] = {0, 0, 0};
   double S[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
   int count = 0;
-};
-
-struct FaceState {
-  double centre[3];  // x_c of E9: the polygon centroid
-  double n0[3];      // initial normal (E14/E15)
-  double u[3];       // in-plane axis, for the coincident-pair fallback direction
-  double point[3];   // current plane: mean point
-  double normal[3];  // current plane: unit normal
-  int firstChunk = 0, endChunk = 0;
-};
-
-// The whole state in the working order (faces contiguous, spatially sorted inside a face).
-struct State {
-  std::size_t n = 0;
-  std::vector<double> x, y, z, vx, vy, vz;        // current
-  std::vector<double> xn, yn, zn, vxn, vyn, vzn;  // next (damped integrator: written by the gather)
-  std::vector<double> x0, y0, z0;                 // initial positions
-  std::vector<double> xb, yb, zb;                 // positions at the last neighbour-list build
-  std::vector<int> face;
-  std::vector<char> fixed;
-  std::vector<std::size_t> original;  // working index -> input index
 };
 
 }  // namespace
@@ -78,76 +48,16 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
                           : std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 8192)));
   const int checkInterval = std::max(1, o.run.checkInterval);
 
-  // --- Working order: by face, then by a coarse 3D cell (cache locality of the gather).
-  State st;
-  st.n = n;
-  {
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    Vec3 lo = particles.Position(0), hi = lo;
-    for (std::size_t i = 0; i < n; ++i) {
-      lo = lo.cwiseMin(particles.Position(i));
-      hi = hi.cwiseMax(particles.Position(i));
-    }
-    const double h = 8.0 * r;
-    const Vec3 ext = (hi - lo) / h;
-    const long long nx = static_cast<long long>(ext.x()) + 1, ny = static_cast<long long>(ext.y()) + 1;
-    std::vector<long long> key(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 c = (particles.Position(i) - lo) / h;
-      key[i] = (static_cast<long long>(c.z()) * ny + static_cast<long long>(c.y())) * nx +
-               static_cast<long long>(c.x());
-    }
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      if (particles.face[a] != particles.face[b]) return particles.face[a] < particles.face[b];
-      if (key[a] != key[b]) return key[a] < key[b];
-      return a < b;
-    });
-    st.original = order;
-    auto gather = [&](const std::vector<double>& src, std::vector<double>& dst) {
-      dst.resize(n);
-      for (std::size_t k = 0; k < n; ++k) dst[k] = src[order[k]];
-    };
-    gather(particles.x, st.x);
-    gather(particles.y, st.y);
-    gather(particles.z, st.z);
-    st.face.resize(n);
-    st.fixed.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      st.face[k] = particles.face[order[k]];
-      st.fixed[k] = particles.fixed.size() == n ? particles.fixed[order[k]] : 0;
-    }
-  }
-  st.vx.assign(n, 0.0);
-  st.vy.assign(n, 0.0);
-  st.vz.assign(n, 0.0);
-  // The next state: FIRE updates in place (after its gather, no pass reads another particle's
-  // state), which saves six arrays of memory traffic; the damped integrator integrates inside
-  // its gather, while the other particles' current state is still being read, so it writes a
-  // second buffer (swapped with the current one after each step).
   const bool fire = o.integrator.kind == Integrator::Fire;
-  if (!fire) {
-    st.xn = st.x;
-    st.yn = st.y;
-    st.zn = st.z;
-    st.vxn = st.vx;
-    st.vyn = st.vy;
-    st.vzn = st.vz;
-  }
+  RelaxState st = MakeRelaxState(particles, fire);
   std::vector<double>& xNext = fire ? st.x : st.xn;
   std::vector<double>& yNext = fire ? st.y : st.yn;
   std::vector<double>& zNext = fire ? st.z : st.zn;
   std::vector<double>& vxNext = fire ? st.vx : st.vxn;
   std::vector<double>& vyNext = fire ? st.vy : st.vyn;
   std::vector<double>& vzNext = fire ? st.vz : st.vzn;
-  st.x0 = st.x;
-  st.y0 = st.y;
-  st.z0 = st.z;
-  st.xb = st.x;
-  st.yb = st.y;
-  st.zb = st.z;
 
-  // --- Faces and chunks.
+  // --- Constants in absolute units; faces, chunks and plane groups.
   double dMax = o.traction.maxDiameter;
   if (!(dMax > 0.0))
     for (const PlanarPolygon& f : faces) dMax = std::max(dMax, f.Diameter());
@@ -161,58 +71,14 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double kg = o.traction.factor * kn * r / dMax;
   report.tractionStiffness = kg;
 
-  std::vector<FaceState> fs(static_cast<std::size_t>(nFaces));
-  std::vector<Chunk> chunks;
-  {
-    std::size_t k = 0;
-    for (int f = 0; f < nFaces; ++f) {
-      FaceState& F = fs[static_cast<std::size_t>(f)];
-      const PlanarPolygon& poly = faces[static_cast<std::size_t>(f)];
-      const Vec3 c = poly.Centroid();
-      for (int a = 0; a < 3; ++a) {
-        F.centre[a] = c[a];
-        F.n0[a] = poly.plane.normal[a];
-        F.u[a] = poly.plane.u[a];
-        F.point[a] = c[a];
-        F.normal[a] = poly.plane.normal[a];
-      }
-      F.firstChunk = static_cast<int>(chunks.size());
-      const std::size_t b = k;
-      while (k < n && st.face[k] == f) ++k;
-      for (std::size_t s = b; s < k; s += kChunk)
-        chunks.push_back({static_cast<int>(s), static_cast<int>(std::min(k, s + kChunk)), f});
-      F.endChunk = static_cast<int>(chunks.size());
-    }
-  }
-  const int nChunks = static_cast<int>(chunks.size());
+  FaceLayout layout = MakeFaceLayout(faces, st, o.plane.group);
+  std::vector<FaceState>& fs = layout.faces;
+  const std::vector<Chunk>& chunks = layout.chunks;
+  const std::vector<std::vector<int>>& groups = layout.groups;
+  const std::vector<int>& groupOf = layout.groupOf;
+  const int nChunks = layout.ChunkCount();
   std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
-  // E16 plane groups, faces in increasing order (the sums are added in that order); every face of
-  // a group starts on its first face's plane, so the sums of all of them share one reference point.
-  std::vector<std::vector<int>> groups;
-  if (o.plane.group.empty()) {
-    for (int f = 0; f < nFaces; ++f) groups.push_back({f});
-  } else {
-    if (o.plane.group.size() != static_cast<std::size_t>(nFaces))
-      throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(o.plane.group.size()) +
-                           " entries for " + std::to_string(nFaces) + " faces");
-    std::map<int, std::size_t> index;
-    for (int f = 0; f < nFaces; ++f) {
-      const auto it = index.emplace(o.plane.group[static_cast<std::size_t>(f)], groups.size()).first;
-      if (it->second == groups.size()) groups.emplace_back();
-      groups[it->second].push_back(f);
-    }
-    for (const std::vector<int>& g : groups) {
-      const FaceState& lead = fs[static_cast<std::size_t>(g.front())];
-      for (int f : g) {
-        FaceState& F = fs[static_cast<std::size_t>(f)];
-        for (int a = 0; a < 3; ++a) {
-          F.point[a] = lead.point[a];
-          F.normal[a] = lead.normal[a];
-        }
-      }
-    }
-  }
-  const int nGroups = static_cast<int>(groups.size());
+  const int nGroups = layout.GroupCount();
 
   const double diam = 2.0 * r, diam2 = diam * diam;
   const double vcap =
@@ -458,9 +324,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
   // chunk sleeps); per face its plane group.
   std::vector<double> chunkMax(static_cast<std::size_t>(nChunks), 0.0);
-  std::vector<int> groupOf(static_cast<std::size_t>(nFaces), 0);
-  for (int g = 0; g < nGroups; ++g)
-    for (int f : groups[static_cast<std::size_t>(g)]) groupOf[static_cast<std::size_t>(f)] = g;
   auto chunkAwake = [&](int c) {
     return awake[static_cast<std::size_t>(chunks[static_cast<std::size_t>(c)].face)] != 0;
   };
@@ -856,14 +719,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
 
     maxDisp2 = 0.0;
     for (double d2 : groupDisp2) maxDisp2 = std::max(maxDisp2, d2);
-    if (!fire) {
-      st.x.swap(st.xn);
-      st.y.swap(st.yn);
-      st.z.swap(st.zn);
-      st.vx.swap(st.vxn);
-      st.vy.swap(st.vyn);
-      st.vz.swap(st.vzn);
-    }
+    st.Swap();
   }
   report.steps = step;
   report.finalTimeStep = dtNow / tUnit;
@@ -875,12 +731,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     report.maxNormalTurn = std::max(report.maxNormalTurn, std::acos(c) * 180.0 / kPi);
   }
 
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = st.original[k];
-    particles.x[i] = st.x[k];
-    particles.y[i] = st.y[k];
-    particles.z[i] = st.z[k];
-  }
+  WriteBack(st, particles);
   return report;
 }
 
