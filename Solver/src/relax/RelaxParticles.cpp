@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relax/RelaxParticles.h"
 
+#include "relax/ContactLaw.h"
 #include "relax/NeighbourList.h"
 #include "relax/RelaxState.h"
 
@@ -84,7 +85,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double vcap =
       o.integrator.maxStepDisplacement > 0.0 ? o.integrator.maxStepDisplacement * r / dt : 1e300;
   const double vcap2 = vcap * vcap;
-  const double tiny = 1e-9 * r;
   // Clamped a hair inside the limits, so the plane projection that follows cannot push a
   // particle over them.
   const double normalLim = (1.0 - 1e-3) * o.limits.normalOffset * r,
@@ -94,11 +94,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   detail::NeighbourList list;
   // Per-thread scratch of the gather: one particle's contacts (at most its list's length).
-  struct Contacts {
-    std::vector<int> j;
-    std::vector<double> dx, dy, dz, d2;
-  };
-  std::vector<Contacts> contacts(static_cast<std::size_t>(threads));
+  std::vector<ContactScratch> contacts(static_cast<std::size_t>(threads));
+  const ContactLaw law{kn, cn, diam, diam2, 1e-9 * r};
   // Sleeping faces (sleepingFaces): per face awake or not; per group its largest displacement
   // since the last list build (kept while it sleeps). Only awake particles need a list
   // (sleeping ones compute no force); a face that wakes without one needs a rebuild.
@@ -119,89 +116,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     st.yb = st.y;
     st.zb = st.z;
     ++report.neighbourBuilds;
-    const std::size_t longest = list.Longest();
-    for (Contacts& c : contacts)
-      for (auto* v : {&c.dx, &c.dy, &c.dz, &c.d2}) v->resize(longest);
-    for (Contacts& c : contacts) c.j.resize(longest);
+    for (ContactScratch& c : contacts) c.Resize(list.Longest());
     report.neighbourBuildSeconds += omp_get_wtime() - t0;
   };
   build();
   double maxDisp2 = 0.0;
-
-  // Contact direction from i to j; coincident centres get a deterministic antisymmetric one.
-  auto direction = [&](int i, int j, double dx, double dy, double dz, double d, double nrm[3]) {
-    if (d > tiny) {
-      const double inv = 1.0 / d;
-      nrm[0] = dx * inv;
-      nrm[1] = dy * inv;
-      nrm[2] = dz * inv;
-      return;
-    }
-    const FaceState& Fi = fs[static_cast<std::size_t>(st.face[static_cast<std::size_t>(i)])];
-    const FaceState& Fj = fs[static_cast<std::size_t>(st.face[static_cast<std::size_t>(j)])];
-    double e[3] = {Fj.centre[0] - Fi.centre[0], Fj.centre[1] - Fi.centre[1], Fj.centre[2] - Fi.centre[2]};
-    double len = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (len > tiny) {
-      for (int a = 0; a < 3; ++a) nrm[a] = e[a] / len;
-      return;
-    }
-    const int fmin = std::min(st.face[static_cast<std::size_t>(i)], st.face[static_cast<std::size_t>(j)]);
-    const double sgn = i < j ? 1.0 : -1.0;
-    for (int a = 0; a < 3; ++a) nrm[a] = sgn * fs[static_cast<std::size_t>(fmin)].u[a];
-  };
-
-  const bool contactDamping = cn != 0.0;
-  // Contact force on particle i, summed in its list's order, and its largest overlap (pairs of
-  // two fixed particles left out). The list is filtered first, branch-free, so the loop with the
-  // sqrt, the division and the sums has no unpredictable branch; the sums and the max are locals
-  // returned by value, so they stay in registers (through references they went to memory).
-  struct ContactSum {
-    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
-  };
-  auto contactForce = [&](int i, Contacts& c) {
-    const std::size_t ui = static_cast<std::size_t>(i);
-    const int* nb = list.Index().data();
-    const double *X = st.x.data(), *Y = st.y.data(), *Z = st.z.data();
-    const double xi = X[ui], yi = Y[ui], zi = Z[ui];
-    const double limit2 = diam2;
-    int m = 0;
-    for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
-      const int j = nb[k];
-      const std::size_t uj = static_cast<std::size_t>(j);
-      const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      const std::size_t um = static_cast<std::size_t>(m);
-      c.j[um] = j;
-      c.dx[um] = dx;
-      c.dy[um] = dy;
-      c.dz[um] = dz;
-      c.d2[um] = d2;
-      m += d2 < limit2;
-    }
-    const bool fixedI = st.fixed[ui] != 0;
-    const double vxi = st.vx[ui], vyi = st.vy[ui], vzi = st.vz[ui];
-    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
-    for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
-      const int j = c.j[q];
-      const std::size_t uj = static_cast<std::size_t>(j);
-      const double d = std::sqrt(c.d2[q]);
-      const double delta = diam - d;
-      if (!(fixedI && st.fixed[uj])) maxDelta = std::max(maxDelta, delta);
-      double nrm[3];
-      direction(i, j, c.dx[q], c.dy[q], c.dz[q], d, nrm);
-      double f = -kn * delta;  // along n, on i
-      // Without contact damping (the Paper method) this term is an exact zero: skipped.
-      if (contactDamping) {
-        const double vrel =
-            (st.vx[uj] - vxi) * nrm[0] + (st.vy[uj] - vyi) * nrm[1] + (st.vz[uj] - vzi) * nrm[2];
-        f += cn * vrel;
-      }
-      fx += f * nrm[0];
-      fy += f * nrm[1];
-      fz += f * nrm[2];
-    }
-    return ContactSum{fx, fy, fz, maxDelta};
-  };
 
   // The time step's constants, computed once per chunk rather than per particle (two divisions).
   struct StepSize {
@@ -409,6 +328,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const double* VX = st.vx.data();
     const double* VY = st.vy.data();
     const double* VZ = st.vz.data();
+    const StateView view = st.View();
     double maxDelta = 0.0;
     const StepSize dampedStep = stepSize(dt);
     std::size_t clampN = 0, clampP = 0;
@@ -416,7 +336,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     for (int c = 0; c < nChunks; ++c) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-      Contacts& scratch = contacts[static_cast<std::size_t>(omp_get_thread_num())];
+      ContactScratch& scratch = contacts[static_cast<std::size_t>(omp_get_thread_num())];
       PlaneSums ps;
       PowerSums pw;
       if (!chunkAwake(c)) {
@@ -429,7 +349,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         const double xi = X[ui], yi = Y[ui], zi = Z[ui];
         const double vxi = VX[ui], vyi = VY[ui], vzi = VZ[ui];
         const bool fixedI = st.fixed[ui] != 0;
-        const ContactSum contact = contactForce(i, scratch);
+        const ContactSum contact = ContactForce(law, view, fs.data(), list, i, scratch);
         double fx = contact.fx, fy = contact.fy, fz = contact.fz;
         chunkDelta = std::max(chunkDelta, contact.maxDelta);  // max: exact in any order
         if (fixedI) {

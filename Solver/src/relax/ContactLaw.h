@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Internal to the relaxer: the contact law (E6-E8), a linear spring and a viscous damper along
+// the line of centres, summed over one particle's neighbour list (gather: each particle sums its
+// own contacts, so no atomics are needed and the sum order is the list's).
+
+#include "relax/NeighbourList.h"
+#include "relax/RelaxState.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace jointmesh::detail {
+
+struct ContactLaw {
+  double kn = 1.0;    // k_n (E6)
+  double cn = 0.0;    // c_n (E7), absolute
+  double diam = 0.0;  // 2 r: the contact distance
+  double diam2 = 0.0;
+  double tiny = 0.0;  // centres closer than this get the fallback direction (1e-9 r)
+  // Without contact damping (the Paper method) the damping term is an exact zero: skipped.
+  bool damping() const { return cn != 0.0; }
+};
+
+// One thread's scratch: one particle's candidate contacts (at most its list's length).
+struct ContactScratch {
+  std::vector<int> j;
+  std::vector<double> dx, dy, dz, d2;
+  void Resize(std::size_t longest) {
+    for (auto* v : {&dx, &dy, &dz, &d2}) v->resize(longest);
+    j.resize(longest);
+  }
+};
+
+struct ContactSum {
+  double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+};
+
+// Unit contact direction from i to j, (dx, dy, dz) / d. Two centres closer than `tiny` (the split
+// edges of two halves of one joint start exactly on top of each other) get a deterministic
+// antisymmetric one: face centroid to face centroid, or the lower face's u axis signed by index.
+inline Xyz ContactDirection(const ContactLaw& law, const StateView& s, const FaceState* faces, int i, int j,
+                            const Xyz& delta, double d) {
+  if (d > law.tiny) {
+    const double inv = 1.0 / d;
+    return {delta.x * inv, delta.y * inv, delta.z * inv};
+  }
+  const FaceState& Fi = faces[s.face[i]];
+  const FaceState& Fj = faces[s.face[j]];
+  const double e[3] = {Fj.centre[0] - Fi.centre[0], Fj.centre[1] - Fi.centre[1], Fj.centre[2] - Fi.centre[2]};
+  const double len = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  if (len > law.tiny) return {e[0] / len, e[1] / len, e[2] / len};
+  const double* u = faces[std::min(s.face[i], s.face[j])].u;
+  const double sgn = i < j ? 1.0 : -1.0;
+  return {sgn * u[0], sgn * u[1], sgn * u[2]};
+}
+
+// Contact force on particle i, -k_n delta n + c_n ((v_j - v_i) . n) n summed in its list's order,
+// and its largest overlap delta (pairs of two fixed particles left out). The list is filtered
+// first, branch-free, so the loop with the sqrt, the division and the sums has no unpredictable
+// branch; the sums and the max are locals returned by value, so they stay in registers (through
+// references they went to memory).
+inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const FaceState* faces,
+                               const NeighbourList& list, int i, ContactScratch& c) {
+  const std::size_t ui = static_cast<std::size_t>(i);
+  const int* nb = list.Index().data();
+  const double *X = s.x, *Y = s.y, *Z = s.z;
+  const double xi = X[ui], yi = Y[ui], zi = Z[ui];
+  const double limit2 = law.diam2;
+  int m = 0;
+  for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
+    const int j = nb[k];
+    const std::size_t uj = static_cast<std::size_t>(j);
+    const double dx = X[uj] - xi, dy = Y[uj] - yi, dz = Z[uj] - zi;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const std::size_t um = static_cast<std::size_t>(m);
+    c.j[um] = j;
+    c.dx[um] = dx;
+    c.dy[um] = dy;
+    c.dz[um] = dz;
+    c.d2[um] = d2;
+    m += d2 < limit2;
+  }
+  const bool fixedI = s.fixed[ui] != 0;
+  const double vxi = s.vx[ui], vyi = s.vy[ui], vzi = s.vz[ui];
+  const bool contactDamping = law.damping();
+  double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+  for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
+    const int j = c.j[q];
+    const std::size_t uj = static_cast<std::size_t>(j);
+    const double d = std::sqrt(c.d2[q]);
+    const double delta = law.diam - d;
+    if (!(fixedI && s.fixed[uj])) maxDelta = std::max(maxDelta, delta);
+    const Xyz nrm = ContactDirection(law, s, faces, i, j, Xyz{c.dx[q], c.dy[q], c.dz[q]}, d);
+    double f = -law.kn * delta;  // along n, on i
+    if (contactDamping) {
+      const double vrel = (s.vx[uj] - vxi) * nrm.x + (s.vy[uj] - vyi) * nrm.y + (s.vz[uj] - vzi) * nrm.z;
+      f += law.cn * vrel;
+    }
+    fx += f * nrm.x;
+    fy += f * nrm.y;
+    fz += f * nrm.z;
+  }
+  return ContactSum{fx, fy, fz, maxDelta};
+}
+
+}  // namespace jointmesh::detail
