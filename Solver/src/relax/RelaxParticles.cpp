@@ -2,7 +2,9 @@
 #include "relax/RelaxParticles.h"
 
 #include "relax/ContactLaw.h"
+#include "relax/Integrator.h"
 #include "relax/NeighbourList.h"
+#include "relax/RangeLimits.h"
 #include "relax/RelaxState.h"
 
 #include <omp.h>
@@ -85,10 +87,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const double vcap =
       o.integrator.maxStepDisplacement > 0.0 ? o.integrator.maxStepDisplacement * r / dt : 1e300;
   const double vcap2 = vcap * vcap;
-  // Clamped a hair inside the limits, so the plane projection that follows cannot push a
-  // particle over them.
-  const double normalLim = (1.0 - 1e-3) * o.limits.normalOffset * r,
-               inPlaneLim = (1.0 - 1e-3) * o.limits.inPlaneOffset * r;
+  const RangeLimits limits =
+      MakeRangeLimits(o.limits.normalOffset, o.limits.inPlaneOffset, r, o.limits.slideAtInPlaneLimit);
+  const double normalLim = limits.normal;
   const double skin = std::max(0.05, o.speed.skin) * r;
   const double cutoff = diam + skin;
   const double rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
@@ -122,81 +123,19 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   build();
   double maxDisp2 = 0.0;
 
-  // The time step's constants, computed once per chunk rather than per particle (two divisions).
-  struct StepSize {
-    double h, hOverMass, cap2;
-  };
-  auto stepSize = [&](double h) {
-    return StepSize{h, h / mass,
-                    o.integrator.maxStepDisplacement > 0.0 ? vcap2 * (dt * dt) / (h * h) : vcap2};
-  };
-  // Integration of one free particle from its total force (fx, fy, fz) and the velocity to
-  // start from (qx, qy, qz): Euler step with time step hs.h, quenching, step cap, E14/E15 clamps;
-  // writes the next state.
-  auto advance = [&](std::size_t ui, const FaceState& F, double fx, double fy, double fz, double qx,
-                     double qy, double qz, const StepSize& hs, bool quench, std::size_t& clampN,
-                     std::size_t& clampP) {
-    const double h = hs.h;
-    const double xi = st.x[ui], yi = st.y[ui], zi = st.z[ui];
-    qx += fx * hs.hOverMass;
-    qy += fy * hs.hOverMass;
-    qz += fz * hs.hOverMass;
-    // Velocity quenching (FIRE-style, per particle): a particle moving against its force
-    // is stopped, so kinetic energy cannot pile up in crowded spots.
-    if (quench && qx * fx + qy * fy + qz * fz < 0.0) {
-      qx = 0.0;
-      qy = 0.0;
-      qz = 0.0;
-    }
-    const double q2 = qx * qx + qy * qy + qz * qz;
-    const double cap2 = hs.cap2;
-    if (q2 > cap2) {
-      const double s = std::sqrt(cap2 / q2);
-      qx *= s;
-      qy *= s;
-      qz *= s;
-    }
-    double px = xi + qx * h;
-    double py = yi + qy * h;
-    double pz = zi + qz * h;
-    // E14 / E15 from x_0 along / across n_0.
-    double ex = px - st.x0[ui], ey = py - st.y0[ui], ez = pz - st.z0[ui];
-    double en = ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2];
-    if (std::abs(en) > normalLim) {
-      const double cut = en - std::copysign(normalLim, en);
-      px -= cut * F.n0[0];
-      py -= cut * F.n0[1];
-      pz -= cut * F.n0[2];
-      en -= cut;
-      ++clampN;
-    }
-    const double tx = ex - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[0];
-    const double ty = ey - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[1];
-    const double tz = ez - (ex * F.n0[0] + ey * F.n0[1] + ez * F.n0[2]) * F.n0[2];
-    const double tl = std::sqrt(tx * tx + ty * ty + tz * tz);
-    if (tl > inPlaneLim) {
-      const double s = inPlaneLim / tl;
-      px = st.x0[ui] + en * F.n0[0] + s * tx;
-      py = st.y0[ui] + en * F.n0[1] + s * ty;
-      pz = st.z0[ui] + en * F.n0[2] + s * tz;
-      ++clampP;
-      if (o.limits.slideAtInPlaneLimit) {
-        // Slide along the limit: drop the outward radial velocity, so a clamped particle
-        // does not keep pushing (and keep being pushed back) at the 10 r circle.
-        const double vr = (qx * tx + qy * ty + qz * tz) / tl;
-        if (vr > 0.0) {
-          qx -= vr * tx / tl;
-          qy -= vr * ty / tl;
-          qz -= vr * tz / tl;
-        }
-      }
-    }
-    xNext[ui] = px;
-    yNext[ui] = py;
-    zNext[ui] = pz;
-    vxNext[ui] = qx;
-    vyNext[ui] = qy;
-    vzNext[ui] = qz;
+  const EulerSettings euler{mass, dt, vcap2, o.integrator.maxStepDisplacement > 0.0};
+  // Integration of one free particle from its total force and the velocity to start from: Euler
+  // step, E14/E15 clamps; writes the next state.
+  auto advance = [&](std::size_t ui, const FaceState& F, const Xyz& f, const Xyz& q, const StepSize& hs,
+                     ClampCounts& counts) {
+    Motion m = EulerStep(Xyz{st.x[ui], st.y[ui], st.z[ui]}, f, q, hs);
+    ApplyRangeLimits(limits, F.n0, Xyz{st.x0[ui], st.y0[ui], st.z0[ui]}, m, counts);
+    xNext[ui] = m.px;
+    yNext[ui] = m.py;
+    zNext[ui] = m.pz;
+    vxNext[ui] = m.qx;
+    vyNext[ui] = m.qy;
+    vzNext[ui] = m.qz;
   };
   auto addPlane = [&](std::size_t ui, const FaceState& F, PlaneSums& ps) {
     const double ax = xNext[ui] - F.point[0], ay = yNext[ui] - F.point[1], az = zNext[ui] - F.point[2];
@@ -330,7 +269,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     const double* VZ = st.vz.data();
     const StateView view = st.View();
     double maxDelta = 0.0;
-    const StepSize dampedStep = stepSize(dt);
+    const StepSize dampedStep = euler.At(dt, o.integrator.quenchVelocity);
     std::size_t clampN = 0, clampP = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(threads)
     for (int c = 0; c < nChunks; ++c) {
@@ -376,7 +315,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
           continue;
         }
-        advance(ui, F, fx, fy, fz, vxi, vyi, vzi, dampedStep, o.integrator.quenchVelocity, clampN, clampP);
+        ClampCounts counts;
+        advance(ui, F, Xyz{fx, fy, fz}, Xyz{vxi, vyi, vzi}, dampedStep, counts);
+        clampN += counts.normal;
+        clampP += counts.inPlane;
         addPlane(ui, F, ps);
       }
       if (fire)
@@ -463,7 +405,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       const FireState& S = fire_[o.integrator.fire.perFace ? static_cast<std::size_t>(ch.face) : 0];
       const bool zero = S.zero;
       const double keep = S.keep, toForce = S.toForce;
-      const StepSize hs = stepSize(S.dt);
+      const StepSize hs = euler.At(S.dt, false);
       PlaneSums ps;
       for (int i = ch.begin; i < ch.end; ++i) {
         const std::size_t ui = static_cast<std::size_t>(i);
@@ -482,7 +424,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
             qy = keep * st.vy[ui] + toForce * fy;
             qz = keep * st.vz[ui] + toForce * fz;
           }
-          advance(ui, F, fx, fy, fz, qx, qy, qz, hs, false, normalClamps, inPlaneClamps);
+          ClampCounts counts;
+          advance(ui, F, Xyz{fx, fy, fz}, Xyz{qx, qy, qz}, hs, counts);
+          normalClamps += counts.normal;
+          inPlaneClamps += counts.inPlane;
         }
         addPlane(ui, F, ps);
       }
