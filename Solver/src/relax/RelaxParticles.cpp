@@ -4,11 +4,11 @@
 #include "relax/ContactLaw.h"
 #include "relax/Integrator.h"
 #include "relax/NeighbourList.h"
+#include "relax/PlaneFit.h"
 #include "relax/RangeLimits.h"
 #include "relax/RelaxState.h"
 
 #include <omp.h>
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -18,19 +18,6 @@
 namespace jointmesh {
 
 using namespace detail;
-
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// Per-chunk partial sums of the least-squares plane fit, relative to the face's reference point.
-struct PlaneSums {
-  double s[3] = {0, 0, 0};
-  double S[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
-  int count = 0;
-};
-
-}  // namespace
 
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
                            const RelaxOptions& o,
@@ -137,20 +124,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     vyNext[ui] = m.qy;
     vzNext[ui] = m.qz;
   };
-  auto addPlane = [&](std::size_t ui, const FaceState& F, PlaneSums& ps) {
-    const double ax = xNext[ui] - F.point[0], ay = yNext[ui] - F.point[1], az = zNext[ui] - F.point[2];
-    ps.s[0] += ax;
-    ps.s[1] += ay;
-    ps.s[2] += az;
-    ps.S[0] += ax * ax;
-    ps.S[1] += ax * ay;
-    ps.S[2] += ax * az;
-    ps.S[3] += ay * ay;
-    ps.S[4] += ay * az;
-    ps.S[5] += az * az;
-    ++ps.count;
-  };
-
   // FIRE state: forces of the current step, per-chunk power sums (added in chunk order).
   struct PowerSums {
     double fv = 0.0, ff = 0.0, vv = 0.0;
@@ -174,8 +147,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     S.dt = dt;
     S.alpha = o.integrator.fire.alphaStart;
   }
-  const double turnLimit = o.plane.maxNormalTurn * kPi / 180.0;
-  const double cosTurnLimit = std::cos(turnLimit), sinTurnLimit = std::sin(turnLimit);
+  const TurnBound turn = TurnBound::Degrees(o.plane.maxNormalTurn);
   const double dtMax = std::max(o.integrator.fire.maxTimeStep, o.integrator.timeStep) * tUnit;
   const double dtMin = std::min(o.integrator.fire.minTimeStep, o.integrator.timeStep) * tUnit;
 
@@ -299,7 +271,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
             vxNext[ui] = 0.0;
             vyNext[ui] = 0.0;
             vzNext[ui] = 0.0;
-            addPlane(ui, F, ps);
+            AddToPlane(ps, F, xNext[ui], yNext[ui], zNext[ui]);
           }
           continue;
         }
@@ -319,7 +291,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         advance(ui, F, Xyz{fx, fy, fz}, Xyz{vxi, vyi, vzi}, dampedStep, counts);
         clampN += counts.normal;
         clampP += counts.inPlane;
-        addPlane(ui, F, ps);
+        AddToPlane(ps, F, xNext[ui], yNext[ui], zNext[ui]);
       }
       if (fire)
         power[static_cast<std::size_t>(c)] = pw;
@@ -429,122 +401,16 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           normalClamps += counts.normal;
           inPlaneClamps += counts.inPlane;
         }
-        addPlane(ui, F, ps);
+        AddToPlane(ps, F, xNext[ui], yNext[ui], zNext[ui]);
       }
       sums[static_cast<std::size_t>(c)] = ps;
     };
 
-    // --- Pass 2 (per face, chunks summed in order): the least-squares plane (E16), then
-    // (keepPlaneWithinNormalLimit) E14 for the projected positions. A particle's offset along n_0
-    // after the projection is affine in the plane, so the range over the face is measured for the
-    // fitted plane, and a plane that leaves the E14 slab somewhere is shifted back along n_0 (or,
-    // when its tilt alone spans more than the slab, laid flat at n_0). One pass per face: the
-    // range needs only the face's own plane (min / max are exact in any order). Pass 3 (the
-    // projection) follows in the same loop over the groups.
-    auto fitPlane = [&](const std::vector<int>& group) {
-      FaceState& F = fs[static_cast<std::size_t>(group.front())];
-      PlaneSums t;
-      for (int f : group) {
-        const FaceState& G = fs[static_cast<std::size_t>(f)];
-        for (int c = G.firstChunk; c < G.endChunk; ++c) {
-          const PlaneSums& ps = sums[static_cast<std::size_t>(c)];
-          for (int a = 0; a < 3; ++a) t.s[a] += ps.s[a];
-          for (int a = 0; a < 6; ++a) t.S[a] += ps.S[a];
-          t.count += ps.count;
-        }
-      }
-      if (t.count == 0) return;
-      const double inv = 1.0 / t.count;
-      const double m[3] = {t.s[0] * inv, t.s[1] * inv, t.s[2] * inv};
-      Eigen::Matrix3d cov;
-      cov(0, 0) = t.S[0] * inv - m[0] * m[0];
-      cov(0, 1) = cov(1, 0) = t.S[1] * inv - m[0] * m[1];
-      cov(0, 2) = cov(2, 0) = t.S[2] * inv - m[0] * m[2];
-      cov(1, 1) = t.S[3] * inv - m[1] * m[1];
-      cov(1, 2) = cov(2, 1) = t.S[4] * inv - m[1] * m[2];
-      cov(2, 2) = t.S[5] * inv - m[2] * m[2];
-      for (int a = 0; a < 3; ++a) F.point[a] += m[a];
-      if (t.count < 3) return;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-      const Eigen::Vector3d ev = es.eigenvalues();
-      if (!(ev(1) > 1e-12 * ev(2))) return;  // collinear: keep the previous normal
-      Eigen::Vector3d nv = es.eigenvectors().col(0).normalized();
-      if (nv.dot(Eigen::Vector3d(F.normal[0], F.normal[1], F.normal[2])) < 0.0) nv = -nv;
-      if (turnLimit > 0.0) {
-        // Keep the normal within the cone of half-angle turnLimit around n_0.
-        const Eigen::Vector3d n0(F.n0[0], F.n0[1], F.n0[2]);
-        const double c = nv.dot(n0);
-        if (c < cosTurnLimit) {
-          const Eigen::Vector3d w = nv - c * n0;
-          const double wl = w.norm();
-          nv = wl > 0.0 ? (cosTurnLimit * n0 + sinTurnLimit * (w / wl)).normalized() : n0;
-        }
-      }
-      for (int a = 0; a < 3; ++a) F.normal[a] = nv[a];
-    };
-    // Returns whether the plane was moved.
-    auto keepWithinNormalLimit = [&](const std::vector<int>& group) {
-      FaceState& F = fs[static_cast<std::size_t>(group.front())];
-      const double cn0 = F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2];
-      double lo = 1e300, hi = -1e300;
-      for (int f : group) {
-        const FaceState& G = fs[static_cast<std::size_t>(f)];
-        if (G.firstChunk == G.endChunk) continue;
-        const int b = chunks[static_cast<std::size_t>(G.firstChunk)].begin;
-        const int e = chunks[static_cast<std::size_t>(G.endChunk - 1)].end;
-        // Offsets along the group's n_0 from the group's initial plane (the faces start on it).
-        for (int i = b; i < e; ++i) {
-          const std::size_t ui = static_cast<std::size_t>(i);
-          if (st.fixed[ui]) continue;
-          const double h0 = (xNext[ui] - F.centre[0]) * F.n0[0] + (yNext[ui] - F.centre[1]) * F.n0[1] +
-                            (zNext[ui] - F.centre[2]) * F.n0[2];
-          const double hp = (xNext[ui] - F.point[0]) * F.normal[0] + (yNext[ui] - F.point[1]) * F.normal[1] +
-                            (zNext[ui] - F.point[2]) * F.normal[2];
-          const double h = h0 - hp * cn0;
-          lo = std::min(lo, h);
-          hi = std::max(hi, h);
-        }
-      }
-      if (!(hi >= lo) || (hi <= normalLim && lo >= -normalLim)) return false;
-      if (hi - lo > 2.0 * normalLim) {
-        // Flat at n_0 through the mean point: every offset equals the mean's, which lies inside.
-        for (int a = 0; a < 3; ++a) F.normal[a] = F.n0[a];
-        return true;
-      }
-      // Moving the plane's point by t n_0 changes every projected offset by t (n . n_0)^2.
-      const double shift = hi > normalLim ? normalLim - hi : -normalLim - lo;
-      const double t = shift / (cn0 * cn0);
-      for (int a = 0; a < 3; ++a) F.point[a] += t * F.n0[a];
-      return true;
-    };
-    // Pass 3 of a face: projection onto its plane, normal velocity removed; returns the
-    // largest squared displacement since the last list build.
-    auto projectFace = [&](const FaceState& F) {
-      double disp2 = 0.0;
-      const double nx = F.normal[0], ny = F.normal[1], nz = F.normal[2];
-      for (int c = F.firstChunk; c < F.endChunk; ++c) {
-        const Chunk ch = chunks[static_cast<std::size_t>(c)];
-        for (int i = ch.begin; i < ch.end; ++i) {
-          const std::size_t ui = static_cast<std::size_t>(i);
-          if (st.fixed[ui]) continue;
-          const double h =
-              (xNext[ui] - F.point[0]) * nx + (yNext[ui] - F.point[1]) * ny + (zNext[ui] - F.point[2]) * nz;
-          xNext[ui] -= h * nx;
-          yNext[ui] -= h * ny;
-          zNext[ui] -= h * nz;
-          const double w = vxNext[ui] * nx + vyNext[ui] * ny + vzNext[ui] * nz;
-          vxNext[ui] -= w * nx;
-          vyNext[ui] -= w * ny;
-          vzNext[ui] -= w * nz;
-          const double dx = xNext[ui] - st.xb[ui], dy = yNext[ui] - st.yb[ui], dz = zNext[ui] - st.zb[ui];
-          disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
-        }
-      }
-      return disp2;
-    };
-    // Passes 1b (FIRE), 2 and 3 group by group in one parallel loop: each needs only the
+    // --- Passes 1b (FIRE), 2 and 3 group by group in one parallel loop: each needs only the
     // group's own particles and plane (the FIRE mixing only the controller above), so a face's
-    // particles stay in cache from the update through the E14 range to the projection.
+    // particles stay in cache from the update through the E14 range to the projection. Pass 2
+    // (chunks summed in order) fits the group's plane (E16) and, with keepWithinNormalLimit,
+    // keeps it inside E14; pass 3 projects.
     std::size_t corrections = 0;
     double awakeParticles = 0.0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections, clampN, clampP, awakeParticles) \
@@ -557,8 +423,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           for (int c = fs[static_cast<std::size_t>(f)].firstChunk;
                c < fs[static_cast<std::size_t>(f)].endChunk; ++c)
             fireUpdate(c, clampN, clampP);
-      fitPlane(group);
-      if (o.plane.keepWithinNormalLimit && keepWithinNormalLimit(group)) ++corrections;
+      FitPlane(GroupSums(group, layout, sums), turn, fs[static_cast<std::size_t>(group.front())]);
+      if (o.plane.keepWithinNormalLimit && KeepPlaneWithinNormalLimit(group, normalLim, view, layout))
+        ++corrections;
       const FaceState& lead = fs[static_cast<std::size_t>(group.front())];
       for (std::size_t k = 1; k < group.size(); ++k) {
         FaceState& F = fs[static_cast<std::size_t>(group[k])];
@@ -570,7 +437,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       double groupDisp = 0.0;
       for (int f : group) {
         const FaceState& F = fs[static_cast<std::size_t>(f)];
-        groupDisp = std::max(groupDisp, projectFace(F));
+        groupDisp = std::max(groupDisp, ProjectFace(F, layout, view));
         if (F.firstChunk < F.endChunk)
           awakeParticles += chunks[static_cast<std::size_t>(F.endChunk - 1)].end -
                             chunks[static_cast<std::size_t>(F.firstChunk)].begin;
@@ -590,12 +457,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   report.finalTimeStep = dtNow / tUnit;
   // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
   // is exact.
-  for (const FaceState& F : fs) {
-    const double c =
-        std::clamp(F.normal[0] * F.n0[0] + F.normal[1] * F.n0[1] + F.normal[2] * F.n0[2], -1.0, 1.0);
-    report.maxNormalTurn = std::max(report.maxNormalTurn, std::acos(c) * 180.0 / kPi);
-  }
-
+  report.maxNormalTurn = MaxNormalTurnDegrees(fs);
   WriteBack(st, particles);
   return report;
 }
