@@ -33,6 +33,7 @@ add_library(JointMeshSolver STATIC
   src/relax/RelaxOptions.cpp
   src/relax/RelaxState.cpp
   src/relax/NeighbourList.cpp
+  src/relax/Fire.cpp
   src/relax/PlaneFit.cpp
   src/relax/RelaxParticles.cpp
 

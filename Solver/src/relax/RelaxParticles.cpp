@@ -2,6 +2,7 @@
 #include "relax/RelaxParticles.h"
 
 #include "relax/ContactLaw.h"
+#include "relax/Fire.h"
 #include "relax/Integrator.h"
 #include "relax/NeighbourList.h"
 #include "relax/PlaneFit.h"
@@ -125,9 +126,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     vzNext[ui] = m.qz;
   };
   // FIRE state: forces of the current step, per-chunk power sums (added in chunk order).
-  struct PowerSums {
-    double fv = 0.0, ff = 0.0, vv = 0.0;
-  };
   std::vector<PowerSums> power;
   std::vector<double> fxs, fys, fzs;
   if (fire) {
@@ -137,19 +135,17 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     fzs.assign(n, 0.0);
   }
   double dtNow = dt;
-  struct FireState {
-    double dt = 0.0, alpha = 0.0, keep = 1.0, toForce = 0.0;
-    int positiveSteps = 0;
-    bool zero = false;
-  };
-  std::vector<FireState> fire_(o.integrator.fire.perFace ? static_cast<std::size_t>(std::max(1, nFaces)) : 1);
-  for (FireState& S : fire_) {
-    S.dt = dt;
-    S.alpha = o.integrator.fire.alphaStart;
-  }
+  const RelaxOptions::Fire& fo = o.integrator.fire;
+  const FireSettings fireSettings{std::max(fo.maxTimeStep, o.integrator.timeStep) * tUnit,
+                                  std::min(fo.minTimeStep, o.integrator.timeStep) * tUnit,
+                                  fo.alphaStart,
+                                  fo.alphaDecay,
+                                  fo.increase,
+                                  fo.decrease,
+                                  fo.delay,
+                                  fo.perFace};
+  FireController fireControl(fireSettings, dt, nFaces);
   const TurnBound turn = TurnBound::Degrees(o.plane.maxNormalTurn);
-  const double dtMax = std::max(o.integrator.fire.maxTimeStep, o.integrator.timeStep) * tUnit;
-  const double dtMin = std::min(o.integrator.fire.minTimeStep, o.integrator.timeStep) * tUnit;
 
   // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
   // chunk sleeps); per face its plane group.
@@ -282,9 +278,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           fxs[ui] = fx;
           fys[ui] = fy;
           fzs[ui] = fz;
-          pw.fv += fx * vxi + fy * vyi + fz * vzi;
-          pw.ff += fx * fx + fy * fy + fz * fz;
-          pw.vv += vxi * vxi + vyi * vyi + vzi * vzi;
+          pw.Add(Xyz{fx, fy, fz}, Xyz{vxi, vyi, vzi});
           continue;
         }
         ClampCounts counts;
@@ -333,50 +327,15 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     // --- FIRE controller: global power, time step and mixing (the Euler step, pass 1b, runs
     // group by group below).
     if (fire) {
-      // One FIRE controller for the whole run, or one per face (firePerFace): the faces are
-      // nearly independent systems, and one face's P <= 0 need not stop the others.
-      const int controllers = o.integrator.fire.perFace ? nFaces : 1;
-      for (int g = 0; g < controllers; ++g) {
-        PowerSums t;
-        const int c0 = o.integrator.fire.perFace ? fs[static_cast<std::size_t>(g)].firstChunk : 0;
-        const int c1 = o.integrator.fire.perFace ? fs[static_cast<std::size_t>(g)].endChunk : nChunks;
-        for (int c = c0; c < c1; ++c) {
-          const PowerSums& pw = power[static_cast<std::size_t>(c)];
-          t.fv += pw.fv;
-          t.ff += pw.ff;
-          t.vv += pw.vv;
-        }
-        FireState& S = fire_[static_cast<std::size_t>(g)];
-        S.zero = false;
-        S.keep = 1.0;
-        S.toForce = 0.0;
-        if (t.vv > 0.0) {
-          if (t.fv > 0.0) {
-            if (++S.positiveSteps > o.integrator.fire.delay) {
-              S.dt = std::min(S.dt * o.integrator.fire.increase, dtMax);
-              S.alpha *= o.integrator.fire.alphaDecay;
-            }
-            S.keep = 1.0 - S.alpha;
-            S.toForce = t.ff > 0.0 ? S.alpha * std::sqrt(t.vv / t.ff) : 0.0;
-          } else {
-            S.positiveSteps = 0;
-            S.dt = std::max(S.dt * o.integrator.fire.decrease, dtMin);
-            S.alpha = o.integrator.fire.alphaStart;
-            S.zero = true;
-            ++report.fireRestarts;
-          }
-        }
-      }
-      dtNow = fire_[0].dt;
+      report.fireRestarts += fireControl.Update(power, layout);
+      dtNow = fireControl.TimeStep();
     }
 
     // --- Pass 1b (FIRE) of one chunk: mixing, then the Euler step; the chunk's plane-fit sums.
     auto fireUpdate = [&](int c, std::size_t& normalClamps, std::size_t& inPlaneClamps) {
       const Chunk ch = chunks[static_cast<std::size_t>(c)];
       const FaceState& F = fs[static_cast<std::size_t>(ch.face)];
-      const FireState& S = fire_[o.integrator.fire.perFace ? static_cast<std::size_t>(ch.face) : 0];
-      const bool zero = S.zero;
-      const double keep = S.keep, toForce = S.toForce;
+      const FireState S = fireControl.Of(ch.face);  // a copy: the stores below cannot alias it
       const StepSize hs = euler.At(S.dt, false);
       PlaneSums ps;
       for (int i = ch.begin; i < ch.end; ++i) {
@@ -389,15 +348,9 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
           vyNext[ui] = 0.0;
           vzNext[ui] = 0.0;
         } else {
-          const double fx = fxs[ui], fy = fys[ui], fz = fzs[ui];
-          double qx = 0.0, qy = 0.0, qz = 0.0;
-          if (!zero) {
-            qx = keep * st.vx[ui] + toForce * fx;
-            qy = keep * st.vy[ui] + toForce * fy;
-            qz = keep * st.vz[ui] + toForce * fz;
-          }
+          const Xyz f{fxs[ui], fys[ui], fzs[ui]};
           ClampCounts counts;
-          advance(ui, F, Xyz{fx, fy, fz}, Xyz{qx, qy, qz}, hs, counts);
+          advance(ui, F, f, MixedVelocity(S, Xyz{st.vx[ui], st.vy[ui], st.vz[ui]}, f), hs, counts);
           normalClamps += counts.normal;
           inPlaneClamps += counts.inPlane;
         }
