@@ -35,6 +35,7 @@ add_library(JointMeshSolver STATIC
   src/relax/NeighbourList.cpp
   src/relax/Fire.cpp
   src/relax/PlaneFit.cpp
+  src/relax/SleepingFaces.cpp
   src/relax/RelaxParticles.cpp
 
   src/mesh/TriangulateFaces.cpp

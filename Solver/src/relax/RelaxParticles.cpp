@@ -8,6 +8,7 @@
 #include "relax/PlaneFit.h"
 #include "relax/RangeLimits.h"
 #include "relax/RelaxState.h"
+#include "relax/SleepingFaces.h"
 
 #include <omp.h>
 
@@ -66,7 +67,6 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   std::vector<FaceState>& fs = layout.faces;
   const std::vector<Chunk>& chunks = layout.chunks;
   const std::vector<std::vector<int>>& groups = layout.groups;
-  const std::vector<int>& groupOf = layout.groupOf;
   const int nChunks = layout.ChunkCount();
   std::vector<PlaneSums> sums(static_cast<std::size_t>(nChunks));
   const int nGroups = layout.GroupCount();
@@ -85,22 +85,16 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // Per-thread scratch of the gather: one particle's contacts (at most its list's length).
   std::vector<ContactScratch> contacts(static_cast<std::size_t>(threads));
   const ContactLaw law{kn, cn, diam, diam2, 1e-9 * r};
-  // Sleeping faces (sleepingFaces): per face awake or not; per group its largest displacement
-  // since the last list build (kept while it sleeps). Only awake particles need a list
-  // (sleeping ones compute no force); a face that wakes without one needs a rebuild.
-  std::vector<char> awake(static_cast<std::size_t>(nFaces), 1);
+  // Sleeping faces (sleepingFaces); per group its largest displacement since the last list
+  // build (kept while it sleeps).
+  SleepingFaces sleeping(nFaces);
+  const std::vector<char>& awake = sleeping.Awake();
   std::vector<double> groupDisp2(static_cast<std::size_t>(nGroups), 0.0);
-  std::vector<char> listed;  // empty: every particle listed
-  bool sleeping = false;     // sleepingFaces has started
   auto build = [&]() {
     const double t0 = omp_get_wtime();
-    if (sleeping) {
-      listed.resize(n);
-      for (std::size_t i = 0; i < n; ++i) listed[i] = awake[static_cast<std::size_t>(st.face[i])];
-    }
+    const char* listed = sleeping.Listed(st);
     std::fill(groupDisp2.begin(), groupDisp2.end(), 0.0);
-    list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads,
-               listed.empty() ? nullptr : listed.data());
+    list.Build(st.x.data(), st.y.data(), st.z.data(), n, cutoff, threads, listed);
     st.xb = st.x;
     st.yb = st.y;
     st.zb = st.z;
@@ -147,78 +141,16 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   FireController fireControl(fireSettings, dt, nFaces);
   const TurnBound turn = TurnBound::Degrees(o.plane.maxNormalTurn);
 
-  // Sleeping faces: per chunk the largest overlap of its particles' contacts (kept while the
-  // chunk sleeps); per face its plane group.
+  // Per chunk the largest overlap of its particles' contacts (kept while the chunk sleeps).
   std::vector<double> chunkMax(static_cast<std::size_t>(nChunks), 0.0);
   auto chunkAwake = [&](int c) {
     return awake[static_cast<std::size_t>(chunks[static_cast<std::size_t>(c)].face)] != 0;
-  };
-  // At a check: hot faces (a contact above the criterion), the faces touching them and their
-  // whole plane groups stay awake, every other group falls asleep at once (its next state equal
-  // to its current one); groups that wake do so at the start of the next step, so their first
-  // step is integrated from forces computed for them.
-  std::vector<char> waking(static_cast<std::size_t>(nFaces), 0);
-  auto updateSleeping = [&]() {
-    const double limit = o.run.convergenceOverlap * r;
-    std::vector<char> keep(static_cast<std::size_t>(nFaces), 0);
-    for (int c = 0; c < nChunks; ++c) {
-      if (chunkMax[static_cast<std::size_t>(c)] < limit) continue;
-      const Chunk ch = chunks[static_cast<std::size_t>(c)];
-      keep[static_cast<std::size_t>(ch.face)] = 1;
-      for (int i = ch.begin; i < ch.end; ++i) {
-        const std::size_t ui = static_cast<std::size_t>(i);
-        for (int k = list.Start()[ui]; k < list.Start()[ui + 1]; ++k) {
-          const std::size_t uj = static_cast<std::size_t>(list.Index()[static_cast<std::size_t>(k)]);
-          const double dx = st.x[uj] - st.x[ui], dy = st.y[uj] - st.y[ui], dz = st.z[uj] - st.z[ui];
-          if (dx * dx + dy * dy + dz * dz < diam2) keep[static_cast<std::size_t>(st.face[uj])] = 1;
-        }
-      }
-    }
-    std::vector<char> groupKeep(static_cast<std::size_t>(nGroups), 0);
-    for (int f = 0; f < nFaces; ++f)
-      if (keep[static_cast<std::size_t>(f)])
-        groupKeep[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])] = 1;
-    for (int f = 0; f < nFaces; ++f) {
-      const std::size_t uf = static_cast<std::size_t>(f);
-      const char next = groupKeep[static_cast<std::size_t>(groupOf[uf])];
-      if (awake[uf] && !next) {
-        const FaceState& F = fs[uf];
-        for (int c = F.firstChunk; c < F.endChunk; ++c)
-          for (int i = chunks[static_cast<std::size_t>(c)].begin; i < chunks[static_cast<std::size_t>(c)].end;
-               ++i) {
-            const std::size_t ui = static_cast<std::size_t>(i);
-            xNext[ui] = st.x[ui];
-            yNext[ui] = st.y[ui];
-            zNext[ui] = st.z[ui];
-            st.vx[ui] = st.vy[ui] = st.vz[ui] = 0.0;
-            vxNext[ui] = vyNext[ui] = vzNext[ui] = 0.0;
-          }
-        awake[uf] = 0;
-      }
-      waking[uf] = !awake[uf] && next;
-    }
-  };
-  // Start of a step: the waking groups join; returns whether one of their particles has no
-  // list (built while it slept).
-  auto wakeUp = [&]() {
-    bool rebuild = false;
-    for (int f = 0; f < nFaces; ++f) {
-      const std::size_t uf = static_cast<std::size_t>(f);
-      if (!waking[uf]) continue;
-      awake[uf] = 1;
-      waking[uf] = 0;
-      const FaceState& F = fs[uf];
-      if (F.firstChunk < F.endChunk && !listed.empty() &&
-          !listed[static_cast<std::size_t>(chunks[static_cast<std::size_t>(F.firstChunk)].begin)])
-        rebuild = true;
-    }
-    return rebuild;
   };
 
   bool first = true;
   int step = 0;
   for (;; ++step) {
-    const bool woken = sleeping && wakeUp();
+    const bool woken = sleeping.Started() && sleeping.WakeUp(layout);
     if (maxDisp2 > rebuild2 || woken) {
       build();
       maxDisp2 = 0.0;
@@ -318,10 +250,8 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         report.aborted = true;
         break;
       }
-      if (o.speed.sleepingFaces && (sleeping || maxDelta < 2.0 * o.run.convergenceOverlap * r)) {
-        sleeping = true;
-        updateSleeping();
-      }
+      if (o.speed.sleepingFaces && (sleeping.Started() || maxDelta < 2.0 * o.run.convergenceOverlap * r))
+        sleeping.Update(layout, chunkMax, list, o.run.convergenceOverlap * r, diam2, st);
     }
 
     // --- FIRE controller: global power, time step and mixing (the Euler step, pass 1b, runs
