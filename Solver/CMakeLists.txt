@@ -36,6 +36,7 @@ add_library(JointMeshSolver STATIC
   src/relax/Fire.cpp
   src/relax/PlaneFit.cpp
   src/relax/SleepingFaces.cpp
+  src/relax/RelaxStep.cpp
   src/relax/RelaxParticles.cpp
 
   src/mesh/TriangulateFaces.cpp

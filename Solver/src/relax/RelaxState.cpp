@@ -10,12 +10,11 @@
 
 namespace jointmesh::detail {
 
-RelaxState MakeRelaxState(const Particles& particles, bool inPlace) {
+namespace {
+
+// Working index -> input index: by face, then by a coarse 3D cell of 8 r, then by input index.
+std::vector<std::size_t> WorkingOrder(const Particles& particles) {
   const std::size_t n = particles.Size();
-  const double r = particles.radius;
-  RelaxState st;
-  st.n = n;
-  st.inPlace = inPlace;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   Vec3 lo = particles.Position(0), hi = lo;
@@ -23,7 +22,7 @@ RelaxState MakeRelaxState(const Particles& particles, bool inPlace) {
     lo = lo.cwiseMin(particles.Position(i));
     hi = hi.cwiseMax(particles.Position(i));
   }
-  const double h = 8.0 * r;
+  const double h = 8.0 * particles.radius;
   const Vec3 ext = (hi - lo) / h;
   const long long nx = static_cast<long long>(ext.x()) + 1, ny = static_cast<long long>(ext.y()) + 1;
   std::vector<long long> key(n);
@@ -37,7 +36,37 @@ RelaxState MakeRelaxState(const Particles& particles, bool inPlace) {
     if (key[a] != key[b]) return key[a] < key[b];
     return a < b;
   });
-  st.original = order;
+  return order;
+}
+
+// One group a face, or the faces of each planeGroup value, in increasing face order.
+std::vector<std::vector<int>> PlaneGroups(int nFaces, const std::vector<int>& planeGroup) {
+  std::vector<std::vector<int>> groups;
+  if (planeGroup.empty()) {
+    for (int f = 0; f < nFaces; ++f) groups.push_back({f});
+    return groups;
+  }
+  if (planeGroup.size() != static_cast<std::size_t>(nFaces))
+    throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(planeGroup.size()) +
+                         " entries for " + std::to_string(nFaces) + " faces");
+  std::map<int, std::size_t> index;
+  for (int f = 0; f < nFaces; ++f) {
+    const auto it = index.emplace(planeGroup[static_cast<std::size_t>(f)], groups.size()).first;
+    if (it->second == groups.size()) groups.emplace_back();
+    groups[it->second].push_back(f);
+  }
+  return groups;
+}
+
+}  // namespace
+
+RelaxState MakeRelaxState(const Particles& particles, bool inPlace) {
+  const std::size_t n = particles.Size();
+  RelaxState st;
+  st.n = n;
+  st.inPlace = inPlace;
+  st.original = WorkingOrder(particles);
+  const std::vector<std::size_t>& order = st.original;
   auto gather = [&](const std::vector<double>& src, std::vector<double>& dst) {
     dst.resize(n);
     for (std::size_t k = 0; k < n; ++k) dst[k] = src[order[k]];
@@ -70,28 +99,6 @@ RelaxState MakeRelaxState(const Particles& particles, bool inPlace) {
   st.zb = st.z;
   return st;
 }
-
-namespace {
-
-std::vector<std::vector<int>> PlaneGroups(int nFaces, const std::vector<int>& planeGroup) {
-  std::vector<std::vector<int>> groups;
-  if (planeGroup.empty()) {
-    for (int f = 0; f < nFaces; ++f) groups.push_back({f});
-    return groups;
-  }
-  if (planeGroup.size() != static_cast<std::size_t>(nFaces))
-    throw JointMeshError("RelaxParticles: planeGroup has " + std::to_string(planeGroup.size()) +
-                         " entries for " + std::to_string(nFaces) + " faces");
-  std::map<int, std::size_t> index;
-  for (int f = 0; f < nFaces; ++f) {
-    const auto it = index.emplace(planeGroup[static_cast<std::size_t>(f)], groups.size()).first;
-    if (it->second == groups.size()) groups.emplace_back();
-    groups[it->second].push_back(f);
-  }
-  return groups;
-}
-
-}  // namespace
 
 FaceLayout MakeFaceLayout(const std::vector<PlanarPolygon>& faces, const RelaxState& state,
                           const std::vector<int>& planeGroup) {
