@@ -152,7 +152,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       BuildList(setup, st, sleeping, list, buf, report);
       maxDisp2 = 0.0;
     }
-    const GatherResult gathered = GatherPass(P, st, layout, list, sleeping.Awake(), buf);
+    const GatherResult gathered = GatherPass(P, layout, list, sleeping.Awake(), st, buf);
     const double maxDelta = gathered.maxDelta;
     if (step == 0) report.initialMaxOverlap = maxDelta / r;
     if (step % checkInterval == 0 || step == o.run.maxSteps) {
@@ -164,7 +164,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
       report.fireRestarts += fireControl.Update(buf.power, layout);
       dtNow = fireControl.TimeStep();
     }
-    const GroupResult moved = GroupPass(P, st, layout, sleeping.Awake(), fireControl, buf);
+    const GroupResult moved = GroupPass(P, sleeping.Awake(), fireControl, st, layout, buf);
     report.awakeParticleSteps += moved.awakeParticles;
     report.planeCorrections += moved.planeCorrections;
     report.normalClamps += gathered.clamps.normal + moved.clamps.normal;

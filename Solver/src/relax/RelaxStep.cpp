@@ -140,8 +140,8 @@ StepBuffers::StepBuffers(const StepParams& P, const FaceLayout& layout, std::siz
   }
 }
 
-GatherResult GatherPass(const StepParams& P, RelaxState& st, const FaceLayout& layout,
-                        const NeighbourList& list, const std::vector<char>& awake, StepBuffers& buf) {
+GatherResult GatherPass(const StepParams& P, const FaceLayout& layout, const NeighbourList& list,
+                        const std::vector<char>& awake, RelaxState& st, StepBuffers& buf) {
   const PassContext ctx{P, st.View(), layout, P.euler.At(P.euler.dt, P.quench)};
   const int nChunks = layout.ChunkCount();
   std::size_t clampN = 0, clampP = 0;
@@ -165,8 +165,8 @@ GatherResult GatherPass(const StepParams& P, RelaxState& st, const FaceLayout& l
   return result;
 }
 
-GroupResult GroupPass(const StepParams& P, RelaxState& st, FaceLayout& layout, const std::vector<char>& awake,
-                      const FireController& fire, StepBuffers& buf) {
+GroupResult GroupPass(const StepParams& P, const std::vector<char>& awake, const FireController& fire,
+                      RelaxState& st, FaceLayout& layout, StepBuffers& buf) {
   const PassContext ctx{P, st.View(), layout, StepSize{}};
   const int nGroups = layout.GroupCount();
   std::size_t corrections = 0, clampN = 0, clampP = 0;

@@ -53,8 +53,8 @@ struct GatherResult {
 // Pass 1 (gather, chunks in parallel): forces on each awake particle from its own list and the
 // largest overlap. Damped: integration, E14/E15 and the chunk's plane-fit sums in the same pass.
 // FIRE: the forces and the chunk's power sums are kept for pass 2.
-GatherResult GatherPass(const StepParams& P, RelaxState& st, const FaceLayout& layout,
-                        const NeighbourList& list, const std::vector<char>& awake, StepBuffers& buf);
+GatherResult GatherPass(const StepParams& P, const FaceLayout& layout, const NeighbourList& list,
+                        const std::vector<char>& awake, RelaxState& st, StepBuffers& buf);
 
 struct GroupResult {
   double maxDisp2 = 0.0;  // largest squared displacement since the last list build
@@ -67,7 +67,7 @@ struct GroupResult {
 // group's least-squares plane (E16), E14 for the plane (keepPlaneWithinNormalLimit), the
 // projection. Each needs only the group's own particles and plane (the FIRE mixing only the
 // controller), so a face's particles stay in cache from the update through the projection.
-GroupResult GroupPass(const StepParams& P, RelaxState& st, FaceLayout& layout, const std::vector<char>& awake,
-                      const FireController& fire, StepBuffers& buf);
+GroupResult GroupPass(const StepParams& P, const std::vector<char>& awake, const FireController& fire,
+                      RelaxState& st, FaceLayout& layout, StepBuffers& buf);
 
 }  // namespace jointmesh::detail
