@@ -30,7 +30,13 @@ add_library(JointMeshSolver STATIC
   src/inputs/ReadDiskCsv.cpp
   src/inputs/StochasticNetwork.cpp
 
+  src/relax/RelaxOptions.cpp
+  src/relax/RelaxState.cpp
   src/relax/NeighbourList.cpp
+  src/relax/Fire.cpp
+  src/relax/PlaneFit.cpp
+  src/relax/SleepingFaces.cpp
+  src/relax/RelaxStep.cpp
   src/relax/RelaxParticles.cpp
 
   src/mesh/TriangulateFaces.cpp
