@@ -2,6 +2,8 @@
 #include "conforming/DiscretizeGraphs.h"
 
 #include "conforming/BuildJointGraphs.h"
+#include "core/Constants.h"
+#include "geometry/Segment.h"
 #include "jointmesh/MeshOptions.h"
 
 #include <algorithm>
@@ -56,21 +58,6 @@ class PointMatcher {
 struct EdgeUse {
   int joint = 0, localEdge = 0, label = -1;
 };
-
-double DistanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b, double* param = nullptr) {
-  const Vec3 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  if (param) *param = t;
-  return (p - (a + t * d)).norm();
-}
-
-double DistanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
 
 std::string FormatPoint(const Vec3& p) {
   char buf[96];
@@ -241,8 +228,8 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
       const double step = 1e-7 * poly.Diameter();
       for (std::size_t i = 0; i < dirs.size(); ++i) {
         const double a0 = dirs[i].first;
-        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * M_PI;
-        const double gap = (a1 - a0) * 180.0 / M_PI;
+        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
+        const double gap = (a1 - a0) * 180.0 / detail::kPi;
         if (gap >= acuteAngleDeg) continue;
         const double mid = 0.5 * (a0 + a1);
         if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;

@@ -3,15 +3,18 @@
 
 #include "conforming/BuildJointGraphs.h"
 #include "conforming/DiscretizeGraphs.h"
+#include "core/Constants.h"
 #include "core/Random.h"
 #include "core/StallWatch.h"
+#include "core/Stopwatch.h"
+#include "geometry/Grid2.h"
+#include "geometry/Segment.h"
 #include "jointmesh/mesh/Quality.h"
 #include "mesh/TriangulateConstrained.h"
 #include "relax/RelaxParticles.h"
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -21,54 +24,6 @@
 
 namespace jointmesh {
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// A uniform 2D grid of cells over a box; each cell lists items (points or edges).
-class Grid2 {
- public:
-  Grid2(const Vec2& lo, const Vec2& hi, double cell) : lo_(lo), cell_(cell) {
-    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1);
-    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
-    cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
-  }
-  int Cx(double x) const {
-    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
-  }
-  int Cy(double y) const {
-    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
-  }
-  void Add(const Vec2& a, const Vec2& b, int item) {
-    for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
-      for (int j = Cy(std::min(a.y(), b.y())); j <= Cy(std::max(a.y(), b.y())); ++j)
-        cells_[Index(i, j)].push_back(item);
-  }
-  // Calls f(item) for every item in the cells within `radius` of p (items may repeat).
-  template <class F>
-  void Visit(const Vec2& p, double radius, F&& f) const {
-    for (int i = Cx(p.x() - radius); i <= Cx(p.x() + radius); ++i)
-      for (int j = Cy(p.y() - radius); j <= Cy(p.y() + radius); ++j)
-        for (int item : cells_[Index(i, j)]) f(item);
-  }
-
- private:
-  std::size_t Index(int i, int j) const {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
-  }
-  Vec2 lo_;
-  double cell_;
-  int nx_ = 1, ny_ = 1;
-  std::vector<std::vector<int>> cells_;
-};
-
-double DistanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
 
 // What one joint's interior meshing produced.
 struct JointMesh {
@@ -137,11 +92,7 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
   for (std::size_t e = 0; e < jn.boundaryEdges.size(); ++e)
     pieces.push_back({jn.boundaryEdges[e][0], jn.boundaryEdges[e][1], true, !boundaryShared[e], true});
   for (const auto& e : jn.innerEdges) pieces.push_back({e[0], e[1], false, false, true});
-  Vec2 lo = poly.vertices2d[0], hi = poly.vertices2d[0];
-  for (const Vec2& q : poly.vertices2d) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
+  const auto [lo, hi] = BoundingBox(poly.vertices2d);
   Grid2 pieceGrid(lo, hi, 2 * r), pointGrid(lo, hi, r);
   auto addPiece = [&](const Piece& p) {
     pieceGrid.Add(pts[static_cast<std::size_t>(p.a)], pts[static_cast<std::size_t>(p.b)],
@@ -165,9 +116,9 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
     out.interiorOnBoundary.push_back(onBoundary);
     return id;
   };
-  const double threshold = conf.refineAngleDeg * M_PI / 180.0;
+  const double threshold = conf.refineAngleDeg * detail::kPi / 180.0;
   // Cheap pre-test (no atan2) for the many triangles far above the threshold; margin for rounding.
-  const double sinThreshold = threshold < M_PI / 3 ? std::sin(threshold) * (1 + 1e-6) : 2.0;
+  const double sinThreshold = threshold < detail::kPi / 3 ? std::sin(threshold) * (1 + 1e-6) : 2.0;
   for (int round = 0; round < conf.refineRounds; ++round) {
     struct Bad {
       double angle;
@@ -229,7 +180,7 @@ void RefineLocally(const PlanarPolygon& poly, const JointNodes1D& jn, const std:
           Piece p = pieces[static_cast<std::size_t>(i)];
           if (!p.splittable) {
             // A shared piece: split by every joint at once, between passes (MeshConforming).
-            if (b.angle < conf.splitAngleDeg * M_PI / 180.0 && static_cast<std::size_t>(p.a) < n1 &&
+            if (b.angle < conf.splitAngleDeg * detail::kPi / 180.0 && static_cast<std::size_t>(p.a) < n1 &&
                 static_cast<std::size_t>(p.b) < n1 &&
                 (pts[static_cast<std::size_t>(p.a)] - pts[static_cast<std::size_t>(p.b)]).norm() >
                     conf.minSplitLength * r)
@@ -418,10 +369,9 @@ void FinishJoint(const PlanarPolygon& poly, const JointNodes1D& jn, const std::v
 
 std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary,
                             std::size_t nInner) {
-  const double pi = 3.14159265358979323846;
   double n = 0;
   if (rule == InteriorCount::E3)
-    n = std::ceil(area / (pi * r * r) + 0.5 * static_cast<double>(nBoundary)) -
+    n = std::ceil(area / (detail::kPi * r * r) + 0.5 * static_cast<double>(nBoundary)) -
         static_cast<double>(nBoundary + nInner);
   else
     n = std::round(area / (2.0 * std::sqrt(3.0) * r * r) - 0.5 * static_cast<double>(nBoundary) -
@@ -440,7 +390,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   const PlanarPolygon& poly = joint.polygon;
   const JointNodes1D& jn = jn1d[jointIndex];
   const std::size_t n1 = jn.nodes.size();
-  auto t0 = std::chrono::steady_clock::now();
+  detail::Stopwatch watch;
 
   // --- Count: 1D nodes on the boundary carry half a cell inside, the others a whole cell.
   std::vector<char> onJointBoundary(n1, 0);
@@ -451,11 +401,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   out.requested = InteriorCountOf(conf.count, poly.Area(), r, nB, n1 - nB);
 
   // --- Constraint edges in a grid (clearance checks), 1D nodes in a point grid.
-  Vec2 lo = poly.vertices2d[0], hi = poly.vertices2d[0];
-  for (const Vec2& q : poly.vertices2d) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
+  const auto [lo, hi] = BoundingBox(poly.vertices2d);
   std::vector<std::array<int, 2>> constraints = jn.boundaryEdges;
   constraints.insert(constraints.end(), jn.innerEdges.begin(), jn.innerEdges.end());
   Grid2 edgeGrid(lo, hi, 2 * r);
@@ -519,7 +465,6 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       incident[static_cast<std::size_t>(e[0])].push_back(e[1]);
       incident[static_cast<std::size_t>(e[1])].push_back(e[0]);
     }
-    const double pi = 3.14159265358979323846;
     for (std::size_t v = 0; v < n1; ++v) {
       if (!d.isVertex[static_cast<std::size_t>(jn.nodes[v])] || incident[v].size() < 2) continue;
       std::vector<std::pair<double, double>> dirs;  // (angle, piece length)
@@ -530,11 +475,11 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       std::sort(dirs.begin(), dirs.end());
       for (std::size_t i = 0; i < dirs.size(); ++i) {
         const auto [a0, l0] = dirs[i];
-        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * pi;
+        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
         const double l1 = dirs[(i + 1) % dirs.size()].second;
         const double phi = a1 - a0;
-        if (phi < 75.0 * pi / 180.0) continue;
-        const int k = static_cast<int>(std::lround(phi / (pi / 3)));
+        if (phi < 75.0 * detail::kPi / 180.0) continue;
+        const int k = static_cast<int>(std::lround(phi / (detail::kPi / 3)));
         const double len = 0.5 * (l0 + l1);
         for (int j = 1; j < k; ++j) {
           const double a = a0 + phi * j / k;
@@ -660,12 +605,11 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
                  std::to_string(out.requested) + " interior particles (no room left at 0.5 r)";
     out.diagnostics.push_back(std::move(dg));
   }
-  out.secondsSeed = Seconds(t0);
+  out.secondsSeed = watch.Lap();
 
   // --- Relaxation of this joint alone: its 1D nodes fixed, and the refined particles near small
   // features (the relaxer knows one radius only), the others free. Joints are relaxed
   // independently (particles of different joints never interact, docs/CONFORMING.md).
-  t0 = std::chrono::steady_clock::now();
   const int relaxSteps = std::min(options.maximumNumberOfSteps, conf.maxRelaxSteps);
   if (out.seeded > 0 && relaxSteps > 0) {
     Particles p;
@@ -705,10 +649,9 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     }
   }
   out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
-  out.secondsRelax = Seconds(t0);
+  out.secondsRelax = watch.Lap();
 
   // --- Constrained Delaunay of the graph with the interior nodes.
-  t0 = std::chrono::steady_clock::now();
   TriangulateConstrained(kept, jn.boundaryEdges, jn.innerEdges, out.triangles);
 
   // --- DistMesh-style smoothing of the interior nodes on the Delaunay edges: repulsive springs
@@ -716,7 +659,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
   // the edges: the nodes spread to fill the joint); a move is refused when it would leave the
   // joint or come closer than the clearance to a constraint edge; re-triangulated every sweep.
   if (conf.smoothingIterations > 0 && kept.size() > n1) {
-    const auto ts = std::chrono::steady_clock::now();
+    const detail::Stopwatch smoothWatch;
     std::vector<Vec2> force(kept.size());
     std::vector<Vec2> atTriangulation(kept);  // positions at the last triangulation
     // A node closer to `anchor` than `slack` is inside the joint and farther than the clearance
@@ -790,7 +733,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
       }
       if (last) break;
     }
-    out.secondsSmooth = Seconds(ts);
+    out.secondsSmooth = smoothWatch.Seconds();
     out.interior.assign(kept.begin() + static_cast<std::ptrdiff_t>(n1), kept.end());
   }
   out.smoothed = out.interior;
@@ -798,7 +741,7 @@ JointMesh MeshJointInterior(const ValidJoint& joint, std::size_t jointIndex, con
     FinishJoint(poly, jn, boundaryShared, acute, r, conf, out);
   else
     out.interiorOnBoundary.assign(out.interior.size(), 0);
-  out.secondsTriangulate = Seconds(t0);
+  out.secondsTriangulate = watch.Seconds();
   return out;
 }
 
@@ -812,12 +755,12 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   RunReport& report = result.report;
   report.radius = radius;
   report.diagnostics = geometry.diagnostics;
-  auto t0 = std::chrono::steady_clock::now();
+  const detail::Stopwatch watch;
 
   const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
   Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, conf.grading);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
-  report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + Seconds(t0);
+  report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + watch.Seconds();
   const std::size_t nJoints = geometry.joints.size();
   report.faces = nJoints;
   double dMax = 0;
@@ -848,7 +791,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   std::vector<std::vector<std::pair<Vec2, double>>> acute(nJoints);
   for (const SmallFeature& f : d.features)
     if (f.kind == SmallFeature::Kind::AcuteAngle) {
-      const double theta = std::max(f.size, 0.5) * M_PI / 180.0;
+      const double theta = std::max(f.size, 0.5) * detail::kPi / 180.0;
       acute[static_cast<std::size_t>(f.joint)].emplace_back(
           geometry.joints[static_cast<std::size_t>(f.joint)].polygon.plane.Project(f.where),
           2 * radius / std::tan(theta));
@@ -985,10 +928,10 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     for (int o = 0; o < static_cast<int>(nJoints); ++o) {
       const std::size_t k = static_cast<std::size_t>(order[static_cast<std::size_t>(o)]);
       if (!changed[k]) continue;
-      auto t1 = std::chrono::steady_clock::now();
+      const detail::Stopwatch finishWatch;
       FinishJoint(geometry.joints[k].polygon, d.joints[k], boundaryShared[k], acute[k], radius, conf,
                   meshes[k]);
-      meshes[k].secondsTriangulate += Seconds(t1);
+      meshes[k].secondsTriangulate += finishWatch.Seconds();
     }
   }
 

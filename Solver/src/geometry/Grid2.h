@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file Grid2.h
+/// @brief A uniform 2D grid of cells over a box, each cell listing items (points or segments),
+/// for the conforming method's distance and encroachment queries.
+
+#include "jointmesh/core/Types.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace jointmesh {
+
+/// Cells of side `cell` over [lo, hi] (one more in each direction, positions outside clamp to
+/// the border cells). Items are visited cell by cell, rows of x within y, each cell in insertion
+/// order, so a query's candidates come in a fixed order (the results depend on it).
+class Grid2 {
+ public:
+  Grid2(const Vec2& lo, const Vec2& hi, double cell) : lo_(lo), cell_(cell) {
+    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
+    cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+  }
+  int Cx(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
+  }
+  int Cy(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
+  }
+  /// Adds `item` to every cell the box of the segment (a, b) touches (a == b: a point).
+  void Add(const Vec2& a, const Vec2& b, int item) {
+    for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
+      for (int j = Cy(std::min(a.y(), b.y())); j <= Cy(std::max(a.y(), b.y())); ++j)
+        cells_[Index(i, j)].push_back(item);
+  }
+  /// Calls f(item) for every item in the cells within `radius` of p (items may repeat).
+  template <class F>
+  void Visit(const Vec2& p, double radius, F&& f) const {
+    for (int i = Cx(p.x() - radius); i <= Cx(p.x() + radius); ++i)
+      for (int j = Cy(p.y() - radius); j <= Cy(p.y() + radius); ++j)
+        for (int item : cells_[Index(i, j)]) f(item);
+  }
+
+ private:
+  std::size_t Index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
+  Vec2 lo_;
+  double cell_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> cells_;
+};
+
+/// An axis-aligned box.
+struct Box2 {
+  Vec2 lo, hi;
+};
+
+/// The bounding box of `points` (not empty).
+inline Box2 BoundingBox(const std::vector<Vec2>& points) {
+  Box2 box{points[0], points[0]};
+  for (const Vec2& q : points) {
+    box.lo = box.lo.cwiseMin(q);
+    box.hi = box.hi.cwiseMax(q);
+  }
+  return box;
+}
+
+}  // namespace jointmesh
