@@ -43,6 +43,8 @@ add_library(JointMeshSolver STATIC
   src/paper/MeshPaper.cpp
 
   src/conforming/BuildJointGraphs.cpp
+  src/conforming/MatchVertices.cpp
+  src/conforming/SmallFeatures.cpp
   src/conforming/DiscretizeGraphs.cpp
   src/conforming/MeshConforming.cpp
 

@@ -2,265 +2,158 @@
 #include "conforming/DiscretizeGraphs.h"
 
 #include "conforming/BuildJointGraphs.h"
-#include "core/Constants.h"
+#include "conforming/MatchVertices.h"
 #include "geometry/Segment.h"
 #include "jointmesh/MeshOptions.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
-#include <unordered_map>
+#include <stdexcept>
+#include <utility>
 
 namespace jointmesh {
 namespace {
-
-// 3D points matched within `tol`: a hash of cells of side `tol`, the 27 cells around a point.
-class PointMatcher {
- public:
-  explicit PointMatcher(double tol) : tol_(tol) {}
-  int Find(const Vec3& p) const {
-    const auto c = Cell(p);
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(Key({c[0] + dx, c[1] + dy, c[2] + dz}));
-          if (it == cells_.end()) continue;
-          for (int id : it->second)
-            if ((points_[static_cast<std::size_t>(id)] - p).norm() <= tol_) return id;
-        }
-    return -1;
-  }
-  int Insert(const Vec3& p) {
-    const int id = static_cast<int>(points_.size());
-    points_.push_back(p);
-    cells_[Key(Cell(p))].push_back(id);
-    return id;
-  }
-  const std::vector<Vec3>& Points() const { return points_; }
-
- private:
-  std::array<long long, 3> Cell(const Vec3& p) const {
-    return {static_cast<long long>(std::floor(p.x() / tol_)),
-            static_cast<long long>(std::floor(p.y() / tol_)),
-            static_cast<long long>(std::floor(p.z() / tol_))};
-  }
-  static std::uint64_t Key(const std::array<long long, 3>& c) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (long long v : c) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
-    return h;
-  }
-  double tol_;
-  std::vector<Vec3> points_;
-  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
-};
 
 struct EdgeUse {
   int joint = 0, localEdge = 0, label = -1;
 };
 
-std::string FormatPoint(const Vec3& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", p.x(), p.y(), p.z());
-  return buf;
-}
-
-}  // namespace
-
-const char* ToString(SmallFeature::Kind kind) {
-  switch (kind) {
-    case SmallFeature::Kind::ShortEdge:
-      return "short edge";
-    case SmallFeature::Kind::CloseVertices:
-      return "close vertex and edge";
-    case SmallFeature::Kind::AcuteAngle:
-      return "acute angle";
-    case SmallFeature::Kind::CollapsedEdge:
-      return "collapsed edge";
+// One DiscretizeGraphs call, its steps in order (docs/CONFORMING.md, pipeline step 2).
+class Discretizer {
+ public:
+  Discretizer(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs, double spacing,
+              double smallFeatureFactor, double acuteAngleDeg, double grading)
+      : geometry_(geometry),
+        graphs_(graphs),
+        nJoints_(geometry.joints.size()),
+        spacing_(spacing),
+        featureLength_(smallFeatureFactor * spacing),
+        acuteAngleDeg_(acuteAngleDeg),
+        grading_(grading),
+        tol_(kNodeMatchTolerance * std::max(LargestDiameter(geometry), 1e-300)),
+        log_(geometry, out_.features, out_.diagnostics),
+        matcher_(tol_) {
+    out_.matchTolerance = tol_;
   }
-  return "?";
-}
 
-Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
-                                  double spacing, double smallFeatureFactor, double acuteAngleDeg,
-                                  double grading) {
-  if (!(spacing > 0)) throw std::invalid_argument("DiscretizeGraphs: spacing must be > 0");
-  Discretization1D out;
-  const std::size_t nJoints = geometry.joints.size();
-  double dMax = 0.0;
-  for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
-  const double tol = kNodeMatchTolerance * std::max(dMax, 1e-300);
-  out.matchTolerance = tol;
-  const double featureLength = smallFeatureFactor * spacing;
-
-  // --- Graph vertices matched across joints (first occurrence keeps its position).
-  PointMatcher matcher(tol);
-  std::vector<std::vector<int>> globalOf(nJoints);
-  for (std::size_t k = 0; k < nJoints; ++k) {
-    const JointGraph& g = graphs[k];
-    globalOf[k].resize(g.vertices.size());
-    for (std::size_t v = 0; v < g.vertices.size(); ++v) {
-      int id = matcher.Find(g.vertices[v]);
-      if (id < 0) id = matcher.Insert(g.vertices[v]);
-      globalOf[k][v] = id;
-    }
+  Discretization1D Run() {
+    MatchAll();
+    CollectEdges();
+    FindLocalSizes();
+    PlaceEdgeNodes();
+    ShareWithJoints();
+    ChainPolylines();
+    return std::move(out_);
   }
-  const std::vector<Vec3>& vertexPos = matcher.Points();
-  out.nodes = vertexPos;
-  out.isVertex.assign(vertexPos.size(), 1);
 
-  auto addFeature = [&](SmallFeature::Kind kind, int joint, int other, const Vec3& where, double size) {
-    out.features.push_back({kind, joint, other, where, size});
-    Diagnostic d;
-    d.severity = Severity::Warning;
-    d.jointId = geometry.joints[static_cast<std::size_t>(joint)].id;
-    d.otherJointId = other >= 0 ? geometry.joints[static_cast<std::size_t>(other)].id : -1;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "small feature: %s of %s %.4g at %s", ToString(kind),
-                  kind == SmallFeature::Kind::AcuteAngle ? "angle" : "size", size,
-                  FormatPoint(where).c_str());
-    d.message = buf;
-    if (other >= 0) d.message += " (intersection with joint " + std::to_string(d.otherJointId) + ")";
-    out.diagnostics.push_back(std::move(d));
-  };
-  auto otherJointOf = [&](std::size_t k, int label) {
-    if (label < 0) return -1;
-    const IntersectionSegment& s = geometry.segments[static_cast<std::size_t>(label)];
-    return s.jointA == static_cast<int>(k) ? s.jointB : s.jointA;
-  };
+ private:
+  static double LargestDiameter(const NetworkGeometry& geometry) {
+    double dMax = 0.0;
+    for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
+    return dMax;
+  }
+  const Vec3& VertexPos(int id) const { return matcher_.Points()[static_cast<std::size_t>(id)]; }
 
-  // --- Distinct edges over all joints, keyed by their matched end points.
-  std::map<std::array<int, 2>, int> edgeId;
-  std::vector<std::array<int, 2>> edges;  // global vertex ids, as first seen
-  std::vector<std::vector<EdgeUse>> uses;
-  std::vector<std::vector<int>> jointEdgeGlobal(nJoints);
-  for (std::size_t k = 0; k < nJoints; ++k) {
-    const JointGraph& g = graphs[k];
-    jointEdgeGlobal[k].assign(g.edges.size(), -1);
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
-      const int U = globalOf[k][static_cast<std::size_t>(g.edges[e][0])];
-      const int V = globalOf[k][static_cast<std::size_t>(g.edges[e][1])];
-      if (U == V) {
-        addFeature(SmallFeature::Kind::CollapsedEdge, static_cast<int>(k), otherJointOf(k, g.edgeSegment[e]),
-                   g.vertices[static_cast<std::size_t>(g.edges[e][0])],
+  // Graph vertices matched across joints (first occurrence keeps its position).
+  void MatchAll() {
+    globalOf_ = MatchVertices(graphs_, matcher_);
+    out_.nodes = matcher_.Points();
+    out_.isVertex.assign(matcher_.Points().size(), 1);
+  }
+
+  // Distinct edges over all joints, keyed by their matched end points.
+  void CollectEdges() {
+    std::map<std::array<int, 2>, int> edgeId;
+    jointEdgeGlobal_.resize(nJoints_);
+    for (std::size_t k = 0; k < nJoints_; ++k) {
+      const JointGraph& g = graphs_[k];
+      jointEdgeGlobal_[k].assign(g.edges.size(), -1);
+      for (std::size_t e = 0; e < g.edges.size(); ++e) {
+        const int U = globalOf_[k][static_cast<std::size_t>(g.edges[e][0])];
+        const int V = globalOf_[k][static_cast<std::size_t>(g.edges[e][1])];
+        if (U == V) {
+          log_.Add(SmallFeature::Kind::CollapsedEdge, static_cast<int>(k),
+                   log_.OtherJoint(k, g.edgeSegment[e]), g.vertices[static_cast<std::size_t>(g.edges[e][0])],
                    (g.vertices[static_cast<std::size_t>(g.edges[e][0])] -
                     g.vertices[static_cast<std::size_t>(g.edges[e][1])])
                        .norm());
-        continue;
-      }
-      const std::array<int, 2> key{std::min(U, V), std::max(U, V)};
-      auto [it, inserted] = edgeId.emplace(key, static_cast<int>(edges.size()));
-      if (inserted) {
-        edges.push_back({U, V});
-        uses.emplace_back();
-      }
-      uses[static_cast<std::size_t>(it->second)].push_back(
-          {static_cast<int>(k), static_cast<int>(e), g.edgeSegment[e]});
-      jointEdgeGlobal[k][e] = it->second;
-    }
-  }
-
-  // --- Small features of each joint (a vertex close to an edge it is not on, acute angles) and
-  // the local sizes they impose on the 1D spacing.
-  std::vector<double> vertexSize(vertexPos.size(), spacing);
-  std::vector<std::vector<std::pair<double, double>>> sizePoints(edges.size());  // (t, size) along an edge
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    const double len =
-        (vertexPos[static_cast<std::size_t>(edges[e][1])] - vertexPos[static_cast<std::size_t>(edges[e][0])])
-            .norm();
-    for (int v : edges[e])
-      vertexSize[static_cast<std::size_t>(v)] = std::min(vertexSize[static_cast<std::size_t>(v)], len);
-  }
-  for (std::size_t k = 0; k < nJoints; ++k) {
-    const JointGraph& g = graphs[k];
-    // Small features inside this joint: a vertex close to an edge it is not on, acute angles.
-    const PlanarPolygon& poly = geometry.joints[k].polygon;
-    const std::size_t nv = g.vertices.size();
-    std::vector<std::vector<int>> incident(nv);
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
-      incident[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
-      incident[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
-    }
-    for (std::size_t v = 0; v < nv; ++v) {
-      for (std::size_t e = 0; e < g.edges.size(); ++e) {
-        const int a = g.edges[e][0], b = g.edges[e][1];
-        if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
-        const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
-                                            g.vertices2d[static_cast<std::size_t>(b)]);
-        if (d >= spacing) continue;
-        // Skip when v and the edge are joined through a short edge (already reported as such).
-        bool adjacent = false;
-        for (int f : incident[v]) {
-          const int w = g.edges[static_cast<std::size_t>(f)][0] == static_cast<int>(v)
-                            ? g.edges[static_cast<std::size_t>(f)][1]
-                            : g.edges[static_cast<std::size_t>(f)][0];
-          adjacent = adjacent || w == a || w == b;
+          continue;
         }
-        if (adjacent) continue;
-        // Local size: the vertex and the point of the edge next to it get spacing d.
-        const int gv = globalOf[k][v];
-        vertexSize[static_cast<std::size_t>(gv)] = std::min(vertexSize[static_cast<std::size_t>(gv)], d);
-        const int ge = jointEdgeGlobal[k][e];
-        if (ge >= 0) {
-          const Vec3 pa = vertexPos[static_cast<std::size_t>(edges[static_cast<std::size_t>(ge)][0])];
-          const Vec3 pb = vertexPos[static_cast<std::size_t>(edges[static_cast<std::size_t>(ge)][1])];
-          const double len = (pb - pa).norm();
-          const double t =
-              std::clamp((vertexPos[static_cast<std::size_t>(gv)] - pa).dot(pb - pa) / len, 0.0, len);
-          sizePoints[static_cast<std::size_t>(ge)].emplace_back(t, d);
+        const std::array<int, 2> key{std::min(U, V), std::max(U, V)};
+        auto [it, inserted] = edgeId.emplace(key, static_cast<int>(edges_.size()));
+        if (inserted) {
+          edges_.push_back({U, V});
+          uses_.emplace_back();
         }
-        if (d >= featureLength) continue;
-        int other = otherJointOf(k, g.edgeSegment[e]);
-        for (int f : incident[v])
-          if (other < 0) other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(f)]);
-        addFeature(SmallFeature::Kind::CloseVertices, static_cast<int>(k), other, g.vertices[v], d);
-      }
-      // Angles between consecutive incident edges that open into the joint.
-      if (incident[v].size() < 2) continue;
-      std::vector<std::pair<double, int>> dirs;
-      for (int f : incident[v]) {
-        const auto& ed = g.edges[static_cast<std::size_t>(f)];
-        const int w = ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
-        const Vec2 d = g.vertices2d[static_cast<std::size_t>(w)] - g.vertices2d[v];
-        dirs.emplace_back(std::atan2(d.y(), d.x()), f);
-      }
-      std::sort(dirs.begin(), dirs.end());
-      const double step = 1e-7 * poly.Diameter();
-      for (std::size_t i = 0; i < dirs.size(); ++i) {
-        const double a0 = dirs[i].first;
-        const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
-        const double gap = (a1 - a0) * 180.0 / detail::kPi;
-        if (gap >= acuteAngleDeg) continue;
-        const double mid = 0.5 * (a0 + a1);
-        if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
-        int other = otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
-        if (other < 0)
-          other =
-              otherJointOf(k, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
-        addFeature(SmallFeature::Kind::AcuteAngle, static_cast<int>(k), other, g.vertices[v], gap);
+        uses_[static_cast<std::size_t>(it->second)].push_back(
+            {static_cast<int>(k), static_cast<int>(e), g.edgeSegment[e]});
+        jointEdgeGlobal_[k][e] = it->second;
       }
     }
   }
 
-  // --- Nodes along every distinct edge, once, in 3D: chain[e] runs from edges[e][0] to [1].
-  out.nodeSize.assign(vertexPos.size(), spacing);
-  if (grading > 0) out.nodeSize = vertexSize;
-  std::vector<std::vector<int>> chain(edges.size());
-  out.onBoundary.assign(out.nodes.size(), 0);
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    const Vec3 a = vertexPos[static_cast<std::size_t>(edges[e][0])];
-    const Vec3 b = vertexPos[static_cast<std::size_t>(edges[e][1])];
+  // Small features of each joint (reported) and the local sizes they impose on the 1D spacing:
+  // a vertex and the point of the edge next to it get spacing d.
+  void FindLocalSizes() {
+    vertexSize_.assign(matcher_.Points().size(), spacing_);
+    sizePoints_.resize(edges_.size());
+    for (const auto& edge : edges_) {
+      const double len = (VertexPos(edge[1]) - VertexPos(edge[0])).norm();
+      for (int v : edge)
+        vertexSize_[static_cast<std::size_t>(v)] = std::min(vertexSize_[static_cast<std::size_t>(v)], len);
+    }
+    const FeatureThresholds limits{spacing_, featureLength_, acuteAngleDeg_};
+    for (std::size_t k = 0; k < nJoints_; ++k) {
+      for (const CloseVertex& c :
+           FindJointFeatures(graphs_[k], geometry_.joints[k].polygon, k, limits, log_)) {
+        const int gv = globalOf_[k][static_cast<std::size_t>(c.vertex)];
+        vertexSize_[static_cast<std::size_t>(gv)] =
+            std::min(vertexSize_[static_cast<std::size_t>(gv)], c.distance);
+        const int ge = jointEdgeGlobal_[k][static_cast<std::size_t>(c.edge)];
+        if (ge < 0) continue;
+        const Vec3 pa = VertexPos(edges_[static_cast<std::size_t>(ge)][0]);
+        const Vec3 pb = VertexPos(edges_[static_cast<std::size_t>(ge)][1]);
+        const double len = (pb - pa).norm();
+        const double t = std::clamp((VertexPos(gv) - pa).dot(pb - pa) / len, 0.0, len);
+        sizePoints_[static_cast<std::size_t>(ge)].emplace_back(t, c.distance);
+      }
+    }
+  }
+
+  // Nodes along every distinct edge, once, in 3D: chain_[e] runs from edges_[e][0] to [1].
+  void PlaceEdgeNodes() {
+    out_.nodeSize.assign(matcher_.Points().size(), spacing_);
+    if (grading_ > 0) out_.nodeSize = vertexSize_;
+    chain_.resize(edges_.size());
+    out_.onBoundary.assign(out_.nodes.size(), 0);
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      const double len = PlaceNodesOf(e);
+      if (len < featureLength_) {
+        const EdgeUse& u = uses_[e].front();
+        int other = log_.OtherJoint(static_cast<std::size_t>(u.joint), u.label);
+        if (other < 0 && uses_[e].size() > 1) other = uses_[e][1].joint;
+        log_.Add(SmallFeature::Kind::ShortEdge, u.joint, other,
+                 0.5 * (VertexPos(edges_[e][0]) + VertexPos(edges_[e][1])), len);
+      }
+    }
+  }
+
+  // The nodes of distinct edge e; returns its length.
+  double PlaceNodesOf(std::size_t e) {
+    const Vec3 a = VertexPos(edges_[e][0]);
+    const Vec3 b = VertexPos(edges_[e][1]);
     const double len = (b - a).norm();
     // Size along the edge: h(t) = min(spacing, h_i + grading |t - t_i|) over the end points and
     // the size points; nodes at equal steps of the integral of 1 / h (uniform when h = spacing).
-    std::vector<std::pair<double, double>> src = sizePoints[e];
-    src.emplace_back(0.0, vertexSize[static_cast<std::size_t>(edges[e][0])]);
-    src.emplace_back(len, vertexSize[static_cast<std::size_t>(edges[e][1])]);
+    std::vector<std::pair<double, double>> src = sizePoints_[e];
+    src.emplace_back(0.0, vertexSize_[static_cast<std::size_t>(edges_[e][0])]);
+    src.emplace_back(len, vertexSize_[static_cast<std::size_t>(edges_[e][1])]);
     auto size = [&](double t) {
-      double h = spacing;
-      if (grading > 0)
-        for (const auto& [ti, hi] : src) h = std::min(h, hi + grading * std::abs(t - ti));
-      return std::max(h, 1e-6 * spacing);
+      double h = spacing_;
+      if (grading_ > 0)
+        for (const auto& [ti, hi] : src) h = std::min(h, hi + grading_ * std::abs(t - ti));
+      return std::max(h, 1e-6 * spacing_);
     };
     constexpr int kSamples = 256;
     std::vector<double> cumulative(kSamples + 1, 0.0);
@@ -269,91 +162,99 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
           cumulative[static_cast<std::size_t>(i)] + (len / kSamples) / size((i + 0.5) * len / kSamples);
     const long pieces = std::max(1L, std::lround(cumulative.back()));
     bool boundary = false;
-    for (const EdgeUse& u : uses[e]) boundary = boundary || u.label == -1;
-    chain[e].push_back(edges[e][0]);
+    for (const EdgeUse& u : uses_[e]) boundary = boundary || u.label == -1;
+    std::vector<int>& chain = chain_[e];
+    chain.push_back(edges_[e][0]);
     for (long i = 1; i < pieces; ++i) {
       // Invert the cumulative integral (linear in each sample interval).
       const double target = cumulative.back() * static_cast<double>(i) / static_cast<double>(pieces);
       const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
       const std::size_t j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin()));
       const double f = (target - cumulative[j - 1]) / (cumulative[j] - cumulative[j - 1]);
-      const double t = grading > 0 ? (static_cast<double>(j) - 1.0 + f) / kSamples
-                                   : static_cast<double>(i) / static_cast<double>(pieces);
-      chain[e].push_back(static_cast<int>(out.nodes.size()));
-      out.nodes.push_back(a + t * (b - a));
-      out.nodeSize.push_back(size(t * len));
-      out.isVertex.push_back(0);
-      out.onBoundary.push_back(0);
+      const double t = grading_ > 0 ? (static_cast<double>(j) - 1.0 + f) / kSamples
+                                    : static_cast<double>(i) / static_cast<double>(pieces);
+      chain.push_back(static_cast<int>(out_.nodes.size()));
+      out_.nodes.push_back(a + t * (b - a));
+      out_.nodeSize.push_back(size(t * len));
+      out_.isVertex.push_back(0);
+      out_.onBoundary.push_back(0);
     }
-    chain[e].push_back(edges[e][1]);
+    chain.push_back(edges_[e][1]);
     if (boundary)
-      for (int id : chain[e]) out.onBoundary[static_cast<std::size_t>(id)] = 1;
-    if (len < featureLength) {
-      const EdgeUse& u = uses[e].front();
-      int other = otherJointOf(static_cast<std::size_t>(u.joint), u.label);
-      if (other < 0 && uses[e].size() > 1) other = uses[e][1].joint;
-      addFeature(SmallFeature::Kind::ShortEdge, u.joint, other, 0.5 * (a + b), len);
+      for (int id : chain) out_.onBoundary[static_cast<std::size_t>(id)] = 1;
+    return len;
+  }
+
+  // Each joint's nodes, with 2D positions interpolated in its own frame.
+  void ShareWithJoints() {
+    out_.joints.resize(nJoints_);
+    std::vector<int> localOf(out_.nodes.size(), -1);
+    for (std::size_t k = 0; k < nJoints_; ++k) {
+      const JointGraph& g = graphs_[k];
+      JointNodes1D& jn = out_.joints[k];
+      auto local = [&](int global, const Vec2& q) {
+        int& l = localOf[static_cast<std::size_t>(global)];
+        if (l < 0) {
+          l = static_cast<int>(jn.nodes.size());
+          jn.nodes.push_back(global);
+          jn.nodes2d.push_back(q);
+        }
+        return l;
+      };
+      for (std::size_t v = 0; v < g.vertices.size(); ++v) local(globalOf_[k][v], g.vertices2d[v]);
+      for (std::size_t e = 0; e < g.edges.size(); ++e) {
+        const int ge = jointEdgeGlobal_[k][e];
+        if (ge < 0) continue;
+        const std::vector<int>& c = chain_[static_cast<std::size_t>(ge)];
+        // The joint's own end points, in the chain's direction.
+        int va = g.edges[e][0], vb = g.edges[e][1];
+        if (globalOf_[k][static_cast<std::size_t>(va)] != c.front()) std::swap(va, vb);
+        const Vec2 a = g.vertices2d[static_cast<std::size_t>(va)],
+                   b = g.vertices2d[static_cast<std::size_t>(vb)];
+        const double pieces = static_cast<double>(c.size() - 1);
+        int prev = local(c.front(), a);
+        for (std::size_t i = 1; i < c.size(); ++i) {
+          const Vec2 q = i + 1 == c.size() ? b : Vec2(a + (static_cast<double>(i) / pieces) * (b - a));
+          const int cur = local(c[i], q);
+          (g.edgeSegment[e] == -1 ? jn.boundaryEdges : jn.innerEdges).push_back({prev, cur});
+          prev = cur;
+        }
+      }
+      for (int id : jn.nodes) localOf[static_cast<std::size_t>(id)] = -1;
     }
   }
 
-  // --- Each joint's nodes, with 2D positions interpolated in its own frame.
-  out.joints.resize(nJoints);
-  std::vector<int> localOf(out.nodes.size(), -1);
-  for (std::size_t k = 0; k < nJoints; ++k) {
-    const JointGraph& g = graphs[k];
-    JointNodes1D& jn = out.joints[k];
-    auto local = [&](int global, const Vec2& q) {
-      int& l = localOf[static_cast<std::size_t>(global)];
-      if (l < 0) {
-        l = static_cast<int>(jn.nodes.size());
-        jn.nodes.push_back(global);
-        jn.nodes2d.push_back(q);
+  // Intersection polylines: the edges of joint A's graph lying on the segment, in order.
+  void ChainPolylines() {
+    out_.onIntersection.assign(out_.nodes.size(), 0);
+    for (std::size_t s = 0; s < geometry_.segments.size(); ++s) {
+      const IntersectionSegment& seg = geometry_.segments[s];
+      if (seg.kind == ContactKind::Point || (seg.p1 - seg.p0).norm() <= tol_) {
+        const int id = matcher_.Find(seg.p0);
+        if (id >= 0) out_.onIntersection[static_cast<std::size_t>(id)] = 1;
+        continue;
       }
-      return l;
-    };
-    for (std::size_t v = 0; v < g.vertices.size(); ++v) local(globalOf[k][v], g.vertices2d[v]);
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
-      const int ge = jointEdgeGlobal[k][e];
-      if (ge < 0) continue;
-      const std::vector<int>& c = chain[static_cast<std::size_t>(ge)];
-      // The joint's own end points, in the chain's direction.
-      int va = g.edges[e][0], vb = g.edges[e][1];
-      if (globalOf[k][static_cast<std::size_t>(va)] != c.front()) std::swap(va, vb);
-      const Vec2 a = g.vertices2d[static_cast<std::size_t>(va)],
-                 b = g.vertices2d[static_cast<std::size_t>(vb)];
-      const double pieces = static_cast<double>(c.size() - 1);
-      int prev = local(c.front(), a);
-      for (std::size_t i = 1; i < c.size(); ++i) {
-        const Vec2 q = i + 1 == c.size() ? b : Vec2(a + (static_cast<double>(i) / pieces) * (b - a));
-        const int cur = local(c[i], q);
-        (g.edgeSegment[e] == -1 ? jn.boundaryEdges : jn.innerEdges).push_back({prev, cur});
-        prev = cur;
-      }
+      IntersectionPolyline pl = ChainOf(s);
+      for (int id : pl.nodes) out_.onIntersection[static_cast<std::size_t>(id)] = 1;
+      out_.polylines.push_back(std::move(pl));
     }
-    for (int id : jn.nodes) localOf[static_cast<std::size_t>(id)] = -1;
   }
 
-  // --- Intersection polylines: the edges of joint A's graph lying on the segment, in order.
-  out.onIntersection.assign(out.nodes.size(), 0);
-  for (std::size_t s = 0; s < geometry.segments.size(); ++s) {
-    const IntersectionSegment& seg = geometry.segments[s];
-    if (seg.kind == ContactKind::Point || (seg.p1 - seg.p0).norm() <= tol) {
-      const int id = matcher.Find(seg.p0);
-      if (id >= 0) out.onIntersection[static_cast<std::size_t>(id)] = 1;
-      continue;
-    }
+  // Segment s as a chain of 1D nodes from p0 to p1 (an Error diagnostic when it is not one).
+  IntersectionPolyline ChainOf(std::size_t s) {
+    const IntersectionSegment& seg = geometry_.segments[s];
     const std::size_t k = static_cast<std::size_t>(seg.jointA);
-    const JointGraph& g = graphs[k];
+    const JointGraph& g = graphs_[k];
     std::vector<std::pair<double, int>> pieces;  // (parameter of the midpoint, global edge)
     for (std::size_t e = 0; e < g.edges.size(); ++e) {
-      if (jointEdgeGlobal[k][e] < 0) continue;
+      if (jointEdgeGlobal_[k][e] < 0) continue;
       const Vec3& a = g.vertices[static_cast<std::size_t>(g.edges[e][0])];
       const Vec3& b = g.vertices[static_cast<std::size_t>(g.edges[e][1])];
       double t = 0;
-      if (DistanceToSegment(a, seg.p0, seg.p1) > tol || DistanceToSegment(b, seg.p0, seg.p1) > tol ||
-          DistanceToSegment(0.5 * (a + b), seg.p0, seg.p1, &t) > tol)
+      if (DistanceToSegment(a, seg.p0, seg.p1) > tol_ || DistanceToSegment(b, seg.p0, seg.p1) > tol_ ||
+          DistanceToSegment(0.5 * (a + b), seg.p0, seg.p1, &t) > tol_)
         continue;
-      pieces.emplace_back(t, jointEdgeGlobal[k][e]);
+      pieces.emplace_back(t, jointEdgeGlobal_[k][e]);
     }
     std::sort(pieces.begin(), pieces.end());
     IntersectionPolyline pl;
@@ -362,35 +263,59 @@ Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::ve
     pl.jointB = seg.jointB;
     const Vec3 dir = seg.p1 - seg.p0;
     for (const auto& [t, ge] : pieces) {
-      std::vector<int> c = chain[static_cast<std::size_t>(ge)];
-      if ((vertexPos[static_cast<std::size_t>(c.back())] - vertexPos[static_cast<std::size_t>(c.front())])
-              .dot(dir) < 0)
-        std::reverse(c.begin(), c.end());
+      std::vector<int> c = chain_[static_cast<std::size_t>(ge)];
+      if ((VertexPos(c.back()) - VertexPos(c.front())).dot(dir) < 0) std::reverse(c.begin(), c.end());
       for (std::size_t i = pl.nodes.empty() || pl.nodes.back() != c.front() ? 0 : 1; i < c.size(); ++i)
         pl.nodes.push_back(c[i]);
     }
     bool ok = !pl.nodes.empty() &&
-              (out.nodes[static_cast<std::size_t>(pl.nodes.front())] - seg.p0).norm() <= tol &&
-              (out.nodes[static_cast<std::size_t>(pl.nodes.back())] - seg.p1).norm() <= tol;
+              (out_.nodes[static_cast<std::size_t>(pl.nodes.front())] - seg.p0).norm() <= tol_ &&
+              (out_.nodes[static_cast<std::size_t>(pl.nodes.back())] - seg.p1).norm() <= tol_;
     for (std::size_t i = 0; ok && i + 1 < pieces.size(); ++i) {
-      const auto& c0 = chain[static_cast<std::size_t>(pieces[i].second)];
-      const auto& c1 = chain[static_cast<std::size_t>(pieces[i + 1].second)];
+      const auto& c0 = chain_[static_cast<std::size_t>(pieces[i].second)];
+      const auto& c1 = chain_[static_cast<std::size_t>(pieces[i + 1].second)];
       ok = c0.front() == c1.front() || c0.front() == c1.back() || c0.back() == c1.front() ||
            c0.back() == c1.back();
     }
     if (!ok) {
       Diagnostic d;
       d.severity = Severity::Error;
-      d.jointId = geometry.joints[k].id;
-      d.otherJointId = geometry.joints[static_cast<std::size_t>(seg.jointB)].id;
+      d.jointId = geometry_.joints[k].id;
+      d.otherJointId = geometry_.joints[static_cast<std::size_t>(seg.jointB)].id;
       d.message = "intersection segment " + std::to_string(s) + " from " + FormatPoint(seg.p0) + " to " +
                   FormatPoint(seg.p1) + " is not a chain of graph edges";
-      out.diagnostics.push_back(std::move(d));
+      out_.diagnostics.push_back(std::move(d));
     }
-    for (int id : pl.nodes) out.onIntersection[static_cast<std::size_t>(id)] = 1;
-    out.polylines.push_back(std::move(pl));
+    return pl;
   }
-  return out;
+
+  const NetworkGeometry& geometry_;
+  const std::vector<JointGraph>& graphs_;
+  const std::size_t nJoints_;
+  const double spacing_, featureLength_, acuteAngleDeg_, grading_;
+  const double tol_;  // absolute 3D matching distance
+  Discretization1D out_;
+  FeatureLog log_;  // into out_.features and out_.diagnostics
+  PointMatcher matcher_;
+  std::vector<std::vector<int>> globalOf_;  // per joint, per graph vertex: matched vertex id
+  // Distinct edges: global vertex ids as first seen, the joints' edges on each, and per joint
+  // and graph edge the distinct edge (-1: collapsed by the matching).
+  std::vector<std::array<int, 2>> edges_;
+  std::vector<std::vector<EdgeUse>> uses_;
+  std::vector<std::vector<int>> jointEdgeGlobal_;
+  // Local 1D sizes: per matched vertex, and (t, size) points along each distinct edge.
+  std::vector<double> vertexSize_;
+  std::vector<std::vector<std::pair<double, double>>> sizePoints_;
+  std::vector<std::vector<int>> chain_;  // per distinct edge, its nodes from edges_[e][0] to [1]
+};
+
+}  // namespace
+
+Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
+                                  double spacing, double smallFeatureFactor, double acuteAngleDeg,
+                                  double grading) {
+  if (!(spacing > 0)) throw std::invalid_argument("DiscretizeGraphs: spacing must be > 0");
+  return Discretizer(geometry, graphs, spacing, smallFeatureFactor, acuteAngleDeg, grading).Run();
 }
 
 }  // namespace jointmesh

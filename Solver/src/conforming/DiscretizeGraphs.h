@@ -5,6 +5,7 @@
 /// edge discretised once and shared by every joint that has it.
 
 #include "conforming/BuildJointGraphs.h"
+#include "conforming/SmallFeatures.h"
 #include "jointmesh/core/Diagnostics.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
 
@@ -34,18 +35,6 @@ struct IntersectionPolyline {
   int jointB = 0;
   std::vector<int> nodes;  ///< global 1D node ids in order from p0 to p1
 };
-
-/// A small feature found while discretising (reported as a Warning diagnostic too).
-struct SmallFeature {
-  enum class Kind { ShortEdge, CloseVertices, AcuteAngle, CollapsedEdge };
-  Kind kind = Kind::ShortEdge;
-  int joint = 0;        ///< joint index where it was seen
-  int otherJoint = -1;  ///< the other joint of the intersection involved, -1 if none
-  Vec3 where = Vec3::Zero();
-  double size = 0.0;  ///< a length (ShortEdge, CloseVertices) or an angle in degrees (AcuteAngle)
-};
-
-const char* ToString(SmallFeature::Kind kind);
 
 struct Discretization1D {
   std::vector<Vec3> nodes;           ///< #N global 1D node positions

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "conforming/SmallFeatures.h"
+
+#include "core/Constants.h"
+#include "geometry/Segment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+namespace jointmesh {
+
+const char* ToString(SmallFeature::Kind kind) {
+  switch (kind) {
+    case SmallFeature::Kind::ShortEdge:
+      return "short edge";
+    case SmallFeature::Kind::CloseVertices:
+      return "close vertex and edge";
+    case SmallFeature::Kind::AcuteAngle:
+      return "acute angle";
+    case SmallFeature::Kind::CollapsedEdge:
+      return "collapsed edge";
+  }
+  return "?";
+}
+
+std::string FormatPoint(const Vec3& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", p.x(), p.y(), p.z());
+  return buf;
+}
+
+void FeatureLog::Add(SmallFeature::Kind kind, int joint, int other, const Vec3& where, double size) {
+  features_.push_back({kind, joint, other, where, size});
+  Diagnostic d;
+  d.severity = Severity::Warning;
+  d.jointId = geometry_.joints[static_cast<std::size_t>(joint)].id;
+  d.otherJointId = other >= 0 ? geometry_.joints[static_cast<std::size_t>(other)].id : -1;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "small feature: %s of %s %.4g at %s", ToString(kind),
+                kind == SmallFeature::Kind::AcuteAngle ? "angle" : "size", size, FormatPoint(where).c_str());
+  d.message = buf;
+  if (other >= 0) d.message += " (intersection with joint " + std::to_string(d.otherJointId) + ")";
+  diagnostics_.push_back(std::move(d));
+}
+
+int FeatureLog::OtherJoint(std::size_t joint, int label) const {
+  if (label < 0) return -1;
+  const IntersectionSegment& s = geometry_.segments[static_cast<std::size_t>(label)];
+  return s.jointA == static_cast<int>(joint) ? s.jointB : s.jointA;
+}
+
+namespace {
+
+// The other end of graph edge f at vertex v.
+int OtherEnd(const JointGraph& g, int f, std::size_t v) {
+  const auto& ed = g.edges[static_cast<std::size_t>(f)];
+  return ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
+}
+
+// Vertex v closer than limits.near to edges it is not on (reported below limits.length).
+void FindCloseEdges(const JointGraph& g, std::size_t joint, std::size_t v, const std::vector<int>& incident,
+                    const FeatureThresholds& limits, FeatureLog& log, std::vector<CloseVertex>& close) {
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    const int a = g.edges[e][0], b = g.edges[e][1];
+    if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
+    const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
+                                        g.vertices2d[static_cast<std::size_t>(b)]);
+    if (d >= limits.near) continue;
+    // Skip when v and the edge are joined through a short edge (already reported as such).
+    bool adjacent = false;
+    for (int f : incident) {
+      const int w = OtherEnd(g, f, v);
+      adjacent = adjacent || w == a || w == b;
+    }
+    if (adjacent) continue;
+    close.push_back({static_cast<int>(v), static_cast<int>(e), d});
+    if (d >= limits.length) continue;
+    int other = log.OtherJoint(joint, g.edgeSegment[e]);
+    for (int f : incident)
+      if (other < 0) other = log.OtherJoint(joint, g.edgeSegment[static_cast<std::size_t>(f)]);
+    log.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint), other, g.vertices[v], d);
+  }
+}
+
+// Angles under limits.acuteAngleDeg between consecutive edges at vertex v that open into the joint.
+void FindAcuteAngles(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint, std::size_t v,
+                     const std::vector<int>& incident, const FeatureThresholds& limits, FeatureLog& log) {
+  if (incident.size() < 2) return;
+  std::vector<std::pair<double, int>> dirs;
+  for (int f : incident) {
+    const Vec2 d = g.vertices2d[static_cast<std::size_t>(OtherEnd(g, f, v))] - g.vertices2d[v];
+    dirs.emplace_back(std::atan2(d.y(), d.x()), f);
+  }
+  std::sort(dirs.begin(), dirs.end());
+  const double step = 1e-7 * poly.Diameter();
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const double a0 = dirs[i].first;
+    const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
+    const double gap = (a1 - a0) * 180.0 / detail::kPi;
+    if (gap >= limits.acuteAngleDeg) continue;
+    const double mid = 0.5 * (a0 + a1);
+    if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
+    int other = log.OtherJoint(joint, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
+    if (other < 0)
+      other =
+          log.OtherJoint(joint, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
+    log.Add(SmallFeature::Kind::AcuteAngle, static_cast<int>(joint), other, g.vertices[v], gap);
+  }
+}
+
+}  // namespace
+
+std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
+                                           const FeatureThresholds& limits, FeatureLog& log) {
+  const std::size_t nv = g.vertices.size();
+  std::vector<std::vector<int>> incident(nv);
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    incident[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
+    incident[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
+  }
+  std::vector<CloseVertex> close;
+  for (std::size_t v = 0; v < nv; ++v) {
+    FindCloseEdges(g, joint, v, incident[v], limits, log, close);
+    FindAcuteAngles(g, poly, joint, v, incident[v], limits, log);
+  }
+  return close;
+}
+
+}  // namespace jointmesh

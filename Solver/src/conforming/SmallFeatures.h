@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file SmallFeatures.h
+/// @brief The conforming method's small features: what they are, how they are reported, and the
+/// ones found inside a joint's graph (a vertex close to an edge it is not on, acute angles).
+
+#include "conforming/BuildJointGraphs.h"
+#include "jointmesh/core/Diagnostics.h"
+#include "jointmesh/geometry/PrepareNetwork.h"
+
+#include <string>
+#include <vector>
+
+namespace jointmesh {
+
+/// A small feature found while discretising (reported as a Warning diagnostic too).
+struct SmallFeature {
+  enum class Kind { ShortEdge, CloseVertices, AcuteAngle, CollapsedEdge };
+  Kind kind = Kind::ShortEdge;
+  int joint = 0;        ///< joint index where it was seen
+  int otherJoint = -1;  ///< the other joint of the intersection involved, -1 if none
+  Vec3 where = Vec3::Zero();
+  double size = 0.0;  ///< a length (ShortEdge, CloseVertices) or an angle in degrees (AcuteAngle)
+};
+
+const char* ToString(SmallFeature::Kind kind);
+
+/// "(x, y, z)" with 6 significant digits, as the diagnostics write positions.
+std::string FormatPoint(const Vec3& p);
+
+/// Appends each small feature to `features` and a Warning to `diagnostics` naming the joint, the
+/// other joint of the intersection involved (if any), the position and the size.
+class FeatureLog {
+ public:
+  FeatureLog(const NetworkGeometry& geometry, std::vector<SmallFeature>& features,
+             std::vector<Diagnostic>& diagnostics)
+      : geometry_(geometry), features_(features), diagnostics_(diagnostics) {}
+  void Add(SmallFeature::Kind kind, int joint, int other, const Vec3& where, double size);
+  /// The joint on the other side of graph edge label `label` (JointGraph::edgeSegment) of joint
+  /// `joint`; -1 for a boundary edge.
+  int OtherJoint(std::size_t joint, int label) const;
+
+ private:
+  const NetworkGeometry& geometry_;
+  std::vector<SmallFeature>& features_;
+  std::vector<Diagnostic>& diagnostics_;
+};
+
+/// A graph vertex closer than the spacing to a graph edge it is not on.
+struct CloseVertex {
+  int vertex = 0;  ///< JointGraph vertex index
+  int edge = 0;    ///< JointGraph edge index
+  double distance = 0.0;
+};
+
+/// Thresholds of FindJointFeatures.
+struct FeatureThresholds {
+  double near = 0.0;           ///< vertex-to-edge distances below this are returned (the spacing)
+  double length = 0.0;         ///< ... and reported below this (CloseVertices)
+  double acuteAngleDeg = 0.0;  ///< angles opening into the joint below this are reported (AcuteAngle)
+};
+
+/// The small features inside joint `joint`'s graph `g`, vertex by vertex (in this order, so the
+/// diagnostics come in a fixed order): every vertex closer than `limits.near` to an edge it is
+/// not on, unless an edge joins it to one of that edge's ends (that short edge is reported as
+/// such), reported below `limits.length`; then every angle under `limits.acuteAngleDeg` between
+/// consecutive edges at the vertex that opens into the joint. Returns the close vertex-edge pairs
+/// found below `limits.near` (reported or not), in vertex then edge order: they set local sizes.
+std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
+                                           const FeatureThresholds& limits, FeatureLog& log);
+
+}  // namespace jointmesh
