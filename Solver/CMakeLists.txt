@@ -46,6 +46,14 @@ add_library(JointMeshSolver STATIC
   src/conforming/MatchVertices.cpp
   src/conforming/SmallFeatures.cpp
   src/conforming/DiscretizeGraphs.cpp
+  src/conforming/SizeField.cpp
+  src/conforming/CornerNodes.cpp
+  src/conforming/SeedInterior.cpp
+  src/conforming/RelaxInterior.cpp
+  src/conforming/SmoothInterior.cpp
+  src/conforming/RefineLocally.cpp
+  src/conforming/ImproveStars.cpp
+  src/conforming/MeshJointInterior.cpp
   src/conforming/MeshConforming.cpp
 
   src/MeshNetwork.cpp

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file ConstraintGrid.h
+/// @brief A joint's constraint pieces in a grid: the clearance checks of seeding, clean-up and
+/// smoothing.
+
+#include "conforming/DiscretizeGraphs.h"
+#include "geometry/Grid2.h"
+#include "geometry/Segment.h"
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace jointmesh {
+
+/// The joint's constraint pieces (boundary, then inner) in a grid of cells 2r over `box`.
+class ConstraintGrid {
+ public:
+  ConstraintGrid(const JointNodes1D& jn, const Box2& box, double r)
+      : nodes2d_(jn.nodes2d), edges_(jn.boundaryEdges), grid_(box.lo, box.hi, 2 * r) {
+    edges_.insert(edges_.end(), jn.innerEdges.begin(), jn.innerEdges.end());
+    for (std::size_t e = 0; e < edges_.size(); ++e)
+      grid_.Add(nodes2d_[static_cast<std::size_t>(edges_[e][0])],
+                nodes2d_[static_cast<std::size_t>(edges_[e][1])], static_cast<int>(e));
+  }
+  /// Distance from p to the nearest piece in the cells within `within` of p (every piece closer
+  /// than `within` is among them); INFINITY when there is none.
+  double Distance(const Vec2& p, double within) const {
+    double best = INFINITY;
+    grid_.Visit(p, within, [&](int e) {
+      const auto& c = edges_[static_cast<std::size_t>(e)];
+      best = std::min(best, DistanceToSegment2(p, nodes2d_[static_cast<std::size_t>(c[0])],
+                                               nodes2d_[static_cast<std::size_t>(c[1])]));
+    });
+    return best;
+  }
+  /// The pieces as local 1D node pairs: jn.boundaryEdges then jn.innerEdges.
+  const std::vector<std::array<int, 2>>& Edges() const { return edges_; }
+
+ private:
+  const std::vector<Vec2>& nodes2d_;
+  std::vector<std::array<int, 2>> edges_;
+  Grid2 grid_;
+};
+
+}  // namespace jointmesh

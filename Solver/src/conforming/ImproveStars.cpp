@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "conforming/ImproveStars.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+
+namespace jointmesh {
+
+double SignedQuality(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  if (!(area2 > 0)) return -1.0;
+  const double x = (b - c).norm(), y = (c - a).norm(), z = (a - b).norm();
+  return (y + z - x) * (z + x - y) * (x + y - z) / (x * y * z);
+}
+
+namespace {
+
+// The incident triangles of every node, increasing, in one array (no allocation per node).
+class Stars {
+ public:
+  struct Star {
+    const int *b, *e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+    bool empty() const { return b == e; }
+    std::size_t size() const { return static_cast<std::size_t>(e - b); }
+  };
+  Stars(const std::vector<std::array<int, 3>>& tris, std::size_t n)
+      : start_(n + 1, 0), tris_(3 * tris.size()) {
+    for (const auto& tr : tris)
+      for (int c : tr) ++start_[static_cast<std::size_t>(c) + 1];
+    for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      for (int c : tris[t])
+        tris_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(t);
+  }
+  Star Of(std::size_t i) const { return Star{tris_.data() + start_[i], tris_.data() + start_[i + 1]}; }
+
+ private:
+  std::vector<int> start_, tris_;
+};
+
+class StarSmoother {
+ public:
+  StarSmoother(std::vector<Vec2>& pts, const std::vector<std::array<int, 3>>& tris)
+      : pts_(pts), tris_(tris), stars_(tris, pts.size()), triQ_(tris.size()) {
+    // Radius ratio of every triangle at the current positions (updated around each moved node),
+    // so a node's current smallest ratio is not recomputed every sweep: the same values.
+    for (std::size_t t = 0; t < tris.size(); ++t) triQ_[t] = TriangleQ(static_cast<int>(t));
+  }
+  Stars::Star StarOf(std::size_t i) const { return stars_.Of(i); }
+
+  // When the smallest ratio of node i's star is under `below`, moves i to the best candidate
+  // if that raises it; true when it moved.
+  bool Improve(std::size_t i, double below) {
+    double current = INFINITY;
+    for (int t : StarOf(i)) current = std::min(current, triQ_[static_cast<std::size_t>(t)]);
+    if (current >= below) return false;
+    Vec2 mean = Vec2::Zero(), centroid = Vec2::Zero();
+    double area = 0;
+    for (int t : StarOf(i)) {
+      const auto& tr = tris_[static_cast<std::size_t>(t)];
+      const Vec2 &a = pts_[static_cast<std::size_t>(tr[0])], &b = pts_[static_cast<std::size_t>(tr[1])],
+                 &c = pts_[static_cast<std::size_t>(tr[2])];
+      for (int v : tr)
+        if (static_cast<std::size_t>(v) != i) mean += pts_[static_cast<std::size_t>(v)];
+      const double w = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+      centroid += w * (a + b + c) / 3.0;
+      area += w;
+    }
+    mean /= 2.0 * static_cast<double>(StarOf(i).size());
+    if (area > 0) centroid /= area;
+    double best = current;
+    Vec2 bestQ = pts_[i];
+    for (const Vec2& q : {mean, centroid, Vec2(0.5 * (mean + pts_[i])), Vec2(0.5 * (centroid + pts_[i]))}) {
+      const double m = StarMin(i, q);
+      if (m > best + 1e-12) {
+        best = m;
+        bestQ = q;
+      }
+    }
+    if (!(best > current)) return false;
+    pts_[i] = bestQ;
+    for (int t : StarOf(i)) triQ_[static_cast<std::size_t>(t)] = TriangleQ(t);
+    return true;
+  }
+
+ private:
+  double TriangleQ(int t) const {
+    const auto& tr = tris_[static_cast<std::size_t>(t)];
+    return SignedQuality(pts_[static_cast<std::size_t>(tr[0])], pts_[static_cast<std::size_t>(tr[1])],
+                         pts_[static_cast<std::size_t>(tr[2])]);
+  }
+  // The smallest ratio of node i's star with i at q.
+  double StarMin(std::size_t i, const Vec2& q) {
+    const Vec2 keep = pts_[i];
+    pts_[i] = q;
+    double m = INFINITY;
+    for (int t : StarOf(i)) m = std::min(m, TriangleQ(t));
+    pts_[i] = keep;
+    return m;
+  }
+
+  std::vector<Vec2>& pts_;
+  const std::vector<std::array<int, 3>>& tris_;
+  const Stars stars_;
+  std::vector<double> triQ_;
+};
+
+}  // namespace
+
+void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char>& fixed,
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below) {
+  StarSmoother smoother(pts, tris);
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    bool moved = false;
+    for (std::size_t i = n1; i < pts.size(); ++i) {
+      if (fixed[i - n1] || smoother.StarOf(i).empty()) continue;
+      if (smoother.Improve(i, below)) moved = true;
+    }
+    if (!moved) break;
+  }
+}
+
+}  // namespace jointmesh

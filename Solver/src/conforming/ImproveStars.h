@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file ImproveStars.h
+/// @brief Quality smoothing of the free nodes on a joint's final connectivity
+/// (docs/CONFORMING.md step 8).
+
+#include "jointmesh/core/Types.h"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace jointmesh {
+
+/// Radius ratio of the 2D triangle (a, b, c), negative (-1) when it is not counter-clockwise.
+double SignedQuality(const Vec2& a, const Vec2& b, const Vec2& c);
+
+/// Quality smoothing on a fixed connectivity: every free node (index >= n1 and not
+/// fixed[index - n1]) whose incident triangles have a radius ratio under `below` moves to the
+/// best of a few candidate positions (the mean of its neighbours, the area-weighted mean of its
+/// triangles' centroids, and halfway to each) when that raises the smallest radius ratio of its
+/// incident triangles; no triangle can fold. `sweeps` passes in node order (deterministic),
+/// fewer when a pass moves nothing.
+/// @param pts #P by 2 positions (moved in place)
+/// @param tris #T by 3 counter-clockwise triangles over pts
+void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char>& fixed,
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below);
+
+}  // namespace jointmesh

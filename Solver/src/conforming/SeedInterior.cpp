@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "conforming/SeedInterior.h"
+
+#include "core/Constants.h"
+#include "core/Random.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace jointmesh {
+
+Seeds::Seeds(const JointContext& ctx, const Box2& b)
+    : box(b),
+      pts(ctx.jn.nodes2d.begin(), ctx.jn.nodes2d.end()),
+      pinned(ctx.jn.nodes.size(), 1),
+      grid(b.lo, b.hi, ctx.r) {
+  sizes.resize(ctx.jn.nodes.size());
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    sizes[i] = ctx.d.nodeSize[static_cast<std::size_t>(ctx.jn.nodes[i])];
+  for (std::size_t i = 0; i < pts.size(); ++i) grid.Add(pts[i], pts[i], static_cast<int>(i));
+}
+
+std::vector<char> BoundaryNodes(const JointNodes1D& jn) {
+  std::vector<char> onJointBoundary(jn.nodes.size(), 0);
+  for (const auto& e : jn.boundaryEdges)
+    onJointBoundary[static_cast<std::size_t>(e[0])] = onJointBoundary[static_cast<std::size_t>(e[1])] = 1;
+  return onJointBoundary;
+}
+
+std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size_t nBoundary,
+                            std::size_t nInner) {
+  double n = 0;
+  if (rule == InteriorCount::E3)
+    n = std::ceil(area / (detail::kPi * r * r) + 0.5 * static_cast<double>(nBoundary)) -
+        static_cast<double>(nBoundary + nInner);
+  else
+    n = std::round(area / (2.0 * std::sqrt(3.0) * r * r) - 0.5 * static_cast<double>(nBoundary) -
+                   static_cast<double>(nInner));
+  return n > 0 ? static_cast<std::size_t>(n) : 0;
+}
+
+std::size_t RequestedCount(const JointContext& ctx, const SizeField& size, const Box2& box,
+                           std::size_t nBoundary) {
+  const double r = ctx.r;
+  std::size_t n = InteriorCountOf(ctx.conf.count, ctx.joint.polygon.Area(), r, nBoundary,
+                                  ctx.jn.nodes.size() - nBoundary);
+  // More particles where the size is smaller: the count's area is the integral of (2r / h)^2.
+  if (!size.Uniform() && ctx.conf.grading > 0)
+    n += InteriorCountOf(ctx.conf.count, size.ExtraArea(ctx.joint.polygon, box, r), r, 0, 0);
+  return n;
+}
+
+namespace {
+
+// Lattice rows run parallel to `ex` (the joint's longest polygon edge, from `corner`), `ey`
+// points into the joint.
+struct LatticeFrame {
+  Vec2 corner, ex, ey;
+};
+
+LatticeFrame LatticeFrameOf(const PlanarPolygon& poly, double r) {
+  const std::size_t nv = poly.vertices2d.size();
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < nv; ++i)
+    if ((poly.vertices2d[(i + 1) % nv] - poly.vertices2d[i]).squaredNorm() >
+        (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).squaredNorm())
+      longest = i;
+  const Vec2 ex = (poly.vertices2d[(longest + 1) % nv] - poly.vertices2d[longest]).normalized();
+  Vec2 ey(-ex.y(), ex.x());
+  if (!poly.Contains2d(0.5 * (poly.vertices2d[longest] + poly.vertices2d[(longest + 1) % nv]) +
+                       1e-6 * r * ey))
+    ey = -ey;  // inward
+  return {poly.vertices2d[longest], ex, ey};
+}
+
+// Places particles in `seeds`, testing them against the nodes there and the constraint pieces.
+class Seeder {
+ public:
+  Seeder(const JointContext& ctx, const ConstraintGrid& edges, const SizeField& size, Seeds& seeds)
+      : ctx_(ctx), edges_(edges), size_(size), seeds_(seeds) {}
+
+  // A hexagonal lattice at the density of the count (one node per S / requested), rows parallel
+  // to the joint's longest polygon edge and the first row one row height inside it, shifted along
+  // the rows by a random fraction of the spacing. Returns the number kept.
+  std::size_t Lattice(std::size_t requested, std::size_t nBoundary, detail::Random& rng) {
+    const double r = ctx_.r;
+    const std::size_t n1 = ctx_.jn.nodes.size();
+    const LatticeFrame frame = LatticeFrameOf(ctx_.joint.polygon, r);
+    const double a = std::sqrt(2.0 * ctx_.joint.polygon.Area() /
+                               (std::sqrt(3.0) * (static_cast<double>(requested + n1 - nBoundary) +
+                                                  0.5 * static_cast<double>(nBoundary))));
+    const double shiftFraction = rng.Uniform();
+    double spacing = std::clamp(a, ctx_.conf.latticeSpacingMin * r, 2.0 * r);
+    std::vector<Vec2> grid = LatticePoints(frame, shiftFraction, spacing);
+    // The band the 1D nodes keep free is not exactly the count's n_b / 2: one correction of the
+    // spacing for the count found (within the limits), then evenly spread points dropped if
+    // there are too many.
+    if (ctx_.conf.latticeFit && !grid.empty() && grid.size() != requested) {
+      const double s2 =
+          std::clamp(spacing * std::sqrt(static_cast<double>(grid.size()) / static_cast<double>(requested)),
+                     ctx_.conf.latticeSpacingMin * r, 2.0 * r);
+      if (s2 != spacing) grid = LatticePoints(frame, shiftFraction, s2);
+    }
+    const std::size_t nGrid = grid.size(), take = std::min(nGrid, requested);
+    for (std::size_t j = 0; j < nGrid; ++j) {
+      if ((j + 1) * take / nGrid == j * take / nGrid) continue;  // keeps `take` of nGrid, evenly
+      seeds_.Add(grid[j], size_.Full(), 0);
+    }
+    return take;
+  }
+
+  // Uniform points in the joint's box until `requested` particles (corner nodes excluded) are
+  // placed or the distance factor would go under 0.25.
+  void Random(std::size_t requested, std::size_t nCorner, detail::Random& rng) {
+    const std::size_t n1 = ctx_.jn.nodes.size();
+    const Vec2 &lo = seeds_.box.lo, &hi = seeds_.box.hi;
+    const double h0 = size_.Full();
+    std::vector<Vec2>& pts = seeds_.pts;
+    const std::vector<double>& ptSize = seeds_.sizes;
+    double factor = 0.65;
+    int misses = 0;
+    // The farthest node that can reject a point q: factor (h_q + h_i) / 2 with h_q <= h0.
+    const double largestSize =
+        ptSize.empty() ? h0 : std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
+    while (pts.size() - n1 - nCorner < requested) {
+      const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
+      if (!ctx_.joint.polygon.Contains2d(q)) continue;
+      const double hq = size_.At(q);
+      const double clearance = std::max(0.5 * factor * hq, ctx_.conf.edgeClearance * 0.5 * hq);
+      bool ok = edges_.Distance(q, clearance) >= clearance;  // every edge closer is in the cells visited
+      if (ok)
+        seeds_.grid.Visit(q, factor * 0.5 * (hq + largestSize), [&](int i) {
+          ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >=
+                         factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
+        });
+      if (!ok) {
+        if (++misses > 2000) {
+          factor *= 0.9;
+          misses = 0;
+          if (factor < 0.25) break;
+        }
+        continue;
+      }
+      misses = 0;
+      seeds_.Add(q, hq, 0);
+    }
+  }
+
+ private:
+  // The lattice points at a given spacing that the random seeding would accept (inside, 1.3 r
+  // from the nodes so far, 0.65 r from the constraints, where the size is the full 2r).
+  std::vector<Vec2> LatticePoints(const LatticeFrame& f, double shiftFraction, double spacing) const {
+    const double r = ctx_.r, h0 = size_.Full();
+    const PlanarPolygon& poly = ctx_.joint.polygon;
+    std::vector<Vec2> q;
+    const double rowH = 0.5 * std::sqrt(3.0) * spacing;
+    const Vec2 origin = f.corner + rowH * f.ey + shiftFraction * spacing * f.ex;
+    double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
+    for (const Vec2& v : poly.vertices2d) {
+      u0 = std::min(u0, (v - origin).dot(f.ex));
+      u1 = std::max(u1, (v - origin).dot(f.ex));
+      v0 = std::min(v0, (v - origin).dot(f.ey));  // below -rowH only for a non-convex joint
+      v1 = std::max(v1, (v - origin).dot(f.ey));
+    }
+    for (int row = static_cast<int>(std::floor(v0 / rowH)); row * rowH <= v1; ++row) {
+      const double shift = ((row % 2 + 2) % 2) * 0.5 * spacing;
+      for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1;
+           ++col) {
+        const Vec2 c = origin + (col * spacing + shift) * f.ex + (row * rowH) * f.ey;
+        if (!poly.Contains2d(c) || size_.At(c) < 0.99 * h0 || edges_.Distance(c, 0.65 * r) < 0.65 * r)
+          continue;
+        bool ok = true;
+        seeds_.grid.Visit(c, 2 * r, [&](int i) {
+          ok = ok && (seeds_.pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r;
+        });
+        if (ok) q.push_back(c);
+      }
+    }
+    return q;
+  }
+
+  const JointContext& ctx_;
+  const ConstraintGrid& edges_;
+  const SizeField& size_;
+  Seeds& seeds_;
+};
+
+}  // namespace
+
+void SeedInterior(const JointContext& ctx, const ConstraintGrid& edges, const SizeField& size,
+                  std::size_t nBoundary, Seeds& seeds, JointMesh& out) {
+  const std::size_t n1 = ctx.jn.nodes.size(), nCorner = seeds.pts.size() - n1;
+  out.requested = out.requested > nCorner ? out.requested - nCorner : 0;
+  detail::Random rng(detail::SplitMix64(ctx.options.randomSeed) ^ (0x9E3779B97F4A7C15ull * (ctx.index + 1)));
+  Seeder seeder(ctx, edges, size, seeds);
+  if (ctx.conf.seeding == ConformingSeeding::Lattice && out.requested > 0)
+    out.onLattice = seeder.Lattice(out.requested, nBoundary, rng);
+  seeder.Random(out.requested, nCorner, rng);
+  out.seeded = seeds.pts.size() - n1 - nCorner;
+  if (out.seeded < out.requested) {
+    Diagnostic dg;
+    dg.severity = Severity::Info;
+    dg.jointId = ctx.joint.id;
+    dg.message = "conforming seeding placed " + std::to_string(out.seeded) + " of " +
+                 std::to_string(out.requested) + " interior particles (no room left at 0.5 r)";
+    out.diagnostics.push_back(std::move(dg));
+  }
+}
+
+}  // namespace jointmesh
