@@ -54,6 +54,8 @@ add_library(JointMeshSolver STATIC
   src/conforming/RefineLocally.cpp
   src/conforming/ImproveStars.cpp
   src/conforming/MeshJointInterior.cpp
+  src/conforming/SharedPieces.cpp
+  src/conforming/AssembleConforming.cpp
   src/conforming/MeshConforming.cpp
 
   src/MeshNetwork.cpp

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file AssembleConforming.h
+/// @brief The conforming method's MeshResult from the 1D nodes and every joint's interior mesh.
+
+#include "conforming/DiscretizeGraphs.h"
+#include "conforming/JointContext.h"
+#include "jointmesh/MeshOptions.h"
+#include "jointmesh/MeshResult.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace jointmesh {
+
+/// Global numbering: the 1D nodes once each (nodeFace the lowest joint having the node), then
+/// per joint its interior nodes; every joint's triangles in global ids, the intersection
+/// polylines, the triangles' radius ratios and the quality figures. The report gets the
+/// per-joint relaxation outcomes (an Info diagnostic for every joint whose relaxation did not
+/// converge, and `converged` false), each joint's diagnostics, the summed thread-seconds and one
+/// summary line; `sharedSplits` is the number of shared pieces split between passes.
+void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D& d,
+                        const std::vector<JointMesh>& meshes, const MeshOptions& options,
+                        std::size_t sharedSplits, MeshResult& result);
+
+}  // namespace jointmesh
