@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ImproveStars and SignedQuality on hand-made stars.
+#include "conforming/ImproveStars.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace jointmesh {
+namespace {
+
+TEST(ImproveStars, SignedQualityOfKnownTriangles) {
+  EXPECT_NEAR(SignedQuality(Vec2(0, 0), Vec2(1, 0), Vec2(0.5, std::sqrt(3.0) / 2)), 1.0, 1e-12);
+  // Right isosceles: 2 r_in / R = (2 - sqrt 2) / (sqrt 2 / 2) = 2 sqrt 2 - 2.
+  EXPECT_NEAR(SignedQuality(Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)), 2 * std::sqrt(2.0) - 2, 1e-12);
+  EXPECT_EQ(SignedQuality(Vec2(0, 0), Vec2(0, 1), Vec2(1, 0)), -1.0);  // clockwise
+  EXPECT_EQ(SignedQuality(Vec2(0, 0), Vec2(1, 0), Vec2(2, 0)), -1.0);  // degenerate
+}
+
+// The unit square's corners (fixed 1D nodes) and one interior node at (0.7, 0.6), in four
+// counter-clockwise triangles around it.
+struct Star {
+  std::vector<Vec2> pts{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0.7, 0.6)};
+  std::vector<std::array<int, 3>> tris{{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+};
+
+TEST(ImproveStars, OffCentreNodeMovesToTheMeanOfItsNeighbours) {
+  Star s;
+  ImproveStars(s.pts, 4, {0}, s.tris, 10, 0.9);
+  // The mean of the neighbours (each corner counted in two triangles) is the centre, exactly;
+  // there the four triangles are right isosceles (q 0.83 < 0.9), and no candidate beats it.
+  EXPECT_EQ(s.pts[4], Vec2(0.5, 0.5));
+  for (int c = 0; c < 4; ++c)
+    EXPECT_EQ(s.pts[static_cast<std::size_t>(c)], Star().pts[static_cast<std::size_t>(c)]);
+}
+
+TEST(ImproveStars, FixedOrGoodEnoughNodesStay) {
+  Star s;
+  ImproveStars(s.pts, 4, {1}, s.tris, 10, 0.9);  // fixed (a boundary split node)
+  EXPECT_EQ(s.pts[4], Vec2(0.7, 0.6));
+  ImproveStars(s.pts, 4, {0}, s.tris, 10, 0.1);  // every triangle above q 0.1 already
+  EXPECT_EQ(s.pts[4], Vec2(0.7, 0.6));
+}
+
+}  // namespace
+}  // namespace jointmesh
