@@ -114,7 +114,7 @@ struct ConformingOptions {
   /// 0.4 was much worse on dfn128 (docs/CONFORMING.md), so it is off.
   double grading = 0.0;
   /// Corner nodes: split every angle >= 75 degrees at a graph vertex into ~60-degree sectors
-  /// with fixed interior nodes (see MeshConforming.cpp). Slightly worse on dfn128, so off.
+  /// with fixed interior nodes (see conforming/CornerNodes.h). Slightly worse on dfn128, so off.
   bool cornerNodes = false;
   /// Local Delaunay refinement after the smoothing: up to this many rounds of inserting the
   /// circumcentre of every triangle with an angle under refineAngleDeg (or splitting a boundary
@@ -124,7 +124,7 @@ struct ConformingOptions {
   double refineAngleDeg = 20.0;
   /// Quality smoothing last, on the final connectivity: up to this many sweeps moving each free
   /// node whose incident triangles have q < starBelow where the smallest q of those triangles
-  /// rises (see MeshConforming.cpp). 0 disables it.
+  /// rises (see conforming/ImproveStars.h). 0 disables it.
   int starSweeps = 10;
   double starBelow = 0.9;
   /// Shared pieces (intersections, boundary pieces of several joints) that the local refinement
