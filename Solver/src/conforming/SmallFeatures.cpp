@@ -53,79 +53,99 @@ int FeatureLog::OtherJoint(std::size_t joint, int label) const {
 
 namespace {
 
-// The other end of graph edge f at vertex v.
-int OtherEnd(const JointGraph& g, int f, std::size_t v) {
-  const auto& ed = g.edges[static_cast<std::size_t>(f)];
-  return ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
-}
-
-// Vertex v closer than limits.near to edges it is not on (reported below limits.length).
-void FindCloseEdges(const JointGraph& g, std::size_t joint, std::size_t v, const std::vector<int>& incident,
-                    const FeatureThresholds& limits, FeatureLog& log, std::vector<CloseVertex>& close) {
-  for (std::size_t e = 0; e < g.edges.size(); ++e) {
-    const int a = g.edges[e][0], b = g.edges[e][1];
-    if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
-    const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
-                                        g.vertices2d[static_cast<std::size_t>(b)]);
-    if (d >= limits.near) continue;
-    // Skip when v and the edge are joined through a short edge (already reported as such).
-    bool adjacent = false;
-    for (int f : incident) {
-      const int w = OtherEnd(g, f, v);
-      adjacent = adjacent || w == a || w == b;
+// The small features of one joint's graph, vertex by vertex.
+class FeatureFinder {
+ public:
+  FeatureFinder(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
+                const FeatureThresholds& limits, FeatureLog& log)
+      : g_(g), poly_(poly), joint_(joint), limits_(limits), log_(log), incident_(g.vertices.size()) {
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+      incident_[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
+      incident_[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
     }
-    if (adjacent) continue;
-    close.push_back({static_cast<int>(v), static_cast<int>(e), d});
-    if (d >= limits.length) continue;
-    int other = log.OtherJoint(joint, g.edgeSegment[e]);
-    for (int f : incident)
-      if (other < 0) other = log.OtherJoint(joint, g.edgeSegment[static_cast<std::size_t>(f)]);
-    log.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint), other, g.vertices[v], d);
   }
-}
 
-// Angles under limits.acuteAngleDeg between consecutive edges at vertex v that open into the joint.
-void FindAcuteAngles(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint, std::size_t v,
-                     const std::vector<int>& incident, const FeatureThresholds& limits, FeatureLog& log) {
-  if (incident.size() < 2) return;
-  std::vector<std::pair<double, int>> dirs;
-  for (int f : incident) {
-    const Vec2 d = g.vertices2d[static_cast<std::size_t>(OtherEnd(g, f, v))] - g.vertices2d[v];
-    dirs.emplace_back(std::atan2(d.y(), d.x()), f);
+  std::vector<CloseVertex> Run() {
+    std::vector<CloseVertex> close;
+    for (std::size_t v = 0; v < g_.vertices.size(); ++v) {
+      CloseEdges(v, close);
+      AcuteAngles(v);
+    }
+    return close;
   }
-  std::sort(dirs.begin(), dirs.end());
-  const double step = 1e-7 * poly.Diameter();
-  for (std::size_t i = 0; i < dirs.size(); ++i) {
-    const double a0 = dirs[i].first;
-    const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
-    const double gap = (a1 - a0) * 180.0 / detail::kPi;
-    if (gap >= limits.acuteAngleDeg) continue;
-    const double mid = 0.5 * (a0 + a1);
-    if (!poly.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
-    int other = log.OtherJoint(joint, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
-    if (other < 0)
-      other =
-          log.OtherJoint(joint, g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
-    log.Add(SmallFeature::Kind::AcuteAngle, static_cast<int>(joint), other, g.vertices[v], gap);
+
+ private:
+  // The other end of graph edge f at vertex v.
+  int OtherEnd(int f, std::size_t v) const {
+    const auto& ed = g_.edges[static_cast<std::size_t>(f)];
+    return ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
   }
-}
+
+  // Vertex v closer than limits.near to edges it is not on (reported below limits.length).
+  void CloseEdges(std::size_t v, std::vector<CloseVertex>& close) {
+    const JointGraph& g = g_;
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+      const int a = g.edges[e][0], b = g.edges[e][1];
+      if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
+      const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
+                                          g.vertices2d[static_cast<std::size_t>(b)]);
+      if (d >= limits_.near) continue;
+      // Skip when v and the edge are joined through a short edge (already reported as such).
+      bool adjacent = false;
+      for (int f : incident_[v]) {
+        const int w = OtherEnd(f, v);
+        adjacent = adjacent || w == a || w == b;
+      }
+      if (adjacent) continue;
+      close.push_back({static_cast<int>(v), static_cast<int>(e), d});
+      if (d >= limits_.length) continue;
+      int other = log_.OtherJoint(joint_, g.edgeSegment[e]);
+      for (int f : incident_[v])
+        if (other < 0) other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(f)]);
+      log_.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint_), other, g.vertices[v], d);
+    }
+  }
+
+  // Angles under limits.acuteAngleDeg between consecutive edges at vertex v that open into the
+  // joint.
+  void AcuteAngles(std::size_t v) {
+    const JointGraph& g = g_;
+    if (incident_[v].size() < 2) return;
+    std::vector<std::pair<double, int>> dirs;
+    for (int f : incident_[v]) {
+      const Vec2 d = g.vertices2d[static_cast<std::size_t>(OtherEnd(f, v))] - g.vertices2d[v];
+      dirs.emplace_back(std::atan2(d.y(), d.x()), f);
+    }
+    std::sort(dirs.begin(), dirs.end());
+    const double step = 1e-7 * poly_.Diameter();
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      const double a0 = dirs[i].first;
+      const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
+      const double gap = (a1 - a0) * 180.0 / detail::kPi;
+      if (gap >= limits_.acuteAngleDeg) continue;
+      const double mid = 0.5 * (a0 + a1);
+      if (!poly_.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
+      int other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
+      if (other < 0)
+        other = log_.OtherJoint(joint_,
+                                g.edgeSegment[static_cast<std::size_t>(dirs[(i + 1) % dirs.size()].second)]);
+      log_.Add(SmallFeature::Kind::AcuteAngle, static_cast<int>(joint_), other, g.vertices[v], gap);
+    }
+  }
+
+  const JointGraph& g_;
+  const PlanarPolygon& poly_;
+  const std::size_t joint_;
+  const FeatureThresholds limits_;
+  FeatureLog& log_;
+  std::vector<std::vector<int>> incident_;  // per vertex, its edges
+};
 
 }  // namespace
 
 std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
                                            const FeatureThresholds& limits, FeatureLog& log) {
-  const std::size_t nv = g.vertices.size();
-  std::vector<std::vector<int>> incident(nv);
-  for (std::size_t e = 0; e < g.edges.size(); ++e) {
-    incident[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
-    incident[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
-  }
-  std::vector<CloseVertex> close;
-  for (std::size_t v = 0; v < nv; ++v) {
-    FindCloseEdges(g, joint, v, incident[v], limits, log, close);
-    FindAcuteAngles(g, poly, joint, v, incident[v], limits, log);
-  }
-  return close;
+  return FeatureFinder(g, poly, joint, limits, log).Run();
 }
 
 }  // namespace jointmesh
