@@ -49,7 +49,19 @@ add_library(JointMeshSolver STATIC
   src/paper/MeshPaper.cpp
 
   src/conforming/BuildJointGraphs.cpp
+  src/conforming/MatchVertices.cpp
+  src/conforming/SmallFeatures.cpp
   src/conforming/DiscretizeGraphs.cpp
+  src/conforming/SizeField.cpp
+  src/conforming/CornerNodes.cpp
+  src/conforming/SeedInterior.cpp
+  src/conforming/RelaxInterior.cpp
+  src/conforming/SmoothInterior.cpp
+  src/conforming/RefineLocally.cpp
+  src/conforming/ImproveStars.cpp
+  src/conforming/MeshJointInterior.cpp
+  src/conforming/SharedPieces.cpp
+  src/conforming/AssembleConforming.cpp
   src/conforming/MeshConforming.cpp
 
   src/MeshNetwork.cpp
