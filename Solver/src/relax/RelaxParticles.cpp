@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relax/RelaxParticles.h"
 
+#include "core/Stopwatch.h"
 #include "relax/Fire.h"
 #include "relax/NeighbourList.h"
 #include "relax/PlaneFit.h"
@@ -82,7 +83,7 @@ Setup MakeSetup(const RelaxOptions& o, double r, double dMax, int threads) {
 // started); the build positions and the groups' displacements since the build start again.
 void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, NeighbourList& list,
                StepBuffers& buf, RelaxReport& report) {
-  const double t0 = omp_get_wtime();
+  const detail::Stopwatch watch;
   const char* listed = sleeping.Listed(st);
   std::fill(buf.groupDisp2.begin(), buf.groupDisp2.end(), 0.0);
   list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed);
@@ -91,7 +92,7 @@ void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, Neig
   st.zb = st.z;
   ++report.neighbourBuilds;
   for (ContactScratch& c : buf.contacts) c.Resize(list.Longest());
-  report.neighbourBuildSeconds += omp_get_wtime() - t0;
+  report.neighbourBuildSeconds += watch.Seconds();
 }
 
 using Progress = std::function<bool(double fraction, double maxOverlap)>;
