@@ -8,6 +8,8 @@
 #   - Filters/ includes only the solver's public headers ("jointmesh/..."), VTK headers, its
 #     JointMesh*Module.h export headers and its own files; Filters/CMakeLists.txt does not name
 #     Solver/src;
+#   - the solver's wings include only their own and the wings below them (scripts/check-layers.py:
+#     core <- geometry <- {inputs, relax, mesh} <- {paper, conforming} <- the entry);
 #   - every git-tracked *.cpp, *.cxx, *.h is clang-formatted (.clang-format; clang-format 14);
 #   - the size limits of scripts/check-size.py (files under Solver/ <= 500 lines, functions <=
 #     150 lines and <= 7 parameters; exceptions in scripts/size-exceptions.txt).
@@ -94,6 +96,17 @@ if [[ -f Filters/CMakeLists.txt ]]; then
   while IFS=: read -r line text; do
     fail "filters-cmake: Filters/CMakeLists.txt:$line: names the solver's private sources: $text"
   done < <(grep -n 'Solver/src' Filters/CMakeLists.txt || true)
+fi
+
+# --- the solver's layers -------------------------------------------------------------------
+rc=0
+out="$(python3 "$here/check-layers.py" --root "$root")" || rc=$?
+before=$failures
+while IFS= read -r text; do
+  [[ -n "$text" ]] && fail "$text"
+done <<< "$out"
+if [[ $rc -ne 0 && $failures -eq $before ]]; then
+  fail "layers: scripts/check-layers.py failed (exit status $rc)"
 fi
 
 # --- clang-format ---------------------------------------------------------------------------

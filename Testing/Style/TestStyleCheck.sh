@@ -71,6 +71,9 @@ cat > Solver/src/UsesCgal.cpp << 'CPP'
 
 int UsesCgal() { return 2; }
 CPP
+mkdir -p Solver/src/paper Solver/src/core
+printf '#include "conforming/MeshConforming.h"\n' > Solver/src/paper/UsesConforming.cpp
+printf '#include "geometry/Grid2.h"\n' > Solver/src/core/UsesGeometry.h
 printf 'int  Ugly( ){return 3;}\n' > Solver/src/Ugly.cpp
 {
   echo 'int Long(int x) {'
@@ -95,10 +98,12 @@ expect "CGAL include outside the allowed files" '^check-style: cgal-include: Sol
 expect "CGAL include in Filters" '^check-style: cgal-include: Filters/vtkPrivate.cxx:3: '
 expect "private solver header in Filters" '^check-style: filters-include: Filters/vtkPrivate.cxx:1: "NeighbourList.h"'
 expect "Filters/CMakeLists.txt names Solver/src" '^check-style: filters-cmake: Filters/CMakeLists.txt:1: '
+expect "paper includes conforming" '^check-style: layers: Solver/src/paper/UsesConforming.cpp:1: the paper wing includes "conforming/MeshConforming.h"'
+expect "core includes geometry" '^check-style: layers: Solver/src/core/UsesGeometry.h:1: the core wing includes "geometry/Grid2.h"'
 expect "badly formatted file" '^check-style: clang-format: Solver/src/Ugly.cpp: not clang-formatted'
 expect "200-line function" '^check-style: size: Solver/src/Long.cpp:1: function Long: 201 lines'
 expect "8 parameters" '^check-style: size: Solver/src/Wide.cpp:1: function Wide: 8 parameters'
-expect "summary" '^check-style: FAILED: 8 violation\(s\)'
+expect "summary" '^check-style: FAILED: 10 violation\(s\)'
 expect_not "allowed CGAL includes" 'cgal-include: Solver/src/(mesh/Triangulate|mesh/Cdt)\.cpp'
 expect_not "allowed Filters includes" 'filters-include: Filters/vtkGood'
 expect_not "formatted files" 'clang-format: .*(Long|Wide|UsesVtk|UsesCgal|vtkPrivate|Triangulate|Cdt|Api|vtkGood)'
@@ -109,7 +114,7 @@ expect "size check skipped on request" '^check-style: warning: size check skippe
 expect_not "no size violation when skipped" '^check-style: size:'
 
 # Remove the planted violations but the long function, and excuse it.
-git rm -qf Solver/src/UsesVtk.cpp Solver/src/UsesCgal.cpp Solver/src/Ugly.cpp Solver/src/Wide.cpp Filters/vtkPrivate.cxx
+git rm -qf Solver/src/paper/UsesConforming.cpp Solver/src/core/UsesGeometry.h Solver/src/UsesVtk.cpp Solver/src/UsesCgal.cpp Solver/src/Ugly.cpp Solver/src/Wide.cpp Filters/vtkPrivate.cxx
 printf 'vtk_module_add_module(JointMesh::Filters CLASSES vtkGood)\n' > Filters/CMakeLists.txt
 printf 'Solver/src/Long.cpp:Long  planted by the test\n' > scripts/size-exceptions.txt
 run pass

@@ -7,7 +7,6 @@
 #include "jointmesh/core/Diagnostics.h"
 #include "jointmesh/core/Types.h"
 #include "jointmesh/mesh/Quality.h"
-#include "jointmesh/paper/SplitPaper.h"
 
 #include <array>
 #include <vector>

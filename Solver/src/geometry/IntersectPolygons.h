@@ -9,7 +9,6 @@
 /// computed in floating point, and positions closer than `tolerance` are one point.
 
 #include "jointmesh/geometry/PrepareNetwork.h"
-#include "jointmesh/paper/SplitPaper.h"
 
 #include <array>
 #include <vector>

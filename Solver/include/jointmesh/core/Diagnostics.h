@@ -25,6 +25,14 @@ std::string Format(const Diagnostic& d);
 /// True when any diagnostic is an error.
 bool HasErrors(const std::vector<Diagnostic>& diagnostics);
 
+/// A face the Paper method's small-face rule removed: reported, like a diagnostic, so every
+/// input joint is accounted for.
+struct RemovedFace {
+  int jointId = 0;  ///< the user's joint id
+  double area = 0.0;
+  std::string reason;
+};
+
 /// Thrown by the solver's entry points for input it cannot mesh; the text names the joint(s).
 class JointMeshError : public std::runtime_error {
  public:

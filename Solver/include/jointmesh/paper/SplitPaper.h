@@ -16,12 +16,6 @@ struct Face {
   PlanarPolygon polygon;
 };
 
-struct RemovedFace {
-  int jointId = 0;  ///< the user's joint id
-  double area = 0.0;
-  std::string reason;
-};
-
 /// Maps from MeshOptions: smallFaceEdge = removeSmallFaces ? 4 r : 0.
 struct SplitOptions {
   /// Paper rule: remove faces that have an edge shorter than this (4r); 0 keeps every face.
