@@ -20,6 +20,7 @@ add_library(JointMeshSolver STATIC
   src/geometry/ExactPredicates.cpp
   src/geometry/IntersectPolygons.cpp
   src/geometry/PrepareNetwork.cpp
+  src/geometry/JointConnectivity.cpp
 
   src/inputs/TextParsing.cpp
   src/inputs/NetworkCsv.cpp

@@ -11,6 +11,7 @@ endfunction()
 
 jointmesh_solver_test(geometry/TestValidation.cpp)
 jointmesh_solver_test(geometry/TestIntersectPolygons.cpp)
+jointmesh_solver_test(geometry/TestJointConnectivity.cpp)
 jointmesh_solver_test(inputs/TestNetworkReaders.cpp)
 jointmesh_solver_test(inputs/TestStochasticNetwork.cpp)
 jointmesh_solver_test(relax/TestContactLaw.cpp)

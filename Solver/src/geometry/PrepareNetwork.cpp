@@ -82,6 +82,7 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
   g.diagnostics = std::move(valid.diagnostics);
 
   std::optional<Box> domain = options.domain ? options.domain : network.domain;
+  g.domain = domain;
   if (options.clipToDomain && !domain) {
     g.diagnostics.push_back({Severity::Warning, -1, -1, "clipping requested but no domain box given"});
   }

@@ -58,6 +58,9 @@ struct NetworkGeometry {
   std::vector<Diagnostic> diagnostics;  ///< rejected joints, joints clipped (away), as Error/Warning/Info
   double secondsPairSearch = 0.0;       ///< wall time of FindOverlappingBoxes
   double secondsIntersection = 0.0;     ///< wall time of the pairwise intersections
+  /// The domain box in use (GeometryOptions::domain, else JointNetwork::domain), whether the
+  /// joints were clipped to it or not; none when neither is set.
+  std::optional<Box> domain;
 };
 
 /// Validates, clips and intersects a network. Throws JointMeshError naming the joint(s) on an
