@@ -5,6 +5,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointNetworkAlgorithm
     vtkJointParticleMesher
     vtkJointSplitter
+    vtkJointConnectivity
     vtkJointNetworkReader
     vtkJointNetworkSource
   PRIVATE_CLASSES

@@ -76,6 +76,26 @@ inline constexpr const char* RemovedFaceJointIds = "RemovedFaceJointIds";
 inline constexpr const char* GatheredFromRanks = "GatheredFromRanks";
 ///@}
 
+///@{
+/// vtkJointConnectivity: per-joint cell arrays, field-data summary, and the columns of its
+/// edge table (the header of jointmesh::WriteConnectivityEdgesCsv). SkippedJointIds as above.
+inline constexpr const char* ClusterId = "ClusterId";
+inline constexpr const char* ClusterSize = "ClusterSize";
+inline constexpr const char* Isolated = "Isolated";
+inline constexpr const char* BoundaryConnected = "BoundaryConnected";
+inline constexpr const char* NumberOfClusters = "NumberOfClusters";
+inline constexpr const char* LargestClusterSize = "LargestClusterSize";
+inline constexpr const char* NumberOfIsolated = "NumberOfIsolated";
+inline constexpr const char* NumberOfBoundaryConnectedClusters = "NumberOfBoundaryConnectedClusters";
+inline constexpr const char* BoundaryConnectedJointFraction = "BoundaryConnectedJointFraction";
+inline constexpr const char* BoundaryConnectedAreaFraction = "BoundaryConnectedAreaFraction";
+inline constexpr const char* RemovedJointIds = "RemovedJointIds";
+inline constexpr const char* NumberOfRemovedJoints = "NumberOfRemovedJoints";
+inline constexpr const char* EdgeJointA = "joint_a";
+inline constexpr const char* EdgeJointB = "joint_b";
+inline constexpr const char* EdgeLength = "length";
+///@}
+
 }  // namespace vtkJointMeshArrayNames
 
 #endif

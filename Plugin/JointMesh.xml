@@ -284,5 +284,161 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="JointConnectivity" class="vtkJointConnectivity" label="Joint Connectivity">
+      <Documentation
+        short_help="Clusters of intersecting joints, isolated joints, boundary-connected clusters."
+        long_help="The connectivity of a joint network: clusters, isolated joints, clusters connecting chosen faces of the domain box, and the edge list.">
+        Works on a joint network (before meshing): the polygon cells of the input are the joints
+        (cell arrays JointId and SetId when present). Two joints are connected when they
+        intersect along a segment of positive length. Output "Joints": the joints with every
+        input cell array and the cell arrays ClusterId (0 the largest cluster, by decreasing
+        size), ClusterSize, Isolated and BoundaryConnected (the cluster touches every chosen
+        boundary face); field data NumberOfClusters, LargestClusterSize, NumberOfIsolated,
+        NumberOfBoundaryConnectedClusters, BoundaryConnectedJointFraction,
+        BoundaryConnectedAreaFraction, RemovedJointIds, NumberOfRemovedJoints, SkippedJointIds.
+        Output "Edges": a table joint_a, joint_b, length (one row per connected pair), to save
+        as CSV for graph-based flow tools.
+      </Documentation>
+      <OutputPort name="Joints" index="0" id="port0" />
+      <OutputPort name="Edges" index="1" id="port1" />
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>Poly data whose polygon cells are the joints (a joint network, not a mesh).</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="BoundaryXMin" command="SetBoundaryXMin" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The domain box face x-min (x = xmin) is one of the boundary faces that a boundary-connected cluster must all touch.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryXMax" command="SetBoundaryXMax" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The domain box face x-max (x = xmax) is one of the boundary faces that a boundary-connected cluster must all touch.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryYMin" command="SetBoundaryYMin" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The domain box face y-min (y = ymin) is one of the boundary faces that a boundary-connected cluster must all touch.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryYMax" command="SetBoundaryYMax" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The domain box face y-max (y = ymax) is one of the boundary faces that a boundary-connected cluster must all touch.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryZMin" command="SetBoundaryZMin" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The domain box face z-min (z = zmin) is one of the boundary faces that a boundary-connected cluster must all touch.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryZMax" command="SetBoundaryZMax" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The domain box face z-max (z = zmax) is one of the boundary faces that a boundary-connected cluster must all touch.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="KeepLargestCluster" command="SetKeepLargestCluster" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep only the joints of the largest cluster; the others are listed in the field array RemovedJointIds.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="KeepBoundaryConnected" command="SetKeepBoundaryConnected" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep only the joints of clusters that touch every chosen boundary face (at least one face must be chosen); the others are listed in RemovedJointIds.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RemoveIsolated" command="SetRemoveIsolated" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Remove the joints that intersect no other joint; they are listed in RemovedJointIds.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PointContactsConnect" command="SetPointContactsConnect" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Count two joints touching at a single point as connected (off: only intersections of positive length connect).</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FaceTolerance" command="SetFaceTolerance"
+                            number_of_elements="1" default_values="1e-09" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          A joint touches a box face when one of its vertices lies on the face's plane or beyond,
+          within this tolerance times the box's longest edge.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ClipToDomain" command="SetClipToDomain" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Clip the joints to the domain box first.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="DomainBounds" command="SetDomainBounds" number_of_elements="6"
+                            default_values="0 -1 0 -1 0 -1">
+        <Documentation>
+          The domain box (xmin, xmax, ymin, ymax, zmin, zmax) whose faces are the boundary faces
+          (and which ClipToDomain clips to); unset (the default) uses the input's field array
+          DomainBounds.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SkipBadJoints" command="SetSkipBadJoints" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Analyse the valid joints and list the invalid ones (SkippedJointIds) instead of failing.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PlanarityTolerance" command="SetPlanarityTolerance"
+                            number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Largest distance of a joint's vertex from its best-fit plane, relative to the joint's
+          diameter.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Boundary">
+        <Property name="BoundaryXMin" />
+        <Property name="BoundaryXMax" />
+        <Property name="BoundaryYMin" />
+        <Property name="BoundaryYMax" />
+        <Property name="BoundaryZMin" />
+        <Property name="BoundaryZMax" />
+        <Property name="DomainBounds" />
+        <Property name="ClipToDomain" />
+      </PropertyGroup>
+      <PropertyGroup label="Selection">
+        <Property name="KeepLargestCluster" />
+        <Property name="KeepBoundaryConnected" />
+        <Property name="RemoveIsolated" />
+      </PropertyGroup>
+      <PropertyGroup label="Advanced" panel_visibility="advanced">
+        <Property name="PointContactsConnect" />
+        <Property name="FaceTolerance" />
+        <Property name="SkipBadJoints" />
+        <Property name="PlanarityTolerance" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Joint Network" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -2,10 +2,12 @@
 // The ParaView XML, the filters' C++ defaults and the solver's options agree: one default per
 // property, the XML range domains equal the setters' clamps, every property documented and in a
 // property group.
+#include "vtkJointConnectivity.h"
 #include "vtkJointParticleMesher.h"
 #include "vtkJointSplitter.h"
 
 #include "jointmesh/MeshNetwork.h"
+#include "jointmesh/geometry/JointConnectivity.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
 #include "jointmesh/paper/SplitPaper.h"
 
@@ -290,4 +292,71 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
     if (std::string(e->GetName()) == "PropertyGroup") labels.push_back(e->GetAttribute("label"));
   }
   EXPECT_EQ(labels, (std::vector<std::string>{"Meshing", "Relaxation", "Advanced"}));
+}
+
+TEST(FilterDefaults, ConnectivityXmlCxxAndSolverAgree) {
+  Xml xml;
+  ASSERT_NE(xml.root, nullptr);
+  const jointmesh::GeometryOptions g;
+  const jointmesh::ConnectivityOptions o;
+  auto f = vtkSmartPointer<vtkJointConnectivity>::New();
+  vtkJointConnectivity* p = f;
+  auto flag = [p](auto set, auto get, double solverDefault) {
+    return Knob{[p, set](double v) { (p->*set)(v != 0); }, [p, get] { return double((p->*get)()); },
+                solverDefault};
+  };
+  auto face = [&o](unsigned bit) { return double((o.boundaryFaces & bit) != 0); };
+  using C = vtkJointConnectivity;
+  const std::map<std::string, Knob> knobs = {
+      {"BoundaryXMin", flag(&C::SetBoundaryXMin, &C::GetBoundaryXMin, face(jointmesh::kXMin))},
+      {"BoundaryXMax", flag(&C::SetBoundaryXMax, &C::GetBoundaryXMax, face(jointmesh::kXMax))},
+      {"BoundaryYMin", flag(&C::SetBoundaryYMin, &C::GetBoundaryYMin, face(jointmesh::kYMin))},
+      {"BoundaryYMax", flag(&C::SetBoundaryYMax, &C::GetBoundaryYMax, face(jointmesh::kYMax))},
+      {"BoundaryZMin", flag(&C::SetBoundaryZMin, &C::GetBoundaryZMin, face(jointmesh::kZMin))},
+      {"BoundaryZMax", flag(&C::SetBoundaryZMax, &C::GetBoundaryZMax, face(jointmesh::kZMax))},
+      {"PointContactsConnect",
+       flag(&C::SetPointContactsConnect, &C::GetPointContactsConnect, double(o.pointContactsConnect))},
+      // The selection is the filter's own (the solver computes, it does not remove): off.
+      {"KeepLargestCluster", flag(&C::SetKeepLargestCluster, &C::GetKeepLargestCluster, 0)},
+      {"KeepBoundaryConnected", flag(&C::SetKeepBoundaryConnected, &C::GetKeepBoundaryConnected, 0)},
+      {"RemoveIsolated", flag(&C::SetRemoveIsolated, &C::GetRemoveIsolated, 0)},
+      {"FaceTolerance",
+       {[p](double v) { p->SetFaceTolerance(v); }, [p] { return p->GetFaceTolerance(); }, o.faceTolerance}},
+      {"ClipToDomain", flag(&C::SetClipToDomain, &C::GetClipToDomain, double(g.clipToDomain))},
+      {"SkipBadJoints", flag(&C::SetSkipBadJoints, &C::GetSkipBadJoints, double(g.skipBadJoints))},
+      {"PlanarityTolerance",
+       {[p](double v) { p->SetPlanarityTolerance(v); }, [p] { return p->GetPlanarityTolerance(); },
+        g.validation.planarityTolerance}},
+  };
+  vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", "JointConnectivity");
+  CheckProxy(proxy, knobs, {"Input", "DomainBounds"});
+  const auto props = Properties(proxy);
+  const std::vector<double> xmlBounds = Numbers(props.at("DomainBounds")->GetAttribute("default_values"));
+  EXPECT_EQ(xmlBounds, std::vector<double>(p->GetDomainBounds(), p->GetDomainBounds() + 6));
+  EXPECT_EQ(xmlBounds, DomainDefault(o.domain));
+
+  // Documented, in exactly one group, in the menu, with the two named ports.
+  std::map<std::string, int> grouped;
+  std::vector<std::string> ports;
+  for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = proxy->GetNestedElement(i);
+    if (std::string(e->GetName()) == "PropertyGroup") {
+      for (int k = 0; k < e->GetNumberOfNestedElements(); ++k)
+        ++grouped[e->GetNestedElement(k)->GetAttribute("name")];
+    } else if (std::string(e->GetName()) == "OutputPort") {
+      ports.push_back(e->GetAttribute("name"));
+    }
+  }
+  EXPECT_EQ(ports, (std::vector<std::string>{"Joints", "Edges"}));
+  for (const auto& [name, e] : props) {
+    SCOPED_TRACE(name);
+    vtkXMLDataElement* doc = Child(e, "Documentation");
+    ASSERT_NE(doc, nullptr);
+    EXPECT_GT(std::string(doc->GetCharacterData() ? doc->GetCharacterData() : "").size(), 20u);
+    EXPECT_EQ(grouped[name], 1) << "every property in exactly one group";
+  }
+  EXPECT_NE(Child(Find(proxy, "InputProperty", "Input"), "Documentation"), nullptr);
+  vtkXMLDataElement* menu = Child(Child(proxy, "Hints"), "ShowInMenu");
+  ASSERT_NE(menu, nullptr);
+  EXPECT_STREQ(menu->GetAttribute("category"), "Joint Network");
 }
