@@ -262,9 +262,10 @@ int vtkJointConnectivity::RequestData(vtkInformation*, vtkInformationVector** in
   for (std::size_t j = 0; j < kept.size(); ++j)
     if (!kept[j]) removed.push_back(c.jointIds[j]);
   std::set<int> present(c.jointIds.begin(), c.jointIds.end());
-  std::vector<int> skipped;
+  std::set<int> skippedSet(in.badJointIds.begin(), in.badJointIds.end());  // cells that are not joints
   for (const auto& entry : cellOf)
-    if (!present.count(entry.first)) skipped.push_back(entry.first);
+    if (!present.count(entry.first)) skippedSet.insert(entry.first);  // rejected, or outside the domain
+  const std::vector<int> skipped(skippedSet.begin(), skippedSet.end());
   if (!removed.empty()) vtkWarningMacro("Removed " << removed.size() << " joint(s): " << JoinIds(removed));
 
   FillJoints(input, cellOf, geometry, c, kept, joints);

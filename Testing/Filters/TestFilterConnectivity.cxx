@@ -2,7 +2,7 @@
 // vtkJointConnectivity on the hand-made chain of Testing/Solver/geometry/TestJointConnectivity.cpp:
 // box [0,10] x [0,4] x [0,4], joints 1 - 2 - 3 a chain from x-min to x-max (intersection lengths
 // 1 and 1.5), joint 10 isolated. Arrays, summary, edge table, the Keep/Remove options and their
-// RemovedJointIds, an input property carried through, and a mesh refused.
+// RemovedJointIds, an input property carried through, a mesh refused; skipped joints listed.
 #include "FilterTestSupport.h"
 
 #include "vtkJointConnectivity.h"
@@ -182,4 +182,29 @@ TEST(FilterConnectivity, EmptyInputGivesEmptyOutput) {
   vtkNew<MessageLog> log;
   ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
   EXPECT_EQ(f->GetOutput(0)->GetNumberOfCells(), 0);
+}
+
+TEST(FilterConnectivity, SkippedJointsAreListed) {
+  // Box [0,1]^3: joints 1 (z = 0.5) and 2 (x = 0.5) cross; joint 3 lies above the box and is
+  // clipped away; cell 9 is a line, not a joint. With SkipBadJoints both are listed, not lost.
+  jointmesh_test::Network net;
+  jointmesh_test::Network::Add(net.lines, {net.Point(0, 0, 0), net.Point(1, 1, 1)});
+  jointmesh_test::Network::Add(net.polys, net.Square(0, 0, 0.5, 1));
+  jointmesh_test::Network::Add(
+      net.polys, {net.Point(0.5, 0, 0), net.Point(0.5, 1, 0), net.Point(0.5, 1, 1), net.Point(0.5, 0, 1)});
+  jointmesh_test::Network::Add(net.polys, net.Square(0, 0, 5, 1));
+  net.jointIds = {9, 1, 2, 3};
+  vtkNew<vtkJointConnectivity> f;
+  f->SetInputData(net.Build());
+  f->SkipBadJointsOn();
+  f->ClipToDomainOn();
+  f->SetDomainBounds(0, 1, 0, 1, 0, 1);
+  vtkNew<MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+  vtkPolyData* out = f->GetOutput(0);
+  EXPECT_EQ(out->GetNumberOfCells(), 2);
+  EXPECT_EQ(Ids(out, "SkippedJointIds"), (std::vector<int>{3, 9}));
+  EXPECT_TRUE(Ids(out, "RemovedJointIds").empty());
+  EXPECT_EQ(ByJoint(out, "ClusterSize"), (M{{1, 2}, {2, 2}}));
+  EXPECT_FALSE(log->warnings.empty()) << "the skipped cell and the joint left out are reported";
 }
