@@ -116,14 +116,17 @@ def report(key):
     return arr.GetComponentRange(0)[1] if arr else float("nan")
 
 
+def report_words(key):
+    arr = field.GetArrayInformation(key)
+    return arr.GetStringValue(0) if arr and arr.GetNumberOfStringValues() > 0 else "?"
+
+
 method = {0: "Paper", 1: "Conforming"}.get(int(report("Method")), "?")
 print("%s (method %s): %d nodes, %d triangles, particle radius %g, %d intersection lines, "
-      "%d small features, %d relaxation steps, max overlap %.3f r, quality min %.3f p01 %.3f "
-      "mean %.3f, %.2f s in all"
+      "%d small features, relaxation: %s, quality min %.3f p01 %.3f mean %.3f, %.2f s in all"
       % (name, method, info.GetNumberOfPoints(), info.GetNumberOfCells(), report("ParticleRadius"),
-         report("NumberOfIntersectionLines"), report("NumberOfSmallFeatures"), report("NumberOfSteps"),
-         report("MaximumOverlap"), report("QualityMinimum"), report("QualityP01"), report("QualityMean"),
-         report("SecondsTotal")))
+         report("NumberOfIntersectionLines"), report("NumberOfSmallFeatures"), report_words("Relaxation"),
+         report("QualityMinimum"), report("QualityP01"), report("QualityMean"), report("SecondsTotal")))
 print("Mesh: " + os.path.abspath(mesh_file))
 print("Nodes: " + os.path.abspath(nodes_file))
 print("Intersections: " + os.path.abspath(lines_file))

@@ -17,9 +17,12 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 vtkStandardNewMacro(vtkJointParticleMesher);
@@ -106,16 +109,66 @@ void FillNodes(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* n
   pd->AddArray(OnIntersectionArray(r));
 }
 
-void FillReport(const jointmesh::MeshResult& r, int method, const std::vector<int>& skipped, int ranks,
-                vtkFieldData* fd) {
+}  // namespace
+
+std::string vtkJointParticleMesher::DescribeRelaxation(const jointmesh::RunReport& rep,
+                                                       const jointmesh::MeshOptions& options) {
+  char buf[256];
+  if (options.method == jointmesh::Method::Conforming) {
+    // The conforming relaxation has a fixed budget per joint: its fixed intersection nodes keep
+    // some overlap, so it never meets the convergence criterion, and smoothing follows.
+    const int budget = std::min(options.maximumNumberOfSteps, options.conforming.maxRelaxSteps);
+    if (rep.aborted) {
+      std::snprintf(buf, sizeof buf, "aborted after %d steps", rep.steps);
+    } else if (budget <= 0) {
+      std::snprintf(buf, sizeof buf, "off (step limit 0): the seeded particles are smoothed as they are");
+    } else if (rep.steps == 0) {
+      std::snprintf(buf, sizeof buf, "none: no joint has interior particles");
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "%d steps per joint, fixed for the Conforming method (smoothing follows)", rep.steps);
+    }
+    return buf;
+  }
+  if (rep.aborted) {
+    std::snprintf(buf, sizeof buf, "aborted after %d steps (max overlap %.3g r)", rep.steps, rep.maxOverlap);
+  } else if (options.maximumNumberOfSteps == 0) {
+    std::snprintf(buf, sizeof buf, "off (step limit 0): the seeded particles are triangulated as placed");
+  } else if (rep.converged) {
+    std::snprintf(buf, sizeof buf, "converged after %d steps (max overlap %.3g r, below %g r)", rep.steps,
+                  rep.maxOverlap, options.convergenceOverlap);
+  } else if (rep.stalled) {
+    std::snprintf(
+        buf, sizeof buf,
+        "stalled after %d steps, not converged: the max overlap (%.3g r, criterion %g r) did not fall "
+        "by 1%% in %d steps",
+        rep.steps, rep.maxOverlap, options.convergenceOverlap, options.paper.stallSteps);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "step limit %d reached, not converged (max overlap %.3g r, criterion %g r)", rep.steps,
+                  rep.maxOverlap, options.convergenceOverlap);
+  }
+  return buf;
+}
+
+namespace {
+
+void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& options,
+                const std::vector<int>& skipped, int ranks, vtkFieldData* fd) {
   using jointmesh_vtk::AddFieldValue;
   const jointmesh::RunReport& rep = r.report;
-  AddFieldValue(fd, names::Method, method);
+  AddFieldValue(fd, names::Method, static_cast<int>(options.method));
   AddFieldValue(fd, names::ParticleRadius, rep.radius);
   AddFieldValue(fd, names::NumberOfParticles, static_cast<int>(rep.particles));
   AddFieldValue(fd, names::NumberOfFaces, static_cast<int>(rep.faces));
   AddFieldValue(fd, names::NumberOfSteps, rep.steps);
-  AddFieldValue(fd, names::Converged, rep.converged ? 1 : 0);
+  vtkNew<vtkStringArray> relaxation;
+  relaxation->SetName(names::Relaxation);
+  relaxation->InsertNextValue(vtkJointParticleMesher::DescribeRelaxation(rep, options));
+  fd->AddArray(relaxation);
+  // Converged is the Paper method's criterion; the Conforming relaxation has none (it runs its
+  // fixed steps), so it gets no Converged at all rather than a 0 that reads like a failure.
+  if (options.method == jointmesh::Method::Paper) AddFieldValue(fd, names::Converged, rep.converged ? 1 : 0);
   AddFieldValue(fd, names::Aborted, rep.aborted ? 1 : 0);
   AddFieldValue(fd, names::MaximumOverlap, rep.maxOverlap);
   AddFieldValue(fd, names::SecondsGeometry, rep.secondsGeometry);
@@ -177,8 +230,8 @@ Outputs GetOutputs(vtkInformationVector* outputVector) {
 
 /// Every output on the solver's nodes (one vtkPoints shared by the three), the run report as
 /// field data of the mesh.
-void WriteOutputs(const jointmesh::MeshResult& result, int method, const std::vector<int>& skipped, int ranks,
-                  const Outputs& out) {
+void WriteOutputs(const jointmesh::MeshResult& result, const jointmesh::MeshOptions& options,
+                  const std::vector<int>& skipped, int ranks, const Outputs& out) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
@@ -189,7 +242,7 @@ void WriteOutputs(const jointmesh::MeshResult& result, int method, const std::ve
   FillMesh(result, points, out.mesh);
   FillNodes(result, points, out.nodes);
   FillIntersections(result, points, out.intersections);
-  FillReport(result, method, skipped, ranks, out.mesh->GetFieldData());
+  FillReport(result, options, skipped, ranks, out.mesh->GetFieldData());
   out.mesh->Squeeze();
   out.nodes->Squeeze();
   out.intersections->Squeeze();
@@ -303,6 +356,7 @@ bool vtkJointParticleMesher::RunSolver(const jointmesh::JointNetwork& network,
 }
 
 void vtkJointParticleMesher::WarnAboutRun(const std::vector<int>& skipped,
+                                          const jointmesh::MeshOptions& options,
                                           const jointmesh::MeshResult& result) {
   if (!skipped.empty()) {
     vtkWarningMacro("Skipped " << skipped.size() << " bad joint(s): " << JoinIds(skipped) << "\n"
@@ -312,14 +366,12 @@ void vtkJointParticleMesher::WarnAboutRun(const std::vector<int>& skipped,
     vtkWarningMacro("Removed " << result.report.removedFaces.size()
                                << " small face(s) (RemoveSmallFaces is on).");
   }
-  if (result.report.aborted) {
-    vtkWarningMacro("Aborted after " << result.report.steps << " relaxation steps.");
-  } else if (!result.report.converged && this->Method == PAPER) {
-    // CONFORMING always runs to its step limit (its fixed 1D nodes keep some overlap): only the
-    // paper's method, which must converge, warns.
-    vtkWarningMacro("The relaxation did not converge in "
-                    << result.report.steps << " steps (max overlap / r = " << result.report.maxOverlap
-                    << ").");
+  // CONFORMING runs its fixed steps (its fixed 1D nodes keep some overlap): only an abort is
+  // worth a warning; the paper's method, which must converge, also warns when it did not.
+  const bool paperUnconverged =
+      this->Method == PAPER && !result.report.converged && options.maximumNumberOfSteps > 0;
+  if (result.report.aborted || paperUnconverged) {
+    vtkWarningMacro("Relaxation: " << DescribeRelaxation(result.report, options) << ".");
   }
 }
 
@@ -350,8 +402,8 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   if (!this->RunSolver(joints.network, options, result)) return 0;
 
   const std::vector<int> skipped = SkippedJointIds(joints.badJointIds, result);
-  this->WarnAboutRun(skipped, result);
-  WriteOutputs(result, this->Method, skipped, ranks, out);
+  this->WarnAboutRun(skipped, options, result);
+  WriteOutputs(result, options, skipped, ranks, out);
   this->UpdateProgress(1.0);
   return 1;
 }

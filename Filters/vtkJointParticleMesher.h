@@ -26,15 +26,16 @@
  * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
  * cell scalar; point array `OnIntersection` (1 for a node on an intersection line; all 0 for
  * PAPER, whose nodes are never shared). Its field data hold the run report: `Method`,
- * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Converged`,
- * `Aborted`, `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`,
- * `SecondsRelax`, `SecondsTriangulate` (CONFORMING: summed over joints run in parallel, i.e.
- * thread-seconds), `SecondsTotal` (wall seconds of the whole run), `QualityMinimum`, `QualityP01` (1st
- * percentile), `QualityMean`, `MinimumAngle` (degrees), `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees`
- * (triangles with an angle below 20 / 10 degrees), `NumberOfIntersectionLines`,
- * `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close vertices, acute angles
- * and collapsed edges found by the conforming discretisation; 0 for PAPER), `SkippedJointIds`,
- * `RemovedFaceJointIds`, `GatheredFromRanks`.
+ * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Relaxation`
+ * (what the relaxation did, in words: DescribeRelaxation), `Converged` (PAPER only: 1 when the
+ * overlap criterion was met; absent for CONFORMING, whose relaxation runs fixed steps), `Aborted`,
+ * `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`, `SecondsRelax`, `SecondsTriangulate`
+ * (CONFORMING: summed over joints run in parallel, i.e. thread-seconds), `SecondsTotal` (wall seconds of the
+ * whole run), `QualityMinimum`, `QualityP01` (1st percentile), `QualityMean`, `MinimumAngle` (degrees),
+ * `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees` (triangles with an angle below 20 / 10 degrees),
+ * `NumberOfIntersectionLines`, `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close
+ * vertices, acute angles and collapsed edges found by the conforming discretisation; 0 for PAPER),
+ * `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
  *
  * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
  * `JointId`, `FaceId`, `Boundary` (1 for a node on its joint's (CONFORMING) or face's (PAPER)
@@ -75,6 +76,7 @@
 #include "vtkJointMeshArrayNames.h"  // for the array names
 #include "vtkJointNetworkAlgorithm.h"
 
+#include <string>  // for DescribeRelaxation
 #include <vector>  // for WarnAboutRun
 
 #if !defined(__VTK_WRAP__)
@@ -82,6 +84,7 @@ namespace jointmesh {
 struct JointNetwork;
 struct MeshOptions;
 struct MeshResult;
+struct RunReport;
 }  // namespace jointmesh
 #endif
 
@@ -112,7 +115,16 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   static constexpr const char* NUMBER_OF_INTERSECTION_NODES =
       vtkJointMeshArrayNames::NumberOfIntersectionNodes;
   static constexpr const char* NUMBER_OF_SMALL_FEATURES = vtkJointMeshArrayNames::NumberOfSmallFeatures;
+  static constexpr const char* RELAXATION = vtkJointMeshArrayNames::Relaxation;
+  static constexpr const char* CONVERGED = vtkJointMeshArrayNames::Converged;
   ///@}
+
+  /// What the relaxation of a run did, in words (the field array `Relaxation`): for CONFORMING
+  /// "20 steps per joint, fixed for the Conforming method (smoothing follows)" (or aborted, off,
+  /// none); for PAPER "converged after N steps ...", "stalled after N steps ...", "step limit N
+  /// reached ...", "aborted after N steps ..." or off.
+  static std::string DescribeRelaxation(const jointmesh::RunReport& report,
+                                        const jointmesh::MeshOptions& options);
 #endif
 
   ///@{
@@ -135,10 +147,10 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
-  /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); reaching
-  /// it is reported (Converged = 0; PAPER also warns). CONFORMING uses at most 20 steps per
-  /// joint from its lattice start (its fixed intersection nodes keep some overlap, so it always
-  /// runs to its limit; smoothing follows).
+  /// Relaxation step limit (0: no relaxation, the seeded particles are triangulated); PAPER
+  /// reaching it is reported (Relaxation "step limit ... reached", Converged = 0, a warning).
+  /// CONFORMING uses at most 20 steps per joint from its lattice start (its fixed intersection
+  /// nodes keep some overlap, so it always runs them; smoothing follows; no Converged).
   /// Default 20000.
   vtkSetClampMacro(MaximumNumberOfSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSteps, int);
@@ -146,7 +158,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 
   ///@{
   /// PAPER only, not with FaithfulPaper: stop the relaxation when its max overlap has not
-  /// improved by 1% in this many steps (reported as a stall, Converged = 0, with a warning); 0
+  /// improved by 1% in this many steps (Relaxation "stalled ...", Converged = 0, a warning); 0
   /// turns it off. Default 2000.
   vtkSetClampMacro(StallSteps, int, 0, VTK_INT_MAX);
   vtkGetMacro(StallSteps, int);
@@ -223,7 +235,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   bool RunSolver(const jointmesh::JointNetwork& network, const jointmesh::MeshOptions& options,
                  jointmesh::MeshResult& result);
   /// Warns about the skipped joints, removed faces, an abort and, for PAPER, no convergence.
-  void WarnAboutRun(const std::vector<int>& skipped, const jointmesh::MeshResult& result);
+  void WarnAboutRun(const std::vector<int>& skipped, const jointmesh::MeshOptions& options,
+                    const jointmesh::MeshResult& result);
 #endif
 
   vtkJointParticleMesher(const vtkJointParticleMesher&) = delete;

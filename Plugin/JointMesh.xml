@@ -17,7 +17,8 @@
         joints are split along their intersections, each face is filled with particles of one
         radius, the particles are relaxed until they balance and their centres are triangulated
         per face. Output "Mesh": triangles with cell arrays JointId, SetId, FaceId and Quality
-        (radius ratio), point array OnIntersection, and the run report as field data. Output
+        (radius ratio), point array OnIntersection, and the run report as field data (the
+        string Relaxation says what the relaxation did; Converged is the Paper method's only). Output
         "Nodes": one vertex per node with point arrays JointId, FaceId, Boundary and
         OnIntersection. Output "Intersections" (Conforming; empty for Paper): one polyline of mesh
         nodes per intersection segment, with cell arrays JointA and JointB (the two joint ids).
@@ -110,9 +111,11 @@
                          number_of_elements="1" default_values="20000">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          Limit of relaxation steps; reaching it is reported (Converged = 0 in the field data).
-          0 triangulates the seeded particles without relaxing them. Conforming uses at most 20
-          steps per joint (from a lattice start, smoothing follows) and always runs to its limit.
+          Limit of relaxation steps. Paper: reaching it is reported (field data Relaxation "step
+          limit N reached, not converged", Converged = 0, a warning). 0 triangulates the seeded
+          particles without relaxing them. Conforming uses at most 20 steps per joint (from a
+          lattice start, smoothing follows) and always runs them (Relaxation "20 steps per
+          joint, fixed for the Conforming method"; no Converged).
         </Documentation>
       </IntVectorProperty>
 
@@ -122,8 +125,8 @@
         <Documentation>
           Method Paper only, not with Faithful Paper (whose damped dynamics plateau for thousands
           of steps before they converge): stop the relaxation when its largest overlap has not
-          improved by 1% in this many steps (reported as a stall with a warning, Converged = 0); the mesh is
-          built from that state. 0: only the step limit stops it.
+          improved by 1% in this many steps (field data Relaxation "stalled after N steps", Converged
+          = 0, a warning); the mesh is built from that state. 0: only the step limit stops it.
         </Documentation>
       </IntVectorProperty>
 

@@ -8,11 +8,13 @@
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 int main(int argc, char* argv[]) {
   if (argc < 3) {
@@ -38,8 +40,10 @@ int main(int argc, char* argv[]) {
     vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
     return a ? a->GetTuple1(0) : -1.0;
   };
+  auto* relaxation = vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("Relaxation"));
   std::cout << "nodes: " << mesh->GetNumberOfPoints() << "\ntriangles: " << mesh->GetNumberOfCells()
-            << "\nparticle radius: " << report("ParticleRadius") << "\nconverged: " << report("Converged")
+            << "\nparticle radius: " << report("ParticleRadius")
+            << "\nrelaxation: " << (relaxation ? relaxation->GetValue(0) : std::string("?"))
             << "\nwritten: " << argv[2] << "\n";
   return mesh->GetNumberOfCells() > 0 ? 0 : 1;
 }

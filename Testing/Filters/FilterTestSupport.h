@@ -14,6 +14,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,18 @@ inline double Field(vtkPolyData* pd, const char* name) {
   vtkDataArray* a = pd->GetFieldData()->GetArray(name);
   EXPECT_NE(a, nullptr) << name;
   return a ? a->GetTuple1(0) : -1;
+}
+
+/// The first value of a string field array of `pd` ("" and a failure when it is missing).
+inline std::string FieldString(vtkPolyData* pd, const char* name) {
+  auto* a = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(name));
+  EXPECT_NE(a, nullptr) << name << " (a string array)";
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+/// Whether `pd` has the field array `name` (of any type).
+inline bool HasField(vtkPolyData* pd, const char* name) {
+  return pd->GetFieldData()->GetAbstractArray(name) != nullptr;
 }
 
 /// Collects the error and warning messages an object emits (and keeps them off stderr).

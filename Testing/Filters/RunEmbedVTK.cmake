@@ -27,3 +27,7 @@ run("${WORK_DIR}/build/EmbedVTK" "${DATA}" "${WORK_DIR}/two_joints_mesh.vtp")
 if(NOT output MATCHES "triangles: [1-9][0-9]*" OR NOT EXISTS "${WORK_DIR}/two_joints_mesh.vtp")
   message(FATAL_ERROR "EmbedVTK wrote no mesh")
 endif()
+# The run report in words (the default method, Conforming, runs fixed relaxation steps).
+if(NOT output MATCHES "relaxation: 20 steps per joint, fixed for the Conforming method")
+  message(FATAL_ERROR "EmbedVTK did not print the relaxation in words")
+endif()

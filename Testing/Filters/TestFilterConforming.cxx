@@ -89,6 +89,12 @@ void CheckConforming(vtkPolyData* input, double radius, bool clip) {
   vtkPolyData* nodes = f->GetOutput(1);
   vtkPolyData* lines = f->GetOutput(2);
   EXPECT_EQ(Field(mesh, Self::METHOD), Self::CONFORMING);
+  // The relaxation runs its fixed steps: said in words, no Converged (a 0 read like a failure)
+  // and no warning about it.
+  EXPECT_EQ(jointmesh_test::FieldString(mesh, Self::RELAXATION),
+            "20 steps per joint, fixed for the Conforming method (smoothing follows)");
+  EXPECT_FALSE(jointmesh_test::HasField(mesh, Self::CONVERGED));
+  EXPECT_FALSE(jointmesh_test::Contains(log->AllWarnings(), "Relaxation")) << log->AllWarnings();
   const vtkIdType n = mesh->GetNumberOfPoints();
   ASSERT_GT(n, 0);
   EXPECT_EQ(nodes->GetNumberOfPoints(), n);
@@ -200,6 +206,7 @@ TEST(FilterConforming, PaperWhenSelected) {
   vtkPolyData* mesh = f->GetOutput(0);
   EXPECT_EQ(Field(mesh, Self::METHOD), Self::PAPER);
   EXPECT_EQ(Field(mesh, Self::NUMBER_OF_FACES), 3);  // joint A split in two: the paper's faces
+  EXPECT_EQ(Field(mesh, Self::CONVERGED), 1);        // Converged is the Paper method's
   EXPECT_GT(mesh->GetNumberOfCells(), 0);
   EXPECT_EQ(f->GetOutput(2)->GetNumberOfCells(), 0);
   EXPECT_EQ(Field(mesh, Self::NUMBER_OF_INTERSECTION_LINES), 0);

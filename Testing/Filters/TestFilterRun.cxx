@@ -13,8 +13,11 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
 
+using jointmesh_test::Contains;
 using jointmesh_test::Field;
+using jointmesh_test::FieldString;
 using jointmesh_test::MessageLog;
 using jointmesh_test::ReadCase;
 
@@ -60,6 +63,12 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
   // The paper's E1 on this case: D_max = 6 sqrt(2) = 8.49, / 60 = 0.141, rounded down to 0.1.
   EXPECT_DOUBLE_EQ(Field(mesh, "ParticleRadius"), 0.1);
   EXPECT_EQ(Field(mesh, "Converged"), 1);
+  const std::string relaxation = FieldString(mesh, vtkJointParticleMesher::RELAXATION);
+  EXPECT_EQ(
+      relaxation.rfind("converged after " + std::to_string(int(Field(mesh, "NumberOfSteps"))) + " steps", 0),
+      0u)
+      << relaxation;
+  EXPECT_TRUE(log->warnings.empty()) << log->AllWarnings();
   EXPECT_EQ(Field(mesh, "Aborted"), 0);
   EXPECT_EQ(Field(mesh, "NumberOfFaces"), 3);  // the paper's §3.1: joint A split in two
   EXPECT_EQ(Field(mesh, "NumberOfParticles"), nodes->GetNumberOfPoints());
@@ -119,6 +128,36 @@ TEST(FilterRun, AbortStopsTheRelaxation) {
   EXPECT_EQ(Field(mesh, "Aborted"), 1);
   EXPECT_LT(Field(mesh, "NumberOfSteps"), 1000000);
   EXPECT_EQ(Field(mesh, "Converged"), 0);
+  EXPECT_EQ(FieldString(mesh, vtkJointParticleMesher::RELAXATION).rfind("aborted after ", 0), 0u);
+  EXPECT_TRUE(Contains(log->AllWarnings(), "Relaxation: aborted after")) << log->AllWarnings();
+}
+
+// The Paper method's relaxation stopped by its step limit and by its stall criterion: each says
+// so in words (and warns), with Converged = 0.
+TEST(FilterRun, PaperRelaxationReportsStepLimitAndStallInWords) {
+  for (const bool stall : {false, true}) {
+    SCOPED_TRACE(stall ? "stall" : "step limit");
+    vtkNew<vtkJointParticleMesher> f;
+    f->SetMethod(vtkJointParticleMesher::PAPER);
+    f->SetInputData(ReadCase("two_joints"));
+    f->SetConvergenceOverlap(0.001);  // out of reach (about 0.1 at balance)
+    f->SetMaximumNumberOfSteps(stall ? 100000 : 30);
+    f->SetStallSteps(stall ? 50 : 0);
+    vtkNew<MessageLog> log;
+    ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+    vtkPolyData* mesh = f->GetOutput(0);
+    EXPECT_EQ(Field(mesh, "Converged"), 0);
+    const std::string relaxation = FieldString(mesh, vtkJointParticleMesher::RELAXATION);
+    const std::string steps = std::to_string(int(Field(mesh, "NumberOfSteps")));
+    if (stall) {
+      EXPECT_EQ(relaxation.rfind("stalled after " + steps + " steps, not converged", 0), 0u) << relaxation;
+      EXPECT_LT(Field(mesh, "NumberOfSteps"), 100000);
+    } else {
+      EXPECT_EQ(relaxation.rfind("step limit 30 reached, not converged", 0), 0u) << relaxation;
+      EXPECT_EQ(steps, "30");
+    }
+    EXPECT_TRUE(Contains(log->AllWarnings(), "Relaxation: " + relaxation)) << log->AllWarnings();
+  }
 }
 
 TEST(FilterRun, SplitterGivesThePapersThreeFacesAndOneSegment) {

@@ -322,7 +322,7 @@ def check_mesh(name, joints, mesh):
     c.check(outside < E14_BOX,
             "%s: every node within 10.2r of its joint's box (worst %.3g r out)" % (name, outside))
     print(name, "worst %.3g r off the plane, %.3g r out of the box;" % (off_plane, outside),
-          {k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps", "Converged")},
+          {k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps")},
           flush=True)
 
 

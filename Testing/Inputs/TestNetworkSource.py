@@ -232,7 +232,7 @@ if args.mesh:
     # docs/METHOD.md), so the nodes of clipped joints stay within 10.2r (+1%) of the box.
     mb, tol = mesh.GetBounds(), 1.01 * math.hypot(2, 10) * jt.field(mesh, "ParticleRadius")
     c.check(all(-tol <= x <= 10 + tol for x in mb), "the mesh %s within 10.2r of the domain [0, 10]^3" % (mb,))
-    print({k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps", "Converged")},
+    print({k: jt.field(mesh, k) for k in ("ParticleRadius", "NumberOfParticles", "NumberOfSteps")},
           flush=True)
 
 c.exit()

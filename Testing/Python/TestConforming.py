@@ -39,6 +39,11 @@ for cell in range(inp.GetNumberOfCells()):
     joints[jid.GetValue(cell) if jid else cell] = (n, centre, max(math.dist(a, b) for a in pts for b in pts))
 
 c.check(jt.field(mesh, "Method") == 1, "report Method = 1")
+# The relaxation runs its fixed steps: reported in words, and no Converged (0 read like a failure).
+relaxation = jt.field_string(mesh, "Relaxation")
+c.check(relaxation == "20 steps per joint, fixed for the Conforming method (smoothing follows)",
+        "Relaxation in words: %r" % relaxation)
+c.check(mesh.GetFieldData().GetAbstractArray("Converged") is None, "no Converged for Conforming")
 for name in ("NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures",
              "QualityP01", "MinimumAngle", "TrianglesUnder20Degrees", "TrianglesUnder10Degrees"):
     c.check(jt.field(mesh, name) is not None, "report field " + name)

@@ -44,6 +44,9 @@ r = jt.field(mesh, "ParticleRadius")
 wanted = args.radius or meta["r"]
 c.check(r is not None and abs(r - wanted) < 1e-12, "radius %s = %s" % (r, wanted))
 c.check(jt.field(mesh, "Converged") == 1, "converged")
+relaxation = jt.field_string(mesh, "Relaxation")
+c.check(relaxation is not None and relaxation.startswith("converged after %d steps" % jt.field(mesh, "NumberOfSteps")),
+        "Relaxation in words: %r" % relaxation)
 c.check(jt.field(mesh, "Aborted") == 0, "not aborted")
 c.check(jt.field(mesh, "MaximumOverlap") < 0.2, "max overlap / r below 0.2")
 for name in ("NumberOfSteps", "SecondsGeometry", "SecondsSeed", "SecondsRelax", "SecondsTriangulate",

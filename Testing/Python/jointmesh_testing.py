@@ -44,6 +44,12 @@ def field(pd, name):
     return None if a is None else a.GetTuple1(0)
 
 
+def field_string(pd, name):
+    """The first value of a string field array (None when there is none)."""
+    a = pd.GetFieldData().GetAbstractArray(name)
+    return None if a is None or not a.IsA("vtkStringArray") or a.GetNumberOfValues() == 0 else a.GetValue(0)
+
+
 def newell_plane(points):
     """Unit normal (Newell) and centroid of a polygon given as a list of 3-tuples."""
     n = [0.0, 0.0, 0.0]
