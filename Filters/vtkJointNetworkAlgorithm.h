@@ -46,7 +46,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkAlgorithm : public vtkPolyDataAlgor
 
   ///@{
   /// Largest distance of a joint's vertex from its plane, relative to the joint's diameter;
-  /// joints within it are flattened, joints beyond it rejected. Default 1e-6.
+  /// joints within it are flattened, joints beyond it rejected; in [0, 1]. Default 1e-6.
   vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
   vtkGetMacro(PlanarityTolerance, double);
   ///@}

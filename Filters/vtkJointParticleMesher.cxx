@@ -21,6 +21,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -278,6 +279,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
                                       : "Unknown")
      << "\n";
   os << indent << "ParticleRadius: " << this->ParticleRadius << "\n";
+  os << indent << "ParticleRadiusUsed: " << this->ParticleRadiusUsed << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "StallSteps: " << this->StallSteps << "\n";
@@ -379,8 +381,15 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
                                         vtkInformationVector* outputVector) {
   vtkPolyData* localInput = vtkPolyData::GetData(inputVector[0], 0);
   const Outputs out = GetOutputs(outputVector);
+  this->ParticleRadiusUsed = 0.0;
   if (!localInput || !out.mesh || !out.nodes || !out.intersections) {
     vtkErrorMacro("Missing input or output poly data.");
+    return 0;
+  }
+  if (!(this->ParticleRadius >= 0.0) || !std::isfinite(this->ParticleRadius)) {
+    vtkErrorMacro("ParticleRadius is " << this->ParticleRadius
+                                       << ": give a radius above 0, or 0 for the automatic radius "
+                                          "(D_max / 60). Nothing is meshed.");
     return 0;
   }
 
@@ -404,6 +413,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   const std::vector<int> skipped = SkippedJointIds(joints.badJointIds, result);
   this->WarnAboutRun(skipped, options, result);
   WriteOutputs(result, options, skipped, ranks, out);
+  this->ParticleRadiusUsed = result.report.radius;
   this->UpdateProgress(1.0);
   return 1;
 }

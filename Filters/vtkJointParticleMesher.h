@@ -135,10 +135,17 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 
   ///@{
   /// Particle radius r (mesh spacing about 2r); 0 picks it automatically from the largest joint
-  /// (E1: D_max / 60 rounded down to one significant digit). Default 0.
-  vtkSetClampMacro(ParticleRadius, double, 0.0, VTK_DOUBLE_MAX);
+  /// (E1: D_max / 60 rounded down to one significant digit). Default 0. A negative radius is
+  /// kept, not clamped to 0 (which would silently mean "automatic"): RequestData refuses it
+  /// with an error.
+  vtkSetMacro(ParticleRadius, double);
   vtkGetMacro(ParticleRadius, double);
   ///@}
+
+  /// The particle radius of the last run: ParticleRadius, or the automatic radius when it is 0;
+  /// 0 before the first run and after a failed one (ParaView's information property
+  /// ParticleRadiusUsed shows it after Apply).
+  vtkGetMacro(ParticleRadiusUsed, double);
 
   ///@{
   /// Seed of every random choice: the same seed gives the same mesh. Default 1.
@@ -179,7 +186,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
-  /// Threads of the solver; 0 uses every core. The result does not depend on it. Default 0.
+  /// Threads of the solver; 0 uses every core, at most 1024. The result does not depend on it.
+  /// Default 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
@@ -221,6 +229,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   int NumberOfThreads;
   bool RemoveSmallFaces;
   bool FaithfulPaper;
+  double ParticleRadiusUsed = 0.0;  // set by RequestData
 
  private:
 #if !defined(__VTK_WRAP__)

@@ -56,7 +56,18 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           Particle radius r; the mesh spacing is about 2r. 0 picks it from the largest joint
-          (D_max / 60 rounded down to one significant digit).
+          (D_max / 60 rounded down to one significant digit); Particle Radius Used shows the
+          radius of the last run. A negative radius is refused (an error, no mesh).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ParticleRadiusUsed" label="Particle Radius Used"
+                            command="GetParticleRadiusUsed" information_only="1"
+                            number_of_elements="1" default_values="0" panel_visibility="default">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The particle radius of the last run (after Apply): Particle Radius, or the automatic
+          radius when that is 0. 0 before the first run and after a failed one.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -87,6 +98,10 @@
           The paper's rule (method Paper only): drop the faces that have an edge shorter than 4r.
           Every removed face is reported.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method"
+                                   value="0" />
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="FaithfulPaper" command="SetFaithfulPaper" number_of_elements="1"
@@ -97,6 +112,10 @@
           damped dynamics) to reproduce its examples, instead of the project's lattice start and
           FIRE integrator. About 20 times more relaxation steps.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method"
+                                   value="0" />
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1"
@@ -128,6 +147,10 @@
           improved by 1% in this many steps (field data Relaxation "stalled after N steps", Converged
           = 0, a warning); the mesh is built from that state. 0: only the step limit stops it.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method"
+                                   value="0" />
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ConvergenceOverlap" command="SetConvergenceOverlap"
@@ -148,13 +171,18 @@
           networks (thousands of faces) keep a few contacts where joints cross just above the
           convergence overlap, and 0.01 lets them converge.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method"
+                                   value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="1024" />
+        <IntRangeDomain name="range" min="0" />
         <Documentation>
-          Threads of the solver; 0 uses every core. The mesh does not depend on it.
+          Threads of the solver; 0 uses every core, at most 1024 (a larger number is taken as
+          1024). The mesh does not depend on it.
         </Documentation>
       </IntVectorProperty>
 
@@ -169,16 +197,18 @@
 
       <DoubleVectorProperty name="PlanarityTolerance" command="SetPlanarityTolerance"
                             number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1" />
+        <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           Largest distance of a joint's vertex from its best-fit plane, relative to the joint's
-          diameter: joints within it are flattened, joints beyond it are rejected.
+          diameter: joints within it are flattened, joints beyond it are rejected. From 0 to at
+          most 1 (a larger value is taken as 1).
         </Documentation>
       </DoubleVectorProperty>
 
       <PropertyGroup label="Meshing">
         <Property name="Method" />
         <Property name="ParticleRadius" />
+        <Property name="ParticleRadiusUsed" />
         <Property name="ClipToDomain" />
         <Property name="DomainBounds" />
         <Property name="RemoveSmallFaces" />
@@ -263,10 +293,10 @@
 
       <DoubleVectorProperty name="PlanarityTolerance" command="SetPlanarityTolerance"
                             number_of_elements="1" default_values="1e-06" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1" />
+        <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           Largest distance of a joint's vertex from its best-fit plane, relative to the joint's
-          diameter.
+          diameter. From 0 to at most 1 (a larger value is taken as 1).
         </Documentation>
       </DoubleVectorProperty>
 

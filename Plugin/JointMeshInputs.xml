@@ -111,14 +111,14 @@
           <ComponentLabel component="3" label="MeanDip" />
           <ComponentLabel component="4" label="Spread" />
           <ComponentLabel component="5" label="Kappa" />
-          <ComponentLabel component="6" label="SizeLaw" />
+          <ComponentLabel component="6" label="SizeLaw (0 constant, 1 uniform, 2 log-normal, 3 power law)" />
           <ComponentLabel component="7" label="Size" />
           <ComponentLabel component="8" label="SizeMin" />
           <ComponentLabel component="9" label="SizeMax" />
           <ComponentLabel component="10" label="SizeLogMean" />
           <ComponentLabel component="11" label="SizeLogStdDev" />
           <ComponentLabel component="12" label="SizeAlpha" />
-          <ComponentLabel component="13" label="Shape" />
+          <ComponentLabel component="13" label="Shape (0 disk, 1 rectangle)" />
           <ComponentLabel component="14" label="VertexCount" />
           <ComponentLabel component="15" label="AspectRatio" />
           </ShowComponentLabels>

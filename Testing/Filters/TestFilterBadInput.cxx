@@ -178,3 +178,22 @@ TEST(FilterBadInput, SkipBadJointsMeshesTheOthersAndListsTheSkipped) {
   EXPECT_EQ(skipped->GetTuple1(1), 11);
   EXPECT_TRUE(Contains(out.log->AllWarnings(), "Skipped 2 bad joint(s): 7, 11")) << out.log->AllWarnings();
 }
+
+// A negative ParticleRadius is refused with an error naming it (it is not clamped to 0, which
+// would mean "automatic"); 0 stays automatic.
+TEST(FilterBadInput, NegativeParticleRadiusIsRefused) {
+  vtkNew<vtkJointParticleMesher> f;
+  f->SetInputData(jointmesh_test::ReadCase("two_joints"));
+  f->SetParticleRadius(-1);
+  EXPECT_EQ(f->GetParticleRadius(), -1);
+  vtkNew<jointmesh_test::MessageLog> log;
+  EXPECT_EQ(jointmesh_test::Run(f, log), 0);
+  EXPECT_TRUE(jointmesh_test::Contains(log->AllErrors(), "ParticleRadius is -1: give a radius above 0, or 0"))
+      << log->AllErrors();
+  EXPECT_EQ(f->GetOutput(0)->GetNumberOfCells(), 0);
+  EXPECT_EQ(f->GetParticleRadiusUsed(), 0.0);
+  f->SetParticleRadius(0);  // automatic: E1 gives 0.1 on this case
+  vtkNew<jointmesh_test::MessageLog> log2;
+  ASSERT_EQ(jointmesh_test::Run(f, log2), 1) << log2->AllErrors();
+  EXPECT_DOUBLE_EQ(f->GetParticleRadiusUsed(), 0.1);
+}

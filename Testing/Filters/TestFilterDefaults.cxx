@@ -76,6 +76,13 @@ struct Knob {
   std::function<void(double)> set;
   std::function<double()> get;
   double solverDefault;
+  /// A value below the XML min is kept by the setter (not clamped to a value that means something
+  /// else), so that RequestData refuses it with an error.
+  bool keptBelowMin = false;
+  /// The setter's upper clamp when the XML range has no max (ParaView 5.11 draws a slider for a
+  /// range with min and max, a plain entry box for min only): the XML documentation must say
+  /// "at most" it. 0: no upper clamp at all.
+  double maxInDocumentation = 0;
 };
 
 /// Checks default, range and enumeration of every scalar knob against the XML, and that the
@@ -105,8 +112,9 @@ void CheckProxy(vtkXMLDataElement* proxy, const std::map<std::string, Knob>& kno
       const std::vector<double> lo = Numbers(range->GetAttribute("min"));
       ASSERT_EQ(lo.size(), 1u) << "a range domain without min";
       knob.set(lo[0] - 1);
-      EXPECT_EQ(knob.get(), lo[0]);
+      EXPECT_EQ(knob.get(), knob.keptBelowMin ? lo[0] - 1 : lo[0]);
       const std::vector<double> hi = Numbers(range->GetAttribute("max"));
+      EXPECT_FALSE(!hi.empty() && knob.maxInDocumentation > 0) << "a documented max but a slider";
       if (!hi.empty()) {
         knob.set(hi[0]);
         EXPECT_EQ(knob.get(), hi[0]);
@@ -114,6 +122,23 @@ void CheckProxy(vtkXMLDataElement* proxy, const std::map<std::string, Knob>& kno
           knob.set(hi[0] + 1);
           EXPECT_EQ(knob.get(), hi[0]);
         }
+      } else if (knob.maxInDocumentation > 0) {
+        // A plain entry box: the clamp is the documented one.
+        knob.set(knob.maxInDocumentation);
+        EXPECT_EQ(knob.get(), knob.maxInDocumentation);
+        knob.set(knob.maxInDocumentation + 1);
+        EXPECT_EQ(knob.get(), knob.maxInDocumentation);
+        std::ostringstream atMost;
+        atMost << "at most " << knob.maxInDocumentation;
+        vtkXMLDataElement* doc = Child(e, "Documentation");
+        std::istringstream words(doc && doc->GetCharacterData() ? doc->GetCharacterData() : "");
+        std::string text, word;  // the documentation's words, one space apart
+        while (words >> word) text += (text.empty() ? "" : " ") + word;
+        EXPECT_NE(text.find(atMost.str()), std::string::npos)
+            << "the documentation must say " << atMost.str();
+      } else {
+        knob.set(1e9);  // no hidden clamp below the XML's open range
+        EXPECT_EQ(knob.get(), 1e9);
       }
     }
     if (vtkXMLDataElement* en = Child(e, "EnumerationDomain")) {
@@ -153,8 +178,8 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
        {[m](double v) { m->SetMethod(static_cast<int>(v)); }, [m] { return double(m->GetMethod()); },
         double(static_cast<int>(o.method))}},
       {"ParticleRadius",
-       {[m](double v) { m->SetParticleRadius(v); }, [m] { return m->GetParticleRadius(); },
-        o.particleRadius}},
+       {[m](double v) { m->SetParticleRadius(v); }, [m] { return m->GetParticleRadius(); }, o.particleRadius,
+        /*keptBelowMin=*/true}},
       {"RandomSeed",
        {[m](double v) { m->SetRandomSeed(static_cast<int>(v)); }, [m] { return double(m->GetRandomSeed()); },
         double(o.randomSeed)}},
@@ -172,7 +197,8 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
         o.paper.tractionFactor}},
       {"NumberOfThreads",
        {[m](double v) { m->SetNumberOfThreads(static_cast<int>(v)); },
-        [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads)}},
+        [m] { return double(m->GetNumberOfThreads()); }, double(o.numberOfThreads), false,
+        /*maxInDocumentation=*/1024}},
       {"ClipToDomain",
        {[m](double v) { m->SetClipToDomain(v != 0); }, [m] { return double(m->GetClipToDomain()); },
         double(o.geometry.clipToDomain)}},
@@ -187,9 +213,10 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
         double(o.geometry.skipBadJoints)}},
       {"PlanarityTolerance",
        {[m](double v) { m->SetPlanarityTolerance(v); }, [m] { return m->GetPlanarityTolerance(); },
-        o.geometry.validation.planarityTolerance}},
+        o.geometry.validation.planarityTolerance, false, /*maxInDocumentation=*/1}},
   };
-  CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs, {"Input", "DomainBounds"});
+  CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs,
+             {"Input", "DomainBounds", "ParticleRadiusUsed"});
 
   // The XML range (which CheckProxy ties to the setter's clamp) is the range the solver accepts.
   vtkXMLDataElement* overlap = Find(xml.root, "DoubleVectorProperty", "ConvergenceOverlap");
@@ -235,7 +262,7 @@ TEST(FilterDefaults, SplitterXmlCxxAndSolverAgree) {
         double(g.skipBadJoints)}},
       {"PlanarityTolerance",
        {[p](double v) { p->SetPlanarityTolerance(v); }, [p] { return p->GetPlanarityTolerance(); },
-        g.validation.planarityTolerance}},
+        g.validation.planarityTolerance, false, /*maxInDocumentation=*/1}},
   };
   vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", "JointSplitter");
   CheckProxy(proxy, knobs, {"Input", "DomainBounds"});
@@ -290,4 +317,51 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
     if (std::string(e->GetName()) == "PropertyGroup") labels.push_back(e->GetAttribute("label"));
   }
   EXPECT_EQ(labels, (std::vector<std::string>{"Meshing", "Relaxation", "Advanced"}));
+}
+
+// The panel shows what applies: the Paper method's properties only when Method is Paper (a
+// visibility decorator on Method's Paper entry), the radius actually used as an information
+// property, and plain entry boxes (a range with min only) for the tolerance and the threads.
+TEST(FilterDefaults, MesherPanelShowsWhatApplies) {
+  Xml xml;
+  ASSERT_NE(xml.root, nullptr);
+  vtkXMLDataElement* mesher = Find(xml.root, "SourceProxy", "JointParticleMesher");
+  ASSERT_NE(mesher, nullptr);
+  const auto props = Properties(mesher);
+  std::string paper;
+  vtkXMLDataElement* methods = Child(props.at("Method"), "EnumerationDomain");
+  ASSERT_NE(methods, nullptr);
+  for (int i = 0; i < methods->GetNumberOfNestedElements(); ++i) {
+    if (std::string(methods->GetNestedElement(i)->GetAttribute("text")) == "Paper")
+      paper = methods->GetNestedElement(i)->GetAttribute("value");
+  }
+  ASSERT_EQ(paper, std::to_string(vtkJointParticleMesher::PAPER));
+  const std::set<std::string> paperOnly = {"RemoveSmallFaces", "FaithfulPaper", "StallSteps",
+                                           "TractionFactor"};
+  for (const auto& [name, e] : props) {
+    SCOPED_TRACE(name);
+    vtkXMLDataElement* decorator = Child(Child(e, "Hints"), "PropertyWidgetDecorator");
+    const bool onMethod = decorator && decorator->GetAttribute("property") &&
+                          std::string(decorator->GetAttribute("property")) == "Method";
+    EXPECT_EQ(onMethod, paperOnly.count(name) == 1) << "shown for Paper only iff Paper only";
+    if (onMethod) {
+      EXPECT_STREQ(decorator->GetAttribute("type"), "GenericDecorator");
+      EXPECT_STREQ(decorator->GetAttribute("mode"), "visibility");
+      EXPECT_EQ(std::string(decorator->GetAttribute("value")), paper);
+    }
+  }
+  vtkXMLDataElement* used = props.at("ParticleRadiusUsed");
+  EXPECT_STREQ(used->GetAttribute("information_only"), "1");
+  EXPECT_STREQ(used->GetAttribute("command"), "GetParticleRadiusUsed");
+  EXPECT_NE(Child(used, "SimpleDoubleInformationHelper"), nullptr);
+  auto f = vtkSmartPointer<vtkJointParticleMesher>::New();
+  EXPECT_EQ(f->GetParticleRadiusUsed(), 0.0) << "0 before the first run";
+  for (const char* name : {"PlanarityTolerance", "NumberOfThreads"}) {
+    SCOPED_TRACE(name);
+    vtkXMLDataElement* range = Child(props.at(name), "DoubleRangeDomain");
+    if (!range) range = Child(props.at(name), "IntRangeDomain");
+    ASSERT_NE(range, nullptr);
+    EXPECT_NE(range->GetAttribute("min"), nullptr);
+    EXPECT_EQ(range->GetAttribute("max"), nullptr) << "a max makes ParaView draw a slider";
+  }
 }

@@ -62,6 +62,7 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
 
   // The paper's E1 on this case: D_max = 6 sqrt(2) = 8.49, / 60 = 0.141, rounded down to 0.1.
   EXPECT_DOUBLE_EQ(Field(mesh, "ParticleRadius"), 0.1);
+  EXPECT_DOUBLE_EQ(f->GetParticleRadiusUsed(), 0.1);  // ParaView's ParticleRadiusUsed
   EXPECT_EQ(Field(mesh, "Converged"), 1);
   const std::string relaxation = FieldString(mesh, vtkJointParticleMesher::RELAXATION);
   EXPECT_EQ(

@@ -178,9 +178,17 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
       "SizeLaw",   "Size",  "SizeMin",          "SizeMax",    "SizeLogMean", "SizeLogStdDev",
       "SizeAlpha", "Shape", "VertexCount",      "AspectRatio"};
   ASSERT_EQ(labels->GetNumberOfNestedElements(), S::NUMBER_OF_SET_PARAMETERS);
+  // The enumerations' columns spell their values in words in the column header (ParaView 5.11's
+  // table widget shows numbers only), with the class's values.
+  const std::string sizeLaw = "SizeLaw (" + std::to_string(S::CONSTANT) + " constant, " +
+                              std::to_string(S::UNIFORM) + " uniform, " + std::to_string(S::LOG_NORMAL) +
+                              " log-normal, " + std::to_string(S::POWER_LAW) + " power law)";
+  const std::string shape =
+      "Shape (" + std::to_string(S::DISK) + " disk, " + std::to_string(S::RECTANGLE) + " rectangle)";
   for (int j = 0; j < S::NUMBER_OF_SET_PARAMETERS; ++j) {
     EXPECT_EQ(Numbers(labels->GetNestedElement(j)->GetAttribute("component")), Values{double(j)});
-    EXPECT_STREQ(labels->GetNestedElement(j)->GetAttribute("label"), names[j]);
+    const std::string label = j == S::SIZE_LAW ? sizeLaw : j == S::SHAPE ? shape : names[j];
+    EXPECT_EQ(labels->GetNestedElement(j)->GetAttribute("label"), label);
   }
   // The enumerations of the class are the solver's.
   EXPECT_EQ(vtkJointNetworkSource::POWER_LAW,

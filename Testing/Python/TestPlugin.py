@@ -84,4 +84,50 @@ c.check("joint 0: input cell 0 is a line, not a polygon" in text, "line cell mes
 c.check("joint 1: input cell 1 refers to point 9, which is missing (the input has 4 points)" in text,
         "missing point message: " + text)
 c.check(m.GetDataInformation(0).GetNumberOfCells() == 0, "no output after an error")
+
+# The panel as ParaView reads it: the Paper method's properties carry a visibility decorator on
+# Method's Paper entry, and no other property does.
+# (Not Input=empty: running a ProgrammableSource's script star-imports numpy into this
+# namespace, whose `empty` then hides ours.)
+two = XMLPolyDataReader(FileName=[os.path.join(args.data, "two_joints.vtp")])
+m = JointParticleMesher(Input=two)
+paper = m.GetProperty("Method").FindDomain("vtkSMEnumerationDomain").GetEntryValueForText("Paper")
+for name in m.ListProperties():
+    hints = m.GetProperty(name).GetHints()
+    decorator = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+    on_method = decorator is not None and decorator.GetAttribute("property") == "Method"
+    paper_only = name in ("RemoveSmallFaces", "FaithfulPaper", "StallSteps", "TractionFactor")
+    c.check(on_method == paper_only, "%s shown %s" % (name, "for Paper only" if paper_only else "always"))
+    if on_method:
+        c.check(decorator.GetAttribute("mode") == "visibility" and decorator.GetAttribute("value") == str(paper),
+                "%s: visible when Method = %d (Paper)" % (name, paper))
+# Plain entry boxes: a range domain with a min and no max (ParaView 5.11 draws a slider for both).
+for name in ("PlanarityTolerance", "NumberOfThreads"):
+    domain = m.GetProperty(name).FindDomain("vtkSMDoubleRangeDomain") or \
+        m.GetProperty(name).FindDomain("vtkSMIntRangeDomain")
+    c.check(domain is not None and domain.GetMinimumExists(0) and not domain.GetMaximumExists(0),
+            name + ": an entry box (min, no max)")
+Delete(m)
+
+# The radius actually used, as an information property after the run; a negative radius is an
+# error, not "automatic".
+m = JointParticleMesher(Input=two)
+m.UpdatePipeline()
+m.UpdatePropertyInformation()
+used = m.GetProperty("ParticleRadiusUsed").GetElement(0)
+c.check(abs(used - 0.1) < 1e-12, "ParticleRadiusUsed = E1's 0.1 for ParticleRadius 0 (%s)" % used)
+m.ParticleRadius = 0.25
+m.UpdatePipeline()
+m.UpdatePropertyInformation()
+used = m.GetProperty("ParticleRadiusUsed").GetElement(0)
+c.check(abs(used - 0.25) < 1e-12, "ParticleRadiusUsed = ParticleRadius 0.25 (%s)" % used)
+m.ParticleRadius = -1
+errors = Errors(m)
+m.UpdatePipeline()
+m.UpdatePropertyInformation()
+text = "\n".join(errors.texts)
+c.check("ParticleRadius is -1: give a radius above 0, or 0 for the automatic radius" in text,
+        "negative radius refused: " + text)
+c.check(m.GetDataInformation(0).GetNumberOfCells() == 0, "no mesh for a negative radius")
+c.check(m.GetProperty("ParticleRadiusUsed").GetElement(0) == 0, "ParticleRadiusUsed 0 after the refusal")
 c.exit()
