@@ -15,10 +15,11 @@
         arrays JointId and SetId, every per-joint property of the file as a further cell array,
         and the domain box of the file (when it has one) as the field array DomainBounds, which
         Joint Particle Mesher uses for ClipToDomain. The format is detected from the content.
-        Registered for .fab and .dat (a file whose first lines fit no network format is left to
-        other readers); for a .csv file create the reader explicitly (Sources, Joint Network,
-        Joint Network Reader, or JointNetworkReader(FileName=...) in Python), since ParaView's
-        CSV reader claims .csv. Bad input is an error naming the file and the line.
+        File, Open offers it for .fab, .dat and .csv files whose first line fits a network
+        format (other .dat and .csv files are left to their readers); for a network .csv
+        ParaView's CSV reader claims the file too, and ParaView asks which reader to use. In
+        Python: JointNetworkReader(FileName=...). Bad input is an error naming the file and the
+        line.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0">
@@ -51,9 +52,11 @@
         </Documentation>
       </IntVectorProperty>
       <Hints>
-        <ReaderFactory extensions="fab dat"
-                       file_description="Joint network files (FracMan fab, dfnWorks polygons dat)" />
-        <ShowInMenu category="Joint Network" />
+        <!-- Every extension the reader understands; CanReadFile reads the first line, so
+             other .dat and .csv files go to their readers. ParaView lists no reader (a proxy
+             with a ReaderFactory hint) in the Sources menu: File > Open is the way in. -->
+        <ReaderFactory extensions="fab dat csv"
+                       file_description="Joint network files (FracMan fab, dfnWorks polygons dat, network csv)" />
         <RepresentationType view="RenderView" type="Surface With Edges" />
       </Hints>
     </SourceProxy>

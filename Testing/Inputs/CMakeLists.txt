@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the network inputs: the XML defaults against the classes (GoogleTest, label
 # "filters"); pvpython tests (label "python"): the JointNetworkReader on the sample files of
-# Testing/Data and on bad input, the JointNetworkSource, both meshed end to end, and under MPI.
+# Testing/Data and on bad input, File > Open's choice of reader, the JointNetworkSource, both
+# meshed end to end, and under MPI.
 # The plugin is loaded by path.
 add_executable(TestInputDefaults TestInputDefaults.cxx)
 target_link_libraries(TestInputDefaults PRIVATE JointMesh::Filters JointMesh::Solver VTK::CommonCore
@@ -23,7 +24,12 @@ add_test(NAME Python.NetworkReader COMMAND "${JOINTMESH_PVPYTHON}"
   "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}")
 add_test(NAME Python.NetworkSource COMMAND "${JOINTMESH_PVPYTHON}"
   "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common})
-set_tests_properties(Python.NetworkReader Python.NetworkSource PROPERTIES LABELS python TIMEOUT 120)
+# File > Open: the reader factory offers the reader for every network file it understands.
+add_test(NAME Python.OpenFile COMMAND "${JOINTMESH_PVPYTHON}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestOpenFile.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}"
+  --examples "${PROJECT_SOURCE_DIR}/Examples/Data")
+set_tests_properties(Python.NetworkReader Python.NetworkSource Python.OpenFile PROPERTIES LABELS python
+  TIMEOUT 120)
 
 # Under MPI: the network is piece 0, the other ranks' pieces are empty.
 find_program(JOINTMESH_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
