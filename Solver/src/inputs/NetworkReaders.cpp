@@ -74,7 +74,11 @@ NetworkFormat DetectNetworkFormat(std::istream& in, const std::string& name) {
 }
 
 NetworkFormat DetectNetworkFormat(const std::string& path) {
-  std::istringstream in(Slurp(path));
+  // Streamed, not slurped: ParaView's File > Open calls this (the reader's CanReadFile) for
+  // every .csv and .dat, most of them no network and some of them large; only the first
+  // content line is read.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw JointMeshError(path + ": cannot open file");
   return DetectNetworkFormat(in, path);
 }
 

@@ -12,10 +12,18 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <sstream>
+#include <thread>
+
+#include <sys/stat.h>
 
 namespace jointmesh {
 namespace {
@@ -118,6 +126,37 @@ TEST(ProjectCsv, BundledCaseReadsThroughTheDispatcher) {
 }
 
 // ---- detection --------------------------------------------------------------------------------
+
+// File > Open calls the reader's CanReadFile (this detection) on every .csv and .dat: it reads the
+// first line only, not the whole file. A FIFO whose writer stays open after the first line shows
+// it: reading the whole file would wait for the writer to close it.
+TEST(DetectNetworkFormat, ReadsTheFirstLineOnly) {
+  const std::string path = testing::TempDir() + "/detect_fifo.fab";
+  std::remove(path.c_str());
+  ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+  std::mutex m;
+  std::condition_variable cv;
+  bool detected = false;
+  std::atomic<bool> writerClosed{false};
+  std::thread writer([&] {
+    std::ofstream out(path);  // opens once the detection opens the FIFO
+    out << "BEGIN FORMAT\n" << std::flush;
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait_for(lock, std::chrono::seconds(20), [&] { return detected; });
+    writerClosed = true;  // closing gives the reader its end of file
+  });
+  const NetworkFormat format = DetectNetworkFormat(path);
+  const bool waitedForTheEnd = writerClosed;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    detected = true;
+  }
+  cv.notify_one();
+  writer.join();
+  std::remove(path.c_str());
+  EXPECT_EQ(format, NetworkFormat::FracManFab);
+  EXPECT_FALSE(waitedForTheEnd) << "the detection read to the end of the file";
+}
 
 TEST(DetectNetworkFormat, FromContentNotExtension) {
   EXPECT_EQ(DetectNetworkFormat(TestDataPath("porepy_example2.fab")), NetworkFormat::FracManFab);

@@ -62,8 +62,8 @@ struct NetworkFile {
   std::vector<Diagnostic> diagnostics;
 };
 
-/// Detects the format from the first content lines of the file (not from its extension).
-/// Throws JointMeshError when the file cannot be opened or no format fits.
+/// Detects the format from the first content line of the file (not from its extension); reads
+/// no further. Throws JointMeshError when the file cannot be opened or no format fits.
 NetworkFormat DetectNetworkFormat(const std::string& path);
 NetworkFormat DetectNetworkFormat(std::istream& in, const std::string& name);
 
