@@ -7,6 +7,7 @@
 
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
+#include "jointmesh/paper/SplitPaper.h"
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
