@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The VTK-free solver (C++17, Eigen, CGAL, OpenMP), one folder a wing; a wing uses only the wings
-# before it: core <- geometry <- {inputs, relax, mesh} <- {paper, conforming} <- MeshNetwork.
+# before it: core <- geometry <- {inputs, relax, mesh} <- {paper, conforming} <- MeshNetwork;
+# outputs/ sits with the entry (writes its MeshResult).
 # Public headers: include/jointmesh/<wing>/X.h (installed); private ones sit beside their source.
 # CGAL only in geometry/ExactPredicates.cpp and mesh/ (scripts/check-style.sh checks it).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -65,6 +66,9 @@ add_library(JointMeshSolver STATIC
   src/conforming/MeshConforming.cpp
 
   src/MeshNetwork.cpp
+
+  src/outputs/WriteGmsh.cpp
+  src/outputs/SharedEdgeLines.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
 target_include_directories(JointMeshSolver

@@ -3,11 +3,13 @@
 """The solver's dependency rule, checked on its #include lines.
 
     core <- geometry <- {inputs, relax, mesh} <- {paper, conforming} <- the entry
+    core, geometry, mesh, the options and result headers <- outputs (file writers)
 
 A file of a wing (Solver/src/<wing>/ or Solver/include/jointmesh/<wing>/) may include only
 headers of its own wing and of the wings below it; paper and conforming never include each other.
 The entry's option and result headers (jointmesh/MeshOptions.h, jointmesh/MeshResult.h) may be
-included by paper and conforming, which take options and return results; the entry header
+included by paper and conforming, which take options and return results, and by outputs,
+which writes results; the entry header
 jointmesh/MeshNetwork.h by no wing. Prints one line per violation; exit status 1 if any.
 Usage: check-layers.py [--root DIR]
 """
@@ -25,6 +27,8 @@ BELOW = {
     "mesh": {"core", "geometry"},
     "paper": {"core", "geometry", "inputs", "relax", "mesh", "options"},
     "conforming": {"core", "geometry", "inputs", "relax", "mesh", "options"},
+    # Sits with the entry: writes a MeshResult (never calls MeshNetwork).
+    "outputs": {"core", "geometry", "mesh", "options"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 

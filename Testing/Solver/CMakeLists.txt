@@ -35,3 +35,6 @@ jointmesh_solver_test(conforming/TestSharedPieces.cpp)
 jointmesh_solver_test(conforming/TestMeshConforming.cpp)
 jointmesh_solver_test(TestMeshNetwork.cpp)
 jointmesh_solver_test(TestMeshNetworkDispatch.cpp)
+jointmesh_solver_test(outputs/TestWriteGmsh.cpp)
+jointmesh_solver_test(outputs/TestSharedEdgeLines.cpp)
+
