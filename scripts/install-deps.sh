@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev googletest libgtest-dev
   # ParaView 5.11 SDK with its bundled VTK 9.2, and its Python
   paraview paraview-dev python3-paraview
+  # gmsh, to read the written .msh back in the tests
+  python3-gmsh
   # what find_package(ParaView COMPONENTS ...) needs beyond paraview-dev
   qtbase5-dev qttools5-dev libqt5svg5-dev libopenmpi-dev openmpi-bin libdouble-conversion-dev liblz4-dev
   liblzma-dev libutfcpp-dev libexpat1-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev

@@ -38,3 +38,35 @@ jointmesh_solver_test(TestMeshNetworkDispatch.cpp)
 jointmesh_solver_test(outputs/TestWriteGmsh.cpp)
 jointmesh_solver_test(outputs/TestSharedEdgeLines.cpp)
 
+# The gmsh writer read back by the real gmsh (Debian's python3-gmsh), label "outputs": MeshToGmsh
+# meshes a case with MeshNetwork (conforming) and writes it; TestGmshRead.py opens it with gmsh.
+add_executable(MeshToGmsh outputs/MeshToGmsh.cpp)
+target_link_libraries(MeshToGmsh PRIVATE JointMesh::Solver)
+jointmesh_warnings(MeshToGmsh)
+find_program(JOINTMESH_GMSH_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(gmsh_python_ok 1)
+if(JOINTMESH_GMSH_PYTHON)
+  execute_process(COMMAND "${JOINTMESH_GMSH_PYTHON}" -c "import gmsh" RESULT_VARIABLE gmsh_python_ok
+    OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(gmsh_python_ok EQUAL 0)
+  set(gmsh_read "${CMAKE_CURRENT_SOURCE_DIR}/outputs/TestGmshRead.py")
+  set(gmsh_out "${CMAKE_CURRENT_BINARY_DIR}/out/gmsh")
+  add_test(NAME Outputs.Gmsh.two_joints
+    COMMAND "${JOINTMESH_GMSH_PYTHON}" "${gmsh_read}" --tool "$<TARGET_FILE:MeshToGmsh>"
+      --network "${JOINTMESH_CASES_DIR}/two_joints.csv" --out "${gmsh_out}")
+  add_test(NAME Outputs.Gmsh.three_orthogonal
+    COMMAND "${JOINTMESH_GMSH_PYTHON}" "${gmsh_read}" --tool "$<TARGET_FILE:MeshToGmsh>"
+      --network "${JOINTMESH_CASES_DIR}/three_orthogonal.csv" --out "${gmsh_out}")
+  # dfn128 at r = 0.2 (as the pvpython tests, suite time), grouped by joint and by set.
+  add_test(NAME Outputs.Gmsh.dfn128
+    COMMAND "${JOINTMESH_GMSH_PYTHON}" "${gmsh_read}" --tool "$<TARGET_FILE:MeshToGmsh>"
+      --network "${JOINTMESH_CASES_DIR}/dfn128.csv" --out "${gmsh_out}" --radius 0.2)
+  add_test(NAME Outputs.Gmsh.dfn128_by_set
+    COMMAND "${JOINTMESH_GMSH_PYTHON}" "${gmsh_read}" --tool "$<TARGET_FILE:MeshToGmsh>"
+      --network "${JOINTMESH_CASES_DIR}/dfn128.csv" --out "${gmsh_out}" --radius 0.2 --grouping set)
+  set_tests_properties(Outputs.Gmsh.two_joints Outputs.Gmsh.three_orthogonal Outputs.Gmsh.dfn128
+    Outputs.Gmsh.dfn128_by_set PROPERTIES LABELS outputs TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
+else()
+  message(STATUS "JointMesh: no python3 with gmsh (python3-gmsh), no gmsh read-back tests")
+endif()
