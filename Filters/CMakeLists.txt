@@ -7,6 +7,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointSplitter
     vtkJointNetworkReader
     vtkJointNetworkSource
+    vtkJointGmshWriter
   PRIVATE_CLASSES
     vtkJointNetworkOutput
     vtkJointNetworkConversion

@@ -285,4 +285,48 @@
     </SourceProxy>
 
   </ProxyGroup>
+
+  <!-- The gmsh writer: File > Save Data offers "Gmsh MSH 4.1 (*.msh)" for the mesher's Mesh. -->
+  <ProxyGroup name="writers">
+    <WriterProxy name="JointGmshWriter" class="vtkJointGmshWriter" label="Gmsh MSH 4.1">
+      <Documentation short_help="Write a joint mesh as gmsh MSH 4.1.">
+        Writes the Mesh of the Joint Particle Mesher (triangles with JointId and SetId) as a gmsh
+        MSH 4.1 ASCII file: every node once, one surface entity per joint in a physical group
+        joint_JointId (or set_SetId), the intersection lines (edges of triangles of two joints) as
+        line elements in physical groups intersection_A_B. Joint properties are not part of the
+        format: FileName.csv beside maps each physical tag to its joints and sets.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="joint_ids" attribute_type="cell" number_of_components="1"/>
+        <Documentation>The Mesh output of the Joint Particle Mesher.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .msh file to write.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="GroupBySet" command="SetGroupBySet" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>One 2D physical group per set (set_SetId) instead of one per joint
+        (joint_JointId).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WriteGroupsCsv" command="SetWriteGroupsCsv" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also write FileName.csv: tag,name,joint_id,set_id, one line per
+        joint.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="msh" file_description="Gmsh MSH 4.1"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -45,6 +45,19 @@ else()
   set_tests_properties(Python.Conforming.two_joints Python.Conforming.three_orthogonal
     Python.Conforming.dfn128 Python.Conforming.porepy
     PROPERTIES LABELS python TIMEOUT 600)
+  # The gmsh writer through SaveData, read back with gmsh (python3-gmsh) when pvpython imports it.
+  execute_process(COMMAND "${JOINTMESH_PVPYTHON}" -c "import gmsh" RESULT_VARIABLE pv_gmsh OUTPUT_QUIET ERROR_QUIET)
+  if(pv_gmsh EQUAL 0)
+    add_test(NAME Python.GmshWriter.two_joints
+      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGmshWriter.py" ${common} --case two_joints)
+    add_test(NAME Python.GmshWriter.dfn128
+      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGmshWriter.py" ${common} --case dfn128
+        --radius 0.2)
+    set_tests_properties(Python.GmshWriter.two_joints Python.GmshWriter.dfn128
+      PROPERTIES LABELS "python;outputs" TIMEOUT 600)
+  else()
+    message(STATUS "JointMesh: pvpython cannot import gmsh (python3-gmsh), no gmsh writer test")
+  endif()
 endif()
 
 # Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb, on a display
