@@ -65,6 +65,7 @@ void vtkJointGmshWriter::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "GroupBySet: " << (this->GroupBySet ? "On" : "Off") << "\n";
+  os << indent << "Binary: " << (this->Binary ? "On" : "Off") << "\n";
   os << indent << "WriteGroupsCsv: " << (this->WriteGroupsCsv ? "On" : "Off") << "\n";
 }
 
@@ -100,6 +101,7 @@ void vtkJointGmshWriter::WriteData() {
     }
     jointmesh::GmshOptions options;
     if (this->GroupBySet) options.grouping = jointmesh::GmshOptions::Grouping::Set;
+    options.binary = this->Binary != 0;
     jointmesh::WriteGmsh(mesh, options, this->FileName);
     if (this->WriteGroupsCsv) jointmesh::WriteGmshGroupsCsv(mesh, options, this->FileName + ".csv");
   } catch (const std::exception& e) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkJointGmshWriter
- * @brief   writes a joint mesh as a gmsh MSH 4.1 ASCII file
+ * @brief   writes a joint mesh as a gmsh MSH 4.1 file (ASCII, or binary)
  *
  * The input is vtkJointParticleMesher's Mesh (port 0): triangles with the cell arrays `JointId`
  * and `SetId`, one point per node. It is written with jointmesh::WriteGmsh (see
@@ -52,6 +52,13 @@ class JOINTMESHFILTERS_EXPORT vtkJointGmshWriter : public vtkWriter {
   ///@}
 
   ///@{
+  /// MSH 4.1 binary (`4.1 1 8`, this machine's byte order) instead of ASCII. Default off.
+  vtkSetClampMacro(Binary, int, 0, 1);
+  vtkGetMacro(Binary, int);
+  vtkBooleanMacro(Binary, int);
+  ///@}
+
+  ///@{
   /// Also write `<FileName>.csv`, the physical groups' joints and sets. Default on.
   vtkSetClampMacro(WriteGroupsCsv, int, 0, 1);
   vtkGetMacro(WriteGroupsCsv, int);
@@ -70,6 +77,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointGmshWriter : public vtkWriter {
 
   std::string FileName;
   int GroupBySet = 0;
+  int Binary = 0;
   int WriteGroupsCsv = 1;
 
  private:

@@ -291,7 +291,7 @@
     <WriterProxy name="JointGmshWriter" class="vtkJointGmshWriter" label="Gmsh MSH 4.1">
       <Documentation short_help="Write a joint mesh as gmsh MSH 4.1.">
         Writes the Mesh of the Joint Particle Mesher (triangles with JointId and SetId) as a gmsh
-        MSH 4.1 ASCII file: every node once, one surface entity per joint in a physical group
+        MSH 4.1 file (ASCII, or binary): every node once, one surface entity per joint in a physical group
         joint_JointId (or set_SetId), the intersection lines (edges of triangles of two joints) as
         line elements in physical groups intersection_A_B. Joint properties are not part of the
         format: FileName.csv beside maps each physical tag to its joints and sets.
@@ -315,6 +315,12 @@
         <BooleanDomain name="bool"/>
         <Documentation>One 2D physical group per set (set_SetId) instead of one per joint
         (joint_JointId).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Binary" command="SetBinary" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Write MSH 4.1 binary (this machine's byte order) instead of
+        ASCII.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="WriteGroupsCsv" command="SetWriteGroupsCsv" number_of_elements="1"
                          default_values="1">

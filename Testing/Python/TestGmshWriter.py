@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """pvpython: the plugin's gmsh writer. Save Data lists "Gmsh MSH 4.1 (*.msh)" for the mesher's
-Mesh; SaveData("x.msh", ...) writes it (grouped by joint, and by set), and the real gmsh (Debian's
+Mesh; SaveData("x.msh", ...) writes it (grouped by joint, and by set; ASCII and Binary), and the real gmsh (Debian's
 python3-gmsh, importable from pvpython) reads it back: nodes = Mesh points, triangles = Mesh
 cells, lines = the Intersections port's segments, one physical group per joint (or set) and per
 intersecting pair, intersection nodes shared by the triangles of both joints
@@ -63,6 +63,11 @@ for by_set in (0, 1):
     for r in rows:
         c.check(named.get((2, r["name"])) == int(r["tag"]), "CSV tag of %s is its physical tag" % r["name"])
     shared = reader_check.check_shared_nodes(named, reader_check.joint_triangle_nodes(named, by_set, rows))
+    binary = path + ".binary.msh"
+    SaveData(binary, proxy=OutputPort(mesher, 0), GroupBySet=by_set, Binary=1, WriteGroupsCsv=0)
+    with open(binary, "rb") as f:
+        c.check(f.read(20).startswith(b"$MeshFormat\n4.1 1 8\n"), "Binary=1 writes MSH 4.1 binary")
+    reader_check.check_binary_same(path, binary)
     gmsh.finalize()
     print("%s: %d nodes, %d triangles, %d lines, %d groups, %d shared nodes checked" % (
         path, mesh.GetNumberOfPoints(), mesh.GetNumberOfCells(), segments, len(named), shared), flush=True)

@@ -182,75 +182,148 @@ Layout MakeLayout(const MeshResult& mesh, const GmshOptions& options) {
   return layout;
 }
 
-void WriteHeader(const Layout& layout, std::ostream& out) {
-  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-  out << "$PhysicalNames\n" << layout.groups.size() << "\n";
-  for (int dim = 1; dim <= 2; ++dim)  // by dimension, as gmsh writes them
+/// The numbers of a section: ASCII tokens separated by spaces and lines, or (binary) the raw
+/// bytes of size_t, int and double as the MSH 4.1 description types them, no separators.
+class Sink {
+ public:
+  Sink(std::ostream& out, bool binary) : out_(out), binary_(binary) {}
+  void Size(std::size_t v) { binary_ ? Raw(v) : Token(std::to_string(v)); }
+  void Int(int v) { binary_ ? Raw(v) : Token(std::to_string(v)); }
+  void Real(double v) { binary_ ? Raw(v) : Token(Num(v)); }
+  void Eol() {
+    if (!binary_) out_ << "\n";
+    first_ = true;
+  }
+  /// "$Name" on its own line.
+  void Begin(const char* name) { out_ << "$" << name << "\n"; }
+  /// "$EndName"; binary data end with a line break of their own, as gmsh writes them.
+  void End(const char* name) { out_ << (binary_ ? "\n$End" : "$End") << name << "\n"; }
+
+ private:
+  template <class T>
+  void Raw(T v) {
+    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void Token(const std::string& text) {
+    if (!first_) out_ << " ";
+    out_ << text;
+    first_ = false;
+  }
+  std::ostream& out_;
+  bool binary_;
+  bool first_ = true;
+};
+
+void WriteHeader(const Layout& layout, bool binary, std::ostream& out) {
+  static_assert(sizeof(std::size_t) == 8, "MSH 4.1 data-size 8");
+  out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
+  if (binary) {  // the integer 1, from which a reader learns the byte order
+    const int one = 1;
+    out.write(reinterpret_cast<const char*>(&one), sizeof one);
+    out << "\n";
+  }
+  out << "$EndMeshFormat\n";
+  out << "$PhysicalNames\n" << layout.groups.size() << "\n";  // always ASCII
+  for (int dim = 1; dim <= 2; ++dim)                          // by dimension, as gmsh writes them
     for (const PhysicalGroup& group : layout.groups)
       if (group.dim == dim) out << group.dim << " " << group.tag << " \"" << group.name << "\"\n";
   out << "$EndPhysicalNames\n";
 }
 
-void WriteEntities(const Layout& layout, std::ostream& out) {
+void WriteEntities(const Layout& layout, Sink& out) {
   const std::size_t surfaces = layout.jointIds.size();
-  out << "$Entities\n0 " << layout.entities.size() - surfaces << " " << surfaces << " 0\n";
+  out.Begin("Entities");
+  out.Size(0);
+  out.Size(layout.entities.size() - surfaces);
+  out.Size(surfaces);
+  out.Size(0);
+  out.Eol();
   for (const Entity& entity : layout.entities) {
-    out << entity.tag;
-    for (int d = 0; d < 3; ++d) out << " " << Num(entity.lo[d]);
-    for (int d = 0; d < 3; ++d) out << " " << Num(entity.hi[d]);
-    out << " 1 " << entity.physical << " 0\n";
+    out.Int(entity.tag);
+    for (int d = 0; d < 3; ++d) out.Real(entity.lo[d]);
+    for (int d = 0; d < 3; ++d) out.Real(entity.hi[d]);
+    out.Size(1);
+    out.Int(entity.physical);
+    out.Size(0);
+    out.Eol();
   }
-  out << "$EndEntities\n";
+  out.End("Entities");
 }
 
-void WriteNodes(const MeshResult& mesh, const Layout& layout, std::ostream& out) {
+/// The first line of $Nodes or $Elements: blocks, count, min and max tag (tags are 1..count).
+void WriteCounts(std::size_t blocks, std::size_t count, Sink& out) {
+  out.Size(blocks);
+  out.Size(count);
+  out.Size(count ? 1 : 0);
+  out.Size(count);
+  out.Eol();
+}
+
+void WriteBlockHeader(int dim, int tag, int third, std::size_t count, Sink& out) {
+  out.Int(dim);
+  out.Int(tag);
+  out.Int(third);
+  out.Size(count);
+  out.Eol();
+}
+
+void WriteNodes(const MeshResult& mesh, const Layout& layout, Sink& out) {
   const std::size_t blocks = std::count_if(layout.entities.begin(), layout.entities.end(),
                                            [](const Entity& e) { return !e.nodes.empty(); });
-  const std::size_t n = mesh.nodes.size();
-  out << "$Nodes\n" << blocks << " " << n << " " << (n ? 1 : 0) << " " << n << "\n";
+  out.Begin("Nodes");
+  WriteCounts(blocks, mesh.nodes.size(), out);
   for (const Entity& entity : layout.entities) {
     if (entity.nodes.empty()) continue;
-    out << entity.dim << " " << entity.tag << " 0 " << entity.nodes.size() << "\n";
-    for (int v : entity.nodes) out << v + 1 << "\n";
+    WriteBlockHeader(entity.dim, entity.tag, 0, entity.nodes.size(), out);  // 0: not parametric
     for (int v : entity.nodes) {
-      const Vec3& p = mesh.nodes[v];
-      out << Num(p.x()) << " " << Num(p.y()) << " " << Num(p.z()) << "\n";
+      out.Size(static_cast<std::size_t>(v) + 1);
+      out.Eol();
+    }
+    for (int v : entity.nodes) {
+      for (int d = 0; d < 3; ++d) out.Real(mesh.nodes[v][d]);
+      out.Eol();
     }
   }
-  out << "$EndNodes\n";
+  out.End("Nodes");
 }
 
-void WriteElements(const MeshResult& mesh, const Layout& layout, std::ostream& out) {
+void WriteElements(const MeshResult& mesh, const Layout& layout, Sink& out) {
   std::size_t lines = 0, blocks = 0;
   for (const Entity& entity : layout.entities) {
     if (entity.elements.empty()) continue;
     ++blocks;
     if (entity.dim == 1) lines += mesh.intersections[entity.elements.front()].nodes.size() - 1;
   }
-  const std::size_t total = mesh.triangles.size() + lines;
-  out << "$Elements\n" << blocks << " " << total << " " << (total ? 1 : 0) << " " << total << "\n";
+  out.Begin("Elements");
+  WriteCounts(blocks, mesh.triangles.size() + lines, out);
+  const auto tag = [](int node) { return static_cast<std::size_t>(node) + 1; };
   std::size_t lineTag = mesh.triangles.size();
   for (const Entity& entity : layout.entities) {
     if (entity.elements.empty()) continue;
     if (entity.dim == 1) {
       const std::vector<int>& chain = mesh.intersections[entity.elements.front()].nodes;
-      out << "1 " << entity.tag << " 1 " << chain.size() - 1 << "\n";
-      for (std::size_t k = 0; k + 1 < chain.size(); ++k)
-        out << ++lineTag << " " << chain[k] + 1 << " " << chain[k + 1] + 1 << "\n";
+      WriteBlockHeader(1, entity.tag, 1, chain.size() - 1, out);  // type 1: 2-node line
+      for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+        out.Size(++lineTag);
+        out.Size(tag(chain[k]));
+        out.Size(tag(chain[k + 1]));
+        out.Eol();
+      }
     } else {
-      out << "2 " << entity.tag << " 2 " << entity.elements.size() << "\n";
+      WriteBlockHeader(2, entity.tag, 2, entity.elements.size(), out);  // type 2: 3-node triangle
       for (int e : entity.elements) {
-        const auto& tri = mesh.triangles[e];
-        out << e + 1 << " " << tri[0] + 1 << " " << tri[1] + 1 << " " << tri[2] + 1 << "\n";
+        out.Size(tag(e));
+        for (int v : mesh.triangles[e]) out.Size(tag(v));
+        out.Eol();
       }
     }
   }
-  out << "$EndElements\n";
+  out.End("Elements");
 }
 
 template <class Write>
 void ToFile(const std::string& path, Write write) {
-  std::ofstream out(path);
+  std::ofstream out(path, std::ios::binary);
   if (!out) throw JointMeshError("cannot open " + path + " for writing");
   write(out);
   out.close();
@@ -261,10 +334,11 @@ void ToFile(const std::string& path, Write write) {
 
 void WriteGmsh(const MeshResult& mesh, const GmshOptions& options, std::ostream& out) {
   const Layout layout = MakeLayout(mesh, options);
-  WriteHeader(layout, out);
-  WriteEntities(layout, out);
-  WriteNodes(mesh, layout, out);
-  WriteElements(mesh, layout, out);
+  WriteHeader(layout, options.binary, out);
+  Sink sink(out, options.binary);
+  WriteEntities(layout, sink);
+  WriteNodes(mesh, layout, sink);
+  WriteElements(mesh, layout, sink);
 }
 
 void WriteGmsh(const MeshResult& mesh, const GmshOptions& options, const std::string& path) {

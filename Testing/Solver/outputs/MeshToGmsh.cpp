@@ -2,8 +2,8 @@
 // Meshes a network file with MeshNetwork (conforming, the default) and writes it with WriteGmsh,
 // for the gmsh round trip of TestGmshRead.py. Usage:
 //   MeshToGmsh <network file> <out.msh> [radius (0: automatic)] [joint|set]
-// Writes <out.msh>, its groups CSV <out.msh>.csv, and <out.msh>.json with the counts of the
-// MeshResult that the test compares gmsh's reading with.
+// Writes <out.msh>, the same in binary <out.msh>.binary.msh, its groups CSV <out.msh>.csv, and
+// <out.msh>.json with the counts of the MeshResult that the test compares gmsh's reading with.
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/NetworkReaders.h"
 #include "jointmesh/outputs/WriteGmsh.h"
@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
     const MeshResult mesh = MeshNetwork(ReadNetworkFile(argv[1]).network, options);
     WriteGmsh(mesh, gmsh, out);
     WriteGmshGroupsCsv(mesh, gmsh, out + ".csv");
+    GmshOptions binary = gmsh;
+    binary.binary = true;
+    WriteGmsh(mesh, binary, out + ".binary.msh");
     std::size_t lines = 0;
     std::set<std::pair<int, int>> pairs;
     for (const IntersectionLine& line : mesh.intersections) {

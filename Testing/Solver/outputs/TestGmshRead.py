@@ -96,6 +96,34 @@ def joint_triangle_nodes(named, by_set, csv_rows):
     return nodes_of
 
 
+def model_contents():
+    """Everything gmsh holds of the opened file: nodes, elements per entity, physical groups."""
+    node_tags, coords, _ = gmsh.model.mesh.getNodes()
+    order = sorted(range(len(node_tags)), key=lambda i: node_tags[i])
+    nodes = [(int(node_tags[i]), tuple(coords[3 * i:3 * i + 3])) for i in order]
+    elements = []
+    for dim, tag in gmsh.model.getEntities():
+        types, tags, nodes_of = gmsh.model.mesh.getElements(dim, tag)
+        elements.append((dim, tag, [int(t) for t in types], [list(map(int, t)) for t in tags],
+                         [list(map(int, n)) for n in nodes_of]))
+    groups = sorted((d, t, gmsh.model.getPhysicalName(d, t), list(gmsh.model.getEntitiesForPhysicalGroup(d, t)))
+                    for d, t in gmsh.model.getPhysicalGroups())
+    return nodes, elements, groups
+
+
+def check_binary_same(ascii_path, binary_path):
+    """The binary file holds exactly what the ASCII one does (coordinates bit for bit)."""
+    gmsh.clear()
+    gmsh.open(ascii_path)
+    ascii = model_contents()
+    gmsh.clear()
+    gmsh.open(binary_path)
+    binary = model_contents()
+    expect(ascii == binary, f"gmsh reads {binary_path} differently from {ascii_path}")
+    gmsh.clear()
+    gmsh.open(ascii_path)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--tool", required=True)
@@ -123,8 +151,9 @@ def main():
     for r in rows:
         expect(named.get((2, r["name"])) == int(r["tag"]), f"CSV tag of {r['name']} is not its physical tag")
     shared = check_shared_nodes(named, joint_triangle_nodes(named, by_set, rows))
+    check_binary_same(msh, msh + ".binary.msh")
     gmsh.finalize()
-    print(f"TestGmshRead: OK {msh}: {counts['nodes']} nodes, {counts['triangles']} triangles, "
+    print(f"TestGmshRead: OK (ASCII and binary) {msh}: {counts['nodes']} nodes, {counts['triangles']} triangles, "
           f"{counts['lines']} lines, {len(named)} physical groups, {shared} intersection nodes on both joints")
 
 

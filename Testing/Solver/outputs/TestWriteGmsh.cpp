@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -107,6 +108,47 @@ TEST(WriteGmsh, DegenerateInputs) {
             "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n0\n$EndPhysicalNames\n"
             "$Entities\n0 0 0 0\n$EndEntities\n$Nodes\n0 0 0 0\n$EndNodes\n"
             "$Elements\n0 0 0 0\n$EndElements\n");
+}
+
+// Binary: the same sections with raw size_t / int / double, byte counts from the MSH 4.1
+// description (entity: int tag, 6 doubles, size_t 1, int physical, size_t 0 = 72 bytes; block
+// header: 3 ints and a size_t = 20 bytes), the header's integer 1 and ASCII physical names.
+TEST(WriteGmsh, BinaryLayout) {
+  GmshOptions options;
+  options.binary = true;
+  std::ostringstream out;
+  WriteGmsh(TwoTriangles(), options, out);
+  const std::string bin = out.str();
+  const int one = 1;
+  const std::string header =
+      "$MeshFormat\n4.1 1 8\n" + std::string(reinterpret_cast<const char*>(&one), 4) +
+      "\n$EndMeshFormat\n$PhysicalNames\n3\n1 3 \"intersection_4_7\"\n2 1 \"joint_4\"\n"
+      "2 2 \"joint_7\"\n$EndPhysicalNames\n";
+  ASSERT_EQ(bin.substr(0, header.size()), header);
+  const auto section = [&](const std::string& name) {
+    const std::size_t begin = bin.find("$" + name + "\n") + name.size() + 2;
+    const std::size_t end = bin.find("\n$End" + name + "\n", begin);
+    return bin.substr(begin, end - begin);
+  };
+  const auto size = [](const std::string& data, std::size_t at) {
+    std::size_t v = 0;
+    std::memcpy(&v, data.data() + at, sizeof v);
+    return v;
+  };
+  const std::string entities = section("Entities"), nodes = section("Nodes"), elements = section("Elements");
+  ASSERT_EQ(entities.size(), 4 * 8 + 3 * 72u);
+  EXPECT_EQ(size(entities, 8), 1u);   // curves
+  EXPECT_EQ(size(entities, 16), 2u);  // surfaces
+  ASSERT_EQ(nodes.size(), 4 * 8 + 3 * 20 + 4 * 8 + 4 * 24u);
+  EXPECT_EQ(size(nodes, 0), 3u);  // blocks
+  EXPECT_EQ(size(nodes, 8), 4u);  // nodes
+  double y = 0;                   // the last coordinate block: node tag 3 = (0, 0.5, 0)
+  std::memcpy(&y, nodes.data() + nodes.size() - 16, sizeof y);
+  EXPECT_EQ(y, 0.5);
+  ASSERT_EQ(elements.size(), 4 * 8 + 3 * 20 + 3 * 8 + 2 * 4 * 8u);
+  EXPECT_EQ(size(elements, 8), 3u);                    // elements
+  EXPECT_EQ(size(elements, elements.size() - 8), 3u);  // triangle 1 (tag 1) ends with node tag 3
+  EXPECT_EQ(bin.substr(bin.size() - 14), "\n$EndElements\n");
 }
 
 TEST(WriteGmsh, InconsistentResultIsAnError) {

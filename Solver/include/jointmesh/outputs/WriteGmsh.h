@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file WriteGmsh.h
-/// @brief A MeshResult as a gmsh MSH 4.1 ASCII file, and the CSV of its physical groups.
+/// @brief A MeshResult as a gmsh MSH 4.1 file (ASCII or binary), and the CSV of its physical
+/// groups.
 ///
 /// What is written (gmsh reads it with `gmsh.open`, or `Merge "x.msh";`):
-/// - `$MeshFormat 4.1 0 8`.
+/// - `$MeshFormat 4.1 0 8` (ASCII) or `4.1 1 8` (GmshOptions::binary).
 /// - `$PhysicalNames`: one 2D group per joint (`joint_<id>`, tags 1..J) or per set (`set_<id>`,
 ///   tags 1..S), in increasing id order; then one 1D group per pair of intersecting joints,
 ///   `intersection_<a>_<b>` with a < b, numbered after the 2D groups, so that a physical tag names
@@ -39,10 +40,14 @@ struct GmshOptions {
     Set     ///< one 2D physical group per set, `set_<SetId>`
   };
   Grouping grouping = Grouping::Joint;
+  /// MSH 4.1 binary (`4.1 1 8`): the same sections with their numbers as raw size_t (8 bytes),
+  /// int and double in this machine's byte order (gmsh reads either order); $PhysicalNames
+  /// stays ASCII, as the format says. Default false (ASCII).
+  bool binary = false;
 };
 
-/// Writes @p mesh as MSH 4.1 ASCII. Throws JointMeshError if the result is inconsistent
-/// (array lengths, node indices out of range, nodes but no triangles).
+/// Writes @p mesh as MSH 4.1 (ASCII unless options.binary). Throws JointMeshError if the result is
+/// inconsistent (array lengths, node indices out of range, nodes but no triangles).
 /// @param mesh nodes (#N by 3), triangles (#T by 3) with triangleJointId and triangleSetId (#T),
 ///   nodeJointId (#N, or empty), intersections as node chains
 void WriteGmsh(const MeshResult& mesh, const GmshOptions& options, std::ostream& out);
