@@ -19,6 +19,7 @@ jointmesh_filter_test(TestFilterDefaults)
 jointmesh_filter_test(TestFilterBadInput)
 jointmesh_filter_test(TestFilterRun)
 jointmesh_filter_test(TestFilterConforming)
+jointmesh_filter_test(TestGmshWriter)
 
 # The embedding example: install this build to a scratch prefix, build Examples/EmbedVTK against
 # the installed package (find_package(JointMesh)), and mesh two_joints with it.
