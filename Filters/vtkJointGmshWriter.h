@@ -16,7 +16,8 @@
  * joint_id,set_id`, one line per joint): joint properties are not part of the MSH format.
  *
  * @warning A cell that is not a triangle, or a missing JointId / SetId array, is an error
- * (nothing is written). Under MPI the writer writes the data it is given on one rank.
+ * (nothing is written). A serial writer: it writes the data it is given; saving from a
+ * several-rank pvbatch/pvserver session is not tested.
  *
  * @sa vtkJointParticleMesher
  */
