@@ -8,6 +8,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointConnectivity
     vtkJointNetworkReader
     vtkJointNetworkSource
+    vtkJointGmshWriter
   PRIVATE_CLASSES
     vtkJointNetworkOutput
     vtkJointNetworkConversion
