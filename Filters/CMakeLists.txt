@@ -12,6 +12,7 @@ vtk_module_add_module(JointMesh::Filters
   PRIVATE_CLASSES
     vtkJointNetworkOutput
     vtkJointNetworkConversion
+    vtkJointProperties
   # Installed with the module (the public headers include it); not wrapped (no class).
   NOWRAP_HEADERS
     vtkJointMeshArrayNames.h)

@@ -2,6 +2,7 @@
 #include "vtkJointParticleMesher.h"
 
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointProperties.h"
 
 #include "jointmesh/MeshNetwork.h"
 
@@ -249,6 +250,36 @@ void WriteOutputs(const jointmesh::MeshResult& result, const jointmesh::MeshOpti
   out.intersections->Squeeze();
 }
 
+/// The input's per-joint cell arrays on every output: the triangles and nodes by their JointId
+/// (a node shared by several joints has the lowest joint's id), the intersection lines as
+/// `<name>A` and `<name>B`. Returns the names not added because an array of that name exists.
+std::vector<std::string> CarryJointProperties(const jointmesh::MeshResult& r,
+                                              const jointmesh_vtk::JointProperties& properties,
+                                              const Outputs& out) {
+  std::vector<std::string> clashes;
+  if (properties.arrays.empty()) return clashes;
+  jointmesh_vtk::AddJointProperties(properties, r.triangleJointId, "", out.mesh->GetCellData(), clashes);
+  jointmesh_vtk::AddJointProperties(properties, r.nodeJointId, "", out.nodes->GetPointData(), clashes);
+  std::vector<int> jointA, jointB;
+  for (const jointmesh::IntersectionLine& line : r.intersections) {
+    if (line.nodes.size() < 2) continue;  // as FillIntersections
+    jointA.push_back(line.jointIdA);
+    jointB.push_back(line.jointIdB);
+  }
+  jointmesh_vtk::AddJointProperties(properties, jointA, "A", out.intersections->GetCellData(), clashes);
+  jointmesh_vtk::AddJointProperties(properties, jointB, "B", out.intersections->GetCellData(), clashes);
+  return clashes;
+}
+
+/// The names of the arrays the mesher writes itself on any output (input arrays of these names
+/// are not carried; JointId and SetId are read as the joints' ids).
+const std::vector<std::string>& OwnArrayNames() {
+  static const std::vector<std::string> own = {
+      names::FaceId, names::Quality, names::Boundary, names::OnIntersection,
+      names::JointA, names::JointB,  names::Kind};
+  return own;
+}
+
 }  // namespace
 
 vtkJointParticleMesher::vtkJointParticleMesher() {
@@ -405,6 +436,13 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 0;
   }
 
+  jointmesh_vtk::JointProperties properties;
+  std::string propertyError;
+  if (!jointmesh_vtk::CollectJointProperties(input, OwnArrayNames(), properties, propertyError)) {
+    vtkErrorMacro(<< propertyError << ". Nothing is meshed.");
+    return 0;
+  }
+
   const jointmesh::MeshOptions options = this->MeshOptionsFromProperties();
   this->WarnAboutIgnoredProperties(joints.network, options);
   jointmesh::MeshResult result;
@@ -412,7 +450,19 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
 
   const std::vector<int> skipped = SkippedJointIds(joints.badJointIds, result);
   this->WarnAboutRun(skipped, options, result);
+  // The network's field data (SetNames, SetNameIds, NetworkFormat, ...) on every output; the run
+  // report, written after, replaces an input array of the same name.
+  for (vtkPolyData* pd : {out.mesh, out.nodes, out.intersections}) {
+    jointmesh_vtk::PassFieldData(input->GetFieldData(), pd->GetFieldData());
+  }
   WriteOutputs(result, options, skipped, ranks, out);
+  std::vector<std::string> notCarried = properties.shadowed;
+  for (const auto& name : CarryJointProperties(result, properties, out)) notCarried.push_back(name);
+  for (const auto& name : notCarried) {
+    vtkWarningMacro("The input cell array \"" << name
+                                              << "\" is not carried to the outputs: the mesher writes an "
+                                                 "array of that name itself.");
+  }
   this->ParticleRadiusUsed = result.report.radius;
   this->UpdateProgress(1.0);
   return 1;

@@ -22,6 +22,17 @@
  *
  * Every output shares one vtkPoints with exactly one point per solver node.
  *
+ * Per-joint properties: every other cell array of the input (any name, type and number of
+ * components; string arrays too, value by value) is copied by JointId to the Mesh triangles of
+ * that joint (PAPER: to all of its faces' triangles), to the Nodes as point arrays (a node shared
+ * by several joints has the values of the lowest joint id, the one in its JointId), and to the
+ * Intersections as `<name>A` and `<name>B` (the values of the joints JointA and JointB). Input
+ * arrays named like an array the mesher writes itself (FaceId, Quality, Boundary,
+ * OnIntersection, JointA, JointB, Kind) are not copied, with a warning; a cell array whose
+ * length is not the number of input cells is an error naming it. The input's field data
+ * (`SetNames` with `SetNameIds`, `NetworkFormat`, `Metadata`, `DomainBounds`, ...) are passed to
+ * every output; the Mesh's run report replaces an input field array of the same name.
+ *
  * Output port 0 ("Mesh"): the triangles, with cell arrays `JointId`, `SetId`, `FaceId` and
  * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
  * cell scalar; point array `OnIntersection` (1 for a node on an intersection line; all 0 for

@@ -3,6 +3,7 @@
 
 #include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointProperties.h"
 
 #include "jointmesh/paper/SplitPaper.h"
 
@@ -79,6 +80,25 @@ void FillSegments(const jointmesh::NetworkGeometry& geometry, vtkPolyData* out) 
   out->GetCellData()->AddArray(kind);
 }
 
+/// The input's per-joint cell arrays on the faces (by joint) and on the segments (`<name>A`,
+/// `<name>B`); returns the names not added because the splitter writes an array of that name.
+std::vector<std::string> CarryJointProperties(const jointmesh::NetworkGeometry& geometry,
+                                              const jointmesh::SplitResult& split,
+                                              const jointmesh_vtk::JointProperties& properties,
+                                              vtkPolyData* faces, vtkPolyData* segments) {
+  std::vector<std::string> clashes = properties.shadowed;
+  std::vector<int> faceJoint, jointA, jointB;
+  for (const jointmesh::Face& face : split.faces) faceJoint.push_back(geometry.joints[face.joint].id);
+  for (const jointmesh::IntersectionSegment& seg : geometry.segments) {
+    jointA.push_back(geometry.joints[seg.jointA].id);
+    jointB.push_back(geometry.joints[seg.jointB].id);
+  }
+  jointmesh_vtk::AddJointProperties(properties, faceJoint, "", faces->GetCellData(), clashes);
+  jointmesh_vtk::AddJointProperties(properties, jointA, "A", segments->GetCellData(), clashes);
+  jointmesh_vtk::AddJointProperties(properties, jointB, "B", segments->GetCellData(), clashes);
+  return clashes;
+}
+
 }  // namespace
 
 vtkJointSplitter::vtkJointSplitter() {
@@ -118,6 +138,14 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
     return 0;
   }
 
+  jointmesh_vtk::JointProperties properties;
+  std::string propertyError;
+  if (!jointmesh_vtk::CollectJointProperties(
+          input, {names::FaceId, names::JointA, names::JointB, names::Kind}, properties, propertyError)) {
+    vtkErrorMacro(<< propertyError << ". Nothing is split.");
+    return 0;
+  }
+
   jointmesh::GeometryOptions options;
   options.validation.planarityTolerance = this->PlanarityTolerance;
   options.clipToDomain = this->ClipToDomain;
@@ -139,6 +167,13 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
     }
     FillFaces(geometry, split, faces);
     FillSegments(geometry, segments);
+    for (vtkPolyData* pd : {faces, segments})
+      jointmesh_vtk::PassFieldData(input->GetFieldData(), pd->GetFieldData());
+    for (const auto& name : CarryJointProperties(geometry, split, properties, faces, segments)) {
+      vtkWarningMacro("The input cell array \"" << name
+                                                << "\" is not carried to the outputs: the splitter writes an "
+                                                   "array of that name itself.");
+    }
   } catch (const jointmesh::JointMeshError& e) {
     vtkErrorMacro("Cannot split the network: " << e.what());
     return 0;

@@ -14,6 +14,11 @@
  * joints' ids) and `Kind` (jointmesh::ContactKind: 0 crossing, 1 T-junction, 2 shared edge,
  * 3 point, 4 coplanar overlap). A point contact is a line of length zero.
  *
+ * The input's other cell arrays (per-joint properties) are copied as vtkJointParticleMesher
+ * copies them: to the faces of each joint, and to the intersections as `<name>A` and `<name>B`;
+ * arrays named FaceId, JointA, JointB or Kind are not copied (a warning), a cell array of the
+ * wrong length is an error naming it. The input's field data are passed to both outputs.
+ *
  * @warning Under MPI the joints are gathered to rank 0, which does the work (see
  * vtkJointParticleMesher).
  *

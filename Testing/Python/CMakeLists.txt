@@ -49,6 +49,11 @@ else()
   add_test(NAME Python.Connectivity
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConnectivity.py" ${common})
   set_tests_properties(Python.Connectivity PROPERTIES LABELS python TIMEOUT 600)
+  # The .fab's Transmissivity on every triangle, both methods, against the file parsed in the test.
+  add_test(NAME Python.Properties
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestProperties.py" ${common}
+      --file "${JOINTMESH_TESTDATA_DIR}/porepy_example2.fab")
+  set_tests_properties(Python.Properties PROPERTIES LABELS python TIMEOUT 600)
   # The gmsh writer through SaveData, read back with gmsh (python3-gmsh) when pvpython imports it.
   execute_process(COMMAND "${JOINTMESH_PVPYTHON}" -c "import gmsh" RESULT_VARIABLE pv_gmsh OUTPUT_QUIET ERROR_QUIET)
   if(pv_gmsh EQUAL 0)
