@@ -29,6 +29,14 @@ static_assert(vtkJointNetworkSource::CONSTANT == static_cast<int>(jointmesh::Siz
 static_assert(vtkJointNetworkSource::DISK == static_cast<int>(jointmesh::JointShape::Disk) &&
                   vtkJointNetworkSource::RECTANGLE == static_cast<int>(jointmesh::JointShape::Rectangle),
               "ShapeType and jointmesh::JointShape differ");
+static_assert(vtkJointNetworkSource::NO_T == static_cast<int>(jointmesh::TransmissivityModel::None) &&
+                  vtkJointNetworkSource::CONSTANT_T ==
+                      static_cast<int>(jointmesh::TransmissivityModel::Constant) &&
+                  vtkJointNetworkSource::LOG_NORMAL_T ==
+                      static_cast<int>(jointmesh::TransmissivityModel::LogNormal) &&
+                  vtkJointNetworkSource::SIZE_CORRELATED_T ==
+                      static_cast<int>(jointmesh::TransmissivityModel::SizeCorrelated),
+              "TransmissivityModelType and jointmesh::TransmissivityModel differ");
 
 namespace {
 
@@ -67,6 +75,18 @@ std::array<double, vtkJointNetworkSource::NUMBER_OF_SET_PARAMETERS> vtkJointNetw
 vtkJointNetworkSource::vtkJointNetworkSource()
     : DomainBounds{0, 10, 0, 10, 0, 10}, RandomSeed(1), MaximumJointsPerSet(100000) {
   this->SetNumberOfInputPorts(0);
+  // One source of defaults for the hydraulic properties: the solver's.
+  const jointmesh::HydraulicSpec h;
+  const jointmesh::FluidSpec fluid;
+  this->TransmissivityModel = static_cast<int>(h.model);
+  this->Transmissivity = h.value;
+  this->TransmissivityLogMean = h.logMean;
+  this->TransmissivityLogStdDev = h.logStdDev;
+  this->TransmissivityCoefficient = h.a;
+  this->TransmissivityExponent = h.b;
+  this->FluidDensity = fluid.density;
+  this->FluidViscosity = fluid.viscosity;
+  this->Gravity = fluid.gravity;
   // The paper's 128-joint example (Examples/Data/README.md, dfn128).
   const double counts[3] = {43, 43, 42}, ddirs[3] = {0, 120, 240}, dips[3] = {30, 60, 80};
   for (int k = 0; k < 3; ++k) {
@@ -145,12 +165,23 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
   spec.domain.hi = {b[1], b[3], b[5]};
   spec.seed = static_cast<std::uint64_t>(this->RandomSeed);
   spec.maxJointsPerSet = this->MaximumJointsPerSet;
+  spec.fluid.density = this->FluidDensity;
+  spec.fluid.viscosity = this->FluidViscosity;
+  spec.fluid.gravity = this->Gravity;
+  jointmesh::HydraulicSpec hydraulics;
+  hydraulics.model = static_cast<jointmesh::TransmissivityModel>(this->TransmissivityModel);
+  hydraulics.value = this->Transmissivity;
+  hydraulics.logMean = this->TransmissivityLogMean;
+  hydraulics.logStdDev = this->TransmissivityLogStdDev;
+  hydraulics.a = this->TransmissivityCoefficient;
+  hydraulics.b = this->TransmissivityExponent;
   // Unused sets stay in the spec with count 0 so that every set keeps its own random stream.
   spec.sets.resize(this->Sets.size());
   for (std::size_t k = 0; k < this->Sets.size(); ++k) {
     const auto& row = this->Sets[k];
     jointmesh::JointSetSpec& s = spec.sets[k];
     s.count = 0;
+    s.hydraulics = hydraulics;
     if (row[COUNT] == 0 && row[P32] == 0) continue;
     // The whole-number columns; the solver checks the rest.
     const struct {
@@ -218,4 +249,13 @@ void vtkJointNetworkSource::PrintSelf(ostream& os, vtkIndent indent) {
   row("DomainBounds", this->DomainBounds, 6);
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumJointsPerSet: " << this->MaximumJointsPerSet << "\n";
+  os << indent << "TransmissivityModel: " << this->TransmissivityModel << "\n";
+  os << indent << "Transmissivity: " << this->Transmissivity << "\n";
+  os << indent << "TransmissivityLogMean: " << this->TransmissivityLogMean << "\n";
+  os << indent << "TransmissivityLogStdDev: " << this->TransmissivityLogStdDev << "\n";
+  os << indent << "TransmissivityCoefficient: " << this->TransmissivityCoefficient << "\n";
+  os << indent << "TransmissivityExponent: " << this->TransmissivityExponent << "\n";
+  os << indent << "FluidDensity: " << this->FluidDensity << "\n";
+  os << indent << "FluidViscosity: " << this->FluidViscosity << "\n";
+  os << indent << "Gravity: " << this->Gravity << "\n";
 }

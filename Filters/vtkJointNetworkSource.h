@@ -32,6 +32,16 @@
  * sampled pole) and `Area` (the clipped area). Under MPI the network is piece 0; the other
  * pieces are empty.
  *
+ * Hydraulic properties (jointmesh::HydraulicSpec, the same for every set): with
+ * TransmissivityModel other than NONE, every joint gets the double cell arrays `Transmissivity`
+ * (T, m^2/s: CONSTANT_T: Transmissivity; LOG_NORMAL_T: ln T normal of mean TransmissivityLogMean
+ * and standard deviation TransmissivityLogStdDev; SIZE_CORRELATED_T: T = a r^b with
+ * a = TransmissivityCoefficient, b = TransmissivityExponent and r the joint's Size in m),
+ * `Aperture` (e, m, the cubic law T = rho g e^3 / (12 mu) with FluidDensity rho (kg/m^3),
+ * Gravity g (m/s^2), FluidViscosity mu (Pa s), water at 20 C by default) and `Permeability`
+ * (e^2 / 12, m^2). They are drawn from a random stream of their own: the same RandomSeed gives
+ * the same values, and the geometry does not depend on them.
+ *
  * An invalid parameter is an error naming the set and the parameter; RequestData then fails.
  *
  * @sa vtkJointNetworkReader vtkJointParticleMesher
@@ -56,6 +66,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   enum SizeLawType { CONSTANT = 0, UNIFORM = 1, LOG_NORMAL = 2, POWER_LAW = 3 };
   /// Joint shapes (jointmesh::JointShape).
   enum ShapeType { DISK = 0, RECTANGLE = 1 };
+
+  /// Transmissivity models (jointmesh::TransmissivityModel).
+  enum TransmissivityModelType { NO_T = 0, CONSTANT_T = 1, LOG_NORMAL_T = 2, SIZE_CORRELATED_T = 3 };
 
   /// Columns of a set's row (the order of AddSet's arguments and of the XML table).
   enum SetParameter {
@@ -125,6 +138,47 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   vtkGetMacro(MaximumJointsPerSet, int);
   ///@}
 
+  ///@{
+  /// How every joint gets its transmissivity (TransmissivityModelType): 0 none (no hydraulic
+  /// arrays), 1 constant, 2 log-normal, 3 size-correlated T = a r^b. Default 0.
+  vtkSetClampMacro(TransmissivityModel, int, NO_T, SIZE_CORRELATED_T);
+  vtkGetMacro(TransmissivityModel, int);
+  ///@}
+
+  ///@{
+  /// CONSTANT_T: T in m^2/s, > 0. Default 1e-6.
+  vtkSetMacro(Transmissivity, double);
+  vtkGetMacro(Transmissivity, double);
+  ///@}
+
+  ///@{
+  /// LOG_NORMAL_T: mean and standard deviation (>= 0) of ln T, T in m^2/s. Defaults ln(1e-6), 1.
+  vtkSetMacro(TransmissivityLogMean, double);
+  vtkGetMacro(TransmissivityLogMean, double);
+  vtkSetMacro(TransmissivityLogStdDev, double);
+  vtkGetMacro(TransmissivityLogStdDev, double);
+  ///@}
+
+  ///@{
+  /// SIZE_CORRELATED_T: T = a r^b (T in m^2/s, r in m), a > 0. Defaults a = 6.7e-9, b = 1.4
+  /// (dfnWorks' example).
+  vtkSetMacro(TransmissivityCoefficient, double);
+  vtkGetMacro(TransmissivityCoefficient, double);
+  vtkSetMacro(TransmissivityExponent, double);
+  vtkGetMacro(TransmissivityExponent, double);
+  ///@}
+
+  ///@{
+  /// The fluid of the cubic-law aperture, SI units, > 0: density (kg/m^3), dynamic viscosity
+  /// (Pa s), gravity (m/s^2). Defaults: water at 20 C, 998.2, 1.002e-3, 9.80665.
+  vtkSetMacro(FluidDensity, double);
+  vtkGetMacro(FluidDensity, double);
+  vtkSetMacro(FluidViscosity, double);
+  vtkGetMacro(FluidViscosity, double);
+  vtkSetMacro(Gravity, double);
+  vtkGetMacro(Gravity, double);
+  ///@}
+
  protected:
   vtkJointNetworkSource();
   ~vtkJointNetworkSource() override;
@@ -139,6 +193,15 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   double DomainBounds[6];
   int RandomSeed;
   int MaximumJointsPerSet;
+  int TransmissivityModel;
+  double Transmissivity;
+  double TransmissivityLogMean;
+  double TransmissivityLogStdDev;
+  double TransmissivityCoefficient;
+  double TransmissivityExponent;
+  double FluidDensity;
+  double FluidViscosity;
+  double Gravity;
 
  private:
   vtkJointNetworkSource(const vtkJointNetworkSource&) = delete;

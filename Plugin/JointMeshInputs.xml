@@ -148,6 +148,72 @@
           stop).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TransmissivityModel" command="SetTransmissivityModel"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="Constant" />
+          <Entry value="2" text="Log-normal" />
+          <Entry value="3" text="Size-correlated (T = a r^b)" />
+        </EnumerationDomain>
+        <Documentation>
+          Hydraulic properties of every joint, from a random stream of their own (the same
+          RandomSeed gives the same values; the geometry does not depend on them). Other than
+          None, the joints get the cell arrays Transmissivity (T, m^2/s), Aperture (e, m, by the
+          cubic law T = rho g e^3 / (12 mu)) and Permeability (e^2 / 12, m^2). Constant: T =
+          Transmissivity. Log-normal: ln T normal of mean TransmissivityLogMean and standard
+          deviation TransmissivityLogStdDev. Size-correlated: T = a r^b with a =
+          TransmissivityCoefficient, b = TransmissivityExponent, r the joint's Size (m).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Transmissivity" command="SetTransmissivity" number_of_elements="1"
+                            default_values="1e-06">
+        <Documentation>
+          Constant model: the transmissivity T of every joint, m^2/s (> 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TransmissivityLogMean" command="SetTransmissivityLogMean" number_of_elements="1"
+                            default_values="-13.815510557964274">
+        <Documentation>
+          Log-normal model: mean of ln T (T in m^2/s); the default is ln(1e-6).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TransmissivityLogStdDev" command="SetTransmissivityLogStdDev" number_of_elements="1"
+                            default_values="1">
+        <Documentation>
+          Log-normal model: standard deviation of ln T (>= 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TransmissivityCoefficient" command="SetTransmissivityCoefficient" number_of_elements="1"
+                            default_values="6.7e-09">
+        <Documentation>
+          Size-correlated model T = a r^b: the coefficient a (> 0; T in m^2/s, r in m). The default is dfnWorks' example.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TransmissivityExponent" command="SetTransmissivityExponent" number_of_elements="1"
+                            default_values="1.4">
+        <Documentation>
+          Size-correlated model T = a r^b: the exponent b. The default is dfnWorks' example.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FluidDensity" command="SetFluidDensity" number_of_elements="1"
+                            default_values="998.2" panel_visibility="advanced">
+        <Documentation>
+          Cubic-law aperture: fluid density rho, kg/m^3 (> 0); the default is water at 20 C.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FluidViscosity" command="SetFluidViscosity" number_of_elements="1"
+                            default_values="0.001002" panel_visibility="advanced">
+        <Documentation>
+          Cubic-law aperture: dynamic viscosity mu, Pa s (> 0); the default is water at 20 C.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Gravity" command="SetGravity" number_of_elements="1"
+                            default_values="9.80665" panel_visibility="advanced">
+        <Documentation>
+          Cubic-law aperture: gravitational acceleration g, m/s^2 (> 0).
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Joint sets (one row a set)">
         <Property name="Sets" />
       </PropertyGroup>
@@ -155,6 +221,17 @@
         <Property name="DomainBounds" />
         <Property name="RandomSeed" />
         <Property name="MaximumJointsPerSet" />
+      </PropertyGroup>
+      <PropertyGroup label="Hydraulic properties (every set)">
+        <Property name="TransmissivityModel" />
+        <Property name="Transmissivity" />
+        <Property name="TransmissivityLogMean" />
+        <Property name="TransmissivityLogStdDev" />
+        <Property name="TransmissivityCoefficient" />
+        <Property name="TransmissivityExponent" />
+        <Property name="FluidDensity" />
+        <Property name="FluidViscosity" />
+        <Property name="Gravity" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Joint Network" />

@@ -147,6 +147,15 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
           {"DomainBounds", [p] { return Of(p->GetDomainBounds(), 6); }},
           {"RandomSeed", [p] { return Values{double(p->GetRandomSeed())}; }},
           {"MaximumJointsPerSet", [p] { return Values{double(p->GetMaximumJointsPerSet())}; }},
+          {"TransmissivityModel", [p] { return Values{double(p->GetTransmissivityModel())}; }},
+          {"Transmissivity", [p] { return Values{p->GetTransmissivity()}; }},
+          {"TransmissivityLogMean", [p] { return Values{p->GetTransmissivityLogMean()}; }},
+          {"TransmissivityLogStdDev", [p] { return Values{p->GetTransmissivityLogStdDev()}; }},
+          {"TransmissivityCoefficient", [p] { return Values{p->GetTransmissivityCoefficient()}; }},
+          {"TransmissivityExponent", [p] { return Values{p->GetTransmissivityExponent()}; }},
+          {"FluidDensity", [p] { return Values{p->GetFluidDensity()}; }},
+          {"FluidViscosity", [p] { return Values{p->GetFluidViscosity()}; }},
+          {"Gravity", [p] { return Values{p->GetGravity()}; }},
       },
       {{"Sets", "AddSet"}});
   // The defaults are dfn128's three sets: counts, means, uniform sizes in [1, 2], spread 10.
@@ -195,6 +204,27 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
             static_cast<int>(jointmesh::SizeDistribution::TruncatedPowerLaw));
   EXPECT_EQ(vtkJointNetworkSource::LOG_NORMAL, static_cast<int>(jointmesh::SizeDistribution::LogNormal));
   EXPECT_EQ(vtkJointNetworkSource::RECTANGLE, static_cast<int>(jointmesh::JointShape::Rectangle));
+  // The hydraulic defaults are the solver's; the enumeration lists 0..3 and the setter clamps.
+  const jointmesh::HydraulicSpec h;
+  const jointmesh::FluidSpec fluid;
+  EXPECT_EQ(p->GetTransmissivityModel(), static_cast<int>(h.model));
+  EXPECT_EQ(p->GetTransmissivity(), h.value);
+  EXPECT_EQ(p->GetTransmissivityLogMean(), h.logMean);
+  EXPECT_EQ(p->GetTransmissivityLogStdDev(), h.logStdDev);
+  EXPECT_EQ(p->GetTransmissivityCoefficient(), h.a);
+  EXPECT_EQ(p->GetTransmissivityExponent(), h.b);
+  EXPECT_EQ(p->GetFluidDensity(), fluid.density);
+  EXPECT_EQ(p->GetFluidViscosity(), fluid.viscosity);
+  EXPECT_EQ(p->GetGravity(), fluid.gravity);
+  vtkXMLDataElement* model = props.at("TransmissivityModel")->FindNestedElementWithName("EnumerationDomain");
+  ASSERT_NE(model, nullptr);
+  ASSERT_EQ(model->GetNumberOfNestedElements(), 4);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(Numbers(model->GetNestedElement(i)->GetAttribute("value")), Values{double(i)});
+  }
+  s->SetTransmissivityModel(7);
+  EXPECT_EQ(s->GetTransmissivityModel(), vtkJointNetworkSource::SIZE_CORRELATED_T);
+  s->SetTransmissivityModel(0);
   // The defaults not set from the paper's example are the solver's.
   const jointmesh::JointSetSpec set;
   EXPECT_EQ(p->GetSetParameter(0, S::VERTEX_COUNT), set.vertexCount);

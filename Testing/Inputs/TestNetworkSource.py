@@ -218,6 +218,25 @@ worst = max(abs(covered.get(j, 0) - a) / a for j, a in area.items())
 c.check(faces.GetNumberOfCells() > 128 and set(covered) == set(area) and worst < 1e-9,
         "defaults split into %d faces covering each joint's Area (worst %.1e)" % (faces.GetNumberOfCells(), worst))
 
+# ---- hydraulic properties: T = a r^b exactly, the cubic-law aperture, the geometry unchanged ------
+_, plain, _ = generate(RandomSeed=5)
+c.check(values(plain, "Transmissivity") is None, "no TransmissivityModel, no Transmissivity array")
+_, hyd, _ = generate(RandomSeed=5, TransmissivityModel=3, TransmissivityCoefficient=2e-8, TransmissivityExponent=1.5)
+t, e, size = values(hyd, "Transmissivity"), values(hyd, "Aperture"), values(hyd, "Size")
+rho, g, mu = 998.2, 9.80665, 1.002e-3  # water at 20 C, the defaults
+c.check(t is not None and e is not None and all(ti == 2e-8 * si ** 1.5 for ti, si in zip(t, size)),
+        "size-correlated Transmissivity = a r^b on every joint")
+c.check(e is not None and all(abs(rho * g * ei ** 3 / (12 * mu) - ti) <= 1e-12 * ti for ti, ei in zip(t, e)),
+        "Aperture from the cubic law T = rho g e^3 / (12 mu)")
+c.check(polygons(hyd) == polygons(plain), "the same seed gives the same geometry with hydraulic properties")
+_, logn, _ = generate(RandomSeed=5, TransmissivityModel=2)
+_, logn2, _ = generate(RandomSeed=5, TransmissivityModel=2)
+c.check(values(logn, "Transmissivity") == values(logn2, "Transmissivity") and len(set(values(logn, "Transmissivity"))) > 100,
+        "log-normal: same seed, same values (and they differ between joints)")
+_, bad, text = generate(TransmissivityModel=1, Transmissivity=-1)
+c.check("set 1: constant transmissivity must be positive" in text and bad.GetNumberOfCells() == 0,
+        "a negative constant transmissivity is an error naming the set (got: %s)" % text.strip()[-200:])
+
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
     src, pd, _ = generate(Sets=table(dfn128(1, Count=4), dfn128(2, Count=4)), RandomSeed=3)

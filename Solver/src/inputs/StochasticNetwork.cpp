@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 
 namespace jointmesh {
 namespace {
@@ -51,6 +52,82 @@ void Check(const JointSetSpec& s, std::size_t i) {
       }
       break;
   }
+}
+
+void CheckHydraulics(const HydraulicSpec& h, std::size_t i) {
+  switch (h.model) {
+    case TransmissivityModel::None:
+      break;
+    case TransmissivityModel::Constant:
+      if (!(h.value > 0) || !std::isfinite(h.value)) Invalid(i, "constant transmissivity must be positive");
+      break;
+    case TransmissivityModel::LogNormal:
+      if (!std::isfinite(h.logMean) || !(h.logStdDev >= 0) || !std::isfinite(h.logStdDev)) {
+        Invalid(i, "log-normal transmissivity needs a finite logMean and 0 <= logStdDev < inf");
+      }
+      break;
+    case TransmissivityModel::SizeCorrelated:
+      if (!(h.a > 0) || !std::isfinite(h.a) || !std::isfinite(h.b)) {
+        Invalid(i, "size-correlated transmissivity T = a r^b needs a > 0 and a finite b");
+      }
+      break;
+  }
+}
+
+/// The transmissivity of a joint of size `size` (one draw from `rng` for every model, so that
+/// the stream advances alike whatever the model).
+double SampleTransmissivity(const HydraulicSpec& h, double size, detail::Random& rng) {
+  const double z = rng.Normal();
+  switch (h.model) {
+    case TransmissivityModel::Constant:
+      return h.value;
+    case TransmissivityModel::LogNormal:
+      return std::exp(h.logMean + h.logStdDev * z);
+    case TransmissivityModel::SizeCorrelated:
+      return h.a * std::pow(size, h.b);
+    case TransmissivityModel::None:
+      break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The hydraulic arrays of `properties`, filled as the joints are made.
+struct HydraulicColumns {
+  std::vector<double>* transmissivity = nullptr;
+  std::vector<double>* aperture = nullptr;
+  std::vector<double>* permeability = nullptr;
+
+  void Add(double t, const FluidSpec& fluid) {
+    if (!transmissivity) return;
+    const double e = std::isnan(t) ? t : CubicLawAperture(t, fluid);
+    transmissivity->push_back(t);
+    aperture->push_back(e);
+    permeability->push_back(e * e / 12.0);
+  }
+};
+
+HydraulicColumns HydraulicArrays(const NetworkSpec& spec,
+                                 std::map<std::string, std::vector<double>>& properties) {
+  HydraulicColumns c;
+  bool any = false;
+  for (const auto& s : spec.sets) any = any || s.hydraulics.model != TransmissivityModel::None;
+  for (const char* name : {"Transmissivity", "Aperture", "Permeability"}) {
+    if (any) {
+      properties[name].clear();
+    } else {
+      properties.erase(name);
+    }
+  }
+  if (!any) return c;
+  const FluidSpec& f = spec.fluid;
+  if (!(f.density > 0 && f.gravity > 0 && f.viscosity > 0) ||
+      !std::isfinite(f.density * f.gravity * f.viscosity)) {
+    throw JointMeshError("network spec: the fluid's density, gravity and viscosity must be positive");
+  }
+  c.transmissivity = &properties["Transmissivity"];
+  c.aperture = &properties["Aperture"];
+  c.permeability = &properties["Permeability"];
+  return c;
 }
 
 double SampleSize(const SizeSpec& z, detail::Random& rng, std::size_t set) {
@@ -113,7 +190,10 @@ JointNetwork GenerateNetwork(const NetworkSpec& spec,
   if (!box.IsValid() || ((box.hi - box.lo).array() <= 0).any()) {
     throw JointMeshError("network spec: the domain box needs lo < hi on every axis");
   }
-  for (std::size_t i = 0; i < spec.sets.size(); ++i) Check(spec.sets[i], i);
+  for (std::size_t i = 0; i < spec.sets.size(); ++i) {
+    Check(spec.sets[i], i);
+    CheckHydraulics(spec.sets[i].hydraulics, i);
+  }
   const double volume = (box.hi - box.lo).prod();
   const double merge = 1e-12 * (box.hi - box.lo).norm();
 
@@ -124,10 +204,13 @@ JointNetwork GenerateNetwork(const NetworkSpec& spec,
   std::vector<double>& dips = properties["Dip"];
   std::vector<double>& areas = properties["Area"];
   sizes.clear(), dipDirections.clear(), dips.clear(), areas.clear();
+  HydraulicColumns hydraulic = HydraulicArrays(spec, properties);
 
   for (std::size_t si = 0; si < spec.sets.size(); ++si) {
     const JointSetSpec& s = spec.sets[si];
     detail::Random rng(spec.seed ^ detail::SplitMix64(0xA5A5A5A5ull + si));
+    // The hydraulic values have a stream of their own: the geometry does not depend on them.
+    detail::Random hydraulicRng(spec.seed ^ detail::SplitMix64(0x4859445261756C69ull + si));
     const bool byIntensity = s.p32 > 0;
     const double targetArea = s.p32 * volume;
     double area = 0;
@@ -160,12 +243,17 @@ JointNetwork GenerateNetwork(const NetworkSpec& spec,
       dipDirections.push_back(ddir);
       dips.push_back(dip);
       areas.push_back(a);
+      hydraulic.Add(SampleTransmissivity(s.hydraulics, size, hydraulicRng), spec.fluid);
       area += a;
       ++made;
       network.joints.push_back(std::move(joint));
     }
   }
   return network;
+}
+
+double CubicLawAperture(double transmissivity, const FluidSpec& fluid) {
+  return std::cbrt(12.0 * fluid.viscosity * transmissivity / (fluid.density * fluid.gravity));
 }
 
 JointNetwork GenerateNetwork(const NetworkSpec& spec) {

@@ -52,6 +52,36 @@ struct SizeSpec {
   double alpha = 2.0;      ///< TruncatedPowerLaw: exponent, > 0
 };
 
+/// How a set's joints get their transmissivity T (m^2/s), the models dfnWorks users know.
+enum class TransmissivityModel {
+  None,            ///< no hydraulic properties
+  Constant,        ///< T = value
+  LogNormal,       ///< ln T normal of mean logMean and standard deviation logStdDev
+  SizeCorrelated,  ///< T = a r^b, r the joint's sampled size (m): the radius of a disk, the
+                   ///< half-length along strike of a rectangle (dfnWorks' "correlated")
+};
+
+/// A set's hydraulic properties. Units: T in m^2/s, sizes in m.
+struct HydraulicSpec {
+  TransmissivityModel model = TransmissivityModel::None;
+  double value = 1e-6;                   ///< Constant: T (m^2/s), > 0
+  double logMean = -13.815510557964274;  ///< LogNormal: mean of ln T, default ln(1e-6)
+  double logStdDev = 1.0;                ///< LogNormal: standard deviation of ln T, >= 0
+  double a = 6.7e-9;                     ///< SizeCorrelated: T = a r^b, a > 0 (dfnWorks' example)
+  double b = 1.4;                        ///< SizeCorrelated: exponent, finite
+};
+
+/// The fluid of the cubic law T = rho g e^3 / (12 mu); SI units. Defaults: water at 20 C.
+struct FluidSpec {
+  double density = 998.2;       ///< rho, kg/m^3
+  double gravity = 9.80665;     ///< g, m/s^2
+  double viscosity = 1.002e-3;  ///< mu, dynamic viscosity, Pa s
+};
+
+/// Hydraulic aperture e (m) of a transmissivity T (m^2/s) by the cubic law:
+/// e = (12 mu T / (rho g))^(1/3).
+double CubicLawAperture(double transmissivity, const FluidSpec& fluid);
+
 /// One joint set.
 struct JointSetSpec {
   /// Exactly one of count and p32 is used: count when p32 <= 0.
@@ -73,6 +103,9 @@ struct JointSetSpec {
   int vertexCount = 6;  ///< Disk: vertices of the polygon (>= 3); 6 is the paper's hexagon
   /// Semi-axis (half-length) along dip over the one along strike, > 0: 1 gives disks and squares.
   double aspectRatio = 1.0;
+  /// Transmissivity model of the set's joints; drawn from a random stream of its own, so the
+  /// geometry of a seed does not depend on it.
+  HydraulicSpec hydraulics;
 };
 
 struct NetworkSpec {
@@ -80,6 +113,7 @@ struct NetworkSpec {
   std::vector<JointSetSpec> sets;
   std::uint64_t seed = 1;         ///< same seed, same network
   int maxJointsPerSet = 1000000;  ///< guard for P32 sets: reaching it is an error, never a silent stop
+  FluidSpec fluid;                ///< the fluid of the cubic-law apertures
 };
 
 /// Generates the network: joint ids 1..N in generation order, set by set; setId = set index + 1;
@@ -89,7 +123,12 @@ struct NetworkSpec {
 JointNetwork GenerateNetwork(const NetworkSpec& spec);
 
 /// Same, and `properties` gets per-joint values (name -> #joints values): "Size" (the sampled
-/// size), "DipDirection", "Dip" (degrees, of the sampled pole) and "Area" (the clipped area).
+/// size), "DipDirection", "Dip" (degrees, of the sampled pole) and "Area" (the clipped area);
+/// when a set has a TransmissivityModel other than None, also "Transmissivity" (T, m^2/s),
+/// "Aperture" (e, m, from the cubic law with spec.fluid) and "Permeability" (e^2 / 12, m^2),
+/// NaN for the joints of sets without a model. The values of set k come from a stream of their
+/// own (seed and k), one draw per joint: the same seed gives the same values and the same
+/// geometry as without hydraulic properties.
 JointNetwork GenerateNetwork(const NetworkSpec& spec, std::map<std::string, std::vector<double>>& properties);
 
 }  // namespace jointmesh
