@@ -239,7 +239,7 @@ c.check("set 1: constant transmissivity must be positive" in text and bad.GetNum
 
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
-    src, pd, _ = generate(Sets=table(dfn128(1, Count=4), dfn128(2, Count=4)), RandomSeed=3)
+    src, pd, _ = generate(Sets=table(dfn128(1, Count=4), dfn128(2, Count=4)), RandomSeed=3, TransmissivityModel=2)
     mesher = JointParticleMesher(Input=src, ClipToDomain=1, MaximumNumberOfSteps=300)
     mesher.UpdatePipeline()
     mesh = mesher.GetClientSideObject().GetOutputDataObject(0)
@@ -247,6 +247,12 @@ if args.mesh:
     meshed = set() if jid is None else {jid.GetValue(i) for i in range(mesh.GetNumberOfCells())}
     c.check(mesh.GetNumberOfCells() > 0 and meshed == set(range(1, 9)),
             "a generated network of 8 joints meshes, every joint has triangles")
+    # The generated Transmissivity reaches every triangle of its joint.
+    joint_t = dict(zip(values(pd, "JointId"), values(pd, "Transmissivity")))
+    tri_t = mesh.GetCellData().GetArray("Transmissivity")
+    c.check(tri_t is not None and all(tri_t.GetValue(i) == joint_t[jid.GetValue(i)]
+                                      for i in range(mesh.GetNumberOfCells())),
+            "every triangle carries its joint's generated Transmissivity")
     # The relaxer bounds a node's offset from its seed by 2r normal and 10r in-plane (E14,
     # docs/METHOD.md), so the nodes of clipped joints stay within 10.2r (+1%) of the box.
     mb, tol = mesh.GetBounds(), 1.01 * math.hypot(2, 10) * jt.field(mesh, "ParticleRadius")
