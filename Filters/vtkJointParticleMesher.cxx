@@ -63,8 +63,10 @@ void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* me
   mesh->SetPolys(polys);
   vtkCellData* cd = mesh->GetCellData();
   cd->AddArray(IntArray(names::JointId, r.triangleJointId));
-  cd->AddArray(IntArray(names::SetId, r.triangleSetId));
-  cd->SetScalars(IntArray(names::FaceId, r.triangleFace));
+  // SetId is the active scalars: ParaView colours a new display by them (5.11 has no XML hint
+  // for the colour array), one colour per joint set.
+  cd->SetScalars(IntArray(names::SetId, r.triangleSetId));
+  cd->AddArray(IntArray(names::FaceId, r.triangleFace));
   vtkNew<vtkDoubleArray> quality;
   quality->SetName(names::Quality);
   quality->SetNumberOfValues(static_cast<vtkIdType>(r.triangleQuality.size()));

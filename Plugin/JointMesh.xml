@@ -231,6 +231,9 @@
         <ShowInMenu category="Joint Network" />
         <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
         <RepresentationType view="RenderView" type="Points" port="1" />
+        <!-- Nodes not shown on Apply: view type "None" (ParaView 5.11's only per-port visibility
+             hint) creates no display; the Pipeline Browser's eye shows them on demand. -->
+        <View type="None" port="1" />
         <RepresentationType view="RenderView" type="Wireframe" port="2" />
       </Hints>
     </SourceProxy>

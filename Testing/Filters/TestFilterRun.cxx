@@ -81,14 +81,14 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
   EXPECT_EQ(mesh->GetNumberOfPolys(), mesh->GetNumberOfCells());
   ASSERT_GT(mesh->GetNumberOfCells(), 0);
   vtkDataArray* triJoint = mesh->GetCellData()->GetArray("JointId");
-  vtkDataArray* triSet = mesh->GetCellData()->GetArray("SetId");
-  vtkDataArray* triFace = mesh->GetCellData()->GetScalars();
+  vtkDataArray* triSet = mesh->GetCellData()->GetScalars();
+  vtkDataArray* triFace = mesh->GetCellData()->GetArray("FaceId");
   vtkDataArray* quality = mesh->GetCellData()->GetArray("Quality");
   vtkDataArray* nodeJoint = nodes->GetPointData()->GetArray("JointId");
   vtkDataArray* nodeFace = nodes->GetPointData()->GetArray("FaceId");
   ASSERT_TRUE(triJoint && triSet && triFace && quality && nodeJoint && nodeFace);
   ASSERT_NE(nodes->GetPointData()->GetArray("Boundary"), nullptr);
-  EXPECT_STREQ(triFace->GetName(), "FaceId");
+  EXPECT_STREQ(triSet->GetName(), "SetId");  // the active scalars: displays colour by set
   std::map<int, int> trianglesPerJoint;
   for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t) {
     const int joint = static_cast<int>(triJoint->GetTuple1(t));

@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Starts the ParaView GUI on a virtual X display (Xvfb) with TestGUI.py and checks what it
-reports: the plugin loaded, the filter ran on the network, the display is Surface With Edges
-coloured by FaceId, and the view's screenshot is a picture (more than a few colours). Once the
+reports: the plugin loaded, the filter ran on the network, and the displays its Apply created
+are the plugin's defaults (Plugin/JointMesh.xml hints, the Mesh's active scalars): the Mesh
+Surface With Edges coloured by SetId on a categorical lookup table with the sets annotated
+(Plugin/JointMeshSettings.cxx), no display for the Nodes (not shown), the Intersections as
+Wireframe; and the view's screenshot is a picture (more than a few colours). Once the
 script is done, the whole window is captured (ImageMagick's import) and the GUI is closed. The
 pictures stay in --out as test artefacts."""
 import argparse
@@ -68,10 +71,26 @@ if not r.get("ok"):
 else:
     if r["triangles"] <= 0:
         failures.append("no triangles")
-    if r["representation"] != "Surface With Edges":
-        failures.append("representation " + r["representation"])
-    if r["color"] != ["CELLS", "FaceId"]:
-        failures.append("coloured by %s" % r["color"])
+    mesh, nodes, lines = r["ports"]
+    if mesh is None or mesh["visibility"] != 1:
+        failures.append("the Mesh is not shown")
+    else:
+        if mesh["representation"] != "Surface With Edges":
+            failures.append("Mesh representation " + mesh["representation"])
+        if mesh["color"] != ["CELLS", "SetId"]:
+            failures.append("Mesh coloured by %s" % mesh["color"])
+        elif mesh.get("categorical") != 1 or "Set 1" not in mesh.get("annotations", []):
+            failures.append("SetId's lookup table not categorical with the sets annotated (%s, %s)"
+                            % (mesh.get("categorical"), mesh.get("annotations")))
+        elif mesh.get("legend_present_only") != 1 or mesh.get("active_annotations") != ["1", "2"]:
+            failures.append("the legend does not show the sets present only (%s, %s)"
+                            % (mesh.get("legend_present_only"), mesh.get("active_annotations")))
+    if nodes is not None and nodes["visibility"] != 0:
+        failures.append("the Nodes are shown on Apply")
+    if lines is None or lines["visibility"] != 1:
+        failures.append("the Intersections are not shown")
+    elif lines["representation"] != "Wireframe":
+        failures.append("Intersections representation " + lines["representation"])
 
 
 def colours(path):

@@ -127,10 +127,14 @@ c.check(meshed == set(joints), "every joint meshed (%d of %d)" % (len(meshed), l
 boundary = sum(nb.GetValue(i) for i in range(npts))
 c.check(0 < boundary < npts, "some nodes, not all, on the boundary (%d)" % boundary)
 
-# Default display: Surface With Edges coloured by FaceId.
+# Default display: Surface With Edges coloured by SetId (the active scalars).
 view = CreateRenderView()
 rep = Show(OutputPort(mesher, 0), view)
 representation = rep.GetProperty("Representation").GetData()
 c.check(representation == "Surface With Edges", "representation " + representation)
-c.check(list(rep.ColorArrayName) == ["CELLS", "FaceId"], "coloured by %s" % list(rep.ColorArrayName))
+c.check(list(rep.ColorArrayName) == ["CELLS", "SetId"], "coloured by %s" % list(rep.ColorArrayName))
+# The plugin's settings (Plugin/JointMeshSettings.cxx): SetId's lookup table is categorical.
+lut = GetColorTransferFunction("SetId")
+c.check(lut.InterpretValuesAsCategories == 1 and "Set 1" in list(lut.Annotations),
+        "SetId's lookup table categorical with the sets annotated")
 c.exit()
