@@ -76,11 +76,16 @@ if(JOINTMESH_PVBATCH AND JOINTMESH_XVFB AND JOINTMESH_SYSTEM_PYTHON)
   # ("bad X server connection") several times in a row; alone it takes ~4 s.
   set_tests_properties(Python.Example PROPERTIES LABELS python TIMEOUT 600 FIXTURES_SETUP example
     RESOURCE_LOCK xserver RUN_SERIAL TRUE)
-  # The three files exist (md5sum fails on a missing file).
+  # The output files exist (md5sum fails on a missing file).
   add_test(NAME Python.ExampleOutputs COMMAND "${CMAKE_COMMAND}" -E md5sum
     "${out}/example/Mesh.vtp" "${out}/example/Nodes.vtp" "${out}/example/Intersections.vtp"
-    "${out}/example/two_joints.png")
+    "${out}/example/two_joints.png" "${out}/example/two_joints.title.txt")
   set_tests_properties(Python.ExampleOutputs PROPERTIES LABELS python FIXTURES_REQUIRED example)
+  # The picture's title line (also written to <network>.title.txt): the network, the method, the
+  # radius, the node and triangle counts and the quality figures, with numbers.
+  add_test(NAME Python.ExampleTitle COMMAND "${JOINTMESH_SYSTEM_PYTHON}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/CheckExampleTitle.py" "${out}/example/two_joints.title.txt" two_joints)
+  set_tests_properties(Python.ExampleTitle PROPERTIES LABELS python FIXTURES_REQUIRED example)
 endif()
 
 if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
