@@ -148,8 +148,8 @@ if mesher.GetDataInformation(2).GetNumberOfCells() > 0:  # the shared intersecti
     lines.ColorArrayName = ["POINTS", ""]  # solid colour
     lines.AmbientColor = lines.DiffuseColor = [0, 0, 0]
     lines.LineWidth = 3
-    # Drawn over the faces they lie on (coincident with triangle edges, ParaView offsets the
-    # faces behind the lines); the joints in front of a line still hide it.
+    # The lines lie on triangle edges: ParaView draws them over the faces they lie on (its
+    # coincident-topology resolution, on by default); a joint in front of a line still hides it.
 # The domain box: the input's field array DomainBounds when present, else the joints' bounds.
 domain = network.GetDataInformation().DataInformation.GetFieldDataInformation().GetArrayInformation("DomainBounds")
 if domain is not None and domain.GetNumberOfComponents() * domain.GetNumberOfTuples() == 6:
@@ -182,7 +182,7 @@ view.CameraPosition = [1, -1.6, 1.1]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()
-GetActiveCamera().Zoom(1.1)
+view.GetActiveCamera().Zoom(1.1)
 picture = os.path.join(a.outdir, name + ".png")
 SaveScreenshot(picture, view, ImageResolution=[1600, 1100])
 title_file = os.path.join(a.outdir, name + ".title.txt")
