@@ -119,6 +119,7 @@ display = Show(OutputPort(mesher, 0), view)
 dense = info.GetNumberOfCells() > 20000
 display.SetRepresentationType("Surface" if dense else "Surface With Edges")
 display.EdgeColor = [0.3, 0.3, 0.3]
+display.Ambient, display.Diffuse = 0.25, 0.8  # a joint facing away from the light stays readable
 ColorBy(display, ("CELLS", "SetId"))
 # The plugin makes SetId's lookup table categorical (Plugin/JointMeshSettings.cxx: set N
 # annotated "Set N" with its colour); keep the sets present only, each with its colour.
@@ -147,9 +148,9 @@ if mesher.GetDataInformation(2).GetNumberOfCells() > 0:  # the shared intersecti
     lines = Show(OutputPort(mesher, 2), view)
     lines.ColorArrayName = ["POINTS", ""]  # solid colour
     lines.AmbientColor = lines.DiffuseColor = [0, 0, 0]
-    lines.LineWidth = 3
-    # The lines lie on triangle edges: ParaView draws them over the faces they lie on (its
-    # coincident-topology resolution, on by default); a joint in front of a line still hides it.
+    lines.LineWidth = 4
+    lines.RenderLinesAsTubes = 1  # shaded tubes, with depth: drawn over the faces they lie on
+    # A joint in front of a line still hides it.
 # The domain box: the input's field array DomainBounds when present, else the joints' bounds.
 domain = network.GetDataInformation().DataInformation.GetFieldDataInformation().GetArrayInformation("DomainBounds")
 if domain is not None and domain.GetNumberOfComponents() * domain.GetNumberOfTuples() == 6:
@@ -182,7 +183,7 @@ view.CameraPosition = [1, -1.6, 1.1]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()
-view.GetActiveCamera().Zoom(1.1)
+view.GetActiveCamera().Zoom(0.95)  # room for the axes labels at the corners
 picture = os.path.join(a.outdir, name + ".png")
 SaveScreenshot(picture, view, ImageResolution=[1600, 1100])
 title_file = os.path.join(a.outdir, name + ".title.txt")
