@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 namespace jointmesh {
 namespace {
@@ -195,6 +197,42 @@ TEST(MesherDispatch, PaperStallIsReportedNotConverged) {
 
   o.paper.stallSteps = -1;
   EXPECT_THROW(MeshNetwork(net, o), JointMeshError);
+}
+
+// Issue 16: the Paper method's progress moves steadily. dfn128 converges after some 180 of its
+// 20,000 allowed steps: steps / maxSteps alone stayed under 1% and then jumped to done. The
+// fractions reported (the relaxation's estimated from its max overlap's approach to the
+// criterion, and the phases' shares) never go back, start low, end at 1, and no step between
+// consecutive reports (from 0 at the start to 1 when done) exceeds 0.35. Observation only: the
+// mesh is the one of a run without a callback.
+TEST(MesherDispatch, PaperProgressMovesSteadily) {
+  const JointNetwork net = test::LoadCase("dfn128");
+  MeshOptions o;
+  o.method = Method::Paper;
+  o.randomSeed = 1;
+  std::vector<double> fractions;
+  const MeshResult m = MeshNetwork(net, o, [&](double fraction, double) {
+    fractions.push_back(fraction);
+    return true;
+  });
+  ASSERT_TRUE(m.report.converged);
+  std::string list;
+  for (double f : fractions) list += std::to_string(f) + " ";
+  ASSERT_GE(fractions.size(), 3u) << list;
+  EXPECT_LT(fractions.front(), 0.1) << list;
+  EXPECT_DOUBLE_EQ(fractions.back(), 1.0) << list;
+  double largestJump = fractions.front();
+  for (std::size_t k = 1; k < fractions.size(); ++k) {
+    EXPECT_GE(fractions[k], fractions[k - 1]) << k << ": " << list;
+    largestJump = std::max(largestJump, fractions[k] - fractions[k - 1]);
+  }
+  largestJump = std::max(largestJump, 1.0 - fractions.back());
+  EXPECT_LE(largestJump, 0.35) << list;
+  std::printf("%zu reports, largest jump %.4f: %s\n", fractions.size(), largestJump, list.c_str());
+
+  const MeshResult quiet = MeshNetwork(net, o);
+  EXPECT_EQ(m.nodes, quiet.nodes);
+  EXPECT_EQ(m.triangles, quiet.triangles);
 }
 
 }  // namespace

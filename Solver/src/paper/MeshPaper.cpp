@@ -5,6 +5,7 @@
 #include "core/Stopwatch.h"
 #include "jointmesh/paper/SplitPaper.h"
 #include "mesh/TriangulateFaces.h"
+#include "paper/PaperProgress.h"
 #include "paper/PaperRecipes.h"
 #include "paper/Seeding.h"
 #include "relax/RelaxParticles.h"
@@ -84,9 +85,12 @@ void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxD
   const int stallSteps = options.paper.faithfulPaper ? 0 : options.paper.stallSteps;
   detail::StallWatch stall(stallSteps / std::max(1, relaxOptions.run.checkInterval), 0.01);
   bool stalled = false;
+  // The fraction reported follows the max overlap's approach to the criterion (steps / maxSteps
+  // alone jumped from 1% to done on a run converging after 200 of 20,000 steps).
+  detail::PaperProgress fractionDone(relaxOptions.run.convergenceOverlap);
   const RelaxReport relax =
       RelaxParticles(faces.polygons, particles, relaxOptions, [&](double fraction, double overlap) {
-        if (progress && !progress(fraction, overlap)) return false;
+        if (progress && !progress(fractionDone.AtCheck(fraction, overlap), overlap)) return false;
         stalled = stallSteps > 0 && stall.Stalled(overlap);
         return !stalled;
       });
@@ -198,9 +202,14 @@ MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options
   RelaxFaces(faces, options, maxDiameter, progress, particles, report);
   report.secondsRelax = watch.Lap();
 
+  // After the relaxation the run is past stopping (an abort stops the relaxation only): the
+  // callback's answer is not asked for; an aborted run reports nothing more.
+  const bool reportProgress = progress && !report.aborted;
+  if (reportProgress) progress(detail::PaperProgress::RelaxationDone(), report.maxOverlap);
   StoreNodes(geometry, faces.split, particles, result);
   if (!report.aborted) TriangulateNodes(geometry, faces, particles, options.numberOfThreads, result);
   report.secondsTriangulate = watch.Lap();
+  if (reportProgress) progress(1.0, report.maxOverlap);
   return result;
 }
 

@@ -16,6 +16,9 @@ namespace jointmesh {
 /// nodeFace and triangleFace index the split faces. report.secondsGeometry holds the splitting
 /// only (MeshNetwork adds the preparation). Throws JointMeshError on input it cannot mesh; an
 /// abort from `progress` returns the relaxed state without triangles (report.aborted).
+/// `progress` is called at every relaxation check with detail::PaperProgress's fraction (the max
+/// overlap's approach to the criterion within the phases' shares), then, unless aborted, at the
+/// end of the relaxation and with 1 when done (those two answers are not heeded).
 MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
                      double maxDiameter, const ProgressCallback& progress = {});
 
