@@ -59,8 +59,11 @@
  * guaranteed; they are the segment's order). Consecutive nodes of a polyline are an edge of
  * triangles of both joints.
  *
- * Progress is reported from the calling thread; SetAbortExecute(1) (ParaView's abort) stops the
- * relaxation, and the state reached is output with `Aborted` = 1.
+ * Progress is reported from the calling thread; for PAPER it follows the relaxation's max overlap
+ * on its way down to ConvergenceOverlap (log space, never decreasing) within the phases' shares.
+ * SetAbortExecute(1) (from C++ or pvpython) stops the relaxation at its next check, and
+ * the state reached is output with `Aborted` = 1. ParaView 5.11's GUI greys its abort button out
+ * for plugin filters: a run cannot be stopped from the GUI.
  *
  * The joints are meshed in the order of their ids, so the mesh depends on the joints and the
  * options only, not on the order of the cells.
