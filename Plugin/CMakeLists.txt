@@ -11,3 +11,13 @@ paraview_add_plugin(JointMesh
   EXTRA_INCLUDES JointMeshSettings.h
   SERVER_MANAGER_XML JointMesh.xml
     JointMeshInputs.xml)
+
+# ParaView 5.11's paraview_client_documentation does not make the help pages depend on the XML
+# they are made from: an edited <Documentation> would leave the old pages in the build. Add it.
+if(JOINTMESH_HAVE_PLUGIN_HELP)
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/JointMesh_doc.xslt" APPEND
+    DEPENDS JointMesh.xml JointMeshInputs.xml)
+  # Nor does the .qch (which the plugin embeds) depend on the pages: rebuild it with them.
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/JointMesh.qch" APPEND
+    DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/JointMesh_doc.xslt")
+endif()

@@ -481,7 +481,8 @@
   <!-- The gmsh writer: File > Save Data offers "Gmsh MSH 4.1 (*.msh)" for the mesher's Mesh. -->
   <ProxyGroup name="writers">
     <WriterProxy name="JointGmshWriter" class="vtkJointGmshWriter" label="Gmsh MSH 4.1">
-      <Documentation short_help="Write a joint mesh as gmsh MSH 4.1.">
+      <Documentation short_help="Write a joint mesh as gmsh MSH 4.1."
+        long_help="Writes the Joint Particle Mesher's Mesh as a gmsh MSH 4.1 file with one physical group per joint or set and the intersection lines.">
         Writes the Mesh of the Joint Particle Mesher (triangles with JointId and SetId) as a gmsh
         MSH 4.1 file (ASCII, or binary): every node once, one surface entity per joint in a physical group
         joint_JointId (or set_SetId), the intersection lines (edges of triangles of two joints) as

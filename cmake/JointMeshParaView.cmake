@@ -30,6 +30,36 @@ endif()
 include(CMakePackageConfigHelpers)
 set(JOINTMESH_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/JointMesh")
 
+# The plugin's help (the "?" button of each proxy): paraview_add_plugin turns the proxies'
+# <Documentation> into HTML pages with Qt's xmlpatterns (qtxmlpatterns5-dev-tools) and compiles
+# them into a .qch with Qt5::qhelpgenerator (Qt5Help from qttools5-dev, the tool from
+# qttools5-dev-tools); scripts/install-deps.sh installs them. Without them the plugin builds
+# without help pages (the GUI then opens ParaView's front page) and says so.
+option(JOINTMESH_PLUGIN_HELP "Build the ParaView plugin's help pages (needs xmlpatterns, qhelpgenerator)" ON)
+set(_jointmesh_disable_help ON)
+if(JOINTMESH_PLUGIN_HELP)
+  find_package(Qt5 QUIET COMPONENTS Help)
+  find_program(qt_xmlpatterns_executable NAMES xmlpatterns-qt5 xmlpatterns
+    HINTS "${Qt5_DIR}/../../../bin" "${Qt5_DIR}/../../../libexec/qt5/bin"
+    DOC "Path to xmlpatterns")
+  mark_as_advanced(qt_xmlpatterns_executable)
+  if(TARGET Qt5::qhelpgenerator AND qt_xmlpatterns_executable)
+    set(_jointmesh_disable_help OFF)
+    message(STATUS "JointMesh: building the plugin's help pages")
+  else()
+    message(WARNING "JointMesh: the plugin's help pages need Qt's xmlpatterns "
+      "(qtxmlpatterns5-dev-tools) and Qt5Help's qhelpgenerator (qttools5-dev, qttools5-dev-tools); "
+      "not found, building the plugin without help (scripts/install-deps.sh installs them)")
+  endif()
+endif()
+if(_jointmesh_disable_help)
+  set(JOINTMESH_HAVE_PLUGIN_HELP OFF)
+else()
+  set(JOINTMESH_HAVE_PLUGIN_HELP ON)
+endif()
+# Where paraview_add_plugin (Plugin/) writes the pages and JointMesh.qch, for the help test.
+set(JOINTMESH_PLUGIN_HELP_DIR "${PROJECT_BINARY_DIR}/Plugin/paraview_help")
+
 # Keep the plugin and its module in the ParaView plugin layout inside the build tree too, so a
 # build can be used with PV_PLUGIN_PATH=<build>/lib/.../paraview-5.11/plugins/JointMesh.
 # The module is a shared library: the plugin and VTK applications share one copy.
@@ -49,9 +79,7 @@ paraview_plugin_build(
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
-  # The HTML help needs Qt's xmlpatterns tool (not in Debian's Qt 5 dev packages); the GUI shows
-  # each property's Documentation as its tooltip without it.
-  DISABLE_XML_DOCUMENTATION ON)
+  DISABLE_XML_DOCUMENTATION ${_jointmesh_disable_help})
 set(BUILD_SHARED_LIBS "${_jointmesh_shared_libs}")
 
 # The solver joins the module's export set "JointMesh" (written by vtk_module_build as

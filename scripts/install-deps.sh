@@ -16,6 +16,8 @@ packages=(
   qtbase5-dev qttools5-dev libqt5svg5-dev libopenmpi-dev openmpi-bin libdouble-conversion-dev liblz4-dev
   liblzma-dev libutfcpp-dev libexpat1-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev
   libfreetype-dev libxml2-dev libglew-dev libgl2ps-dev libjsoncpp-dev
+  # the plugin's help pages: xmlpatterns (proxy XML to HTML) and qhelpgenerator (HTML to .qch)
+  qtxmlpatterns5-dev-tools qttools5-dev-tools
   # headless GUI test and pictures
   xvfb xauth imagemagick x11-apps
 )

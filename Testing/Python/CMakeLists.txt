@@ -102,6 +102,17 @@ else()
   message(STATUS "JointMesh: pvbatch or mpiexec not found, no MPI test")
 endif()
 
+# The help behind each proxy's "?" button: a page per filter, source, reader and writer naming
+# all its properties, in the .qch the plugin embeds. Added even when the help is not built
+# (JOINTMESH_PLUGIN_HELP OFF or its tools missing) so that it fails then, naming why.
+if(JOINTMESH_SYSTEM_PYTHON)
+  add_test(NAME GUI.HelpPages
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestHelpPages.py"
+      --help-dir "${JOINTMESH_PLUGIN_HELP_DIR}"
+      "${PROJECT_SOURCE_DIR}/Plugin/JointMesh.xml" "${PROJECT_SOURCE_DIR}/Plugin/JointMeshInputs.xml")
+  set_tests_properties(GUI.HelpPages PROPERTIES LABELS gui TIMEOUT 60)
+endif()
+
 if(JOINTMESH_PARAVIEW AND JOINTMESH_XVFB AND JOINTMESH_SYSTEM_PYTHON)
   add_test(NAME GUI.Mesher
     COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunGUI.py"
