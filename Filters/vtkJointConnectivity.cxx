@@ -3,6 +3,7 @@
 
 #include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointProperties.h"
 
 #include "jointmesh/geometry/JointConnectivity.h"
 
@@ -36,22 +37,6 @@ vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, vtkIdType n) {
   a->SetName(name);
   a->SetNumberOfValues(n);
   return a;
-}
-
-/// The input cell of each joint id (polygon cells only), and the ids that occur more than once.
-std::map<int, vtkIdType> InputCellOfJoint(vtkPolyData* input, std::set<int>& repeated) {
-  std::map<int, vtkIdType> cellOf;
-  vtkDataArray* ids = input->GetCellData()->GetArray(names::JointId);
-  if (ids && (ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() != input->GetNumberOfCells())) {
-    ids = nullptr;  // as jointmesh_vtk::ReadJoints: not a usable id array
-  }
-  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  for (vtkIdType k = 0; k < input->GetNumberOfPolys(); ++k) {
-    const vtkIdType cell = first + k;
-    const int id = ids ? static_cast<int>(ids->GetTuple1(cell)) : static_cast<int>(cell);
-    if (!cellOf.emplace(id, cell).second) repeated.insert(id);
-  }
-  return cellOf;
 }
 
 /// The joints that the Keep/Remove options keep.
@@ -215,7 +200,7 @@ int vtkJointConnectivity::RequestData(vtkInformation*, vtkInformationVector** in
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
   std::set<int> repeated;
-  const std::map<int, vtkIdType> cellOf = InputCellOfJoint(input, repeated);
+  const std::map<int, vtkIdType> cellOf = jointmesh_vtk::InputCellOfJoint(input, &repeated);
   if (!repeated.empty()) {
     vtkErrorMacro("Several polygon cells share JointId "
                   << *repeated.begin() << " (" << repeated.size()

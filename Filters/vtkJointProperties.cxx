@@ -43,16 +43,23 @@ bool CollectJointProperties(vtkPolyData* input, const std::vector<std::string>& 
     }
     out.arrays.emplace_back(a);
   }
-  // The ids as ReadJoints reads them: polygon cells only (vtkPolyData numbers verts, lines,
-  // polys, strips), JointId when it is a one-component array of the right length, else the index.
-  vtkDataArray* ids = cd->GetArray(names::JointId);
-  if (ids && ids->GetNumberOfComponents() != 1) ids = nullptr;
+  out.cellOfJoint = InputCellOfJoint(input);
+  return true;
+}
+
+std::map<int, vtkIdType> InputCellOfJoint(vtkPolyData* input, std::set<int>* repeated) {
+  std::map<int, vtkIdType> cellOf;
+  vtkDataArray* ids = input->GetCellData()->GetArray(names::JointId);
+  if (ids && (ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() != input->GetNumberOfCells())) {
+    ids = nullptr;  // as ReadJoints: not a usable id array
+  }
+  // Polygon cells only: vtkPolyData numbers verts, lines, polys, strips.
   const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
   for (vtkIdType c = first; c < first + input->GetNumberOfPolys(); ++c) {
     const int id = ids ? static_cast<int>(ids->GetTuple1(c)) : static_cast<int>(c);
-    out.cellOfJoint.emplace(id, c);  // keeps the first cell of an id
+    if (!cellOf.emplace(id, c).second && repeated) repeated->insert(id);  // keeps the first cell
   }
-  return true;
+  return cellOf;
 }
 
 void AddJointProperties(const JointProperties& properties, const std::vector<int>& jointIds,

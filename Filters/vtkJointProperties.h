@@ -12,6 +12,7 @@
 #include <vtkType.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ bool CollectJointProperties(vtkPolyData* input, const std::vector<std::string>& 
 void AddJointProperties(const JointProperties& properties, const std::vector<int>& jointIds,
                         const char* suffix, vtkDataSetAttributes* attributes,
                         std::vector<std::string>& clashes);
+
+/// Joint id -> input cell (the first polygon cell of that id), the id read as
+/// jointmesh_vtk::ReadJoints reads it: the cell array JointId when it has one component and one
+/// tuple per cell, else the cell index. Ids found on several cells go into `repeated` if given.
+std::map<int, vtkIdType> InputCellOfJoint(vtkPolyData* input, std::set<int>* repeated = nullptr);
 
 /// Copies every field array of `from` to `to` (a shallow copy of each), so that the network's
 /// field data (SetNames, SetNameIds, NetworkFormat, Metadata, DomainBounds, ...) reach a filter's
