@@ -279,7 +279,8 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
   ASSERT_NE(xml.root, nullptr);
   const std::map<std::string, std::vector<std::string>> ports = {
       {"JointParticleMesher", {"Mesh", "Nodes", "Intersections"}},
-      {"JointSplitter", {"Faces", "Intersections"}}};
+      {"JointSplitter", {"Faces", "Intersections"}},
+      {"JointConnectivity", {"Joints", "Edges"}}};
   for (const auto& [proxyName, portNames] : ports) {
     SCOPED_TRACE(proxyName);
     vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", proxyName);
@@ -361,31 +362,6 @@ TEST(FilterDefaults, ConnectivityXmlCxxAndSolverAgree) {
   const std::vector<double> xmlBounds = Numbers(props.at("DomainBounds")->GetAttribute("default_values"));
   EXPECT_EQ(xmlBounds, std::vector<double>(p->GetDomainBounds(), p->GetDomainBounds() + 6));
   EXPECT_EQ(xmlBounds, DomainDefault(o.domain));
-
-  // Documented, in exactly one group, in the menu, with the two named ports.
-  std::map<std::string, int> grouped;
-  std::vector<std::string> ports;
-  for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
-    vtkXMLDataElement* e = proxy->GetNestedElement(i);
-    if (std::string(e->GetName()) == "PropertyGroup") {
-      for (int k = 0; k < e->GetNumberOfNestedElements(); ++k)
-        ++grouped[e->GetNestedElement(k)->GetAttribute("name")];
-    } else if (std::string(e->GetName()) == "OutputPort") {
-      ports.push_back(e->GetAttribute("name"));
-    }
-  }
-  EXPECT_EQ(ports, (std::vector<std::string>{"Joints", "Edges"}));
-  for (const auto& [name, e] : props) {
-    SCOPED_TRACE(name);
-    vtkXMLDataElement* doc = Child(e, "Documentation");
-    ASSERT_NE(doc, nullptr);
-    EXPECT_GT(std::string(doc->GetCharacterData() ? doc->GetCharacterData() : "").size(), 20u);
-    EXPECT_EQ(grouped[name], 1) << "every property in exactly one group";
-  }
-  EXPECT_NE(Child(Find(proxy, "InputProperty", "Input"), "Documentation"), nullptr);
-  vtkXMLDataElement* menu = Child(Child(proxy, "Hints"), "ShowInMenu");
-  ASSERT_NE(menu, nullptr);
-  EXPECT_STREQ(menu->GetAttribute("category"), "Joint Network");
 }
 
 // The panel shows what applies: the Paper method's properties only when Method is Paper (a
