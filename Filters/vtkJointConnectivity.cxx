@@ -212,11 +212,7 @@ int vtkJointConnectivity::RequestData(vtkInformation*, vtkInformationVector** in
   jointmesh_vtk::InputJoints in = jointmesh_vtk::ReadJoints(input);
   if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(in.errors), "analyse")) return 0;
 
-  jointmesh::GeometryOptions geometryOptions;
-  geometryOptions.validation.planarityTolerance = this->PlanarityTolerance;
-  geometryOptions.clipToDomain = this->ClipToDomain;
-  geometryOptions.skipBadJoints = this->SkipBadJoints;
-  geometryOptions.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
+  const jointmesh::GeometryOptions geometryOptions = this->GeometryOptionsFromProperties();
   jointmesh::ConnectivityOptions options;
   options.boundaryFaces = this->BoundaryFaceMask();
   options.faceTolerance = this->FaceTolerance;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointNetworkAlgorithm.h"
 
+#include "vtkJointNetworkConversion.h"
+
 #include "jointmesh/geometry/PrepareNetwork.h"
 
 vtkJointNetworkAlgorithm::vtkJointNetworkAlgorithm() {
@@ -37,4 +39,13 @@ bool vtkJointNetworkAlgorithm::ReportCellsThatAreNotJoints(const std::string& me
   }
   vtkWarningMacro("Skipped cells that are not joints:\n" << messages);
   return true;
+}
+
+jointmesh::GeometryOptions vtkJointNetworkAlgorithm::GeometryOptionsFromProperties() const {
+  jointmesh::GeometryOptions options;
+  options.validation.planarityTolerance = this->PlanarityTolerance;
+  options.clipToDomain = this->ClipToDomain;
+  options.skipBadJoints = this->SkipBadJoints;
+  options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
+  return options;
 }

@@ -18,6 +18,12 @@
 
 #include <string>  // for ReportCellsThatAreNotJoints
 
+#if !defined(__VTK_WRAP__)
+namespace jointmesh {
+struct GeometryOptions;
+}  // namespace jointmesh
+#endif
+
 class JOINTMESHFILTERS_EXPORT vtkJointNetworkAlgorithm : public vtkPolyDataAlgorithm {
  public:
   vtkTypeMacro(vtkJointNetworkAlgorithm, vtkPolyDataAlgorithm);
@@ -59,6 +65,11 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkAlgorithm : public vtkPolyDataAlgor
   /// an error when SkipBadJoints is off (returns false: RequestData must fail), else a warning.
   /// `verb` says what the filter does ("mesh", "split").
   bool ReportCellsThatAreNotJoints(const std::string& messages, const char* verb);
+
+#if !defined(__VTK_WRAP__)
+  /// The solver's geometry options (validation, clipping, skipping) from these properties.
+  jointmesh::GeometryOptions GeometryOptionsFromProperties() const;
+#endif
 
   double DomainBounds[6];
   bool ClipToDomain;

@@ -339,12 +339,9 @@ jointmesh::MeshOptions vtkJointParticleMesher::MeshOptionsFromProperties() {
   options.convergenceOverlap = this->ConvergenceOverlap;
   options.paper.tractionFactor = this->TractionFactor;
   options.numberOfThreads = this->NumberOfThreads;
-  options.geometry.clipToDomain = this->ClipToDomain;
-  options.geometry.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
+  options.geometry = this->GeometryOptionsFromProperties();
   options.paper.removeSmallFaces = this->RemoveSmallFaces;
   options.paper.faithfulPaper = this->FaithfulPaper;
-  options.geometry.skipBadJoints = this->SkipBadJoints;
-  options.geometry.validation.planarityTolerance = this->PlanarityTolerance;
   return options;
 }
 

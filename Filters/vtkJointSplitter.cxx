@@ -146,11 +146,7 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
     return 0;
   }
 
-  jointmesh::GeometryOptions options;
-  options.validation.planarityTolerance = this->PlanarityTolerance;
-  options.clipToDomain = this->ClipToDomain;
-  options.skipBadJoints = this->SkipBadJoints;
-  options.domain = jointmesh_vtk::DomainFromBounds(this->DomainBounds);
+  const jointmesh::GeometryOptions options = this->GeometryOptionsFromProperties();
   jointmesh::SplitOptions splitOptions;
   splitOptions.smallFaceEdge = this->SmallFaceEdgeLength;
 
