@@ -9,6 +9,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointNetworkReader
     vtkJointNetworkSource
     vtkJointGmshWriter
+    vtkJointMeshToUnstructuredGrid
   PRIVATE_CLASSES
     vtkJointNetworkOutput
     vtkJointNetworkConversion

@@ -35,7 +35,6 @@ inline constexpr const char* Kind = "Kind";
 inline constexpr const char* DomainBounds = "DomainBounds";
 inline constexpr const char* NetworkFormat = "NetworkFormat";
 inline constexpr const char* SetNames = "SetNames";
-inline constexpr const char* SetNameIds = "SetNameIds";
 inline constexpr const char* Metadata = "Metadata";
 ///@}
 

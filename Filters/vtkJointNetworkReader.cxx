@@ -103,14 +103,21 @@ int vtkJointNetworkReader::RequestData(vtkInformation*, vtkInformationVector**,
   vtkFieldData* fd = output->GetFieldData();
   AddStrings(fd, vtkJointMeshArrayNames::NetworkFormat, {jointmesh::FormatName(file.format)});
   if (!file.setNames.empty()) {
+    // SetNames[SetId] is the name of set SetId ("" for an id without a name), so that a set's
+    // name is found by its id alone. An id outside [0, kMaxNamedSetId] has no slot: a warning.
+    constexpr int kMaxNamedSetId = 100000;
     std::vector<std::string> names;
-    std::vector<int> ids;
     for (const auto& [id, name] : file.setNames) {
-      ids.push_back(id);
-      names.push_back(name);
+      if (id < 0 || id > kMaxNamedSetId) {
+        vtkWarningMacro(<< this->FileName << ": the name \"" << name << "\" of set " << id
+                        << " is not output (SetNames is indexed by SetId, from 0 to " << kMaxNamedSetId
+                        << ")");
+        continue;
+      }
+      if (static_cast<size_t>(id) >= names.size()) names.resize(id + 1);
+      names[id] = name;
     }
-    AddStrings(fd, vtkJointMeshArrayNames::SetNames, names);
-    jointmesh_vtk::AddFieldValues(fd, vtkJointMeshArrayNames::SetNameIds, ids);
+    if (!names.empty()) AddStrings(fd, vtkJointMeshArrayNames::SetNames, names);
   }
   if (!file.metadata.empty()) {
     std::vector<std::string> entries;

@@ -15,7 +15,9 @@
  * - field data: `DomainBounds` (6 doubles xmin, xmax, ymin, ymax, zmin, zmax) when the file has a
  *   domain box (PorePy CSV); vtkJointParticleMesher clips to it with ClipToDomain;
  *   `NetworkFormat` (string: the format read, e.g. "FracManFab"); for FracMan files `SetNames`
- *   and `SetNameIds` (the SETS section) and `Metadata` ("Key = value" of the FORMAT section).
+ *   (the SETS section, indexed by SetId: `SetNames[s]` is the name of set s, "" for an id
+ *   without a name; ids above 100000 or below 0 are left out with a warning) and `Metadata`
+ *   ("Key = value" of the FORMAT section).
  *
  * Bad input (malformed numbers, wrong vertex counts, a header count that disagrees with the
  * body, unknown sections) is an error naming the file and the line, and RequestData fails with

@@ -449,7 +449,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
 
   const std::vector<int> skipped = SkippedJointIds(joints.badJointIds, result);
   this->WarnAboutRun(skipped, options, result);
-  // The network's field data (SetNames, SetNameIds, NetworkFormat, ...) on every output; the run
+  // The network's field data (SetNames, NetworkFormat, ...) on every output; the run
   // report, written after, replaces an input array of the same name.
   for (vtkPolyData* pd : {out.mesh, out.nodes, out.intersections}) {
     jointmesh_vtk::PassFieldData(input->GetFieldData(), pd->GetFieldData());

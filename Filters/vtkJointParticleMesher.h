@@ -30,7 +30,7 @@
  * arrays named like an array the mesher writes itself (FaceId, Quality, Boundary,
  * OnIntersection, JointA, JointB, Kind) are not copied, with a warning; a cell array whose
  * length is not the number of input cells is an error naming it. The input's field data
- * (`SetNames` with `SetNameIds`, `NetworkFormat`, `Metadata`, `DomainBounds`, ...) are passed to
+ * (`SetNames` indexed by SetId, `NetworkFormat`, `Metadata`, `DomainBounds`, ...) are passed to
  * every output; the Mesh's run report replaces an input field array of the same name.
  *
  * Output port 0 ("Mesh"): the triangles, with cell arrays `JointId`, `SetId`, `FaceId` and

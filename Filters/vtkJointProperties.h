@@ -56,7 +56,7 @@ void AddJointProperties(const JointProperties& properties, const std::vector<int
 std::map<int, vtkIdType> InputCellOfJoint(vtkPolyData* input, std::set<int>* repeated = nullptr);
 
 /// Copies every field array of `from` to `to` (a shallow copy of each), so that the network's
-/// field data (SetNames, SetNameIds, NetworkFormat, Metadata, DomainBounds, ...) reach a filter's
+/// field data (SetNames, NetworkFormat, Metadata, DomainBounds, ...) reach a filter's
 /// outputs; arrays the filter writes later under the same name replace them.
 void PassFieldData(vtkFieldData* from, vtkFieldData* to);
 

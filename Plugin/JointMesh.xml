@@ -476,6 +476,67 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="JointMeshToUnstructuredGrid" class="vtkJointMeshToUnstructuredGrid"
+                 label="Joint Mesh To Unstructured Grid">
+      <Documentation
+        short_help="The joint mesh as an unstructured grid with MaterialIDs, to save as .vtu, .pvtu or Exodus II."
+        long_help="Converts the Mesh of the Joint Particle Mesher to a vtkUnstructuredGrid with the cell arrays MaterialIDs and ElementBlockIds, so that Save Data offers .vtu, .pvtu and Exodus II.">
+        The input is the Mesh output of the Joint Particle Mesher (triangles with JointId and
+        SetId). The output has the same points, triangles and arrays (every joint property, the
+        field data) as an unstructured grid, plus the Int32 cell arrays MaterialIDs (the name
+        OpenGeoSys reads: the SetId or the JointId of the triangle, as it is) and
+        ElementBlockIds (MaterialIDs + 1), from which ParaView's Exodus II writer makes one
+        element block per set or per joint. With Intersection Bars the intersection lines follow
+        as 2-node line elements (Exodus BAR2) in one element block of their own (the largest
+        triangle block id + 1), with MaterialIDs -1 and cell arrays JointA and JointB; the
+        triangles' other cell arrays are NaN, -1 or empty on them. Save as .vtu with Save Data
+        (VTK UnstructuredGrid writer) or as .exo (Exodus II writer).
+      </Documentation>
+      <OutputPort name="UnstructuredGrid" index="0" id="port0" />
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The Mesh output (port 0) of the Joint Particle Mesher.</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="MaterialIDsFrom" command="SetMaterialIDsFrom" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="SetId" />
+          <Entry value="1" text="JointId" />
+        </EnumerationDomain>
+        <Documentation>
+          What the cell array MaterialIDs is made of: the triangle's SetId (one Exodus element
+          block per set) or its JointId (one block per joint).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="IntersectionBars" command="SetIntersectionBars" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Append the intersection lines (the edges shared by triangles of two joints) as 2-node
+          line cells, one Exodus element block of bars, with cell arrays JointA and JointB.
+        </Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Output">
+        <Property name="MaterialIDsFrom" />
+        <Property name="IntersectionBars" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Joint Network" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 
   <!-- The gmsh writer: File > Save Data offers "Gmsh MSH 4.1 (*.msh)" for the mesher's Mesh. -->

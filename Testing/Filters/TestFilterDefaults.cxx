@@ -3,6 +3,7 @@
 // property, the XML range domains equal the setters' clamps, every property documented and in a
 // property group.
 #include "vtkJointConnectivity.h"
+#include "vtkJointMeshToUnstructuredGrid.h"
 #include "vtkJointParticleMesher.h"
 #include "vtkJointSplitter.h"
 
@@ -280,7 +281,8 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
   const std::map<std::string, std::vector<std::string>> ports = {
       {"JointParticleMesher", {"Mesh", "Nodes", "Intersections"}},
       {"JointSplitter", {"Faces", "Intersections"}},
-      {"JointConnectivity", {"Joints", "Edges"}}};
+      {"JointConnectivity", {"Joints", "Edges"}},
+      {"JointMeshToUnstructuredGrid", {"UnstructuredGrid"}}};
   for (const auto& [proxyName, portNames] : ports) {
     SCOPED_TRACE(proxyName);
     vtkXMLDataElement* proxy = Find(xml.root, "SourceProxy", proxyName);
@@ -409,4 +411,22 @@ TEST(FilterDefaults, MesherPanelShowsWhatApplies) {
     EXPECT_NE(range->GetAttribute("min"), nullptr);
     EXPECT_EQ(range->GetAttribute("max"), nullptr) << "a max makes ParaView draw a slider";
   }
+}
+
+// The conversion filter's two knobs: XML defaults and enumeration = the C++ ones (no solver
+// option behind them: the defaults are the filter's, SetId and no bars).
+TEST(FilterDefaults, MeshToUnstructuredGridXmlAndCxxAgree) {
+  Xml xml;
+  ASSERT_NE(xml.root, nullptr);
+  auto f = vtkSmartPointer<vtkJointMeshToUnstructuredGrid>::New();
+  vtkJointMeshToUnstructuredGrid* p = f;
+  const std::map<std::string, Knob> knobs = {
+      {"MaterialIDsFrom",
+       {[p](double v) { p->SetMaterialIDsFrom(static_cast<int>(v)); },
+        [p] { return double(p->GetMaterialIDsFrom()); }, double(vtkJointMeshToUnstructuredGrid::SET_ID)}},
+      {"IntersectionBars",
+       {[p](double v) { p->SetIntersectionBars(static_cast<int>(v)); },
+        [p] { return double(p->GetIntersectionBars()); }, 0}},
+  };
+  CheckProxy(Find(xml.root, "SourceProxy", "JointMeshToUnstructuredGrid"), knobs, {"Input"});
 }

@@ -156,9 +156,8 @@ c.check([cd.GetArray("JointId").GetValue(i) for i in range(2)] == [5, 6] and
 c.check([cd.GetArray("Aperture").GetValue(i) for i in range(2)] == [0.25, 0.5] and
         [cd.GetArray("Transmissivity").GetValue(i) for i in range(2)] == [1e-6, 2e-6],
         "named.fab: properties Aperture and Transmissivity per fracture")
-ids = pd.GetFieldData().GetArray("SetNameIds")
-c.check(strings(pd, "SetNames") == ["NE steep", "flat"] and ids is not None and
-        [ids.GetValue(i) for i in range(ids.GetNumberOfTuples())] == [1, 2], "named.fab: SetNames with SetNameIds")
+c.check(strings(pd, "SetNames") == ["", "NE steep", "flat"] and pd.GetFieldData().GetArray("SetNameIds") is None,
+        "named.fab: SetNames[SetId] (\"\" for set 0 without a name), no SetNameIds")
 c.check(polygon(pd, 1) == [(0, 0, 1), (1, 0, 1), (0, 1, 1)], "named.fab: fracture 6's nodes")
 
 # ---- the project CSV ---------------------------------------------------------------------------

@@ -67,6 +67,17 @@ else()
   else()
     message(STATUS "JointMesh: pvpython cannot import gmsh (python3-gmsh), no gmsh writer test")
   endif()
+  # Issue 13's round trip: a .fab with properties in 2 sets, both methods, saved as .vtu, Exodus
+  # (.e and .exo) and .msh, read back with VTK and gmsh (the gmsh part only where pvpython has it).
+  if(pv_gmsh EQUAL 0)
+    set(formats_gmsh 1)
+  else()
+    set(formats_gmsh 0)
+  endif()
+  add_test(NAME Python.Formats
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestFormats.py" ${common}
+      --file "${JOINTMESH_TESTDATA_DIR}/two_sets_properties.fab" --gmsh ${formats_gmsh})
+  set_tests_properties(Python.Formats PROPERTIES LABELS "python;outputs" TIMEOUT 600)
 endif()
 
 # Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb, on a display
