@@ -144,6 +144,33 @@ double vtkJointNetworkSource::GetSetParameter(int set, int parameter) const {
   return this->Sets[static_cast<std::size_t>(set)][static_cast<std::size_t>(parameter)];
 }
 
+void vtkJointNetworkSource::RemoveAllSetHydraulics() {
+  if (this->SetHydraulics.empty()) return;
+  this->SetHydraulics.clear();
+  this->Modified();
+}
+
+void vtkJointNetworkSource::AddSetHydraulics(double model, double transmissivity, double logMean,
+                                             double logStdDev, double coefficient, double exponent) {
+  this->SetHydraulics.push_back({model, transmissivity, logMean, logStdDev, coefficient, exponent});
+  this->Modified();
+}
+
+int vtkJointNetworkSource::GetNumberOfSetHydraulics() const {
+  return static_cast<int>(this->SetHydraulics.size());
+}
+
+double vtkJointNetworkSource::GetSetHydraulicsParameter(int row, int parameter) const {
+  if (row < 0 || row >= this->GetNumberOfSetHydraulics() || parameter < 0 ||
+      parameter >= NUMBER_OF_SET_HYDRAULIC_PARAMETERS) {
+    vtkErrorWithObjectMacro(const_cast<vtkJointNetworkSource*>(this), "GetSetHydraulicsParameter("
+                                                                          << row << ", " << parameter
+                                                                          << "): no such row or parameter");
+    return 0;
+  }
+  return this->SetHydraulics[static_cast<std::size_t>(row)][static_cast<std::size_t>(parameter)];
+}
+
 vtkJointNetworkSource::~vtkJointNetworkSource() = default;
 
 int vtkJointNetworkSource::RequestInformation(vtkInformation*, vtkInformationVector**,
@@ -175,6 +202,11 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
   hydraulics.logStdDev = this->TransmissivityLogStdDev;
   hydraulics.a = this->TransmissivityCoefficient;
   hydraulics.b = this->TransmissivityExponent;
+  if (this->SetHydraulics.size() > this->Sets.size()) {
+    vtkErrorMacro("SetHydraulics has " << this->SetHydraulics.size() << " rows but Sets only "
+                                       << this->Sets.size() << ": a row would apply to no set");
+    return 0;
+  }
   // Unused sets stay in the spec with count 0 so that every set keeps its own random stream.
   spec.sets.resize(this->Sets.size());
   for (std::size_t k = 0; k < this->Sets.size(); ++k) {
@@ -182,6 +214,20 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
     jointmesh::JointSetSpec& s = spec.sets[k];
     s.count = 0;
     s.hydraulics = hydraulics;
+    if (k < this->SetHydraulics.size()) {
+      const auto& h = this->SetHydraulics[k];
+      if (!IsWhole(h[HYDRAULIC_MODEL], NO_T, SIZE_CORRELATED_T)) {
+        vtkErrorMacro("set " << k + 1 << ": the SetHydraulics Model must be a whole number in [" << NO_T
+                             << ", " << SIZE_CORRELATED_T << "] (got " << h[HYDRAULIC_MODEL] << ")");
+        return 0;
+      }
+      s.hydraulics.model = static_cast<jointmesh::TransmissivityModel>(static_cast<int>(h[HYDRAULIC_MODEL]));
+      s.hydraulics.value = h[HYDRAULIC_TRANSMISSIVITY];
+      s.hydraulics.logMean = h[HYDRAULIC_LOG_MEAN];
+      s.hydraulics.logStdDev = h[HYDRAULIC_LOG_STD_DEV];
+      s.hydraulics.a = h[HYDRAULIC_COEFFICIENT];
+      s.hydraulics.b = h[HYDRAULIC_EXPONENT];
+    }
     if (row[COUNT] == 0 && row[P32] == 0) continue;
     // The whole-number columns; the solver checks the rest.
     const struct {
@@ -245,6 +291,10 @@ void vtkJointNetworkSource::PrintSelf(ostream& os, vtkIndent indent) {
   for (std::size_t k = 0; k < this->Sets.size(); ++k) {
     const std::string label = "  set " + std::to_string(k + 1);
     row(label.c_str(), this->Sets[k].data(), NUMBER_OF_SET_PARAMETERS);
+  }
+  for (std::size_t k = 0; k < this->SetHydraulics.size(); ++k) {
+    const std::string label = "  SetHydraulics set " + std::to_string(k + 1);
+    row(label.c_str(), this->SetHydraulics[k].data(), NUMBER_OF_SET_HYDRAULIC_PARAMETERS);
   }
   row("DomainBounds", this->DomainBounds, 6);
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";

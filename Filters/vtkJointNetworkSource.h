@@ -32,15 +32,15 @@
  * sampled pole) and `Area` (the clipped area). Under MPI the network is piece 0; the other
  * pieces are empty.
  *
- * Hydraulic properties (jointmesh::HydraulicSpec, the same for every set): with
- * TransmissivityModel other than NONE, every joint gets the double cell arrays `Transmissivity`
- * (T, m^2/s: CONSTANT_T: Transmissivity; LOG_NORMAL_T: ln T normal of mean TransmissivityLogMean
- * and standard deviation TransmissivityLogStdDev; SIZE_CORRELATED_T: T = a r^b with
- * a = TransmissivityCoefficient, b = TransmissivityExponent and r the joint's Size in m),
- * `Aperture` (e, m, the cubic law T = rho g e^3 / (12 mu) with FluidDensity rho (kg/m^3),
- * Gravity g (m/s^2), FluidViscosity mu (Pa s), water at 20 C by default) and `Permeability`
- * (e^2 / 12, m^2). They are drawn from a random stream of their own: the same RandomSeed gives
- * the same values, and the geometry does not depend on them.
+ * Hydraulic properties (jointmesh::HydraulicSpec): by default the same for every set, from the
+ * Transmissivity* properties below; a row k of the SetHydraulics table gives set k (the k-th row
+ * of Sets) a model of its own (see AddSetHydraulics). With a model other than NONE, every joint gets the
+ * double cell arrays `Transmissivity` (T, m^2/s: CONSTANT_T: Transmissivity; LOG_NORMAL_T: ln T normal of
+ * mean TransmissivityLogMean and standard deviation TransmissivityLogStdDev; SIZE_CORRELATED_T: T = a r^b
+ * with a = TransmissivityCoefficient, b = TransmissivityExponent and r the joint's Size in m), `Aperture` (e,
+ * m, the cubic law T = rho g e^3 / (12 mu) with FluidDensity rho (kg/m^3), Gravity g (m/s^2), FluidViscosity
+ * mu (Pa s), water at 20 C by default) and `Permeability` (e^2 / 12, m^2). They are drawn from a random
+ * stream of their own: the same RandomSeed gives the same values, and the geometry does not depend on them.
  *
  * An invalid parameter is an error naming the set and the parameter; RequestData then fails.
  *
@@ -168,6 +168,34 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
   vtkGetMacro(TransmissivityExponent, double);
   ///@}
 
+  /// Columns of a SetHydraulics row (the order of AddSetHydraulics' arguments and of the XML).
+  enum SetHydraulicParameter {
+    HYDRAULIC_MODEL = 0,  // TransmissivityModelType
+    HYDRAULIC_TRANSMISSIVITY,
+    HYDRAULIC_LOG_MEAN,
+    HYDRAULIC_LOG_STD_DEV,
+    HYDRAULIC_COEFFICIENT,
+    HYDRAULIC_EXPONENT,
+    NUMBER_OF_SET_HYDRAULIC_PARAMETERS
+  };
+
+  ///@{
+  /// Per-set hydraulic models: row k (from 0) applies to set k + 1 (row k of Sets) instead of the
+  /// Transmissivity* properties, which keep applying to the sets after the last row. A row is
+  /// (Model (TransmissivityModelType, a whole number 0..3), Transmissivity (constant T, m^2/s),
+  /// LogMean, LogStdDev (of ln T, T in m^2/s), Coefficient a, Exponent b (T = a r^b, r in m)):
+  /// the same meaning and checks as the properties of the same names. Model 0 gives that set's
+  /// joints NaN in the hydraulic arrays when another set has a model. More rows than sets is an
+  /// error. Default: no rows.
+  void RemoveAllSetHydraulics();
+  void AddSetHydraulics(double model, double transmissivity, double logMean, double logStdDev,
+                        double coefficient, double exponent);
+  int GetNumberOfSetHydraulics() const;
+  /// One cell: `row` in [0, GetNumberOfSetHydraulics()), `parameter` a SetHydraulicParameter;
+  /// out of range: an error and 0.
+  double GetSetHydraulicsParameter(int row, int parameter) const;
+  ///@}
+
   ///@{
   /// The fluid of the cubic-law aperture, SI units, > 0: density (kg/m^3), dynamic viscosity
   /// (Pa s), gravity (m/s^2). Defaults: water at 20 C, 998.2, 1.002e-3, 9.80665.
@@ -190,6 +218,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
 
   /// The set table: one row a set.
   std::vector<std::array<double, NUMBER_OF_SET_PARAMETERS>> Sets;
+  /// The per-set hydraulic models: one row a set, from the first.
+  std::vector<std::array<double, NUMBER_OF_SET_HYDRAULIC_PARAMETERS>> SetHydraulics;
   double DomainBounds[6];
   int RandomSeed;
   int MaximumJointsPerSet;

@@ -196,6 +196,31 @@
           Size-correlated model T = a r^b: the exponent b. The default is dfnWorks' example.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SetHydraulics" command="AddSetHydraulics"
+        clean_command="RemoveAllSetHydraulics" repeat_command="1"
+        number_of_elements_per_command="6" number_of_elements="0">
+        <Documentation>
+          Per-set hydraulic models, one row (6 numbers) a set: row k applies to set k (the k-th
+          row of Sets) instead of TransmissivityModel and its parameters, which keep applying to
+          the sets after the last row (no rows, the default: every set uses them). In Python a
+          flat list of 6 numbers a row. Columns: Model (0 none, 1 constant, 2 log-normal, 3
+          size-correlated T = a r^b), Transmissivity (constant T, m^2/s), LogMean and LogStdDev
+          (of ln T, T in m^2/s), Coefficient a and Exponent b (T = a r^b, r the joint's Size in
+          m); the aperture follows from the cubic law as for every set. A set with Model 0 among
+          sets with a model gets NaN in the hydraulic arrays. More rows than sets is an error, as
+          is a bad value (naming the set).
+        </Documentation>
+        <Hints>
+          <ShowComponentLabels>
+          <ComponentLabel component="0" label="Model (0 none, 1 constant, 2 log-normal, 3 T = a r^b)" />
+          <ComponentLabel component="1" label="Transmissivity" />
+          <ComponentLabel component="2" label="LogMean" />
+          <ComponentLabel component="3" label="LogStdDev" />
+          <ComponentLabel component="4" label="Coefficient" />
+          <ComponentLabel component="5" label="Exponent" />
+          </ShowComponentLabels>
+        </Hints>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="FluidDensity" command="SetFluidDensity" number_of_elements="1"
                             default_values="998.2" panel_visibility="advanced">
         <Documentation>
@@ -222,13 +247,14 @@
         <Property name="RandomSeed" />
         <Property name="MaximumJointsPerSet" />
       </PropertyGroup>
-      <PropertyGroup label="Hydraulic properties (every set)">
+      <PropertyGroup label="Hydraulic properties">
         <Property name="TransmissivityModel" />
         <Property name="Transmissivity" />
         <Property name="TransmissivityLogMean" />
         <Property name="TransmissivityLogStdDev" />
         <Property name="TransmissivityCoefficient" />
         <Property name="TransmissivityExponent" />
+        <Property name="SetHydraulics" />
         <Property name="FluidDensity" />
         <Property name="FluidViscosity" />
         <Property name="Gravity" />

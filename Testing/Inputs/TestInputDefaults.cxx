@@ -156,8 +156,10 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
           {"FluidDensity", [p] { return Values{p->GetFluidDensity()}; }},
           {"FluidViscosity", [p] { return Values{p->GetFluidViscosity()}; }},
           {"Gravity", [p] { return Values{p->GetGravity()}; }},
+          {"SetHydraulics", [p] { return Values(p->GetNumberOfSetHydraulics(), 0.0); }},
       },
-      {{"Sets", "AddSet"}});
+      {{"Sets", "AddSet"}, {"SetHydraulics", "AddSetHydraulics"}});
+  EXPECT_EQ(p->GetNumberOfSetHydraulics(), 0) << "no per-set hydraulic rows by default";
   // The defaults are dfn128's three sets: counts, means, uniform sizes in [1, 2], spread 10.
   ASSERT_EQ(p->GetNumberOfSets(), 3);
   using S = vtkJointNetworkSource;

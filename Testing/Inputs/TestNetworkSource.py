@@ -237,6 +237,35 @@ _, bad, text = generate(TransmissivityModel=1, Transmissivity=-1)
 c.check("set 1: constant transmissivity must be positive" in text and bad.GetNumberOfCells() == 0,
         "a negative constant transmissivity is an error naming the set (got: %s)" % text.strip()[-200:])
 
+# ---- per-set hydraulic models: set 1 constant, set 2 T = a r^b, set 3 the global log-normal -------
+_, per, _ = generate(RandomSeed=5, TransmissivityModel=2,
+                     SetHydraulics=[1, 3e-5, 0, 0, 0, 0,    # set 1: constant 3e-5 m^2/s
+                                    3, 0, 0, 0, 4e-8, 2.0])  # set 2: T = 4e-8 r^2
+t, sets, size, e = values(per, "Transmissivity"), values(per, "SetId"), values(per, "Size"), values(per, "Aperture")
+c.check(t is not None and polygons(per) == polygons(plain), "per-set models: the same geometry, a Transmissivity array")
+c.check(all(ti == 3e-5 for ti, si in zip(t, sets) if si == 1) and sum(1 for si in sets if si == 1) == 43,
+        "per-set models: set 1's 43 joints have the constant 3e-5")
+c.check(all(ti == 4e-8 * zi ** 2.0 for ti, si, zi in zip(t, sets, size) if si == 2),
+        "per-set models: set 2 has T = 4e-8 r^2 exactly")
+t3 = [ti for ti, si in zip(t, sets) if si == 3]
+c.check(len(set(t3)) == len(t3) == 42 and all(ti > 0 for ti in t3), "per-set models: set 3 keeps the global log-normal")
+c.check(all(abs(rho * g * ei ** 3 / (12 * mu) - ti) <= 1e-12 * ti for ti, ei in zip(t, e)),
+        "per-set models: every Aperture from the cubic law")
+_, none2, _ = generate(RandomSeed=5, SetHydraulics=[0, 0, 0, 0, 0, 0, 1, 2e-6, 0, 0, 0, 0])
+t = values(none2, "Transmissivity")
+sets = values(none2, "SetId")
+c.check(t is not None and all(math.isnan(ti) == (si != 2) for ti, si in zip(t, sets)),
+        "per-set models: only set 2 has a model, the others NaN")
+_, bad, text = generate(SetHydraulics=[1, 1e-6, 0, 0, 0, 0] * 4)
+c.check("SetHydraulics has 4 rows but Sets only 3" in text and bad.GetNumberOfCells() == 0,
+        "more SetHydraulics rows than sets is an error (got: %s)" % text.strip()[-200:])
+_, bad, text = generate(SetHydraulics=[1, 1e-6, 0, 0, 0, 0, 1.5, 1e-6, 0, 0, 0, 0])
+c.check("set 2: the SetHydraulics Model must be a whole number" in text and bad.GetNumberOfCells() == 0,
+        "a fractional SetHydraulics Model is an error naming the set (got: %s)" % text.strip()[-200:])
+_, bad, text = generate(SetHydraulics=[1, -1, 0, 0, 0, 0])
+c.check("set 1: constant transmissivity must be positive" in text and bad.GetNumberOfCells() == 0,
+        "a negative per-set transmissivity is an error naming the set (got: %s)" % text.strip()[-200:])
+
 # ---- end to end ---------------------------------------------------------------------------------
 if args.mesh:
     src, pd, _ = generate(Sets=table(dfn128(1, Count=4), dfn128(2, Count=4)), RandomSeed=3, TransmissivityModel=2)
