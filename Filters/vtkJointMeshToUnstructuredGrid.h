@@ -17,7 +17,8 @@
  *
  * With IntersectionBars on, the intersection lines (the edges of triangles of two joints,
  * jointmesh::SharedEdgeLines, as vtkJointGmshWriter finds them) follow the triangles as 2-node
- * VTK_LINE cells (Exodus "BAR2"), one per intersection edge, in one element block of their own
+ * VTK_LINE cells (vtkExodusIIWriter writes them as the element type "edge"), one per intersection edge, in
+ * one element block of their own
  * (`ElementBlockIds` = the largest triangle block id + 1), with `MaterialIDs` -1 and the cell
  * arrays `JointA` < `JointB` (the two joints; -1 on the triangles). The triangles' other cell
  * arrays are NaN (floating point), -1 (integer) or "" (string) on the bars. A Paper mesh has no

@@ -487,7 +487,7 @@
         OpenGeoSys reads: the SetId or the JointId of the triangle, as it is) and
         ElementBlockIds (MaterialIDs + 1), from which ParaView's Exodus II writer makes one
         element block per set or per joint. With Intersection Bars the intersection lines follow
-        as 2-node line elements (Exodus BAR2) in one element block of their own (the largest
+        as 2-node line elements (VTK_LINE) in one element block of their own (the largest
         triangle block id + 1), with MaterialIDs -1 and cell arrays JointA and JointB; the
         triangles' other cell arrays are NaN, -1 or empty on them. Save as .vtu with Save Data
         (VTK UnstructuredGrid writer) or as .exo (Exodus II writer).

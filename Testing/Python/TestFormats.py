@@ -20,7 +20,7 @@ args = jt.parse_args({"--file": {"required": True}, "--gmsh": {"type": int, "def
 from paraview.simple import *  # noqa: E402,F401,F403
 from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet  # noqa: E402
 from vtkmodules.vtkIOExodus import vtkExodusIIReader  # noqa: E402
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPUnstructuredGridReader, vtkXMLUnstructuredGridReader  # noqa: E402
 
 jt.load_plugin(args.plugin, globals())
 c = jt.Checks()
@@ -90,6 +90,15 @@ for method in ("Conforming", "Paper"):
     c.check(m is not None and m.GetDataTypeAsString() == "int" and all(
         m.GetValue(i) == FILE[joint_of[i]][0] for i in range(n_tri)), "%s .vtu: int MaterialIDs = SetId" % method)
 
+    # .pvtu (one piece here): the same cells and values through the parallel reader.
+    pvtu = os.path.join(args.out, "formats_%s.pvtu" % method)
+    SaveData(pvtu, proxy=grid)
+    r = vtkXMLPUnstructuredGridReader()
+    r.SetFileName(pvtu)
+    r.Update()
+    c.check(r.GetOutput().GetNumberOfCells() == n_tri, "%s .pvtu: %d cells" % (method, r.GetOutput().GetNumberOfCells()))
+    check_cells(r.GetOutput(), method + " .pvtu")
+
     # ---- .exo: ParaView's Exodus II writer, blocks per set / per joint, bars -------------------
     for by, expected in (("SetId", per_set), ("JointId", per_joint)):
         grid = JointMeshToUnstructuredGrid(Input=OutputPort(mesher, 0), MaterialIDsFrom=by, IntersectionBars=1)
@@ -151,6 +160,8 @@ for method in ("Conforming", "Paper"):
                     counted += 1
                     wrong += joint is None or joint_of[int(element) - 1] != joint  # element tag = cell id + 1
         gmsh.finalize()
+        print("%s: %d nodes, %d triangles (sets %s, joints %s), %d intersection bars" % (
+            method, mesh.GetNumberOfPoints(), n_tri, per_set, per_joint, bars), flush=True)
         c.check(counted == n_tri and wrong == 0, "%s .msh: %d triangles, each in its joint's group (%d wrong), "
                 "so each has its file values through the CSV" % (method, counted, wrong))
 c.exit()
