@@ -25,7 +25,9 @@
  * shared nodes, hence no bars.
  *
  * @warning A cell that is not a triangle, or a missing one-component `JointId` / `SetId` array, is
- * an error naming it (the output is empty). An empty input gives an empty output.
+ * an error naming it (the output is empty). An empty input gives an empty output. Exodus II
+ * keeps numeric arrays only (a string cell array is not in the file). Under MPI the mesher's
+ * Mesh is on rank 0 only; saving Exodus from several ranks is not tested.
  *
  * @sa vtkJointParticleMesher vtkJointGmshWriter
  */
