@@ -8,7 +8,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-add_library(JointMeshSolver STATIC
+add_library(JointMeshSolver SHARED
   src/core/Types.cpp
   src/core/Diagnostics.cpp
 
@@ -76,7 +76,13 @@ target_include_directories(JointMeshSolver
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(JointMeshSolver PUBLIC cxx_std_17)
+# Shared, so that CGAL (with GMP, MPFR, Boost) and OpenMP stay PRIVATE for real: a static
+# library hands its private dependencies to whatever links it ($<LINK_ONLY:...>), and the
+# installed package would have to find them for a consumer of the Filters. Versioned like the
+# Filters (SOVERSION major.minor before 1.0).
 target_link_libraries(JointMeshSolver PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
+set_target_properties(JointMeshSolver PROPERTIES OUTPUT_NAME JointMeshSolver VERSION "${PROJECT_VERSION}"
+  SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 jointmesh_warnings(JointMeshSolver)
 
 # The private headers, for the solver's own tests and benchmarks only (never installed).

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Included (OPTIONAL) by the top-level CMakeLists.txt when JOINTMESH_ENABLE_PARAVIEW is ON.
 # Finds ParaView (5.11 or later, with its bundled VTK), builds the VTK module JointMesh::Filters
-# (Filters/) inside the ParaView plugin JointMesh (Plugin/), and installs both with the CMake
-# package JointMesh (targets JointMesh::Filters and JointMesh::Solver). Sets
+# (Filters/) and the ParaView plugin JointMesh (Plugin/) that wraps it, and installs both with
+# the CMake package JointMesh (targets JointMesh::Filters and JointMesh::Solver). Sets
 # JOINTMESH_HAVE_PARAVIEW ON on success; without ParaView it says so and returns, and the rest of
 # the project (solver, its tests, benchmarks) builds as before.
 #
@@ -60,11 +60,41 @@ endif()
 # Where paraview_add_plugin (Plugin/) writes the pages and JointMesh.qch, for the help test.
 set(JOINTMESH_PLUGIN_HELP_DIR "${PROJECT_BINARY_DIR}/Plugin/paraview_help")
 
-# Keep the plugin and its module in the ParaView plugin layout inside the build tree too, so a
-# build can be used with PV_PLUGIN_PATH=<build>/lib/.../paraview-5.11/plugins/JointMesh.
-# The module is a shared library: the plugin and VTK applications share one copy.
+# The VTK module JointMesh::Filters is built here, as a library of its own, and the plugin
+# (Plugin/) only wraps it: paraview_add_plugin(MODULE_FILES) would build it into the plugin's
+# folder (lib/paraview-5.11/plugins/JointMesh/, headers under include/JointMesh_Plugins/, no
+# SOVERSION, and a RUNPATH into that folder for everything linking it). A VTK application uses
+# the module without ParaView, so it installs like a VTK module: a versioned shared library in
+# lib/ (SOVERSION major.minor: before 1.0 a minor release may break the ABI, as the package's
+# SameMinorVersion compatibility says), its headers in include/jointmesh/ beside the solver's,
+# and the export set JointMesh (JointMesh-targets.cmake, namespace JointMesh::). The plugin
+# finds the module's library in lib/ through the $ORIGIN-relative RUNPATH that
+# paraview_plugin_build gives it (ADD_INSTALL_RPATHS). Both are shared libraries: the plugin
+# and VTK applications share one copy.
+set(JOINTMESH_SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 set(_jointmesh_shared_libs "${BUILD_SHARED_LIBS}")
 set(BUILD_SHARED_LIBS ON)
+vtk_module_scan(
+  MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES JointMesh::Filters
+  PROVIDES_MODULES jointmesh_modules
+  HIDE_MODULES_FROM_CACHE ON)
+vtk_module_build(
+  MODULES ${jointmesh_modules}
+  PACKAGE JointMesh
+  INSTALL_EXPORT JointMesh
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "${JOINTMESH_SOVERSION}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/jointmesh"
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  CMAKE_DESTINATION "${JOINTMESH_CMAKE_DESTINATION}")
+
+# The plugin in the ParaView plugin layout, in the build tree too, so a build can be used with
+# PV_PLUGIN_PATH=<build>/lib/.../paraview-5.11/plugins/JointMesh. Its export set
+# (JointMeshPlugins) is not part of the package JointMesh: a consumer links the module, and
+# ParaView loads the plugin by path. No headers of its own to install.
 paraview_plugin_scan(
   PLUGIN_FILES "${PROJECT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS jointmesh_plugins
@@ -73,23 +103,29 @@ paraview_plugin_scan(
 paraview_plugin_build(
   PLUGINS ${jointmesh_plugins}
   TARGET JointMesh::Plugins
-  INSTALL_EXPORT JointMeshPlugins
-  CMAKE_DESTINATION "${JOINTMESH_CMAKE_DESTINATION}"
-  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  INSTALL_HEADERS OFF
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   DISABLE_XML_DOCUMENTATION ${_jointmesh_disable_help})
 set(BUILD_SHARED_LIBS "${_jointmesh_shared_libs}")
 
-# The solver joins the module's export set "JointMesh" (written by vtk_module_build as
-# JointMesh-targets.cmake with the JointMesh:: namespace), so the package gives both targets.
+# The solver (a shared library, Solver/CMakeLists.txt) joins the module's export set, so the
+# package gives both targets. Shared, with CGAL, GMP, MPFR, Boost and OpenMP linked PRIVATE: its
+# imported target carries Eigen only (its public headers use Eigen), and nothing of the module's
+# or the solver's consumers needs CGAL found or linked.
 set_target_properties(JointMeshSolver PROPERTIES EXPORT_NAME Solver)
 install(TARGETS JointMeshSolver EXPORT JointMesh
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/Solver/include/jointmesh"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+# What a user reads: the README, the licence and the method notes (docs/, with its pictures).
+set(JOINTMESH_DOC_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/jointmesh")
+install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/LICENSE"
+  DESTINATION "${JOINTMESH_DOC_DESTINATION}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION "${JOINTMESH_DOC_DESTINATION}")
 
 configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/JointMeshConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/${JOINTMESH_CMAKE_DESTINATION}/JointMeshConfig.cmake"

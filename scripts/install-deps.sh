@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build git pkg-config clang-format
+  # readelf, for the install-layout test (SONAME, RUNPATH, NEEDED)
+  binutils
   # solver
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev googletest libgtest-dev
   # ParaView 5.11 SDK with its bundled VTK 9.2, and its Python

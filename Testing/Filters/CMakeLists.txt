@@ -24,7 +24,8 @@ jointmesh_filter_test(TestGmshWriter)
 jointmesh_filter_test(TestFilterProperties)
 
 # The embedding example: install this build to a scratch prefix, build Examples/EmbedVTK against
-# the installed package (find_package(JointMesh)), and mesh two_joints with it.
+# the installed package only (find_package(JointMesh), CGAL, Boost, GMP, MPFR and OpenMP
+# disabled in its configure), and mesh two_joints with it.
 add_test(NAME EmbedVTK
   COMMAND "${CMAKE_COMMAND}"
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -34,3 +35,19 @@ add_test(NAME EmbedVTK
     "-DGENERATOR=${CMAKE_GENERATOR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunEmbedVTK.cmake")
 set_tests_properties(EmbedVTK PROPERTIES LABELS filters TIMEOUT 300)
+
+# The installed layout (RunInstallLayout.cmake): versioned libraries in lib/, headers in
+# include/jointmesh/, no RUNPATH into the plugin folder, a package free of CGAL & co, the docs.
+if(NOT CMAKE_READELF)
+  find_program(CMAKE_READELF readelf)
+endif()
+add_test(NAME InstallLayout
+  COMMAND "${CMAKE_COMMAND}"
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/InstallLayout
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DPLUGIN_SUBDIR=${PARAVIEW_PLUGIN_SUBDIR}
+    -DSOVERSION=${JOINTMESH_SOVERSION}
+    -DREADELF=${CMAKE_READELF}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstallLayout.cmake")
+set_tests_properties(InstallLayout PROPERTIES LABELS filters TIMEOUT 120)
