@@ -2,13 +2,14 @@
 # The ParaView plugin JointMesh: the VTK module JointMesh::Filters (built as a library of its own
 # by cmake/JointMeshParaView.cmake; the plugin wraps it), its server-manager XML, and
 # the display defaults ParaView's XML hints cannot express (JointMeshSettings: a categorical
-# lookup table for SetId, registered with vtkSMSettings when the plugin loads). No other logic.
+# lookup table for SetId, registered with vtkSMSettings when the plugin loads; JointMeshDisplays:
+# the Intersections drawn black and 3 px wide when their display is created). No other logic.
 paraview_add_plugin(JointMesh
   VERSION "${PROJECT_VERSION}"
   MODULES JointMesh::Filters
-  SOURCES JointMeshSettings.cxx JointMeshSettings.h
-  INITIALIZERS JointMeshRegisterSettings
-  EXTRA_INCLUDES JointMeshSettings.h
+  SOURCES JointMeshSettings.cxx JointMeshSettings.h JointMeshDisplays.cxx JointMeshDisplays.h
+  INITIALIZERS JointMeshRegisterSettings JointMeshWatchDisplays
+  EXTRA_INCLUDES JointMeshSettings.h JointMeshDisplays.h
   SERVER_MANAGER_XML JointMesh.xml
     JointMeshInputs.xml)
 

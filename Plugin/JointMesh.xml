@@ -229,7 +229,10 @@
 
       <Hints>
         <ShowInMenu category="Joint Network" />
-        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+        <!-- Surface, not Surface With Edges: on a dense mesh the black triangle edges cover the
+             set colours (dfn128 at r = 0.2 looks dark grey), and the only dark lines left are
+             the Intersections (drawn black and 3 px wide by Plugin/JointMeshDisplays.cxx). -->
+        <RepresentationType view="RenderView" type="Surface" port="0" />
         <RepresentationType view="RenderView" type="Points" port="1" />
         <!-- Nodes not shown on Apply: view type "None" (ParaView 5.11's only per-port visibility
              hint) creates no display; the Pipeline Browser's eye shows them on demand. -->

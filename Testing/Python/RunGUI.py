@@ -2,9 +2,10 @@
 """Starts the ParaView GUI on a virtual X display (Xvfb) with TestGUI.py and checks what it
 reports: the plugin loaded, the filter ran on the network, and the displays its Apply created
 are the plugin's defaults (Plugin/JointMesh.xml hints, the Mesh's active scalars): the Mesh
-Surface With Edges coloured by SetId on a categorical lookup table with the sets annotated
+Surface (not With Edges) coloured by SetId on a categorical lookup table with the sets annotated
 (Plugin/JointMeshSettings.cxx), no display for the Nodes (not shown), the Intersections as
-Wireframe; and the view's screenshot is a picture (more than a few colours). Once the
+Wireframe in solid black 3 px wide (Plugin/JointMeshDisplays.cxx), the same for Joint
+Splitter's Intersections; and the view's screenshot is a picture (more than a few colours). Once the
 script is done, the whole window is captured (ImageMagick's import) and the GUI is closed. The
 pictures stay in --out as test artefacts."""
 import argparse
@@ -75,7 +76,7 @@ else:
     if mesh is None or mesh["visibility"] != 1:
         failures.append("the Mesh is not shown")
     else:
-        if mesh["representation"] != "Surface With Edges":
+        if mesh["representation"] != "Surface":
             failures.append("Mesh representation " + mesh["representation"])
         if mesh["color"] != ["CELLS", "SetId"]:
             failures.append("Mesh coloured by %s" % mesh["color"])
@@ -92,6 +93,25 @@ else:
     elif lines["representation"] != "Wireframe":
         failures.append("Intersections representation " + lines["representation"])
 
+    def check_black_lines(what, state):
+        if state is None or state["visibility"] != 1:
+            failures.append("%s not shown" % what)
+            return
+        if state["color"][1] != "":
+            failures.append("%s coloured by %s, not a solid colour" % (what, state["color"]))
+        if state["diffuse"] != [0.0, 0.0, 0.0] or state["ambient"] != [0.0, 0.0, 0.0]:
+            failures.append("%s not black (diffuse %s, ambient %s)" % (what, state["diffuse"], state["ambient"]))
+        if not 2.0 <= state["line_width"] <= 3.0:
+            failures.append("%s line width %s, not 2-3 px" % (what, state["line_width"]))
+        if state["lines_as_tubes"] != 1:
+            failures.append("%s not rendered as tubes (a flat line is covered by its joints)" % what)
+
+    check_black_lines("the Intersections", lines)
+    split_faces, split_lines = r["splitter_ports"]
+    check_black_lines("Joint Splitter's Intersections", split_lines)
+    if split_faces is None or split_faces["diffuse"] != [1.0, 1.0, 1.0] or split_faces["line_width"] != 1.0:
+        failures.append("Joint Splitter's Faces not ParaView's default look: %s" % split_faces)
+
 
 def colours(path):
     if not os.path.exists(path):
@@ -100,10 +120,27 @@ def colours(path):
     return int(out) if out.isdigit() else 0
 
 
+def dark_pixels(path):
+    """Pixels whose brightest channel is below 12 %: only the black intersection line is that
+    dark in the view (background, set colours, legend and axes are all brighter)."""
+    if not os.path.exists(path):
+        return 0
+    out = subprocess.run(["convert", path, "-alpha", "off", "-separate", "-evaluate-sequence", "max",
+                          "-threshold", "12%", "-negate", "-format", "%[fx:round(mean*w*h)]", "info:"],
+                         capture_output=True, text=True).stdout.strip()
+    return int(out) if out.isdigit() else 0
+
+
 for path in (view_shot, window_shot):
     n = colours(path)
     if n < 16:
         failures.append("%s: %d colours" % (path, n))
+# two_joints' one intersection line (4 units long, about 150 px in the 1000 x 700 view) shows
+# over the faces: at 3 px, some hundreds of black pixels.
+n = dark_pixels(view_shot)
+print("black pixels in the view:", n)
+if n < 60:
+    failures.append("the intersection line is not visible in the view (%d black pixels)" % n)
 for f in failures:
     print("FAIL:", f)
 print("screenshots:", view_shot, window_shot)

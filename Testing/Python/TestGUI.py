@@ -40,23 +40,39 @@ try:
     Render(view)
     SaveScreenshot(os.path.join(out, "gui_view.png"), view, ImageResolution=[1000, 700])
     info = mesher.GetDataInformation(0)
-    ports = []
-    for port in range(mesher.GetNumberOfOutputPorts()):
-        rep = servermanager._getPyProxy(view.SMProxy.FindRepresentation(mesher.SMProxy, port))
-        if rep is None:
-            ports.append(None)  # no display: not shown (the eye is closed)
-            continue
-        state = {"visibility": rep.Visibility, "representation": rep.GetProperty("Representation").GetData(),
-                 "color": [str(x) for x in rep.ColorArrayName], "ambient": list(rep.AmbientColor),
-                 "diffuse": list(rep.DiffuseColor), "line_width": rep.LineWidth}
-        if rep.LookupTable is not None and rep.ColorArrayName[1]:
-            state["categorical"] = rep.LookupTable.InterpretValuesAsCategories
-            state["annotations"] = list(rep.LookupTable.Annotations)
-            state["legend_present_only"] = rep.LookupTable.GetProperty("ShowIndexedColorActiveValues").GetData()
-            state["active_annotations"] = list(rep.LookupTable.ActiveAnnotatedValues)
-            state["indexed_colors"] = list(rep.LookupTable.IndexedColors)
-        ports.append(state)
-    result.update(ok=True, triangles=info.GetNumberOfCells(), points=info.GetNumberOfPoints(), ports=ports)
+
+    def port_states(proxy):
+        ports = []
+        for port in range(proxy.GetNumberOfOutputPorts()):
+            rep = servermanager._getPyProxy(view.SMProxy.FindRepresentation(proxy.SMProxy, port))
+            if rep is None:
+                ports.append(None)  # no display: not shown (the eye is closed)
+                continue
+            state = {"visibility": rep.Visibility, "representation": rep.GetProperty("Representation").GetData(),
+                     "color": [str(x) for x in rep.ColorArrayName], "ambient": list(rep.AmbientColor),
+                     "diffuse": list(rep.DiffuseColor), "line_width": rep.LineWidth,
+                     "lines_as_tubes": rep.RenderLinesAsTubes}
+            if rep.LookupTable is not None and rep.ColorArrayName[1]:
+                state["categorical"] = rep.LookupTable.InterpretValuesAsCategories
+                state["annotations"] = list(rep.LookupTable.Annotations)
+                state["legend_present_only"] = rep.LookupTable.GetProperty("ShowIndexedColorActiveValues").GetData()
+                state["active_annotations"] = list(rep.LookupTable.ActiveAnnotatedValues)
+                state["indexed_colors"] = list(rep.LookupTable.IndexedColors)
+            ports.append(state)
+        return ports
+
+    ports = port_states(mesher)
+    # Joint Splitter's Intersections get the same black lines: shown as Apply would, recorded,
+    # then deleted so that the window's picture shows the mesher and its outputs only.
+    splitter = JointSplitter(Input=reader)
+    for port in range(splitter.GetNumberOfOutputPorts()):
+        controller.ShowInPreferredView(splitter.SMProxy, port, view.SMProxy)
+    splitter_ports = port_states(splitter)
+    Delete(splitter)
+    SetActiveSource(mesher)
+    Render(view)
+    result.update(ok=True, triangles=info.GetNumberOfCells(), points=info.GetNumberOfPoints(), ports=ports,
+                  splitter_ports=splitter_ports)
 except Exception:  # the GUI swallows exceptions: report them in the JSON
     result["error"] = traceback.format_exc()
 with open(os.path.join(out, "gui_result.json"), "w") as f:

@@ -127,14 +127,22 @@ c.check(meshed == set(joints), "every joint meshed (%d of %d)" % (len(meshed), l
 boundary = sum(nb.GetValue(i) for i in range(npts))
 c.check(0 < boundary < npts, "some nodes, not all, on the boundary (%d)" % boundary)
 
-# Default display: Surface With Edges coloured by SetId (the active scalars).
+# Default display: Surface (not With Edges) coloured by SetId (the active scalars).
 view = CreateRenderView()
 rep = Show(OutputPort(mesher, 0), view)
 representation = rep.GetProperty("Representation").GetData()
-c.check(representation == "Surface With Edges", "representation " + representation)
+c.check(representation == "Surface", "representation " + representation)
 c.check(list(rep.ColorArrayName) == ["CELLS", "SetId"], "coloured by %s" % list(rep.ColorArrayName))
 # The plugin's settings (Plugin/JointMeshSettings.cxx): SetId's lookup table is categorical.
 lut = GetColorTransferFunction("SetId")
 c.check(lut.InterpretValuesAsCategories == 1 and "Set 1" in list(lut.Annotations),
         "SetId's lookup table categorical with the sets annotated")
+# The Intersections' display, made by the plugin's watcher (Plugin/JointMeshDisplays.cxx) in
+# pvpython as in the GUI: solid black, 3 px, as tubes.
+lines = Show(OutputPort(mesher, 2), view)
+c.check(list(lines.DiffuseColor) == [0, 0, 0] and list(lines.AmbientColor) == [0, 0, 0],
+        "Intersections black (%s, %s)" % (list(lines.DiffuseColor), list(lines.AmbientColor)))
+c.check(lines.LineWidth == 3 and lines.RenderLinesAsTubes == 1 and lines.ColorArrayName[1] == "",
+        "Intersections 3 px tubes in a solid colour (%s, %s, %s)"
+        % (lines.LineWidth, lines.RenderLinesAsTubes, list(lines.ColorArrayName)))
 c.exit()
