@@ -225,8 +225,9 @@ int vtkJointConnectivity::RequestData(vtkInformation*, vtkInformationVector** in
   jointmesh::NetworkGeometry geometry;
   jointmesh::JointConnectivity c;
   try {
-    geometry = jointmesh::PrepareNetwork(in.network, geometryOptions);
-    this->UpdateProgress(0.5);
+    // The geometry (validation, pairwise intersections) is the first half of the progress.
+    geometry = jointmesh::PrepareNetwork(in.network, geometryOptions,
+                                         [this](double f) { this->UpdateProgress(0.5 * f); });
     c = jointmesh::ComputeConnectivity(geometry, options);
   } catch (const jointmesh::JointMeshError& e) {
     vtkErrorMacro("Cannot compute the connectivity: " << e.what());

@@ -59,8 +59,10 @@
  * guaranteed; they are the segment's order). Consecutive nodes of a polyline are an edge of
  * triangles of both joints.
  *
- * Progress is reported from the calling thread; for PAPER it follows the relaxation's max overlap
- * on its way down to ConvergenceOverlap (log space, never decreasing) within the phases' shares.
+ * Progress is reported from the calling thread through every phase (the geometry, then for
+ * CONFORMING the graphs, the 1D discretisation, the joints' interiors weighted by area, the
+ * split passes; never decreasing); for PAPER the relaxation's share follows its max overlap on
+ * its way down to ConvergenceOverlap (log space).
  * SetAbortExecute(1) (from C++ or pvpython) stops the relaxation at its next check, and
  * the state reached is output with `Aborted` = 1. ParaView 5.11's GUI greys its abort button out
  * for plugin filters: a run cannot be stopped from the GUI.

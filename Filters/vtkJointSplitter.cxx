@@ -151,8 +151,9 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
   splitOptions.smallFaceEdge = this->SmallFaceEdgeLength;
 
   try {
-    const jointmesh::NetworkGeometry geometry = jointmesh::PrepareNetwork(joints.network, options);
-    this->UpdateProgress(0.5);
+    // The geometry (validation, pairwise intersections) is the first half of the progress.
+    const jointmesh::NetworkGeometry geometry = jointmesh::PrepareNetwork(
+        joints.network, options, [this](double f) { this->UpdateProgress(0.5 * f); });
     const jointmesh::SplitResult split = jointmesh::SplitPaper(geometry, splitOptions);
     if (!geometry.diagnostics.empty()) {
       vtkWarningMacro(<< jointmesh_vtk::JoinMessages(geometry.diagnostics));

@@ -230,7 +230,7 @@
       <Hints>
         <ShowInMenu category="Joint Network" />
         <!-- Surface, not Surface With Edges: on a dense mesh the black triangle edges cover the
-             set colours (dfn128 at r = 0.2 looks dark grey), and the only dark lines left are
+             set colours (dfn128 turns dark blue all over), and the only dark lines left are
              the Intersections (drawn black and 3 px wide by Plugin/JointMeshDisplays.cxx). -->
         <RepresentationType view="RenderView" type="Surface" port="0" />
         <RepresentationType view="RenderView" type="Points" port="1" />

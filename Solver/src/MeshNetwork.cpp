@@ -2,6 +2,7 @@
 #include "jointmesh/MeshNetwork.h"
 
 #include "conforming/MeshConforming.h"
+#include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
 #include "paper/MeshPaper.h"
 
@@ -38,7 +39,10 @@ double LargestDiameter(const NetworkGeometry& geometry) {
 MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& options,
                              const ProgressCallback& progress) {
   detail::Stopwatch watch;
-  const NetworkGeometry geometry = PrepareNetwork(network, options.geometry);
+  // The geometry's share of the progress; its answer (abort) is asked from the meshing on.
+  const NetworkGeometry geometry = PrepareNetwork(network, options.geometry, [&](double fraction) {
+    if (progress) progress(detail::ProgressShares::kGeometryEnd * fraction, 0.0);
+  });
   if (geometry.joints.empty()) {
     MeshResult result;
     result.report.diagnostics = geometry.diagnostics;

@@ -20,9 +20,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 using jointmesh_test::Field;
 using jointmesh_test::MessageLog;
@@ -225,4 +228,49 @@ TEST(FilterConforming, RemoveSmallFacesWarnsThatItIsPaperOnly) {
       jointmesh_test::Contains(log->AllWarnings(), "RemoveSmallFaces applies to the Paper method only"))
       << log->AllWarnings();
   EXPECT_EQ(Field(f->GetOutput(0), Self::NUMBER_OF_FACES), 2);  // no joint dropped
+}
+
+namespace {
+
+/// Every ProgressEvent's value, in order.
+class ProgressLog : public vtkCommand {
+ public:
+  static ProgressLog* New() { return new ProgressLog; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    values.push_back(*static_cast<double*>(data));
+  }
+  std::vector<double> values;
+};
+
+}  // namespace
+
+// Issue 16: the progress bar moves through the whole conforming run, not only at its end. On
+// two_joints (one pair, two joints, done in a fraction of a second) the geometry, the joint
+// graphs, the 1D discretisation, the joints' interiors, the split passes and the end each
+// report: more than 5 distinct values strictly between 0 and 1 (main's build reported 0, 0.5
+// and 1), never decreasing, the last 1. With 1 and with 2 OpenMP threads (progress comes from
+// the calling thread only).
+TEST(FilterConforming, ProgressMovesThroughThePhases) {
+  for (int threads : {1, 2}) {
+    vtkNew<Self> f;
+    f->SetInputData(ReadCase("two_joints"));
+    f->SetNumberOfThreads(threads);
+    vtkNew<ProgressLog> progress;
+    f->AddObserver(vtkCommand::ProgressEvent, progress);
+    vtkNew<MessageLog> log;
+    ASSERT_EQ(jointmesh_test::Run(f, log), 1) << log->AllErrors();
+    const std::vector<double>& v = progress->values;
+    std::string list;
+    for (double p : v) list += std::to_string(p) + " ";
+    ASSERT_FALSE(v.empty());
+    EXPECT_DOUBLE_EQ(v.back(), 1.0) << list;
+    for (std::size_t k = 1; k < v.size(); ++k)
+      EXPECT_GE(v[k], v[k - 1]) << threads << " threads, " << k << ": " << list;
+    std::set<double> between;
+    for (double p : v)
+      if (p > 0.0 && p < 1.0) between.insert(p);
+    EXPECT_GT(between.size(), 5u) << threads << " threads: " << list;
+    EXPECT_LT(*std::min_element(v.begin(), v.end()), 0.1) << list;  // starts low
+    std::printf("%d threads, %zu reports: %s\n", threads, v.size(), list.c_str());
+  }
 }

@@ -393,10 +393,14 @@ TEST(Mesher, OneAndTwoThreadsIdenticalDifferentSeedsDiffer) {
 
 TEST(Mesher, AbortFromProgressStopsWithinOneCheckInterval) {
   int calls = 0;
-  const MeshResult m = MeshNetwork(test::LoadCase("dfn128"), PaperMethodOptions(), [&](double, double) {
-    ++calls;
-    return calls < 3;  // abort at the third check
-  });
+  // The relaxation's checks report its max overlap; the phases before it (geometry, splitting,
+  // seeding) report 0 and are not asked to stop.
+  const MeshResult m =
+      MeshNetwork(test::LoadCase("dfn128"), PaperMethodOptions(), [&](double, double overlap) {
+        if (overlap == 0.0) return true;
+        ++calls;
+        return calls < 3;  // abort at the third check
+      });
   EXPECT_TRUE(m.report.aborted);
   EXPECT_FALSE(m.report.converged);
   EXPECT_EQ(calls, 3);

@@ -8,6 +8,7 @@
 #include "conforming/MeshJointInterior.h"
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
+#include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
 
 #include <algorithm>
@@ -68,22 +69,37 @@ struct Network {
 };
 
 // Every joint's interior, in parallel over joints (each joint is independent, so the result
-// does not depend on the thread count). Progress from the calling thread only.
+// does not depend on the thread count). Progress from the calling thread only (OpenMP's thread
+// 0), at the relaxation's checks and after each of its joints: the finished joints' share of the
+// total work, a joint weighing its area in r^2 (about its node count; joints run largest first,
+// so a count of joints would run ahead of the time), from kDiscretizationEnd to kInteriorsEnd.
 std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback& progress, bool& abortedOut) {
+  using Shares = detail::ProgressShares;
   const std::size_t nJoints = net.geometry.joints.size();
   std::vector<JointMesh> meshes(nJoints);
+  std::vector<unsigned long long> work(nJoints);
+  unsigned long long totalWork = 0;
+  for (std::size_t k = 0; k < nJoints; ++k) {
+    const double area = net.geometry.joints[k].polygon.Area() / (net.radius * net.radius);
+    work[k] = 1 + static_cast<unsigned long long>(std::clamp(area, 0.0, 1e15));
+    totalWork += work[k];
+  }
   std::atomic<bool> aborted{false};
-  std::atomic<std::size_t> done{0};
+  std::atomic<unsigned long long> done{0};
   std::exception_ptr failure;
+  const auto report = [&]() {
+    if (!progress || omp_get_thread_num() != 0 || aborted.load()) return;
+    const double fraction = static_cast<double>(done.load()) / static_cast<double>(std::max(totalWork, 1ULL));
+    if (!progress(
+            Shares::kDiscretizationEnd + (Shares::kInteriorsEnd - Shares::kDiscretizationEnd) * fraction,
+            0.0))
+      aborted.store(true);
+  };
 #pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
   for (int o = 0; o < static_cast<int>(nJoints); ++o) {
     const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
     const std::function<bool()> keepGoing = [&]() {
-      if (progress && omp_get_thread_num() == 0 && !aborted.load())
-        if (!progress(
-                static_cast<double>(done.load()) / static_cast<double>(std::max<std::size_t>(nJoints, 1)),
-                0.0))
-          aborted.store(true);
+      report();
       return !aborted.load();
     };
     try {
@@ -92,7 +108,8 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
 #pragma omp critical(jointmesh_conforming_failure)
       if (!failure) failure = std::current_exception();
     }
-    ++done;
+    done += work[k];
+    report();
   }
   if (failure) std::rethrow_exception(failure);
   abortedOut = aborted.load();
@@ -102,10 +119,16 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
 // Shared pieces the local refinement of some joint wanted split: split in every joint that has
 // them, then the joints that changed are finished again from their smoothed interior nodes, in
 // parallel. Repeated while requests come, at most conf.splitPasses times. Returns the splits.
-std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes) {
+// Progress (observation only) at the start of each pass, up to kSplitPassesEnd.
+std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const ProgressCallback& progress) {
+  using Shares = detail::ProgressShares;
   const std::size_t nJoints = net.geometry.joints.size();
+  const int passes = net.options.conforming.splitPasses;
   std::size_t splits = 0;
-  for (int pass = 0; pass < net.options.conforming.splitPasses; ++pass) {
+  for (int pass = 0; pass < passes; ++pass) {
+    if (progress)
+      progress(Shares::kInteriorsEnd + (Shares::kSplitPassesEnd - Shares::kInteriorsEnd) * pass / passes,
+               0.0);
     const std::vector<std::array<int, 2>> requests = CollectRequests(meshes);
     if (requests.empty()) break;
     std::vector<char> changed(nJoints, 0);
@@ -135,15 +158,22 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   report.diagnostics = geometry.diagnostics;
   const detail::Stopwatch watch;
 
+  // The phases' ends on the progress scale (observation: abort is asked in MeshInteriors).
+  const auto phaseDone = [&](double fraction) {
+    if (progress) progress(fraction, 0.0);
+  };
   const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
+  phaseDone(detail::ProgressShares::kGraphsEnd);
   Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, options.conforming.grading);
+  phaseDone(detail::ProgressShares::kDiscretizationEnd);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + watch.Seconds();
   report.faces = geometry.joints.size();
   Network net(geometry, options, radius, std::move(d));
 
   std::vector<JointMesh> meshes = MeshInteriors(net, progress, report.aborted);
-  const std::size_t splits = report.aborted ? 0 : SplitPasses(net, meshes);
+  const std::size_t splits = report.aborted ? 0 : SplitPasses(net, meshes, progress);
+  if (!report.aborted) phaseDone(detail::ProgressShares::kSplitPassesEnd);
   AssembleConforming(geometry, net.d, meshes, options, splits, result);
   return result;
 }

@@ -7,6 +7,7 @@
 #include "geometry/FindOverlappingBoxes.h"
 #include "geometry/IntersectPolygons.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace jointmesh {
@@ -69,7 +70,8 @@ bool IsSimple(const std::vector<Vec2>& p) {
 
 }  // namespace
 
-NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options) {
+NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options,
+                               const std::function<void(double fraction)>& progress) {
   NetworkGeometry g;
   ValidationResult valid = ValidateNetwork(network, options.validation);
   if (HasErrors(valid.diagnostics) && !options.skipBadJoints) {
@@ -127,13 +129,20 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
     diameter[i] = g.joints[i].polygon.Diameter();
   }
 
+  constexpr double kValidated = 0.2;  // share of the validation and clipping
+  if (progress) progress(kValidated);
   detail::Stopwatch watch;
   const auto pairs = FindOverlappingBoxes(boxes);
   g.secondsPairSearch = watch.Lap();
 
   std::vector<Diagnostic> overlaps;
   std::vector<char> dropped(n, 0);  // with skipBadJoints: the later joint of an overlapping pair
+  const std::size_t stride = std::max<std::size_t>(1, pairs.size() / 50);
+  std::size_t done = 0;
   for (const auto& [a, b] : pairs) {
+    if (progress && ++done % stride == 0)
+      progress(kValidated +
+               (1.0 - kValidated) * static_cast<double>(done) / static_cast<double>(pairs.size()));
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     const double tolerance = detail::kMergeTolerance * std::max(diameter[ua], diameter[ub]);
     const detail::Contact c =
@@ -157,6 +166,7 @@ NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOption
     }
   }
   g.secondsIntersection = watch.Seconds();
+  if (progress) progress(1.0);
   if (overlaps.empty()) return g;
   g.diagnostics.insert(g.diagnostics.end(), overlaps.begin(), overlaps.end());
   if (!options.skipBadJoints) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "paper/MeshPaper.h"
 
+#include "core/ProgressShares.h"
 #include "core/StallWatch.h"
 #include "core/Stopwatch.h"
 #include "jointmesh/paper/SplitPaper.h"
@@ -195,9 +196,13 @@ MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options
   report.removedFaces = faces.split.removed;
   report.faces = faces.split.faces.size();
   report.secondsGeometry = watch.Lap();
+  // The phases before the relaxation report their end (maxOverlap 0: not a relaxation check);
+  // their answer is not asked, the relaxation's first check honours an abort.
+  if (progress) progress(detail::ProgressShares::kPaperSplitEnd, 0.0);
 
   Particles particles = SeedFaces(faces.polygons, options, radius, report);
   report.secondsSeed = watch.Lap();
+  if (progress) progress(detail::ProgressShares::kPaperSeedEnd, 0.0);
 
   RelaxFaces(faces, options, maxDiameter, progress, particles, report);
   report.secondsRelax = watch.Lap();

@@ -9,6 +9,7 @@
 #include "jointmesh/geometry/Validation.h"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,7 +69,11 @@ struct NetworkGeometry {
 /// joints become Error diagnostics instead, and of each coplanar-overlapping pair the later joint
 /// is left out (two Error diagnostics: the pair, and the joint left out); the rest goes on.
 /// Joints wholly outside the clipping domain are left out with a Warning naming them; clipped
-/// joints get an Info with the areas before and after.
-NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options);
+/// joints get an Info with the areas before and after. `progress`, when given, is told the
+/// fraction done (0..1, never decreasing, from the calling thread): 0.2 once the joints are
+/// validated and clipped, then up to 1 as the candidate pairs are intersected (some 50 calls).
+/// Observation only (the geometry is quick next to the meshing; abort is asked there).
+NetworkGeometry PrepareNetwork(const JointNetwork& network, const GeometryOptions& options,
+                               const std::function<void(double fraction)>& progress = {});
 
 }  // namespace jointmesh
