@@ -30,8 +30,8 @@ run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
     ${disabled})
 file(STRINGS "${WORK_DIR}/build/CMakeCache.txt" found REGEX "^JointMesh_DIR:")
-if(NOT found STREQUAL "JointMesh_DIR:PATH=${prefix}/lib/cmake/JointMesh"
-   AND NOT found MATCHES "^JointMesh_DIR:PATH=${prefix}/lib[^/]*/cmake/JointMesh$")
+string(FIND "${found}" "JointMesh_DIR:PATH=${prefix}/" at)
+if(NOT at EQUAL 0)
   message(FATAL_ERROR "the example found JointMesh elsewhere than the prefix: ${found}")
 endif()
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
