@@ -65,6 +65,7 @@ add_library(JointMeshSolver STATIC
   src/conforming/SharedPieces.cpp
   src/conforming/AssembleConforming.cpp
   src/conforming/MeshConforming.cpp
+  src/conforming/Ownership.cpp
 
   src/MeshNetwork.cpp
 

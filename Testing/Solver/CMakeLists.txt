@@ -72,3 +72,8 @@ if(gmsh_python_ok EQUAL 0)
 else()
   message(STATUS "JointMesh: no python3 with gmsh (python3-gmsh), no gmsh read-back tests")
 endif()
+
+# Issue 15: the conforming method on simulated ranks (threads), against the one-rank mesh; the
+# hexagons are the benchmarks' generator.
+jointmesh_solver_test(conforming/TestDistributedConforming.cpp)
+target_include_directories(TestDistributedConforming PRIVATE "${PROJECT_SOURCE_DIR}/bench")

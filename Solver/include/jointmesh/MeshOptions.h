@@ -4,6 +4,7 @@
 /// @brief Every option of MeshNetwork with its default: the common ones, then one block per
 /// concern (geometry, the Paper method, the Conforming method).
 
+#include "jointmesh/Distributed.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
 #include "jointmesh/relax/RelaxOptions.h"
 
@@ -152,6 +153,9 @@ struct MeshOptions {
   GeometryOptions geometry;
   PaperOptions paper;
   ConformingOptions conforming;
+  /// Conforming method under MPI (issue 15): this rank meshes only the joints it owns
+  /// (BalanceJoints); the default is one rank. The Paper method ignores it.
+  RankExchange distributed;
 };
 
 /// Fraction done in [0, 1] and the current max overlap / r; return false to abort.

@@ -9,6 +9,7 @@
 #include "jointmesh/mesh/Quality.h"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace jointmesh {
@@ -56,6 +57,18 @@ struct MeshResult {
   std::vector<char> nodeOnIntersection;
   /// Conforming method: every intersection segment as a polyline of nodes (empty for Paper).
   std::vector<IntersectionLine> intersections;
+  /// Conforming method: the numbering of the whole network, the same for every rank count (the
+  /// one-rank run's node and triangle indices): the 1D nodes in their discretisation order, then
+  /// every joint's interior nodes, joint after joint; triangles joint after joint. With one rank
+  /// node i has global id i. Empty for the Paper method.
+  std::vector<std::int64_t> nodeGlobalId, triangleGlobalId;
+  /// Conforming method: the rank owning each node, the owner of the lowest joint index that has
+  /// the node (a shared node is in the piece of every rank owning one of its joints).
+  std::vector<int> nodeOwnerRank;
+  /// Conforming method: the owner rank of every prepared joint (BalanceJoints), and the whole
+  /// network's node and triangle counts (the union of the pieces, each shared node once).
+  std::vector<int> jointOwnerRank;
+  std::size_t globalNodes = 0, globalTriangles = 0;
   RunReport report;
 };
 

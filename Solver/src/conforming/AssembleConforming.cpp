@@ -4,6 +4,7 @@
 #include "jointmesh/mesh/Quality.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -17,46 +18,91 @@ struct Totals {
   double secondsSmooth = 0;
 };
 
-// The 1D nodes, once each, owned by the lowest joint that has them.
-void AddOneDNodes(const NetworkGeometry& geometry, const Discretization1D& d, MeshResult& result) {
+// The 1D nodes of this rank's joints (all of them with one rank), once each, in global order;
+// nodeFace is the lowest joint that has the node, which also names its owner rank. Returns per
+// global 1D node its index in the piece (-1 when no joint of this rank has it).
+std::vector<int> AddOneDNodes(const NetworkGeometry& geometry, const Discretization1D& d, int rank,
+                              MeshResult& result) {
   const std::size_t n1 = d.nodes.size();
-  result.nodes = d.nodes;
-  result.nodeFace.assign(n1, -1);
-  result.nodeJointId.assign(n1, -1);
-  result.nodeBoundary.assign(d.onBoundary.begin(), d.onBoundary.end());
-  result.nodeOnIntersection.assign(d.onIntersection.begin(), d.onIntersection.end());
+  std::vector<int> lowest(n1, -1);
+  std::vector<char> here(n1, 0);
   for (std::size_t k = 0; k < d.joints.size(); ++k)
-    for (int id : d.joints[k].nodes)
-      if (result.nodeFace[static_cast<std::size_t>(id)] < 0) {
-        result.nodeFace[static_cast<std::size_t>(id)] = static_cast<int>(k);
-        result.nodeJointId[static_cast<std::size_t>(id)] = geometry.joints[k].id;
-      }
+    for (int id : d.joints[k].nodes) {
+      const auto i = static_cast<std::size_t>(id);
+      if (lowest[i] < 0) lowest[i] = static_cast<int>(k);
+      if (result.jointOwnerRank[k] == rank) here[i] = 1;
+    }
+  std::vector<int> local(n1, -1);
+  for (std::size_t i = 0; i < n1; ++i) {
+    if (!here[i]) continue;
+    local[i] = static_cast<int>(result.nodes.size());
+    const auto k = static_cast<std::size_t>(lowest[i]);
+    result.nodes.push_back(d.nodes[i]);
+    result.nodeFace.push_back(lowest[i]);
+    result.nodeJointId.push_back(geometry.joints[k].id);
+    result.nodeBoundary.push_back(d.onBoundary[i]);
+    result.nodeOnIntersection.push_back(d.onIntersection[i]);
+    result.nodeGlobalId.push_back(static_cast<std::int64_t>(i));
+    result.nodeOwnerRank.push_back(result.jointOwnerRank[k]);
+  }
+  return local;
 }
+
+// Where joint k's interior nodes and triangles start in the global numbering.
+struct Offsets {
+  std::int64_t node = 0, triangle = 0;
+};
 
 // Joint k's interior nodes and its triangles (local ids: its 1D nodes, then its interior ones).
 void AddJoint(std::size_t k, const ValidJoint& joint, const JointMesh& m, const JointNodes1D& jn,
-              MeshResult& result) {
+              const std::vector<int>& local1D, Offsets first, MeshResult& result) {
   const int base = static_cast<int>(result.nodes.size());
   for (const Vec2& q : m.interior) {
+    const auto i = static_cast<std::size_t>(&q - m.interior.data());
     result.nodes.push_back(joint.polygon.plane.Lift(q));
     result.nodeFace.push_back(static_cast<int>(k));
     result.nodeJointId.push_back(joint.id);
-    result.nodeBoundary.push_back(m.interiorOnBoundary[static_cast<std::size_t>(&q - m.interior.data())]);
+    result.nodeBoundary.push_back(m.interiorOnBoundary[i]);
     result.nodeOnIntersection.push_back(0);
+    result.nodeGlobalId.push_back(first.node + static_cast<std::int64_t>(i));
+    result.nodeOwnerRank.push_back(result.jointOwnerRank[k]);
   }
   const int nLocal1D = static_cast<int>(jn.nodes.size());
   for (const auto& t : m.triangles) {
     std::array<int, 3> g{};
-    for (int c = 0; c < 3; ++c)
-      g[static_cast<std::size_t>(c)] =
-          t[static_cast<std::size_t>(c)] < nLocal1D
-              ? jn.nodes[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])]
-              : base + t[static_cast<std::size_t>(c)] - nLocal1D;
+    for (std::size_t c = 0; c < 3; ++c)
+      g[c] = t[c] < nLocal1D ? local1D[static_cast<std::size_t>(jn.nodes[static_cast<std::size_t>(t[c])])]
+                             : base + t[c] - nLocal1D;
+    result.triangleGlobalId.push_back(first.triangle + (&t - m.triangles.data()));
     result.triangles.push_back(g);
     result.triangleFace.push_back(static_cast<int>(k));
     result.triangleJointId.push_back(joint.id);
     result.triangleSetId.push_back(joint.setId);
   }
+}
+
+// Every joint's first global interior node and triangle: the 1D nodes first, then the joints in
+// order, from every rank's counts of its own joints (summed over ranks).
+std::vector<Offsets> GlobalOffsets(const std::vector<JointMesh>& meshes, const MeshOptions& options,
+                                   std::size_t n1, const std::vector<int>& owner, MeshResult& result) {
+  const std::size_t nJ = meshes.size();
+  std::vector<double> counts(2 * nJ, 0.0);
+  for (std::size_t k = 0; k < nJ; ++k)
+    if (owner[k] == options.distributed.rank) {
+      counts[k] = static_cast<double>(meshes[k].interior.size());
+      counts[nJ + k] = static_cast<double>(meshes[k].triangles.size());
+    }
+  if (options.distributed.ranks > 1) counts = options.distributed.sumAll(counts);
+  std::vector<Offsets> first(nJ);
+  Offsets next{static_cast<std::int64_t>(n1), 0};
+  for (std::size_t k = 0; k < nJ; ++k) {
+    first[k] = next;
+    next.node += static_cast<std::int64_t>(counts[k]);
+    next.triangle += static_cast<std::int64_t>(counts[nJ + k]);
+  }
+  result.globalNodes = static_cast<std::size_t>(next.node);
+  result.globalTriangles = static_cast<std::size_t>(next.triangle);
+  return first;
 }
 
 // What a joint's relaxation that did not converge reports: stalled, aborted, off, or at its limit.
@@ -131,17 +177,26 @@ void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D&
                         const std::vector<JointMesh>& meshes, const MeshOptions& options,
                         std::size_t sharedSplits, MeshResult& result) {
   RunReport& report = result.report;
-  AddOneDNodes(geometry, d, result);
+  const int rank = options.distributed.rank;
+  const std::vector<int>& owner = result.jointOwnerRank;
+  const std::vector<Offsets> first = GlobalOffsets(meshes, options, d.nodes.size(), owner, result);
+  const std::vector<int> local1D = AddOneDNodes(geometry, d, rank, result);
   report.converged = true;
   Totals totals;
   for (std::size_t k = 0; k < geometry.joints.size(); ++k) {
-    AddJoint(k, geometry.joints[k], meshes[k], d.joints[k], result);
+    if (owner[k] != rank) continue;
+    AddJoint(k, geometry.joints[k], meshes[k], d.joints[k], local1D, first[k], result);
     Tally(geometry.joints[k], meshes[k], options, totals, report);
   }
-  for (const IntersectionPolyline& pl : d.polylines)
+  // Each intersection line once over the ranks: in the piece of its first joint's owner.
+  for (const IntersectionPolyline& pl : d.polylines) {
+    if (owner[static_cast<std::size_t>(pl.jointA)] != rank) continue;
+    std::vector<int> nodes;
+    for (int id : pl.nodes) nodes.push_back(local1D[static_cast<std::size_t>(id)]);
     result.intersections.push_back({geometry.joints[static_cast<std::size_t>(pl.jointA)].id,
-                                    geometry.joints[static_cast<std::size_t>(pl.jointB)].id, pl.nodes});
-  report.particles = result.nodes.size();
+                                    geometry.joints[static_cast<std::size_t>(pl.jointB)].id, nodes});
+  }
+  report.particles = result.globalNodes;
   result.triangleQuality = RadiusRatios(result.nodes, result.triangles);
   report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
   Diagnostic summary;

@@ -31,6 +31,14 @@ std::vector<int> LargestFirst(const NetworkGeometry& geometry) {
   return order;
 }
 
+// The owner rank of every joint, by its expected node count area / (2r)^2.
+std::vector<int> JointOwners(const NetworkGeometry& geometry, const RankExchange& ex, double radius) {
+  std::vector<double> weights;
+  weights.reserve(geometry.joints.size());
+  for (const ValidJoint& j : geometry.joints) weights.push_back(j.polygon.Area() / (4 * radius * radius));
+  return BalanceJoints(weights, std::max(ex.ranks, 1));
+}
+
 double LargestDiameter(const NetworkGeometry& geometry) {
   double dMax = 0;
   for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
@@ -49,7 +57,10 @@ struct Network {
         boundaryShared(SharedBoundaryPieces(d)),
         acute(AcuteWedges(g, d.features, r)),
         order(LargestFirst(g)),
+        owner(JointOwners(g, o.distributed, r)),
         threads(o.numberOfThreads > 0 ? o.numberOfThreads : omp_get_max_threads()) {}
+
+  bool Owned(std::size_t k) const { return owner[k] == options.distributed.rank; }
 
   JointContext Joint(std::size_t k) const {
     return {geometry.joints[k], k,      d,    d.joints[k], boundaryShared[k],
@@ -64,6 +75,7 @@ struct Network {
   std::vector<std::vector<char>> boundaryShared;  // per joint: SharedBoundaryPieces
   const std::vector<std::vector<AcuteWedge>> acute;
   const std::vector<int> order;  // joint indices, largest first (load balance)
+  const std::vector<int> owner;  // per joint: the rank that meshes it (BalanceJoints)
   const int threads;             // OpenMP threads over joints
 };
 
@@ -87,7 +99,7 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
       return !aborted.load();
     };
     try {
-      if (!aborted.load()) meshes[k] = MeshJointInterior(net.Joint(k), keepGoing);
+      if (!aborted.load() && net.Owned(k)) meshes[k] = MeshJointInterior(net.Joint(k), keepGoing);
     } catch (...) {
 #pragma omp critical(jointmesh_conforming_failure)
       if (!failure) failure = std::current_exception();
@@ -99,6 +111,21 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
   return meshes;
 }
 
+// The union of every rank's split requests, sorted, without repeats (the requests themselves
+// with one rank).
+std::vector<std::array<int, 2>> AllRequests(const RankExchange& ex, std::vector<std::array<int, 2>> own) {
+  if (ex.ranks <= 1) return own;
+  std::vector<int> flat;
+  flat.reserve(2 * own.size());
+  for (const auto& q : own) flat.insert(flat.end(), q.begin(), q.end());
+  const std::vector<int> all = ex.allGather(flat);
+  std::vector<std::array<int, 2>> requests;
+  for (std::size_t i = 0; i + 1 < all.size(); i += 2) requests.push_back({all[i], all[i + 1]});
+  std::sort(requests.begin(), requests.end());
+  requests.erase(std::unique(requests.begin(), requests.end()), requests.end());
+  return requests;
+}
+
 // Shared pieces the local refinement of some joint wanted split: split in every joint that has
 // them, then the joints that changed are finished again from their smoothed interior nodes, in
 // parallel. Repeated while requests come, at most conf.splitPasses times. Returns the splits.
@@ -106,7 +133,10 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes) {
   const std::size_t nJoints = net.geometry.joints.size();
   std::size_t splits = 0;
   for (int pass = 0; pass < net.options.conforming.splitPasses; ++pass) {
-    const std::vector<std::array<int, 2>> requests = CollectRequests(meshes);
+    // Under MPI every rank's requests (its own joints') are merged, so that every rank splits
+    // the same pieces and keeps the same 1D nodes.
+    const std::vector<std::array<int, 2>> requests =
+        AllRequests(net.options.distributed, CollectRequests(meshes));
     if (requests.empty()) break;
     std::vector<char> changed(nJoints, 0);
     splits += SplitSharedPieces(requests, net.d, changed);
@@ -115,7 +145,7 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
     for (int o = 0; o < static_cast<int>(nJoints); ++o) {
       const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
-      if (!changed[k]) continue;
+      if (!changed[k] || !net.Owned(k)) continue;
       const detail::Stopwatch watch;
       FinishJoint(net.Joint(k), meshes[k]);
       meshes[k].secondsTriangulate += watch.Seconds();
@@ -143,7 +173,11 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   Network net(geometry, options, radius, std::move(d));
 
   std::vector<JointMesh> meshes = MeshInteriors(net, progress, report.aborted);
+  // An abort on one rank stops every rank before the collective split passes.
+  const RankExchange& ex = options.distributed;
+  if (ex.ranks > 1) report.aborted = ex.sumAll({report.aborted ? 1.0 : 0.0})[0] > 0;
   const std::size_t splits = report.aborted ? 0 : SplitPasses(net, meshes);
+  result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);
   return result;
 }

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Issue 15, conforming method on several ranks, simulated in one process (one thread per rank,
+// the collectives through a barrier): the union of the rank pieces merged by global node id is
+// the one-rank mesh exactly (same coordinates bit for bit, same triangles as global-id triples),
+// every node has one owner, and the one-rank numbering is the identity.
+#include "RandomHexagons.h"
+#include "TestSupport.h"
+#include "jointmesh/Distributed.h"
+#include "jointmesh/MeshNetwork.h"
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace jointmesh {
+namespace {
+
+// The collectives of `ranks` threads: every rank deposits its values, waits for the others,
+// reads all, waits again (so that the slots can be reused by the next call).
+class Hub {
+ public:
+  explicit Hub(int ranks) : ranks_(ranks), ints_(static_cast<std::size_t>(ranks)), sums_(ints_.size()) {}
+
+  RankExchange Exchange(int rank) {
+    RankExchange ex;
+    ex.rank = rank;
+    ex.ranks = ranks_;
+    ex.allGather = [this, rank](const std::vector<int>& v) {
+      ints_[static_cast<std::size_t>(rank)] = v;
+      Barrier();
+      std::vector<int> all;
+      for (const auto& s : ints_) all.insert(all.end(), s.begin(), s.end());
+      Barrier();
+      return all;
+    };
+    ex.sumAll = [this, rank](const std::vector<double>& v) {
+      sums_[static_cast<std::size_t>(rank)] = v;
+      Barrier();
+      std::vector<double> sum(v.size(), 0.0);
+      for (const auto& s : sums_)
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += s[i];
+      Barrier();
+      return sum;
+    };
+    return ex;
+  }
+
+ private:
+  void Barrier() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const long generation = generation_;
+    if (++arrived_ == ranks_) {
+      arrived_ = 0;
+      ++generation_;
+      cv_.notify_all();
+    } else {
+      cv_.wait(lock, [&] { return generation_ != generation; });
+    }
+  }
+
+  const int ranks_;
+  std::vector<std::vector<int>> ints_;
+  std::vector<std::vector<double>> sums_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int arrived_ = 0;
+  long generation_ = 0;
+};
+
+MeshOptions Options(double r) {
+  MeshOptions o;
+  o.method = Method::Conforming;
+  o.particleRadius = r;
+  o.numberOfThreads = 1;
+  return o;
+}
+
+std::vector<MeshResult> MeshOnRanks(const JointNetwork& net, double r, int ranks) {
+  Hub hub(ranks);
+  std::vector<MeshResult> pieces(static_cast<std::size_t>(ranks));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < ranks; ++k)
+    threads.emplace_back([&, k] {
+      MeshOptions o = Options(r);
+      o.distributed = hub.Exchange(k);
+      pieces[static_cast<std::size_t>(k)] = MeshNetwork(net, o);
+    });
+  for (std::thread& t : threads) t.join();
+  return pieces;
+}
+
+bool SameBits(const Vec3& a, const Vec3& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+}
+
+// The union of `pieces` by global id against the one-rank mesh `one`.
+void ExpectUnionIsOneRank(const MeshResult& one, const std::vector<MeshResult>& pieces) {
+  const int ranks = static_cast<int>(pieces.size());
+  std::map<std::int64_t, Vec3> position;
+  std::map<std::int64_t, int> owners, copies;
+  std::set<std::array<std::int64_t, 3>> triangles;
+  std::set<std::int64_t> triangleIds;
+  std::size_t sharedIntersectionNodes = 0;
+  for (int rank = 0; rank < ranks; ++rank) {
+    const MeshResult& p = pieces[static_cast<std::size_t>(rank)];
+    ASSERT_EQ(p.nodeGlobalId.size(), p.nodes.size());
+    ASSERT_EQ(p.triangleGlobalId.size(), p.triangles.size());
+    EXPECT_EQ(p.globalNodes, one.nodes.size());
+    EXPECT_EQ(p.globalTriangles, one.triangles.size());
+    EXPECT_EQ(p.report.particles, one.nodes.size());
+    EXPECT_LT(p.nodes.size(), one.nodes.size()) << "rank " << rank << " holds the whole mesh";
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      const std::int64_t g = p.nodeGlobalId[i];
+      ASSERT_GE(g, 0);
+      ASSERT_LT(g, static_cast<std::int64_t>(one.nodes.size()));
+      const auto [it, fresh] = position.emplace(g, p.nodes[i]);
+      if (!fresh) {
+        EXPECT_TRUE(SameBits(it->second, p.nodes[i])) << "node " << g << " differs between ranks";
+        if (p.nodeOnIntersection[i]) ++sharedIntersectionNodes;
+      }
+      EXPECT_TRUE(SameBits(one.nodes[static_cast<std::size_t>(g)], p.nodes[i])) << "node " << g;
+      ++copies[g];
+      if (p.nodeOwnerRank[i] == rank) ++owners[g];
+    }
+    for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+      std::array<std::int64_t, 3> ids{};
+      for (std::size_t c = 0; c < 3; ++c)
+        ids[c] = p.nodeGlobalId[static_cast<std::size_t>(p.triangles[t][c])];
+      EXPECT_TRUE(triangles.insert(ids).second) << "triangle on two ranks";
+      const std::int64_t tg = p.triangleGlobalId[t];
+      EXPECT_TRUE(triangleIds.insert(tg).second);
+      const auto& ref = one.triangles[static_cast<std::size_t>(tg)];
+      EXPECT_EQ(ids, (std::array<std::int64_t, 3>{ref[0], ref[1], ref[2]})) << "triangle " << tg;
+    }
+  }
+  EXPECT_EQ(position.size(), one.nodes.size());
+  EXPECT_EQ(triangles.size(), one.triangles.size());
+  for (const auto& [g, n] : owners) EXPECT_EQ(n, 1) << "node " << g << " has " << n << " owners";
+  EXPECT_EQ(owners.size(), one.nodes.size());
+  // The split is real: some intersection nodes are held by two ranks (with one id).
+  EXPECT_GT(sharedIntersectionNodes, 0u);
+}
+
+void CheckNetwork(const JointNetwork& net, double r) {
+  const MeshResult one = MeshNetwork(net, Options(r));
+  ASSERT_GT(one.nodes.size(), 1000u);
+  for (std::size_t i = 0; i < one.nodes.size(); ++i)
+    ASSERT_EQ(one.nodeGlobalId[i], static_cast<std::int64_t>(i));
+  for (std::size_t t = 0; t < one.triangles.size(); ++t)
+    ASSERT_EQ(one.triangleGlobalId[t], static_cast<std::int64_t>(t));
+  for (int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    ExpectUnionIsOneRank(one, MeshOnRanks(net, r, ranks));
+  }
+}
+
+TEST(DistributedConforming, Dfn128UnionIsOneRankMesh) { CheckNetwork(test::LoadCase("dfn128"), 0.2); }
+
+TEST(DistributedConforming, HexagonsUnionIsOneRankMesh) {
+  CheckNetwork(bench::RandomHexagons(200, bench::DefaultSide(200), 7), 0.1);
+}
+
+// Hand-made weights: heaviest first to the lightest rank, ties to the lowest rank and index.
+TEST(DistributedConforming, BalanceJoints) {
+  EXPECT_EQ(BalanceJoints({5, 1, 4, 2, 2}, 2), (std::vector<int>{0, 1, 1, 1, 0}));
+  EXPECT_EQ(BalanceJoints({1, 1, 1}, 1), (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(BalanceJoints({3, 3, 3}, 3), (std::vector<int>{0, 1, 2}));
+}
+
+}  // namespace
+}  // namespace jointmesh
