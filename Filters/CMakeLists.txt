@@ -13,6 +13,7 @@ vtk_module_add_module(JointMesh::Filters
   PRIVATE_CLASSES
     vtkJointNetworkOutput
     vtkJointNetworkConversion
+    vtkJointDistributed
     vtkJointProperties
   # Installed with the module (the public headers include it); not wrapped (no class).
   NOWRAP_HEADERS

@@ -73,7 +73,17 @@ inline constexpr const char* NumberOfIntersectionNodes = "NumberOfIntersectionNo
 inline constexpr const char* NumberOfSmallFeatures = "NumberOfSmallFeatures";
 inline constexpr const char* SkippedJointIds = "SkippedJointIds";
 inline constexpr const char* RemovedFaceJointIds = "RemovedFaceJointIds";
-inline constexpr const char* GatheredFromRanks = "GatheredFromRanks";
+/// Issue 15: the rank count, this rank, the whole network's triangles, this rank's piece and
+/// every rank's SecondsTotal (one value per rank).
+inline constexpr const char* NumberOfRanks = "NumberOfRanks";
+inline constexpr const char* Rank = "Rank";
+inline constexpr const char* NumberOfTriangles = "NumberOfTriangles";
+inline constexpr const char* RankNumberOfParticles = "RankNumberOfParticles";
+inline constexpr const char* RankNumberOfTriangles = "RankNumberOfTriangles";
+inline constexpr const char* RankSecondsTotal = "RankSecondsTotal";
+/// Issue 15: the point data's global ids (mesh and nodes outputs) and the mesh's global cell ids.
+inline constexpr const char* GlobalNodeIds = "GlobalNodeIds";
+inline constexpr const char* GlobalCellIds = "GlobalCellIds";
 ///@}
 
 ///@{

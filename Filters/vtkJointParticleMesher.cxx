@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkJointParticleMesher.h"
 
+#include "vtkJointDistributed.h"
 #include "vtkJointNetworkConversion.h"
 #include "vtkJointProperties.h"
 
@@ -158,7 +159,7 @@ std::string vtkJointParticleMesher::DescribeRelaxation(const jointmesh::RunRepor
 namespace {
 
 void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& options,
-                const std::vector<int>& skipped, int ranks, vtkFieldData* fd) {
+                const std::vector<int>& skipped, vtkFieldData* fd) {
   using jointmesh_vtk::AddFieldValue;
   const jointmesh::RunReport& rep = r.report;
   AddFieldValue(fd, names::Method, static_cast<int>(options.method));
@@ -199,7 +200,6 @@ void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& op
   std::vector<int> removed;
   for (const auto& f : rep.removedFaces) removed.push_back(f.jointId);
   jointmesh_vtk::AddFieldValues(fd, names::RemovedFaceJointIds, removed);
-  AddFieldValue(fd, names::GatheredFromRanks, ranks);
 }
 
 std::string JoinIds(const std::vector<int>& ids) {
@@ -235,7 +235,7 @@ Outputs GetOutputs(vtkInformationVector* outputVector) {
 /// Every output on the solver's nodes (one vtkPoints shared by the three), the run report as
 /// field data of the mesh.
 void WriteOutputs(const jointmesh::MeshResult& result, const jointmesh::MeshOptions& options,
-                  const std::vector<int>& skipped, int ranks, const Outputs& out) {
+                  const std::vector<int>& skipped, const Outputs& out) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
@@ -246,7 +246,9 @@ void WriteOutputs(const jointmesh::MeshResult& result, const jointmesh::MeshOpti
   FillMesh(result, points, out.mesh);
   FillNodes(result, points, out.nodes);
   FillIntersections(result, points, out.intersections);
-  FillReport(result, options, skipped, ranks, out.mesh->GetFieldData());
+  FillReport(result, options, skipped, out.mesh->GetFieldData());
+  jointmesh_vtk::AddGlobalIds(result, options.distributed.rank, out.mesh, out.nodes);
+  jointmesh_vtk::AddRankReport(result, options.distributed, out.mesh->GetFieldData());
   out.mesh->Squeeze();
   out.nodes->Squeeze();
   out.intersections->Squeeze();
@@ -423,9 +425,13 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 0;
   }
 
+  // Conforming (issue 15): every rank gets every joint and meshes its share; Paper: rank 0
+  // meshes the whole network.
+  const bool distributed = this->Method == CONFORMING;
   bool isRoot = true;
   int ranks = 0;
-  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
+  vtkSmartPointer<vtkPolyData> input = distributed ? jointmesh_vtk::GatherToAll(localInput)
+                                                   : jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
   if (!isRoot || input->GetNumberOfCells() == 0) {
     return 1;  // empty outputs
   }
@@ -442,7 +448,8 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 0;
   }
 
-  const jointmesh::MeshOptions options = this->MeshOptionsFromProperties();
+  jointmesh::MeshOptions options = this->MeshOptionsFromProperties();
+  if (distributed) options.distributed = jointmesh_vtk::ControllerExchange();
   this->WarnAboutIgnoredProperties(joints.network, options);
   jointmesh::MeshResult result;
   if (!this->RunSolver(joints.network, options, result)) return 0;
@@ -454,7 +461,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   for (vtkPolyData* pd : {out.mesh, out.nodes, out.intersections}) {
     jointmesh_vtk::PassFieldData(input->GetFieldData(), pd->GetFieldData());
   }
-  WriteOutputs(result, options, skipped, ranks, out);
+  WriteOutputs(result, options, skipped, out);
   std::vector<std::string> notCarried = properties.shadowed;
   for (const auto& name : CarryJointProperties(result, properties, out)) notCarried.push_back(name);
   for (const auto& name : notCarried) {

@@ -46,7 +46,15 @@
  * `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees` (triangles with an angle below 20 / 10 degrees),
  * `NumberOfIntersectionLines`, `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close
  * vertices, acute angles and collapsed edges found by the conforming discretisation; 0 for PAPER),
- * `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
+ * `SkippedJointIds`, `RemovedFaceJointIds`; and per rank (issue 15) `NumberOfRanks`, `Rank`,
+ * `NumberOfTriangles` (whole network), `RankNumberOfParticles`, `RankNumberOfTriangles` (this
+ * rank's piece), `RankSecondsTotal` (every rank's SecondsTotal, one value per rank).
+ * CONFORMING under MPI: every rank receives every joint, meshes the joints it owns and outputs
+ * its piece; NumberOfParticles is the whole network's, the quality, intersection and
+ * diagnostic figures are the piece's. PAPER: rank 0 meshes the whole network (NumberOfRanks 1).
+ * Points carry `GlobalNodeIds` (the point data's global ids, the same for every rank count) and
+ * `vtkGhostType` (DUPLICATEPOINT on a node shared with a rank owning a lower joint), the
+ * triangles `GlobalCellIds`.
  *
  * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
  * `JointId`, `FaceId`, `Boundary` (1 for a node on its joint's (CONFORMING) or face's (PAPER)

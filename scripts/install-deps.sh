@@ -20,6 +20,8 @@ packages=(
   qtxmlpatterns5-dev-tools qttools5-dev-tools
   # headless GUI test and pictures
   xvfb xauth imagemagick x11-apps
+  # bench/mpi_conforming_bench.py: peak RSS of every MPI rank (/usr/bin/time)
+  time
 )
 
 missing=()

@@ -74,7 +74,21 @@ TEST(FilterRun, TwoJointsOutputsAgreeWithInputAndReport) {
   EXPECT_EQ(Field(mesh, "NumberOfFaces"), 3);  // the paper's §3.1: joint A split in two
   EXPECT_EQ(Field(mesh, "NumberOfParticles"), nodes->GetNumberOfPoints());
   EXPECT_LT(Field(mesh, "MaximumOverlap"), 0.2);
-  EXPECT_EQ(Field(mesh, "GatheredFromRanks"), 1);
+  EXPECT_EQ(Field(mesh, "NumberOfRanks"), 1);
+  EXPECT_EQ(Field(mesh, "Rank"), 0);
+  EXPECT_EQ(Field(mesh, "RankNumberOfParticles"), nodes->GetNumberOfPoints());
+  EXPECT_EQ(Field(mesh, "NumberOfTriangles"), mesh->GetNumberOfCells());
+  // One rank: the global ids are the point and cell indices, no ghost point.
+  vtkDataArray* gids = mesh->GetPointData()->GetGlobalIds();
+  vtkDataArray* cids = mesh->GetCellData()->GetGlobalIds();
+  ASSERT_TRUE(gids && cids);
+  EXPECT_STREQ(gids->GetName(), "GlobalNodeIds");
+  EXPECT_EQ(nodes->GetPointData()->GetGlobalIds(), gids);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i) ASSERT_EQ(gids->GetTuple1(i), i);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfCells(); ++i) ASSERT_EQ(cids->GetTuple1(i), i);
+  vtkDataArray* ghosts = mesh->GetPointData()->GetArray("vtkGhostType");
+  ASSERT_TRUE(ghosts);
+  EXPECT_EQ(ghosts->GetRange()[1], 0.0);
 
   EXPECT_EQ(mesh->GetNumberOfPoints(), nodes->GetNumberOfPoints());
   EXPECT_EQ(nodes->GetNumberOfVerts(), nodes->GetNumberOfPoints());

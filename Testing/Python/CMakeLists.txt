@@ -109,6 +109,17 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
     COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPI.py"
       --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common})
   set_tests_properties(Python.MPI PROPERTIES LABELS python TIMEOUT 900)
+  # Issue 15: the Conforming method distributed over 1, 2 and 3 ranks (input all on rank 0 and
+  # round-robin), the union of the .pvtp pieces by GlobalNodeIds against the one-rank mesh.
+  add_test(NAME Python.MPIConforming.dfn128
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIConforming.py"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case dfn128 --radius 0.2)
+  add_test(NAME Python.MPIConforming.hexagons
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIConforming.py"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case hexagons:1800
+      --radius 0.2)
+  set_tests_properties(Python.MPIConforming.dfn128 Python.MPIConforming.hexagons
+    PROPERTIES LABELS python TIMEOUT 1800)
 else()
   message(STATUS "JointMesh: pvbatch or mpiexec not found, no MPI test")
 endif()

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """pvbatch (any number of MPI ranks): each rank reads every joint but keeps only its share
-(cell i on rank i % ranks), the mesher gathers them to rank 0 and meshes there. Writes the
+(cell i on rank i % ranks); the Paper method gathers them to rank 0 and meshes there (the
+Conforming method's distributed run is TestMPIConforming.py). Writes the
 global counts and bounds as JSON (--json) for RunMPI.py to compare between 1 and 2 ranks."""
 import json
 import os
@@ -50,12 +51,13 @@ for a in arrays.values():
     out.GetCellData().AddArray(a)
 """ % path
 mesher = JointParticleMesher(Input=joints)
+mesher.Method = "Paper"
 mesher.UpdatePipeline()
 mesh_info, nodes_info = mesher.GetDataInformation(0), mesher.GetDataInformation(1)
-ranks = mesh_info.DataInformation.GetFieldDataInformation().GetArrayInformation("GatheredFromRanks")
+ranks = mesh_info.DataInformation.GetFieldDataInformation().GetArrayInformation("NumberOfRanks")
 result = {
     "ranks": servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions(),
-    "gathered_from_ranks": ranks.GetComponentRange(0)[1] if ranks else None,
+    "meshed_on_ranks": ranks.GetComponentRange(0)[1] if ranks else None,
     "input_cells": joints.GetDataInformation().GetNumberOfCells(),
     "mesh_points": mesh_info.GetNumberOfPoints(),
     "mesh_triangles": mesh_info.GetNumberOfCells(),

@@ -86,3 +86,74 @@ def cell_points(pd, cell):
     pd.GetCellPoints(cell, ids)
     return [pd.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())], \
         [ids.GetId(i) for i in range(ids.GetNumberOfIds())]
+
+
+def distributed_network(ProgrammableSource, case, path, distribution):
+    """A programmable source of joints (dfn128 from `path`, or "hexagons:N": N regular hexagons
+    from Python's own portable random generator, seed 7) where each rank keeps its share of
+    the cells: all on piece 0 ("root") or cell i on piece i % pieces ("roundrobin")."""
+    joints = ProgrammableSource(OutputDataSetType="vtkPolyData")
+    joints.ScriptRequestInformation = """
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+self.GetOutputInformation(0).Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
+"""
+    joints.Script = """
+import math, random
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+case, path, distribution = %r, %r, %r
+info = self.GetOutputInformation(0)
+piece, pieces = info.Get(sddp.UPDATE_PIECE_NUMBER()), info.Get(sddp.UPDATE_NUMBER_OF_PIECES())
+polygons = []
+if case.startswith("hexagons:"):
+    n = int(case.split(":")[1])
+    side = (n * math.pi ** 2 / 4.0) ** (1.0 / 3.0)
+    rng = random.Random(7)
+    for i in range(n):
+        c = [side * rng.random() for _ in range(3)]
+        nrm = [rng.gauss(0, 1) for _ in range(3)]
+        ln = math.sqrt(sum(x * x for x in nrm))
+        nrm = [x / ln for x in nrm]
+        a = [1.0, 0.0, 0.0] if abs(nrm[0]) < 0.9 else [0.0, 1.0, 0.0]
+        u = [a[1] * nrm[2] - a[2] * nrm[1], a[2] * nrm[0] - a[0] * nrm[2], a[0] * nrm[1] - a[1] * nrm[0]]
+        lu = math.sqrt(sum(x * x for x in u))
+        u = [x / lu for x in u]
+        v = [nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2], nrm[0] * u[1] - nrm[1] * u[0]]
+        r, phase = 0.75 + 0.5 * rng.random(), 2 * math.pi * rng.random()
+        pts = []
+        for k in range(6):
+            t = phase + k * math.pi / 3
+            pts.append([c[j] + r * (math.cos(t) * u[j] + math.sin(t) * v[j]) for j in range(3)])
+        polygons.append((i + 1, 1, pts))
+else:
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    full = reader.GetOutput()
+    for cell in range(full.GetNumberOfCells()):
+        ids = full.GetCell(cell).GetPointIds()
+        pts = [list(full.GetPoint(ids.GetId(k))) for k in range(ids.GetNumberOfIds())]
+        polygons.append((int(full.GetCellData().GetArray("JointId").GetTuple1(cell)),
+                         int(full.GetCellData().GetArray("SetId").GetTuple1(cell)), pts))
+out = self.GetPolyDataOutput()
+points, polys = vtkPoints(), vtkCellArray()
+jid, sid = vtkIntArray(), vtkIntArray()
+jid.SetName("JointId")
+sid.SetName("SetId")
+for i, (j, s, pts) in enumerate(polygons):
+    mine = piece == 0 if distribution == "root" else i %% pieces == piece
+    if not mine:
+        continue
+    polys.InsertNextCell(len(pts))
+    for p in pts:
+        polys.InsertCellPoint(points.InsertNextPoint(p))
+    jid.InsertNextValue(j)
+    sid.InsertNextValue(s)
+out.SetPoints(points)
+out.SetPolys(polys)
+out.GetCellData().AddArray(jid)
+out.GetCellData().AddArray(sid)
+""" % (case, path, distribution)
+    return joints

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file vtkJointDistributed.h
+ * @brief Private helpers of JointMesh::Filters for distributed meshing (issue 15): the input
+ * gathered to every rank, the solver's collectives over vtkMultiProcessController, and the
+ * global ids, ghost points and per-rank report of a rank's piece.
+ */
+#ifndef vtkJointDistributed_h
+#define vtkJointDistributed_h
+
+#include "jointmesh/Distributed.h"
+#include "jointmesh/MeshResult.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkFieldData;
+class vtkPolyData;
+
+namespace jointmesh_vtk {
+
+/// Every rank's `input` appended, returned on every rank (in rank order: the solver sorts the
+/// joints by id, so the order does not matter). With one process: `input` itself.
+vtkSmartPointer<vtkPolyData> GatherToAll(vtkPolyData* input);
+
+/// The rank, the rank count and the solver's collectives over the global controller (one rank
+/// and no collectives without one).
+jointmesh::RankExchange ControllerExchange();
+
+/// On the mesh and nodes outputs (which share their points): GlobalNodeIds as the point data's
+/// global ids and vtkGhostType with DUPLICATEPOINT on the nodes another rank owns; GlobalCellIds
+/// as the mesh's global cell ids. A result without a global numbering (the Paper method) gets
+/// the identity (it is meshed on one rank).
+void AddGlobalIds(const jointmesh::MeshResult& r, int rank, vtkPolyData* mesh, vtkPolyData* nodes);
+
+/// The run report's rank figures: NumberOfRanks, Rank, NumberOfTriangles (whole network),
+/// RankNumberOfParticles and RankNumberOfTriangles (this piece), RankSecondsTotal (one value
+/// per rank, every rank's SecondsTotal). Collective when there are several ranks.
+void AddRankReport(const jointmesh::MeshResult& r, const jointmesh::RankExchange& ex, vtkFieldData* fd);
+
+}  // namespace jointmesh_vtk
+
+#endif
