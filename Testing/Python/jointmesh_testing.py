@@ -114,11 +114,11 @@ if case.startswith("hexagons:"):
     for i in range(n):
         c = [side * rng.random() for _ in range(3)]
         nrm = [rng.gauss(0, 1) for _ in range(3)]
-        ln = math.sqrt(sum(x * x for x in nrm))
+        ln = math.sqrt(math.fsum([x * x for x in nrm]))
         nrm = [x / ln for x in nrm]
         a = [1.0, 0.0, 0.0] if abs(nrm[0]) < 0.9 else [0.0, 1.0, 0.0]
         u = [a[1] * nrm[2] - a[2] * nrm[1], a[2] * nrm[0] - a[0] * nrm[2], a[0] * nrm[1] - a[1] * nrm[0]]
-        lu = math.sqrt(sum(x * x for x in u))
+        lu = math.sqrt(math.fsum([x * x for x in u]))
         u = [x / lu for x in u]
         v = [nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2], nrm[0] * u[1] - nrm[1] * u[0]]
         r, phase = 0.75 + 0.5 * rng.random(), 2 * math.pi * rng.random()
