@@ -29,3 +29,4 @@ def value_range(name):
 print("bench-result nodes %d triangles %d rank-seconds %.2f %.2f" % (
     value_range("NumberOfParticles")[0], value_range("NumberOfTriangles")[0], *value_range("RankSecondsTotal")),
     flush=True)
+print("geometry-seconds %.2f" % value_range("SecondsGeometry")[1], flush=True)

@@ -3,7 +3,9 @@
 """Issue 15 benchmark (prints numbers, no pass/fail): the Conforming method on 1 and on 2 MPI
 ranks x 1 OpenMP thread under pvbatch, on random hexagons (Testing/Python's generator): the
 whole network's nodes, the fastest and slowest rank's SecondsTotal (the mesher's own wall time) and every rank's
-peak RSS (/usr/bin/time, whole pvbatch process), and bytes per output node at one rank.
+peak RSS and user CPU seconds (/usr/bin/time, whole pvbatch process: on a loaded machine the
+CPU seconds show the work per rank better than the wall seconds), the replicated geometry and
+1D discretisation seconds, and bytes per output node at one rank.
 
   python3 bench/mpi_conforming_bench.py --pvbatch pvbatch --plugin build/.../JointMesh.so \\
       --data Examples/Data --case hexagons:1800 --radius 0.05 [--ranks 1 2]
@@ -25,12 +27,14 @@ a = p.parse_args()
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MPIConformingRun.py")
 for ranks in a.ranks:
     cmd = [a.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "/usr/bin/time", "-f",
-           "rank-peak-rss-kb %M", a.pvbatch, script, "--plugin", a.plugin, "--data", a.data, "--case", a.case,
+           "rank-peak-rss-kb %M rank-cpu-s %U", a.pvbatch, script, "--plugin", a.plugin, "--data", a.data, "--case", a.case,
            "--radius", a.radius]
     run = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     text = run.stdout + run.stderr
     m = re.search(r"bench-result nodes (\d+) triangles (\d+) rank-seconds ([\d. ]+)", text)
     rss = [int(x) for x in re.findall(r"rank-peak-rss-kb (\d+)", text)]
+    cpu = [float(x) for x in re.findall(r"rank-cpu-s ([\d.]+)", text)]
+    geometry = re.search(r"geometry-seconds ([\d.]+)", text)
     if not m:
         print("ranks %d: no result (exit %d)\n%s" % (ranks, run.returncode, text[-2000:]))
         continue
@@ -38,6 +42,7 @@ for ranks in a.ranks:
     seconds = [float(x) for x in m.group(3).split()]
     line = "conforming %s r=%s ranks=%d threads=1 nodes=%d triangles=%s seconds(min,max rank)=%s peakRSS_MB/rank=%s" % (
         a.case, a.radius, ranks, nodes, m.group(2), seconds, [round(k / 1024.0) for k in rss])
+    line += " cpu_s/rank(whole pvbatch)=%s geometry+1D_s=%s" % (cpu, geometry.group(1) if geometry else "?")
     if ranks == 1 and rss:
         line += " bytes/node=%.0f" % (rss[0] * 1024.0 / nodes)
     print(line, flush=True)
