@@ -278,9 +278,9 @@ std::vector<std::string> CarryJointProperties(const jointmesh::MeshResult& r,
 /// The names of the arrays the mesher writes itself on any output (input arrays of these names
 /// are not carried; JointId and SetId are read as the joints' ids).
 const std::vector<std::string>& OwnArrayNames() {
-  static const std::vector<std::string> own = {
-      names::FaceId, names::Quality, names::Boundary, names::OnIntersection,
-      names::JointA, names::JointB,  names::Kind};
+  static const std::vector<std::string> own = {names::FaceId,         names::Quality,       names::Boundary,
+                                               names::OnIntersection, names::JointA,        names::JointB,
+                                               names::GlobalNodeIds,  names::GlobalCellIds, names::Kind};
   return own;
 }
 

@@ -123,8 +123,8 @@ void CheckMesher(int method) {
   ASSERT_NE(tri, nullptr);
   EXPECT_EQ(tri->GetValueRange()[0], 10);
   EXPECT_EQ(tri->GetValueRange()[1], 20);
-  // Not duplicated: the mesher's own arrays once, JointId from the ids.
-  EXPECT_EQ(mesh->GetCellData()->GetNumberOfArrays(), 4 + 3);
+  // Not duplicated: the mesher's own arrays once (with GlobalCellIds, issue 15), JointId from the ids.
+  EXPECT_EQ(mesh->GetCellData()->GetNumberOfArrays(), 4 + 3 + 1);
   for (vtkPolyData* pd : {mesh, nodes, lines}) CheckSetNames(pd);
   if (method == vtkJointParticleMesher::CONFORMING) {
     // A shared node has the lowest joint's id, so joint 10's values.
