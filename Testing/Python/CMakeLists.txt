@@ -120,6 +120,15 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
       --radius 0.2)
   set_tests_properties(Python.MPIConforming.dfn128 Python.MPIConforming.hexagons
     PROPERTIES LABELS python TIMEOUT 1800)
+  # Issue 15: pvserver on 2 ranks on a free localhost port, a pvpython client meshes and fetches.
+  find_program(JOINTMESH_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
+  if(JOINTMESH_PVSERVER AND JOINTMESH_PVPYTHON)
+    add_test(NAME Python.ClientServer
+      COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunClientServer.py"
+        --mpiexec "${MPIEXEC_EXECUTABLE}" --pvserver "${JOINTMESH_PVSERVER}" --pvpython "${JOINTMESH_PVPYTHON}"
+        ${common})
+    set_tests_properties(Python.ClientServer PROPERTIES LABELS python TIMEOUT 900)
+  endif()
 else()
   message(STATUS "JointMesh: pvbatch or mpiexec not found, no MPI test")
 endif()
