@@ -139,6 +139,7 @@ else:
                          int(full.GetCellData().GetArray("SetId").GetTuple1(cell)), pts))
 out = self.GetPolyDataOutput()
 points, polys = vtkPoints(), vtkCellArray()
+points.SetDataTypeToDouble()
 jid, sid = vtkIntArray(), vtkIntArray()
 jid.SetName("JointId")
 sid.SetName("SetId")
