@@ -296,6 +296,7 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->ConvergenceOverlap = defaults.convergenceOverlap;
   this->TractionFactor = defaults.paper.tractionFactor;
   this->NumberOfThreads = defaults.numberOfThreads;
+  this->MaximumNumberOfNodes = defaults.maximumNumberOfNodes;
   this->RemoveSmallFaces = defaults.paper.removeSmallFaces;
   this->FaithfulPaper = defaults.paper.faithfulPaper;
   // The geometry properties (DomainBounds, ClipToDomain, SkipBadJoints, PlanarityTolerance) and
@@ -319,6 +320,7 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "ConvergenceOverlap: " << this->ConvergenceOverlap << "\n";
   os << indent << "TractionFactor: " << this->TractionFactor << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";
   os << indent << "RemoveSmallFaces: " << (this->RemoveSmallFaces ? "On" : "Off") << "\n";
   os << indent << "FaithfulPaper: " << (this->FaithfulPaper ? "On" : "Off") << "\n";
 }
@@ -339,6 +341,7 @@ jointmesh::MeshOptions vtkJointParticleMesher::MeshOptionsFromProperties() {
   options.convergenceOverlap = this->ConvergenceOverlap;
   options.paper.tractionFactor = this->TractionFactor;
   options.numberOfThreads = this->NumberOfThreads;
+  options.maximumNumberOfNodes = this->MaximumNumberOfNodes;
   options.geometry = this->GeometryOptionsFromProperties();
   options.paper.removeSmallFaces = this->RemoveSmallFaces;
   options.paper.faithfulPaper = this->FaithfulPaper;

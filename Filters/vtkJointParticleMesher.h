@@ -207,6 +207,14 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
+  /// Resource guard: a run whose estimated node count (per joint area / (pi r^2) + perimeter /
+  /// (2 r)) exceeds this is refused at once, with the estimate and the memory it would take
+  /// (jointmesh::MeshOptions::maximumNumberOfNodes), at least 1. Default 5e7 (about 20 GB).
+  vtkSetClampMacro(MaximumNumberOfNodes, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumNumberOfNodes, double);
+  ///@}
+
+  ///@{
   /// PAPER only: the paper's own start and dynamics (random placement, damped integrator), to
   /// reproduce its examples, instead of the project's lattice start and FIRE (about 20 times
   /// fewer steps). jointmesh::MeshOptions::faithfulPaper. Default off.
@@ -241,6 +249,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   double ConvergenceOverlap;
   double TractionFactor;
   int NumberOfThreads;
+  double MaximumNumberOfNodes;
   bool RemoveSmallFaces;
   bool FaithfulPaper;
   double ParticleRadiusUsed = 0.0;  // set by RequestData

@@ -186,6 +186,16 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="MaximumNumberOfNodes" command="SetMaximumNumberOfNodes"
+                            number_of_elements="1" default_values="5e+07" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>
+          Resource guard: a run whose estimated number of nodes (per joint, its area / (pi r^2)
+          plus its perimeter / (2 r)) is above this is refused at once, with the estimate and the
+          memory it would take (about 400 bytes a node), instead of seeding for minutes. At least 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="SkipBadJoints" command="SetSkipBadJoints" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
@@ -223,6 +233,7 @@
       </PropertyGroup>
       <PropertyGroup label="Advanced" panel_visibility="advanced">
         <Property name="NumberOfThreads" />
+        <Property name="MaximumNumberOfNodes" />
         <Property name="SkipBadJoints" />
         <Property name="PlanarityTolerance" />
       </PropertyGroup>

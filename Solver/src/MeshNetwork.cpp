@@ -2,11 +2,13 @@
 #include "jointmesh/MeshNetwork.h"
 
 #include "conforming/MeshConforming.h"
+#include "core/Constants.h"
 #include "core/Stopwatch.h"
 #include "paper/MeshPaper.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace jointmesh {
@@ -24,6 +26,7 @@ void CheckOptions(const MeshOptions& o) {
   if (!(o.paper.tractionFactor >= kMinTractionFactor && o.paper.tractionFactor <= kMaxTractionFactor))
     bad("TractionFactor must be in [" + std::to_string(kMinTractionFactor) + ", " +
         std::to_string(kMaxTractionFactor) + "], got " + std::to_string(o.paper.tractionFactor));
+  if (!(o.maximumNumberOfNodes >= 1.0)) bad("MaximumNumberOfNodes must be >= 1");
   if (!(o.geometry.validation.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
   if (o.geometry.clipToDomain && o.geometry.domain && !o.geometry.domain->IsValid())
     bad("DomainBounds must have min <= max");
@@ -33,6 +36,19 @@ double LargestDiameter(const NetworkGeometry& geometry) {
   double dMax = 0.0;
   for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
   return dMax;
+}
+
+// The resource guard: refuses before seeding (or the 1D discretisation) allocates anything that
+// grows with 1 / r^2.
+void CheckResources(const NetworkGeometry& geometry, double r, double maximumNodes) {
+  const double nodes = EstimateNumberOfNodes(geometry, r);
+  if (nodes <= maximumNodes) return;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "ParticleRadius %.6g needs about %.3g nodes on %zu joints (about %.3g GB of memory), "
+                "above MaximumNumberOfNodes %.6g: raise ParticleRadius or MaximumNumberOfNodes",
+                r, nodes, geometry.joints.size(), nodes * kBytesPerNodeEstimate / 1e9, maximumNodes);
+  throw JointMeshError(buf);
 }
 
 MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& options,
@@ -48,6 +64,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
 
   const double dMax = LargestDiameter(geometry);
   const double r = options.particleRadius > 0.0 ? options.particleRadius : AutomaticRadius(dMax);
+  CheckResources(geometry, r, options.maximumNumberOfNodes);
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
                          std::to_string(dMax) + " across (more than 1e5 particles per diameter)");
@@ -69,6 +86,13 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
 }
 
 }  // namespace
+
+double EstimateNumberOfNodes(const NetworkGeometry& geometry, double r) {
+  double n = 0.0;
+  for (const ValidJoint& j : geometry.joints)
+    n += j.polygon.Area() / (detail::kPi * r * r) + j.polygon.Perimeter() / (2.0 * r);
+  return n;
+}
 
 double AutomaticRadius(double dMax) {
   const double r = dMax / 60.0;

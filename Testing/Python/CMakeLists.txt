@@ -45,6 +45,10 @@ else()
   set_tests_properties(Python.Conforming.two_joints Python.Conforming.three_orthogonal
     Python.Conforming.dfn128 Python.Conforming.porepy
     PROPERTIES LABELS python TIMEOUT 600)
+  # The resource guard through the plugin: dfn128 at r = 0.0005 refused at once with the estimate.
+  add_test(NAME Python.ResourceGuard
+    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestResourceGuard.py" ${common})
+  set_tests_properties(Python.ResourceGuard PROPERTIES LABELS python TIMEOUT 600)
   # Joint Connectivity on dfn128 against a union-find over the splitter's intersections.
   add_test(NAME Python.Connectivity
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConnectivity.py" ${common})

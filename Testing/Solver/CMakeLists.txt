@@ -9,6 +9,10 @@ function(jointmesh_solver_test path)
   gtest_discover_tests(${name} PROPERTIES LABELS solver ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
 endfunction()
 
+jointmesh_solver_test(core/TestParallelErrors.cpp)
+# Its regions are the test's own: it needs OpenMP itself.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(TestParallelErrors PRIVATE OpenMP::OpenMP_CXX)
 jointmesh_solver_test(geometry/TestValidation.cpp)
 jointmesh_solver_test(geometry/TestIntersectPolygons.cpp)
 jointmesh_solver_test(geometry/TestJointConnectivity.cpp)
@@ -37,6 +41,7 @@ jointmesh_solver_test(conforming/TestSharedPieces.cpp)
 jointmesh_solver_test(conforming/TestMeshConforming.cpp)
 jointmesh_solver_test(TestMeshNetwork.cpp)
 jointmesh_solver_test(TestMeshNetworkDispatch.cpp)
+jointmesh_solver_test(TestResourceGuard.cpp)
 jointmesh_solver_test(outputs/TestWriteGmsh.cpp)
 jointmesh_solver_test(outputs/TestSharedEdgeLines.cpp)
 

@@ -15,6 +15,10 @@ namespace jointmesh {
 MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
                        const ProgressCallback& progress = {});
 
+/// The resource guard's estimate of the nodes a run at radius r makes on the prepared joints:
+/// the sum over joints of S / (pi r^2) + P / (2 r) (area S, perimeter P).
+double EstimateNumberOfNodes(const NetworkGeometry& geometry, double r);
+
 /// E1: D_max / 60 rounded down to one significant digit (0.1273 -> 0.1).
 double AutomaticRadius(double dMax);
 

@@ -28,6 +28,12 @@ constexpr double kMaxConvergenceOverlap = 1.0;
 constexpr double kMinTractionFactor = 0.0;
 constexpr double kMaxTractionFactor = 0.2;
 
+/// The default of MeshOptions::maximumNumberOfNodes (and of the filter's MaximumNumberOfNodes).
+constexpr double kDefaultMaximumNumberOfNodes = 5e7;
+/// Memory a node of the run costs, roughly (particle state, neighbour list, triangles, output):
+/// the figure the resource guard's message quotes.
+constexpr double kBytesPerNodeEstimate = 400.0;
+
 /// Options of the Paper method (MeshOptions::paper).
 struct PaperOptions {
   bool removeSmallFaces = false;  ///< the paper's rule: drop faces with an edge < 4r (reported)
@@ -148,6 +154,11 @@ struct MeshOptions {
       kDefaultMaximumNumberOfSteps;                        ///< relaxation step limit (hitting it is reported)
   double convergenceOverlap = kDefaultConvergenceOverlap;  ///< converged when max overlap / r is below this
   int numberOfThreads = 0;                                 ///< 0: all cores
+  /// Resource guard: a run whose estimated node count (per joint S / (pi r^2) + P / (2 r), the
+  /// paper's E3 count with every boundary particle, for both methods) exceeds this is refused
+  /// before anything that grows with it is allocated, with the estimate and its memory in the
+  /// message (about kBytesPerNodeEstimate bytes a node). Must be >= 1.
+  double maximumNumberOfNodes = kDefaultMaximumNumberOfNodes;
   /// Validation (planarity tolerance), clipping to a domain, skipping bad joints.
   GeometryOptions geometry;
   PaperOptions paper;

@@ -8,6 +8,7 @@
 #include "conforming/MeshJointInterior.h"
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
+#include "core/ParallelErrors.h"
 #include "core/Stopwatch.h"
 
 #include <algorithm>
@@ -74,27 +75,24 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
   std::vector<JointMesh> meshes(nJoints);
   std::atomic<bool> aborted{false};
   std::atomic<std::size_t> done{0};
-  std::exception_ptr failure;
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
   for (int o = 0; o < static_cast<int>(nJoints); ++o) {
-    const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
-    const std::function<bool()> keepGoing = [&]() {
-      if (progress && omp_get_thread_num() == 0 && !aborted.load())
-        if (!progress(
-                static_cast<double>(done.load()) / static_cast<double>(std::max<std::size_t>(nJoints, 1)),
-                0.0))
-          aborted.store(true);
-      return !aborted.load();
-    };
-    try {
+    errors.Run([&] {
+      const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
+      const std::function<bool()> keepGoing = [&]() {
+        if (progress && omp_get_thread_num() == 0 && !aborted.load())
+          if (!progress(
+                  static_cast<double>(done.load()) / static_cast<double>(std::max<std::size_t>(nJoints, 1)),
+                  0.0))
+            aborted.store(true);
+        return !aborted.load();
+      };
       if (!aborted.load()) meshes[k] = MeshJointInterior(net.Joint(k), keepGoing);
-    } catch (...) {
-#pragma omp critical(jointmesh_conforming_failure)
-      if (!failure) failure = std::current_exception();
-    }
+    });
     ++done;
   }
-  if (failure) std::rethrow_exception(failure);
+  errors.Rethrow();
   abortedOut = aborted.load();
   return meshes;
 }
@@ -112,14 +110,18 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes) {
     splits += SplitSharedPieces(requests, net.d, changed);
     net.boundaryShared = SharedBoundaryPieces(net.d);
     for (JointMesh& m : meshes) m.requests.clear();
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
     for (int o = 0; o < static_cast<int>(nJoints); ++o) {
       const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
       if (!changed[k]) continue;
-      const detail::Stopwatch watch;
-      FinishJoint(net.Joint(k), meshes[k]);
-      meshes[k].secondsTriangulate += watch.Seconds();
+      errors.Run([&] {
+        const detail::Stopwatch watch;
+        FinishJoint(net.Joint(k), meshes[k]);
+        meshes[k].secondsTriangulate += watch.Seconds();
+      });
     }
+    errors.Rethrow();
   }
   return splits;
 }

@@ -2,6 +2,7 @@
 #include "jointmesh/mesh/Quality.h"
 
 #include "core/Constants.h"
+#include "core/ParallelErrors.h"
 
 #include <Eigen/Geometry>
 
@@ -104,52 +105,55 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
   keys.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
 
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
-    const int i = order[s].second;
-    const Vec3& p = nodes[i];
-    const auto c = cellOf(p);
-    double best2 = std::numeric_limits<double>::infinity();
-    // Cells (x, y, z0..z1) are consecutive in key order: one binary search per column.
-    auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z0, std::int64_t z1) {
-      if (x < 0 || y < 0 || x >= dims[0] || y >= dims[1]) return;
-      z0 = std::max<std::int64_t>(z0, 0);
-      z1 = std::min<std::int64_t>(z1, dims[2] - 1);
-      if (z0 > z1) return;
-      const std::int64_t base = (x * dims[1] + y) * dims[2];
-      for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0);
-           it != keys.end() && *it <= base + z1; ++it) {
-        const int j = order[it - keys.begin()].second;
-        if (j == i || (grouped && nodeGroup[j] != nodeGroup[i])) continue;
-        best2 = std::min(best2, (nodes[j] - p).squaredNorm());
-      }
-    };
-    std::int64_t visited = 0;
-    // Shell 1 includes shell 0: the first pass visits the whole 3 x 3 x 3 block.
-    for (std::int64_t k = 1; k <= std::max<std::int64_t>(maxShell, 1); ++k) {
-      const std::int64_t side = 2 * k + 1;
-      visited += side * side * side - (k > 1 ? (side - 2) * (side - 2) * (side - 2) : 0);
-      if (visited > 4 * occupied + 27) {
-        for (std::size_t j = 0; j < n; ++j)
-          if (static_cast<int>(j) != i && (!grouped || nodeGroup[j] == nodeGroup[i]))
-            best2 = std::min(best2, (nodes[j] - p).squaredNorm());
-        break;
-      }
-      for (std::int64_t dx = -k; dx <= k; ++dx)
-        for (std::int64_t dy = -k; dy <= k; ++dy) {
-          if (k == 1 || std::abs(dx) == k || std::abs(dy) == k) {
-            visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] + k);
-          } else {
-            visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] - k);
-            visit(c[0] + dx, c[1] + dy, c[2] + k, c[2] + k);
-          }
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s)
+    errors.Run([&] {
+      const int i = order[s].second;
+      const Vec3& p = nodes[i];
+      const auto c = cellOf(p);
+      double best2 = std::numeric_limits<double>::infinity();
+      // Cells (x, y, z0..z1) are consecutive in key order: one binary search per column.
+      auto visit = [&](std::int64_t x, std::int64_t y, std::int64_t z0, std::int64_t z1) {
+        if (x < 0 || y < 0 || x >= dims[0] || y >= dims[1]) return;
+        z0 = std::max<std::int64_t>(z0, 0);
+        z1 = std::min<std::int64_t>(z1, dims[2] - 1);
+        if (z0 > z1) return;
+        const std::int64_t base = (x * dims[1] + y) * dims[2];
+        for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0);
+             it != keys.end() && *it <= base + z1; ++it) {
+          const int j = order[it - keys.begin()].second;
+          if (j == i || (grouped && nodeGroup[j] != nodeGroup[i])) continue;
+          best2 = std::min(best2, (nodes[j] - p).squaredNorm());
         }
-      // A node k+1 or more cells away is farther than k h along some axis.
-      const double reach = static_cast<double>(k) * h;
-      if (best2 <= reach * reach) break;
-    }
-    if (std::isfinite(best2)) nearest[i] = std::sqrt(best2);
-  }
+      };
+      std::int64_t visited = 0;
+      // Shell 1 includes shell 0: the first pass visits the whole 3 x 3 x 3 block.
+      for (std::int64_t k = 1; k <= std::max<std::int64_t>(maxShell, 1); ++k) {
+        const std::int64_t side = 2 * k + 1;
+        visited += side * side * side - (k > 1 ? (side - 2) * (side - 2) * (side - 2) : 0);
+        if (visited > 4 * occupied + 27) {
+          for (std::size_t j = 0; j < n; ++j)
+            if (static_cast<int>(j) != i && (!grouped || nodeGroup[j] == nodeGroup[i]))
+              best2 = std::min(best2, (nodes[j] - p).squaredNorm());
+          break;
+        }
+        for (std::int64_t dx = -k; dx <= k; ++dx)
+          for (std::int64_t dy = -k; dy <= k; ++dy) {
+            if (k == 1 || std::abs(dx) == k || std::abs(dy) == k) {
+              visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] + k);
+            } else {
+              visit(c[0] + dx, c[1] + dy, c[2] - k, c[2] - k);
+              visit(c[0] + dx, c[1] + dy, c[2] + k, c[2] + k);
+            }
+          }
+        // A node k+1 or more cells away is farther than k h along some axis.
+        const double reach = static_cast<double>(k) * h;
+        if (best2 <= reach * reach) break;
+      }
+      if (std::isfinite(best2)) nearest[i] = std::sqrt(best2);
+    });
+  errors.Rethrow();
   return nearest;
 }
 
@@ -162,16 +166,19 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<st
     std::vector<double> q(triangles.size()), angle(triangles.size()), edges(triangles.size());
     // Per triangle in parallel, summed in triangle order below: the same sums for any thread count.
     const std::int64_t nt = static_cast<std::int64_t>(triangles.size());
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < nt; ++k) {
-      const std::size_t t = static_cast<std::size_t>(k);
-      const Vec3& a = nodes[triangles[t][0]];
-      const Vec3& b = nodes[triangles[t][1]];
-      const Vec3& c = nodes[triangles[t][2]];
-      q[t] = RadiusRatio(a, b, c);
-      angle[t] = MinimumAngleDeg(a, b, c);
-      edges[t] = (a - b).norm() + (b - c).norm() + (c - a).norm();
-    }
+    for (std::int64_t k = 0; k < nt; ++k)
+      errors.Run([&] {
+        const std::size_t t = static_cast<std::size_t>(k);
+        const Vec3& a = nodes[triangles[t][0]];
+        const Vec3& b = nodes[triangles[t][1]];
+        const Vec3& c = nodes[triangles[t][2]];
+        q[t] = RadiusRatio(a, b, c);
+        angle[t] = MinimumAngleDeg(a, b, c);
+        edges[t] = (a - b).norm() + (b - c).norm() + (c - a).norm();
+      });
+    errors.Rethrow();
     double qSum = 0.0;
     s.minAngleDeg = 180.0;
     for (std::size_t t = 0; t < triangles.size(); ++t) {

@@ -3,6 +3,7 @@
 #include "mesh/TriangulateFaces.h"
 
 #include "core/Constants.h"
+#include "core/ParallelErrors.h"
 #include "jointmesh/core/Diagnostics.h"
 #include "mesh/CgalTriangulation.h"
 
@@ -243,7 +244,7 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
   rule.minOppositeCos =
       options.maxBoundaryAngleDeg >= 180.0 ? -1.0 : std::cos(options.maxBoundaryAngleDeg * kPi / 180.0);
   std::vector<FaceResult> results(faces.size());
-  std::vector<std::exception_ptr> errors(faces.size());
+  detail::ParallelErrors errors;
   int threads = options.numberOfThreads;
 #ifdef _OPENMP
   if (threads <= 0) threads = omp_get_max_threads();
@@ -252,16 +253,13 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
   (void)threads;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int f = 0; f < nf; ++f) {
-    try {
+    errors.Run([&] {
       const std::vector<int> ids(byFace.begin() + static_cast<std::ptrdiff_t>(start[f]),
                                  byFace.begin() + static_cast<std::ptrdiff_t>(start[f + 1]));
       results[f] = TriangulateOneFace(faces[f], particles, ids, rule);
-    } catch (...) {
-      errors[f] = std::current_exception();
-    }
+    });
   }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  errors.Rethrow();
 
   TriangulationReport report;
   mesh.triangles.clear();

@@ -2,6 +2,7 @@
 #include "paper/Seeding.h"
 
 #include "core/Constants.h"
+#include "core/ParallelErrors.h"
 #include "core/Random.h"
 
 #include <omp.h>
@@ -168,60 +169,64 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
     }
   }
   const int n = static_cast<int>(nf);
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int fi = 0; fi < n; ++fi) {
-    const std::size_t f = static_cast<std::size_t>(fi);
-    const PlanarPolygon& A = faces[f];
-    const double tol = 1e-9 * std::max(1.0, A.Diameter());
-    const std::size_t na = A.Size();
-    // Shared parameter intervals per edge of A.
-    std::vector<std::vector<std::pair<double, double>>> shared(na);
-    for (std::size_t g = 0; g < nf; ++g) {
-      if (g == f) continue;
-      if ((lo[g].array() > hi[f].array() + tol).any() || (hi[g].array() < lo[f].array() - tol).any())
-        continue;
-      const PlanarPolygon& B = faces[g];
-      if (std::abs(A.plane.normal.dot(B.plane.normal)) < 1.0 - 1e-9) continue;
-      if (std::abs(B.plane.SignedDistance(A.vertices.front())) > tol) continue;
-      for (std::size_t e = 0; e < na; ++e) {
-        const Vec3 a = A.vertices[e], b = A.vertices[(e + 1) % na];
-        const Vec3 d = b - a;
-        const double len2 = d.squaredNorm();
-        if (!(len2 > 0.0)) continue;
-        for (std::size_t k = 0; k < B.Size(); ++k) {
-          const Vec3 c = B.vertices[k], c2 = B.vertices[(k + 1) % B.Size()];
-          // Collinear: both ends of B's edge on A's edge line.
-          if (d.cross(c - a).norm() > tol * std::sqrt(len2) || d.cross(c2 - a).norm() > tol * std::sqrt(len2))
-            continue;
-          double t0 = (c - a).dot(d) / len2, t1 = (c2 - a).dot(d) / len2;
-          if (t0 > t1) std::swap(t0, t1);
-          t0 = std::max(t0, 0.0);
-          t1 = std::min(t1, 1.0);
-          if (t1 - t0 > 1e-9) shared[e].push_back({t0, t1});
+  for (int fi = 0; fi < n; ++fi)
+    errors.Run([&] {
+      const std::size_t f = static_cast<std::size_t>(fi);
+      const PlanarPolygon& A = faces[f];
+      const double tol = 1e-9 * std::max(1.0, A.Diameter());
+      const std::size_t na = A.Size();
+      // Shared parameter intervals per edge of A.
+      std::vector<std::vector<std::pair<double, double>>> shared(na);
+      for (std::size_t g = 0; g < nf; ++g) {
+        if (g == f) continue;
+        if ((lo[g].array() > hi[f].array() + tol).any() || (hi[g].array() < lo[f].array() - tol).any())
+          continue;
+        const PlanarPolygon& B = faces[g];
+        if (std::abs(A.plane.normal.dot(B.plane.normal)) < 1.0 - 1e-9) continue;
+        if (std::abs(B.plane.SignedDistance(A.vertices.front())) > tol) continue;
+        for (std::size_t e = 0; e < na; ++e) {
+          const Vec3 a = A.vertices[e], b = A.vertices[(e + 1) % na];
+          const Vec3 d = b - a;
+          const double len2 = d.squaredNorm();
+          if (!(len2 > 0.0)) continue;
+          for (std::size_t k = 0; k < B.Size(); ++k) {
+            const Vec3 c = B.vertices[k], c2 = B.vertices[(k + 1) % B.Size()];
+            // Collinear: both ends of B's edge on A's edge line.
+            if (d.cross(c - a).norm() > tol * std::sqrt(len2) ||
+                d.cross(c2 - a).norm() > tol * std::sqrt(len2))
+              continue;
+            double t0 = (c - a).dot(d) / len2, t1 = (c2 - a).dot(d) / len2;
+            if (t0 > t1) std::swap(t0, t1);
+            t0 = std::max(t0, 0.0);
+            t1 = std::min(t1, 1.0);
+            if (t1 - t0 > 1e-9) shared[e].push_back({t0, t1});
+          }
         }
       }
-    }
-    BoundarySeed& s = seeds[f];
-    auto inwardOf = [&](std::size_t e) {
-      const Vec2 d = A.vertices2d[(e + 1) % na] - A.vertices2d[e];
-      return Vec2(-d.y(), d.x()).normalized();  // counter-clockwise: left is inside
-    };
-    auto sharedAt = [&](std::size_t e, double t) {
-      for (const auto& [t0, t1] : shared[e])
-        if (t >= t0 - 1e-9 && t <= t1 + 1e-9) return true;
-      return false;
-    };
-    for (std::size_t k = 0; k < s.points.size(); ++k) {
-      const std::size_t e = static_cast<std::size_t>(s.edge[k]);
-      // A particle on a vertex also belongs to the neighbouring edge (the chord's end points
-      // are vertices of both halves: their particles coincide there).
-      Vec2 dir = Vec2::Zero();
-      if (sharedAt(e, s.t[k])) dir += inwardOf(e);
-      if (s.t[k] < 1e-9 && sharedAt((e + na - 1) % na, 1.0)) dir += inwardOf((e + na - 1) % na);
-      if (s.t[k] > 1.0 - 1e-9 && sharedAt((e + 1) % na, 0.0)) dir += inwardOf((e + 1) % na);
-      if (dir.squaredNorm() > 1e-12) s.points[k] += offset * dir.normalized();
-    }
-  }
+      BoundarySeed& s = seeds[f];
+      auto inwardOf = [&](std::size_t e) {
+        const Vec2 d = A.vertices2d[(e + 1) % na] - A.vertices2d[e];
+        return Vec2(-d.y(), d.x()).normalized();  // counter-clockwise: left is inside
+      };
+      auto sharedAt = [&](std::size_t e, double t) {
+        for (const auto& [t0, t1] : shared[e])
+          if (t >= t0 - 1e-9 && t <= t1 + 1e-9) return true;
+        return false;
+      };
+      for (std::size_t k = 0; k < s.points.size(); ++k) {
+        const std::size_t e = static_cast<std::size_t>(s.edge[k]);
+        // A particle on a vertex also belongs to the neighbouring edge (the chord's end points
+        // are vertices of both halves: their particles coincide there).
+        Vec2 dir = Vec2::Zero();
+        if (sharedAt(e, s.t[k])) dir += inwardOf(e);
+        if (s.t[k] < 1e-9 && sharedAt((e + na - 1) % na, 1.0)) dir += inwardOf((e + na - 1) % na);
+        if (s.t[k] > 1.0 - 1e-9 && sharedAt((e + 1) % na, 0.0)) dir += inwardOf((e + 1) % na);
+        if (dir.squaredNorm() > 1e-12) s.points[k] += offset * dir.normalized();
+      }
+    });
+  errors.Rethrow();
 }
 
 FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o,
@@ -381,9 +386,14 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
   const int nFaces = static_cast<int>(faces.size());
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   std::vector<BoundarySeed> boundary(faces.size());
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int f = 0; f < nFaces; ++f)
-    boundary[static_cast<std::size_t>(f)] = SeedBoundary(faces[static_cast<std::size_t>(f)], options.radius);
+    errors.Run([&] {
+      boundary[static_cast<std::size_t>(f)] =
+          SeedBoundary(faces[static_cast<std::size_t>(f)], options.radius);
+    });
+  errors.Rethrow();
   if (options.sharedEdgeOffset > 0.0)
     SeparateSharedEdges(faces, options.sharedEdgeOffset * options.radius, threads, boundary);
   // Cross-face distance: each face gets the boundary particles of the other faces near it.
@@ -406,18 +416,20 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
     }
   }
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int f = 0; f < nFaces; ++f) {
-    const std::size_t uf = static_cast<std::size_t>(f);
-    const PlanarPolygon& face = faces[uf];
-    std::unique_ptr<SeedGrid> cross;
-    if (crossDistance > 0.0) {
-      const auto [lo2, hi2] = Bounds2d(face);
-      cross = std::make_unique<SeedGrid>(lo2, hi2, crossDistance, 0);
-      CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, *cross);
-      if (cross->Empty()) cross.reset();
-    }
-    seeds[uf] = SeedFace(face, f, options, boundary[uf], cross.get());
-  }
+  for (int f = 0; f < nFaces; ++f)
+    errors.Run([&] {
+      const std::size_t uf = static_cast<std::size_t>(f);
+      const PlanarPolygon& face = faces[uf];
+      std::unique_ptr<SeedGrid> cross;
+      if (crossDistance > 0.0) {
+        const auto [lo2, hi2] = Bounds2d(face);
+        cross = std::make_unique<SeedGrid>(lo2, hi2, crossDistance, 0);
+        CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, *cross);
+        if (cross->Empty()) cross.reset();
+      }
+      seeds[uf] = SeedFace(face, f, options, boundary[uf], cross.get());
+    });
+  errors.Rethrow();
 
   report = SeedReport{};
   report.minDistanceUsed = options.minDistanceFactor;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relax/NeighbourList.h"
 
+#include "core/ParallelErrors.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,29 +13,36 @@ namespace jointmesh::detail {
 namespace {
 
 // In-place inclusive prefix sum of v[0, m), one block per thread in parallel (integers: the
-// same result in any order).
+// same result in any order). Two parallel loops over the blocks with the block totals summed
+// in between (no barrier inside a region, so a failing body cannot leave a thread waiting).
 void PrefixSum(int* v, std::size_t m, int threads) {
   constexpr std::size_t kSerial = 1 << 16;
   if (threads <= 1 || m < kSerial) {
     for (std::size_t k = 1; k < m; ++k) v[k] += v[k - 1];
     return;
   }
-  std::vector<int> total;
-#pragma omp parallel num_threads(threads)
-  {
-    // Blocks per thread actually running (the runtime may give fewer than asked for).
-    const std::size_t blocks = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t b = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-    total.assign(blocks + 1, 0);
-    const std::size_t k0 = m * b / blocks, k1 = m * (b + 1) / blocks;
-    for (std::size_t k = k0 + 1; k < k1; ++k) v[k] += v[k - 1];
-    if (k1 > k0) total[b + 1] = v[k1 - 1];
-#pragma omp barrier
-#pragma omp single
-    for (std::size_t t = 1; t <= blocks; ++t) total[t] += total[t - 1];
-    for (std::size_t k = k0; k < k1; ++k) v[k] += total[b];
-  }
+  const std::size_t blocks = static_cast<std::size_t>(threads);
+  std::vector<int> total(blocks + 1, 0);
+  const long long nb = static_cast<long long>(blocks);
+  ParallelErrors errors;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long bi = 0; bi < nb; ++bi)
+    errors.Run([&] {
+      const std::size_t b = static_cast<std::size_t>(bi);
+      const std::size_t k0 = m * b / blocks, k1 = m * (b + 1) / blocks;
+      for (std::size_t k = k0 + 1; k < k1; ++k) v[k] += v[k - 1];
+      if (k1 > k0) total[b + 1] = v[k1 - 1];
+    });
+  errors.Rethrow();
+  for (std::size_t t = 1; t <= blocks; ++t) total[t] += total[t - 1];
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long bi = 0; bi < nb; ++bi)
+    errors.Run([&] {
+      const std::size_t b = static_cast<std::size_t>(bi);
+      const std::size_t k0 = m * b / blocks, k1 = m * (b + 1) / blocks;
+      for (std::size_t k = k0; k < k1; ++k) v[k] += total[b];
+    });
+  errors.Rethrow();
 }
 
 }  // namespace
@@ -47,6 +56,7 @@ void NeighbourList::SortByCell(const double* x, const double* y, const double* z
     reduction(max                                                                      \
               : hx, hy, hz)
   for (long long i = 0; i < sn; ++i) {
+    // No ParallelErrors: min/max of doubles cannot throw.
     lx = std::min(lx, x[i]);
     ly = std::min(ly, y[i]);
     lz = std::min(lz, z[i]);
@@ -76,13 +86,16 @@ void NeighbourList::SortByCell(const double* x, const double* y, const double* z
   // gives every particle its rank inside its cell, so that the cells and the fill are parallel.
   cellOf_.resize(n);
   rank_.resize(n);
+  ParallelErrors errors;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long i = 0; i < sn; ++i) {
-    const long long cx = std::min(nx - 1, static_cast<long long>((x[i] - lo[0]) * inv));
-    const long long cy = std::min(ny - 1, static_cast<long long>((y[i] - lo[1]) * inv));
-    const long long cz = std::min(nz - 1, static_cast<long long>((z[i] - lo[2]) * inv));
-    cellOf_[static_cast<std::size_t>(i)] = static_cast<int>((cz * ny + cy) * nx + cx);
-  }
+  for (long long i = 0; i < sn; ++i)
+    errors.Run([&] {
+      const long long cx = std::min(nx - 1, static_cast<long long>((x[i] - lo[0]) * inv));
+      const long long cy = std::min(ny - 1, static_cast<long long>((y[i] - lo[1]) * inv));
+      const long long cz = std::min(nz - 1, static_cast<long long>((z[i] - lo[2]) * inv));
+      cellOf_[static_cast<std::size_t>(i)] = static_cast<int>((cz * ny + cy) * nx + cx);
+    });
+  errors.Rethrow();
   cellStart_.assign(nCells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) rank_[i] = cellStart_[static_cast<std::size_t>(cellOf_[i]) + 1]++;
   PrefixSum(cellStart_.data(), nCells + 1, threads);
@@ -92,15 +105,17 @@ void NeighbourList::SortByCell(const double* x, const double* y, const double* z
   zs_.resize(n);
   // The coordinates are copied in sorted order, so the scan reads contiguous memory.
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long i = 0; i < sn; ++i) {
-    const std::size_t ui = static_cast<std::size_t>(i);
-    const std::size_t k =
-        static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(cellOf_[ui])] + rank_[ui]);
-    sorted_[k] = static_cast<int>(i);
-    xs_[k] = x[i];
-    ys_[k] = y[i];
-    zs_[k] = z[i];
-  }
+  for (long long i = 0; i < sn; ++i)
+    errors.Run([&] {
+      const std::size_t ui = static_cast<std::size_t>(i);
+      const std::size_t k =
+          static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(cellOf_[ui])] + rank_[ui]);
+      sorted_[k] = static_cast<int>(i);
+      xs_[k] = x[i];
+      ys_[k] = y[i];
+      zs_[k] = z[i];
+    });
+  errors.Rethrow();
 }
 
 void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
@@ -124,73 +139,79 @@ void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
   const double* zs = zs_.data();
   int* count = start_.data() + 1;
   int longest = 0;
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : longest) num_threads(threads)
-  for (long long ch = 0; ch < nChunks; ++ch) {
-    std::vector<int>& buf = buffers_[static_cast<std::size_t>(ch)];
-    std::size_t used = 0;
-    for (long long c = chunkCell_[static_cast<std::size_t>(ch)];
-         c < chunkCell_[static_cast<std::size_t>(ch) + 1]; ++c) {
-      const int k0 = cellStart[c], k1 = cellStart[c + 1];
-      if (k0 == k1) continue;
-      // The 27 cells around c as 9 runs of x-consecutive cells, which are consecutive in the
-      // sorted order: the candidates come by cells in z, y, x order and by index inside a cell.
-      const long long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
-      const long long x0 = std::max(0LL, cx - 1), x1 = std::min(nx - 1, cx + 1);
-      int runBegin[9], runEnd[9], runs = 0, candidates = 0;
-      for (long long zz = std::max(0LL, cz - 1); zz <= std::min(nz - 1, cz + 1); ++zz)
-        for (long long yy = std::max(0LL, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy) {
-          const long long row = (zz * ny + yy) * nx;
-          const int b = cellStart[row + x0], e = cellStart[row + x1 + 1];
-          if (b == e) continue;
-          runBegin[runs] = b;
-          runEnd[runs] = e;
-          ++runs;
-          candidates += e - b;
-        }
-      const std::size_t need =
-          used + static_cast<std::size_t>(k1 - k0) * static_cast<std::size_t>(candidates);
-      if (buf.size() < need) buf.resize(std::max(2 * buf.size(), need));
-      int* out = buf.data();
-      for (int ki = k0; ki < k1; ++ki) {
-        if (listed != nullptr && !listed[sorted[ki]]) {
-          count[sorted[ki]] = 0;
-          continue;
-        }
-        const double xi = xs[ki], yi = ys[ki], zi = zs[ki];
-        const std::size_t before = used;
-        for (int q = 0; q < runs; ++q)
-          for (int k = runBegin[q]; k < runEnd[q]; ++k) {
-            const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
-            // Branch-free append (the test is unpredictable): every candidate is stored, and
-            // kept only when it qualifies.
-            out[used] = sorted[k];
-            used += (dx * dx + dy * dy + dz * dz < cut2) & (k != ki);
+  for (long long ch = 0; ch < nChunks; ++ch)
+    errors.Run([&] {
+      std::vector<int>& buf = buffers_[static_cast<std::size_t>(ch)];
+      std::size_t used = 0;
+      for (long long c = chunkCell_[static_cast<std::size_t>(ch)];
+           c < chunkCell_[static_cast<std::size_t>(ch) + 1]; ++c) {
+        const int k0 = cellStart[c], k1 = cellStart[c + 1];
+        if (k0 == k1) continue;
+        // The 27 cells around c as 9 runs of x-consecutive cells, which are consecutive in the
+        // sorted order: the candidates come by cells in z, y, x order and by index inside a cell.
+        const long long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+        const long long x0 = std::max(0LL, cx - 1), x1 = std::min(nx - 1, cx + 1);
+        int runBegin[9], runEnd[9], runs = 0, candidates = 0;
+        for (long long zz = std::max(0LL, cz - 1); zz <= std::min(nz - 1, cz + 1); ++zz)
+          for (long long yy = std::max(0LL, cy - 1); yy <= std::min(ny - 1, cy + 1); ++yy) {
+            const long long row = (zz * ny + yy) * nx;
+            const int b = cellStart[row + x0], e = cellStart[row + x1 + 1];
+            if (b == e) continue;
+            runBegin[runs] = b;
+            runEnd[runs] = e;
+            ++runs;
+            candidates += e - b;
           }
-        count[sorted[ki]] = static_cast<int>(used - before);
-        longest = std::max(longest, count[sorted[ki]]);
+        const std::size_t need =
+            used + static_cast<std::size_t>(k1 - k0) * static_cast<std::size_t>(candidates);
+        if (buf.size() < need) buf.resize(std::max(2 * buf.size(), need));
+        int* out = buf.data();
+        for (int ki = k0; ki < k1; ++ki) {
+          if (listed != nullptr && !listed[sorted[ki]]) {
+            count[sorted[ki]] = 0;
+            continue;
+          }
+          const double xi = xs[ki], yi = ys[ki], zi = zs[ki];
+          const std::size_t before = used;
+          for (int q = 0; q < runs; ++q)
+            for (int k = runBegin[q]; k < runEnd[q]; ++k) {
+              const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
+              // Branch-free append (the test is unpredictable): every candidate is stored, and
+              // kept only when it qualifies.
+              out[used] = sorted[k];
+              used += (dx * dx + dy * dy + dz * dz < cut2) & (k != ki);
+            }
+          count[sorted[ki]] = static_cast<int>(used - before);
+          longest = std::max(longest, count[sorted[ki]]);
+        }
       }
-    }
-    buf.resize(used);
-  }
+      buf.resize(used);
+    });
+  errors.Rethrow();
   longest_ = static_cast<std::size_t>(longest);
 }
 
 void NeighbourList::Gather(int threads) {
   index_.resize(static_cast<std::size_t>(start_.back()));
   const long long nChunks = static_cast<long long>(chunkCell_.size()) - 1;
+  ParallelErrors errors;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long ch = 0; ch < nChunks; ++ch) {
-    // The buffer holds its particles' lists in sorted order.
-    const int* src = buffers_[static_cast<std::size_t>(ch)].data();
-    const int k0 = cellStart_[static_cast<std::size_t>(chunkCell_[static_cast<std::size_t>(ch)])];
-    const int k1 = cellStart_[static_cast<std::size_t>(chunkCell_[static_cast<std::size_t>(ch) + 1])];
-    for (int k = k0; k < k1; ++k) {
-      const std::size_t i = static_cast<std::size_t>(sorted_[static_cast<std::size_t>(k)]);
-      const int m = start_[i + 1] - start_[i];
-      std::copy(src, src + m, index_.begin() + start_[i]);
-      src += m;
-    }
-  }
+  for (long long ch = 0; ch < nChunks; ++ch)
+    errors.Run([&] {
+      // The buffer holds its particles' lists in sorted order.
+      const int* src = buffers_[static_cast<std::size_t>(ch)].data();
+      const int k0 = cellStart_[static_cast<std::size_t>(chunkCell_[static_cast<std::size_t>(ch)])];
+      const int k1 = cellStart_[static_cast<std::size_t>(chunkCell_[static_cast<std::size_t>(ch) + 1])];
+      for (int k = k0; k < k1; ++k) {
+        const std::size_t i = static_cast<std::size_t>(sorted_[static_cast<std::size_t>(k)]);
+        const int m = start_[i + 1] - start_[i];
+        std::copy(src, src + m, index_.begin() + start_[i]);
+        src += m;
+      }
+    });
+  errors.Rethrow();
 }
 
 void NeighbourList::Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff,

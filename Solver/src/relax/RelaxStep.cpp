@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relax/RelaxStep.h"
 
+#include "core/ParallelErrors.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -145,17 +147,21 @@ GatherResult GatherPass(const StepParams& P, const FaceLayout& layout, const Nei
   const PassContext ctx{P, st.View(), layout, P.euler.At(P.euler.dt, P.quench)};
   const int nChunks = layout.ChunkCount();
   std::size_t clampN = 0, clampP = 0;
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(P.threads)
   for (int c = 0; c < nChunks; ++c) {
-    if (!awake[static_cast<std::size_t>(layout.chunks[static_cast<std::size_t>(c)].face)]) {
-      if (P.fire) buf.power[static_cast<std::size_t>(c)] = PowerSums{};
-      continue;
-    }
-    ClampCounts counts;
-    GatherChunk(ctx, list, c, buf, counts);
-    clampN += counts.normal;
-    clampP += counts.inPlane;
+    errors.Run([&] {
+      if (!awake[static_cast<std::size_t>(layout.chunks[static_cast<std::size_t>(c)].face)]) {
+        if (P.fire) buf.power[static_cast<std::size_t>(c)] = PowerSums{};
+        return;
+      }
+      ClampCounts counts;
+      GatherChunk(ctx, list, c, buf, counts);
+      clampN += counts.normal;
+      clampP += counts.inPlane;
+    });
   }
+  errors.Rethrow();
   GatherResult result;
   // Sleeping chunks keep the overlap measured when they fell asleep (their contacts with awake
   // particles are measured from the awake side).
@@ -171,33 +177,36 @@ GroupResult GroupPass(const StepParams& P, const std::vector<char>& awake, const
   const int nGroups = layout.GroupCount();
   std::size_t corrections = 0, clampN = 0, clampP = 0;
   double awakeParticles = 0.0;
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections, clampN, clampP, awakeParticles) \
     num_threads(P.threads)
-  for (int g = 0; g < nGroups; ++g) {
-    const std::vector<int>& group = layout.groups[static_cast<std::size_t>(g)];
-    if (!awake[static_cast<std::size_t>(group.front())]) continue;  // asleep: nothing moves
-    if (P.fire) {
-      ClampCounts counts;
-      for (int f : group)
-        for (int c = layout.faces[static_cast<std::size_t>(f)].firstChunk;
-             c < layout.faces[static_cast<std::size_t>(f)].endChunk; ++c)
-          FireChunk(ctx, fire, c, buf, counts);
-      clampN += counts.normal;
-      clampP += counts.inPlane;
-    }
-    FitPlane(GroupSums(group, layout, buf.sums), P.turn,
-             layout.faces[static_cast<std::size_t>(group.front())]);
-    if (P.keepPlaneWithinNormalLimit && KeepPlaneWithinNormalLimit(group, P.limits.normal, ctx.s, layout))
-      ++corrections;
-    ShareLeadPlane(group, layout);
-    double groupDisp = 0.0;
-    for (int f : group) {
-      const FaceState& F = layout.faces[static_cast<std::size_t>(f)];
-      groupDisp = std::max(groupDisp, ProjectFace(F, layout, ctx.s));
-      awakeParticles += layout.End(F) - layout.Begin(F);
-    }
-    buf.groupDisp2[static_cast<std::size_t>(g)] = groupDisp;
-  }
+  for (int g = 0; g < nGroups; ++g)
+    errors.Run([&] {
+      const std::vector<int>& group = layout.groups[static_cast<std::size_t>(g)];
+      if (!awake[static_cast<std::size_t>(group.front())]) return;  // asleep: nothing moves
+      if (P.fire) {
+        ClampCounts counts;
+        for (int f : group)
+          for (int c = layout.faces[static_cast<std::size_t>(f)].firstChunk;
+               c < layout.faces[static_cast<std::size_t>(f)].endChunk; ++c)
+            FireChunk(ctx, fire, c, buf, counts);
+        clampN += counts.normal;
+        clampP += counts.inPlane;
+      }
+      FitPlane(GroupSums(group, layout, buf.sums), P.turn,
+               layout.faces[static_cast<std::size_t>(group.front())]);
+      if (P.keepPlaneWithinNormalLimit && KeepPlaneWithinNormalLimit(group, P.limits.normal, ctx.s, layout))
+        ++corrections;
+      ShareLeadPlane(group, layout);
+      double groupDisp = 0.0;
+      for (int f : group) {
+        const FaceState& F = layout.faces[static_cast<std::size_t>(f)];
+        groupDisp = std::max(groupDisp, ProjectFace(F, layout, ctx.s));
+        awakeParticles += layout.End(F) - layout.Begin(F);
+      }
+      buf.groupDisp2[static_cast<std::size_t>(g)] = groupDisp;
+    });
+  errors.Rethrow();
   GroupResult result;
   for (double d2 : buf.groupDisp2) result.maxDisp2 = std::max(result.maxDisp2, d2);
   result.clamps = ClampCounts{clampN, clampP};
