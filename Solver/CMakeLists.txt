@@ -13,6 +13,7 @@ add_library(JointMeshSolver STATIC
   src/core/Diagnostics.cpp
 
   src/geometry/PlanarPolygon.cpp
+  src/geometry/Diameter.cpp
   src/geometry/Orientation.cpp
   src/geometry/Validation.cpp
   src/geometry/ClipPolygonToBox.cpp

@@ -11,7 +11,8 @@ foreach(bench
     BenchConforming
     BenchPaperTrim
     BenchConformingAngles
-    BenchPaperRelax)
+    BenchPaperRelax
+    BenchBigPolygon)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE JointMeshTestSupport)
   jointmesh_warnings(${bench})

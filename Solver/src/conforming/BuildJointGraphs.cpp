@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
+#include <unordered_map>
+#include <utility>
 
 namespace jointmesh {
 namespace {
@@ -37,6 +40,82 @@ void CutParameters(const Segment2& s, const Segment2& t, double tol, std::vector
   const double g = Cross(t.a - s.a, d) / den;
   if (f * len >= -tol && f * len <= len + tol && g * lenT >= -tol && g * lenT <= lenT + tol)
     params.push_back(std::clamp(f, 0.0, 1.0));
+}
+
+// 2D points of one joint in a hash grid of cells of `tol`: the first point (in insertion order)
+// within tol of a query, as a scan of all points finds it, in O(1) per query.
+class VertexMerger {
+ public:
+  VertexMerger(const Vec2& lo, double tol) : lo_(lo), tol_(tol) {}
+  int Find(const std::vector<Vec2>& pts, const Vec2& q) const {
+    const auto [cx, cy] = Cell(q);
+    int best = -1;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(Key(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        for (int v : it->second)
+          if ((best < 0 || v < best) && (pts[static_cast<std::size_t>(v)] - q).norm() <= tol_) best = v;
+      }
+    return best;
+  }
+  void Add(const Vec2& q, int v) {
+    const auto [cx, cy] = Cell(q);
+    cells_[Key(cx, cy)].push_back(v);
+  }
+
+ private:
+  std::pair<long long, long long> Cell(const Vec2& q) const {
+    auto c = [&](double v, double l) {
+      return static_cast<long long>(std::clamp(std::floor((v - l) / tol_), -1e15, 1e15));
+    };
+    return {c(q.x(), lo_.x()), c(q.y(), lo_.y())};
+  }
+  static std::uint64_t Key(long long x, long long y) {
+    return static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(y);
+  }
+  Vec2 lo_;
+  double tol_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
+
+// For each segment the others whose boxes, grown by 2 tol, overlap its own: the only ones that
+// can cut it (CutParameters). A uniform grid of about as many cells as segments; every pair
+// when there are few.
+std::vector<std::vector<int>> CutCandidates(const std::vector<Segment2>& segs, double tol) {
+  const std::size_t n = segs.size();
+  std::vector<std::vector<int>> out(n);
+  std::vector<Vec2> lo(n), hi(n);
+  Vec2 all0 = segs.front().a, all1 = all0;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = segs[i].a.cwiseMin(segs[i].b) - Vec2::Constant(2 * tol);
+    hi[i] = segs[i].a.cwiseMax(segs[i].b) + Vec2::Constant(2 * tol);
+    all0 = all0.cwiseMin(lo[i]);
+    all1 = all1.cwiseMax(hi[i]);
+  }
+  auto overlap = [&](std::size_t i, std::size_t j) {
+    return !((lo[j].array() > hi[i].array()).any() || (hi[j].array() < lo[i].array()).any());
+  };
+  const int side = n <= 64 ? 1 : static_cast<int>(std::sqrt(static_cast<double>(n)));
+  const Vec2 size = (all1 - all0).cwiseMax(Vec2::Constant(1e-300));
+  auto cell = [&](double v, double l, double w) {
+    return std::clamp(static_cast<int>((v - l) / w * side), 0, side - 1);
+  };
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(side * side));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int y = cell(lo[i].y(), all0.y(), size.y()); y <= cell(hi[i].y(), all0.y(), size.y()); ++y)
+      for (int x = cell(lo[i].x(), all0.x(), size.x()); x <= cell(hi[i].x(), all0.x(), size.x()); ++x)
+        grid[static_cast<std::size_t>(y * side + x)].push_back(static_cast<int>(i));
+  for (const std::vector<int>& c : grid)
+    for (int i : c)
+      for (int j : c)
+        if (i != j && overlap(static_cast<std::size_t>(i), static_cast<std::size_t>(j)))
+          out[static_cast<std::size_t>(i)].push_back(j);
+  for (std::vector<int>& o : out) {
+    std::sort(o.begin(), o.end());
+    o.erase(std::unique(o.begin(), o.end()), o.end());
+  }
+  return out;
 }
 
 }  // namespace
@@ -74,21 +153,25 @@ std::vector<JointGraph> BuildJointGraphs(const NetworkGeometry& geometry) {
 
     // Vertices: merged when closer than tol; the first one added keeps its 3D position
     // (boundary vertices come first, so they stay bit for bit).
+    Vec2 lo = segs.front().a;
+    for (const Segment2& sg : segs) lo = lo.cwiseMin(sg.a).cwiseMin(sg.b);
+    VertexMerger merger(lo, tol);
     auto vertexOf = [&](const Vec2& q, const Vec3& q3) {
-      for (std::size_t v = 0; v < g.vertices2d.size(); ++v)
-        if ((g.vertices2d[v] - q).norm() <= tol) return static_cast<int>(v);
+      const int found = merger.Find(g.vertices2d, q);
+      if (found >= 0) return found;
       g.vertices2d.push_back(q);
       g.vertices.push_back(q3);
+      merger.Add(q, static_cast<int>(g.vertices2d.size()) - 1);
       return static_cast<int>(g.vertices2d.size()) - 1;
     };
     for (const Segment2& s : segs) vertexOf(s.a, s.a3);
 
     std::set<std::array<int, 2>> seen;
+    const std::vector<std::vector<int>> candidates = CutCandidates(segs, tol);
     for (std::size_t i = 0; i < segs.size(); ++i) {
       if (segs[i].label == -2) continue;
       std::vector<double> params{0.0, 1.0};
-      for (std::size_t j = 0; j < segs.size(); ++j)
-        if (j != i) CutParameters(segs[i], segs[j], tol, params);
+      for (int j : candidates[i]) CutParameters(segs[i], segs[static_cast<std::size_t>(j)], tol, params);
       std::sort(params.begin(), params.end());
       std::vector<int> chain;
       for (double f : params) {

@@ -58,11 +58,18 @@ class FeatureFinder {
  public:
   FeatureFinder(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
                 const FeatureThresholds& limits, FeatureLog& log)
-      : g_(g), poly_(poly), joint_(joint), limits_(limits), log_(log), incident_(g.vertices.size()) {
+      : g_(g),
+        poly_(poly),
+        joint_(joint),
+        limits_(limits),
+        log_(log),
+        incident_(g.vertices.size()),
+        insideStep_(1e-7 * poly.Diameter()) {
     for (std::size_t e = 0; e < g.edges.size(); ++e) {
       incident_[static_cast<std::size_t>(g.edges[e][0])].push_back(static_cast<int>(e));
       incident_[static_cast<std::size_t>(g.edges[e][1])].push_back(static_cast<int>(e));
     }
+    BuildEdgeGrid();
   }
 
   std::vector<CloseVertex> Run() {
@@ -81,24 +88,65 @@ class FeatureFinder {
     return ed[0] == static_cast<int>(v) ? ed[1] : ed[0];
   }
 
+  // Big graphs (a joint of thousands of vertices): a grid of cells of at least limits.near,
+  // each edge listed, in edge order, in every cell its box grown by limits.near covers; the
+  // edges within limits.near of a vertex are then among those of the vertex's cell. Small
+  // graphs scan every edge (no grid).
+  void BuildEdgeGrid() {
+    const JointGraph& g = g_;
+    if (g.edges.size() <= 64 || !(limits_.near > 0.0)) return;
+    gridLo_ = g.vertices2d.front();
+    Vec2 hi = gridLo_;
+    for (const Vec2& q : g.vertices2d) gridLo_ = gridLo_.cwiseMin(q), hi = hi.cwiseMax(q);
+    const double extent = (hi - gridLo_).maxCoeff();
+    const double fine = extent / std::sqrt(static_cast<double>(g.edges.size()));
+    gridCell_ = std::max(limits_.near, fine);
+    gridSide_ = std::max(1, std::min(4096, static_cast<int>(extent / gridCell_) + 1));
+    gridCell_ = std::max(gridCell_, extent / gridSide_ * (1.0 + 1e-12));
+    grid_.assign(static_cast<std::size_t>(gridSide_) * static_cast<std::size_t>(gridSide_), {});
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+      const Vec2& a = g.vertices2d[static_cast<std::size_t>(g.edges[e][0])];
+      const Vec2& b = g.vertices2d[static_cast<std::size_t>(g.edges[e][1])];
+      const Vec2 lo = a.cwiseMin(b) - Vec2::Constant(limits_.near),
+                 up = a.cwiseMax(b) + Vec2::Constant(limits_.near);
+      for (int y = Cell(lo.y(), gridLo_.y()); y <= Cell(up.y(), gridLo_.y()); ++y)
+        for (int x = Cell(lo.x(), gridLo_.x()); x <= Cell(up.x(), gridLo_.x()); ++x)
+          grid_[static_cast<std::size_t>(y * gridSide_ + x)].push_back(static_cast<int>(e));
+    }
+  }
+  int Cell(double v, double lo) const {
+    return std::clamp(static_cast<int>(std::floor((v - lo) / gridCell_)), 0, gridSide_ - 1);
+  }
+
   // Vertex v closer than limits.near to edges it is not on (reported below limits.length).
   void CloseEdges(std::size_t v, std::vector<CloseVertex>& close) {
+    if (grid_.empty()) {
+      for (std::size_t e = 0; e < g_.edges.size(); ++e) CloseEdge(v, e, close);
+      return;
+    }
+    const Vec2& p = g_.vertices2d[v];
+    for (int e :
+         grid_[static_cast<std::size_t>(Cell(p.y(), gridLo_.y()) * gridSide_ + Cell(p.x(), gridLo_.x()))])
+      CloseEdge(v, static_cast<std::size_t>(e), close);
+  }
+
+  void CloseEdge(std::size_t v, std::size_t e, std::vector<CloseVertex>& close) {
     const JointGraph& g = g_;
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    {
       const int a = g.edges[e][0], b = g.edges[e][1];
-      if (a == static_cast<int>(v) || b == static_cast<int>(v)) continue;
+      if (a == static_cast<int>(v) || b == static_cast<int>(v)) return;
       const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
                                           g.vertices2d[static_cast<std::size_t>(b)]);
-      if (d >= limits_.near) continue;
+      if (d >= limits_.near) return;
       // Skip when v and the edge are joined through a short edge (already reported as such).
       bool adjacent = false;
       for (int f : incident_[v]) {
         const int w = OtherEnd(f, v);
         adjacent = adjacent || w == a || w == b;
       }
-      if (adjacent) continue;
+      if (adjacent) return;
       close.push_back({static_cast<int>(v), static_cast<int>(e), d});
-      if (d >= limits_.length) continue;
+      if (d >= limits_.length) return;
       int other = log_.OtherJoint(joint_, g.edgeSegment[e]);
       for (int f : incident_[v])
         if (other < 0) other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(f)]);
@@ -117,14 +165,13 @@ class FeatureFinder {
       dirs.emplace_back(std::atan2(d.y(), d.x()), f);
     }
     std::sort(dirs.begin(), dirs.end());
-    const double step = 1e-7 * poly_.Diameter();
     for (std::size_t i = 0; i < dirs.size(); ++i) {
       const double a0 = dirs[i].first;
       const double a1 = i + 1 < dirs.size() ? dirs[i + 1].first : dirs[0].first + 2 * detail::kPi;
       const double gap = (a1 - a0) * 180.0 / detail::kPi;
       if (gap >= limits_.acuteAngleDeg) continue;
       const double mid = 0.5 * (a0 + a1);
-      if (!poly_.Contains2d(g.vertices2d[v] + step * Vec2(std::cos(mid), std::sin(mid)))) continue;
+      if (!poly_.Contains2d(g.vertices2d[v] + insideStep_ * Vec2(std::cos(mid), std::sin(mid)))) continue;
       int other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
       if (other < 0)
         other = log_.OtherJoint(joint_,
@@ -139,6 +186,11 @@ class FeatureFinder {
   const FeatureThresholds limits_;
   FeatureLog& log_;
   std::vector<std::vector<int>> incident_;  // per vertex, its edges
+  const double insideStep_;                 // once per joint, not per vertex (big polygons)
+  std::vector<std::vector<int>> grid_;      // BuildEdgeGrid: per cell, its edges in order
+  Vec2 gridLo_ = Vec2::Zero();
+  double gridCell_ = 0.0;
+  int gridSide_ = 0;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/IntersectPolygons.h"
 
+#include "geometry/Diameter.h"
+
 #include "geometry/ExactPredicates.h"
 
 #include <Eigen/Geometry>
@@ -15,15 +17,9 @@ ExactPlane ExactPlane::FromPolygon(const PlanarPolygon& polygon) {
   // triple, so the orientation of (a, b, c) is certain and matches the polygon's normal.
   const auto& p = polygon.vertices;
   const std::size_t n = p.size();
-  std::size_t i0 = 0, i1 = 1;
-  double best = -1.0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const double d = (p[i] - p[j]).squaredNorm();
-      if (d > best) best = d, i0 = i, i1 = j;
-    }
+  const auto [i0, i1] = FarthestPair(p, polygon.vertices2d);  // O(n log n)
   std::size_t i2 = 0;
-  best = -1.0;
+  double best = -1.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double d = (p[i1] - p[i0]).cross(p[k] - p[i0]).squaredNorm();
     if (d > best) best = d, i2 = k;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/geometry/PlanarPolygon.h"
 
+#include "geometry/Diameter.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -68,12 +70,7 @@ Vec3 PlanarPolygon::Centroid() const {
   return plane.Lift(o + c / (3.0 * a));
 }
 
-double PlanarPolygon::Diameter() const {
-  double d = 0.0;
-  for (std::size_t i = 0; i < Size(); ++i)
-    for (std::size_t j = i + 1; j < Size(); ++j) d = std::max(d, (vertices[i] - vertices[j]).norm());
-  return d;
-}
+double PlanarPolygon::Diameter() const { return detail::PlanarDiameter(vertices, vertices2d); }
 
 double PlanarPolygon::ShortestEdge() const {
   double e = std::numeric_limits<double>::infinity();

@@ -7,7 +7,12 @@
 #include "geometry/FindOverlappingBoxes.h"
 #include "geometry/IntersectPolygons.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <unordered_map>
 
 namespace jointmesh {
 
@@ -32,14 +37,64 @@ namespace {
 // Validation lifts every vertex from plane coordinates, which moves exactly planar input by
 // rounding and would turn exact contacts (an edge lying in another joint's plane) into near
 // misses. When the input vertices are exactly coplanar, put the input coordinates back.
+// The input vertex nearest to p, the first of the nearest in input order, when it lies within
+// `reach` of p; null otherwise. Input vertices in a hash grid of cells of `reach` (relative to
+// `lo`), so a polygon of n vertices costs O(n), not O(n^2).
+class NearestInputVertex {
+ public:
+  NearestInputVertex(const std::vector<Vec3>& input, double reach) : input_(input), reach_(reach) {
+    lo_ = input.front();
+    for (const Vec3& q : input) lo_ = lo_.cwiseMin(q);
+    for (std::size_t i = 0; i < input.size(); ++i) cells_[Key(Cell(input[i]))].push_back(i);
+  }
+  const Vec3* Find(const Vec3& p) const {
+    const Vec3* best = nullptr;
+    const std::array<long long, 3> c = Cell(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(Key({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (it == cells_.end()) continue;
+          for (std::size_t i : it->second) {
+            const double d2 = (p - input_[i]).squaredNorm();
+            if (!best || d2 < (p - *best).squaredNorm() ||
+                (d2 == (p - *best).squaredNorm() && &input_[i] < best))
+              best = &input_[i];
+          }
+        }
+    if (best && (p - *best).norm() > reach_) return nullptr;
+    return best;
+  }
+
+ private:
+  std::array<long long, 3> Cell(const Vec3& p) const {
+    std::array<long long, 3> c{};
+    for (int a = 0; a < 3; ++a) {
+      const double v = std::floor((p[a] - lo_[a]) / reach_);
+      c[static_cast<std::size_t>(a)] = static_cast<long long>(std::clamp(v, -1e15, 1e15));
+    }
+    return c;
+  }
+  static std::uint64_t Key(const std::array<long long, 3>& c) {
+    // Mixed (unsigned: no overflow), not unique: a bucket may hold several cells, which only
+    // costs comparisons.
+    return (static_cast<std::uint64_t>(c[0]) * 73856093u) ^ (static_cast<std::uint64_t>(c[1]) * 19349663u) ^
+           (static_cast<std::uint64_t>(c[2]) * 83492791u);
+  }
+  const std::vector<Vec3>& input_;
+  const double reach_;
+  Vec3 lo_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
 void RestoreExactVertices(const Joint& input, PlanarPolygon& polygon) {
   const double d = polygon.Diameter();
   PlanarPolygon restored = polygon;
+  if (!(d > 0.0)) return;
+  const NearestInputVertex nearest(input.vertices, 1e-9 * d);
   for (Vec3& p : restored.vertices) {
-    const Vec3* best = &input.vertices.front();
-    for (const Vec3& q : input.vertices)
-      if ((p - q).squaredNorm() < (p - *best).squaredNorm()) best = &q;
-    if ((p - *best).norm() > 1e-9 * d) return;  // not an input vertex
+    const Vec3* best = nearest.Find(p);
+    if (!best) return;  // not an input vertex
     p = *best;
   }
   const detail::ExactPlane exact = detail::ExactPlane::FromPolygon(restored);

@@ -37,7 +37,7 @@ struct PlanarPolygon {
   double Area() const;  ///< > 0 (counter-clockwise)
   double Perimeter() const;
   Vec3 Centroid() const;    ///< area centroid
-  double Diameter() const;  ///< longest distance between two vertices (the paper's D)
+  double Diameter() const;  ///< longest distance between two vertices (the paper's D), O(n log n)
   double ShortestEdge() const;
   Box Bounds() const;
   /// Point in polygon, in plane coordinates; points on the boundary count as inside.
