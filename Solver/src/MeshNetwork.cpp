@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <string>
 
 namespace jointmesh {
@@ -51,6 +53,25 @@ void CheckResources(const NetworkGeometry& geometry, double r, double maximumNod
   throw JointMeshError(buf);
 }
 
+// Precision: a node can only sit on the doubles near its coordinates, spaced ulp(|x|) apart
+// (0.125 at 1e15). Refused when that spacing exceeds 1% of r (the mesh would be visibly
+// snapped), a Warning above 1e-6 r. No internal recentring: the result is in the input's
+// coordinates, and shifting them would round every vertex (not exact-preserving).
+std::optional<Diagnostic> CheckPrecision(const NetworkGeometry& geometry, double r) {
+  double m = 0.0;
+  for (const ValidJoint& j : geometry.joints)
+    for (const Vec3& v : j.polygon.vertices) m = std::max(m, v.cwiseAbs().maxCoeff());
+  const double ulp = std::nextafter(m, std::numeric_limits<double>::infinity()) - m;
+  if (!(ulp > 1e-6 * r)) return std::nullopt;
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "coordinates up to %.3g are resolved only to %.3g (the spacing of doubles there), %.3g times "
+                "the particle radius %.3g: move the network near the origin",
+                m, ulp, ulp / r, r);
+  if (ulp > 1e-2 * r) throw JointMeshError(std::string("precision lost: ") + buf);
+  return Diagnostic{Severity::Warning, -1, -1, std::string("precision: ") + buf};
+}
+
 MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& options,
                              const ProgressCallback& progress) {
   detail::Stopwatch watch;
@@ -65,6 +86,7 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   const double dMax = LargestDiameter(geometry);
   const double r = options.particleRadius > 0.0 ? options.particleRadius : AutomaticRadius(dMax);
   CheckResources(geometry, r, options.maximumNumberOfNodes);
+  const std::optional<Diagnostic> precision = CheckPrecision(geometry, r);
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
                          std::to_string(dMax) + " across (more than 1e5 particles per diameter)");
@@ -78,10 +100,12 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
     MeshResult result = MeshConforming(geometry, options, r, progress);
     result.report.secondsGeometry +=
         secondsPrepare - geometry.secondsPairSearch - geometry.secondsIntersection;
+    if (precision) result.report.diagnostics.push_back(*precision);
     return result;
   }
   MeshResult result = MeshPaper(geometry, options, r, dMax, progress);
   result.report.secondsGeometry += secondsPrepare;
+  if (precision) result.report.diagnostics.push_back(*precision);
   return result;
 }
 

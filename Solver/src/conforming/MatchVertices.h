@@ -6,6 +6,7 @@
 
 #include "conforming/BuildJointGraphs.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -40,10 +41,16 @@ class PointMatcher {
   const std::vector<Vec3>& Points() const { return points_; }
 
  private:
+  // Cell indices clamped to +-2^62 before the conversion: coordinates far beyond tol * 2^63
+  // (1e154-1e308 at any tolerance) made the conversion and the neighbour offsets overflow
+  // (undefined behaviour, found by UBSan). Clamping is monotone, so points within tol stay in
+  // neighbouring cells; clamped far points share a cell and are told apart by their distance.
+  static long long ClampedCell(double v) {
+    constexpr double kLimit = 4611686018427387904.0;  // 2^62
+    return static_cast<long long>(std::clamp(std::floor(v), -kLimit, kLimit));
+  }
   std::array<long long, 3> Cell(const Vec3& p) const {
-    return {static_cast<long long>(std::floor(p.x() / tol_)),
-            static_cast<long long>(std::floor(p.y() / tol_)),
-            static_cast<long long>(std::floor(p.z() / tol_))};
+    return {ClampedCell(p.x() / tol_), ClampedCell(p.y() / tol_), ClampedCell(p.z() / tol_)};
   }
   static std::uint64_t Key(const std::array<long long, 3>& c) {
     std::uint64_t h = 1469598103934665603ull;

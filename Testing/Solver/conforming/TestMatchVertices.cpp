@@ -41,5 +41,18 @@ TEST(MatchVertices, MatchesAcrossACellBoundary) {
   EXPECT_EQ(matcher.Find(Vec3(-0.2, 0, 0.6)), -1);
 }
 
+// Issue 17: cell indices of coordinates near 1e154-1e308 overflowed (UBSan: signed overflow in
+// the cell key). Clamped now: far points still match themselves and only themselves.
+TEST(MatchVertices, HugeCoordinatesMatchByDistance) {
+  PointMatcher matcher(1e-6);
+  const int a = matcher.Insert(Vec3(1e308, -1e308, 0));
+  const int b = matcher.Insert(Vec3(1e300, -1e300, 1e154));
+  const int c = matcher.Insert(Vec3(0, 0, 0));
+  EXPECT_EQ(matcher.Find(Vec3(1e308, -1e308, 0)), a);
+  EXPECT_EQ(matcher.Find(Vec3(1e300, -1e300, 1e154)), b);
+  EXPECT_EQ(matcher.Find(Vec3(0, 0, 5e-7)), c);
+  EXPECT_EQ(matcher.Find(Vec3(1e307, -1e308, 0)), -1);
+}
+
 }  // namespace
 }  // namespace jointmesh

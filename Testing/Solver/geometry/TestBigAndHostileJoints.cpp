@@ -110,5 +110,35 @@ TEST(HostileCoordinates, SkipBadJointsSkipsThe1e308JointAndMeshesTheOthers) {
   for (int id : m.triangleJointId) EXPECT_NE(id, 77);
 }
 
+// two_joints (r = 0.1) moved by 1e9: doubles there are 1.19e-7 apart, above 1e-6 r: a warning.
+// Moved by 1e15: 0.125 apart, more than r itself: refused, naming the spacing.
+TEST(HostileCoordinates, FarFromTheOriginWarnsOrRefuses) {
+  auto moved = [](double offset) {
+    JointNetwork net = test::LoadCase("two_joints");
+    for (Joint& j : net.joints)
+      for (Vec3& v : j.vertices) v += Vec3(offset, 0, 0);
+    return net;
+  };
+  auto precisionWarnings = [](const MeshResult& m) {
+    int n = 0;
+    for (const Diagnostic& d : m.report.diagnostics)
+      n += d.severity == Severity::Warning && d.message.rfind("precision: ", 0) == 0;
+    return n;
+  };
+  MeshOptions o;
+  o.particleRadius = 0.1;
+  EXPECT_EQ(precisionWarnings(MeshNetwork(moved(0.0), o)), 0);
+  EXPECT_EQ(precisionWarnings(MeshNetwork(moved(1e9), o)), 1);
+  try {
+    MeshNetwork(moved(1e15), o);
+    ADD_FAILURE() << "not refused";
+  } catch (const JointMeshError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("precision lost: coordinates up to 1e+15 are resolved only to 0.125"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace jointmesh
