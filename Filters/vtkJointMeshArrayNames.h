@@ -73,6 +73,9 @@ inline constexpr const char* NumberOfIntersectionLines = "NumberOfIntersectionLi
 inline constexpr const char* NumberOfIntersectionNodes = "NumberOfIntersectionNodes";
 inline constexpr const char* NumberOfSmallFeatures = "NumberOfSmallFeatures";
 inline constexpr const char* SkippedJointIds = "SkippedJointIds";
+inline constexpr const char* SkippedJointReasons = "SkippedJointReasons";
+inline constexpr const char* MeshedJointIds = "MeshedJointIds";
+inline constexpr const char* RemovedJointRules = "RemovedJointRules";
 inline constexpr const char* RemovedFaceJointIds = "RemovedFaceJointIds";
 inline constexpr const char* GatheredFromRanks = "GatheredFromRanks";
 ///@}
@@ -90,6 +93,7 @@ inline constexpr const char* NumberOfIsolated = "NumberOfIsolated";
 inline constexpr const char* NumberOfBoundaryConnectedClusters = "NumberOfBoundaryConnectedClusters";
 inline constexpr const char* BoundaryConnectedJointFraction = "BoundaryConnectedJointFraction";
 inline constexpr const char* BoundaryConnectedAreaFraction = "BoundaryConnectedAreaFraction";
+/// Also the mesher's: the joints removed by a rule (with RemovedJointRules).
 inline constexpr const char* RemovedJointIds = "RemovedJointIds";
 inline constexpr const char* NumberOfRemovedJoints = "NumberOfRemovedJoints";
 inline constexpr const char* EdgeJointA = "joint_a";

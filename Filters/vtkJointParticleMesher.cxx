@@ -196,6 +196,22 @@ void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& op
   for (const auto& d : rep.diagnostics) small += d.message.rfind("small feature:", 0) == 0 ? 1 : 0;
   AddFieldValue(fd, names::NumberOfSmallFeatures, small);
   jointmesh_vtk::AddFieldValues(fd, names::SkippedJointIds, skipped);
+  // Accounting (RunReport): every input joint in one of MeshedJointIds, SkippedJointIds (with
+  // SkippedJointReasons, one a skipped id) and RemovedJointIds (with RemovedJointRules).
+  jointmesh_vtk::AddFieldValues(fd, names::MeshedJointIds, rep.meshedJointIds);
+  vtkNew<vtkStringArray> reasons, rules;
+  reasons->SetName(names::SkippedJointReasons);
+  rules->SetName(names::RemovedJointRules);
+  for (int id : skipped) {
+    const auto it = std::find_if(rep.skippedJoints.begin(), rep.skippedJoints.end(),
+                                 [id](const jointmesh::DroppedJoint& d) { return d.jointId == id; });
+    reasons->InsertNextValue(it != rep.skippedJoints.end() ? it->why : "not a polygon joint cell");
+  }
+  std::vector<int> removedJoints;
+  for (const auto& d : rep.removedJoints) removedJoints.push_back(d.jointId), rules->InsertNextValue(d.why);
+  jointmesh_vtk::AddFieldValues(fd, names::RemovedJointIds, removedJoints);
+  fd->AddArray(reasons);
+  fd->AddArray(rules);
   std::vector<int> removed;
   for (const auto& f : rep.removedFaces) removed.push_back(f.jointId);
   jointmesh_vtk::AddFieldValues(fd, names::RemovedFaceJointIds, removed);
@@ -208,13 +224,11 @@ std::string JoinIds(const std::vector<int>& ids) {
   return s;
 }
 
-/// The skipped joints: the input cells that are not joints and the joints the solver reports an
-/// error for; sorted, each once.
+/// The skipped joints: the input cells that are not joints and the joints the solver skipped
+/// (RunReport::skippedJoints); sorted, each once.
 std::vector<int> SkippedJointIds(const std::vector<int>& badJointIds, const jointmesh::MeshResult& result) {
-  std::vector<int> skipped = badJointIds;
-  for (const auto& d : result.report.diagnostics) {
-    if (d.severity == jointmesh::Severity::Error && d.jointId >= 0) skipped.push_back(d.jointId);
-  }
+  std::vector<int> skipped = badJointIds;  // the solver's own list: negative ids too, never a meshed one
+  for (const auto& d : result.report.skippedJoints) skipped.push_back(d.jointId);
   std::sort(skipped.begin(), skipped.end());
   skipped.erase(std::unique(skipped.begin(), skipped.end()), skipped.end());
   return skipped;
@@ -396,6 +410,12 @@ void vtkJointParticleMesher::WarnAboutRun(const std::vector<int>& skipped,
   if (!skipped.empty()) {
     vtkWarningMacro("Skipped " << skipped.size() << " bad joint(s): " << JoinIds(skipped) << "\n"
                                << jointmesh_vtk::JoinMessages(result.report.diagnostics));
+  }
+  if (!result.report.removedJoints.empty()) {
+    std::string list;
+    for (const auto& d : result.report.removedJoints)
+      list += "\n  joint " + std::to_string(d.jointId) + ": " + d.why;
+    vtkWarningMacro("Removed " << result.report.removedJoints.size() << " joint(s) by a rule:" << list);
   }
   if (!result.report.removedFaces.empty()) {
     vtkWarningMacro("Removed " << result.report.removedFaces.size()

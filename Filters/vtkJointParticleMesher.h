@@ -46,7 +46,10 @@
  * `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees` (triangles with an angle below 20 / 10 degrees),
  * `NumberOfIntersectionLines`, `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close
  * vertices, acute angles and collapsed edges found by the conforming discretisation; 0 for PAPER),
- * `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`.
+ * `SkippedJointIds`, `RemovedFaceJointIds`, `GatheredFromRanks`; the accounting of every input
+ * joint (jointmesh::RunReport): `MeshedJointIds`, `SkippedJointIds` with `SkippedJointReasons`
+ * (one string a skipped id), `RemovedJointIds` with `RemovedJointRules` (ClipToDomain,
+ * RemoveSmallFaces, too small for ParticleRadius); a warning lists every removed joint.
  *
  * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
  * `JointId`, `FaceId`, `Boundary` (1 for a node on its joint's (CONFORMING) or face's (PAPER)

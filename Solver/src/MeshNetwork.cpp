@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace jointmesh {
@@ -109,6 +111,45 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   return result;
 }
 
+// Every input joint into exactly one of meshed / skipped / removed (RunReport). A joint with
+// triangles is meshed (for a repeated id, its first joint); otherwise its first Error names why it
+// was skipped; otherwise a Warning that it lies outside the domain, or a removed face, names the
+// rule; otherwise it was valid but got no triangle at this radius (a Warning is added).
+void AccountForJoints(const JointNetwork& network, RunReport& report,
+                      const std::vector<int>& triangleJointId) {
+  const std::set<int> withTriangles(triangleJointId.begin(), triangleJointId.end());
+  std::map<int, std::string> error, outside;
+  for (const Diagnostic& d : report.diagnostics) {
+    if (d.severity == Severity::Error) error.emplace(d.jointId, d.message);
+    if (d.severity == Severity::Warning && d.message.find("outside the domain") != std::string::npos)
+      outside.emplace(d.jointId, d.message);
+  }
+  std::set<int> smallFaces;
+  for (const RemovedFace& f : report.removedFaces) smallFaces.insert(f.jointId);
+  std::set<int> seen;
+  std::vector<Diagnostic> tooSmall;
+  for (const Joint& j : network.joints) {
+    const bool first = seen.insert(j.id).second;
+    if (first && withTriangles.count(j.id)) {
+      report.meshedJointIds.push_back(j.id);
+    } else if (!first) {
+      report.skippedJoints.push_back({j.id, "duplicate joint id"});
+    } else if (error.count(j.id)) {
+      report.skippedJoints.push_back({j.id, error.at(j.id)});
+    } else if (outside.count(j.id)) {
+      report.removedJoints.push_back({j.id, "ClipToDomain: " + outside.at(j.id)});
+    } else if (smallFaces.count(j.id)) {
+      report.removedJoints.push_back({j.id, "RemoveSmallFaces: every face of it has an edge < 4r"});
+    } else {
+      const std::string why =
+          "too small for ParticleRadius " + std::to_string(report.radius) + ": no triangle";
+      report.removedJoints.push_back({j.id, why});
+      tooSmall.push_back({Severity::Warning, j.id, -1, why});
+    }
+  }
+  report.diagnostics.insert(report.diagnostics.end(), tooSmall.begin(), tooSmall.end());
+}
+
 }  // namespace
 
 double EstimateNumberOfNodes(const NetworkGeometry& geometry, double r) {
@@ -131,6 +172,7 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   CheckOptions(options);
   const detail::Stopwatch watch;
   MeshResult result = MeshNetworkPhases(network, options, progress);
+  if (!result.report.aborted) AccountForJoints(network, result.report, result.triangleJointId);
   result.report.secondsTotal = watch.Seconds();
   return result;
 }

@@ -17,6 +17,7 @@ endfunction()
 
 jointmesh_filter_test(TestFilterDefaults)
 jointmesh_filter_test(TestFilterBadInput)
+jointmesh_filter_test(TestFilterAccounting)
 jointmesh_filter_test(TestFilterRun)
 jointmesh_filter_test(TestFilterConforming)
 jointmesh_filter_test(TestFilterConnectivity)

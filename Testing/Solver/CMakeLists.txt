@@ -43,6 +43,7 @@ jointmesh_solver_test(conforming/TestMeshConforming.cpp)
 jointmesh_solver_test(TestMeshNetwork.cpp)
 jointmesh_solver_test(TestMeshNetworkDispatch.cpp)
 jointmesh_solver_test(TestResourceGuard.cpp)
+jointmesh_solver_test(TestJointAccounting.cpp)
 jointmesh_solver_test(outputs/TestWriteGmsh.cpp)
 jointmesh_solver_test(outputs/TestSharedEdgeLines.cpp)
 

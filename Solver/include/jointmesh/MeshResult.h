@@ -9,9 +9,16 @@
 #include "jointmesh/mesh/Quality.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace jointmesh {
+
+/// An input joint that is not in the mesh, and why.
+struct DroppedJoint {
+  int jointId = 0;  ///< the user's joint id (Joint::id)
+  std::string why;  ///< skipped: the validation error; removed: the rule that removed it
+};
 
 struct RunReport {
   double radius = 0;
@@ -33,6 +40,15 @@ struct RunReport {
   QualityStats quality;
   std::vector<RemovedFace> removedFaces;
   std::vector<Diagnostic> diagnostics;
+  /// Accounting: every input joint, in input order, is in exactly one of these three lists.
+  /// Meshed: it has triangles. Skipped: rejected by validation (SkipBadJoints), a duplicate id, or
+  /// the later joint of a coplanar overlap; `why` is its error. Removed by a documented rule:
+  /// "ClipToDomain" (wholly outside the domain box), "RemoveSmallFaces" (every face of it fell to
+  /// the paper's small-face rule), "too small for ParticleRadius" (valid, but no triangle at this
+  /// radius, e.g. a joint 1e-9 across next to a huge one; also reported as a Warning).
+  std::vector<int> meshedJointIds;
+  std::vector<DroppedJoint> skippedJoints;
+  std::vector<DroppedJoint> removedJoints;
 };
 
 /// An intersection line of the conforming method as a chain of mesh nodes.
