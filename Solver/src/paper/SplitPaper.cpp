@@ -4,6 +4,8 @@
 #include "geometry/IntersectPolygons.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <deque>
 #include <sstream>
@@ -22,6 +24,29 @@ void AddTag(std::vector<int>& tags, int joint) {
 // Cuts F into two along the chord between two points of its boundary (through its interior).
 // Points inserted on edges lie on the plane of joint `by` by construction, and on every plane
 // both ends of their edge lie on; they are tagged so, and shared by both pieces.
+// Area of a (planar) tagged polygon, from Newell's vector about its first point.
+double NewellArea(const TaggedPolygon& p) {
+  Vec3 n = Vec3::Zero();
+  const Vec3 o = p.points.empty() ? Vec3::Zero() : p.points.front();
+  for (std::size_t i = 1; i + 1 < p.points.size(); ++i) n += (p.points[i] - o).cross(p.points[i + 1] - o);
+  return 0.5 * n.norm();
+}
+
+// True when the chord lies along one edge of a polygon of n vertices: both ends on one edge,
+// or a vertex and an edge (or vertex) next to it.
+bool AlongBoundary(const std::array<BoundaryPoint, 2>& chord, std::size_t n) {
+  const int m = static_cast<int>(n);
+  auto edgesOf = [m](const BoundaryPoint& p) {  // the edges the point lies on
+    if (p.vertex >= 0) return std::array<int, 2>{(p.vertex + m - 1) % m, p.vertex};
+    return std::array<int, 2>{p.edge, p.edge};
+  };
+  const auto a = edgesOf(chord[0]), b = edgesOf(chord[1]);
+  for (int x : a)
+    for (int y : b)
+      if (x == y) return true;
+  return false;
+}
+
 std::array<TaggedPolygon, 2> SplitAlongChord(const TaggedPolygon& F,
                                              const std::array<BoundaryPoint, 2>& chord, int by) {
   TaggedPolygon ring;
@@ -111,12 +136,22 @@ SplitResult SplitPaper(const NetworkGeometry& geometry, const SplitOptions& opti
         const auto gj = static_cast<std::size_t>(g->joint);
         const double tolerance = detail::kMergeTolerance * std::max(diameter[k], diameter[gj]);
         const detail::Contact c = detail::IntersectPolygons(f, planes[k], *g, planes[gj], tolerance);
-        if (c.crossingChordsA.empty()) continue;
-        auto pieces = SplitAlongChord(f, c.crossingChordsA.front(), g->joint);
-        work.push_front(std::move(pieces[1]));
-        work.push_front(std::move(pieces[0]));
-        split = true;
-        break;
+        for (const auto& chord : c.crossingChordsA) {
+          // A chord along f's own boundary (a pencil of joints through one line: the common line,
+          // already an edge of f, found again by rounding) would cut off a zero-area piece for
+          // ever: not a split. So is a chord whose smaller piece is thinner than the tolerance
+          // (its area over the chord's length); a true sliver of 1e-9 is kept.
+          if (AlongBoundary(chord, f.points.size())) continue;
+          auto pieces = SplitAlongChord(f, chord, g->joint);
+          const double chordLength = (chord[1].point - chord[0].point).norm();
+          if (2.0 * std::min(NewellArea(pieces[0]), NewellArea(pieces[1])) <= tolerance * chordLength)
+            continue;
+          work.push_front(std::move(pieces[1]));
+          work.push_front(std::move(pieces[0]));
+          split = true;
+          break;
+        }
+        if (split) break;
       }
       if (!split) faces[k].push_back(std::move(f));
       if (split && ++splits > 100000) {
