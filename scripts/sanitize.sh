@@ -14,7 +14,7 @@ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build "$build" --parallel "$jobs"
-# detect_leaks=0: libgomp's thread pool is not freed at exit (not ours); halt on the rest.
+# detect_leaks=0: leak checking is not part of this job (not yet run clean); halt on the rest.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:abort_on_error=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 ctest --test-dir "$build" --output-on-failure -L solver -LE sanitize-skip -j "$jobs" --timeout 1800

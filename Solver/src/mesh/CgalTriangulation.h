@@ -75,8 +75,10 @@ std::vector<typename Tr::Vertex_handle> InsertPoints(const std::vector<Point>& p
   std::vector<std::size_t> order(pts.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   using Map = CGAL::Pointer_property_map<Point>::const_type;
+  // From the pointer, not the vector: CGAL 5.5's make_property_map(const std::vector&) takes
+  // &v[0], a reference through a null pointer when there are no points (UBSan's finding).
   CGAL::spatial_sort(order.begin(), order.end(),
-                     CGAL::Spatial_sort_traits_adapter_2<K, Map>(CGAL::make_property_map(pts)));
+                     CGAL::Spatial_sort_traits_adapter_2<K, Map>(CGAL::make_property_map(pts.data())));
   std::vector<typename Tr::Vertex_handle> handles(pts.size());
   typename Tr::Vertex_handle hint;
   for (std::size_t k : order) {
