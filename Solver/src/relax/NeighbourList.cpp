@@ -50,20 +50,23 @@ void PrefixSum(int* v, std::size_t m, int threads) {
 void NeighbourList::SortByCell(const double* x, const double* y, const double* z, std::size_t n,
                                double cutoff, int threads) {
   const long long sn = static_cast<long long>(n);
+  ParallelErrors bounds;
   double lx = x[0], ly = y[0], lz = z[0], hx = x[0], hy = y[0], hz = z[0];
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min           \
                                                                          : lx, ly, lz) \
     reduction(max                                                                      \
               : hx, hy, hz)
   for (long long i = 0; i < sn; ++i) {
-    // No ParallelErrors: min/max of doubles cannot throw.
-    lx = std::min(lx, x[i]);
-    ly = std::min(ly, y[i]);
-    lz = std::min(lz, z[i]);
-    hx = std::max(hx, x[i]);
-    hy = std::max(hy, y[i]);
-    hz = std::max(hz, z[i]);
+    bounds.Run([&] {  // min/max cannot throw; wrapped all the same, as every region is
+      lx = std::min(lx, x[i]);
+      ly = std::min(ly, y[i]);
+      lz = std::min(lz, z[i]);
+      hx = std::max(hx, x[i]);
+      hy = std::max(hy, y[i]);
+      hz = std::max(hz, z[i]);
+    });
   }
+  bounds.Rethrow();
   const double lo[3] = {lx, ly, lz}, hi[3] = {hx, hy, hz};
   // Cell size >= cutoff; enlarged when the dense grid would be much bigger than the cloud.
   const double cap = 4.0 * static_cast<double>(n) + 4096.0;
