@@ -31,7 +31,9 @@ constexpr double kMaxTractionFactor = 0.2;
 /// The default of MeshOptions::maximumNumberOfNodes (and of the filter's MaximumNumberOfNodes).
 constexpr double kDefaultMaximumNumberOfNodes = 5e7;
 /// Memory a node of the run costs, roughly (particle state, neighbour list, triangles, output):
-/// the figure the resource guard's message quotes.
+/// the figure the resource guard's message quotes. Measured: dfn128 conforming at r = 0.03,
+/// 248k nodes in 60 MB peak (about 240 bytes a node); 400 leaves room for the Paper method and
+/// the VTK outputs.
 constexpr double kBytesPerNodeEstimate = 400.0;
 
 /// Options of the Paper method (MeshOptions::paper).
