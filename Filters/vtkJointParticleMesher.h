@@ -54,7 +54,10 @@
  * diagnostic figures are the piece's. PAPER: rank 0 meshes the whole network (NumberOfRanks 1).
  * Points carry `GlobalNodeIds` (the point data's global ids, the same for every rank count) and
  * `vtkGhostType` (DUPLICATEPOINT on a node shared with a rank owning a lower joint), the
- * triangles `GlobalCellIds`.
+ * triangles `GlobalCellIds`. The accounting of every input joint (jointmesh::RunReport): `MeshedJointIds`,
+ * `SkippedJointIds` with `SkippedJointReasons` (one string a skipped id), `RemovedJointIds` with
+ * `RemovedJointRules` (ClipToDomain, RemoveSmallFaces, too small for ParticleRadius); a warning lists every
+ * removed joint.
  *
  * Output port 1 ("Nodes"): the same points, one vertex cell per node, with point arrays
  * `JointId`, `FaceId`, `Boundary` (1 for a node on its joint's (CONFORMING) or face's (PAPER)
@@ -217,6 +220,14 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
+  /// Resource guard: a run whose estimated node count (per joint area / (pi r^2) + perimeter /
+  /// (2 r)) exceeds this is refused at once, with the estimate and the memory it would take
+  /// (jointmesh::MeshOptions::maximumNumberOfNodes), at least 1. Default 5e7 (about 20 GB).
+  vtkSetClampMacro(MaximumNumberOfNodes, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumNumberOfNodes, double);
+  ///@}
+
+  ///@{
   /// PAPER only: the paper's own start and dynamics (random placement, damped integrator), to
   /// reproduce its examples, instead of the project's lattice start and FIRE (about 20 times
   /// fewer steps). jointmesh::MeshOptions::faithfulPaper. Default off.
@@ -251,6 +262,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   double ConvergenceOverlap;
   double TractionFactor;
   int NumberOfThreads;
+  double MaximumNumberOfNodes;
   bool RemoveSmallFaces;
   bool FaithfulPaper;
   double ParticleRadiusUsed = 0.0;  // set by RequestData

@@ -2,12 +2,18 @@
 #include "jointmesh/MeshNetwork.h"
 
 #include "conforming/MeshConforming.h"
+#include "core/Constants.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
 #include "paper/MeshPaper.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
 #include <string>
 
 namespace jointmesh {
@@ -25,6 +31,7 @@ void CheckOptions(const MeshOptions& o) {
   if (!(o.paper.tractionFactor >= kMinTractionFactor && o.paper.tractionFactor <= kMaxTractionFactor))
     bad("TractionFactor must be in [" + std::to_string(kMinTractionFactor) + ", " +
         std::to_string(kMaxTractionFactor) + "], got " + std::to_string(o.paper.tractionFactor));
+  if (!(o.maximumNumberOfNodes >= 1.0)) bad("MaximumNumberOfNodes must be >= 1");
   if (!(o.geometry.validation.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
   if (o.geometry.clipToDomain && o.geometry.domain && !o.geometry.domain->IsValid())
     bad("DomainBounds must have min <= max");
@@ -34,6 +41,38 @@ double LargestDiameter(const NetworkGeometry& geometry) {
   double dMax = 0.0;
   for (const ValidJoint& j : geometry.joints) dMax = std::max(dMax, j.polygon.Diameter());
   return dMax;
+}
+
+// The resource guard: refuses before seeding (or the 1D discretisation) allocates anything that
+// grows with 1 / r^2.
+void CheckResources(const NetworkGeometry& geometry, double r, double maximumNodes) {
+  const double nodes = EstimateNumberOfNodes(geometry, r);
+  if (nodes <= maximumNodes) return;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "ParticleRadius %.6g needs about %.3g nodes on %zu joints (about %.3g GB of memory), "
+                "above MaximumNumberOfNodes %.6g: raise ParticleRadius or MaximumNumberOfNodes",
+                r, nodes, geometry.joints.size(), nodes * kBytesPerNodeEstimate / 1e9, maximumNodes);
+  throw JointMeshError(buf);
+}
+
+// Precision: a node can only sit on the doubles near its coordinates, spaced ulp(|x|) apart
+// (0.125 at 1e15). Refused when that spacing exceeds 1% of r (the mesh would be visibly
+// snapped), a Warning above 1e-6 r. No internal recentring: the result is in the input's
+// coordinates, and shifting them would round every vertex (not exact-preserving).
+std::optional<Diagnostic> CheckPrecision(const NetworkGeometry& geometry, double r) {
+  double m = 0.0;
+  for (const ValidJoint& j : geometry.joints)
+    for (const Vec3& v : j.polygon.vertices) m = std::max(m, v.cwiseAbs().maxCoeff());
+  const double ulp = std::nextafter(m, std::numeric_limits<double>::infinity()) - m;
+  if (!(ulp > 1e-6 * r)) return std::nullopt;
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "coordinates up to %.3g are resolved only to %.3g (the spacing of doubles there), %.3g times "
+                "the particle radius %.3g: move the network near the origin",
+                m, ulp, ulp / r, r);
+  if (ulp > 1e-2 * r) throw JointMeshError(std::string("precision lost: ") + buf);
+  return Diagnostic{Severity::Warning, -1, -1, std::string("precision: ") + buf};
 }
 
 MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& options,
@@ -52,6 +91,8 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
 
   const double dMax = LargestDiameter(geometry);
   const double r = options.particleRadius > 0.0 ? options.particleRadius : AutomaticRadius(dMax);
+  CheckResources(geometry, r, options.maximumNumberOfNodes);
+  const std::optional<Diagnostic> precision = CheckPrecision(geometry, r);
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
                          std::to_string(dMax) + " across (more than 1e5 particles per diameter)");
@@ -65,14 +106,62 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
     MeshResult result = MeshConforming(geometry, options, r, progress);
     result.report.secondsGeometry +=
         secondsPrepare - geometry.secondsPairSearch - geometry.secondsIntersection;
+    if (precision) result.report.diagnostics.push_back(*precision);
     return result;
   }
   MeshResult result = MeshPaper(geometry, options, r, dMax, progress);
   result.report.secondsGeometry += secondsPrepare;
+  if (precision) result.report.diagnostics.push_back(*precision);
   return result;
 }
 
+// Every input joint into exactly one of meshed / skipped / removed (RunReport). A joint with
+// triangles is meshed (for a repeated id, its first joint); otherwise its first Error names why it
+// was skipped; otherwise a Warning that it lies outside the domain, or a removed face, names the
+// rule; otherwise it was valid but got no triangle at this radius (a Warning is added).
+void AccountForJoints(const JointNetwork& network, RunReport& report,
+                      const std::vector<int>& triangleJointId) {
+  const std::set<int> withTriangles(triangleJointId.begin(), triangleJointId.end());
+  std::map<int, std::string> error, outside;
+  for (const Diagnostic& d : report.diagnostics) {
+    if (d.severity == Severity::Error) error.emplace(d.jointId, d.message);
+    if (d.severity == Severity::Warning && d.message.find("outside the domain") != std::string::npos)
+      outside.emplace(d.jointId, d.message);
+  }
+  std::set<int> smallFaces;
+  for (const RemovedFace& f : report.removedFaces) smallFaces.insert(f.jointId);
+  std::set<int> seen;
+  std::vector<Diagnostic> tooSmall;
+  for (const Joint& j : network.joints) {
+    const bool first = seen.insert(j.id).second;
+    if (first && withTriangles.count(j.id)) {
+      report.meshedJointIds.push_back(j.id);
+    } else if (!first) {
+      report.skippedJoints.push_back({j.id, "duplicate joint id"});
+    } else if (error.count(j.id)) {
+      report.skippedJoints.push_back({j.id, error.at(j.id)});
+    } else if (outside.count(j.id)) {
+      report.removedJoints.push_back({j.id, "ClipToDomain: " + outside.at(j.id)});
+    } else if (smallFaces.count(j.id)) {
+      report.removedJoints.push_back({j.id, "RemoveSmallFaces: every face of it has an edge < 4r"});
+    } else {
+      const std::string why =
+          "too small for ParticleRadius " + std::to_string(report.radius) + ": no triangle";
+      report.removedJoints.push_back({j.id, why});
+      tooSmall.push_back({Severity::Warning, j.id, -1, why});
+    }
+  }
+  report.diagnostics.insert(report.diagnostics.end(), tooSmall.begin(), tooSmall.end());
+}
+
 }  // namespace
+
+double EstimateNumberOfNodes(const NetworkGeometry& geometry, double r) {
+  double n = 0.0;
+  for (const ValidJoint& j : geometry.joints)
+    n += j.polygon.Area() / (detail::kPi * r * r) + j.polygon.Perimeter() / (2.0 * r);
+  return n;
+}
 
 double AutomaticRadius(double dMax) {
   const double r = dMax / 60.0;
@@ -87,6 +176,7 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   CheckOptions(options);
   const detail::Stopwatch watch;
   MeshResult result = MeshNetworkPhases(network, options, progress);
+  if (!result.report.aborted) AccountForJoints(network, result.report, result.triangleJointId);
   result.report.secondsTotal = watch.Seconds();
   return result;
 }

@@ -8,6 +8,7 @@
 #include "conforming/MeshJointInterior.h"
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
+#include "core/ParallelErrors.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
 
@@ -98,7 +99,7 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
   }
   std::atomic<bool> aborted{false};
   std::atomic<unsigned long long> done{0};
-  std::exception_ptr failure;
+  detail::ParallelErrors errors;
   const auto report = [&]() {
     if (!progress || omp_get_thread_num() != 0 || aborted.load()) return;
     const double fraction = static_cast<double>(done.load()) / static_cast<double>(std::max(totalWork, 1ULL));
@@ -110,20 +111,17 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
 #pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
   for (int o = 0; o < static_cast<int>(nJoints); ++o) {
     const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
-    const std::function<bool()> keepGoing = [&]() {
-      report();
-      return !aborted.load();
-    };
-    try {
+    errors.Run([&] {
+      const std::function<bool()> keepGoing = [&]() {
+        report();
+        return !aborted.load();
+      };
       if (!aborted.load() && net.Owned(k)) meshes[k] = MeshJointInterior(net.Joint(k), keepGoing);
-    } catch (...) {
-#pragma omp critical(jointmesh_conforming_failure)
-      if (!failure) failure = std::current_exception();
-    }
+    });
     done += work[k];
-    report();
+    errors.Run(report);
   }
-  if (failure) std::rethrow_exception(failure);
+  errors.Rethrow();
   abortedOut = aborted.load();
   return meshes;
 }
@@ -165,14 +163,18 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
     splits += SplitSharedPieces(requests, net.d, changed);
     net.boundaryShared = SharedBoundaryPieces(net.d);
     for (JointMesh& m : meshes) m.requests.clear();
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
     for (int o = 0; o < static_cast<int>(nJoints); ++o) {
       const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
       if (!changed[k] || !net.Owned(k)) continue;
-      const detail::Stopwatch watch;
-      FinishJoint(net.Joint(k), meshes[k]);
-      meshes[k].secondsTriangulate += watch.Seconds();
+      errors.Run([&] {
+        const detail::Stopwatch watch;
+        FinishJoint(net.Joint(k), meshes[k]);
+        meshes[k].secondsTriangulate += watch.Seconds();
+      });
     }
+    errors.Rethrow();
   }
   return splits;
 }
