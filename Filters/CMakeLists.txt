@@ -15,7 +15,9 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointProperties
   # Installed with the module (the public headers include it); not wrapped (no class).
   NOWRAP_HEADERS
-    vtkJointMeshArrayNames.h)
+    vtkJointMeshArrayNames.h
+  PRIVATE_HEADERS
+    vtkJointOptionChecks.h)
 vtk_module_link(JointMesh::Filters PRIVATE JointMesh::Solver)
 # VTK macros end in a ";" of their own, so no -Wpedantic here.
 target_compile_options(Filters PRIVATE -Wall -Wextra -Wshadow=local)

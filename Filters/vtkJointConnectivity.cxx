@@ -3,6 +3,7 @@
 
 #include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointOptionChecks.h"
 #include "vtkJointProperties.h"
 
 #include "jointmesh/geometry/JointConnectivity.h"
@@ -194,11 +195,23 @@ int vtkJointConnectivity::RequestData(vtkInformation*, vtkInformationVector** in
     vtkErrorMacro("Missing input or output data.");
     return 0;
   }
+  jointmesh_vtk::OptionChecks checks;
+  checks.Number("FaceTolerance", this->FaceTolerance, 0.0, 1.0);
+  this->CheckGeometryProperties(checks);
+  if (!checks.Ok()) {
+    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is analysed.");
+    return 0;
+  }
   bool isRoot = true;
   int ranks = 0;
   vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
+  std::string arrayError;
+  if (!jointmesh_vtk::CheckInputArrays(input, arrayError)) {
+    vtkErrorMacro("Bad input: " << arrayError << ". Nothing is analysed.");
+    return 0;
+  }
   std::set<int> repeated;
   const std::map<int, vtkIdType> cellOf = jointmesh_vtk::InputCellOfJoint(input, &repeated);
   if (!repeated.empty()) {

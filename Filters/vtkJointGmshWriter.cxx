@@ -2,6 +2,7 @@
 #include "vtkJointGmshWriter.h"
 
 #include "vtkJointMeshArrayNames.h"
+#include "vtkJointNetworkConversion.h"
 
 #include "jointmesh/outputs/SharedEdgeLines.h"
 #include "jointmesh/outputs/WriteGmsh.h"
@@ -34,6 +35,10 @@ std::string ToMeshResult(vtkPolyData* input, jointmesh::MeshResult& mesh) {
     return std::string("the input has no one-component cell array ") + names::JointId;
   if (!setIds || setIds->GetNumberOfComponents() != 1)
     return std::string("the input has no one-component cell array ") + names::SetId;
+  // Each id read below is checked first: one integer per cell (a shorter array would be read
+  // past its end).
+  std::string idError;
+  if (!jointmesh_vtk::CheckInputArrays(input, idError, /*idsRequired=*/true)) return idError;
   const vtkIdType nPoints = input->GetNumberOfPoints(), nCells = input->GetNumberOfCells();
   mesh.nodes.resize(nPoints);
   for (vtkIdType i = 0; i < nPoints; ++i) {

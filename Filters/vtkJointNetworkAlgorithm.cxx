@@ -2,6 +2,7 @@
 #include "vtkJointNetworkAlgorithm.h"
 
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointOptionChecks.h"
 
 #include "jointmesh/geometry/PrepareNetwork.h"
 
@@ -39,6 +40,11 @@ bool vtkJointNetworkAlgorithm::ReportCellsThatAreNotJoints(const std::string& me
   }
   vtkWarningMacro("Skipped cells that are not joints:\n" << messages);
   return true;
+}
+
+void vtkJointNetworkAlgorithm::CheckGeometryProperties(jointmesh_vtk::OptionChecks& checks) const {
+  checks.Finite("DomainBounds", this->DomainBounds, 6)
+      .Number("PlanarityTolerance", this->PlanarityTolerance, 0.0, 1.0);
 }
 
 jointmesh::GeometryOptions vtkJointNetworkAlgorithm::GeometryOptionsFromProperties() const {

@@ -22,6 +22,9 @@
 namespace jointmesh {
 struct GeometryOptions;
 }  // namespace jointmesh
+namespace jointmesh_vtk {
+class OptionChecks;
+}  // namespace jointmesh_vtk
 #endif
 
 class JOINTMESHFILTERS_EXPORT vtkJointNetworkAlgorithm : public vtkPolyDataAlgorithm {
@@ -67,6 +70,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkAlgorithm : public vtkPolyDataAlgor
   bool ReportCellsThatAreNotJoints(const std::string& messages, const char* verb);
 
 #if !defined(__VTK_WRAP__)
+  /// Adds the checks of DomainBounds (finite) and PlanarityTolerance (finite, in [0, 1]).
+  void CheckGeometryProperties(jointmesh_vtk::OptionChecks& checks) const;
+
   /// The solver's geometry options (validation, clipping, skipping) from these properties.
   jointmesh::GeometryOptions GeometryOptionsFromProperties() const;
 #endif

@@ -15,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkType.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +36,44 @@ vtkDataArray* CellIdArray(vtkPolyData* input, const char* name) {
   return nullptr;
 }
 
+bool CheckIdArray(vtkPolyData* input, const char* name, bool required, std::string& error) {
+  vtkAbstractArray* abstract = input->GetCellData()->GetAbstractArray(name);
+  std::ostringstream msg;
+  msg << "the input cell array " << name;
+  if (!abstract) {
+    if (!required) return true;
+    msg << " is missing";
+    error = msg.str();
+    return false;
+  }
+  vtkDataArray* a = vtkDataArray::SafeDownCast(abstract);
+  const vtkIdType nCells = input->GetNumberOfCells();
+  if (!a) {
+    msg << " is a " << abstract->GetClassName() << ", not a numeric array";
+  } else if (a->GetNumberOfComponents() != 1) {
+    msg << " has " << a->GetNumberOfComponents() << " components: an id array has one";
+  } else if (a->GetNumberOfTuples() != nCells) {
+    msg << " has " << a->GetNumberOfTuples() << " values for " << nCells << " cells: one per cell";
+  } else {
+    for (vtkIdType c = 0; c < nCells; ++c) {
+      const double v = a->GetComponent(c, 0);
+      const char* why = !std::isfinite(v)                    ? "not a finite number"
+                        : v != std::floor(v)                 ? "not an integer"
+                        : v < VTK_INT_MIN || v > VTK_INT_MAX ? "outside the int range"
+                                                             : nullptr;
+      if (why) {
+        msg << " has " << v << " at cell " << c << ": " << why << " (ids are integers from " << VTK_INT_MIN
+            << " to " << VTK_INT_MAX << ")";
+        error = msg.str();
+        return false;
+      }
+    }
+    return true;
+  }
+  error = msg.str();
+  return false;
+}
+
 void ReportNonPolygons(vtkCellArray* cells, vtkIdType firstCell, const char* what, vtkDataArray* ids,
                        InputJoints& out) {
   for (vtkIdType k = 0; k < cells->GetNumberOfCells(); ++k) {
@@ -48,6 +87,25 @@ void ReportNonPolygons(vtkCellArray* cells, vtkIdType firstCell, const char* wha
 }
 
 }  // namespace
+
+bool CheckInputArrays(vtkPolyData* input, std::string& error, bool idsRequired) {
+  if (!CheckIdArray(input, names::JointId, idsRequired, error) ||
+      !CheckIdArray(input, names::SetId, idsRequired, error)) {
+    return false;
+  }
+  if (vtkAbstractArray* abstract = input->GetFieldData()->GetAbstractArray(names::DomainBounds)) {
+    vtkDataArray* b = vtkDataArray::SafeDownCast(abstract);
+    bool ok = b && b->GetNumberOfValues() == 6;
+    for (int i = 0; ok && i < 6; ++i)
+      ok = std::isfinite(b->GetComponent(i / b->GetNumberOfComponents(), i % b->GetNumberOfComponents()));
+    if (!ok) {
+      error = std::string("the input field array ") + names::DomainBounds +
+              " must be 6 finite numbers (xmin, xmax, ymin, ymax, zmin, zmax)";
+      return false;
+    }
+  }
+  return true;
+}
 
 InputJoints ReadJoints(vtkPolyData* input) {
   InputJoints out;

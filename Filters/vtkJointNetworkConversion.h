@@ -38,6 +38,13 @@ struct InputJoints {
 /// The joints are sorted by id (stable), so the mesh does not depend on the cell order.
 InputJoints ReadJoints(vtkPolyData* input);
 
+/// Checks the input arrays a filter reads before it reads them: the cell arrays JointId and SetId,
+/// when present, must be one-component numeric arrays with one value per cell, every value an
+/// integer in the int range (a NaN, 2.5 or 1e10 is refused); the field array DomainBounds, when
+/// present, 6 finite numbers. `required` arrays must be present. Returns false with `error`
+/// naming the array and the first bad cell.
+bool CheckInputArrays(vtkPolyData* input, std::string& error, bool idsRequired = false);
+
 /// Appends a one-value array `name` to `fd`.
 void AddFieldValue(vtkFieldData* fd, const char* name, double value);
 void AddFieldValue(vtkFieldData* fd, const char* name, int value);

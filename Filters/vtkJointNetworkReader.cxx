@@ -4,6 +4,7 @@
 #include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
 #include "vtkJointNetworkOutput.h"
+#include "vtkJointOptionChecks.h"
 
 #include "jointmesh/inputs/NetworkReaders.h"
 
@@ -13,6 +14,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
@@ -79,6 +81,15 @@ int vtkJointNetworkReader::RequestData(vtkInformation*, vtkInformationVector**,
     return 0;
   }
 
+  jointmesh_vtk::OptionChecks checks;
+  checks
+      .Enumeration("Format", this->Format,
+                   {"Auto", "ProjectCsv", "PorePyCsv", "DiskCsv", "FracManFab", "DfnWorksDat"})
+      .Integer("DiskVertexCount", this->DiskVertexCount, 3, 1000);
+  if (!checks.Ok()) {
+    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is read.");
+    return 0;
+  }
   jointmesh::ReadOptions options;
   options.format = static_cast<jointmesh::NetworkFormat>(this->Format);
   options.diskVertexCount = this->DiskVertexCount;
@@ -90,8 +101,17 @@ int vtkJointNetworkReader::RequestData(vtkInformation*, vtkInformationVector**,
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  if (!file.diagnostics.empty()) {
-    vtkWarningMacro(<< this->FileName << ":\n" << jointmesh_vtk::JoinMessages(file.diagnostics));
+  // Remarks: Info (a section skipped, tessellated fractures split into triangles) as plain text
+  // of the output window, the rest as a warning.
+  std::vector<jointmesh::Diagnostic> info, warnings;
+  for (const auto& d : file.diagnostics)
+    (d.severity == jointmesh::Severity::Info ? info : warnings).push_back(d);
+  if (!info.empty()) {
+    const std::string text = this->FileName + ":\n" + jointmesh_vtk::JoinMessages(info) + "\n";
+    vtkOutputWindowDisplayText(text.c_str());
+  }
+  if (!warnings.empty()) {
+    vtkWarningMacro(<< this->FileName << ":\n" << jointmesh_vtk::JoinMessages(warnings));
   }
 
   const auto skipped = jointmesh_vtk::NetworkToPolyData(file.network, file.properties, output);

@@ -18,9 +18,12 @@
  *   and `SetNameIds` (the SETS section) and `Metadata` ("Key = value" of the FORMAT section).
  *
  * Bad input (malformed numbers, wrong vertex counts, a header count that disagrees with the
- * body, unknown sections) is an error naming the file and the line, and RequestData fails with
+ * body, a FileName that is not a regular file or is above 1 GiB, a Format outside FormatType) is
+ * an error naming the file and the line (or the property), and RequestData fails with
  * an empty output: a file is read completely or not at all. Remarks that do not stop the read
- * (e.g. a FracMan normal that disagrees with its polygon) are warnings.
+ * (e.g. a FracMan normal that disagrees with its polygon) are warnings; Info remarks (a skipped
+ * ROCKBLOCK section, TESSFRACTURE triangles read as joints, with the cell array TessFractureId)
+ * are plain text of the output window.
  *
  * Under MPI the whole network is piece 0; the other pieces are empty.
  *
@@ -59,7 +62,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkReader : public vtkPolyDataAlgorith
 
   ///@{
   /// The format: AUTO (detect from the content, the default) or one of FormatType to force it.
-  vtkSetClampMacro(Format, int, AUTO, DFNWORKS_DAT);
+  /// Another value is kept, and RequestData refuses it with an error naming Format.
+  vtkSetMacro(Format, int);
   vtkGetMacro(Format, int);
   ///@}
 

@@ -2,6 +2,7 @@
 #include "vtkJointNetworkSource.h"
 
 #include "vtkJointNetworkOutput.h"
+#include "vtkJointOptionChecks.h"
 
 #include "jointmesh/inputs/StochasticNetwork.h"
 
@@ -159,6 +160,23 @@ int vtkJointNetworkSource::RequestData(vtkInformation*, vtkInformationVector**,
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
   if (jointmesh_vtk::IsOtherPiece(outInfo)) return 1;
 
+  jointmesh_vtk::OptionChecks checks;
+  checks.Finite("DomainBounds", this->DomainBounds, 6)
+      .Enumeration("TransmissivityModel", this->TransmissivityModel,
+                   {"None", "Constant", "LogNormal", "SizeCorrelated"})
+      .Finite("Transmissivity", this->Transmissivity)
+      .Finite("TransmissivityLogMean", this->TransmissivityLogMean)
+      .Finite("TransmissivityLogStdDev", this->TransmissivityLogStdDev)
+      .Finite("TransmissivityCoefficient", this->TransmissivityCoefficient)
+      .Finite("TransmissivityExponent", this->TransmissivityExponent)
+      .Finite("FluidDensity", this->FluidDensity)
+      .Finite("FluidViscosity", this->FluidViscosity)
+      .Finite("Gravity", this->Gravity);
+  for (const auto& row : this->Sets) checks.Finite("Sets", row.data(), static_cast<int>(row.size()));
+  if (!checks.Ok()) {
+    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNo network is made.");
+    return 0;
+  }
   jointmesh::NetworkSpec spec;
   const double* b = this->DomainBounds;
   spec.domain.lo = {b[0], b[2], b[4]};

@@ -140,8 +140,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkSource : public vtkPolyDataAlgorith
 
   ///@{
   /// How every joint gets its transmissivity (TransmissivityModelType): 0 none (no hydraulic
-  /// arrays), 1 constant, 2 log-normal, 3 size-correlated T = a r^b. Default 0.
-  vtkSetClampMacro(TransmissivityModel, int, NO_T, SIZE_CORRELATED_T);
+  /// arrays), 1 constant, 2 log-normal, 3 size-correlated T = a r^b. Default 0. Another value is
+  /// kept, and RequestData refuses it with an error naming TransmissivityModel.
+  vtkSetMacro(TransmissivityModel, int);
   vtkGetMacro(TransmissivityModel, int);
   ///@}
 

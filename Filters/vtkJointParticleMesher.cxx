@@ -2,6 +2,7 @@
 #include "vtkJointParticleMesher.h"
 
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointOptionChecks.h"
 #include "vtkJointProperties.h"
 
 #include "jointmesh/MeshNetwork.h"
@@ -416,6 +417,19 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     vtkErrorMacro("Missing input or output poly data.");
     return 0;
   }
+  jointmesh_vtk::OptionChecks checks;
+  checks.Enumeration("Method", this->Method, {"Paper", "Conforming"})
+      .Number("ConvergenceOverlap", this->ConvergenceOverlap, 0.001, 1.0)
+      .Number("TractionFactor", this->TractionFactor, 0.0, 0.2)
+      .Integer("MaximumNumberOfSteps", this->MaximumNumberOfSteps, 0, VTK_INT_MAX)
+      .Integer("StallSteps", this->StallSteps, 0, VTK_INT_MAX)
+      .Integer("NumberOfThreads", this->NumberOfThreads, 0, 1024)
+      .Integer("RandomSeed", this->RandomSeed, 0, VTK_INT_MAX);
+  this->CheckGeometryProperties(checks);
+  if (!checks.Ok()) {
+    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is meshed.");
+    return 0;
+  }
   if (!(this->ParticleRadius >= 0.0) || !std::isfinite(this->ParticleRadius)) {
     vtkErrorMacro("ParticleRadius is " << this->ParticleRadius
                                        << ": give a radius above 0, or 0 for the automatic radius "
@@ -430,6 +444,11 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 1;  // empty outputs
   }
 
+  std::string arrayError;
+  if (!jointmesh_vtk::CheckInputArrays(input, arrayError)) {
+    vtkErrorMacro("Bad input: " << arrayError << ". Nothing is meshed.");
+    return 0;
+  }
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
   if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
     return 0;

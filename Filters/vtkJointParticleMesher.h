@@ -142,8 +142,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 #endif
 
   ///@{
-  /// The meshing method: CONFORMING (1) or PAPER (0). Default CONFORMING.
-  vtkSetClampMacro(Method, int, PAPER, CONFORMING);
+  /// The meshing method: CONFORMING (1) or PAPER (0). Default CONFORMING. Another value is kept
+  /// (not clamped to a method the user did not ask for): RequestData refuses it with an error.
+  vtkSetMacro(Method, int);
   vtkGetMacro(Method, int);
   ///@}
 

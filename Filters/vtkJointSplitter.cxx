@@ -3,6 +3,7 @@
 
 #include "vtkJointMeshArrayNames.h"
 #include "vtkJointNetworkConversion.h"
+#include "vtkJointOptionChecks.h"
 #include "vtkJointProperties.h"
 
 #include "jointmesh/paper/SplitPaper.h"
@@ -128,11 +129,23 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
     vtkErrorMacro("Missing input or output poly data.");
     return 0;
   }
+  jointmesh_vtk::OptionChecks checks;
+  checks.Number("SmallFaceEdgeLength", this->SmallFaceEdgeLength, 0.0, VTK_DOUBLE_MAX);
+  this->CheckGeometryProperties(checks);
+  if (!checks.Ok()) {
+    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is split.");
+    return 0;
+  }
   bool isRoot = true;
   int ranks = 0;
   vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
+  std::string arrayError;
+  if (!jointmesh_vtk::CheckInputArrays(input, arrayError)) {
+    vtkErrorMacro("Bad input: " << arrayError << ". Nothing is split.");
+    return 0;
+  }
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
   if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "split")) {
     return 0;

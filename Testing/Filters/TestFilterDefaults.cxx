@@ -151,8 +151,10 @@ void CheckProxy(vtkXMLDataElement* proxy, const std::map<std::string, Knob>& kno
         EXPECT_EQ(knob.get(), v);
         largest = std::max(largest, v);
       }
+      // Kept, not clamped to a value the user did not choose: RequestData refuses it, naming the
+      // property (Testing/BadInput: Method 7, Format 9, TransmissivityModel 4).
       knob.set(largest + 1);
-      EXPECT_EQ(knob.get(), largest) << "the setter accepts a value the XML does not list";
+      EXPECT_EQ(knob.get(), largest + 1) << "the setter must keep a value the XML does not list";
     }
     if (Child(e, "BooleanDomain")) {
       knob.set(1);

@@ -107,7 +107,8 @@ TEST(InputDefaults, ReaderXmlCxxAndSolverAgree) {
                        {"DiskVertexCount", [&] { return Values{double(r->GetDiskVertexCount())}; }}});
   EXPECT_EQ(r->GetFormat(), static_cast<int>(o.format));
   EXPECT_EQ(r->GetDiskVertexCount(), o.diskVertexCount);
-  // The enumeration lists 0..5 (jointmesh::NetworkFormat) and the setter clamps to it.
+  // The enumeration lists 0..5 (jointmesh::NetworkFormat); the setter keeps another value, which
+  // RequestData refuses naming Format (Testing/BadInput).
   vtkXMLDataElement* en = props.at("Format")->FindNestedElementWithName("EnumerationDomain");
   ASSERT_NE(en, nullptr);
   ASSERT_EQ(en->GetNumberOfNestedElements(), 6);
@@ -117,7 +118,8 @@ TEST(InputDefaults, ReaderXmlCxxAndSolverAgree) {
     EXPECT_EQ(r->GetFormat(), i);
   }
   r->SetFormat(6);
-  EXPECT_EQ(r->GetFormat(), vtkJointNetworkReader::DFNWORKS_DAT);
+  EXPECT_EQ(r->GetFormat(), 6);
+  r->SetFormat(0);
   vtkXMLDataElement* range = props.at("DiskVertexCount")->FindNestedElementWithName("IntRangeDomain");
   ASSERT_NE(range, nullptr);
   r->SetDiskVertexCount(2);
@@ -222,8 +224,8 @@ TEST(InputDefaults, SourceXmlAndCxxAgree) {
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(Numbers(model->GetNestedElement(i)->GetAttribute("value")), Values{double(i)});
   }
-  s->SetTransmissivityModel(7);
-  EXPECT_EQ(s->GetTransmissivityModel(), vtkJointNetworkSource::SIZE_CORRELATED_T);
+  s->SetTransmissivityModel(7);  // kept; RequestData refuses it naming TransmissivityModel
+  EXPECT_EQ(s->GetTransmissivityModel(), 7);
   s->SetTransmissivityModel(0);
   // The defaults not set from the paper's example are the solver's.
   const jointmesh::JointSetSpec set;

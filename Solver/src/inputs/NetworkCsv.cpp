@@ -46,6 +46,7 @@ JointNetwork ReadNetworkCsv(std::istream& in, const std::string& name) {
 }
 
 JointNetwork ReadNetworkCsv(const std::string& path) {
+  detail::CheckRegularFile(path);
   std::ifstream in(path);
   if (!in) throw JointMeshError(path + ": cannot open file");
   return ReadNetworkCsv(in, path);

@@ -6,6 +6,7 @@
 #include "jointmesh/inputs/NetworkCsv.h"
 
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -18,6 +19,7 @@ std::string Lower(std::string s) {
 }
 
 std::string Slurp(const std::string& path) {
+  detail::CheckRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw JointMeshError(path + ": cannot open file");
   std::ostringstream s;
@@ -64,19 +66,23 @@ NetworkFormat DetectNetworkFormat(std::istream& in, const std::string& name) {
   const std::vector<std::string> f = detail::SplitFields(text);
   bool numeric = true;
   for (const std::string& field : f) {
-    double v = 0;
-    numeric = numeric && detail::TryParseNumber(field, v);
+    // "nan" and "inf" count as numbers here, so that the reader names them (not finite).
+    const std::string t = detail::Trim(field);
+    char* end = nullptr;
+    if (!t.empty()) std::strtod(t.c_str(), &end);
+    numeric = numeric && !t.empty() && end && *end == '\0';
   }
   if (numeric && (f.size() == 6 || (f.size() >= 9 && f.size() % 3 == 0))) return NetworkFormat::PorePyCsv;
   if (numeric && f.size() >= 11 && f.size() % 3 == 2) return NetworkFormat::ProjectCsv;
-  r.Fail("cannot tell the joint network format from this line: '" + text.substr(0, 80) +
-         "' (expected a FracMan .fab, a dfnWorks polygons.dat, a project, PorePy or disk CSV)");
+  r.Fail("cannot tell the joint network format from this line: " + detail::Quote(text) +
+         " (expected a FracMan .fab, a dfnWorks polygons.dat, a project, PorePy or disk CSV)");
 }
 
 NetworkFormat DetectNetworkFormat(const std::string& path) {
   // Streamed, not slurped: ParaView's File > Open calls this (the reader's CanReadFile) for
   // every .csv and .dat, most of them no network and some of them large; only the first
-  // content line is read.
+  // content line is read. A FIFO, device or directory is refused before it is opened.
+  detail::CheckRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw JointMeshError(path + ": cannot open file");
   return DetectNetworkFormat(in, path);

@@ -17,7 +17,7 @@ NetworkFile ReadDfnWorksDat(std::istream& in, const std::string& name) {
   const std::string head = detail::Trim(line);
   const std::size_t colon = head.find(':');
   if (colon == std::string::npos || detail::Trim(head.substr(0, colon)) != "nPolygons") {
-    r.Fail("expected 'nPolygons: N', found '" + head + "'");
+    r.Fail("expected 'nPolygons: N', found " + detail::Quote(head));
   }
   const int declared = detail::ParseInt(head.substr(colon + 1), name, r.LineNumber(), "nPolygons");
   if (declared < 0) r.Fail("nPolygons is negative");
@@ -45,8 +45,8 @@ NetworkFile ReadDfnWorksDat(std::istream& in, const std::string& name) {
                                   detail::ParseNumber(c[2], name, r.LineNumber(), what + " z"));
       const std::size_t next = line.find_first_not_of(" \t", close + 1);
       if (next != std::string::npos && line[next] != '{') {
-        r.Fail("unexpected text after vertex " + std::to_string(joint.vertices.size() - 1) + ": '" +
-               detail::Trim(line.substr(next)) + "'");
+        r.Fail("unexpected text after vertex " + std::to_string(joint.vertices.size() - 1) + ": " +
+               detail::Quote(line.substr(next)));
       }
       pos = next;
     }

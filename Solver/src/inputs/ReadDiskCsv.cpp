@@ -34,8 +34,9 @@ NetworkFile ReadDiskCsv(std::istream& in, const std::string& name, int diskVerte
   static const char* required[] = {"id", "cx", "cy", "cz", "radius", "dip_direction", "dip"};
   for (std::size_t c = 0; c < 7; ++c) {
     if (c >= header.size() || header[c] != required[c]) {
-      r.Fail("the header must start id,cx,cy,cz,radius,dip_direction,dip; " + detail::Field(c) + " is '" +
-             (c < header.size() ? header[c] : std::string()) + "', expected '" + required[c] + "'");
+      r.Fail("the header must start id,cx,cy,cz,radius,dip_direction,dip; " + detail::Field(c) + " is " +
+             detail::Quote(c < header.size() ? header[c] : std::string()) + ", expected '" + required[c] +
+             "'");
     }
   }
   const bool hasSet = header.size() > 7 && header[7] == "set";

@@ -4,10 +4,45 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
 namespace jointmesh::detail {
+
+std::string Quote(const std::string& text) {
+  const std::string t = Trim(text);
+  std::string shown;
+  for (std::size_t i = 0; i < t.size() && i < kQuoteLength; ++i) {
+    const unsigned char c = static_cast<unsigned char>(t[i]);
+    shown += c >= 32 && c < 127 ? static_cast<char>(c) : '?';
+  }
+  if (t.size() <= kQuoteLength) return "'" + shown + "'";
+  return "'" + shown + "...' (" + std::to_string(t.size()) + " characters)";
+}
+
+void CheckRegularFile(const std::string& path, std::uintmax_t maxBytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || st.type() == fs::file_type::not_found)
+    throw JointMeshError(path + ": cannot open file (no such file)");
+  if (st.type() == fs::file_type::directory) throw JointMeshError(path + ": is a directory, not a file");
+  if (st.type() != fs::file_type::regular) {
+    const char* kind = st.type() == fs::file_type::fifo        ? "a FIFO (named pipe)"
+                       : st.type() == fs::file_type::character ? "a character device"
+                       : st.type() == fs::file_type::block     ? "a block device"
+                       : st.type() == fs::file_type::socket    ? "a socket"
+                                                               : "not a regular file";
+    throw JointMeshError(path + ": is " + std::string(kind) + ": a network is read from regular files only");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > maxBytes) {
+    throw JointMeshError(path + ": the file has " + std::to_string(size) +
+                         " bytes, above the readers' limit of " + std::to_string(maxBytes) +
+                         " bytes (kMaxFileBytes, 1 GiB)");
+  }
+}
 
 void Fail(const std::string& name, std::size_t line, const std::string& why) {
   throw JointMeshError(name + ":" + std::to_string(line) + ": " + why);
@@ -83,16 +118,30 @@ bool TryParseInt(const std::string& text, int& value) {
 double ParseNumber(const std::string& text, const std::string& name, std::size_t line,
                    const std::string& what) {
   double v = 0;
-  if (!TryParseNumber(text, v)) Fail(name, line, what + " is not a number: '" + Trim(text) + "'");
+  if (TryParseNumber(text, v)) return v;
+  // strtod reads "nan", "inf" and 1e999 (as inf): say why such a number is refused.
+  const std::string t = Trim(text);
+  char* end = nullptr;
+  errno = 0;
+  const double raw = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
+  if (!t.empty() && end && *end == '\0' && (!std::isfinite(raw) || errno == ERANGE)) {
+    Fail(name, line, what + " is not finite: " + Quote(text));
+  }
+  Fail(name, line, what + " is not a number: " + Quote(text));
   return v;
 }
 
 int ParseInt(const std::string& text, const std::string& name, std::size_t line, const std::string& what) {
   const double v = ParseNumber(text, name, line, what);
   int i = 0;
-  if (!TryParseInt(text, i)) Fail(name, line, what + " is not an integer: '" + Trim(text) + "'");
-  (void)v;
-  return i;
+  if (TryParseInt(text, i)) return i;
+  if (v == std::floor(v)) {
+    Fail(name, line,
+         what + " is too large: " + Quote(text) + " (an integer from " +
+             std::to_string(std::numeric_limits<int>::min()) + " to " +
+             std::to_string(std::numeric_limits<int>::max()) + ")");
+  }
+  Fail(name, line, what + " is not an integer: " + Quote(text));
 }
 
 }  // namespace jointmesh::detail

@@ -5,11 +5,27 @@
 
 #include "jointmesh/core/Diagnostics.h"
 
+#include <cstdint>
 #include <istream>
 #include <string>
 #include <vector>
 
 namespace jointmesh::detail {
+
+/// The largest file a reader accepts (1 GiB): a file is read into memory whole, so a bigger one
+/// (or a device that never ends) is refused before anything is read, naming this limit.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 30;
+
+/// `text` quoted for a message: blanks trimmed, bytes outside printable ASCII shown as '?', cut to
+/// kQuoteLength characters ("'abc...' (123456 characters)"), so a huge or binary field never
+/// floods the error.
+constexpr std::size_t kQuoteLength = 40;
+std::string Quote(const std::string& text);
+
+/// Throws JointMeshError("path: why") unless `path` names a regular file no larger than
+/// `maxBytes`: a directory, a FIFO, a device (/dev/zero) or a socket is refused at once, without
+/// opening it (opening a FIFO blocks until a writer comes).
+void CheckRegularFile(const std::string& path, std::uintmax_t maxBytes = kMaxFileBytes);
 
 /// Throws JointMeshError("name:line: why").
 [[noreturn]] void Fail(const std::string& name, std::size_t line, const std::string& why);
@@ -42,7 +58,8 @@ std::vector<std::string> SplitWhitespace(const std::string& line);
 /// The whole of `text` (surrounding blanks allowed) as a finite double, else Fail naming `what`.
 double ParseNumber(const std::string& text, const std::string& name, std::size_t line,
                    const std::string& what);
-/// An integer written as such or as a double with no fractional part (e.g. "3" or "3.0").
+/// An integer written as such or as a double with no fractional part (e.g. "3" or "3.0"); an
+/// integer beyond the int range (e.g. 10^12) fails as "too large", not as "not an integer".
 int ParseInt(const std::string& text, const std::string& name, std::size_t line, const std::string& what);
 /// True (and the value) when `text` is a number; never throws.
 bool TryParseNumber(const std::string& text, double& value);

@@ -3,6 +3,7 @@
 // against the file), the format is detected from the content, and every bad input names the file,
 // the line and the problem.
 #include "TestSupport.h"
+#include "inputs/TextParsing.h"
 #include "jointmesh/geometry/Validation.h"
 #include "jointmesh/inputs/NetworkCsv.h"
 #include "jointmesh/inputs/NetworkReaders.h"
@@ -11,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <atomic>
 #include <chrono>
@@ -275,17 +277,49 @@ TEST(FracManFab, GoodMinimalFileAndEachBadInputWithItsLine) {
   std::string fiveNodes = kFabHead;
   fiveNodes.replace(fiveNodes.find("No_Nodes = 4"), 12, "No_Nodes = 5");
   EXPECT_MESSAGE(ErrorOf(fiveNodes + nodes, "b.fab"), "b.fab:5: No_Nodes = 5 but the fractures have 4 nodes");
-  // Unknown section.
-  EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + nodes + "BEGIN ROCKBLOCK\nEND ROCKBLOCK\n", "b.fab"),
-                 "b.fab:16: unknown section 'ROCKBLOCK'");
-  // TESSFRACTURE is refused, at its first line.
-  EXPECT_MESSAGE(
-      ErrorOf(std::string(kFabHead) + nodes + "BEGIN TESSFRACTURE\n2 3 1 1\n1 0 0 0\nEND TESSFRACTURE\n",
-              "b.fab"),
-      "b.fab:17: TESSFRACTURE (triangulated fractures) is not supported");
+  // ROCKBLOCK is skipped with an Info naming it, an unknown section with a Warning; the fracture
+  // is read either way.
+  {
+    std::istringstream in(std::string(kFabHead) + nodes + "BEGIN ROCKBLOCK\n1 8\nEND ROCKBLOCK\n");
+    const NetworkFile r = ReadNetworkStream(in, "b.fab");
+    ASSERT_EQ(r.network.joints.size(), 1u);
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(r.diagnostics[0].severity, Severity::Info);
+    EXPECT_EQ(r.diagnostics[0].message,
+              "b.fab:16: section ROCKBLOCK skipped (1 lines): it holds no fractures");
+    std::istringstream in2(std::string(kFabHead) + nodes + "BEGIN FOO\nEND FOO\n");
+    const NetworkFile u = ReadNetworkStream(in2, "b.fab");
+    ASSERT_EQ(u.diagnostics.size(), 1u);
+    EXPECT_EQ(u.diagnostics[0].severity, Severity::Warning);
+    EXPECT_MESSAGE(u.diagnostics[0].message, "b.fab:16: section FOO skipped (0 lines): not a section");
+  }
+  // TESSFRACTURE: each triangle a joint, ids after the largest FRACTURE id, of the header's set.
+  {
+    std::string head = kFabHead;
+    head.replace(head.find("No_TessFractures = 0"), 20, "No_TessFractures = 1");
+    std::istringstream in(head + nodes +
+                          "BEGIN TESSFRACTURE\n9 4 2 5\n1 0 0 1\n2 1 0 1\n3 1 1 1\n4 0 1 1\n1 1 2 3\n2 1 3 "
+                          "4\nEND TESSFRACTURE\n");
+    const NetworkFile t = ReadNetworkStream(in, "t.fab");
+    ASSERT_EQ(t.network.joints.size(), 3u);
+    EXPECT_EQ(t.network.joints[1].id, 2);
+    EXPECT_EQ(t.network.joints[2].id, 3);
+    EXPECT_EQ(t.network.joints[2].setId, 5);
+    EXPECT_EQ(t.network.joints[2].vertices, (std::vector<Vec3>{{0, 0, 1}, {1, 1, 1}, {0, 1, 1}}));
+    ASSERT_EQ(t.properties.at("TessFractureId").size(), 3u);
+    EXPECT_TRUE(std::isnan(t.properties.at("TessFractureId")[0]));
+    EXPECT_EQ(t.properties.at("TessFractureId")[1], 9);
+  }
   std::string tessCount = kFabHead;
   tessCount.replace(tessCount.find("No_TessFractures = 0"), 20, "No_TessFractures = 3");
-  EXPECT_MESSAGE(ErrorOf(tessCount + nodes, "b.fab"), "b.fab:4: No_TessFractures = 3: TESSFRACTURE");
+  EXPECT_MESSAGE(ErrorOf(tessCount + nodes, "b.fab"), "b.fab:4: No_TessFractures = 3 but the file holds 0");
+  // Counts beyond the int range are too large, not "not an integer"; quoted input is cut.
+  std::string big = kFabHead;
+  big.replace(big.find("No_Fractures = 1"), 16, "No_Fractures = 1000000000000");
+  EXPECT_MESSAGE(ErrorOf(big + nodes, "b.fab"), "b.fab:3: No_Fractures is too large: '1000000000000'");
+  EXPECT_MESSAGE(ErrorOf("BEGIN " + std::string(100000, 'A') + " B\n", "b.fab"),
+                 "b.fab:1: expected 'BEGIN <section>', found 'BEGIN " + std::string(34, 'A') +
+                     "...' (100008 characters)");
   // Unclosed section, too many header columns, a polygon of 2 nodes.
   EXPECT_MESSAGE(ErrorOf(std::string(kFabHead) + "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n0 0 0 1\n", "b.fab"),
                  "b.fab:14: end of file inside section FRACTURE");
@@ -469,4 +503,46 @@ TEST(ProjectCsv, GeneratedNetworkRoundTripsExactly) {
 }
 
 }  // namespace
+}  // namespace jointmesh
+
+namespace jointmesh {
+
+/// The message of the JointMeshError thrown when reading the file `path`.
+std::string ErrorOfFile(const std::string& path) {
+  try {
+    jointmesh::ReadNetworkFile(path);
+  } catch (const jointmesh::JointMeshError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Only regular files are read, and no larger than the limit, each refused before it is opened.
+TEST(NetworkFile, OnlyRegularFilesWithinTheSizeLimit) {
+  const std::string path = WriteTemp("limit.csv", "0,0,0,1,0,0,0,1,0\n");
+  EXPECT_NO_THROW(jointmesh::detail::CheckRegularFile(path, 18));
+  try {
+    jointmesh::detail::CheckRegularFile(path, 17);
+    ADD_FAILURE() << "no error above the limit";
+  } catch (const jointmesh::JointMeshError& e) {
+    EXPECT_MESSAGE(e.what(), "limit.csv: the file has 18 bytes, above the readers' limit of 17 bytes");
+  }
+  EXPECT_MESSAGE(ErrorOfFile("/dev/zero"), "/dev/zero: is a character device");
+  EXPECT_MESSAGE(ErrorOfFile("/"), "/: is a directory, not a file");
+  const std::string fifo = path + ".fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_MESSAGE(ErrorOfFile(fifo), "is a FIFO (named pipe)");  // at once: a FIFO is never opened
+  std::remove(fifo.c_str());
+}
+
+TEST(TextParsing, QuoteCutsLongAndBinaryText) {
+  EXPECT_EQ(jointmesh::detail::Quote("  ab c "), "'ab c'");
+  EXPECT_EQ(jointmesh::detail::Quote(std::string("a\x01\xff")),
+            "'a?"
+            "?'");
+  EXPECT_EQ(jointmesh::detail::Quote(std::string(50, 'x')),
+            "'" + std::string(40, 'x') + "...' (50 characters)");
+}
+
 }  // namespace jointmesh

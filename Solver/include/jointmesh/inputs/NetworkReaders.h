@@ -4,9 +4,14 @@
 /// @brief Readers for the joint network formats other tools exchange, with format detection from
 /// the file's content. The VTK reader in Filters/ is a thin wrapper around ReadNetworkFile.
 ///
-/// Every reader throws JointMeshError with "file:line: message" on bad input (malformed numbers,
-/// wrong vertex counts, header counts that disagree with the body, unknown sections); a file is
-/// either read completely or not at all, nothing is dropped silently.
+/// Every reader throws JointMeshError with "file:line: message" on bad input (malformed or
+/// non-finite numbers, integers too large for an int, wrong vertex counts, header counts that
+/// disagree with the body); a file is either read completely or not at all, nothing is dropped
+/// silently (a FracMan section that holds no fractures is skipped with a diagnostic naming it).
+/// No reader sizes anything from a count in the file: vertices and joints are appended as their
+/// lines are read, and each count is compared with what was read. Quoted input in a message is
+/// cut to 40 characters. ReadNetworkFile and DetectNetworkFormat(path) read regular files only
+/// (a directory, FIFO or device is refused before it is opened) of at most 1 GiB.
 
 #include "jointmesh/core/Diagnostics.h"
 #include "jointmesh/core/Types.h"
@@ -58,7 +63,8 @@ struct NetworkFile {
   /// they stand.
   std::map<std::string, std::string> metadata;
   /// Remarks that do not stop the read (e.g. an ambiguous FracMan header column, a FracMan
-  /// normal that disagrees with the polygon); each names the joint.
+  /// normal that disagrees with the polygon: Warning; a skipped ROCKBLOCK section, tessellated
+  /// fractures split into triangles: Info); each names the joint or the section.
   std::vector<Diagnostic> diagnostics;
 };
 
