@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(JOINTMESH_BUILD_TESTING "Build the tests" ON)
 option(JOINTMESH_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(JOINTMESH_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(JOINTMESH_ENABLE_PARAVIEW "Build the VTK module and the ParaView plugin when ParaView is found" ON)
 
 include(GNUInstallDirs)
@@ -32,6 +33,10 @@ endif()
 
 if(JOINTMESH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(JOINTMESH_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
 endif()
 
 if(JOINTMESH_BUILD_TESTING)

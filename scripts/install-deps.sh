@@ -18,6 +18,8 @@ packages=(
   libfreetype-dev libxml2-dev libglew-dev libgl2ps-dev libjsoncpp-dev
   # the plugin's help pages: xmlpatterns (proxy XML to HTML) and qhelpgenerator (HTML to .qch)
   qtxmlpatterns5-dev-tools qttools5-dev-tools
+  # fuzzing (scripts/fuzz.sh): clang 14 with libFuzzer, ASan and UBSan
+  clang libfuzzer-14-dev libclang-rt-14-dev libomp-dev
   # headless GUI test and pictures
   xvfb xauth imagemagick x11-apps
 )
