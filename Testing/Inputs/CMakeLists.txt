@@ -43,9 +43,13 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE)
     PASS_REGULAR_EXPRESSION " checks, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL:")
 endif()
 
-# End to end: the same scripts, meshing the samples and a generated network.
+# End to end: the same scripts, meshing the samples and a generated network. Each writes its
+# files in a folder of its own (the last --out wins): run in parallel with the tests above, which
+# write the same file names, a test could read the other's half-written file.
 add_test(NAME Python.NetworkReader.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
-  "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}" --mesh)
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkReader.py" ${common} --samples "${JOINTMESH_TESTDATA_DIR}" --mesh
+  --out "${CMAKE_CURRENT_BINARY_DIR}/out-reader-mesh")
 add_test(NAME Python.NetworkSource.Mesh COMMAND "${JOINTMESH_PVPYTHON}"
-  "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common} --mesh)
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestNetworkSource.py" ${common} --mesh
+  --out "${CMAKE_CURRENT_BINARY_DIR}/out-source-mesh")
 set_tests_properties(Python.NetworkReader.Mesh Python.NetworkSource.Mesh PROPERTIES LABELS python TIMEOUT 300)

@@ -132,32 +132,29 @@ TEST(ProjectCsv, BundledCaseReadsThroughTheDispatcher) {
 // File > Open calls the reader's CanReadFile (this detection) on every .csv and .dat: it reads the
 // first line only, not the whole file. A FIFO whose writer stays open after the first line shows
 // it: reading the whole file would wait for the writer to close it.
-TEST(DetectNetworkFormat, ReadsTheFirstLineOnly) {
-  const std::string path = testing::TempDir() + "/detect_fifo.fab";
-  std::remove(path.c_str());
-  ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
-  std::mutex m;
-  std::condition_variable cv;
-  bool detected = false;
-  std::atomic<bool> writerClosed{false};
-  std::thread writer([&] {
-    std::ofstream out(path);  // opens once the detection opens the FIFO
-    out << "BEGIN FORMAT\n" << std::flush;
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait_for(lock, std::chrono::seconds(20), [&] { return detected; });
-    writerClosed = true;  // closing gives the reader its end of file
-  });
-  const NetworkFormat format = DetectNetworkFormat(path);
-  const bool waitedForTheEnd = writerClosed;
-  {
-    std::lock_guard<std::mutex> lock(m);
-    detected = true;
+/// A stream of one line that records whether more was asked for. (A FIFO showed this before the
+/// readers refused FIFOs: the path overload now refuses them unopened, see
+/// NetworkFile.OnlyRegularFilesWithinTheSizeLimit.)
+class FirstLineOnly : public std::streambuf {
+ public:
+  FirstLineOnly() { setg(line_.data(), line_.data(), line_.data() + line_.size()); }
+  bool askedForMore = false;
+
+ protected:
+  int_type underflow() override {
+    askedForMore = true;
+    return traits_type::eof();
   }
-  cv.notify_one();
-  writer.join();
-  std::remove(path.c_str());
-  EXPECT_EQ(format, NetworkFormat::FracManFab);
-  EXPECT_FALSE(waitedForTheEnd) << "the detection read to the end of the file";
+
+ private:
+  std::string line_ = "BEGIN FORMAT\n";
+};
+
+TEST(DetectNetworkFormat, ReadsTheFirstLineOnly) {
+  FirstLineOnly buffer;
+  std::istream in(&buffer);
+  EXPECT_EQ(DetectNetworkFormat(in, "one line"), NetworkFormat::FracManFab);
+  EXPECT_FALSE(buffer.askedForMore) << "the detection read beyond the first line";
 }
 
 TEST(DetectNetworkFormat, FromContentNotExtension) {
