@@ -229,6 +229,20 @@ for name, pd, message in id_cases:
         f, text = run(go)
         expect("%s (%s)" % (name, filt), output(f), text, None, message)
 
+# ---- 3b. non-finite coordinates in a polydata input (the text readers refuse them earlier) ---------
+for value in (math.nan, math.inf, -math.inf):
+    pd = vtkPolyData()
+    pd.DeepCopy(base)
+    pd.GetPoints().SetPoint(0, value, 0, 0)
+    for skip, joints, message in ((0, None, "error: joint 1: vertex 0 has a non-finite coordinate"),
+                                  (1, 1, "Skipped 1 bad joint(s): 1")):
+        def go():
+            f = JointParticleMesher(Input=producer(pd), ParticleRadius=0.3, SkipBadJoints=skip)
+            f.UpdatePipeline()
+            return f
+        f, text = run(go)
+        expect("point 0 at x = %g (SkipBadJoints %d)" % (value, skip), output(f), text, joints, message)
+
 # ---- 4. property sets (properties.tsv): proxy, properties, joints, message -----------------------
 two_joints = os.path.join(args.data, "two_joints.vtp")
 for proxy, props, joints, message in rows("properties.tsv"):
