@@ -124,9 +124,9 @@ double ParseNumber(const std::string& text, const std::string& name, std::size_t
   char* end = nullptr;
   errno = 0;
   const double raw = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
-  if (!t.empty() && end && *end == '\0' && (!std::isfinite(raw) || errno == ERANGE)) {
-    Fail(name, line, what + " is not finite: " + Quote(text));
-  }
+  const bool whole = !t.empty() && end && *end == '\0';
+  if (whole && !std::isfinite(raw)) Fail(name, line, what + " is not finite: " + Quote(text));
+  if (whole && errno == ERANGE) Fail(name, line, what + " is out of the range of a double: " + Quote(text));
   Fail(name, line, what + " is not a number: " + Quote(text));
   return v;
 }

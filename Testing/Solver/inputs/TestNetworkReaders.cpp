@@ -533,6 +533,33 @@ TEST(NetworkFile, OnlyRegularFilesWithinTheSizeLimit) {
   std::remove(fifo.c_str());
 }
 
+/// The message of ParseInt (`integer`) or ParseNumber on `text`.
+std::string ParseError(const std::string& text, bool integer) {
+  try {
+    if (integer)
+      jointmesh::detail::ParseInt(text, "f", 3, "n");
+    else
+      jointmesh::detail::ParseNumber(text, "f", 3, "x");
+  } catch (const jointmesh::JointMeshError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(TextParsing, EachBadNumberSaysWhy) {
+  EXPECT_EQ(ParseError("1000000000000", true),
+            "f:3: n is too large: '1000000000000' (an integer from "
+            "-2147483648 to 2147483647)");
+  EXPECT_EQ(ParseError("-2147483649", true).substr(0, 20), "f:3: n is too large:");
+  EXPECT_EQ(ParseError("2147483647", true), "(no error)");
+  EXPECT_EQ(ParseError("2.5", true), "f:3: n is not an integer: '2.5'");
+  EXPECT_EQ(ParseError("nan", false), "f:3: x is not finite: 'nan'");
+  EXPECT_EQ(ParseError("-inf", false), "f:3: x is not finite: '-inf'");
+  EXPECT_EQ(ParseError("1e999", false), "f:3: x is not finite: '1e999'");
+  EXPECT_EQ(ParseError("1e-999", false), "f:3: x is out of the range of a double: '1e-999'");
+  EXPECT_EQ(ParseError("1,5", false), "f:3: x is not a number: '1,5'");
+}
+
 TEST(TextParsing, QuoteCutsLongAndBinaryText) {
   EXPECT_EQ(jointmesh::detail::Quote("  ab c "), "'ab c'");
   EXPECT_EQ(jointmesh::detail::Quote(std::string("a\x01\xff")),
