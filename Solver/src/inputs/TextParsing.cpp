@@ -100,7 +100,9 @@ bool TryParseNumber(const std::string& text, double& value) {
   char* end = nullptr;
   errno = 0;
   value = std::strtod(begin, &end);
-  if (end == begin || errno == ERANGE) return false;
+  // ERANGE: an overflow gives inf (refused below); an underflow gives the nearest subnormal or 0,
+  // which is kept (1e-312 is a coordinate of 0 to within any tolerance).
+  if (end == begin) return false;
   while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
   // strtod accepts "nan" and "inf": a coordinate or property must be finite.
   return *end == '\0' && std::isfinite(value);
@@ -122,11 +124,9 @@ double ParseNumber(const std::string& text, const std::string& name, std::size_t
   // strtod reads "nan", "inf" and 1e999 (as inf): say why such a number is refused.
   const std::string t = Trim(text);
   char* end = nullptr;
-  errno = 0;
   const double raw = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
-  const bool whole = !t.empty() && end && *end == '\0';
-  if (whole && !std::isfinite(raw)) Fail(name, line, what + " is not finite: " + Quote(text));
-  if (whole && errno == ERANGE) Fail(name, line, what + " is out of the range of a double: " + Quote(text));
+  if (!t.empty() && end && *end == '\0' && !std::isfinite(raw))
+    Fail(name, line, what + " is not finite: " + Quote(text));
   Fail(name, line, what + " is not a number: " + Quote(text));
   return v;
 }

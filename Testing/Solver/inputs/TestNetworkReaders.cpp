@@ -556,7 +556,8 @@ TEST(TextParsing, EachBadNumberSaysWhy) {
   EXPECT_EQ(ParseError("nan", false), "f:3: x is not finite: 'nan'");
   EXPECT_EQ(ParseError("-inf", false), "f:3: x is not finite: '-inf'");
   EXPECT_EQ(ParseError("1e999", false), "f:3: x is not finite: '1e999'");
-  EXPECT_EQ(ParseError("1e-999", false), "f:3: x is out of the range of a double: '1e-999'");
+  EXPECT_EQ(ParseError("1e-999", false), "(no error)");                      // underflow: 0, kept
+  EXPECT_EQ(jointmesh::detail::ParseNumber("1e-312", "f", 3, "x"), 1e-312);  // subnormal, kept
   EXPECT_EQ(ParseError("1,5", false), "f:3: x is not a number: '1,5'");
 }
 
