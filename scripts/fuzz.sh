@@ -5,7 +5,7 @@
 # Usage: scripts/fuzz.sh [seconds per target, default 60] [build-dir, default build-fuzz]
 # Seeds: Examples/Data, Testing/Data and Testing/BadInput/files (the readers); the example
 # networks encoded as polygons (the splitter). The corpus grows in <build>/corpus/<target>; a
-# crash, sanitizer report, leak or hang (20 s for one input) is saved in <build>/findings/ and
+# crash, sanitizer report, leak or hang (60 s for one input: sanitizers slow the solver 3-4 times) is saved in <build>/findings/ and
 # the script fails naming the target. Each finding becomes a Testing/BadInput entry once fixed.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -52,7 +52,7 @@ for exe in "$build"/Testing/Fuzz/fuzz_*; do
   seed="$seeds/read"
   [ "$name" = fuzz_split ] && seed="$seeds/split"
   echo "fuzz: $name for $seconds s"
-  if ! "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+  if ! "$exe" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$build/findings/$name/" "$corpus" "$seed" \
       >"$build/findings/$name.log" 2>&1; then
     failed+=("$name")
