@@ -5,8 +5,9 @@
 # Usage: scripts/fuzz.sh [seconds per target, default 60] [build-dir, default build-fuzz]
 # Seeds: Examples/Data, Testing/Data and Testing/BadInput/files (the readers); the example
 # networks encoded as polygons (the splitter). The corpus grows in <build>/corpus/<target>; a
-# crash, sanitizer report, leak or hang (60 s for one input: sanitizers slow the solver 3-4 times) is saved in <build>/findings/ and
-# the script fails naming the target. Each finding becomes a Testing/BadInput entry once fixed.
+# crash, sanitizer report, leak or hang (60 s for one input: the sanitizers slow the solver 3-4
+# times) is saved in <build>/findings/ and the script fails naming the target. Each finding
+# becomes a Testing/BadInput entry once fixed (Testing/Fuzz/findings/ keeps the open ones).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
