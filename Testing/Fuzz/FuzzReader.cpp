@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -35,7 +36,9 @@ void Check(const jointmesh::NetworkFile& file) {
 }
 
 std::string TempPath() {
-  static const std::string path = "/tmp/jointmesh-fuzz-" + std::to_string(getpid()) + ".txt";
+  static const std::string path =
+      (std::filesystem::temp_directory_path() / ("jointmesh-fuzz-" + std::to_string(getpid()) + ".txt"))
+          .string();
   return path;
 }
 
