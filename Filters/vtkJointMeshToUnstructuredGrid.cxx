@@ -2,6 +2,8 @@
 #include "vtkJointMeshToUnstructuredGrid.h"
 
 #include "vtkJointMeshArrayNames.h"
+#include "vtkJointNetworkConversion.h"
+#include "vtkJointOptionChecks.h"
 
 #include "jointmesh/outputs/SharedEdgeLines.h"
 
@@ -123,14 +125,23 @@ int vtkJointMeshToUnstructuredGrid::RequestData(vtkInformation*, vtkInformationV
     vtkErrorMacro("Missing input or output data.");
     return 0;
   }
+  jointmesh_vtk::OptionChecks checks;
+  checks.Enumeration("MaterialIDsFrom", this->MaterialIDsFrom, {"SetId", "JointId"});
+  if (!checks.Ok()) {
+    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is converted.");
+    return 0;
+  }
   const vtkIdType nCells = input->GetNumberOfCells();
   if (nCells == 0) {
     output->GetFieldData()->ShallowCopy(input->GetFieldData());
     return 1;
   }
+  // Each id is read below: first checked to be one integer per cell (a short array would be
+  // read past its end, a NaN become INT_MIN).
   std::string error;
-  vtkDataArray* jointIds = IdArray(input, names::JointId, error);
-  vtkDataArray* setIds = IdArray(input, names::SetId, error);
+  jointmesh_vtk::CheckInputArrays(input, error, /*idsRequired=*/true);
+  vtkDataArray* jointIds = error.empty() ? IdArray(input, names::JointId, error) : nullptr;
+  vtkDataArray* setIds = error.empty() ? IdArray(input, names::SetId, error) : nullptr;
   for (vtkIdType c = 0; c < nCells && error.empty(); ++c) {
     if (input->GetCellType(c) != VTK_TRIANGLE)
       error = "cell " + std::to_string(c) + " is not a triangle (VTK cell type " +

@@ -53,8 +53,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointMeshToUnstructuredGrid : public vtkUnstruc
 
   ///@{
   /// MaterialIDs from SetId (SET_ID, the default: one Exodus block per set) or from JointId
-  /// (JOINT_ID: one block per joint).
-  vtkSetClampMacro(MaterialIDsFrom, int, SET_ID, JOINT_ID);
+  /// (JOINT_ID: one block per joint). Another value is kept, and RequestData refuses it with an
+  /// error naming MaterialIDsFrom.
+  vtkSetMacro(MaterialIDsFrom, int);
   vtkGetMacro(MaterialIDsFrom, int);
   ///@}
 

@@ -197,6 +197,8 @@ def producer(pd):
     return t
 
 
+FILTERS = {"JointParticleMesher": JointParticleMesher, "JointSplitter": JointSplitter,
+           "JointConnectivity": JointConnectivity, "JointMeshToUnstructuredGrid": JointMeshToUnstructuredGrid}
 ids = list(range(1, n_cells + 1))
 id_cases = [
     ("JointId two components", with_array("int", "JointId", [v for i in ids for v in (i, i)], 2),
@@ -218,10 +220,11 @@ id_cases = [
      "DomainBounds must be 6 finite numbers"),
 ]
 for name, pd, message in id_cases:
-    for filt in ("JointParticleMesher", "JointSplitter", "JointConnectivity"):
+    for filt in ("JointParticleMesher", "JointSplitter", "JointConnectivity", "JointMeshToUnstructuredGrid"):
+        if filt == "JointMeshToUnstructuredGrid" and "DomainBounds" in name:
+            continue  # reads no DomainBounds
         def go():
-            f = {"JointParticleMesher": JointParticleMesher, "JointSplitter": JointSplitter,
-                 "JointConnectivity": JointConnectivity}[filt](Input=producer(pd))
+            f = FILTERS[filt](Input=producer(pd))
             if filt == "JointParticleMesher":
                 f.ParticleRadius = 0.1
             f.UpdatePipeline()
@@ -256,8 +259,7 @@ for proxy, props, joints, message in rows("properties.tsv"):
             s.UpdatePipeline()
             return s
         source = XMLPolyDataReader(FileName=[two_joints])
-        f = {"JointParticleMesher": JointParticleMesher, "JointSplitter": JointSplitter,
-             "JointConnectivity": JointConnectivity}[proxy](Input=source)
+        f = FILTERS[proxy](Input=source)
         for k, v in dict(MESH_RADIUS if proxy == "JointParticleMesher" else {}, **props).items():
             setattr(f, k, v)
         f.UpdatePipeline()
