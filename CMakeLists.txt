@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(JOINTMESH_BUILD_TESTING "Build the tests" ON)
 option(JOINTMESH_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(JOINTMESH_WITH_VOLUME "Build the tetrahedral volume mesher (MeshVolume, JointVolumeMesher; needs TetGen)" ON)
 option(JOINTMESH_ENABLE_PARAVIEW "Build the VTK module and the ParaView plugin when ParaView is found" ON)
 
 include(GNUInstallDirs)

@@ -72,6 +72,28 @@ add_library(JointMeshSolver STATIC
   src/outputs/SharedEdgeLines.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
+
+# The volume wing (issue 14): tetrahedra around the joint mesh by TetGen 1.5 (Debian libtet1.5-dev,
+# AGPL-3.0, combinable with this GPL-3.0 product by GPL-3 section 13). TetGen only in src/volume/.
+if(JOINTMESH_WITH_VOLUME)
+  find_path(JOINTMESH_TETGEN_INCLUDE_DIR tetgen.h)
+  find_library(JOINTMESH_TETGEN_LIBRARY tet)
+  if(NOT JOINTMESH_TETGEN_INCLUDE_DIR OR NOT JOINTMESH_TETGEN_LIBRARY)
+    message(FATAL_ERROR "JOINTMESH_WITH_VOLUME needs TetGen (Debian: libtet1.5-dev, in scripts/install-deps.sh);"
+      " or configure with -DJOINTMESH_WITH_VOLUME=OFF")
+  endif()
+  target_sources(JointMeshSolver PRIVATE
+    src/volume/SizeGrid.cpp
+    src/volume/BoxFaces.cpp
+    src/volume/TetGenCall.cpp
+    src/volume/TetQuality.cpp
+    src/volume/MeshVolume.cpp)
+  if(NOT JOINTMESH_TETGEN_INCLUDE_DIR STREQUAL "/usr/include")  # a system directory must stay last
+    target_include_directories(JointMeshSolver SYSTEM PRIVATE "${JOINTMESH_TETGEN_INCLUDE_DIR}")
+  endif()
+  target_link_libraries(JointMeshSolver PRIVATE ${JOINTMESH_TETGEN_LIBRARY})
+  target_compile_definitions(JointMeshSolver PUBLIC JOINTMESH_WITH_VOLUME=1)
+endif()
 target_include_directories(JointMeshSolver
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,6 +4,7 @@
 
     core <- geometry <- {inputs, relax, mesh} <- {paper, conforming} <- the entry
     core, geometry, mesh, the options and result headers <- outputs (file writers)
+    core, geometry, mesh, the options and result headers <- volume (tetrahedra, TetGen)
 
 A file of a wing (Solver/src/<wing>/ or Solver/include/jointmesh/<wing>/) may include only
 headers of its own wing and of the wings below it; paper and conforming never include each other.
@@ -29,6 +30,8 @@ BELOW = {
     "conforming": {"core", "geometry", "inputs", "relax", "mesh", "options"},
     # Sits with the entry: writes a MeshResult (never calls MeshNetwork).
     "outputs": {"core", "geometry", "mesh", "options"},
+    # Beside paper and conforming: meshes the box around a MeshResult (TetGen only here).
+    "volume": {"core", "geometry", "mesh", "options"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 

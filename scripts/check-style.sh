@@ -4,7 +4,8 @@
 # OK line. Usage: scripts/check-style.sh   (from any directory)
 #
 #   - no VTK include in any file under Solver/ (the solver is VTK-free);
-#   - CGAL included (by a C/C++ source or header) only in the files of CGAL_ALLOWED;
+#   - CGAL included (by a C/C++ source or header) only in the files of CGAL_ALLOWED; TetGen
+#     (tetgen.h) only in Solver/src/volume/;
 #   - Filters/ includes only the solver's public headers ("jointmesh/..."), VTK headers, its
 #     JointMesh*Module.h export headers and its own files; Filters/CMakeLists.txt does not name
 #     Solver/src;
@@ -60,6 +61,9 @@ is_cgal_allowed() {
   return 1
 }
 
+# Files that may include TetGen (tetgen.h, AGPL-3.0): the volume wing only.
+TETGEN_ALLOWED='Solver/src/volume/*'
+
 # --- includes -------------------------------------------------------------------------------
 for f in "${files[@]}"; do
   case "$f" in
@@ -77,6 +81,12 @@ for f in "${files[@]}"; do
     while IFS=: read -r line text; do
       fail "cgal-include: $f:$line: CGAL may be included only by ${CGAL_ALLOWED[*]}: $text"
     done < <(grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*<CGAL/' "$f" 2> /dev/null || true)
+  fi
+  # shellcheck disable=SC2053  # the pattern is a glob on purpose
+  if [[ "$f" != $TETGEN_ALLOWED ]]; then
+    while IFS=: read -r line text; do
+      fail "tetgen-include: $f:$line: TetGen may be included only by $TETGEN_ALLOWED: $text"
+    done < <(grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]tetgen\.h' "$f" 2> /dev/null || true)
   fi
 done
 

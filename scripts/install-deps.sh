@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build git pkg-config clang-format
   # solver
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev googletest libgtest-dev
+  # the volume mesher (JOINTMESH_WITH_VOLUME): TetGen 1.5's library
+  libtet1.5-dev
   # ParaView 5.11 SDK with its bundled VTK 9.2, and its Python
   paraview paraview-dev python3-paraview
   # gmsh, to read the written .msh back in the tests

@@ -72,3 +72,8 @@ if(gmsh_python_ok EQUAL 0)
 else()
   message(STATUS "JointMesh: no python3 with gmsh (python3-gmsh), no gmsh read-back tests")
 endif()
+
+# The volume mesher (issue 14), built with JOINTMESH_WITH_VOLUME.
+if(JOINTMESH_WITH_VOLUME)
+  jointmesh_solver_test(volume/TestMeshVolume.cpp)
+endif()
