@@ -16,3 +16,10 @@ foreach(bench
   target_link_libraries(${bench} PRIVATE JointMeshTestSupport)
   jointmesh_warnings(${bench})
 endforeach()
+
+# The volume mesher (issue 14); bench/volume_vs_gmsh.py runs it against gmsh's DFM route.
+if(JOINTMESH_WITH_VOLUME)
+  add_executable(BenchVolume BenchVolume.cpp)
+  target_link_libraries(BenchVolume PRIVATE JointMeshTestSupport)
+  jointmesh_warnings(BenchVolume)
+endif()

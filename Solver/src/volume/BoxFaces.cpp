@@ -133,7 +133,12 @@ void FillFace(Builder& b, int face, std::vector<int>& points, const std::vector<
     return std::array<long, 2>{static_cast<long>(std::floor((q[0] - b.box.lo[u]) / cellSize)),
                                static_cast<long>(std::floor((q[1] - b.box.lo[v]) / cellSize))};
   };
-  std::map<std::array<long, 2>, std::vector<Vec2>> grid;
+  struct CellHash {
+    std::size_t operator()(const std::array<long, 2>& c) const {
+      return static_cast<std::size_t>(c[0]) * 73856093u ^ static_cast<std::size_t>(c[1]) * 19349663u;
+    }
+  };
+  std::unordered_map<std::array<long, 2>, std::vector<Vec2>, CellHash> grid;
   for (const Vec2& q : occupied) grid[cellOf(q)].push_back(q);
   for (const Candidate& c : candidates) {
     const Vec2 q(c.p[u], c.p[v]);

@@ -3,6 +3,7 @@
 
 #include "jointmesh/core/Diagnostics.h"
 #include "volume/BoxFaces.h"
+#include "volume/FindCrossings.h"
 #include "volume/SizeGrid.h"
 #include "volume/TetGenCall.h"
 
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <unordered_map>
@@ -50,24 +52,19 @@ void CheckInput(const MeshResult& joints, const Box& box, const VolumeOptions& o
         "maximum size >= 0)");
 }
 
-// Throws when joint triangles cross each other away from shared nodes and edges. The box corners
-// go with the points so that TetGen's bounding box is never flat (one planar joint).
-void CheckConforming(const MeshResult& joints, const Box& box) {
-  std::vector<Vec3> points = joints.nodes;
-  for (int c = 0; c < 8; ++c)
-    points.emplace_back(c & 1 ? box.hi.x() : box.lo.x(), c & 2 ? box.hi.y() : box.lo.y(),
-                        c & 4 ? box.hi.z() : box.lo.z());
-  const std::vector<int> crossing = FindIntersectingFacets(points, joints.triangles);
-  if (!crossing.empty()) {
-    std::ostringstream s;
-    s << "MeshVolume: the joint mesh is not conforming: " << crossing.size()
-      << " joint triangles intersect others away from shared edges (joints that cross must share the "
-         "intersection's nodes and edges), e.g. triangle "
-      << crossing.front();
-    if (!joints.triangleJointId.empty())
-      s << " of joint " << joints.triangleJointId[static_cast<std::size_t>(crossing.front())];
-    throw JointMeshError(s.str());
-  }
+// Throws when joint triangles cross each other away from shared nodes and edges.
+void CheckConforming(const MeshResult& joints) {
+  const auto crossing = FindCrossings(joints.nodes, joints.triangles);
+  if (crossing.empty()) return;
+  const auto jointOf = [&](int t) {
+    return joints.triangleJointId.empty() ? -1 : joints.triangleJointId[static_cast<std::size_t>(t)];
+  };
+  std::ostringstream s;
+  s << "MeshVolume: the joint mesh is not conforming: " << crossing.size()
+    << " pairs of joint triangles cross without sharing the intersection's nodes and edges, e.g. triangles "
+    << crossing.front()[0] << " (joint " << jointOf(crossing.front()[0]) << ") and " << crossing.front()[1]
+    << " (joint " << jointOf(crossing.front()[1]) << ")";
+  throw JointMeshError(s.str());
 }
 
 // Orients every tetrahedron positively and fills the quality arrays and figures.
@@ -134,25 +131,29 @@ VolumeMesh MeshVolume(const MeshResult& joints, const Box& box, const VolumeOpti
   for (double& h : sizes) h = std::min(h, r.maximumSize);
   const SizeGrid grid(box, joints.nodes, sizes, options.gradation, r.maximumSize);
   const BoxSurface surface = TriangulateBoxFaces(joints.nodes, joints.triangles, box, grid, tolerance);
-  CheckConforming(joints, box);
+  const auto tc = Clock::now();
+  CheckConforming(joints);
+  r.secondsCheck = Since(tc);
   r.inputNodes = joints.nodes.size();
   r.boxFaceNodes = surface.nodes.size();
-  r.secondsBoxFaces = Since(t0);
+  r.secondsBoxFaces = Since(t0) - r.secondsCheck;
   if (progress && !progress(0.1, 0.0)) throw JointMeshError("MeshVolume: aborted");
 
   std::vector<Vec3> points = joints.nodes;
   points.insert(points.end(), surface.nodes.begin(), surface.nodes.end());
-  sizes.insert(sizes.end(), surface.sizes.begin(), surface.sizes.end());
   std::vector<std::array<int, 3>> facets = joints.triangles;
   facets.insert(facets.end(), surface.triangles.begin(), surface.triangles.end());
   std::ostringstream switches;
   // p: a PLC; Y: keep every input facet (no Steiner point on the joints or the box faces);
   // z: numbering from 0; J: keep the input points' numbers; Q: quiet; q: radius-edge / dihedral
-  // refinement; a: volume bound (a regular tetrahedron of the maximum size); m: the point sizes.
+  // refinement; a: volume bound (a regular tetrahedron of the maximum size); O7: TetGen's mesh
+  // optimisation at level 7 (dfn128: 0.9963 good instead of 0.9951). No -m: point sizes made TetGen
+  // refine the whole space between the joints to their spacing (dfn128: 2.4 million tetrahedra,
+  // 3 times the time, instead of 0.7 million); its refinement grades from the joints by itself.
   switches << std::setprecision(6) << "pYzJQq" << options.radiusEdgeRatio << "/" << options.minimumDihedralDeg
-           << "a" << r.maximumSize * r.maximumSize * r.maximumSize / (6.0 * std::sqrt(2.0)) << "m";
+           << "a" << r.maximumSize * r.maximumSize * r.maximumSize / (6.0 * std::sqrt(2.0)) << "O7";
   const auto t1 = Clock::now();
-  TetGenResult tets = RunTetGen(points, sizes, facets, switches.str());
+  TetGenResult tets = RunTetGen(points, facets, switches.str());
   r.secondsTetGen = Since(t1);
   for (std::size_t i = 0; i < points.size(); ++i)
     if (i >= tets.nodes.size() || tets.nodes[i] != points[i])

@@ -6,8 +6,7 @@
 #define TETLIBRARY
 #include <tetgen.h>
 
-#include <algorithm>
-#include <map>
+#include <string>
 
 namespace jointmesh {
 namespace {
@@ -52,44 +51,12 @@ void FillInput(tetgenio& in, const std::vector<Vec3>& points, const std::vector<
   }
 }
 
-std::array<int, 3> Sorted(const int* v) {
-  std::array<int, 3> k{v[0], v[1], v[2]};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
 }  // namespace
 
-std::vector<int> FindIntersectingFacets(const std::vector<Vec3>& points,
-                                        const std::vector<std::array<int, 3>>& facets) {
-  tetgenio in, out;
-  FillInput(in, points, facets);
-  tetgenbehavior behaviour;
-  char switches[] = "pdzQ";
-  behaviour.parse_commandline(switches);
-  try {
-    tetrahedralize(&behaviour, &in, &out);
-  } catch (int code) {
-    throw JointMeshError("MeshVolume: TetGen's intersection check failed: " + TetGenReason(code));
-  }
-  std::map<std::array<int, 3>, int> index;
-  for (std::size_t f = 0; f < facets.size(); ++f)
-    index.emplace(Sorted(facets[f].data()), static_cast<int>(f));
-  std::vector<int> found;
-  for (int t = 0; t < out.numberoftrifaces; ++t) {
-    const auto it = index.find(Sorted(out.trifacelist + 3 * t));
-    if (it != index.end()) found.push_back(it->second);
-  }
-  return found;
-}
-
-TetGenResult RunTetGen(const std::vector<Vec3>& points, const std::vector<double>& sizes,
-                       const std::vector<std::array<int, 3>>& facets, const std::string& switches) {
+TetGenResult RunTetGen(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& facets,
+                       const std::string& switches) {
   tetgenio in, out;  // tetgenio frees its arrays with delete[] in its destructor
   FillInput(in, points, facets);
-  in.numberofpointmtrs = 1;
-  in.pointmtrlist = new REAL[points.size()];
-  for (std::size_t i = 0; i < points.size(); ++i) in.pointmtrlist[i] = sizes[i];
   tetgenbehavior behaviour;
   std::string copy = switches;
   if (!behaviour.parse_commandline(copy.data()))

@@ -15,8 +15,10 @@ namespace jointmesh {
 
 /// Options of MeshVolume. Sizes are lengths (edge lengths of the tetrahedra).
 struct VolumeOptions {
-  /// The size grows by this much per unit distance away from the joints (h = h_joint + g d),
-  /// in the box faces' meshes and in the sizes given to the tetrahedral mesher. 0.3 by default.
+  /// The size grows by this much per unit distance away from the joints (h = h_joint + g d) in
+  /// the box faces' meshes. Inside the box TetGen's quality refinement grades from the joints'
+  /// triangles by itself (a size field given to TetGen, -m, refined the whole space between the
+  /// joints to their spacing: 3 times the tetrahedra on dfn128), up to the maximum size (-a).
   double gradation = 0.3;
   /// Largest tetrahedron edge length; 0: automatic, a tenth of the box's longest side.
   double maximumSize = 0.0;
@@ -43,7 +45,9 @@ struct VolumeReport {
   /// Fraction of tetrahedra with a dihedral angle >= 5 degrees and radius-edge <= 2.
   double fractionGood = 0.0;
   double maximumSize = 0.0;  ///< the maximum size used
-  double secondsBoxFaces = 0.0, secondsTetGen = 0.0, secondsTotal = 0.0;
+  /// Seconds: the intersection check of the joint mesh (FindCrossings), the box faces' meshes (with
+  /// the size field), TetGen's meshing, the whole call.
+  double secondsCheck = 0.0, secondsBoxFaces = 0.0, secondsTetGen = 0.0, secondsTotal = 0.0;
 };
 
 /// A tetrahedral mesh of the box. Node i < report.inputNodes is node i of the joint mesh, at the
@@ -63,7 +67,8 @@ struct VolumeMesh {
 /// method's result, joints clipped to the box: GeometryOptions::clipToDomain) unchanged, by
 /// TetGen's constrained Delaunay refinement with the input surface preserved (-pYq). The box
 /// faces are triangulated first, with the joints' traces on them as constraints and a size that
-/// grows with `options.gradation` from the joints' spacing up to the maximum size.
+/// grows with `options.gradation` from the joints' spacing up to the maximum size; inside, the
+/// tetrahedra grow from the joints' spacing by TetGen's refinement, bounded by the maximum size.
 /// Throws JointMeshError on an empty joint mesh, a node outside the box, a joint triangle lying
 /// in a box face, or joints that cross without shared edges (a non-conforming mesh).
 /// `progress` (fraction, 0) is called between the phases; returning false aborts (throws
