@@ -1,5 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The VTK module JointMesh::Filters: thin vtkPolyDataAlgorithms over the solver.
+# The volume mesher only with the solver's volume wing (JOINTMESH_WITH_VOLUME, TetGen).
+set(jointmesh_volume_classes)
+if(JOINTMESH_WITH_VOLUME)
+  set(jointmesh_volume_classes vtkJointVolumeMesher)
+endif()
 vtk_module_add_module(JointMesh::Filters
   CLASSES
     vtkJointNetworkAlgorithm
@@ -9,6 +14,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointNetworkReader
     vtkJointNetworkSource
     vtkJointGmshWriter
+    ${jointmesh_volume_classes}
   PRIVATE_CLASSES
     vtkJointNetworkOutput
     vtkJointNetworkConversion

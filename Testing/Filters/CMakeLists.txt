@@ -34,3 +34,10 @@ add_test(NAME EmbedVTK
     "-DGENERATOR=${CMAKE_GENERATOR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunEmbedVTK.cmake")
 set_tests_properties(EmbedVTK PROPERTIES LABELS filters TIMEOUT 300)
+
+# The volume mesher (issue 14), with JOINTMESH_WITH_VOLUME; its proxy is Plugin/JointMeshVolume.xml.
+if(JOINTMESH_WITH_VOLUME)
+  jointmesh_filter_test(TestFilterVolume)
+  target_compile_definitions(TestFilterVolume PRIVATE
+    JOINTMESH_VOLUME_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMeshVolume.xml")
+endif()

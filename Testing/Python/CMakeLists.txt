@@ -45,6 +45,13 @@ else()
   set_tests_properties(Python.Conforming.two_joints Python.Conforming.three_orthogonal
     Python.Conforming.dfn128 Python.Conforming.porepy
     PROPERTIES LABELS python TIMEOUT 600)
+  # The volume mesher (issue 14) on dfn128 in its box, saved as .vtu and read back (r = 0.2 for
+  # the suite's time; the solver test Dfn128InItsBox meshes the default r = 0.06).
+  if(JOINTMESH_WITH_VOLUME)
+    add_test(NAME Python.Volume.dfn128
+      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVolume.py" ${common})
+    set_tests_properties(Python.Volume.dfn128 PROPERTIES LABELS python TIMEOUT 600)
+  endif()
   # Joint Connectivity on dfn128 against a union-find over the splitter's intersections.
   add_test(NAME Python.Connectivity
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConnectivity.py" ${common})

@@ -1,0 +1,117 @@
+<?xml version="1.0"?>
+<!-- SPDX-License-Identifier: GPL-3.0-or-later -->
+<!-- The volume mesher's proxy (built with JOINTMESH_WITH_VOLUME). Every default_values equals
+     jointmesh::VolumeOptions' default and the filter's constructor's: Testing/Filters/TestFilterVolume
+     checks it. -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="JointVolumeMesher" class="vtkJointVolumeMesher" label="Joint Volume Mesher">
+      <Documentation
+        short_help="Tetrahedral mesh of the domain box around a conforming joint mesh (DFM)."
+        long_help="Meshes the rock around the joints with tetrahedra (TetGen) that keep every joint triangle as a face on both sides.">
+        Input: the Mesh output of Joint Particle Mesher (method Conforming, joints clipped to the
+        domain box with Clip To Domain), and optionally its Intersections. Output "Volume": the
+        tetrahedra of the box, cell arrays Quality (the smallest dihedral angle, degrees) and
+        RadiusEdgeRatio, the run report as field data (NumberOfTetrahedra, NumberOfNodes,
+        WorstDihedralAngle, WorstRadiusEdgeRatio, FractionGood, NumberOfSteinerPoints,
+        NumberOfSteinerPointsOnBox, SecondsTotal, ...). Output "JointFaces": the joint triangles as
+        faces of the volume mesh, cell arrays JointId, SetId, TetA and TetB (the two tetrahedra on
+        either side). The joint nodes keep their coordinates and are the first points of both
+        outputs. A joint mesh whose joints cross without shared edges, a node outside the box or
+        an empty mesh is an error.
+      </Documentation>
+      <OutputPort name="Volume" index="0" id="port0" />
+      <OutputPort name="JointFaces" index="1" id="port1" />
+
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The joint mesh: the Mesh output of Joint Particle Mesher (Conforming).</Documentation>
+      </InputProperty>
+
+      <InputProperty name="Intersections" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional: the Intersections output of the same mesher run; each segment is checked to
+          be an edge of the joint mesh (field NumberOfIntersectionEdges, IntersectionEdgesMissing).
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
+      <DoubleVectorProperty name="Gradation" command="SetGradation" number_of_elements="1"
+                            default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          How fast the element size grows away from the joints in the box faces' meshes: per unit
+          distance, h = h_joint + Gradation d. Inside the box TetGen's quality refinement grades
+          the tetrahedra from the joints' triangles by itself, up to Maximum Size.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumSize" command="SetMaximumSize" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The largest tetrahedron edge length (a volume bound of the regular tetrahedron of this
+          edge); 0 is automatic, a tenth of the box's longest side.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio" number_of_elements="1"
+                            default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          TetGen's quality bound: circumradius over shortest edge of a tetrahedron (the regular one
+          has 0.612). Tetrahedra on the joints and the box faces cannot always be mended, since
+          their faces are kept.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MinimumDihedralAngle" command="SetMinimumDihedralAngle"
+                            number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="30" />
+        <Documentation>
+          TetGen's quality bound: the smallest dihedral angle in degrees it aims for.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="DomainBounds" command="SetDomainBounds" number_of_elements="6"
+                            default_values="0 -1 0 -1 0 -1">
+        <Documentation>
+          The domain box (xmin, xmax, ymin, ymax, zmin, zmax); unset (the default) uses the
+          input's field array DomainBounds, else the joint mesh's bounding box. Every node must be
+          inside it.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Meshing">
+        <Property name="Gradation" />
+        <Property name="MaximumSize" />
+        <Property name="DomainBounds" />
+      </PropertyGroup>
+      <PropertyGroup label="Advanced" panel_visibility="advanced">
+        <Property name="RadiusEdgeRatio" />
+        <Property name="MinimumDihedralAngle" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Joint Network" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+        <RepresentationType view="RenderView" type="Surface" port="1" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
