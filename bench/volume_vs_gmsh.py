@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Benchmark (not a test): JointMesh's volume route (conforming joint mesh, then MeshVolume with
+TetGen; the BenchVolume program) against gmsh's own DFM route (OpenCASCADE: the box fragmented
+by the fracture polygons, then the 2D and 3D meshes) at the same sizes: the fractures' points at
+the joint spacing 2r of the conforming mesh (its reported radius), the box corners at the maximum
+size (a tenth of the box's longest side), gmsh interpolating between them. Prints per case:
+seconds, tetrahedra, worst dihedral angle, fraction of tetrahedra with a dihedral >= 5 degrees
+and radius-edge <= 2, and fractures kept (gmsh: fractures with a surface left after the fragment;
+JointMesh: joints with triangles). On one machine in one run; gmsh with one thread, like
+TetGen.
+
+Usage: bench/volume_vs_gmsh.py --bench build/bench/BenchVolume [--cases dfn128,porepy]
+       [--gmsh-timeout 900]
+Needs Debian's python3-gmsh and numpy (/usr/bin/python3)."""
+import argparse
+import math
+import multiprocessing as mp
+import os
+import re
+import subprocess
+import time
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASES = {
+    "dfn128": (os.path.join(ROOT, "Examples/Data/dfn128.csv"), [0, 0, 0, 10, 10, 10]),
+    "porepy": (os.path.join(ROOT, "Testing/Data/porepy_benchmark_3d_case_3.csv"), None),
+}
+
+
+def read_polygons(path):
+    """Polygons (lists of xyz) and the domain line of a PorePy CSV if there is one."""
+    polys, domain = [], None
+    with open(path) as f:
+        lines = [l.strip() for l in f if l.strip()]
+    if lines[0].startswith("joint_id"):
+        for l in lines[1:]:
+            v = [float(x) for x in l.split(",")[2:]]
+            polys.append([v[i:i + 3] for i in range(0, len(v), 3)])
+    else:
+        domain = [float(x) for x in lines[0].split(",")]
+        for l in lines[1:]:
+            v = [float(x) for x in l.split(",")]
+            polys.append([v[i:i + 3] for i in range(0, len(v), 3)])
+    return polys, domain
+
+
+def tet_quality(p):
+    """Smallest dihedral angle (degrees) and circumradius / shortest edge of #T x 4 x 3 points."""
+    a, b, c, d = p[:, 0], p[:, 1], p[:, 2], p[:, 3]
+    verts = [a, b, c, d]
+    normals = []
+    for k in range(4):
+        x, y, z = verts[(k + 1) % 4], verts[(k + 2) % 4], verts[(k + 3) % 4]
+        n = np.cross(y - x, z - x)
+        flip = np.einsum("ij,ij->i", n, verts[k] - x) > 0
+        n[flip] *= -1
+        normals.append(n / np.linalg.norm(n, axis=1)[:, None])
+    dih = np.full(len(p), math.pi)
+    shortest = np.full(len(p), np.inf)
+    for i in range(4):
+        for j in range(i + 1, 4):
+            k, l = [m for m in range(4) if m not in (i, j)]
+            cosang = np.clip(-np.einsum("ij,ij->i", normals[k], normals[l]), -1, 1)
+            dih = np.minimum(dih, np.arccos(cosang))
+            shortest = np.minimum(shortest, np.linalg.norm(verts[i] - verts[j], axis=1))
+    m = 2 * np.stack([b - a, c - a, d - a], axis=1)
+    rhs = np.stack([np.sum((b - a) ** 2, 1), np.sum((c - a) ** 2, 1), np.sum((d - a) ** 2, 1)], axis=1)
+    centre = np.linalg.solve(m, rhs[..., None])[..., 0]
+    return np.degrees(dih), np.linalg.norm(centre, axis=1) / shortest
+
+
+def gmsh_route(polys, box, h_joint, h_max, out):
+    import gmsh
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.NumThreads", 1)
+    t0 = time.perf_counter()
+    occ = gmsh.model.occ
+    vol = occ.addBox(box[0], box[1], box[2], box[3] - box[0], box[4] - box[1], box[5] - box[2])
+    surfaces = []
+    for poly in polys:
+        pts = [occ.addPoint(*p, h_joint) for p in poly]
+        lines = [occ.addLine(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
+        surfaces.append(occ.addPlaneSurface([occ.addCurveLoop(lines)]))
+    _, parts = occ.fragment([(3, vol)], [(2, s) for s in surfaces])
+    occ.synchronize()
+    # A fracture is kept when a surface of it is left inside the box (a volume's boundary or
+    # embedded in it), counted after the removal below.
+    # Fracture pieces outside the box (joints crossing the boundary) are removed: the domain is the box.
+    inside = {tag for dim, tag in gmsh.model.getEntities(3)}
+    bnd = {tag for _, tag in gmsh.model.getBoundary([(3, t) for t in inside], oriented=False)}
+    embedded = set()
+    for t in inside:
+        embedded.update(tag for dim, tag in gmsh.model.mesh.getEmbedded(3, t) if dim == 2)
+    outside = [(2, t) for _, t in gmsh.model.getEntities(2) if t not in bnd and t not in embedded]
+    if outside:
+        gmsh.model.removeEntities(outside, recursive=True)
+    left = {tag for _, tag in gmsh.model.getEntities(2)}
+    kept = sum(1 for m in parts[1:] if any(dim == 2 and tag in left for dim, tag in m))
+    # Every point at the joint spacing but the box's corners, at the maximum size.
+    for _, t in gmsh.model.getEntities(0):
+        xyz = gmsh.model.getValue(0, t, [])
+        corner = all(min(abs(xyz[i] - box[i]), abs(xyz[i] - box[i + 3])) < 1e-9 for i in range(3))
+        gmsh.model.mesh.setSize([(0, t)], h_max if corner else h_joint)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", h_max)
+    t_geo = time.perf_counter() - t0
+    gmsh.model.mesh.generate(3)
+    seconds = time.perf_counter() - t0
+    types, _, nodes = gmsh.model.mesh.getElements(3)
+    tets = np.array(nodes[list(types).index(4)], dtype=np.int64).reshape(-1, 4) if 4 in types else np.zeros((0, 4))
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    xyz = np.zeros((int(tags.max()) + 1, 3))
+    xyz[tags.astype(np.int64)] = coords.reshape(-1, 3)
+    dih, ratio = tet_quality(xyz[tets])
+    gmsh.finalize()
+    out.put((seconds, t_geo, len(tets), float(dih.min()), float(np.mean((dih >= 5) & (ratio <= 2))), kept))
+
+
+def run_gmsh(polys, box, h_joint, h_max, timeout):
+    q = mp.Queue()
+    p = mp.Process(target=gmsh_route, args=(polys, box, h_joint, h_max, q))
+    p.start()
+    p.join(timeout)
+    if p.is_alive():
+        p.terminate()
+        return None
+    return q.get() if not q.empty() else None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bench", required=True, help="path of the BenchVolume program")
+    ap.add_argument("--cases", default="porepy,dfn128")
+    ap.add_argument("--gmsh-timeout", type=float, default=900)
+    args = ap.parse_args()
+    for name in args.cases.split(","):
+        path, box = CASES[name]
+        polys, domain = read_polygons(path)
+        box = box or domain
+        cmd = [args.bench, path] + [str(x) for x in box]
+        t0 = time.perf_counter()
+        text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+        wall = time.perf_counter() - t0
+        r = float(re.search(r"r = ([0-9.eE+-]+)\)", text).group(1))
+        tets = int(re.search(r"volume: (\d+) tetrahedra", text).group(1))
+        worst = float(re.search(r"worst dihedral ([0-9.]+)", text).group(1))
+        good = float(re.search(r"good \(>= 5 deg, <= 2\) ([0-9.]+)", text).group(1))
+        kept = int(re.search(r"(\d+) meshed", text).group(1))
+        h_max = 0.1 * max(box[3] - box[0], box[4] - box[1], box[5] - box[2])
+        print("%s: %d fractures, box %s, joint spacing 2r = %.3g, maximum size %.3g" %
+              (name, len(polys), box, 2 * r, h_max))
+        print("  JointMesh + TetGen: %.2f s (whole program), %d tetrahedra, worst dihedral %.2f deg, good %.4f, "
+              "fractures kept %d/%d" % (wall, tets, worst, good, kept, len(polys)))
+        print("    " + text.strip().replace("\n", "\n    "))
+        g = run_gmsh(polys, box, 2 * r, h_max, args.gmsh_timeout)
+        if g is None:
+            print("  gmsh OCC fragment + 3D: did not finish in %.0f s" % args.gmsh_timeout)
+        else:
+            print("  gmsh OCC fragment + 3D: %.2f s (%.2f s geometry), %d tetrahedra, worst dihedral %.2f deg, "
+                  "good %.4f, fractures kept %d/%d; JointMesh %.1f times faster" %
+                  (g[0], g[1], g[2], g[3], g[4], g[5], len(polys), g[0] / wall))
+        print(flush=True)
+
+
+if __name__ == "__main__":
+    main()
