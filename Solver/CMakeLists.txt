@@ -88,7 +88,8 @@ if(JOINTMESH_WITH_VOLUME)
     src/volume/FindCrossings.cpp
     src/volume/TetGenCall.cpp
     src/volume/TetQuality.cpp
-    src/volume/MeshVolume.cpp)
+    src/volume/MeshVolume.cpp
+    src/volume/WriteVolumeGmsh.cpp)
   if(NOT JOINTMESH_TETGEN_INCLUDE_DIR STREQUAL "/usr/include")  # a system directory must stay last
     target_include_directories(JointMeshSolver SYSTEM PRIVATE "${JOINTMESH_TETGEN_INCLUDE_DIR}")
   endif()

@@ -76,4 +76,15 @@ endif()
 # The volume mesher (issue 14), built with JOINTMESH_WITH_VOLUME.
 if(JOINTMESH_WITH_VOLUME)
   jointmesh_solver_test(volume/TestMeshVolume.cpp)
+  # The volume .msh read back by the real gmsh (python3-gmsh), label "outputs".
+  add_executable(VolumeToGmsh volume/VolumeToGmsh.cpp)
+  target_link_libraries(VolumeToGmsh PRIVATE JointMesh::Solver)
+  jointmesh_warnings(VolumeToGmsh)
+  if(gmsh_python_ok EQUAL 0)
+    add_test(NAME Outputs.VolumeGmsh.three_orthogonal
+      COMMAND "${JOINTMESH_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/volume/TestVolumeGmshRead.py"
+        --tool "$<TARGET_FILE:VolumeToGmsh>" --network "${JOINTMESH_CASES_DIR}/three_orthogonal.csv"
+        "--box=-1.5,-1.5,-1.5,1.5,1.5,1.5" --radius 0.2 --out "${CMAKE_CURRENT_BINARY_DIR}/out/volume/three_orthogonal.msh")
+    set_tests_properties(Outputs.VolumeGmsh.three_orthogonal PROPERTIES LABELS outputs TIMEOUT 300)
+  endif()
 endif()
