@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 
 namespace {
 
@@ -56,6 +57,30 @@ TEST(FilterVolume, XmlCxxAndSolverAgree) {
   EXPECT_EQ(XmlDefault(root, "MinimumDihedralAngle"), o.minimumDihedralDeg);
   EXPECT_EQ(f->GetMinimumDihedralAngle(), o.minimumDihedralDeg);
   EXPECT_GT(f->GetDomainBounds()[0], f->GetDomainBounds()[1]);  // unset
+  // Every property documented and in exactly one group; the proxy in the Joint Network menu.
+  vtkXMLDataElement* proxy = root->LookupElementWithName("JointVolumeMesher");
+  ASSERT_NE(proxy, nullptr);
+  std::map<std::string, int> grouped;
+  std::vector<std::string> properties;
+  for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = proxy->GetNestedElement(i);
+    const std::string tag = e->GetName();
+    if (tag == "PropertyGroup") {
+      for (int k = 0; k < e->GetNumberOfNestedElements(); ++k)
+        ++grouped[e->GetNestedElement(k)->GetAttribute("name")];
+    } else if (tag.find("VectorProperty") != std::string::npos) {
+      properties.push_back(e->GetAttribute("name"));
+      vtkXMLDataElement* doc = e->FindNestedElementWithName("Documentation");
+      ASSERT_NE(doc, nullptr) << e->GetAttribute("name");
+      EXPECT_GT(std::string(doc->GetCharacterData() ? doc->GetCharacterData() : "").size(), 20u);
+    }
+  }
+  EXPECT_EQ(properties.size(), 5u);
+  for (const auto& name : properties) EXPECT_EQ(grouped[name], 1) << name;
+  vtkXMLDataElement* menu =
+      proxy->FindNestedElementWithName("Hints")->FindNestedElementWithName("ShowInMenu");
+  ASSERT_NE(menu, nullptr);
+  EXPECT_STREQ(menu->GetAttribute("category"), "Joint Network");
 }
 
 vtkSmartPointer<vtkJointParticleMesher> Mesher(int method) {
