@@ -58,7 +58,10 @@ TEST(FilterVolume, XmlCxxAndSolverAgree) {
   EXPECT_EQ(f->GetMinimumDihedralAngle(), o.minimumDihedralDeg);
   EXPECT_GT(f->GetDomainBounds()[0], f->GetDomainBounds()[1]);  // unset
   // Every property documented and in exactly one group; the proxy in the Joint Network menu.
-  vtkXMLDataElement* proxy = root->LookupElementWithName("JointVolumeMesher");
+  vtkXMLDataElement* group = root->FindNestedElementWithName("ProxyGroup");
+  ASSERT_NE(group, nullptr);
+  vtkXMLDataElement* proxy =
+      group->FindNestedElementWithNameAndAttribute("SourceProxy", "name", "JointVolumeMesher");
   ASSERT_NE(proxy, nullptr);
   std::map<std::string, int> grouped;
   std::vector<std::string> properties;
