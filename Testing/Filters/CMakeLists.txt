@@ -53,3 +53,10 @@ add_test(NAME InstallLayout
     -DREADELF=${CMAKE_READELF}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstallLayout.cmake")
 set_tests_properties(InstallLayout PROPERTIES LABELS filters TIMEOUT 120)
+
+# The volume mesher (issue 14), with JOINTMESH_WITH_VOLUME; its proxy is Plugin/JointMeshVolume.xml.
+if(JOINTMESH_WITH_VOLUME)
+  jointmesh_filter_test(TestFilterVolume)
+  target_compile_definitions(TestFilterVolume PRIVATE
+    JOINTMESH_VOLUME_XML="${PROJECT_SOURCE_DIR}/Plugin/JointMeshVolume.xml")
+endif()

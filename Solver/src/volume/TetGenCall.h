@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file TetGenCall.h
+/// @brief The one place that calls TetGen: a piecewise linear complex of triangles in, tetrahedra out.
+
+#include "jointmesh/core/Types.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace jointmesh {
+
+/// TetGen's result: its nodes (the input points first, unchanged) and its tetrahedra.
+struct TetGenResult {
+  std::vector<Vec3> nodes;
+  std::vector<std::array<int, 4>> tets;
+};
+
+/// Runs TetGen (-pYq...) on the closed box surface plus the joint triangles. `switches` are TetGen's without
+/// the leading '-'. Throws JointMeshError with TetGen's reason (self-intersection, ...). Beware: Debian's
+/// TetGen 1.5 crashes (frees its memory twice) after an error it meets while meshing, which is why MeshVolume
+/// finds crossing joint triangles itself first (FindCrossings).
+TetGenResult RunTetGen(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& facets,
+                       const std::string& switches);
+
+}  // namespace jointmesh
