@@ -13,6 +13,7 @@ add_library(JointMeshSolver SHARED
   src/core/Diagnostics.cpp
 
   src/geometry/PlanarPolygon.cpp
+  src/geometry/PolygonLocator.cpp
   src/geometry/Diameter.cpp
   src/geometry/Orientation.cpp
   src/geometry/Validation.cpp

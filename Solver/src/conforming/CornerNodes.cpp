@@ -38,7 +38,7 @@ void AddAt(const JointContext& ctx, const ConstraintGrid& edges, std::size_t v,
     for (int j = 1; j < k; ++j) {
       const double a = a0 + phi * j / k;
       const Vec2 q = ctx.jn.nodes2d[v] + len * Vec2(std::cos(a), std::sin(a));
-      if (!ctx.joint.polygon.Contains2d(q) || edges.Distance(q, h0) < 0.5 * len) continue;
+      if (!ctx.locator.Contains2d(q) || edges.Distance(q, h0) < 0.5 * len) continue;
       bool ok = true;
       seeds.grid.Visit(q, h0, [&](int o) {
         ok = ok && (seeds.pts[static_cast<std::size_t>(o)] - q).norm() >= 0.75 * len;

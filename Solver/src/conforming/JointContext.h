@@ -4,6 +4,7 @@
 /// @brief What one joint's interior steps read (JointContext) and what they make (JointMesh).
 
 #include "conforming/DiscretizeGraphs.h"
+#include "geometry/PolygonLocator.h"
 #include "jointmesh/MeshOptions.h"
 #include "jointmesh/core/Diagnostics.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
@@ -26,6 +27,7 @@ struct AcuteWedge {
 /// another joint's steps, so they do not depend on the thread count.
 struct JointContext {
   const ValidJoint& joint;
+  const detail::PolygonLocator& locator;    ///< joint.polygon.Contains2d, fast for many vertices
   std::size_t index;                        ///< into NetworkGeometry::joints (keys its random stream)
   const Discretization1D& d;                ///< the network's 1D nodes (3D positions, sizes, vertex flags)
   const JointNodes1D& jn;                   ///< this joint's 1D nodes and constraint pieces

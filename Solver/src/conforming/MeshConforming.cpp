@@ -23,6 +23,13 @@
 namespace jointmesh {
 namespace {
 
+std::vector<detail::PolygonLocator> Locators(const NetworkGeometry& geometry) {
+  std::vector<detail::PolygonLocator> out;
+  out.reserve(geometry.joints.size());
+  for (const ValidJoint& j : geometry.joints) out.emplace_back(j.polygon);
+  return out;
+}
+
 std::vector<int> LargestFirst(const NetworkGeometry& geometry) {
   std::vector<int> order(geometry.joints.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
@@ -56,6 +63,7 @@ struct Network {
         radius(r),
         dMax(LargestDiameter(g)),
         d(std::move(oneD)),
+        locators(Locators(g)),
         boundaryShared(SharedBoundaryPieces(d)),
         acute(AcuteWedges(g, d.features, r)),
         order(LargestFirst(g)),
@@ -65,8 +73,8 @@ struct Network {
   bool Owned(std::size_t k) const { return owner[k] == options.distributed.rank; }
 
   JointContext Joint(std::size_t k) const {
-    return {geometry.joints[k], k,      d,    d.joints[k], boundaryShared[k],
-            acute[k],           radius, dMax, options,     options.conforming};
+    return {geometry.joints[k], locators[k], k,    d,       d.joints[k],       boundaryShared[k],
+            acute[k],           radius,      dMax, options, options.conforming};
   }
 
   const NetworkGeometry& geometry;
@@ -74,6 +82,7 @@ struct Network {
   const double radius;
   const double dMax;  // the largest joint diameter
   Discretization1D d;
+  std::vector<detail::PolygonLocator> locators;   // per joint
   std::vector<std::vector<char>> boundaryShared;  // per joint: SharedBoundaryPieces
   const std::vector<std::vector<AcuteWedge>> acute;
   const std::vector<int> order;  // joint indices, largest first (load balance)

@@ -167,7 +167,7 @@ class LocalRefiner {
         encroached_.push_back(i);
     });
     if (!encroached_.empty()) return SplitEncroached(b.angle);
-    if (!ctx_.joint.polygon.Contains2d(c)) return false;
+    if (!ctx_.locator.Contains2d(c)) return false;
     bool room = true;
     pointGrid_.Visit(c, 0.5 * radius, [&](int i) { room = room && (P(i) - c).norm() >= 0.5 * radius; });
     if (!room) return false;

@@ -47,7 +47,7 @@ std::size_t RequestedCount(const JointContext& ctx, const SizeField& size, const
                                   ctx.jn.nodes.size() - nBoundary);
   // More particles where the size is smaller: the count's area is the integral of (2r / h)^2.
   if (!size.Uniform() && ctx.conf.grading > 0)
-    n += InteriorCountOf(ctx.conf.count, size.ExtraArea(ctx.joint.polygon, box, r), r, 0, 0);
+    n += InteriorCountOf(ctx.conf.count, size.ExtraArea(ctx.locator, box, r), r, 0, 0);
   return n;
 }
 
@@ -125,7 +125,7 @@ class Seeder {
         ptSize.empty() ? h0 : std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
     while (pts.size() - n1 - nCorner < requested) {
       const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
-      if (!ctx_.joint.polygon.Contains2d(q)) continue;
+      if (!ctx_.locator.Contains2d(q)) continue;
       const double hq = size_.At(q);
       const double clearance = std::max(0.5 * factor * hq, ctx_.conf.edgeClearance * 0.5 * hq);
       bool ok = edges_.Distance(q, clearance) >= clearance;  // every edge closer is in the cells visited
@@ -168,7 +168,7 @@ class Seeder {
       for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1;
            ++col) {
         const Vec2 c = origin + (col * spacing + shift) * f.ex + (row * rowH) * f.ey;
-        if (!poly.Contains2d(c) || size_.At(c) < 0.99 * h0 || edges_.Distance(c, 0.65 * r) < 0.65 * r)
+        if (!ctx_.locator.Contains2d(c) || size_.At(c) < 0.99 * h0 || edges_.Distance(c, 0.65 * r) < 0.65 * r)
           continue;
         bool ok = true;
         seeds_.grid.Visit(c, 2 * r, [&](int i) {

@@ -10,7 +10,7 @@ SizeField::SizeField(const JointContext& ctx) : h0_(2 * ctx.r), grading_(ctx.con
   }
 }
 
-double SizeField::ExtraArea(const PlanarPolygon& poly, const Box2& box, double r) const {
+double SizeField::ExtraArea(const detail::PolygonLocator& poly, const Box2& box, double r) const {
   double extra = 0;
   for (double x = box.lo.x() + 0.5 * r; x < box.hi.x(); x += r)
     for (double y = box.lo.y() + 0.5 * r; y < box.hi.y(); y += r)

@@ -27,7 +27,7 @@ class SizeField {
   }
   /// The area the count adds for the smaller sizes: the integral of (2r / h)^2 - 1 over the
   /// joint, by the midpoint rule on a grid of step r over `box`.
-  double ExtraArea(const PlanarPolygon& poly, const Box2& box, double r) const;
+  double ExtraArea(const detail::PolygonLocator& poly, const Box2& box, double r) const;
 
  private:
   struct Source {

@@ -2,6 +2,7 @@
 #include "conforming/SmallFeatures.h"
 
 #include "core/Constants.h"
+#include "geometry/PolygonLocator.h"
 #include "geometry/Segment.h"
 
 #include <algorithm>
@@ -33,6 +34,8 @@ std::string FormatPoint(const Vec3& p) {
 
 void FeatureLog::Add(SmallFeature::Kind kind, int joint, int other, const Vec3& where, double size) {
   features_.push_back({kind, joint, other, where, size});
+  int& listed = listed_[static_cast<std::size_t>(joint)];
+  if (listed > kListedPerJoint) return;
   Diagnostic d;
   d.severity = Severity::Warning;
   d.jointId = geometry_.joints[static_cast<std::size_t>(joint)].id;
@@ -42,6 +45,11 @@ void FeatureLog::Add(SmallFeature::Kind kind, int joint, int other, const Vec3& 
                 kind == SmallFeature::Kind::AcuteAngle ? "angle" : "size", size, FormatPoint(where).c_str());
   d.message = buf;
   if (other >= 0) d.message += " (intersection with joint " + std::to_string(d.otherJointId) + ")";
+  if (++listed > kListedPerJoint) {
+    d.otherJointId = -1;
+    d.message = "small features: more than " + std::to_string(kListedPerJoint) +
+                " in this joint; the others are counted in NumberOfSmallFeatures, not listed";
+  }
   diagnostics_.push_back(std::move(d));
 }
 
@@ -59,7 +67,7 @@ class FeatureFinder {
   FeatureFinder(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
                 const FeatureThresholds& limits, FeatureLog& log)
       : g_(g),
-        poly_(poly),
+        locator_(poly),
         joint_(joint),
         limits_(limits),
         log_(log),
@@ -171,7 +179,7 @@ class FeatureFinder {
       const double gap = (a1 - a0) * 180.0 / detail::kPi;
       if (gap >= limits_.acuteAngleDeg) continue;
       const double mid = 0.5 * (a0 + a1);
-      if (!poly_.Contains2d(g.vertices2d[v] + insideStep_ * Vec2(std::cos(mid), std::sin(mid)))) continue;
+      if (!locator_.Contains2d(g.vertices2d[v] + insideStep_ * Vec2(std::cos(mid), std::sin(mid)))) continue;
       int other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(dirs[i].second)]);
       if (other < 0)
         other = log_.OtherJoint(joint_,
@@ -181,7 +189,7 @@ class FeatureFinder {
   }
 
   const JointGraph& g_;
-  const PlanarPolygon& poly_;
+  const detail::PolygonLocator locator_;  // poly_'s Contains2d, fast for many vertices
   const std::size_t joint_;
   const FeatureThresholds limits_;
   FeatureLog& log_;

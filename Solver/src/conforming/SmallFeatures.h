@@ -34,7 +34,13 @@ class FeatureLog {
  public:
   FeatureLog(const NetworkGeometry& geometry, std::vector<SmallFeature>& features,
              std::vector<Diagnostic>& diagnostics)
-      : geometry_(geometry), features_(features), diagnostics_(diagnostics) {}
+      : geometry_(geometry),
+        features_(features),
+        diagnostics_(diagnostics),
+        listed_(geometry.joints.size(), 0) {}
+  /// Warnings listed per joint; beyond it one more says the rest are counted, not listed (a
+  /// finely divided boundary of 2e4 vertices made 2e4 warnings, most of the run's time).
+  static constexpr int kListedPerJoint = 100;
   void Add(SmallFeature::Kind kind, int joint, int other, const Vec3& where, double size);
   /// The joint on the other side of graph edge label `label` (JointGraph::edgeSegment) of joint
   /// `joint`; -1 for a boundary edge.
@@ -44,6 +50,7 @@ class FeatureLog {
   const NetworkGeometry& geometry_;
   std::vector<SmallFeature>& features_;
   std::vector<Diagnostic>& diagnostics_;
+  std::vector<int> listed_;  // per joint: warnings listed so far
 };
 
 /// A graph vertex closer than the spacing to a graph edge it is not on.

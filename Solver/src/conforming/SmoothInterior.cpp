@@ -123,7 +123,7 @@ class Smoother {
         accept = true;
       } else {
         const double c = conf.edgeClearance * 0.5 * (uniform ? h0 : size_.At(q));
-        if (ctx_.joint.polygon.Contains2d(q)) {
+        if (ctx_.locator.Contains2d(q)) {
           const double within = std::max(c, r);
           const double e = constraints_.Distance(q, within);
           accept = e >= c;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "jointmesh/geometry/PlanarPolygon.h"
 
+#include "geometry/CrossingTest.h"
 #include "geometry/Diameter.h"
 
 #include <Eigen/Geometry>
@@ -90,16 +91,9 @@ bool PlanarPolygon::Contains2d(const Vec2& q) const {
   bool inside = false;
   const std::size_t n = Size();
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2& a = vertices2d[i];
-    const Vec2& b = vertices2d[j];
-    const Vec2 ab = b - a;
-    const Vec2 aq = q - a;
-    const double cross = ab.x() * aq.y() - ab.y() * aq.x();
-    if (cross == 0.0 && aq.dot(q - b) <= 0.0) return true;
-    if ((a.y() > q.y()) != (b.y() > q.y())) {
-      const double x = a.x() + (q.y() - a.y()) * ab.x() / ab.y();
-      if (q.x() < x) inside = !inside;
-    }
+    const detail::EdgeCrossing c = detail::CrossEdge(vertices2d[i], vertices2d[j], q);
+    if (c == detail::EdgeCrossing::OnEdge) return true;
+    if (c == detail::EdgeCrossing::Toggles) inside = !inside;
   }
   return inside;
 }
