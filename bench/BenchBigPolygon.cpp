@@ -3,7 +3,7 @@
 // vertices (unit radius, crossed by a square joint), with both methods at r = 0.05. Issue 17:
 // the per-vertex O(n^2) diameter and the O(n^2) self-intersection scan made 2e5 vertices run
 // for hours. Usage: BenchBigPolygon [max vertices, default 200000] [max vertices for the
-// conforming method, default 20000]. Not a test: it only prints.
+// conforming method, default 200000]. Not a test: it only prints.
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
 
@@ -41,7 +41,7 @@ JointNetwork Disc(int n) {
 
 int main(int argc, char** argv) {
   const int maxN = argc > 1 ? std::atoi(argv[1]) : 200000;
-  const int conformingMax = argc > 2 ? std::atoi(argv[2]) : 20000;
+  const int conformingMax = argc > 2 ? std::atoi(argv[2]) : 200000;
   for (int n = 2000; n <= maxN; n *= 10) {
     const JointNetwork net = Disc(n);
     const double t0 = Now();
