@@ -4,6 +4,7 @@
 // "splitting joint N does not terminate": the chord along the common line, once a boundary edge
 // of the split pieces, was found again (by rounding) and split off zero-area slivers for ever.
 // Every joint through the line is cut into two halves by it: 2 faces per joint, total area kept.
+// Two pencils of 3 through parallel lines that cut each other: area kept, both methods mesh all 6.
 #include "TestSupport.h"
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
@@ -54,6 +55,27 @@ TEST(SplitPencil, BothMethodsMeshAPencil) {
     o.maximumNumberOfSteps = 20;
     const MeshResult m = MeshNetwork(Pencil(24, Vec3::Zero(), 0), o);
     EXPECT_EQ(m.report.meshedJointIds.size(), 24u);
+  }
+}
+
+TEST(SplitPencil, SixJointsOnTwoCrossingPencils) {
+  // Two pencils of 3 joints through parallel lines 0.8 apart: the pencils also cut each other,
+  // so the common lines are met again by the other pencil's cuts.
+  JointNetwork net = Pencil(3, Vec3::Zero(), 0);
+  for (const Joint& j : Pencil(3, Vec3(0.0, 0.8, 0.0), 3).joints) net.joints.push_back(j);
+  const NetworkGeometry g = PrepareNetwork(net, {});
+  const SplitResult s = SplitPaper(g, {});
+  double area = 0.0;
+  for (const Face& f : s.faces) area += f.polygon.Area();
+  EXPECT_NEAR(area, 6 * 4.0, 1e-9);
+  EXPECT_GT(s.faces.size(), 6u);
+  for (Method method : {Method::Paper, Method::Conforming}) {
+    MeshOptions o;
+    o.method = method;
+    o.particleRadius = 0.1;
+    o.maximumNumberOfSteps = 20;
+    const MeshResult m = MeshNetwork(net, o);
+    EXPECT_EQ(m.report.meshedJointIds.size(), 6u);
   }
 }
 
