@@ -197,21 +197,13 @@ int vtkJointConnectivity::RequestData(vtkInformation*, vtkInformationVector** in
   }
   jointmesh_vtk::OptionChecks checks;
   checks.Number("FaceTolerance", this->FaceTolerance, 0.0, 1.0);
-  this->CheckGeometryProperties(checks);
-  if (!checks.Ok()) {
-    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is analysed.");
-    return 0;
-  }
+  if (!this->CheckProperties(checks, "analysed")) return 0;
   bool isRoot = true;
   int ranks = 0;
   vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
-  std::string arrayError;
-  if (!jointmesh_vtk::CheckInputArrays(input, arrayError)) {
-    vtkErrorMacro("Bad input: " << arrayError << ". Nothing is analysed.");
-    return 0;
-  }
+  if (!this->CheckArrays(input, "analysed")) return 0;
   std::set<int> repeated;
   const std::map<int, vtkIdType> cellOf = jointmesh_vtk::InputCellOfJoint(input, &repeated);
   if (!repeated.empty()) {

@@ -42,9 +42,19 @@ bool vtkJointNetworkAlgorithm::ReportCellsThatAreNotJoints(const std::string& me
   return true;
 }
 
-void vtkJointNetworkAlgorithm::CheckGeometryProperties(jointmesh_vtk::OptionChecks& checks) const {
+bool vtkJointNetworkAlgorithm::CheckProperties(jointmesh_vtk::OptionChecks& checks, const char* done) {
   checks.Finite("DomainBounds", this->DomainBounds, 6)
       .Number("PlanarityTolerance", this->PlanarityTolerance, 0.0, 1.0);
+  if (checks.Ok()) return true;
+  vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is " << done << ".");
+  return false;
+}
+
+bool vtkJointNetworkAlgorithm::CheckArrays(vtkPolyData* input, const char* done) {
+  std::string arrayError;
+  if (jointmesh_vtk::CheckInputArrays(input, arrayError)) return true;
+  vtkErrorMacro("Bad input: " << arrayError << ". Nothing is " << done << ".");
+  return false;
 }
 
 jointmesh::GeometryOptions vtkJointNetworkAlgorithm::GeometryOptionsFromProperties() const {

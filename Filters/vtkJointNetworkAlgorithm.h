@@ -70,8 +70,12 @@ class JOINTMESHFILTERS_EXPORT vtkJointNetworkAlgorithm : public vtkPolyDataAlgor
   bool ReportCellsThatAreNotJoints(const std::string& messages, const char* verb);
 
 #if !defined(__VTK_WRAP__)
-  /// Adds the checks of DomainBounds (finite) and PlanarityTolerance (finite, in [0, 1]).
-  void CheckGeometryProperties(jointmesh_vtk::OptionChecks& checks) const;
+  /// Adds the checks of DomainBounds (finite) and PlanarityTolerance (finite, in [0, 1]) to
+  /// the filter's own `checks`; on a failure an error ending "Nothing is <done>." and false.
+  bool CheckProperties(jointmesh_vtk::OptionChecks& checks, const char* done);
+
+  /// CheckInputArrays on the (gathered) input; on a failure an error naming the array and false.
+  bool CheckArrays(vtkPolyData* input, const char* done);
 
   /// The solver's geometry options (validation, clipping, skipping) from these properties.
   jointmesh::GeometryOptions GeometryOptionsFromProperties() const;

@@ -450,11 +450,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
       .Integer("StallSteps", this->StallSteps, 0, VTK_INT_MAX)
       .Integer("NumberOfThreads", this->NumberOfThreads, 0, 1024)
       .Integer("RandomSeed", this->RandomSeed, 0, VTK_INT_MAX);
-  this->CheckGeometryProperties(checks);
-  if (!checks.Ok()) {
-    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is meshed.");
-    return 0;
-  }
+  if (!this->CheckProperties(checks, "meshed")) return 0;
   if (!(this->ParticleRadius >= 0.0) || !std::isfinite(this->ParticleRadius)) {
     vtkErrorMacro("ParticleRadius is " << this->ParticleRadius
                                        << ": give a radius above 0, or 0 for the automatic radius "
@@ -473,11 +469,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 1;  // empty outputs
   }
 
-  std::string arrayError;
-  if (!jointmesh_vtk::CheckInputArrays(input, arrayError)) {
-    vtkErrorMacro("Bad input: " << arrayError << ". Nothing is meshed.");
-    return 0;
-  }
+  if (!this->CheckArrays(input, "meshed")) return 0;
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
   if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "mesh")) {
     return 0;

@@ -131,21 +131,13 @@ int vtkJointSplitter::RequestData(vtkInformation*, vtkInformationVector** inputV
   }
   jointmesh_vtk::OptionChecks checks;
   checks.Number("SmallFaceEdgeLength", this->SmallFaceEdgeLength, 0.0, VTK_DOUBLE_MAX);
-  this->CheckGeometryProperties(checks);
-  if (!checks.Ok()) {
-    vtkErrorMacro("Bad property:\n" << checks.Message() << "\nNothing is split.");
-    return 0;
-  }
+  if (!this->CheckProperties(checks, "split")) return 0;
   bool isRoot = true;
   int ranks = 0;
   vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
   if (!isRoot || input->GetNumberOfCells() == 0) return 1;
 
-  std::string arrayError;
-  if (!jointmesh_vtk::CheckInputArrays(input, arrayError)) {
-    vtkErrorMacro("Bad input: " << arrayError << ". Nothing is split.");
-    return 0;
-  }
+  if (!this->CheckArrays(input, "split")) return 0;
   jointmesh_vtk::InputJoints joints = jointmesh_vtk::ReadJoints(input);
   if (!this->ReportCellsThatAreNotJoints(jointmesh_vtk::JoinMessages(joints.errors), "split")) {
     return 0;
