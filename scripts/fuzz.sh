@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (Testing/Fuzz: each reader entry point, and validation +
 # splitting of decoded polygons) with clang and ASan + UBSan in a build of their own (solver
-# only, build-fuzz/), and runs each for a bounded time.
-# Usage: scripts/fuzz.sh [seconds per target, default 60] [build-dir, default build-fuzz]
+# only, build-fuzz/), replays every past finding (Testing/Fuzz/regressions/<target>/), then
+# fuzzes each target for a fixed number of inputs from a fixed seed (-seed=1, a fresh corpus):
+# the same inputs on every machine, so a CI run is reproducible and a machine that is faster or
+# slower neither finds more nor less. A time cap of 10 minutes per target stops a slow machine.
+# Usage: scripts/fuzz.sh [scale, default 1: multiplies the number of inputs] [build-dir]
 # Seeds: Examples/Data, Testing/Data and Testing/BadInput/files (the readers); the example
-# networks encoded as polygons (the splitter). The corpus grows in <build>/corpus/<target>; a
-# crash, sanitizer report, leak or hang (60 s for one input: the sanitizers slow the solver 3-4
-# times) is saved in <build>/findings/ and the script fails naming the target. Each finding
-# becomes a Testing/BadInput entry once fixed (Testing/Fuzz/findings/ keeps the open ones).
+# networks encoded as polygons (the splitter). A crash, sanitizer report, leak or hang (60 s for
+# one input: the sanitizers slow the solver 3-4 times) is saved in <build>/findings/ and the
+# script fails naming the target. Once fixed, a finding goes to Testing/Fuzz/regressions/<target>/
+# and, where a user could meet it, to the Testing/BadInput catalogue.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-seconds="${1:-60}"
+scale="${1:-1}"
 build="${2:-$here/build-fuzz}"
 
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
@@ -45,17 +48,37 @@ PY
 
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# Inputs per target, about a minute each on a 2-core 2 GHz machine under the sanitizers (the
+# file target writes a file per input, the splitter meshes: both are slower).
+runs_of() {
+  case "$1" in
+    fuzz_read_file) echo $((120000 * scale)) ;;
+    fuzz_split) echo $((100000 * scale)) ;;
+    *) echo $((500000 * scale)) ;;
+  esac
+}
 failed=()
 for exe in "$build"/Testing/Fuzz/fuzz_*; do
   name="$(basename "$exe")"
   corpus="$build/corpus/$name"
+  rm -rf "$corpus"
   mkdir -p "$corpus" "$build/findings/$name"
+  options=(-timeout=60 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$build/findings/$name/")
+  regressions=("$here/Testing/Fuzz/regressions/$name"/*)
+  if [ -e "${regressions[0]}" ]; then
+    echo "fuzz: $name replays ${#regressions[@]} past finding(s)"
+    if ! "$exe" "${options[@]}" "${regressions[@]}" >"$build/findings/$name.replay.log" 2>&1; then
+      failed+=("$name")
+      tail -40 "$build/findings/$name.replay.log"
+      continue
+    fi
+  fi
   seed="$seeds/read"
   [ "$name" = fuzz_split ] && seed="$seeds/split"
-  echo "fuzz: $name for $seconds s"
-  if ! "$exe" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -max_len=65536 \
-      -print_final_stats=1 -artifact_prefix="$build/findings/$name/" "$corpus" "$seed" \
-      >"$build/findings/$name.log" 2>&1; then
+  runs="$(runs_of "$name")"
+  echo "fuzz: $name for $runs inputs"
+  if ! "$exe" "${options[@]}" -seed=1 -runs="$runs" -max_total_time=600 -print_final_stats=1 \
+      "$corpus" "$seed" >"$build/findings/$name.log" 2>&1; then
     failed+=("$name")
     tail -40 "$build/findings/$name.log"
   fi
@@ -66,4 +89,4 @@ if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: FINDINGS in ${failed[*]} (inputs in $build/findings/)"
   exit 1
 fi
-echo "fuzz: no finding in $(ls "$build"/Testing/Fuzz/fuzz_* | wc -l) targets, $seconds s each"
+echo "fuzz: no finding in $(ls "$build"/Testing/Fuzz/fuzz_* | wc -l) targets (seed 1, scale $scale)"

@@ -8,6 +8,7 @@
 #include "inputs/TextParsing.h"
 #include "jointmesh/inputs/NetworkReaders.h"
 
+#include <algorithm>
 #include <cctype>
 
 namespace jointmesh {
@@ -41,9 +42,10 @@ NetworkFile ReadDiskCsv(std::istream& in, const std::string& name, int diskVerte
   }
   const bool hasSet = header.size() > 7 && header[7] == "set";
   const std::size_t firstExtra = hasSet ? 8 : 7;
+  // A repeated name would file two columns under one property (and give it two values a joint).
   for (std::size_t c = firstExtra; c < header.size(); ++c) {
-    if (header[c].empty() || file.properties.count(header[c]))
-      r.Fail("column name " + detail::Field(c) + " is empty or repeated");
+    if (header[c].empty() || std::find(header.begin(), header.begin() + c, header[c]) != header.begin() + c)
+      r.Fail("column name " + detail::Field(c) + " " + detail::Quote(header[c]) + " is empty or repeated");
   }
   for (std::size_t c = 4; c < header.size(); ++c) {
     if (c == 7 && hasSet) continue;

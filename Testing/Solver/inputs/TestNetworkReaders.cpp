@@ -417,6 +417,14 @@ TEST(DiskCsv, BadInputsWithTheirLine) {
   EXPECT_MESSAGE(ErrorOf(h + "1,0,0,0,1,0,5,1.5\n", "d.csv"), "d.csv:2: field 8 is not an integer: '1.5'");
   EXPECT_MESSAGE(ErrorOf("id,cx,cy,cz,r,dip_direction,dip\n", "d.csv", NetworkFormat::DiskCsv),
                  "d.csv:1: the header must start id,cx,cy,cz,radius,dip_direction,dip; field 5 is 'r'");
+  // A repeated column name (case-insensitive), also of a standard column, would give one property
+  // two values a joint: refused (a fuzz finding).
+  EXPECT_MESSAGE(ErrorOf("id,cx,cy,cz,radius,dip_direction,dip,T,t\n1,0,0,0,1,0,5,1,2\n", "d.csv",
+                         NetworkFormat::DiskCsv),
+                 "d.csv:1: column name field 9 't' is empty or repeated");
+  EXPECT_MESSAGE(
+      ErrorOf("id,cx,cy,cz,radius,dip_direction,dip,dip\n1,0,0,0,1,0,5,1\n", "d.csv", NetworkFormat::DiskCsv),
+      "d.csv:1: column name field 8 'dip' is empty or repeated");
 }
 
 TEST(ReadNetworkFile, MissingFileIsAnError) {
