@@ -121,6 +121,33 @@ struct Network {
   }
 };
 
+/// A hand-made Mesh output: two triangles on joints 7 (set 1) and 4 (set 2) sharing the edge 0-1,
+/// points in double precision; `quad` adds a quad cell (JointId 9, SetId 9), which the writers
+/// must refuse. The mesh-consuming filters' tests build on it.
+inline vtkSmartPointer<vtkPolyData> TwoTriangleMesh(bool withSetId = true, bool quad = false) {
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : {std::array<double, 3>{0, 0, 0}, {1, 0, 0}, {0, 0.5, 0}, {0, 0, 1}})
+    points->InsertNextPoint(p.data());
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell({0, 1, 2});
+  polys->InsertNextCell({0, 3, 1});
+  if (quad) polys->InsertNextCell({0, 1, 2, 3});
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  vtkNew<vtkIntArray> joint, set;
+  joint->SetName("JointId");
+  set->SetName("SetId");
+  for (int v : {7, 4, 9}) joint->InsertNextValue(v);
+  for (int v : {1, 2, 9}) set->InsertNextValue(v);
+  joint->SetNumberOfTuples(quad ? 3 : 2);
+  set->SetNumberOfTuples(quad ? 3 : 2);
+  pd->GetCellData()->AddArray(joint);
+  if (withSetId) pd->GetCellData()->AddArray(set);
+  return pd;
+}
+
 inline bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }

@@ -25,35 +25,11 @@
 
 using jointmesh_test::Contains;
 using jointmesh_test::MessageLog;
+using jointmesh_test::TwoTriangleMesh;
 
 namespace {
 
 namespace names = vtkJointMeshArrayNames;
-
-// Two triangles on joints 7 (set 1) and 4 (set 2) sharing the edge 0-1; `quad` adds a quad cell.
-vtkSmartPointer<vtkPolyData> TwoTriangles(bool withSetId = true, bool quad = false) {
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const auto& p : {std::array<double, 3>{0, 0, 0}, {1, 0, 0}, {0, 0.5, 0}, {0, 0, 1}})
-    points->InsertNextPoint(p.data());
-  vtkNew<vtkCellArray> polys;
-  polys->InsertNextCell({0, 1, 2});
-  polys->InsertNextCell({0, 3, 1});
-  if (quad) polys->InsertNextCell({0, 1, 2, 3});
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  for (const char* name : {names::JointId, names::SetId}) {
-    if (name == names::SetId && !withSetId) continue;
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    a->InsertNextValue(name == names::JointId ? 7 : 1);
-    a->InsertNextValue(name == names::JointId ? 4 : 2);
-    if (quad) a->InsertNextValue(9);
-    pd->GetCellData()->AddArray(a);
-  }
-  return pd;
-}
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -97,7 +73,7 @@ TEST(GmshWriter, WritesWhatTheSolverWrites) {
     jointmesh::WriteGmshGroupsCsv(mesh, options, expectedCsv);
     Written out;
     const std::string path = "TestGmshWriter.msh";
-    Write(TwoTriangles(), path, out, bySet);
+    Write(TwoTriangleMesh(), path, out, bySet);
     EXPECT_EQ(out.errorCode, 0u);
     EXPECT_TRUE(out.log->errors.empty());
     EXPECT_EQ(Slurp(path), expected.str());
@@ -109,7 +85,7 @@ TEST(GmshWriter, BadInputIsAnErrorAndWritesNothing) {
   const std::string path = "TestGmshWriterBad.msh";
   {
     Written out;
-    Write(TwoTriangles(false), path, out);
+    Write(TwoTriangleMesh(false), path, out);
     EXPECT_NE(out.errorCode, 0u);
     ASSERT_EQ(out.log->errors.size(), 1u);
     EXPECT_TRUE(Contains(out.log->errors[0], "SetId")) << out.log->errors[0];
@@ -117,14 +93,14 @@ TEST(GmshWriter, BadInputIsAnErrorAndWritesNothing) {
   }
   {
     Written out;
-    Write(TwoTriangles(true, true), path, out);
+    Write(TwoTriangleMesh(true, true), path, out);
     ASSERT_EQ(out.log->errors.size(), 1u);
     EXPECT_TRUE(Contains(out.log->errors[0], "cell 2 is not a triangle")) << out.log->errors[0];
     EXPECT_FALSE(std::ifstream(path).good());
   }
   {
     Written out;
-    Write(TwoTriangles(), "", out);
+    Write(TwoTriangleMesh(), "", out);
     ASSERT_EQ(out.log->errors.size(), 1u);
     EXPECT_TRUE(Contains(out.log->errors[0], "FileName")) << out.log->errors[0];
   }

@@ -36,32 +36,17 @@ namespace {
 namespace names = vtkJointMeshArrayNames;
 using Grid = vtkJointMeshToUnstructuredGrid;
 
+// The shared two-triangle mesh with a double and a string property, and the field Method.
 vtkSmartPointer<vtkPolyData> TwoTriangles(bool withSetId = true, bool quad = false) {
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  for (const auto& p : {std::array<double, 3>{0, 0, 0}, {1, 0, 0}, {0, 0.5, 0}, {0, 0, 1}})
-    points->InsertNextPoint(p.data());
-  vtkNew<vtkCellArray> polys;
-  polys->InsertNextCell({0, 1, 2});
-  polys->InsertNextCell({0, 3, 1});
-  if (quad) polys->InsertNextCell({0, 1, 2, 3});
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  vtkNew<vtkIntArray> joint, set;
-  joint->SetName(names::JointId);
-  set->SetName(names::SetId);
+  vtkSmartPointer<vtkPolyData> pd = jointmesh_test::TwoTriangleMesh(withSetId, quad);
   vtkNew<vtkDoubleArray> t;
   t->SetName("Transmissivity");
   vtkNew<vtkStringArray> label;
   label->SetName("Label");
   for (int c = 0; c < (quad ? 3 : 2); ++c) {
-    joint->InsertNextValue(c == 0 ? 7 : 4);
-    set->InsertNextValue(c == 0 ? 1 : 2);
     t->InsertNextValue(c == 0 ? 1e-6 : 2e-6);
     label->InsertNextValue(c == 0 ? "seven" : "four");
   }
-  pd->GetCellData()->AddArray(joint);
-  if (withSetId) pd->GetCellData()->AddArray(set);
   pd->GetCellData()->AddArray(t);
   pd->GetCellData()->AddArray(label);
   vtkNew<vtkStringArray> method;
