@@ -75,6 +75,11 @@ add_library(JointMeshSolver SHARED
   src/outputs/SharedEdgeLines.cpp
 )
 add_library(JointMesh::Solver ALIAS JointMeshSolver)
+# The relaxer's contact loop (relax/ContactLaw.h, compiled in RelaxStep.cpp) vectorises only when
+# sqrt is a plain instruction: without errno (nothing reads it) and without CGAL's
+# -frounding-math (the relaxer never changes the rounding mode; CGAL's interval arithmetic, which
+# does, is not in this file). Neither changes a value computed in round-to-nearest.
+set_source_files_properties(src/relax/RelaxStep.cpp PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-math-errno")
 
 # The volume wing (issue 14): tetrahedra around the joint mesh by TetGen 1.5 (Debian libtet1.5-dev,
 # AGPL-3.0, combinable with this GPL-3.0 product by GPL-3 section 13). TetGen only in src/volume/.

@@ -13,6 +13,8 @@
 //   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
 //   split key: small (1: the paper's small-face rule, faces with an edge under 4 r removed)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
+//           timing=1: the relaxer's passes timed (RelaxStep.h's PassTiming): thread-seconds
+//           in the parallel regions, inside work units, and lost at forks and barriers
 #include "IndependentChecks.h"
 #include "RandomHexagons.h"
 #include "jointmesh/MeshNetwork.h"
@@ -24,6 +26,7 @@
 #include "paper/PaperRecipes.h"
 #include "paper/Seeding.h"
 #include "relax/RelaxParticles.h"
+#include "relax/RelaxStep.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -32,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <set>
 #include <string>
@@ -44,6 +48,13 @@ namespace {
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The process's CPU time (all threads): less sensitive than wall time to a loaded machine.
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace
@@ -137,7 +148,11 @@ int main(int argc, char** argv) {
   const int trace = static_cast<int>(get("trace", 0));
   const Particles initial = p;
   int calls = 0;
+  jointmesh::detail::PassTiming& timing = jointmesh::detail::RelaxPassTiming();
+  timing = jointmesh::detail::PassTiming{};
+  timing.enabled = get("timing", 0) > 0.5;
   t0 = Now();
+  const double cpu0 = CpuSeconds();
   const RelaxReport rr = RelaxParticles(faces, p, ro, [&](double, double m) {
     ++calls;
     if (trace > 0 && calls % trace == 0)
@@ -145,6 +160,7 @@ int main(int argc, char** argv) {
     return true;
   });
   const double tRelax = Now() - t0;
+  const double cpuRelax = CpuSeconds() - cpu0;
 
   std::printf(
       "faces %zu, particles %zu, seed %.3f s (fallbacks %zu, faces warned %zu, smallest r_min %.3f r)\n",
@@ -161,6 +177,18 @@ int main(int argc, char** argv) {
       100.0 * rr.awakeParticleSteps / std::max(1.0, double(p.Size()) * rr.steps));
   std::printf("neighbour builds: %.3f s, %.0f%% of the relaxation\n", rr.neighbourBuildSeconds,
               100.0 * rr.neighbourBuildSeconds / tRelax);
+  std::printf("relax CPU %.3f s (all threads), %.1f M particle-steps per CPU-second\n", cpuRelax,
+              1e-6 * double(p.Size()) * rr.steps / cpuRelax);
+  if (timing.enabled)
+    for (int pass = 0; pass < 2; ++pass) {
+      const double region = timing.regionThreadSeconds[pass], busy = timing.busySeconds[pass];
+      std::printf(
+          "%s pass: %lld regions, %.3f thread-s in regions, %.3f in work units, %.3f lost (%.0f%%, %.1f us "
+          "per region)\n",
+          pass == 0 ? "gather" : "group", timing.regions[pass], region, busy, region - busy,
+          100.0 * (region - busy) / std::max(1e-12, region),
+          1e6 * (region - busy) / std::max(1LL, timing.regions[pass]));
+    }
 
   {
     // Checksum of the relaxed positions (for bitwise comparisons of code changes).

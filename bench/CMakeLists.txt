@@ -18,6 +18,12 @@ foreach(bench
   jointmesh_warnings(${bench})
 endforeach()
 
+# The roofline's bandwidth (docs/RELAXATION.md): plain OpenMP, no solver.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_executable(BenchStream BenchStream.cpp)
+target_link_libraries(BenchStream PRIVATE OpenMP::OpenMP_CXX)
+jointmesh_warnings(BenchStream)
+
 # The volume mesher (issue 14); bench/volume_vs_gmsh.py runs it against gmsh's DFM route.
 if(JOINTMESH_WITH_VOLUME)
   add_executable(BenchVolume BenchVolume.cpp)

@@ -22,6 +22,10 @@ jointmesh_solver_test(inputs/TestNetworkReaders.cpp)
 jointmesh_solver_test(inputs/TestStochasticNetwork.cpp)
 jointmesh_solver_test(inputs/TestHydraulicProperties.cpp)
 jointmesh_solver_test(relax/TestContactLaw.cpp)
+# Compiled as the solver compiles RelaxStep.cpp (Solver/CMakeLists.txt), with OpenMP for its
+# `omp simd`, so the test runs the contact law's vectorised loop.
+set_source_files_properties(relax/TestContactLaw.cpp PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-math-errno")
+target_link_libraries(TestContactLaw PRIVATE OpenMP::OpenMP_CXX)
 jointmesh_solver_test(relax/TestFire.cpp)
 jointmesh_solver_test(relax/TestPlaneFit.cpp)
 jointmesh_solver_test(relax/TestNeighbourList.cpp)

@@ -24,12 +24,13 @@ struct ContactLaw {
   bool damping() const { return cn != 0.0; }
 };
 
-// One thread's scratch: one particle's candidate contacts (at most its list's length).
+// One thread's scratch: one particle's candidate contacts (at most its list's length), and the
+// force terms of the undamped law's vector loop.
 struct ContactScratch {
   std::vector<int> j;
-  std::vector<double> dx, dy, dz, d2;
+  std::vector<double> dx, dy, dz, d2, tx, ty, tz;
   void Resize(std::size_t longest) {
-    for (auto* v : {&dx, &dy, &dz, &d2}) v->resize(longest);
+    for (auto* v : {&dx, &dy, &dz, &d2, &tx, &ty, &tz}) v->resize(longest);
     j.resize(longest);
   }
 };
@@ -57,11 +58,70 @@ inline Xyz ContactDirection(const ContactLaw& law, const StateView& s, const Fac
   return {sgn * u[0], sgn * u[1], sgn * u[2]};
 }
 
+// The damped law (c_n != 0, the conforming method's default) on the m filtered contacts, one
+// contact at a time; also the undamped law's path when a pair is closer than `tiny`.
+inline ContactSum DampedContacts(const ContactLaw& law, const StateView& s, const FaceState* faces, int i,
+                                 int m, const ContactScratch& c) {
+  const std::size_t ui = static_cast<std::size_t>(i);
+  const double vxi = s.vx[ui], vyi = s.vy[ui], vzi = s.vz[ui];
+  const bool contactDamping = law.damping();
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
+    const int j = c.j[q];
+    const std::size_t uj = static_cast<std::size_t>(j);
+    const double d = std::sqrt(c.d2[q]);
+    const double delta = law.diam - d;
+    const Xyz nrm = ContactDirection(law, s, faces, i, j, Xyz{c.dx[q], c.dy[q], c.dz[q]}, d);
+    double f = -law.kn * delta;  // along n, on i
+    if (contactDamping) {
+      const double vrel = (s.vx[uj] - vxi) * nrm.x + (s.vy[uj] - vyi) * nrm.y + (s.vz[uj] - vzi) * nrm.z;
+      f += law.cn * vrel;
+    }
+    fx += f * nrm.x;
+    fy += f * nrm.y;
+    fz += f * nrm.z;
+  }
+  return ContactSum{fx, fy, fz, 0.0};
+}
+
+// The undamped law (the Paper method) on the m filtered contacts: the terms -k_n delta n in a
+// branch-free loop the compiler vectorises (sqrt, division; checked with -fopt-info-vec), then
+// summed in the list's order in a scalar loop. A vectorised sum would change the rounding (its
+// lanes add in another order); this keeps the forces bit-identical to the one-contact-at-a-time
+// loop. None of the m contacts may be closer than `tiny` (the scalar path handles the fallback
+// direction).
+inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch& c) {
+  const double diam = law.diam, kn = law.kn;
+  const double* __restrict dx = c.dx.data(), * __restrict dy = c.dy.data(), * __restrict dz = c.dz.data();
+  const double* __restrict d2 = c.d2.data();
+  double* __restrict tx = c.tx.data(), * __restrict ty = c.ty.data(), * __restrict tz = c.tz.data();
+#ifdef _OPENMP
+#pragma omp simd
+#endif
+  for (int q = 0; q < m; ++q) {
+    const double d = std::sqrt(d2[q]);
+    const double inv = 1.0 / d;
+    const double f = -kn * (diam - d);
+    tx[q] = f * (dx[q] * inv);
+    ty[q] = f * (dy[q] * inv);
+    tz[q] = f * (dz[q] * inv);
+  }
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (int q = 0; q < m; ++q) {
+    fx += tx[q];
+    fy += ty[q];
+    fz += tz[q];
+  }
+  return ContactSum{fx, fy, fz, 0.0};
+}
+
 // Contact force on particle i, -k_n delta n + c_n ((v_j - v_i) . n) n summed in its list's order,
 // and its largest overlap delta (pairs of two fixed particles left out). The list is filtered
-// first, branch-free, so the loop with the sqrt, the division and the sums has no unpredictable
-// branch; the sums and the max are locals returned by value, so they stay in registers (through
-// references they went to memory).
+// first, branch-free, so the loops with the sqrt and the division have no unpredictable branch;
+// the sums and the max are locals returned by value, so they stay in registers (through
+// references they went to memory). The largest overlap is 2r - sqrt(smallest d^2) over the pairs
+// that count: sqrt and the subtraction are monotonic and correctly rounded, so it is bit for bit
+// the max over the pairs' overlaps, found in the filter loop without a sqrt.
 inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const FaceState* faces,
                                const NeighbourList& list, int i, ContactScratch& c) {
   const std::size_t ui = static_cast<std::size_t>(i);
@@ -69,6 +129,10 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
   const double *X = s.x, *Y = s.y, *Z = s.z;
   const double xi = X[ui], yi = Y[ui], zi = Z[ui];
   const double limit2 = law.diam2;
+  const bool fixedI = s.fixed[ui] != 0;
+  const char* fixed = s.fixed;
+  double minD2 = limit2;     // the smallest d^2 of a pair that counts for the overlap
+  double closest2 = limit2;  // the smallest d^2 of all
   int m = 0;
   for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
     const int j = nb[k];
@@ -82,28 +146,15 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
     c.dz[um] = dz;
     c.d2[um] = d2;
     m += d2 < limit2;
+    const bool counts = !(fixedI && fixed[uj]);
+    minD2 = counts && d2 < minD2 ? d2 : minD2;
+    closest2 = std::min(closest2, d2);
   }
-  const bool fixedI = s.fixed[ui] != 0;
-  const double vxi = s.vx[ui], vyi = s.vy[ui], vzi = s.vz[ui];
-  const bool contactDamping = law.damping();
-  double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
-  for (std::size_t q = 0; q < static_cast<std::size_t>(m); ++q) {
-    const int j = c.j[q];
-    const std::size_t uj = static_cast<std::size_t>(j);
-    const double d = std::sqrt(c.d2[q]);
-    const double delta = law.diam - d;
-    if (!(fixedI && s.fixed[uj])) maxDelta = std::max(maxDelta, delta);
-    const Xyz nrm = ContactDirection(law, s, faces, i, j, Xyz{c.dx[q], c.dy[q], c.dz[q]}, d);
-    double f = -law.kn * delta;  // along n, on i
-    if (contactDamping) {
-      const double vrel = (s.vx[uj] - vxi) * nrm.x + (s.vy[uj] - vyi) * nrm.y + (s.vz[uj] - vzi) * nrm.z;
-      f += law.cn * vrel;
-    }
-    fx += f * nrm.x;
-    fy += f * nrm.y;
-    fz += f * nrm.z;
-  }
-  return ContactSum{fx, fy, fz, maxDelta};
+  // sqrt is monotonic: no contact is closer than tiny when the closest is not.
+  const bool scalar = law.damping() || std::sqrt(closest2) <= law.tiny;
+  ContactSum sum = scalar ? DampedContacts(law, s, faces, i, m, c) : UndampedContacts(law, m, c);
+  sum.maxDelta = minD2 < limit2 ? std::max(0.0, law.diam - std::sqrt(minD2)) : 0.0;
+  return sum;
 }
 
 }  // namespace jointmesh::detail

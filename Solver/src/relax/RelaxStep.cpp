@@ -127,7 +127,43 @@ void ShareLeadPlane(const std::vector<int>& group, FaceLayout& layout) {
   }
 }
 
+// One thread's busy time in a pass, on its own cache line.
+struct alignas(64) BusyClock {
+  double seconds = 0.0;
+};
+
+// Times one pass when the instrumentation is on: the region's wall time, each unit's time.
+class PassClock {
+ public:
+  PassClock(int pass, int threads)
+      : pass_(pass), threads_(threads), on_(RelaxPassTiming().enabled), busy_(on_ ? threads : 0) {
+    if (on_) start_ = omp_get_wtime();
+  }
+  double UnitStart() const { return on_ ? omp_get_wtime() : 0.0; }
+  void UnitEnd(double t0) {
+    if (on_) busy_[static_cast<std::size_t>(omp_get_thread_num())].seconds += omp_get_wtime() - t0;
+  }
+  ~PassClock() {
+    if (!on_) return;
+    PassTiming& t = RelaxPassTiming();
+    t.regionThreadSeconds[pass_] += (omp_get_wtime() - start_) * threads_;
+    for (const BusyClock& b : busy_) t.busySeconds[pass_] += b.seconds;
+    ++t.regions[pass_];
+  }
+
+ private:
+  int pass_, threads_;
+  bool on_;
+  double start_ = 0.0;
+  std::vector<BusyClock> busy_;
+};
+
 }  // namespace
+
+PassTiming& RelaxPassTiming() {
+  static PassTiming timing;
+  return timing;
+}
 
 StepBuffers::StepBuffers(const StepParams& P, const FaceLayout& layout, std::size_t n)
     : sums(static_cast<std::size_t>(layout.ChunkCount())),
@@ -148,18 +184,23 @@ GatherResult GatherPass(const StepParams& P, const FaceLayout& layout, const Nei
   const int nChunks = layout.ChunkCount();
   std::size_t clampN = 0, clampP = 0;
   ParallelErrors errors;
+  {
+    PassClock clock(0, P.threads);
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : clampN, clampP) num_threads(P.threads)
-  for (int c = 0; c < nChunks; ++c) {
-    errors.Run([&] {
-      if (!awake[static_cast<std::size_t>(layout.chunks[static_cast<std::size_t>(c)].face)]) {
-        if (P.fire) buf.power[static_cast<std::size_t>(c)] = PowerSums{};
-        return;
-      }
-      ClampCounts counts;
-      GatherChunk(ctx, list, c, buf, counts);
-      clampN += counts.normal;
-      clampP += counts.inPlane;
-    });
+    for (int c = 0; c < nChunks; ++c) {
+      errors.Run([&] {
+        if (!awake[static_cast<std::size_t>(layout.chunks[static_cast<std::size_t>(c)].face)]) {
+          if (P.fire) buf.power[static_cast<std::size_t>(c)] = PowerSums{};
+          return;
+        }
+        const double t0 = clock.UnitStart();
+        ClampCounts counts;
+        GatherChunk(ctx, list, c, buf, counts);
+        clampN += counts.normal;
+        clampP += counts.inPlane;
+        clock.UnitEnd(t0);
+      });
+    }
   }
   errors.Rethrow();
   GatherResult result;
@@ -178,12 +219,14 @@ GroupResult GroupPass(const StepParams& P, const std::vector<char>& awake, const
   std::size_t corrections = 0, clampN = 0, clampP = 0;
   double awakeParticles = 0.0;
   ParallelErrors errors;
+  PassClock clock(1, P.threads);
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : corrections, clampN, clampP, awakeParticles) \
     num_threads(P.threads)
   for (int g = 0; g < nGroups; ++g)
     errors.Run([&] {
       const std::vector<int>& group = layout.groups[static_cast<std::size_t>(g)];
       if (!awake[static_cast<std::size_t>(group.front())]) return;  // asleep: nothing moves
+      const double t0 = clock.UnitStart();
       if (P.fire) {
         ClampCounts counts;
         for (int f : group)
@@ -205,6 +248,7 @@ GroupResult GroupPass(const StepParams& P, const std::vector<char>& awake, const
         awakeParticles += layout.End(F) - layout.Begin(F);
       }
       buf.groupDisp2[static_cast<std::size_t>(g)] = groupDisp;
+      clock.UnitEnd(t0);
     });
   errors.Rethrow();
   GroupResult result;

@@ -45,6 +45,19 @@ struct StepBuffers {
   StepBuffers(const StepParams& P, const FaceLayout& layout, std::size_t n);
 };
 
+// Benchmark instrumentation, off unless a benchmark turns it on (one relaxation at a time: the
+// figures are global). Per pass (0 gather, 1 group): the regions' wall time times their thread
+// count, and the time the threads spent inside work units (omp_get_wtime around each); the
+// difference is what the threads lost at the fork, at the barrier ending the region (waiting for
+// the slowest) and to the scheduler.
+struct PassTiming {
+  bool enabled = false;
+  double regionThreadSeconds[2] = {0.0, 0.0};
+  double busySeconds[2] = {0.0, 0.0};
+  long long regions[2] = {0, 0};
+};
+PassTiming& RelaxPassTiming();
+
 struct GatherResult {
   double maxDelta = 0.0;  // the state's largest overlap (sleeping chunks: when they fell asleep)
   ClampCounts clamps;

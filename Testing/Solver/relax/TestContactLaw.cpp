@@ -110,3 +110,51 @@ TEST(ContactLaw, CoincidentCentresPushAlongTheFaceCentroids) {
   EXPECT_NEAR(ContactForce(Law(), st.View(), same, list, 0, scratch).fx, -2.0, 1e-12);
   EXPECT_NEAR(ContactForce(Law(), st.View(), same, list, 1, scratch).fx, 2.0, 1e-12);
 }
+
+TEST(ContactLaw, UndampedVectorLoopIsBitIdenticalToOneContactAtATime) {
+  // A jammed cloud (spacing 0.3 with contact distance 1: dozens of contacts each, odd and even
+  // counts, so the vector loop's remainder runs too), two fixed particles. The undamped law's
+  // vector loop must give the forces of the plain loop below bit for bit (same terms, same
+  // order), and the largest overlap the max over the pairs that count.
+  std::vector<Xyz> x, v;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 4; ++b)
+      for (int c = 0; c < 3; ++c) {
+        const double jitter = 0.01 * ((a * 7 + b * 3 + c * 5) % 11);
+        x.push_back({0.3 * a + jitter, 0.3 * b - 0.5 * jitter, 0.3 * c + 0.25 * jitter});
+        v.push_back({0, 0, 0});
+      }
+  RelaxState st = Cloud(x, v, std::vector<int>(x.size(), 0));
+  st.fixed[3] = st.fixed[4] = 1;
+  NeighbourList list;
+  list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, 1.5, 1);
+  const FaceState faces[1] = {Face({0, 0, 0}, {1, 0, 0})};
+  ContactScratch scratch;
+  scratch.Resize(list.Longest());
+  const StateView s = st.View();
+  const ContactLaw law = Law(0.0);
+  ASSERT_FALSE(law.damping());
+  int withContacts = 0;
+  for (int i = 0; i < static_cast<int>(st.n); ++i) {
+    double fx = 0.0, fy = 0.0, fz = 0.0, maxDelta = 0.0;
+    for (int k = list.Start()[i]; k < list.Start()[i + 1]; ++k) {
+      const int j = list.Index()[k];
+      const double dx = st.x[j] - st.x[i], dy = st.y[j] - st.y[i], dz = st.z[j] - st.z[i];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (!(d2 < law.diam2)) continue;
+      const double d = std::sqrt(d2), inv = 1.0 / d;
+      const double f = -law.kn * (law.diam - d);
+      fx += f * (dx * inv);
+      fy += f * (dy * inv);
+      fz += f * (dz * inv);
+      if (!(st.fixed[i] && st.fixed[j])) maxDelta = std::max(maxDelta, law.diam - d);
+      ++withContacts;
+    }
+    const ContactSum got = ContactForce(law, s, faces, list, i, scratch);
+    EXPECT_EQ(got.fx, fx) << i;
+    EXPECT_EQ(got.fy, fy) << i;
+    EXPECT_EQ(got.fz, fz) << i;
+    EXPECT_EQ(got.maxDelta, maxDelta) << i;
+  }
+  EXPECT_GT(withContacts, 60 * 20);  // the cloud is jammed: the loops really ran
+}
