@@ -25,6 +25,7 @@
 #include "mesh/TriangulateFaces.h"
 #include "paper/PaperRecipes.h"
 #include "paper/Seeding.h"
+#include "relax/NeighbourList.h"
 #include "relax/RelaxParticles.h"
 #include "relax/RelaxStep.h"
 
@@ -196,6 +197,22 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < p.Size(); ++i)
       sum += (p.x[i] + 2.0 * p.y[i] + 3.0 * p.z[i]) * double(i % 7 + 1);
     std::printf("position checksum %.17g\n", sum);
+  }
+  {
+    // The relaxed state's neighbour list and contacts: what a step reads (the roofline's bytes).
+    jointmesh::detail::NeighbourList list;
+    const double rr0 = p.radius, cutoff = (2.0 + std::max(0.05, ro.speed.skin)) * rr0;
+    list.Build(p.x.data(), p.y.data(), p.z.data(), p.Size(), cutoff, threads);
+    std::size_t contacts = 0;
+    for (std::size_t i = 0; i < p.Size(); ++i)
+      for (int k = list.Start()[i]; k < list.Start()[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(list.Index()[static_cast<std::size_t>(k)]);
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+        contacts += dx * dx + dy * dy + dz * dz < 4.0 * rr0 * rr0;
+      }
+    std::printf("list at the end: %.2f neighbours a particle (cutoff %.2f r), %.2f contacts\n",
+                double(list.Index().size()) / double(p.Size()), cutoff / r,
+                double(contacts) / double(p.Size()));
   }
   // E14 against the joint plane, E15 from the start, and the worst pairs.
   double e14 = 0.0, e15 = 0.0;

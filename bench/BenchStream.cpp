@@ -30,6 +30,20 @@ double Triad(std::vector<double>& a, const std::vector<double>& b, const std::ve
   return 24.0 * static_cast<double>(n) / best;
 }
 
+// Median wall time of an empty `parallel for` over `threads` units.
+double EmptyRegion(int threads) {
+  std::vector<double> t(2000);
+  volatile int sink = 0;
+  for (double& ti : t) {
+    const double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int k = 0; k < threads; ++k) sink = sink + k;
+    ti = omp_get_wtime() - t0;
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,5 +67,7 @@ int main(int argc, char** argv) {
     std::printf("triad, %.1f MB per array, threads %d: %.2f GB/s (best of %d; check %g)\n", mb, t, 1e-9 * bw,
                 repeats, a[n / 2]);
   }
+  for (int t : threads)
+    std::printf("empty parallel loop, threads %d: %.1f us (median)\n", t, 1e6 * EmptyRegion(t));
   return 0;
 }

@@ -121,7 +121,7 @@ inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch&
 // the sums and the max are locals returned by value, so they stay in registers (through
 // references they went to memory). The largest overlap is 2r - sqrt(smallest d^2) over the pairs
 // that count: sqrt and the subtraction are monotonic and correctly rounded, so it is bit for bit
-// the max over the pairs' overlaps, found in the filter loop without a sqrt.
+// the max over the pairs' overlaps, found from the contacts' d^2 without a sqrt each.
 inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const FaceState* faces,
                                const NeighbourList& list, int i, ContactScratch& c) {
   const std::size_t ui = static_cast<std::size_t>(i);
@@ -131,8 +131,6 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
   const double limit2 = law.diam2;
   const bool fixedI = s.fixed[ui] != 0;
   const char* fixed = s.fixed;
-  double minD2 = limit2;     // the smallest d^2 of a pair that counts for the overlap
-  double closest2 = limit2;  // the smallest d^2 of all
   int m = 0;
   for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
     const int j = nb[k];
@@ -146,9 +144,17 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
     c.dz[um] = dz;
     c.d2[um] = d2;
     m += d2 < limit2;
-    const bool counts = !(fixedI && fixed[uj]);
-    minD2 = counts && d2 < minD2 ? d2 : minD2;
-    closest2 = std::min(closest2, d2);
+  }
+  // The closest contact, and the closest of those that count for the overlap (all of them unless
+  // i is fixed).
+  double closest2 = limit2, minD2 = limit2;
+  for (int q = 0; q < m; ++q) closest2 = std::min(closest2, c.d2[static_cast<std::size_t>(q)]);
+  if (!fixedI) {
+    minD2 = closest2;
+  } else {
+    for (int q = 0; q < m; ++q)
+      if (!fixed[c.j[static_cast<std::size_t>(q)]])
+        minD2 = std::min(minD2, c.d2[static_cast<std::size_t>(q)]);
   }
   // sqrt is monotonic: no contact is closer than tiny when the closest is not.
   const bool scalar = law.damping() || std::sqrt(closest2) <= law.tiny;

@@ -178,14 +178,24 @@ void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
           }
           const double xi = xs[ki], yi = ys[ki], zi = zs[ki];
           const std::size_t before = used;
-          for (int q = 0; q < runs; ++q)
-            for (int k = runBegin[q]; k < runEnd[q]; ++k) {
+          // Branch-free append (the test is unpredictable): every candidate is stored, and kept
+          // only when it qualifies. The run holding ki itself is scanned in two parts around it,
+          // so the loop needs no k != ki test (the same candidates in the same order).
+          auto scan = [&](int b, int e) {
+            for (int k = b; k < e; ++k) {
               const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
-              // Branch-free append (the test is unpredictable): every candidate is stored, and
-              // kept only when it qualifies.
               out[used] = sorted[k];
-              used += (dx * dx + dy * dy + dz * dz < cut2) & (k != ki);
+              used += dx * dx + dy * dy + dz * dz < cut2;
             }
+          };
+          for (int q = 0; q < runs; ++q) {
+            if (runBegin[q] <= ki && ki < runEnd[q]) {
+              scan(runBegin[q], ki);
+              scan(ki + 1, runEnd[q]);
+            } else {
+              scan(runBegin[q], runEnd[q]);
+            }
+          }
           count[sorted[ki]] = static_cast<int>(used - before);
           longest = std::max(longest, count[sorted[ki]]);
         }
