@@ -3,7 +3,7 @@
 # The volume mesher only with the solver's volume wing (JOINTMESH_WITH_VOLUME, TetGen).
 set(jointmesh_volume_classes)
 if(JOINTMESH_WITH_VOLUME)
-  set(jointmesh_volume_classes vtkJointVolumeMesher)
+  set(jointmesh_volume_classes vtkJointVolumeMesher vtkJointVolumeGmshWriter)
 endif()
 vtk_module_add_module(JointMesh::Filters
   CLASSES

@@ -61,6 +61,9 @@ inline constexpr const char* Aborted = "Aborted";
 inline constexpr const char* RadiusEdgeRatio = "RadiusEdgeRatio";
 inline constexpr const char* TetA = "TetA";
 inline constexpr const char* TetB = "TetB";
+/// vtkJointVolumeMesher's VolumeWithJointFaces: the Exodus II element block of each cell (ParaView's
+/// Exodus writer reads it), 1 for the tetrahedra, JointId + 2 for a joint's triangles.
+inline constexpr const char* ElementBlockIds = "ElementBlockIds";
 inline constexpr const char* NumberOfTetrahedra = "NumberOfTetrahedra";
 inline constexpr const char* NumberOfNodes = "NumberOfNodes";
 inline constexpr const char* NumberOfInputNodes = "NumberOfInputNodes";

@@ -172,6 +172,38 @@ void FillOutputs(const jointmesh::MeshResult& m, const jointmesh::VolumeMesh& v,
   faces->GetCellData()->SetActiveScalars(names::SetId);
 }
 
+/// Output 2: the tetrahedra, then the joint triangles, on port 0's points; ElementBlockIds (1 the
+/// rock, JointId + 2 a joint's triangles), JointId and SetId (-1 on the tetrahedra).
+void FillCombined(const jointmesh::MeshResult& m, vtkUnstructuredGrid* grid, vtkUnstructuredGrid* both) {
+  both->SetPoints(grid->GetPoints());
+  const vtkIdType nTets = grid->GetNumberOfCells();
+  const vtkIdType nAll = nTets + static_cast<vtkIdType>(m.triangles.size());
+  both->Allocate(nAll);
+  vtkNew<vtkIntArray> block, jointId, setId;
+  block->SetName(names::ElementBlockIds);
+  jointId->SetName(names::JointId);
+  setId->SetName(names::SetId);
+  for (vtkIntArray* a : {block.Get(), jointId.Get(), setId.Get()}) a->SetNumberOfValues(nAll);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nTets; ++c) {
+    grid->GetCellPoints(c, ids);
+    both->InsertNextCell(VTK_TETRA, ids);
+    block->SetValue(c, 1);
+    jointId->SetValue(c, -1);
+    setId->SetValue(c, -1);
+  }
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const vtkIdType tri[3] = {m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]};
+    const vtkIdType c = both->InsertNextCell(VTK_TRIANGLE, 3, tri);
+    block->SetValue(c, m.triangleJointId[t] + 2);
+    jointId->SetValue(c, m.triangleJointId[t]);
+    setId->SetValue(c, m.triangleSetId[t]);
+  }
+  for (vtkIntArray* a : {block.Get(), jointId.Get(), setId.Get()}) both->GetCellData()->AddArray(a);
+  both->GetCellData()->SetActiveScalars(names::ElementBlockIds);
+  both->GetFieldData()->ShallowCopy(grid->GetFieldData());
+}
+
 }  // namespace
 
 vtkJointVolumeMesher::vtkJointVolumeMesher() {
@@ -185,7 +217,7 @@ vtkJointVolumeMesher::vtkJointVolumeMesher() {
     this->DomainBounds[2 * i + 1] = -1.0;
   }
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 void vtkJointVolumeMesher::PrintSelf(ostream& os, vtkIndent indent) {
@@ -206,7 +238,7 @@ int vtkJointVolumeMesher::FillInputPortInformation(int port, vtkInformation* inf
 }
 
 int vtkJointVolumeMesher::FillOutputPortInformation(int port, vtkInformation* info) {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkPolyData" : "vtkUnstructuredGrid");
   return 1;
 }
 
@@ -216,7 +248,8 @@ int vtkJointVolumeMesher::RequestData(vtkInformation*, vtkInformationVector** in
   vtkPolyData* lines = vtkPolyData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* faces = vtkPolyData::GetData(outputVector, 1);
-  if (!input || !grid || !faces) {
+  vtkUnstructuredGrid* both = vtkUnstructuredGrid::GetData(outputVector, 2);
+  if (!input || !grid || !faces || !both) {
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
@@ -247,6 +280,7 @@ int vtkJointVolumeMesher::RequestData(vtkInformation*, vtkInformationVector** in
                         << "Intersections input does not belong to this Mesh?)");
     }
     faces->GetFieldData()->ShallowCopy(fd);
+    FillCombined(joints, grid, both);
   } catch (const jointmesh::JointMeshError& e) {
     if (this->GetAbortExecute()) {
       vtkWarningMacro("Aborted: no volume mesh.");
@@ -258,5 +292,6 @@ int vtkJointVolumeMesher::RequestData(vtkInformation*, vtkInformationVector** in
   }
   grid->Squeeze();
   faces->Squeeze();
+  both->Squeeze();
   return 1;
 }

@@ -28,13 +28,20 @@
  * port 0), cell arrays `JointId`, `SetId`, `TetA`, `TetB` (the ids of the two tetrahedra of port
  * 0 on either side; TetB -1 on the box boundary).
  *
+ * Output port 2 ("VolumeWithJointFaces"), for solvers' files: one vtkUnstructuredGrid of the
+ * tetrahedra (cells 0 .. T-1, as on port 0) followed by the joint triangles (as on port 1), on the
+ * same points, with cell arrays `ElementBlockIds` (1 for the tetrahedra, JointId + 2 for a joint's
+ * triangles: ParaView's Exodus II writer makes one element block of each), `JointId` and `SetId`
+ * (-1 on the tetrahedra); port 0's field data. Saved as .msh by vtkJointVolumeGmshWriter, as
+ * Exodus II by ParaView's ExodusIIWriter.
+ *
  * Errors (vtkErrorMacro, empty outputs): an empty mesh, a node outside the box, a joint triangle
  * in a box face, crossing joint triangles (a non-conforming mesh, e.g. the Paper method's).
  *
  * @warning Progress moves between the phases only (TetGen has no progress callback); an abort is
  * honoured between them.
  *
- * @sa vtkJointParticleMesher jointmesh::MeshVolume
+ * @sa vtkJointParticleMesher jointmesh::MeshVolume vtkJointVolumeGmshWriter
  */
 #ifndef vtkJointVolumeMesher_h
 #define vtkJointVolumeMesher_h

@@ -16,12 +16,17 @@
         WorstDihedralAngle, WorstRadiusEdgeRatio, FractionGood, NumberOfSteinerPoints,
         NumberOfSteinerPointsOnBox, SecondsTotal, ...). Output "JointFaces": the joint triangles as
         faces of the volume mesh, cell arrays JointId, SetId, TetA and TetB (the two tetrahedra on
-        either side). The joint nodes keep their coordinates and are the first points of both
-        outputs. A joint mesh whose joints cross without shared edges, a node outside the box or
+        either side). Output "VolumeWithJointFaces", for solvers' files: the tetrahedra followed by
+        the joint triangles in one grid on the same points, cell arrays ElementBlockIds (1 the
+        rock, JointId + 2 a joint), JointId and SetId (-1 on the tetrahedra); save it as Exodus II
+        (one element block for the rock and one per joint) or as gmsh .msh (physical groups rock
+        and joint_JointId). The joint nodes keep their coordinates and are the first points of
+        every output. A joint mesh whose joints cross without shared edges, a node outside the box or
         an empty mesh is an error.
       </Documentation>
       <OutputPort name="Volume" index="0" id="port0" />
       <OutputPort name="JointFaces" index="1" id="port1" />
+      <OutputPort name="VolumeWithJointFaces" index="2" id="port2" />
 
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -113,5 +118,39 @@
         <RepresentationType view="RenderView" type="Surface" port="1" />
       </Hints>
     </SourceProxy>
+  </ProxyGroup>
+
+  <!-- The volume's gmsh writer: File > Save Data offers "Gmsh MSH 4.1 volume (*.msh)" for the
+       volume mesher's VolumeWithJointFaces (an unstructured grid; the joint mesh's writer,
+       JointGmshWriter, takes polydata). -->
+  <ProxyGroup name="writers">
+    <WriterProxy name="JointVolumeGmshWriter" class="vtkJointVolumeGmshWriter" label="Gmsh MSH 4.1 volume">
+      <Documentation short_help="Write a volume mesh with its joint faces as gmsh MSH 4.1."
+        long_help="Writes the Joint Volume Mesher's VolumeWithJointFaces as a gmsh MSH 4.1 file: the tetrahedra in the physical group rock, each joint's triangles in a group joint_JointId.">
+        Writes the VolumeWithJointFaces output of the Joint Volume Mesher (tetrahedra and joint
+        triangles with JointId) as a gmsh MSH 4.1 ASCII file: every point one node, one surface
+        entity and 2D physical group joint_JointId per joint holding its triangles (element tags
+        1..F), one volume entity in the 3D physical group rock holding the tetrahedra.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="joint_ids" attribute_type="cell" number_of_components="1"/>
+        <Documentation>The VolumeWithJointFaces output of the Joint Volume Mesher.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .msh file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="msh" file_description="Gmsh MSH 4.1 volume"/>
+      </Hints>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -12,6 +12,8 @@
 #include "jointmesh/volume/MeshVolume.h"
 
 #include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkIdList.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLDataElement.h>
@@ -142,6 +144,51 @@ TEST(FilterVolume, TwoJointsConforming) {
   EXPECT_EQ(fd->GetArray(names::IntersectionEdgesMissing)->GetTuple1(0), 0);
   EXPECT_GT(fd->GetArray(names::NumberOfIntersectionEdges)->GetTuple1(0), 0);
   EXPECT_GT(fd->GetArray(names::WorstDihedralAngle)->GetTuple1(0), 0);
+}
+
+TEST(FilterVolume, VolumeWithJointFacesForSolvers) {
+  // Port 2: port 0's tetrahedra then port 1's triangles on the same points, the element block of
+  // each (1 the rock, JointId + 2 a joint) and JointId / SetId (-1 on the tetrahedra).
+  auto mesher = Mesher(vtkJointParticleMesher::CONFORMING);
+  vtkNew<vtkJointVolumeMesher> volume;
+  volume->SetInputConnection(0, mesher->GetOutputPort(0));
+  volume->SetDomainBounds(-2, 2, -2, 2, -2, 2);
+  vtkNew<jointmesh_test::MessageLog> log;
+  ASSERT_EQ(jointmesh_test::Run(volume, log), 1) << log->AllErrors();
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(volume->GetOutputDataObject(0));
+  auto* faces = vtkPolyData::SafeDownCast(volume->GetOutputDataObject(1));
+  auto* both = vtkUnstructuredGrid::SafeDownCast(volume->GetOutputDataObject(2));
+  ASSERT_NE(both, nullptr);
+  const vtkIdType nTets = grid->GetNumberOfCells(), nFaces = faces->GetNumberOfCells();
+  ASSERT_EQ(both->GetNumberOfCells(), nTets + nFaces);
+  EXPECT_EQ(both->GetPoints(), grid->GetPoints());
+  vtkDataArray* block = both->GetCellData()->GetArray(names::ElementBlockIds);
+  vtkDataArray* joint = both->GetCellData()->GetArray(names::JointId);
+  vtkDataArray* set = both->GetCellData()->GetArray(names::SetId);
+  ASSERT_NE(block, nullptr);
+  ASSERT_NE(joint, nullptr);
+  ASSERT_NE(set, nullptr);
+  vtkDataArray* faceJoint = faces->GetCellData()->GetArray(names::JointId);
+  vtkDataArray* faceSet = faces->GetCellData()->GetArray(names::SetId);
+  vtkNew<vtkIdList> a, b;
+  for (vtkIdType c = 0; c < nTets; ++c) {
+    ASSERT_EQ(both->GetCellType(c), VTK_TETRA) << c;
+    EXPECT_EQ(block->GetTuple1(c), 1);
+    EXPECT_EQ(joint->GetTuple1(c), -1);
+    both->GetCellPoints(c, a);
+    grid->GetCellPoints(c, b);
+    for (vtkIdType k = 0; k < 4; ++k) ASSERT_EQ(a->GetId(k), b->GetId(k)) << "tetrahedron " << c;
+  }
+  for (vtkIdType c = 0; c < nFaces; ++c) {
+    ASSERT_EQ(both->GetCellType(nTets + c), VTK_TRIANGLE) << c;
+    EXPECT_EQ(joint->GetTuple1(nTets + c), faceJoint->GetTuple1(c));
+    EXPECT_EQ(set->GetTuple1(nTets + c), faceSet->GetTuple1(c));
+    EXPECT_EQ(block->GetTuple1(nTets + c), faceJoint->GetTuple1(c) + 2);
+    both->GetCellPoints(nTets + c, a);
+    faces->GetCellPoints(c, b);
+    for (vtkIdType k = 0; k < 3; ++k) ASSERT_EQ(a->GetId(k), b->GetId(k)) << "triangle " << c;
+  }
+  ASSERT_NE(both->GetFieldData()->GetArray(names::NumberOfTetrahedra), nullptr);
 }
 
 TEST(FilterVolume, CrossingTrianglesAreNotConforming) {

@@ -89,6 +89,14 @@ else()
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestFormats.py" ${common}
       --file "${JOINTMESH_TESTDATA_DIR}/two_sets_properties.fab" --gmsh ${formats_gmsh})
   set_tests_properties(Python.Formats PROPERTIES LABELS "python;outputs" TIMEOUT 600)
+  # The volume saved for solvers (issue 14): Exodus II by ParaView's writer and .msh by the
+  # plugin's volume writer, read back by VTK's Exodus reader and by gmsh (where pvpython has it).
+  if(JOINTMESH_WITH_VOLUME)
+    add_test(NAME Python.VolumeSave
+      COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVolumeSave.py" ${common}
+        --gmsh ${formats_gmsh})
+    set_tests_properties(Python.VolumeSave PROPERTIES LABELS "python;outputs" TIMEOUT 600)
+  endif()
 endif()
 
 # Debian's pvbatch renders through X only (no EGL/OSMesa): the picture needs Xvfb, on a display
