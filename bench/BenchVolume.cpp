@@ -8,9 +8,15 @@
 #include "jointmesh/inputs/NetworkReaders.h"
 #include "jointmesh/volume/MeshVolume.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
+
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -100,5 +106,83 @@ int main(int argc, char** argv) {
       "%zu %zu %zu; with two intersection nodes %zu\n",
       lowDihedral, highRatio, byJointNodes[0], byJointNodes[1], byJointNodes[2], byJointNodes[3],
       byJointNodes[4], withIntersectionEdge);
+  // Bad tetrahedra that no interior point can mend: a face of the tetrahedron is a joint triangle
+  // whose own circumradius / shortest edge exceeds 2 (the tetrahedron's circumradius is at least
+  // the triangle's, its shortest edge at most the triangle's), since -Y may not split it.
+  std::set<std::array<int, 3>> badTriangles;
+  for (const auto& tri : joints.triangles) {
+    const Vec3 &a = joints.nodes[static_cast<std::size_t>(tri[0])],
+               &b = joints.nodes[static_cast<std::size_t>(tri[1])],
+               &c = joints.nodes[static_cast<std::size_t>(tri[2])];
+    const double la = (b - c).norm(), lb = (a - c).norm(), lc = (a - b).norm();
+    const double circumradius = la * lb * lc / (2.0 * (b - a).cross(c - a).norm());
+    if (circumradius / std::min({la, lb, lc}) <= 2.0) continue;
+    std::array<int, 3> key = tri;
+    std::sort(key.begin(), key.end());
+    badTriangles.insert(key);
+  }
+  std::size_t forced = 0;
+  for (std::size_t t = 0; t < v.tets.size(); ++t) {
+    if (v.tetRadiusEdge[t] <= 2.0) continue;
+    bool isForced = false;
+    for (std::size_t f = 0; f < 4 && !isForced; ++f) {
+      std::array<int, 3> key{};
+      std::size_t c = 0;
+      for (std::size_t j = 0; j < 4; ++j)
+        if (j != f) key[c++] = v.tets[t][j];
+      std::sort(key.begin(), key.end());
+      isForced = badTriangles.count(key) > 0;
+    }
+    forced += isForced;
+  }
+  std::printf(
+      "joint triangles with radius-edge > 2: %zu; bad tetrahedra on one of them (no interior point mends): "
+      "%zu\n",
+      badTriangles.size(), forced);
+  // The bad tetrahedra on two joints: the angle between the two joints (their planes), and the
+  // bad ones with three nodes on the box faces.
+  std::vector<int> jointOfNode(joints.nodes.size(), -1);
+  std::vector<Vec3> normalOfJoint;
+  for (std::size_t t = 0; t < joints.triangles.size(); ++t) {
+    const auto& tri = joints.triangles[t];
+    const int j = joints.triangleJointId[t];
+    if (j >= static_cast<int>(normalOfJoint.size()))
+      normalOfJoint.resize(static_cast<std::size_t>(j) + 1, Vec3::Zero());
+    if (normalOfJoint[static_cast<std::size_t>(j)].squaredNorm() == 0.0)
+      normalOfJoint[static_cast<std::size_t>(j)] =
+          (joints.nodes[static_cast<std::size_t>(tri[1])] - joints.nodes[static_cast<std::size_t>(tri[0])])
+              .cross(joints.nodes[static_cast<std::size_t>(tri[2])] -
+                     joints.nodes[static_cast<std::size_t>(tri[0])])
+              .normalized();
+    for (int n : tri)
+      if (!joints.nodeOnIntersection[static_cast<std::size_t>(n)])
+        jointOfNode[static_cast<std::size_t>(n)] = j;
+  }
+  std::size_t byAngle[4] = {0, 0, 0, 0}, onBoxFaces = 0;  // < 15, 15-30, 30-60, >= 60 degrees
+  for (std::size_t t = 0; t < v.tets.size(); ++t) {
+    if (v.tetMinDihedralDeg[t] >= 5.0 && v.tetRadiusEdge[t] <= 2.0) continue;
+    std::set<int> js;
+    int box = 0;
+    for (int n : v.tets[t]) {
+      if (n < static_cast<int>(r.inputNodes) && jointOfNode[static_cast<std::size_t>(n)] >= 0)
+        js.insert(jointOfNode[static_cast<std::size_t>(n)]);
+      if (n >= static_cast<int>(r.inputNodes) && n < static_cast<int>(r.inputNodes + r.boxFaceNodes)) ++box;
+    }
+    onBoxFaces += box >= 3;
+    if (js.size() < 2) continue;
+    double smallest = 90.0;
+    for (int x : js)
+      for (int y : js)
+        if (x < y) {
+          const double c = std::abs(
+              normalOfJoint[static_cast<std::size_t>(x)].dot(normalOfJoint[static_cast<std::size_t>(y)]));
+          smallest = std::min(smallest, std::acos(std::min(1.0, c)) * 180.0 / M_PI);
+        }
+    ++byAngle[smallest < 15 ? 0 : smallest < 30 ? 1 : smallest < 60 ? 2 : 3];
+  }
+  std::printf(
+      "bad tetrahedra with nodes of two joints, by the angle between the joints: < 15 deg %zu, 15-30 %zu, "
+      "30-60 %zu, >= 60 %zu; with three nodes on the box faces %zu\n",
+      byAngle[0], byAngle[1], byAngle[2], byAngle[3], onBoxFaces);
   return 0;
 }
