@@ -8,10 +8,12 @@ size (a tenth of the box's longest side), gmsh interpolating between them. Print
 seconds, tetrahedra, worst dihedral angle, fraction of tetrahedra with a dihedral >= 5 degrees
 and radius-edge <= 2, and fractures kept (gmsh: fractures with a surface left after the fragment;
 JointMesh: joints with triangles). On one machine in one run; gmsh with one thread, like
-TetGen.
+TetGen. Equal point sizes do not give equal meshes (gmsh made 2.7 times the tetrahedra on
+dfn128), so a second gmsh run scales its joint size until its tetrahedra are within 10% of
+JointMesh's (the same-count comparison; the one fragment is reused, its time counted in both).
 
 Usage: bench/volume_vs_gmsh.py --bench build/bench/BenchVolume [--cases dfn128,porepy]
-       [--gmsh-timeout 900]
+       [--gmsh-timeout 1800] [--modes equal,count]
 Needs Debian's python3-gmsh and numpy (/usr/bin/python3)."""
 import argparse
 import math
@@ -72,17 +74,15 @@ def tet_quality(p):
     return np.degrees(dih), np.linalg.norm(centre, axis=1) / shortest
 
 
-def gmsh_route(polys, box, h_joint, h_max, out):
+def gmsh_fragment(polys, box):
+    """The box fragmented by the fracture polygons (OCC), the pieces outside the box removed;
+    returns the number of fractures kept."""
     import gmsh
-    gmsh.initialize()
-    gmsh.option.setNumber("General.Terminal", 0)
-    gmsh.option.setNumber("General.NumThreads", 1)
-    t0 = time.perf_counter()
     occ = gmsh.model.occ
     vol = occ.addBox(box[0], box[1], box[2], box[3] - box[0], box[4] - box[1], box[5] - box[2])
     surfaces = []
     for poly in polys:
-        pts = [occ.addPoint(*p, h_joint) for p in poly]
+        pts = [occ.addPoint(*p) for p in poly]
         lines = [occ.addLine(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
         surfaces.append(occ.addPlaneSurface([occ.addCurveLoop(lines)]))
     _, parts = occ.fragment([(3, vol)], [(2, s) for s in surfaces])
@@ -99,14 +99,20 @@ def gmsh_route(polys, box, h_joint, h_max, out):
     if outside:
         gmsh.model.removeEntities(outside, recursive=True)
     left = {tag for _, tag in gmsh.model.getEntities(2)}
-    kept = sum(1 for m in parts[1:] if any(dim == 2 and tag in left for dim, tag in m))
-    # Every point at the joint spacing but the box's corners, at the maximum size.
+    return sum(1 for m in parts[1:] if any(dim == 2 and tag in left for dim, tag in m))
+
+
+def gmsh_mesh(box, h_joint, h_max):
+    """Meshes the fragmented model: every point at h_joint but the box's corners, at h_max; returns
+    (seconds, tetrahedra, worst dihedral, good fraction)."""
+    import gmsh
+    t0 = time.perf_counter()
+    gmsh.model.mesh.clear()
     for _, t in gmsh.model.getEntities(0):
         xyz = gmsh.model.getValue(0, t, [])
         corner = all(min(abs(xyz[i] - box[i]), abs(xyz[i] - box[i + 3])) < 1e-9 for i in range(3))
         gmsh.model.mesh.setSize([(0, t)], h_max if corner else h_joint)
     gmsh.option.setNumber("Mesh.MeshSizeMax", h_max)
-    t_geo = time.perf_counter() - t0
     gmsh.model.mesh.generate(3)
     seconds = time.perf_counter() - t0
     types, _, nodes = gmsh.model.mesh.getElements(3)
@@ -115,26 +121,64 @@ def gmsh_route(polys, box, h_joint, h_max, out):
     xyz = np.zeros((int(tags.max()) + 1, 3))
     xyz[tags.astype(np.int64)] = coords.reshape(-1, 3)
     dih, ratio = tet_quality(xyz[tets])
+    return seconds, len(tets), float(dih.min()), float(np.mean((dih >= 5) & (ratio <= 2)))
+
+
+def gmsh_route(polys, box, h_joint, h_max, modes, target, out):
+    """gmsh's route, one thread. "equal": at JointMesh's sizes. "count": the joint size scaled
+    until gmsh's tetrahedra are within 10% of `target` (JointMesh's), up to 4 meshes of the one
+    fragmented model, each scale from the last count (tetrahedra ~ scale^-3). Puts per mode
+    (mode, seconds = fragment + that mesh, fragment seconds, tetrahedra, worst, good, kept, scale,
+    meshes made)."""
+    import gmsh
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.NumThreads", 1)
+    t0 = time.perf_counter()
+    kept = gmsh_fragment(polys, box)
+    t_geo = time.perf_counter() - t0
+    results = []
+    if "equal" in modes:
+        m = gmsh_mesh(box, h_joint, h_max)
+        results.append(("equal", t_geo + m[0], t_geo, m[1], m[2], m[3], kept, 1.0, 1))
+        out.put(results[-1])
+    if "count" in modes:
+        # A first scale from the equal-size count when there is one, else from dfn128's measured
+        # 2.7 times more tetrahedra.
+        scale = (results[-1][3] / target) ** (1 / 3) if results else 2.7 ** (1 / 3)
+        for attempt in range(1, 5):
+            m = gmsh_mesh(box, h_joint * scale, max(h_max, h_joint * scale))
+            if abs(m[1] - target) <= 0.1 * target or attempt == 4:
+                break
+            scale *= (m[1] / target) ** (1 / 3)
+        out.put(("count", t_geo + m[0], t_geo, m[1], m[2], m[3], kept, scale, attempt))
     gmsh.finalize()
-    out.put((seconds, t_geo, len(tets), float(dih.min()), float(np.mean((dih >= 5) & (ratio <= 2))), kept))
 
 
-def run_gmsh(polys, box, h_joint, h_max, timeout):
+def run_gmsh(polys, box, h_joint, h_max, modes, target, timeout):
+    """Results of gmsh_route in a process of its own, stopped after `timeout` seconds."""
     q = mp.Queue()
-    p = mp.Process(target=gmsh_route, args=(polys, box, h_joint, h_max, q))
+    p = mp.Process(target=gmsh_route, args=(polys, box, h_joint, h_max, modes, target, q))
     p.start()
-    p.join(timeout)
+    results, t0 = [], time.perf_counter()
+    while len(results) < len(modes) and time.perf_counter() - t0 < timeout and (p.is_alive() or not q.empty()):
+        try:
+            results.append(q.get(timeout=5))
+        except Exception:  # queue.Empty
+            pass
     if p.is_alive():
         p.terminate()
-        return None
-    return q.get() if not q.empty() else None
+    p.join()
+    return results
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bench", required=True, help="path of the BenchVolume program")
     ap.add_argument("--cases", default="porepy,dfn128")
-    ap.add_argument("--gmsh-timeout", type=float, default=900)
+    ap.add_argument("--gmsh-timeout", type=float, default=1800)
+    ap.add_argument("--modes", default="equal,count",
+                    help="gmsh runs: equal (JointMesh's sizes), count (sizes scaled to JointMesh's tetrahedra)")
     args = ap.parse_args()
     for name in args.cases.split(","):
         path, box = CASES[name]
@@ -155,13 +199,16 @@ def main():
         print("  JointMesh + TetGen: %.2f s (whole program), %d tetrahedra, worst dihedral %.2f deg, good %.4f, "
               "fractures kept %d/%d" % (wall, tets, worst, good, kept, len(polys)))
         print("    " + text.strip().replace("\n", "\n    "))
-        g = run_gmsh(polys, box, 2 * r, h_max, args.gmsh_timeout)
-        if g is None:
-            print("  gmsh OCC fragment + 3D: did not finish in %.0f s" % args.gmsh_timeout)
-        else:
-            print("  gmsh OCC fragment + 3D: %.2f s (%.2f s geometry), %d tetrahedra, worst dihedral %.2f deg, "
-                  "good %.4f, fractures kept %d/%d; JointMesh %.1f times faster" %
-                  (g[0], g[1], g[2], g[3], g[4], g[5], len(polys), g[0] / wall))
+        modes = args.modes.split(",")
+        results = run_gmsh(polys, box, 2 * r, h_max, modes, tets, args.gmsh_timeout)
+        for g in results:
+            what = "at the same sizes" if g[0] == "equal" else (
+                "at the same count (joint size x %.3f, %d meshes made)" % (g[7], g[8]))
+            print("  gmsh OCC fragment + 3D %s: %.2f s (%.2f s fragment), %d tetrahedra (%.2f times JointMesh's), "
+                  "worst dihedral %.2f deg, good %.4f, fractures kept %d/%d; JointMesh %.1f times faster" %
+                  (what, g[1], g[2], g[3], g[3] / tets, g[4], g[5], g[6], len(polys), g[1] / wall))
+        if len(results) < len(modes):
+            print("  gmsh: %s did not finish in %.0f s" % (",".join(modes[len(results):]), args.gmsh_timeout))
         print(flush=True)
 
 
