@@ -209,6 +209,7 @@ void FillCombined(const jointmesh::MeshResult& m, vtkUnstructuredGrid* grid, vtk
 vtkJointVolumeMesher::vtkJointVolumeMesher() {
   const jointmesh::VolumeOptions defaults;
   this->Gradation = defaults.gradation;
+  this->GradeInside = defaults.gradeInside ? 1 : 0;
   this->MaximumSize = defaults.maximumSize;
   this->RadiusEdgeRatio = defaults.radiusEdgeRatio;
   this->MinimumDihedralAngle = defaults.minimumDihedralDeg;
@@ -223,6 +224,7 @@ vtkJointVolumeMesher::vtkJointVolumeMesher() {
 void vtkJointVolumeMesher::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Gradation: " << this->Gradation << "\n";
+  os << indent << "GradeInside: " << this->GradeInside << "\n";
   os << indent << "MaximumSize: " << this->MaximumSize << "\n";
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "MinimumDihedralAngle: " << this->MinimumDihedralAngle << "\n";
@@ -258,6 +260,7 @@ int vtkJointVolumeMesher::RequestData(vtkInformation*, vtkInformationVector** in
   if (skipped > 0) vtkWarningMacro(<< skipped << " input cell(s) that are not triangles were ignored.");
   jointmesh::VolumeOptions options;
   options.gradation = this->Gradation;
+  options.gradeInside = this->GradeInside != 0;
   options.maximumSize = this->MaximumSize;
   options.radiusEdgeRatio = this->RadiusEdgeRatio;
   options.minimumDihedralDeg = this->MinimumDihedralAngle;

@@ -57,10 +57,20 @@ class JOINTMESHFILTERS_EXPORT vtkJointVolumeMesher : public vtkUnstructuredGridA
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Size growth per unit distance from the joints in the box faces' meshes. Default 0.3
+  /// Size growth per unit distance from the joints (h = h_joint + Gradation d, up to MaximumSize)
+  /// in the box faces' meshes and, with GradeInside, inside the box. Default 0.3
   /// (jointmesh::VolumeOptions::gradation).
   vtkSetClampMacro(Gradation, double, 0.0, 10.0);
   vtkGetMacro(Gradation, double);
+  ///@}
+
+  ///@{
+  /// Follow the graded size inside the box too (TetGen -m with a background lattice of the sizes);
+  /// off: TetGen's own refinement grades from the joints. Default off
+  /// (jointmesh::VolumeOptions::gradeInside).
+  vtkSetClampMacro(GradeInside, int, 0, 1);
+  vtkGetMacro(GradeInside, int);
+  vtkBooleanMacro(GradeInside, int);
   ///@}
 
   ///@{
@@ -97,6 +107,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointVolumeMesher : public vtkUnstructuredGridA
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Gradation;
+  int GradeInside;
   double MaximumSize;
   double RadiusEdgeRatio;
   double MinimumDihedralAngle;

@@ -60,11 +60,24 @@
                             default_values="0.3">
         <DoubleRangeDomain name="range" min="0" max="10" />
         <Documentation>
-          How fast the element size grows away from the joints in the box faces' meshes: per unit
-          distance, h = h_joint + Gradation d. Inside the box TetGen's quality refinement grades
-          the tetrahedra from the joints' triangles by itself, up to Maximum Size.
+          How fast the element size grows away from the joints: per unit distance,
+          h = h_joint + Gradation d (h_joint the joint mesh's edge length there), up to Maximum
+          Size, in the box faces' meshes and, with Grade Inside, in the tetrahedra.
         </Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="GradeInside" command="SetGradeInside" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Follow the graded size inside the box too (TetGen's -m with a background lattice of the
+          sizes): the tetrahedra next to a joint match its spacing and grow by Gradation. Off (the
+          default): TetGen's quality refinement grades the tetrahedra from the joints' triangles by
+          itself, as fast as the quality bounds allow (the fewest tetrahedra: 0.8 million on dfn128
+          against 1.3 million with Grade Inside at Gradation 0.3), and Gradation acts on the box
+          faces only.
+        </Documentation>
+      </IntVectorProperty>
 
       <DoubleVectorProperty name="MaximumSize" command="SetMaximumSize" number_of_elements="1"
                             default_values="0">
@@ -104,6 +117,7 @@
 
       <PropertyGroup label="Meshing">
         <Property name="Gradation" />
+        <Property name="GradeInside" />
         <Property name="MaximumSize" />
         <Property name="DomainBounds" />
       </PropertyGroup>

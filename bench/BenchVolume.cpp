@@ -2,7 +2,7 @@
 // MeshVolume on a network in its box: prints the joint mesh's and the volume's figures (seconds,
 // tetrahedra, nodes, worst dihedral angle and radius-edge ratio, fraction of good tetrahedra).
 // Usage: BenchVolume network.csv [xmin ymin zmin xmax ymax zmax] [--gradation g] [--max h]
-//        [--ratio q] [--dihedral d] [--radius r]
+//        [--ratio q] [--dihedral d] [--radius r] [--grade-inside]
 // Without a box the file's domain is used. bench/volume_vs_gmsh.py runs it beside gmsh's route.
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/NetworkReaders.h"
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
     const double next = i + 1 < argc ? std::atof(argv[i + 1]) : 0.0;
     if (a == "--gradation")
       vo.gradation = next, ++i;
+    else if (a == "--grade-inside")
+      vo.gradeInside = true;
     else if (a == "--max")
       vo.maximumSize = next, ++i;
     else if (a == "--ratio")
@@ -162,13 +164,14 @@ int main(int argc, char** argv) {
   for (std::size_t t = 0; t < v.tets.size(); ++t) {
     if (v.tetMinDihedralDeg[t] >= 5.0 && v.tetRadiusEdge[t] <= 2.0) continue;
     std::set<int> js;
-    int box = 0;
+    int boxNodes = 0;
     for (int n : v.tets[t]) {
       if (n < static_cast<int>(r.inputNodes) && jointOfNode[static_cast<std::size_t>(n)] >= 0)
         js.insert(jointOfNode[static_cast<std::size_t>(n)]);
-      if (n >= static_cast<int>(r.inputNodes) && n < static_cast<int>(r.inputNodes + r.boxFaceNodes)) ++box;
+      if (n >= static_cast<int>(r.inputNodes) && n < static_cast<int>(r.inputNodes + r.boxFaceNodes))
+        ++boxNodes;
     }
-    onBoxFaces += box >= 3;
+    onBoxFaces += boxNodes >= 3;
     if (js.size() < 2) continue;
     double smallest = 90.0;
     for (int x : js)

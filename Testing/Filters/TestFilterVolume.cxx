@@ -52,6 +52,8 @@ TEST(FilterVolume, XmlCxxAndSolverAgree) {
   vtkNew<vtkJointVolumeMesher> f;
   EXPECT_EQ(XmlDefault(root, "Gradation"), o.gradation);
   EXPECT_EQ(f->GetGradation(), o.gradation);
+  EXPECT_EQ(XmlDefault(root, "GradeInside"), o.gradeInside ? 1 : 0);
+  EXPECT_EQ(f->GetGradeInside(), o.gradeInside ? 1 : 0);
   EXPECT_EQ(XmlDefault(root, "MaximumSize"), o.maximumSize);
   EXPECT_EQ(f->GetMaximumSize(), o.maximumSize);
   EXPECT_EQ(XmlDefault(root, "RadiusEdgeRatio"), o.radiusEdgeRatio);
@@ -80,7 +82,7 @@ TEST(FilterVolume, XmlCxxAndSolverAgree) {
       EXPECT_GT(std::string(doc->GetCharacterData() ? doc->GetCharacterData() : "").size(), 20u);
     }
   }
-  EXPECT_EQ(properties.size(), 5u);
+  EXPECT_EQ(properties.size(), 6u);
   for (const auto& name : properties) EXPECT_EQ(grouped[name], 1) << name;
   vtkXMLDataElement* menu =
       proxy->FindNestedElementWithName("Hints")->FindNestedElementWithName("ShowInMenu");

@@ -89,6 +89,7 @@ target_include_directories(TestDistributedConforming PRIVATE "${PROJECT_SOURCE_D
 # The volume mesher (issue 14), built with JOINTMESH_WITH_VOLUME.
 if(JOINTMESH_WITH_VOLUME)
   jointmesh_solver_test(volume/TestMeshVolume.cpp)
+  jointmesh_solver_test(volume/TestVolumeGradation.cpp)
   # The volume .msh read back by the real gmsh (python3-gmsh), label "outputs".
   add_executable(VolumeToGmsh volume/VolumeToGmsh.cpp)
   target_link_libraries(VolumeToGmsh PRIVATE JointMesh::Solver)

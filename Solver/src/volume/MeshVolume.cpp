@@ -21,6 +21,8 @@ namespace jointmesh {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kBackgroundCells = 32;    // the background lattice's cells along the longest side
+constexpr double kRadiusPerEdge = 0.7;  // TetGen's size (a circumradius) per target edge length
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct FaceHash {
@@ -153,7 +155,17 @@ VolumeMesh MeshVolume(const MeshResult& joints, const Box& box, const VolumeOpti
   switches << std::setprecision(6) << "pYzJQq" << options.radiusEdgeRatio << "/" << options.minimumDihedralDeg
            << "a" << r.maximumSize * r.maximumSize * r.maximumSize / (6.0 * std::sqrt(2.0)) << "O7";
   const auto t1 = Clock::now();
-  TetGenResult tets = RunTetGen(points, facets, switches.str());
+  // The size field inside (-m): a background lattice carrying the graded sizes (the box faces'
+  // field), so the tetrahedra grow away from the joints. Sizes at the joint nodes only would be
+  // interpolated between the joints (no growth there: 2.4 M tetrahedra on dfn128). TetGen splits a
+  // tetrahedron whose circumradius exceeds the size: kRadiusPerEdge times the edge length.
+  TetGenBackground background;
+  if (options.gradeInside) {
+    background = BackgroundLattice(box, grid, kBackgroundCells, kRadiusPerEdge);
+    switches << "m";
+  }
+  TetGenResult tets =
+      RunTetGen(points, facets, switches.str(), background.nodes.empty() ? nullptr : &background);
   r.secondsTetGen = Since(t1);
   for (std::size_t i = 0; i < points.size(); ++i)
     if (i >= tets.nodes.size() || tets.nodes[i] != points[i])

@@ -67,6 +67,39 @@ double SizeGrid::At(const Vec3& p) const {
   return h_[static_cast<std::size_t>(Index(c[0], c[1], c[2]))];
 }
 
+TetGenBackground BackgroundLattice(const Box& box, const SizeGrid& size, int cells, double scale) {
+  const Vec3 extent = box.hi - box.lo;
+  std::array<int, 3> n{};
+  for (int a = 0; a < 3; ++a)
+    n[static_cast<std::size_t>(a)] =
+        std::max(1, static_cast<int>(std::ceil(cells * extent[a] / extent.maxCoeff())));
+  const auto id = [&](int i, int j, int k) { return (k * (n[1] + 1) + j) * (n[0] + 1) + i; };
+  TetGenBackground b;
+  for (int k = 0; k <= n[2]; ++k)
+    for (int j = 0; j <= n[1]; ++j)
+      for (int i = 0; i <= n[0]; ++i) {
+        const Vec3 p = box.lo + Vec3(extent[0] * i / n[0], extent[1] * j / n[1], extent[2] * k / n[2]);
+        b.nodes.push_back(p);
+        b.sizes.push_back(scale * size.At(p));
+      }
+  // The 6 tetrahedra of a cube: corner 0 to corner 7 along the 3 axes in each order.
+  static const int kOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+        for (const auto& order : kOrders) {
+          std::array<int, 3> c{i, j, k};
+          std::array<int, 4> tet{};
+          tet[0] = id(c[0], c[1], c[2]);
+          for (std::size_t s = 0; s < 3; ++s) {
+            ++c[static_cast<std::size_t>(order[s])];
+            tet[s + 1] = id(c[0], c[1], c[2]);
+          }
+          b.tets.push_back(tet);
+        }
+  return b;
+}
+
 std::vector<double> NodeSpacing(const std::vector<Vec3>& nodes,
                                 const std::vector<std::array<int, 3>>& triangles) {
   std::vector<double> sum(nodes.size(), 0.0);

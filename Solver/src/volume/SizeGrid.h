@@ -5,6 +5,7 @@
 /// gradation per unit distance, capped at the maximum size.
 
 #include "jointmesh/core/Types.h"
+#include "volume/TetGenCall.h"
 
 #include <array>
 #include <vector>
@@ -32,6 +33,10 @@ class SizeGrid {
   double gradation_ = 0.0;
   std::vector<double> h_;
 };
+
+/// A background mesh for TetGen: the box's lattice of `cells` cells along its longest side, each
+/// cube cut into 6 tetrahedra (Freudenthal), the size at each node `scale` times `size`'s.
+TetGenBackground BackgroundLattice(const Box& box, const SizeGrid& size, int cells, double scale);
 
 /// The mean length of the joint mesh's edges at each node (#N), the joints' local spacing.
 std::vector<double> NodeSpacing(const std::vector<Vec3>& nodes,

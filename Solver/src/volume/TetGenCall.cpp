@@ -51,18 +51,36 @@ void FillInput(tetgenio& in, const std::vector<Vec3>& points, const std::vector<
   }
 }
 
+void FillBackground(tetgenio& bg, const TetGenBackground& b) {
+  bg.firstnumber = 0;
+  bg.numberofpoints = static_cast<int>(b.nodes.size());
+  bg.pointlist = new REAL[3 * b.nodes.size()];
+  bg.numberofpointmtrs = 1;
+  bg.pointmtrlist = new REAL[b.nodes.size()];
+  for (std::size_t i = 0; i < b.nodes.size(); ++i) {
+    for (int d = 0; d < 3; ++d) bg.pointlist[3 * i + static_cast<std::size_t>(d)] = b.nodes[i][d];
+    bg.pointmtrlist[i] = b.sizes[i];
+  }
+  bg.numberofcorners = 4;
+  bg.numberoftetrahedra = static_cast<int>(b.tets.size());
+  bg.tetrahedronlist = new int[4 * b.tets.size()];
+  for (std::size_t t = 0; t < b.tets.size(); ++t)
+    for (std::size_t c = 0; c < 4; ++c) bg.tetrahedronlist[4 * t + c] = b.tets[t][c];
+}
+
 }  // namespace
 
 TetGenResult RunTetGen(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& facets,
-                       const std::string& switches) {
-  tetgenio in, out;  // tetgenio frees its arrays with delete[] in its destructor
+                       const std::string& switches, const TetGenBackground* background) {
+  tetgenio in, out, bg;  // tetgenio frees its arrays with delete[] in its destructor
   FillInput(in, points, facets);
+  if (background) FillBackground(bg, *background);
   tetgenbehavior behaviour;
   std::string copy = switches;
   if (!behaviour.parse_commandline(copy.data()))
     throw JointMeshError("MeshVolume: TetGen rejected the switches -" + switches);
   try {
-    tetrahedralize(&behaviour, &in, &out);
+    tetrahedralize(&behaviour, &in, &out, nullptr, background ? &bg : nullptr);
   } catch (int code) {
     throw JointMeshError("MeshVolume: TetGen failed: " + TetGenReason(code));
   }

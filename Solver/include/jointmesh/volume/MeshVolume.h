@@ -15,11 +15,16 @@ namespace jointmesh {
 
 /// Options of MeshVolume. Sizes are lengths (edge lengths of the tetrahedra).
 struct VolumeOptions {
-  /// The size grows by this much per unit distance away from the joints (h = h_joint + g d) in
-  /// the box faces' meshes. Inside the box TetGen's quality refinement grades from the joints'
-  /// triangles by itself (a size field given to TetGen, -m, refined the whole space between the
-  /// joints to their spacing: 3 times the tetrahedra on dfn128), up to the maximum size (-a).
+  /// The size grows by this much per unit distance away from the joints (h = h_joint + g d, h_joint
+  /// the mean edge length of the joint mesh at its nodes), up to the maximum size: in the box
+  /// faces' meshes and, with gradeInside, inside the box.
   double gradation = 0.3;
+  /// Follow that size field inside the box too (TetGen's -m with a background lattice of the
+  /// sizes). Off (the default): TetGen's quality refinement grades from the joints' triangles by
+  /// itself, as fast as the quality bounds let it, up to the maximum size (-a), and gradation acts
+  /// on the box faces only. dfn128 (r = 0.06): 0.80 M tetrahedra off, 1.34 M on (gradation 0.3),
+  /// 1.42 M at gradation 1 with the size at 0.7 of h; about 2,500 bad ones in each case.
+  bool gradeInside = false;
   /// Largest tetrahedron edge length; 0: automatic, a tenth of the box's longest side.
   double maximumSize = 0.0;
   /// Quality bound of the refinement: circumradius / shortest edge (TetGen's -q). TetGen needs
