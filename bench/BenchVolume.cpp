@@ -160,7 +160,9 @@ int main(int argc, char** argv) {
       if (!joints.nodeOnIntersection[static_cast<std::size_t>(n)])
         jointOfNode[static_cast<std::size_t>(n)] = j;
   }
-  std::size_t byAngle[4] = {0, 0, 0, 0}, onBoxFaces = 0;  // < 15, 15-30, 30-60, >= 60 degrees
+  std::size_t byAngle[4] = {0, 0, 0, 0}, onBoxFaces = 0;
+  std::vector<double> gaps;  // the < 15 degrees ones: shortest edge from one joint to the other  // < 15,
+                             // 15-30, 30-60, >= 60 degrees
   for (std::size_t t = 0; t < v.tets.size(); ++t) {
     if (v.tetMinDihedralDeg[t] >= 5.0 && v.tetRadiusEdge[t] <= 2.0) continue;
     std::set<int> js;
@@ -182,10 +184,30 @@ int main(int argc, char** argv) {
           smallest = std::min(smallest, std::acos(std::min(1.0, c)) * 180.0 / M_PI);
         }
     ++byAngle[smallest < 15 ? 0 : smallest < 30 ? 1 : smallest < 60 ? 2 : 3];
+    if (smallest >= 15) continue;
+    // How far apart the two joints are there: the shortest edge between nodes of different joints.
+    double gap = 1e300;
+    for (int x : v.tets[t])
+      for (int y : v.tets[t]) {
+        if (x >= static_cast<int>(r.inputNodes) || y >= static_cast<int>(r.inputNodes)) continue;
+        const int jx = jointOfNode[static_cast<std::size_t>(x)],
+                  jy = jointOfNode[static_cast<std::size_t>(y)];
+        if (jx >= 0 && jy >= 0 && jx != jy)
+          gap = std::min(
+              gap, (v.nodes[static_cast<std::size_t>(x)] - v.nodes[static_cast<std::size_t>(y)]).norm());
+      }
+    if (gap < 1e300) gaps.push_back(gap);
   }
   std::printf(
       "bad tetrahedra with nodes of two joints, by the angle between the joints: < 15 deg %zu, 15-30 %zu, "
       "30-60 %zu, >= 60 %zu; with three nodes on the box faces %zu\n",
       byAngle[0], byAngle[1], byAngle[2], byAngle[3], onBoxFaces);
+  std::sort(gaps.begin(), gaps.end());
+  if (!gaps.empty())
+    std::printf(
+        "  of those < 15 deg: the shortest edge from one joint to the other, median %.4f, 90th percentile "
+        "%.4f "
+        "(joint spacing 2r = %.4g)\n",
+        gaps[gaps.size() / 2], gaps[gaps.size() * 9 / 10], 2 * joints.report.radius);
   return 0;
 }

@@ -138,9 +138,9 @@ TEST(MeshVolume, Dfn128InItsBox) {
   const VolumeMesh v = MeshVolume(joints, box, VolumeOptions{});
   ExpectValidVolume(joints, v, box);
   // Measured 0.99687 (797,430 tetrahedra, 2,500 bad): the 0.999 is not reached. Where the
-  // bad ones are (bench/BenchVolume): 1,002 span two joints less than 15 degrees apart (close,
-  // nearly parallel joints or a sharp intersection wedge), 436 two joints >= 60 degrees apart at
-  // the short edges next to intersection lines, 84 lie on one of the 42 joint triangles whose own
+  // bad ones are (bench/BenchVolume): 1,002 span two joints less than 15 degrees apart (nearly
+  // parallel joints 0.03 apart in the median, a quarter of the spacing), 436 two joints >= 60 degrees apart
+  // at the short edges next to intersection lines, 84 lie on one of the 42 joint triangles whose own
   // radius-edge exceeds 2, 614 have three nodes on the box faces. TetGen's -O10, -o/150, a finer
   // -q1.3/12 or a size field inside (gradeInside: 1.3-1.9 M tetrahedra) leave about 2,500 of them:
   // with -Y no facet may be split, and the joint mesh is kept as it is.
