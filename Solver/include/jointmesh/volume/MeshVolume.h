@@ -17,7 +17,9 @@ namespace jointmesh {
 struct VolumeOptions {
   /// The size grows by this much per unit distance away from the joints (h = h_joint + g d, h_joint
   /// the mean edge length of the joint mesh at its nodes), up to the maximum size: in the box
-  /// faces' meshes and, with gradeInside, inside the box.
+  /// faces' meshes and, with gradeInside, inside the box. Above about 0.5 the quality drops at the
+  /// box faces, whose coarse triangles TetGen may not split (-Y): one joint in a 4 m box, maximum
+  /// size 1.5, 98.0 % good at 0.6 with gradeInside, 93.1 % at 1.0, 87.5 % at 1.0 without.
   double gradation = 0.3;
   /// Follow that size field inside the box too (TetGen's -m with a background lattice of the
   /// sizes). Off (the default): TetGen's quality refinement grades from the joints' triangles by
