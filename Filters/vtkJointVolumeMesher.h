@@ -28,13 +28,20 @@
  * port 0), cell arrays `JointId`, `SetId`, `TetA`, `TetB` (the ids of the two tetrahedra of port
  * 0 on either side; TetB -1 on the box boundary).
  *
+ * Output port 2 ("VolumeWithJointFaces"), for solvers' files: one vtkUnstructuredGrid of the
+ * tetrahedra (cells 0 .. T-1, as on port 0) followed by the joint triangles (as on port 1), on the
+ * same points, with cell arrays `ElementBlockIds` (1 for the tetrahedra, JointId + 2 for a joint's
+ * triangles: ParaView's Exodus II writer makes one element block of each), `JointId` and `SetId`
+ * (-1 on the tetrahedra); port 0's field data. Saved as .msh by vtkJointVolumeGmshWriter, as
+ * Exodus II by ParaView's ExodusIIWriter.
+ *
  * Errors (vtkErrorMacro, empty outputs): an empty mesh, a node outside the box, a joint triangle
  * in a box face, crossing joint triangles (a non-conforming mesh, e.g. the Paper method's).
  *
  * @warning Progress moves between the phases only (TetGen has no progress callback); an abort is
  * honoured between them.
  *
- * @sa vtkJointParticleMesher jointmesh::MeshVolume
+ * @sa vtkJointParticleMesher jointmesh::MeshVolume vtkJointVolumeGmshWriter
  */
 #ifndef vtkJointVolumeMesher_h
 #define vtkJointVolumeMesher_h
@@ -50,10 +57,20 @@ class JOINTMESHFILTERS_EXPORT vtkJointVolumeMesher : public vtkUnstructuredGridA
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Size growth per unit distance from the joints in the box faces' meshes. Default 0.3
+  /// Size growth per unit distance from the joints (h = h_joint + Gradation d, up to MaximumSize)
+  /// in the box faces' meshes and, with GradeInside, inside the box. Default 0.3
   /// (jointmesh::VolumeOptions::gradation).
   vtkSetClampMacro(Gradation, double, 0.0, 10.0);
   vtkGetMacro(Gradation, double);
+  ///@}
+
+  ///@{
+  /// Follow the graded size inside the box too (TetGen -m with a background lattice of the sizes);
+  /// off: TetGen's own refinement grades from the joints. Default off
+  /// (jointmesh::VolumeOptions::gradeInside).
+  vtkSetClampMacro(GradeInside, int, 0, 1);
+  vtkGetMacro(GradeInside, int);
+  vtkBooleanMacro(GradeInside, int);
   ///@}
 
   ///@{
@@ -90,6 +107,7 @@ class JOINTMESHFILTERS_EXPORT vtkJointVolumeMesher : public vtkUnstructuredGridA
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Gradation;
+  int GradeInside;
   double MaximumSize;
   double RadiusEdgeRatio;
   double MinimumDihedralAngle;
