@@ -33,8 +33,12 @@ jointmesh::RankExchange ControllerExchange();
 void AddGlobalIds(const jointmesh::MeshResult& r, int rank, vtkPolyData* mesh, vtkPolyData* nodes);
 
 /// The run report's rank figures: NumberOfRanks, Rank, NumberOfTriangles (whole network),
-/// RankNumberOfParticles and RankNumberOfTriangles (this piece), RankSecondsTotal (one value
-/// per rank, every rank's SecondsTotal). Collective when there are several ranks.
+/// RankNumberOfParticles and RankNumberOfTriangles (this piece), RankSeconds{Geometry, Seed, Relax,
+/// Triangulate, Total} (one value per rank) and the Seconds* figures as their maximum. With several
+/// ranks the quality, step, overlap and intersection figures FillReport wrote from this piece
+/// become the whole network's (min, max and counts exactly, QualityMean from the summed radius
+/// ratios, QualityP01 exactly by nearest rank), this piece's kept under Rank<name>. Collective
+/// when there are several ranks.
 void AddRankReport(const jointmesh::MeshResult& r, const jointmesh::RankExchange& ex, vtkFieldData* fd);
 
 }  // namespace jointmesh_vtk

@@ -106,6 +106,10 @@ inline constexpr const char* NumberOfTriangles = "NumberOfTriangles";
 inline constexpr const char* RankNumberOfParticles = "RankNumberOfParticles";
 inline constexpr const char* RankNumberOfTriangles = "RankNumberOfTriangles";
 inline constexpr const char* RankSecondsTotal = "RankSecondsTotal";
+inline constexpr const char* RankSecondsGeometry = "RankSecondsGeometry";
+inline constexpr const char* RankSecondsSeed = "RankSecondsSeed";
+inline constexpr const char* RankSecondsRelax = "RankSecondsRelax";
+inline constexpr const char* RankSecondsTriangulate = "RankSecondsTriangulate";
 /// Issue 15: the point data's global ids (mesh and nodes outputs) and the mesh's global cell ids.
 inline constexpr const char* GlobalNodeIds = "GlobalNodeIds";
 inline constexpr const char* GlobalCellIds = "GlobalCellIds";

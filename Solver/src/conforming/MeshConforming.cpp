@@ -16,6 +16,7 @@
 #include <atomic>
 #include <exception>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <omp.h>
@@ -90,6 +91,38 @@ struct Network {
   const int threads;             // OpenMP threads over joints
 };
 
+// body() for joint k; under MPI an exception from it is given the joint's id (the other ranks
+// report it too, AgreeOnFailure). With one rank the exception passes unchanged.
+template <class Body>
+auto OnJoint(const Network& net, std::size_t k, Body&& body) -> decltype(body()) {
+  if (net.options.distributed.ranks <= 1) return body();
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    throw std::runtime_error("joint " + std::to_string(net.geometry.joints[k].id) + ": " + e.what());
+  }
+}
+
+// After a parallel region whose failures must reach every rank before the next collective: with
+// one rank the first exception as it was thrown; with several, every rank throws the same
+// JointMeshError when any rank failed (AgreeOnFailure, collective).
+void RethrowOnEveryRank(detail::ParallelErrors& errors, const RankExchange& ex) {
+  if (ex.ranks <= 1) {
+    errors.Rethrow();
+    return;
+  }
+  std::string failure;
+  try {
+    errors.Rethrow();
+  } catch (const std::exception& e) {
+    failure = e.what();
+    if (failure.empty()) failure = "unknown error";
+  } catch (...) {
+    failure = "unknown error";
+  }
+  AgreeOnFailure(ex, failure);
+}
+
 // Every joint's interior, in parallel over joints (each joint is independent, so the result
 // does not depend on the thread count). Progress from the calling thread only (OpenMP's thread
 // 0), at the relaxation's checks and after each of its joints: the finished joints' share of the
@@ -125,12 +158,17 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
         report();
         return !aborted.load();
       };
-      if (!aborted.load() && net.Owned(k)) meshes[k] = MeshJointInterior(net.Joint(k), keepGoing);
+      if (!aborted.load() && net.Owned(k))
+        meshes[k] = OnJoint(net, k, [&] {
+          if (net.geometry.joints[k].id == net.options.distributed.failJointIdForTesting)
+            throw std::runtime_error("failed on purpose (RankExchange::failJointIdForTesting)");
+          return MeshJointInterior(net.Joint(k), keepGoing);
+        });
     });
     done += work[k];
     errors.Run(report);
   }
-  errors.Rethrow();
+  RethrowOnEveryRank(errors, net.options.distributed);
   abortedOut = aborted.load();
   return meshes;
 }
@@ -179,11 +217,15 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
       if (!changed[k] || !net.Owned(k)) continue;
       errors.Run([&] {
         const detail::Stopwatch watch;
-        FinishJoint(net.Joint(k), meshes[k]);
+        OnJoint(net, k, [&] {
+          FinishJoint(net.Joint(k), meshes[k]);
+          return 0;
+        });
         meshes[k].secondsTriangulate += watch.Seconds();
       });
     }
-    errors.Rethrow();
+    // Before the next pass's collective: a joint that failed on one rank stops every rank.
+    RethrowOnEveryRank(errors, net.options.distributed);
   }
   return splits;
 }

@@ -7,6 +7,7 @@
 #include "TestSupport.h"
 #include "jointmesh/Distributed.h"
 #include "jointmesh/MeshNetwork.h"
+#include "jointmesh/core/Diagnostics.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,8 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace jointmesh {
@@ -163,6 +166,66 @@ TEST(DistributedConforming, Dfn128UnionIsOneRankMesh) { CheckNetwork(test::LoadC
 
 TEST(DistributedConforming, HexagonsUnionIsOneRankMesh) {
   CheckNetwork(bench::RandomHexagons(200, bench::DefaultSide(200), 7), 0.1);
+}
+
+// Issue 15: a joint whose meshing throws on its owner rank only. Every rank must throw (none may
+// wait at the next collective: this test would hang), with the same message naming the rank and
+// the joint; one rank throws the joint's own error.
+TEST(DistributedConforming, FailureOnOneRankReachesEveryRank) {
+  const JointNetwork net = test::LoadCase("dfn128");
+  const int failing = net.joints[net.joints.size() / 2].id;
+  for (int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    Hub hub(ranks);
+    std::vector<std::string> errors(static_cast<std::size_t>(ranks));
+    std::vector<std::thread> threads;
+    for (int k = 0; k < ranks; ++k)
+      threads.emplace_back([&, k] {
+        MeshOptions o = Options(0.2);
+        o.distributed = hub.Exchange(k);
+        o.distributed.failJointIdForTesting = failing;
+        try {
+          MeshNetwork(net, o);
+        } catch (const JointMeshError& e) {
+          errors[static_cast<std::size_t>(k)] = e.what();
+        }
+      });
+    for (std::thread& t : threads) t.join();
+    const std::string expected = "joint " + std::to_string(failing) + ": failed on purpose";
+    for (int k = 0; k < ranks; ++k) {
+      EXPECT_EQ(errors[static_cast<std::size_t>(k)], errors[0]) << "rank " << k;
+      EXPECT_NE(errors[static_cast<std::size_t>(k)].find(expected), std::string::npos)
+          << "rank " << k << ": " << errors[static_cast<std::size_t>(k)];
+    }
+    EXPECT_EQ(errors[0].rfind("meshing failed on rank ", 0), 0u) << errors[0];
+    EXPECT_EQ(errors[0].find("; on rank"), std::string::npos) << "one rank only: " << errors[0];
+  }
+  // One rank: the joint's own error, unchanged.
+  MeshOptions o = Options(0.2);
+  o.distributed.failJointIdForTesting = failing;
+  EXPECT_THROW(MeshNetwork(net, o), std::runtime_error);
+}
+
+// AgreeOnFailure on its own: nothing when no rank failed; every failing rank's message, in rank
+// order, on every rank.
+TEST(DistributedConforming, AgreeOnFailure) {
+  for (const std::vector<std::string>& failures :
+       {std::vector<std::string>{"", "", ""}, std::vector<std::string>{"a", "", "bc"}}) {
+    Hub hub(3);
+    std::vector<std::string> got(3, "none");
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 3; ++k)
+      threads.emplace_back([&, k] {
+        try {
+          AgreeOnFailure(hub.Exchange(k), failures[static_cast<std::size_t>(k)]);
+        } catch (const JointMeshError& e) {
+          got[static_cast<std::size_t>(k)] = e.what();
+        }
+      });
+    for (std::thread& t : threads) t.join();
+    const std::string expected = failures[0].empty() ? "none" : "meshing failed on rank 0: a; on rank 2: bc";
+    for (const std::string& g : got) EXPECT_EQ(g, expected);
+  }
 }
 
 // Hand-made weights: heaviest first to the lightest rank, ties to the lowest rank and index.
