@@ -120,8 +120,9 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
     COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPI.py"
       --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common})
   set_tests_properties(Python.MPI PROPERTIES LABELS python TIMEOUT 900)
-  # Issue 15: the Conforming method distributed over 1, 2 and 3 ranks (input all on rank 0 and
-  # round-robin), the union of the .pvtp pieces by GlobalNodeIds against the one-rank mesh.
+  # Issue 15: the Conforming method distributed over 1, 2 and 3 ranks (input all on rank 0,
+  # round-robin, spatial slabs, Redistribute DataSet), the union of the .pvtp pieces by
+  # GlobalNodeIds against the one-rank mesh, every rank's reduced report against one rank's.
   add_test(NAME Python.MPIConforming.dfn128
     COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIConforming.py"
       --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case dfn128 --radius 0.2)
@@ -129,8 +130,13 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
     COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIConforming.py"
       --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case hexagons:1800
       --radius 0.2)
+  # A joint that fails on its owner rank only: every rank ends with the error, nothing output.
+  add_test(NAME Python.MPIConforming.FailureOnOneRank
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIConforming.py"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case dfn128 --radius 0.2
+      --fail-joint 64)
   set_tests_properties(Python.MPIConforming.dfn128 Python.MPIConforming.hexagons
-    PROPERTIES LABELS python TIMEOUT 1800)
+    Python.MPIConforming.FailureOnOneRank PROPERTIES LABELS python TIMEOUT 1800)
   # Issue 15: pvserver on 2 ranks on a free localhost port, a pvpython client meshes and fetches.
   find_program(JOINTMESH_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
   if(JOINTMESH_PVSERVER AND JOINTMESH_PVPYTHON)

@@ -91,7 +91,8 @@ def cell_points(pd, cell):
 def distributed_network(ProgrammableSource, case, path, distribution):
     """A programmable source of joints (dfn128 from `path`, or "hexagons:N": N regular hexagons
     from Python's own portable random generator, seed 7) where each rank keeps its share of
-    the cells: all on piece 0 ("root") or cell i on piece i % pieces ("roundrobin")."""
+    the cells: all on piece 0 ("root"), cell i on piece i % pieces ("roundrobin"), or spatially
+    ("spatial": slabs along x, each with an equal share of the joints by centroid)."""
     joints = ProgrammableSource(OutputDataSetType="vtkPolyData")
     joints.ScriptRequestInformation = """
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
@@ -143,8 +144,14 @@ points.SetDataTypeToDouble()
 jid, sid = vtkIntArray(), vtkIntArray()
 jid.SetName("JointId")
 sid.SetName("SetId")
+# "spatial": slabs along x of equal joint counts by centroid (ties by index), piece p the p-th.
+slab = {}
+if distribution == "spatial":
+    order = sorted(range(len(polygons)), key=lambda i: (math.fsum(q[0] for q in polygons[i][2]), i))
+    slab = {i: rank * pieces // len(polygons) for rank, i in enumerate(order)}
 for i, (j, s, pts) in enumerate(polygons):
-    mine = piece == 0 if distribution == "root" else i %% pieces == piece
+    mine = (piece == 0 if distribution == "root" else slab[i] == piece if distribution == "spatial"
+            else i %% pieces == piece)
     if not mine:
         continue
     polys.InsertNextCell(len(pts))
