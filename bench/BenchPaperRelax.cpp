@@ -8,8 +8,8 @@
 //   base: MeshNetwork's Paper-method options (PaperMethodSeedOptions / PaperMethodRelaxOptions),
 //         or with paper=1 SeedOptions{} and RelaxOptions{} (the paper's placement, damped relaxer)
 //   relax keys: steps dt cn cg quench slide fire dtmax dtmin alpha falpha finc fdec delay
-//         perface e14 turn kg e15 group (1: one E16 plane per joint, the default; 0: per face, the
-//         default with paper=1) sleep skin conv
+//         perface e14 turn kg relief (Traction::reliefSteps) reliefx kgmin e15 group (1: one E16 plane per
+//         joint, the default; 0: per face, the default with paper=1) sleep skin conv
 //   seed keys: seed rmin hex (1 lattice) jitter chord (shared-edge offset, r) cross (r)
 //   split key: small (1: the paper's small-face rule, faces with an edge under 4 r removed)
 //   output: trace=N (max overlap every N checks) worst=N faces=N
@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
   ro.integrator.fire.perFace = get("perface", ro.integrator.fire.perFace) > 0.5;
   ro.plane.maxNormalTurn = get("turn", ro.plane.maxNormalTurn);
   ro.traction.factor = get("kg", ro.traction.factor);
+  ro.traction.reliefSteps = static_cast<int>(get("relief", ro.traction.reliefSteps));
+  ro.traction.reliefMultiplier = get("reliefx", ro.traction.reliefMultiplier);
+  ro.traction.minimumFactor = get("kgmin", ro.traction.minimumFactor);
   // One E16 plane per joint (RelaxOptions::Plane::group), as MeshNetwork's Paper method; group=0:
   // the paper's plane per face (the faithful path's).
   if (get("group", get("paper", 0) > 0.5 ? 0 : 1) != 0)
@@ -159,6 +162,8 @@ int main(int argc, char** argv) {
       1e-6 * double(p.Size()) * rr.steps / tRelax, rr.neighbourBuilds, rr.normalClamps, rr.planeCorrections,
       rr.inPlaneClamps, rr.fireRestarts, rr.finalTimeStep, rr.maxNormalTurn,
       100.0 * rr.awakeParticleSteps / std::max(1.0, double(p.Size()) * rr.steps));
+  std::printf("traction: k_g %.3g -> %.3g k_n, %d reliefs (first at step %d)\n", rr.tractionStiffness,
+              rr.finalTractionStiffness, rr.tractionReliefs, rr.firstReliefStep);
   std::printf("neighbour builds: %.3f s, %.0f%% of the relaxation\n", rr.neighbourBuildSeconds,
               100.0 * rr.neighbourBuildSeconds / tRelax);
 
@@ -260,6 +265,29 @@ int main(int argc, char** argv) {
           f, geometry.joints[static_cast<std::size_t>(split.faces[f].joint)].id, worstFaces[k].first,
           count[f], poly.Area() / (r * r), poly.Diameter() / r,
           double(count[f]) * 3.14159265 * r * r / poly.Area(), turnOf.count(f) ? turnOf.at(f) : 0.0);
+    }
+  }
+  {
+    // By face diameter (in r): faces, their mean max overlap, the faces at or above the
+    // criterion, and E13's predicted centre squeeze factor D^2 / (24 D_max) (hexagonal packing
+    // under the accumulated traction, k_g at the start).
+    const double dMaxR = dMax / r, factor = ro.traction.factor;
+    std::map<int, std::tuple<int, double, int>> bins;
+    for (const auto& [f, m] : faceMax) {
+      const double d = faces[static_cast<std::size_t>(f)].Diameter() / r;
+      auto& b = bins[std::min(7, static_cast<int>(d / 10))];
+      ++std::get<0>(b);
+      std::get<1>(b) += m;
+      std::get<2>(b) += m >= ro.run.convergenceOverlap;
+    }
+    for (const auto& [k, b] : bins) {
+      const double mid = 10.0 * k + 5.0;
+      std::printf(
+          "  faces %2d-%s r across: %5d, mean max overlap %.3f r, %d at or above %.2f r; E13 centre "
+          "squeeze at %.0f r: %.3f r\n",
+          10 * k, k == 7 ? "  " : std::to_string(10 * k + 10).c_str(), std::get<0>(b),
+          std::get<1>(b) / std::get<0>(b), std::get<2>(b), ro.run.convergenceOverlap, mid,
+          factor * mid * mid / (24.0 * dMaxR));
     }
   }
   {

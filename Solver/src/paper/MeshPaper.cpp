@@ -101,6 +101,15 @@ void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxD
   report.stalled = stalled;
   report.maxOverlap = relax.maxOverlap;
   report.awakeParticleSteps = relax.awakeParticleSteps;
+  if (relax.tractionReliefs > 0) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "the max overlap stalled under E13's traction: k_g halved %d time(s) from step %d, "
+                  "to %g of the paper's (Traction::reliefSteps)",
+                  relax.tractionReliefs, relax.firstReliefStep,
+                  relax.finalTractionStiffness / relax.tractionStiffness);
+    report.diagnostics.push_back({Severity::Info, -1, -1, line});
+  }
   if (stalled) {
     report.diagnostics.push_back({Severity::Warning, -1, -1,
                                   "relaxation stalled: its max overlap did not improve by 1% in " +

@@ -48,6 +48,13 @@ RelaxOptions PaperMethodRelaxOptions() {
   // sleep. dfn128 over 16 seeds: a median of 121 full-step equivalents (100-162) against 280
   // steps (170-1020) awake (docs/RELAXATION.md).
   o.speed.sleepingFaces = true;
+  // E13's k_g sizes the pull on a face's edge particle, but the pull of every particle between
+  // the centre and the edge adds up, so the squeeze grows with the face's width: with thousands
+  // of faces some crossing or lattice defect on a wide face is held above the criterion
+  // (hexagons:1800 stalled at 0.224 r). A final phase halves k_g once the max overlap has not
+  // improved by 1% in 500 steps (dfn128's runs converge before a watch of 500 steps can fire;
+  // hexagons:1800 converges 30 steps after the relief at step 960; docs/METHOD.md).
+  o.traction.reliefSteps = 500;
   return o;
 }
 

@@ -27,8 +27,9 @@ RelaxOptions FaithfulPaperRelaxOptions();
 /// and convergence rule, integrated by FIRE (no contact or global damping, dt up to 0.6, alpha 0.2),
 /// sliding at the E15 limit, E14 restored after the plane projection, face normals kept
 /// within 3 degrees of their initial direction, sleeping faces and a 1.5 r skin
-/// (docs/RELAXATION.md). MeshNetwork adds one E16 plane per joint (planeGroup). RelaxOptions{} is
-/// the plain damped integrator (what the conforming method uses).
+/// (docs/RELAXATION.md), and a final phase with the traction halved when the max overlap has
+/// stalled for 500 steps (Traction::reliefSteps, docs/METHOD.md). MeshNetwork adds one E16 plane per joint
+/// (planeGroup). RelaxOptions{} is the plain damped integrator (what the conforming method uses).
 RelaxOptions PaperMethodRelaxOptions();
 
 }  // namespace jointmesh

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relax/RelaxParticles.h"
 
+#include "core/StallWatch.h"
 #include "core/Stopwatch.h"
 #include "relax/Fire.h"
 #include "relax/NeighbourList.h"
@@ -95,6 +96,30 @@ void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, Neig
   report.neighbourBuildSeconds += watch.Seconds();
 }
 
+// Traction::reliefSteps: k_g lowered when the max overlap stalls, down to its floor.
+class TractionRelief {
+ public:
+  TractionRelief(const RelaxOptions& o, double r, double dMax, int checkInterval)
+      : checks_(o.traction.reliefSteps > 0 ? std::max(1, o.traction.reliefSteps / checkInterval) : 0),
+        multiplier_(o.traction.reliefMultiplier),
+        floor_(o.traction.minimumFactor * o.contact.normalStiffness * r / dMax),
+        watch_(checks_, 0.01) {}
+
+  // At a check: true when it lowered kg.
+  bool Lower(double maxOverlap, double& kg) {
+    // (The floor with a relative margin: factor x multiplier can land an ulp above it.)
+    if (checks_ == 0 || !(kg > floor_ * (1.0 + 1e-12)) || !watch_.Stalled(maxOverlap)) return false;
+    kg = std::max(floor_, kg * multiplier_);
+    watch_ = StallWatch(checks_, 0.01);
+    return true;
+  }
+
+ private:
+  int checks_;
+  double multiplier_, floor_;
+  StallWatch watch_;
+};
+
 using Progress = std::function<bool(double fraction, double maxOverlap)>;
 
 // At a check (on the state before this step's update): convergence, step limit, progress, in
@@ -135,9 +160,11 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const bool fire = o.integrator.kind == Integrator::Fire;
 
   RelaxState st = MakeRelaxState(particles, fire);
-  const Setup setup = MakeSetup(o, r, MaxDiameter(o, faces), ThreadCount(o, n));
-  const StepParams& P = setup.step;
+  const double dMax = MaxDiameter(o, faces);
+  Setup setup = MakeSetup(o, r, dMax, ThreadCount(o, n));
+  const StepParams& P = setup.step;  // k_g changes with a traction relief
   report.tractionStiffness = P.kg;
+  TractionRelief relief(o, r, dMax, checkInterval);
   FaceLayout layout = MakeFaceLayout(faces, st, o.plane.group);
   StepBuffers buf(P, layout, n);
   FireController fireControl(setup.fire, setup.dt, nFaces);
@@ -158,6 +185,10 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     if (step == 0) report.initialMaxOverlap = maxDelta / r;
     if (step % checkInterval == 0 || step == o.run.maxSteps) {
       if (StopAtCheck(o, r, step, maxDelta, progress, report)) break;
+      if (relief.Lower(maxDelta / r, setup.step.kg)) {
+        ++report.tractionReliefs;
+        if (report.firstReliefStep < 0) report.firstReliefStep = step;
+      }
       if (o.speed.sleepingFaces && (sleeping.Started() || maxDelta < 2.0 * o.run.convergenceOverlap * r))
         sleeping.Update(layout, buf.chunkMax, list, o.run.convergenceOverlap * r, P.contact.diam2, st);
     }
@@ -174,6 +205,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     st.Swap();
   }
   report.steps = step;
+  report.finalTractionStiffness = P.kg;
   report.finalTimeStep = dtNow / setup.tUnit;
   // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
   // is exact.

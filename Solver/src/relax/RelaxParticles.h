@@ -29,20 +29,23 @@
 namespace jointmesh {
 
 struct RelaxReport {
-  int steps = 0;                       ///< steps performed
-  bool converged = false;              ///< max overlap < convergenceOverlap r at a check
-  bool aborted = false;                ///< the progress callback returned false
-  bool stepLimitReached = false;       ///< maxSteps performed without convergence
-  double maxOverlap = 0.0;             ///< max(delta) / r of the returned state (exact)
-  double initialMaxOverlap = 0.0;      ///< max(delta) / r of the input state
-  double maxNormalTurn = 0.0;          ///< largest angle (degrees) between a face's fitted and initial normal
-  double tractionStiffness = 0.0;      ///< the k_g used (E13)
-  int neighbourBuilds = 0;             ///< neighbour-list (cell grid) builds
-  double neighbourBuildSeconds = 0.0;  ///< wall time of those builds
-  std::size_t normalClamps = 0;        ///< times E14 clamped a particle
-  std::size_t inPlaneClamps = 0;       ///< times E15 clamped a particle
-  std::size_t planeCorrections = 0;    ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
-  int fireRestarts = 0;                ///< FIRE: steps with P <= 0 (velocities zeroed)
+  int steps = 0;                   ///< steps performed
+  bool converged = false;          ///< max overlap < convergenceOverlap r at a check
+  bool aborted = false;            ///< the progress callback returned false
+  bool stepLimitReached = false;   ///< maxSteps performed without convergence
+  double maxOverlap = 0.0;         ///< max(delta) / r of the returned state (exact)
+  double initialMaxOverlap = 0.0;  ///< max(delta) / r of the input state
+  double maxNormalTurn = 0.0;      ///< largest angle (degrees) between a face's fitted and initial normal
+  double tractionStiffness = 0.0;  ///< the k_g of E13 at the start
+  double finalTractionStiffness = 0.0;  ///< the k_g at the end (lower after a traction relief)
+  int tractionReliefs = 0;              ///< times Traction::reliefSteps lowered k_g
+  int firstReliefStep = -1;             ///< the step of the first relief (-1: none)
+  int neighbourBuilds = 0;              ///< neighbour-list (cell grid) builds
+  double neighbourBuildSeconds = 0.0;   ///< wall time of those builds
+  std::size_t normalClamps = 0;         ///< times E14 clamped a particle
+  std::size_t inPlaneClamps = 0;        ///< times E15 clamped a particle
+  std::size_t planeCorrections = 0;     ///< face planes moved back inside E14 (keepPlaneWithinNormalLimit)
+  int fireRestarts = 0;                 ///< FIRE: steps with P <= 0 (velocities zeroed)
   /// Particle-steps actually integrated (sleeping particles not counted): steps x particles
   /// without sleepingFaces.
   double awakeParticleSteps = 0.0;

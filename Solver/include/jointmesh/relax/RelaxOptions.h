@@ -66,6 +66,17 @@ struct RelaxOptions {
     double factor = kDefaultTractionFactor;
     /// D_max of E13; 0 = the largest face diameter.
     double maxDiameter = 0.0;
+    /// Final phase with the traction relaxed (project addition, 0 = off): when the max overlap
+    /// has not fallen by 1% over this many steps, k_g is multiplied by `reliefMultiplier`, at
+    /// most down to `minimumFactor` k_n r / D_max (then the watch starts again). E13 sizes k_g
+    /// for the particle at a face's edge, but the pull of every particle between the centre and
+    /// the edge adds up: the centre of a face of diameter D is squeezed by about
+    /// factor D^2 / (24 D_max) r on top of the packing, which on the largest faces holds
+    /// lattice defects (a row with one particle too many) above the criterion for good
+    /// (docs/METHOD.md, "Traction relief"). Only the faces still awake feel the change.
+    int reliefSteps = 0;
+    double reliefMultiplier = 0.5;
+    double minimumFactor = 0.005;
   };
 
   /// The FIRE controller (Integrator::Fire).
