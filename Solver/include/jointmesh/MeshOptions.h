@@ -47,8 +47,9 @@ struct PaperOptions {
   /// about 6000 instead of 140-580; docs/RELAXATION.md).
   bool faithfulPaper = false;
   /// E13's traction k_g = tractionFactor k_n r / D_max. The paper's 0.02 is the default; with it
-  /// the largest networks (5,000 faces) keep a few contacts where joints cross just above the
-  /// 0.2 r criterion, and 0.01 converges them (docs/RELAXATION.md).
+  /// alone the largest networks (5,000 faces) keep a few contacts on their widest faces just
+  /// above the 0.2 r criterion, so the relaxation halves k_g once its max overlap has stalled
+  /// for 500 steps (not with faithfulPaper; docs/METHOD.md, "Traction relief").
   double tractionFactor = kDefaultTractionFactor;
   /// Not with faithfulPaper (whose damped dynamics plateau for thousands of steps before they
   /// converge): stop the relaxation when its max overlap has not improved by 1% in this many
