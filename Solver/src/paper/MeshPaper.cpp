@@ -104,8 +104,8 @@ void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxD
   if (relax.tractionReliefs > 0) {
     char line[200];
     std::snprintf(line, sizeof line,
-                  "the max overlap stalled under E13's traction: k_g halved %d time(s) from step %d, "
-                  "to %g of the paper's (Traction::reliefSteps)",
+                  "traction relief: the max overlap stalled under E13's traction, so k_g was halved "
+                  "%d time(s) from step %d, to %g of TractionFactor's",
                   relax.tractionReliefs, relax.firstReliefStep,
                   relax.finalTractionStiffness / relax.tractionStiffness);
     report.diagnostics.push_back({Severity::Info, -1, -1, line});

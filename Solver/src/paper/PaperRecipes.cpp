@@ -52,8 +52,8 @@ RelaxOptions PaperMethodRelaxOptions() {
   // the centre and the edge adds up, so the squeeze grows with the face's width: with thousands
   // of faces some crossing or lattice defect on a wide face is held above the criterion
   // (hexagons:1800 stalled at 0.224 r). A final phase halves k_g once the max overlap has not
-  // improved by 1% in 500 steps (dfn128's runs converge before a watch of 500 steps can fire;
-  // hexagons:1800 converges 30 steps after the relief at step 960; docs/METHOD.md).
+  // improved by 1% in 500 steps (dfn128's seeds 1, 3, 8, 10, 12, up to 580 steps, converge
+  // without it; hexagons:1800 converges 30 steps after the relief at step 960; docs/METHOD.md).
   o.traction.reliefSteps = 500;
   return o;
 }
