@@ -21,6 +21,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointNetworkConversion
     vtkJointDistributed
     vtkJointProperties
+    vtkJointParticleMesherSizeField
   # Installed with the module (the public headers include it); not wrapped (no class).
   NOWRAP_HEADERS
     vtkJointMeshArrayNames.h

@@ -20,6 +20,9 @@ inline constexpr const char* FaceId = "FaceId";
 inline constexpr const char* Quality = "Quality";
 inline constexpr const char* Boundary = "Boundary";
 inline constexpr const char* OnIntersection = "OnIntersection";
+/// The mesher's point array of the local mesh size (issue 12): the spelling of the source's
+/// per-joint cell array Size, on the Mesh's points, where no cell array is carried.
+inline constexpr const char* NodeSize = "Size";
 ///@}
 
 ///@{
@@ -79,6 +82,8 @@ inline constexpr const char* SecondsTetGen = "SecondsTetGen";
 inline constexpr const char* NumberOfIntersectionEdges = "NumberOfIntersectionEdges";
 inline constexpr const char* IntersectionEdgesMissing = "IntersectionEdgesMissing";
 inline constexpr const char* MaximumOverlap = "MaximumOverlap";
+inline constexpr const char* SmallestSize = "SmallestSize";  ///< the size field's range (issue 12)
+inline constexpr const char* LargestSize = "LargestSize";
 inline constexpr const char* SecondsGeometry = "SecondsGeometry";
 inline constexpr const char* SecondsSeed = "SecondsSeed";
 inline constexpr const char* SecondsRelax = "SecondsRelax";

@@ -4,6 +4,7 @@
 #include "vtkJointDistributed.h"
 #include "vtkJointNetworkConversion.h"
 #include "vtkJointOptionChecks.h"
+#include "vtkJointParticleMesherSizeField.h"
 #include "vtkJointProperties.h"
 
 #include "jointmesh/MeshNetwork.h"
@@ -76,6 +77,7 @@ void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* me
   std::copy(r.triangleQuality.begin(), r.triangleQuality.end(), quality->GetPointer(0));
   cd->AddArray(quality);
   mesh->GetPointData()->AddArray(OnIntersectionArray(r));
+  mesh->GetPointData()->AddArray(jointmesh_vtk::NodeSizeArray(r));
 }
 
 /// Intersections: one polyline per intersection line, through the mesh's points.
@@ -177,6 +179,8 @@ void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& op
   if (options.method == jointmesh::Method::Paper) AddFieldValue(fd, names::Converged, rep.converged ? 1 : 0);
   AddFieldValue(fd, names::Aborted, rep.aborted ? 1 : 0);
   AddFieldValue(fd, names::MaximumOverlap, rep.maxOverlap);
+  AddFieldValue(fd, names::SmallestSize, rep.smallestSize);
+  AddFieldValue(fd, names::LargestSize, rep.largestSize);
   AddFieldValue(fd, names::SecondsGeometry, rep.secondsGeometry);
   AddFieldValue(fd, names::SecondsSeed, rep.secondsSeed);
   AddFieldValue(fd, names::SecondsRelax, rep.secondsRelax);
@@ -316,6 +320,13 @@ vtkJointParticleMesher::vtkJointParticleMesher() {
   this->MaximumNumberOfNodes = defaults.maximumNumberOfNodes;
   this->RemoveSmallFaces = defaults.paper.removeSmallFaces;
   this->FaithfulPaper = defaults.paper.faithfulPaper;
+  const jointmesh::SizeFieldOptions& field = defaults.sizeField;
+  this->SizeFieldMode = static_cast<int>(field.mode);
+  this->ElementsAcross = field.elementsAcross;
+  this->MinimumSize = field.minimumSize;
+  this->MaximumSize = field.maximumSize;
+  this->IntersectionRefinement = field.intersectionRefinement;
+  this->SizeGradation = field.gradation;
   // The geometry properties (DomainBounds, ClipToDomain, SkipBadJoints, PlanarityTolerance) and
   // their defaults (jointmesh::GeometryOptions) are vtkJointNetworkAlgorithm's.
 }
@@ -340,6 +351,13 @@ void vtkJointParticleMesher::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";
   os << indent << "RemoveSmallFaces: " << (this->RemoveSmallFaces ? "On" : "Off") << "\n";
   os << indent << "FaithfulPaper: " << (this->FaithfulPaper ? "On" : "Off") << "\n";
+  os << indent << "SizeFieldMode: " << this->SizeFieldMode << "\n";
+  os << indent << "ElementsAcross: " << this->ElementsAcross << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << "\n";
+  os << indent << "MaximumSize: " << this->MaximumSize << "\n";
+  os << indent << "SizeArrayName: " << this->SizeArrayName << "\n";
+  os << indent << "IntersectionRefinement: " << this->IntersectionRefinement << "\n";
+  os << indent << "SizeGradation: " << this->SizeGradation << "\n";
 }
 
 int vtkJointParticleMesher::FillOutputPortInformation(int port, vtkInformation* info) {
@@ -362,6 +380,12 @@ jointmesh::MeshOptions vtkJointParticleMesher::MeshOptionsFromProperties() {
   options.geometry = this->GeometryOptionsFromProperties();
   options.paper.removeSmallFaces = this->RemoveSmallFaces;
   options.paper.faithfulPaper = this->FaithfulPaper;
+  options.sizeField.mode = static_cast<jointmesh::SizeFieldMode>(this->SizeFieldMode);
+  options.sizeField.elementsAcross = this->ElementsAcross;
+  options.sizeField.minimumSize = this->MinimumSize;
+  options.sizeField.maximumSize = this->MaximumSize;
+  options.sizeField.intersectionRefinement = this->IntersectionRefinement;
+  options.sizeField.gradation = this->SizeGradation;
   return options;
 }
 
@@ -449,7 +473,13 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
       .Integer("MaximumNumberOfSteps", this->MaximumNumberOfSteps, 0, VTK_INT_MAX)
       .Integer("StallSteps", this->StallSteps, 0, VTK_INT_MAX)
       .Integer("NumberOfThreads", this->NumberOfThreads, 0, 1024)
-      .Integer("RandomSeed", this->RandomSeed, 0, VTK_INT_MAX);
+      .Integer("RandomSeed", this->RandomSeed, 0, VTK_INT_MAX)
+      .Enumeration("SizeFieldMode", this->SizeFieldMode, {"Uniform", "By Joint Size", "From Array"})
+      .Number("ElementsAcross", this->ElementsAcross, 0.0, VTK_DOUBLE_MAX)
+      .Number("MinimumSize", this->MinimumSize, 0.0, VTK_DOUBLE_MAX)
+      .Number("MaximumSize", this->MaximumSize, 0.0, VTK_DOUBLE_MAX)
+      .Number("IntersectionRefinement", this->IntersectionRefinement, 1.0, VTK_DOUBLE_MAX)
+      .Number("SizeGradation", this->SizeGradation, 0.0, VTK_DOUBLE_MAX);
   if (!this->CheckProperties(checks, "meshed")) return 0;
   if (!(this->ParticleRadius >= 0.0) || !std::isfinite(this->ParticleRadius)) {
     vtkErrorMacro("ParticleRadius is " << this->ParticleRadius
@@ -483,6 +513,14 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
   }
 
   jointmesh::MeshOptions options = this->MeshOptionsFromProperties();
+  if (this->SizeFieldMode == FROM_ARRAY) {
+    std::string sizeError;
+    if (!jointmesh_vtk::JointSizesFromArray(input, this->SizeArrayName, properties.cellOfJoint,
+                                            joints.network, options.sizeField.jointSizes, sizeError)) {
+      vtkErrorMacro(<< sizeError << ". Nothing is meshed.");
+      return 0;
+    }
+  }
   if (distributed) options.distributed = jointmesh_vtk::ControllerExchange();
   this->WarnAboutIgnoredProperties(joints.network, options);
   jointmesh::MeshResult result;

@@ -36,7 +36,8 @@
  * Output port 0 ("Mesh"): the triangles, with cell arrays `JointId`, `SetId`, `FaceId` and
  * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
  * cell scalar; point array `OnIntersection` (1 for a node on an intersection line; all 0 for
- * PAPER, whose nodes are never shared). Its field data hold the run report: `Method`,
+ * PAPER, whose nodes are never shared) and `Size` (the local mesh size at the node, about 2r: the
+ * size field's value for CONFORMING, 2r for PAPER). Its field data hold the run report: `Method`,
  * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Relaxation`
  * (what the relaxation did, in words: DescribeRelaxation), `Converged` (PAPER only: 1 when the
  * overlap criterion was met; absent for CONFORMING, whose relaxation runs fixed steps), `Aborted`,
@@ -44,6 +45,7 @@
  * (CONFORMING: summed over joints run in parallel, i.e. thread-seconds), `SecondsTotal` (wall seconds of the
  * whole run), `QualityMinimum`, `QualityP01` (1st percentile), `QualityMean`, `MinimumAngle` (degrees),
  * `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees` (triangles with an angle below 20 / 10 degrees),
+ * `SmallestSize`, `LargestSize` (the range of the point array `Size`),
  * `NumberOfIntersectionLines`, `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close
  * vertices, acute angles and collapsed edges found by the conforming discretisation; 0 for PAPER),
  * `SkippedJointIds`, `RemovedFaceJointIds`; and per rank (issue 15) `NumberOfRanks`, `Rank`,
@@ -123,6 +125,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
 
   /// The meshing methods (jointmesh::Method).
   enum MethodType { PAPER = 0, CONFORMING = 1 };
+  /// The size field's modes (jointmesh::SizeFieldMode).
+  enum SizeFieldModeType { UNIFORM = 0, BY_JOINT_SIZE = 1, FROM_ARRAY = 2 };
 
 #if !defined(__VTK_WRAP__)
   ///@{
@@ -144,6 +148,9 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   static constexpr const char* NUMBER_OF_SMALL_FEATURES = vtkJointMeshArrayNames::NumberOfSmallFeatures;
   static constexpr const char* RELAXATION = vtkJointMeshArrayNames::Relaxation;
   static constexpr const char* CONVERGED = vtkJointMeshArrayNames::Converged;
+  static constexpr const char* NODE_SIZE = vtkJointMeshArrayNames::NodeSize;
+  static constexpr const char* SMALLEST_SIZE = vtkJointMeshArrayNames::SmallestSize;
+  static constexpr const char* LARGEST_SIZE = vtkJointMeshArrayNames::LargestSize;
   ///@}
 
   /// What the relaxation of a run did, in words (the field array `Relaxation`): for CONFORMING
@@ -246,6 +253,52 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   vtkBooleanMacro(RemoveSmallFaces, bool);
   ///@}
 
+  ///@{
+  /// The size field (CONFORMING only, issue 12; jointmesh::SizeFieldOptions): UNIFORM (0, the
+  /// default: the spacing 2r everywhere), BY_JOINT_SIZE (1: each joint at its diameter over
+  /// ElementsAcross) or FROM_ARRAY (2: each joint at the value of the input cell array
+  /// SizeArrayName), the last two clamped to [MinimumSize, MaximumSize] (0: no limit). Another
+  /// mode is kept, and refused by RequestData with an error.
+  vtkSetMacro(SizeFieldMode, int);
+  vtkGetMacro(SizeFieldMode, int);
+  ///@}
+
+  ///@{
+  /// BY_JOINT_SIZE: the elements across a joint's diameter, > 0. Default 10.
+  vtkSetMacro(ElementsAcross, double);
+  vtkGetMacro(ElementsAcross, double);
+  ///@}
+
+  ///@{
+  /// BY_JOINT_SIZE and FROM_ARRAY: the smallest and largest joint size, >= 0 (0: no limit).
+  /// Default 0 both. A negative value is kept and refused by RequestData.
+  vtkSetMacro(MinimumSize, double);
+  vtkGetMacro(MinimumSize, double);
+  vtkSetMacro(MaximumSize, double);
+  vtkGetMacro(MaximumSize, double);
+  ///@}
+
+  ///@{
+  /// FROM_ARRAY: the one-component numeric cell array of the input giving each joint's size
+  /// (every value finite and > 0). Default empty.
+  vtkSetStdStringFromCharMacro(SizeArrayName);
+  vtkGetCharFromStdStringMacro(SizeArrayName);
+  ///@}
+
+  ///@{
+  /// k >= 1: the size on every intersection line is its joints' smaller size over k, growing
+  /// by SizeGradation away from it (dfnWorks' h / 2 is k = 2). Default 1 (off). Below 1 is kept
+  /// and refused by RequestData.
+  vtkSetMacro(IntersectionRefinement, double);
+  vtkGetMacro(IntersectionRefinement, double);
+  ///@}
+
+  ///@{
+  /// g > 0: how fast the size grows away from a smaller size (per unit length). Default 0.5.
+  vtkSetMacro(SizeGradation, double);
+  vtkGetMacro(SizeGradation, double);
+  ///@}
+
  protected:
   vtkJointParticleMesher();
   ~vtkJointParticleMesher() override;
@@ -266,6 +319,13 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   double MaximumNumberOfNodes;
   bool RemoveSmallFaces;
   bool FaithfulPaper;
+  int SizeFieldMode;
+  double ElementsAcross;
+  double MinimumSize;
+  double MaximumSize;
+  std::string SizeArrayName;
+  double IntersectionRefinement;
+  double SizeGradation;
   double ParticleRadiusUsed = 0.0;  // set by RequestData
 
  private:

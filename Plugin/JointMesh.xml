@@ -215,6 +215,102 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="SizeFieldMode" label="Size Field Mode" command="SetSizeFieldMode"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform" />
+          <Entry value="1" text="By Joint Size" />
+          <Entry value="2" text="From Array" />
+        </EnumerationDomain>
+        <Documentation>
+          Method Conforming only (the Paper method keeps one radius and warns): where each
+          joint's mesh size h_j comes from. Uniform: the spacing 2r of Particle Radius for every
+          joint (today's mesh). By Joint Size: the joint's diameter over Elements Across. From
+          Array: the input cell array Size Array Name. The last two are clamped to [Minimum Size,
+          Maximum Size]. The Mesh's point array Size and the run report's SmallestSize and
+          LargestSize show the sizes used.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ElementsAcross" label="Elements Across" command="SetElementsAcross"
+                            number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Size Field Mode By Joint Size: the number of elements across a joint's diameter D_j,
+          h_j = D_j / N (the paper's "100-1000 particles per face" rule, joint by joint). Must be
+          above 0.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SizeFieldMode"
+                                   value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MinimumSize" label="Minimum Size" command="SetMinimumSize"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Size Field Mode By Joint Size or From Array: the smallest joint size h_j; 0 is no
+          lower limit. A negative value is refused.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SizeFieldMode"
+                                   value="0" inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumSize" label="Maximum Size" command="SetMaximumSize"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Size Field Mode By Joint Size or From Array: the largest joint size h_j; 0 is no upper
+          limit. Below Minimum Size (and not 0) is refused.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SizeFieldMode"
+                                   value="0" inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="SizeArrayName" label="Size Array Name" command="SetSizeArrayName"
+                            number_of_elements="1" default_values="">
+        <ArrayListDomain name="array_list" attribute_type="cell">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Size Field Mode From Array: the input's cell array giving each joint's mesh size
+          (one numeric component, every value finite and above 0), e.g. computed from the
+          transmissivity. A missing array or a bad value is refused, naming the joint.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SizeFieldMode"
+                                   value="2" />
+        </Hints>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="IntersectionRefinement" label="Intersection Refinement"
+                            command="SetIntersectionRefinement" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>
+          Method Conforming: k, the mesh size on every intersection line is the smaller of its
+          two joints' sizes over k, growing by Size Gradation away from it (dfnWorks refines to
+          h / 2: k = 2). 1 is no refinement. Below 1 is refused.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SizeGradation" label="Size Gradation" command="SetSizeGradation"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Method Conforming, with a size field (a mode other than Uniform, or Intersection
+          Refinement above 1): g, how fast the size grows away from a smaller one, h(x) =
+          min(h_j, h_i + g |x - x_i|), so h / k becomes h within (k - 1) h / (k g). Must be
+          above 0.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Meshing">
         <Property name="Method" />
         <Property name="ParticleRadius" />
@@ -222,6 +318,15 @@
         <Property name="ClipToDomain" />
         <Property name="DomainBounds" />
         <Property name="RemoveSmallFaces" />
+      </PropertyGroup>
+      <PropertyGroup label="SizeField">
+        <Property name="SizeFieldMode" />
+        <Property name="ElementsAcross" />
+        <Property name="MinimumSize" />
+        <Property name="MaximumSize" />
+        <Property name="SizeArrayName" />
+        <Property name="IntersectionRefinement" />
+        <Property name="SizeGradation" />
       </PropertyGroup>
       <PropertyGroup label="Relaxation">
         <Property name="RandomSeed" />

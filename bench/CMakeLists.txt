@@ -12,7 +12,8 @@ foreach(bench
     BenchPaperTrim
     BenchConformingAngles
     BenchPaperRelax
-    BenchBigPolygon)
+    BenchBigPolygon
+    BenchSizeField)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE JointMeshTestSupport)
   jointmesh_warnings(${bench})

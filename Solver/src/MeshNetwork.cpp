@@ -2,6 +2,7 @@
 #include "jointmesh/MeshNetwork.h"
 
 #include "conforming/MeshConforming.h"
+#include "conforming/SizeField.h"
 #include "core/Constants.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
@@ -33,6 +34,14 @@ void CheckOptions(const MeshOptions& o) {
         std::to_string(kMaxTractionFactor) + "], got " + std::to_string(o.paper.tractionFactor));
   if (!(o.maximumNumberOfNodes >= 1.0)) bad("MaximumNumberOfNodes must be >= 1");
   if (!(o.geometry.validation.planarityTolerance >= 0.0)) bad("PlanarityTolerance must be >= 0");
+  const SizeFieldOptions& f = o.sizeField;
+  if (!(f.elementsAcross > 0) || !std::isfinite(f.elementsAcross)) bad("ElementsAcross must be > 0");
+  if (!(f.minimumSize >= 0) || !std::isfinite(f.minimumSize)) bad("MinimumSize must be >= 0");
+  if (!(f.maximumSize >= 0) || !std::isfinite(f.maximumSize)) bad("MaximumSize must be >= 0");
+  if (f.maximumSize > 0 && f.maximumSize < f.minimumSize) bad("MaximumSize must be 0 or >= MinimumSize");
+  if (!(f.intersectionRefinement >= 1) || !std::isfinite(f.intersectionRefinement))
+    bad("IntersectionRefinement must be >= 1");
+  if (!(f.gradation > 0) || !std::isfinite(f.gradation)) bad("SizeGradation must be > 0");
   if (o.geometry.clipToDomain && o.geometry.domain && !o.geometry.domain->IsValid())
     bad("DomainBounds must have min <= max");
 }
@@ -45,8 +54,16 @@ double LargestDiameter(const NetworkGeometry& geometry) {
 
 // The resource guard: refuses before seeding (or the 1D discretisation) allocates anything that
 // grows with 1 / r^2.
-void CheckResources(const NetworkGeometry& geometry, double r, double maximumNodes) {
-  const double nodes = EstimateNumberOfNodes(geometry, r);
+// With the size field each joint counts at its own h_j / 2 (the intersection refinement's extra
+// nodes are not counted), `sizes` = 2r otherwise.
+void CheckResources(const NetworkGeometry& geometry, const std::vector<double>& sizes, double maximumNodes) {
+  double nodes = 0.0, r = INFINITY;
+  for (std::size_t k = 0; k < geometry.joints.size(); ++k) {
+    const double rk = 0.5 * sizes[k];
+    r = std::min(r, rk);
+    nodes += geometry.joints[k].polygon.Area() / (detail::kPi * rk * rk) +
+             geometry.joints[k].polygon.Perimeter() / (2.0 * rk);
+  }
   if (nodes <= maximumNodes) return;
   char buf[400];
   std::snprintf(buf, sizeof buf,
@@ -91,7 +108,11 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
 
   const double dMax = LargestDiameter(geometry);
   const double r = options.particleRadius > 0.0 ? options.particleRadius : AutomaticRadius(dMax);
-  CheckResources(geometry, r, options.maximumNumberOfNodes);
+  if (options.method == Method::Conforming && options.sizeField.Active())
+    CheckResources(geometry, JointBaseSizes(geometry, options.sizeField, r), options.maximumNumberOfNodes);
+  else
+    CheckResources(geometry, std::vector<double>(geometry.joints.size(), 2 * r),
+                   options.maximumNumberOfNodes);
   const std::optional<Diagnostic> precision = CheckPrecision(geometry, r);
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
@@ -111,6 +132,14 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
   }
   MeshResult result = MeshPaper(geometry, options, r, dMax, progress);
   result.report.secondsGeometry += secondsPrepare;
+  // The Paper method has one radius (its per-face radius of issue 12 is not done).
+  result.nodeSize.assign(result.nodes.size(), 2 * r);
+  result.report.smallestSize = result.report.largestSize = 2 * r;
+  if (options.sizeField.Active())
+    result.report.diagnostics.push_back(
+        {Severity::Warning, -1, -1,
+         "SizeFieldMode / IntersectionRefinement: the Paper method ignores the size "
+         "field (one radius for every face); use the Conforming method"});
   if (precision) result.report.diagnostics.push_back(*precision);
   return result;
 }

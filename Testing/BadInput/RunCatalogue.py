@@ -108,7 +108,10 @@ def parse_value(text):
         try:
             values.append(int(v))
         except ValueError:
-            values.append(float(v))  # nan, inf, 1e10, 0.5
+            try:
+                values.append(float(v))  # nan, inf, 1e10, 0.5
+            except ValueError:
+                values.append(v)  # a name (SizeArrayName)
     return values[0] if len(values) == 1 else values
 
 

@@ -222,9 +222,40 @@ TEST(FilterDefaults, MesherXmlCxxAndSolverAgree) {
       {"PlanarityTolerance",
        {[m](double v) { m->SetPlanarityTolerance(v); }, [m] { return m->GetPlanarityTolerance(); },
         o.geometry.validation.planarityTolerance, false, /*maxInDocumentation=*/1}},
+      // The size field (issue 12): values below the XML min are kept, and RequestData refuses
+      // them by name (Testing/BadInput/properties.tsv).
+      {"SizeFieldMode",
+       {[m](double v) { m->SetSizeFieldMode(static_cast<int>(v)); },
+        [m] { return double(m->GetSizeFieldMode()); }, double(static_cast<int>(o.sizeField.mode))}},
+      {"ElementsAcross",
+       {[m](double v) { m->SetElementsAcross(v); }, [m] { return m->GetElementsAcross(); },
+        o.sizeField.elementsAcross, /*keptBelowMin=*/true}},
+      {"MinimumSize",
+       {[m](double v) { m->SetMinimumSize(v); }, [m] { return m->GetMinimumSize(); }, o.sizeField.minimumSize,
+        /*keptBelowMin=*/true}},
+      {"MaximumSize",
+       {[m](double v) { m->SetMaximumSize(v); }, [m] { return m->GetMaximumSize(); }, o.sizeField.maximumSize,
+        /*keptBelowMin=*/true}},
+      {"IntersectionRefinement",
+       {[m](double v) { m->SetIntersectionRefinement(v); }, [m] { return m->GetIntersectionRefinement(); },
+        o.sizeField.intersectionRefinement, /*keptBelowMin=*/true}},
+      {"SizeGradation",
+       {[m](double v) { m->SetSizeGradation(v); }, [m] { return m->GetSizeGradation(); },
+        o.sizeField.gradation,
+        /*keptBelowMin=*/true}},
   };
   CheckProxy(Find(xml.root, "SourceProxy", "JointParticleMesher"), knobs,
-             {"Input", "DomainBounds", "ParticleRadiusUsed"});
+             {"Input", "DomainBounds", "ParticleRadiusUsed", "SizeArrayName"});
+  // The size array: a cell-array selector, empty by default, the solver's vector empty too.
+  vtkXMLDataElement* sizeArray = Find(xml.root, "StringVectorProperty", "SizeArrayName");
+  ASSERT_NE(sizeArray, nullptr);
+  const char* sizeArrayDefault = sizeArray->GetAttribute("default_values");  // NULL when empty
+  EXPECT_EQ(std::string(sizeArrayDefault ? sizeArrayDefault : ""), "");
+  EXPECT_STREQ(m->GetSizeArrayName(), "");
+  EXPECT_TRUE(o.sizeField.jointSizes.empty());
+  vtkXMLDataElement* arrays = Child(sizeArray, "ArrayListDomain");
+  ASSERT_NE(arrays, nullptr);
+  EXPECT_STREQ(arrays->GetAttribute("attribute_type"), "cell");
 
   // The XML range (which CheckProxy ties to the setter's clamp) is the range the solver accepts.
   vtkXMLDataElement* overlap = Find(xml.root, "DoubleVectorProperty", "ConvergenceOverlap");
@@ -326,7 +357,7 @@ TEST(FilterDefaults, EveryPropertyDocumentedGroupedAndInTheMenu) {
     vtkXMLDataElement* e = mesher->GetNestedElement(i);
     if (std::string(e->GetName()) == "PropertyGroup") labels.push_back(e->GetAttribute("label"));
   }
-  EXPECT_EQ(labels, (std::vector<std::string>{"Meshing", "Relaxation", "Advanced"}));
+  EXPECT_EQ(labels, (std::vector<std::string>{"Meshing", "SizeField", "Relaxation", "Advanced"}));
 }
 
 TEST(FilterDefaults, ConnectivityXmlCxxAndSolverAgree) {

@@ -49,10 +49,14 @@ for proxy_xml in root.iter("SourceProxy"):
     for prop in proxy_xml:
         if not prop.tag.endswith("VectorProperty"):
             continue
-        default = [float(v) for v in prop.get("default_values").split()]
         sm = proxy.SMProxy.GetProperty(prop.get("name"))
         c.check(sm is not None, "%s has property %s" % (name, prop.get("name")))
-        value = [float(sm.GetElement(i)) for i in range(sm.GetNumberOfElements())] if sm else None
+        if prop.tag == "StringVectorProperty":  # a name (SizeArrayName): empty elements are no value
+            default = (prop.get("default_values") or "").split()
+            value = [v for v in (sm.GetElement(i) for i in range(sm.GetNumberOfElements())) if v] if sm else None
+        else:
+            default = [float(v) for v in prop.get("default_values").split()]
+            value = [float(sm.GetElement(i)) for i in range(sm.GetNumberOfElements())] if sm else None
         c.check(value == default, "%s.%s = %s, XML default %s" % (name, prop.get("name"), value, default))
     Delete(proxy)
 

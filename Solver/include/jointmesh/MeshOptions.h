@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace jointmesh {
 
@@ -147,6 +148,37 @@ struct ConformingOptions {
   double splitAngleDeg = 10.0;
 };
 
+/// Where the size field's per-joint base size h_j comes from (SizeFieldOptions::mode).
+enum class SizeFieldMode {
+  Uniform = 0,      ///< h_j = 2r for every joint (r: MeshOptions::particleRadius or E1's rule)
+  ByJointSize = 1,  ///< h_j = D_j / elementsAcross (D_j the joint's diameter), clamped
+  FromArray = 2,    ///< h_j = jointSizes[input index], clamped
+};
+
+/// The conforming method's size field (issue 12, docs/CONFORMING.md "Size field"): a base size
+/// h_j per joint, refined to h / k on every intersection line and growing by `gradation` per
+/// unit length away from it, all sources combined by minimum. The Paper method ignores it (a
+/// Warning says so when it is not uniform). The defaults (Uniform, k = 1) are today's mesh bit
+/// for bit.
+struct SizeFieldOptions {
+  SizeFieldMode mode = SizeFieldMode::Uniform;
+  /// ByJointSize: N, the elements across a joint's diameter (h_j = D_j / N). > 0.
+  double elementsAcross = 10.0;
+  /// ByJointSize and FromArray: h_j is clamped to [minimumSize, maximumSize]; 0 = no limit.
+  double minimumSize = 0.0;
+  double maximumSize = 0.0;
+  /// FromArray: one size per input joint (indexed like JointNetwork::joints), each > 0 and finite.
+  std::vector<double> jointSizes;
+  /// k >= 1: the size on every intersection line is the smaller of its two joints' sizes over k
+  /// (1: no refinement).
+  double intersectionRefinement = 1.0;
+  /// g > 0: the size grows by g per unit length away from a smaller size (an intersection line,
+  /// a smaller joint's nodes on a shared piece), h(x) = min(h_j, h_i + g |x - x_i|).
+  double gradation = 0.5;
+  /// False for the defaults: the pipeline is then exactly the uniform one.
+  bool Active() const { return mode != SizeFieldMode::Uniform || intersectionRefinement > 1.0; }
+};
+
 /// Every option with its default. The filter's C++ initialisers and the ParaView XML use the
 /// same defaults (Testing checks they agree).
 struct MeshOptions {
@@ -166,6 +198,8 @@ struct MeshOptions {
   GeometryOptions geometry;
   PaperOptions paper;
   ConformingOptions conforming;
+  /// The conforming method's graded sizes (issue 12); the default is the uniform spacing 2r.
+  SizeFieldOptions sizeField;
   /// Conforming method under MPI (issue 15): this rank meshes only the joints it owns
   /// (BalanceJoints); the default is one rank. The Paper method ignores it.
   RankExchange distributed;

@@ -39,6 +39,9 @@ struct RunReport {
   double secondsGeometry = 0, secondsSeed = 0, secondsRelax = 0, secondsTriangulate = 0;
   double secondsTotal = 0;  ///< wall seconds of the whole MeshNetwork call
   QualityStats quality;
+  /// The smallest and largest local size (about 2r) at a node of the mesh: MeshResult::nodeSize's
+  /// range (2r both for the uniform field and the Paper method).
+  double smallestSize = 0, largestSize = 0;
   std::vector<RemovedFace> removedFaces;
   std::vector<Diagnostic> diagnostics;
   /// Accounting: every input joint, in input order, is in exactly one of these three lists.
@@ -69,6 +72,9 @@ struct MeshResult {
   std::vector<int> triangleJointId;
   std::vector<int> triangleSetId;
   std::vector<double> triangleQuality;  ///< radius ratio
+  /// The local size (spacing, about 2r) at every node: the size field's value for the conforming
+  /// method (issue 12), 2r everywhere for the Paper method.
+  std::vector<double> nodeSize;
   /// Conforming method: 1 for a node on an intersection (empty for the Paper method).
   std::vector<char> nodeOnIntersection;
   /// Conforming method: every intersection segment as a polyline of nodes (empty for Paper).

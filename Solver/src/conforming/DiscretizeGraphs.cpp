@@ -23,14 +23,16 @@ struct EdgeUse {
 class Discretizer {
  public:
   Discretizer(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs, double spacing,
-              double smallFeatureFactor, double acuteAngleDeg, double grading)
+              double smallFeatureFactor, double acuteAngleDeg, double grading, const GradedSizes* sizes)
       : geometry_(geometry),
         graphs_(graphs),
         nJoints_(geometry.joints.size()),
         spacing_(spacing),
         featureLength_(smallFeatureFactor * spacing),
+        featureFactor_(smallFeatureFactor),
         acuteAngleDeg_(acuteAngleDeg),
         grading_(grading),
+        sizes_(sizes),
         tol_(kNodeMatchTolerance * std::max(LargestDiameter(geometry), 1e-300)),
         log_(geometry, out_.features, out_.diagnostics),
         matcher_(tol_) {
@@ -40,6 +42,7 @@ class Discretizer {
   Discretization1D Run() {
     MatchAll();
     CollectEdges();
+    FieldSizes();
     FindLocalSizes();
     PlaceEdgeNodes();
     ShareWithJoints();
@@ -93,18 +96,46 @@ class Discretizer {
     }
   }
 
+  double JointSpacing(std::size_t k) const { return sizes_ ? sizes_->jointSpacing[k] : spacing_; }
+
+  // The size field's base size of every distinct edge and vertex (nothing without sizes_).
+  void FieldSizes() {
+    if (!sizes_) return;
+    const double k = std::max(1.0, sizes_->intersectionRefinement);
+    edgeJointSize_.assign(edges_.size(), INFINITY);
+    edgeBase_.assign(edges_.size(), INFINITY);
+    fieldSize_.assign(matcher_.Points().size(), INFINITY);
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      bool inner = false;
+      for (const EdgeUse& u : uses_[e]) {
+        edgeJointSize_[e] = std::min(edgeJointSize_[e], JointSpacing(static_cast<std::size_t>(u.joint)));
+        inner = inner || u.label != -1;
+      }
+      edgeBase_[e] = inner ? edgeJointSize_[e] / k : edgeJointSize_[e];
+      for (int v : edges_[e])
+        fieldSize_[static_cast<std::size_t>(v)] =
+            std::min(fieldSize_[static_cast<std::size_t>(v)], edgeBase_[e]);
+    }
+    for (double& h : fieldSize_)
+      if (!std::isfinite(h)) h = spacing_;  // a vertex of collapsed edges only
+  }
+
   // Small features of each joint (reported) and the local sizes they impose on the 1D spacing:
   // a vertex and the point of the edge next to it get spacing d.
   void FindLocalSizes() {
-    vertexSize_.assign(matcher_.Points().size(), spacing_);
+    if (sizes_)
+      vertexSize_ = fieldSize_;
+    else
+      vertexSize_.assign(matcher_.Points().size(), spacing_);
     sizePoints_.resize(edges_.size());
     for (const auto& edge : edges_) {
       const double len = (VertexPos(edge[1]) - VertexPos(edge[0])).norm();
       for (int v : edge)
         vertexSize_[static_cast<std::size_t>(v)] = std::min(vertexSize_[static_cast<std::size_t>(v)], len);
     }
-    const FeatureThresholds limits{spacing_, featureLength_, acuteAngleDeg_};
     for (std::size_t k = 0; k < nJoints_; ++k) {
+      const double h = JointSpacing(k);
+      const FeatureThresholds limits{h, featureFactor_ * h, acuteAngleDeg_};
       for (const CloseVertex& c :
            FindJointFeatures(graphs_[k], geometry_.joints[k].polygon, k, limits, log_)) {
         const int gv = globalOf_[k][static_cast<std::size_t>(c.vertex)];
@@ -125,11 +156,14 @@ class Discretizer {
   void PlaceEdgeNodes() {
     out_.nodeSize.assign(matcher_.Points().size(), spacing_);
     if (grading_ > 0) out_.nodeSize = vertexSize_;
+    if (sizes_)
+      for (std::size_t v = 0; v < fieldSize_.size(); ++v)
+        out_.nodeSize[v] = grading_ > 0 ? std::min(vertexSize_[v], fieldSize_[v]) : fieldSize_[v];
     chain_.resize(edges_.size());
     out_.onBoundary.assign(out_.nodes.size(), 0);
     for (std::size_t e = 0; e < edges_.size(); ++e) {
       const double len = PlaceNodesOf(e);
-      if (len < featureLength_) {
+      if (len < (sizes_ ? featureFactor_ * edgeJointSize_[e] : featureLength_)) {
         const EdgeUse& u = uses_[e].front();
         int other = log_.OtherJoint(static_cast<std::size_t>(u.joint), u.label);
         if (other < 0 && uses_[e].size() > 1) other = uses_[e][1].joint;
@@ -149,11 +183,15 @@ class Discretizer {
     std::vector<std::pair<double, double>> src = sizePoints_[e];
     src.emplace_back(0.0, vertexSize_[static_cast<std::size_t>(edges_[e][0])]);
     src.emplace_back(len, vertexSize_[static_cast<std::size_t>(edges_[e][1])]);
+    const double base = sizes_ ? edgeBase_[e] : spacing_;
+    const double h0 = sizes_ ? fieldSize_[static_cast<std::size_t>(edges_[e][0])] : 0.0;
+    const double h1 = sizes_ ? fieldSize_[static_cast<std::size_t>(edges_[e][1])] : 0.0;
     auto size = [&](double t) {
-      double h = spacing_;
+      double h = base;
       if (grading_ > 0)
         for (const auto& [ti, hi] : src) h = std::min(h, hi + grading_ * std::abs(t - ti));
-      return std::max(h, 1e-6 * spacing_);
+      if (sizes_) h = std::min({h, h0 + sizes_->gradation * t, h1 + sizes_->gradation * (len - t)});
+      return std::max(h, 1e-6 * base);
     };
     constexpr int kSamples = 256;
     std::vector<double> cumulative(kSamples + 1, 0.0);
@@ -171,8 +209,8 @@ class Discretizer {
       const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
       const std::size_t j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin()));
       const double f = (target - cumulative[j - 1]) / (cumulative[j] - cumulative[j - 1]);
-      const double t = grading_ > 0 ? (static_cast<double>(j) - 1.0 + f) / kSamples
-                                    : static_cast<double>(i) / static_cast<double>(pieces);
+      const double t = grading_ > 0 || sizes_ ? (static_cast<double>(j) - 1.0 + f) / kSamples
+                                              : static_cast<double>(i) / static_cast<double>(pieces);
       chain.push_back(static_cast<int>(out_.nodes.size()));
       out_.nodes.push_back(a + t * (b - a));
       out_.nodeSize.push_back(size(t * len));
@@ -292,8 +330,9 @@ class Discretizer {
   const NetworkGeometry& geometry_;
   const std::vector<JointGraph>& graphs_;
   const std::size_t nJoints_;
-  const double spacing_, featureLength_, acuteAngleDeg_, grading_;
-  const double tol_;  // absolute 3D matching distance
+  const double spacing_, featureLength_, featureFactor_, acuteAngleDeg_, grading_;
+  const GradedSizes* sizes_;  // the size field, or null (uniform spacing_)
+  const double tol_;          // absolute 3D matching distance
   Discretization1D out_;
   FeatureLog log_;  // into out_.features and out_.diagnostics
   PointMatcher matcher_;
@@ -306,6 +345,9 @@ class Discretizer {
   // Local 1D sizes: per matched vertex, and (t, size) points along each distinct edge.
   std::vector<double> vertexSize_;
   std::vector<std::vector<std::pair<double, double>>> sizePoints_;
+  // The size field (sizes_ only): per distinct edge the smallest h_j of its joints and its base
+  // size (over k on an intersection), per matched vertex the smallest base of its edges.
+  std::vector<double> edgeJointSize_, edgeBase_, fieldSize_;
   std::vector<std::vector<int>> chain_;  // per distinct edge, its nodes from edges_[e][0] to [1]
 };
 
@@ -313,9 +355,11 @@ class Discretizer {
 
 Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
                                   double spacing, double smallFeatureFactor, double acuteAngleDeg,
-                                  double grading) {
+                                  double grading, const GradedSizes* sizes) {
   if (!(spacing > 0)) throw std::invalid_argument("DiscretizeGraphs: spacing must be > 0");
-  return Discretizer(geometry, graphs, spacing, smallFeatureFactor, acuteAngleDeg, grading).Run();
+  if (sizes && sizes->jointSpacing.size() != geometry.joints.size())
+    throw std::invalid_argument("DiscretizeGraphs: one size per joint expected");
+  return Discretizer(geometry, graphs, spacing, smallFeatureFactor, acuteAngleDeg, grading, sizes).Run();
 }
 
 }  // namespace jointmesh

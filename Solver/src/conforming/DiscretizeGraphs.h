@@ -49,6 +49,13 @@ struct Discretization1D {
   double matchTolerance = 0.0;  ///< absolute 3D matching distance used
 };
 
+/// The size field's share of the 1D discretisation (SizeFieldOptions, MeshConforming fills it).
+struct GradedSizes {
+  std::vector<double> jointSpacing;     ///< #joints: each joint's base size h_j (replaces `spacing`)
+  double intersectionRefinement = 1.0;  ///< k: an intersection edge gets min(h_j of its joints) / k
+  double gradation = 0.5;               ///< g: the size grows by g per unit length from an end
+};
+
 /// 1D discretisation of all joint graphs at target spacing `spacing` (2r): a node at every
 /// graph vertex, matched across joints in 3D within kNodeMatchTolerance * D_max; every distinct
 /// edge (a pair of matched vertices) split into max(1, round(L / spacing)) equal pieces once, in
@@ -62,9 +69,16 @@ struct Discretization1D {
 /// gets round(integral of 1 / h) pieces at equal steps of that integral. Deterministic.
 /// @param geometry the network (joints, segments)
 /// @param graphs one graph per joint, BuildJointGraphs(geometry)
-/// @param spacing target node spacing along edges (> 0)
+/// With `sizes` (the size field, issue 12) an edge's base size is the smallest h_j of the joints
+/// that have it (over k on an intersection), so every joint sharing it gets the same nodes at
+/// the finer joint's spacing; every vertex gets the smallest base size of its edges, and along an
+/// edge h(t) = min(base, h_v + g |t - t_v|) over its two end vertices v (combined by minimum with
+/// the small-feature grading above); each joint's small features are found at its own h_j.
+/// @param spacing target node spacing along edges (> 0); with `sizes`, the joints' spacings
+/// are sizes->jointSpacing instead
 Discretization1D DiscretizeGraphs(const NetworkGeometry& geometry, const std::vector<JointGraph>& graphs,
                                   double spacing, double smallFeatureFactor = 0.5,
-                                  double acuteAngleDeg = 20.0, double grading = 0.0);
+                                  double acuteAngleDeg = 20.0, double grading = 0.0,
+                                  const GradedSizes* sizes = nullptr);
 
 }  // namespace jointmesh

@@ -8,6 +8,7 @@
 #include "conforming/MeshJointInterior.h"
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
+#include "conforming/SizeField.h"
 #include "core/ParallelErrors.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
@@ -40,11 +41,13 @@ std::vector<int> LargestFirst(const NetworkGeometry& geometry) {
   return order;
 }
 
-// The owner rank of every joint, by its expected node count area / (2r)^2.
-std::vector<int> JointOwners(const NetworkGeometry& geometry, const RankExchange& ex, double radius) {
+// The owner rank of every joint, by its expected node count area / (2 r_k)^2.
+std::vector<int> JointOwners(const NetworkGeometry& geometry, const RankExchange& ex,
+                             const std::vector<double>& radii) {
   std::vector<double> weights;
   weights.reserve(geometry.joints.size());
-  for (const ValidJoint& j : geometry.joints) weights.push_back(j.polygon.Area() / (4 * radius * radius));
+  for (std::size_t k = 0; k < geometry.joints.size(); ++k)
+    weights.push_back(geometry.joints[k].polygon.Area() / (4 * radii[k] * radii[k]));
   return BalanceJoints(weights, std::max(ex.ranks, 1));
 }
 
@@ -57,30 +60,30 @@ double LargestDiameter(const NetworkGeometry& geometry) {
 // What every joint's steps read: the network's 1D nodes and the per-joint lists built from them
 // (the shared splits change them between passes).
 struct Network {
-  Network(const NetworkGeometry& g, const MeshOptions& o, double r, Discretization1D oneD)
+  Network(const NetworkGeometry& g, const MeshOptions& o, std::vector<double> r, Discretization1D oneD)
       : geometry(g),
         options(o),
-        radius(r),
+        radii(std::move(r)),
         dMax(LargestDiameter(g)),
         d(std::move(oneD)),
         locators(Locators(g)),
         boundaryShared(SharedBoundaryPieces(d)),
-        acute(AcuteWedges(g, d.features, r)),
+        acute(AcuteWedges(g, d.features, radii)),
         order(LargestFirst(g)),
-        owner(JointOwners(g, o.distributed, r)),
+        owner(JointOwners(g, o.distributed, radii)),
         threads(o.numberOfThreads > 0 ? o.numberOfThreads : omp_get_max_threads()) {}
 
   bool Owned(std::size_t k) const { return owner[k] == options.distributed.rank; }
 
   JointContext Joint(std::size_t k) const {
     return {geometry.joints[k], locators[k], k,    d,       d.joints[k],       boundaryShared[k],
-            acute[k],           radius,      dMax, options, options.conforming};
+            acute[k],           radii[k],    dMax, options, options.conforming};
   }
 
   const NetworkGeometry& geometry;
   const MeshOptions& options;
-  const double radius;
-  const double dMax;  // the largest joint diameter
+  const std::vector<double> radii;  // per joint: r, or half the size field's h_j
+  const double dMax;                // the largest joint diameter
   Discretization1D d;
   std::vector<detail::PolygonLocator> locators;   // per joint
   std::vector<std::vector<char>> boundaryShared;  // per joint: SharedBoundaryPieces
@@ -102,7 +105,7 @@ std::vector<JointMesh> MeshInteriors(const Network& net, const ProgressCallback&
   std::vector<unsigned long long> work(nJoints);
   unsigned long long totalWork = 0;
   for (std::size_t k = 0; k < nJoints; ++k) {
-    const double area = net.geometry.joints[k].polygon.Area() / (net.radius * net.radius);
+    const double area = net.geometry.joints[k].polygon.Area() / (net.radii[k] * net.radii[k]);
     work[k] = 1 + static_cast<unsigned long long>(std::clamp(area, 0.0, 1e15));
     totalWork += work[k];
   }
@@ -188,6 +191,32 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
   return splits;
 }
 
+// MeshResult::nodeSize: a 1D node's DiscretizeGraphs size, an interior node its joint's
+// SizeField there; and the report's smallest and largest of them.
+void NodeSizes(const Network& net, MeshResult& result) {
+  const std::size_t n = result.nodes.size(), n1 = net.d.nodes.size();
+  result.nodeSize.assign(n, 0.0);
+  std::vector<std::vector<std::size_t>> byJoint(net.geometry.joints.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto g = static_cast<std::size_t>(result.nodeGlobalId[i]);
+    if (g < n1)
+      result.nodeSize[i] = net.d.nodeSize[g];
+    else
+      byJoint[static_cast<std::size_t>(result.nodeFace[i])].push_back(i);
+  }
+  for (std::size_t k = 0; k < byJoint.size(); ++k) {
+    if (byJoint[k].empty()) continue;
+    const JointContext ctx = net.Joint(k);
+    const SizeField size(ctx);
+    for (std::size_t i : byJoint[k])
+      result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
+  }
+  if (n == 0) return;
+  const auto [lo, hi] = std::minmax_element(result.nodeSize.begin(), result.nodeSize.end());
+  result.report.smallestSize = *lo;
+  result.report.largestSize = *hi;
+}
+
 }  // namespace
 
 MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
@@ -205,12 +234,23 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   };
   const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
   phaseDone(detail::ProgressShares::kGraphsEnd);
-  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, options.conforming.grading);
+  // The size field (issue 12): each joint meshed at its own radius h_j / 2, the 1D nodes graded.
+  GradedSizes sizes;
+  const bool field = options.sizeField.Active();
+  std::vector<double> radii(geometry.joints.size(), radius);
+  if (field) {
+    sizes.jointSpacing = JointBaseSizes(geometry, options.sizeField, radius);
+    sizes.intersectionRefinement = options.sizeField.intersectionRefinement;
+    sizes.gradation = options.sizeField.gradation;
+    for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * sizes.jointSpacing[k];
+  }
+  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, options.conforming.grading,
+                                        field ? &sizes : nullptr);
   phaseDone(detail::ProgressShares::kDiscretizationEnd);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + watch.Seconds();
   report.faces = geometry.joints.size();
-  Network net(geometry, options, radius, std::move(d));
+  Network net(geometry, options, std::move(radii), std::move(d));
 
   std::vector<JointMesh> meshes = MeshInteriors(net, progress, report.aborted);
   // An abort on one rank stops every rank before the collective split passes.
@@ -220,6 +260,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   if (!report.aborted) phaseDone(detail::ProgressShares::kSplitPassesEnd);
   result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);
+  NodeSizes(net, result);
   return result;
 }
 

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "conforming/RefineLocally.h"
 
+#include "conforming/SizeField.h"
 #include "core/Constants.h"
 #include "geometry/Grid2.h"
 #include "mesh/TriangulateConstrained.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <utility>
 
@@ -14,13 +16,19 @@ namespace jointmesh {
 
 std::vector<std::vector<AcuteWedge>> AcuteWedges(const NetworkGeometry& geometry,
                                                  const std::vector<SmallFeature>& features, double radius) {
+  return AcuteWedges(geometry, features, std::vector<double>(geometry.joints.size(), radius));
+}
+
+std::vector<std::vector<AcuteWedge>> AcuteWedges(const NetworkGeometry& geometry,
+                                                 const std::vector<SmallFeature>& features,
+                                                 const std::vector<double>& radii) {
   std::vector<std::vector<AcuteWedge>> acute(geometry.joints.size());
   for (const SmallFeature& f : features)
     if (f.kind == SmallFeature::Kind::AcuteAngle) {
       const double theta = std::max(f.size, 0.5) * detail::kPi / 180.0;
       acute[static_cast<std::size_t>(f.joint)].push_back(
           {geometry.joints[static_cast<std::size_t>(f.joint)].polygon.plane.Project(f.where),
-           2 * radius / std::tan(theta)});
+           2 * radii[static_cast<std::size_t>(f.joint)] / std::tan(theta)});
     }
   return acute;
 }
@@ -66,7 +74,8 @@ class LocalRefiner {
         pointGrid_(box_.lo, box_.hi, ctx.r),
         threshold_(ctx.conf.refineAngleDeg * detail::kPi / 180.0),
         // Cheap pre-test (no atan2) for the many triangles far above the threshold; margin for rounding.
-        sinThreshold_(threshold_ < detail::kPi / 3 ? std::sin(threshold_) * (1 + 1e-6) : 2.0) {
+        sinThreshold_(threshold_ < detail::kPi / 3 ? std::sin(threshold_) * (1 + 1e-6) : 2.0),
+        size_(ctx.options.sizeField.Active() ? std::make_unique<SizeField>(ctx) : nullptr) {
     const JointNodes1D& jn = ctx.jn;
     for (std::size_t e = 0; e < jn.boundaryEdges.size(); ++e)
       AddPiece({jn.boundaryEdges[e][0], jn.boundaryEdges[e][1], true, !ctx.boundaryShared[e], true});
@@ -119,6 +128,10 @@ class LocalRefiner {
     std::vector<Thin> bad;
     for (std::size_t t = 0; t < out_.triangles.size(); ++t) {
       const auto& tri = out_.triangles[t];
+      if (TooLarge(tri)) {
+        bad.push_back({threshold_, t});  // after every thin one
+        continue;
+      }
       if (ClearlyNotThin(P(tri[0]), P(tri[1]), P(tri[2]), sinThreshold_)) continue;
       double best = INFINITY;
       int apex = 0;
@@ -142,6 +155,18 @@ class LocalRefiner {
       return x.angle < y.angle || (x.angle == y.angle && x.t < y.t);
     });
     return bad;
+  }
+
+  // The size field's criterion: a circumradius above kLargeCircumradius times the local size
+  // there (an equilateral triangle of side h has 0.577 h), where the graded region's seeding was
+  // too sparse.
+  bool TooLarge(const std::array<int, 3>& tri) const {
+    constexpr double kLargeCircumradius = 0.9;
+    if (!size_ || size_->Uniform()) return false;
+    double radius = 0;
+    const Vec2 c = Circumcentre(P(tri[0]), P(tri[1]), P(tri[2]), radius);
+    const Vec2 g = (P(tri[0]) + P(tri[1]) + P(tri[2])) / 3.0;
+    return std::isfinite(radius) && radius > kLargeCircumradius * std::min(size_->At(g), size_->At(c));
   }
 
   // Inserts the circumcentre of thin triangle b, or splits (or requests) the pieces it
@@ -211,6 +236,7 @@ class LocalRefiner {
   Grid2 pieceGrid_, pointGrid_;
   std::set<std::pair<int, int>> constrained_;  // the live pieces' end pairs
   const double threshold_, sinThreshold_;
+  std::unique_ptr<SizeField> size_;  // the size field's local size (null when it is off)
   std::vector<int> encroached_;
 };
 

@@ -16,6 +16,10 @@ namespace jointmesh {
 /// than 2r. Refinement leaves those wedges alone.
 std::vector<std::vector<AcuteWedge>> AcuteWedges(const NetworkGeometry& geometry,
                                                  const std::vector<SmallFeature>& features, double radius);
+/// The same with each joint's own radius (the size field: radii[k] = h_k / 2).
+std::vector<std::vector<AcuteWedge>> AcuteWedges(const NetworkGeometry& geometry,
+                                                 const std::vector<SmallFeature>& features,
+                                                 const std::vector<double>& radii);
 
 /// Refines one joint's constrained triangulation (out.triangles over `pts`) for the triangles
 /// with an angle under conf.refineAngleDeg. The circumcentre of each such triangle (worst first)

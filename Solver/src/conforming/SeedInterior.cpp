@@ -46,7 +46,7 @@ std::size_t RequestedCount(const JointContext& ctx, const SizeField& size, const
   std::size_t n = InteriorCountOf(ctx.conf.count, ctx.joint.polygon.Area(), r, nBoundary,
                                   ctx.jn.nodes.size() - nBoundary);
   // More particles where the size is smaller: the count's area is the integral of (2r / h)^2.
-  if (!size.Uniform() && ctx.conf.grading > 0)
+  if (!size.Uniform() && (ctx.conf.grading > 0 || ctx.options.sizeField.Active()))
     n += InteriorCountOf(ctx.conf.count, size.ExtraArea(ctx.locator, box, r), r, 0, 0);
   return n;
 }
@@ -194,8 +194,14 @@ void SeedInterior(const JointContext& ctx, const ConstraintGrid& edges, const Si
   out.requested = out.requested > nCorner ? out.requested - nCorner : 0;
   detail::Random rng(detail::SplitMix64(ctx.options.randomSeed) ^ (0x9E3779B97F4A7C15ull * (ctx.index + 1)));
   Seeder seeder(ctx, edges, size, seeds);
-  if (ctx.conf.seeding == ConformingSeeding::Lattice && out.requested > 0)
-    out.onLattice = seeder.Lattice(out.requested, nBoundary, rng);
+  // With the size field the lattice (which stays out of the graded region) gets the density of
+  // the uniform count, not of the count with the graded region's extra particles.
+  std::size_t onLattice = out.requested;
+  if (ctx.options.sizeField.Active() && !size.Uniform())
+    onLattice = std::min(onLattice, InteriorCountOf(ctx.conf.count, ctx.joint.polygon.Area(), ctx.r,
+                                                    nBoundary, n1 - nBoundary));
+  if (ctx.conf.seeding == ConformingSeeding::Lattice && onLattice > 0)
+    out.onLattice = seeder.Lattice(onLattice, nBoundary, rng);
   seeder.Random(out.requested, nCorner, rng);
   out.seeded = seeds.pts.size() - n1 - nCorner;
   if (out.seeded < out.requested) {

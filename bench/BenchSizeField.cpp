@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The size field (issue 12) on the issue's power-law network: joints 0.5 to 25 across (a
+// truncated power law of exponent 2.5, three Fisher sets, seed 12, box of side 30), meshed
+// uniformly at the automatic radius (no grading) and with By Joint Size N (and intersection
+// refinement k). Prints nodes, seconds, quality, and how many joints get fewer than N elements
+// across their diameter (mean edge length above D_j / N).
+//
+// usage: BenchSizeField [joints=1000] [N=10] [k=2] [threads=0] [alpha=1.5] [side=30]
+#include "jointmesh/MeshNetwork.h"
+#include "jointmesh/inputs/StochasticNetwork.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+using namespace jointmesh;
+
+namespace {
+
+JointNetwork PowerLaw(int joints, double alpha, double side) {
+  NetworkSpec spec;
+  spec.domain = Box{Vec3::Zero(), Vec3::Constant(side)};
+  spec.seed = 12;
+  const double dips[3][2] = {{0, 80}, {120, 60}, {240, 30}};
+  for (int s = 0; s < 3; ++s) {
+    JointSetSpec set;
+    set.count = joints / 3 + (s < joints % 3 ? 1 : 0);
+    set.meanDipDirection = dips[s][0];
+    set.meanDip = dips[s][1];
+    set.orientation = OrientationDistribution::Fisher;
+    set.kappa = 10;
+    set.size.distribution = SizeDistribution::TruncatedPowerLaw;
+    set.size.min = 0.25;
+    set.size.max = 12.5;
+    set.size.alpha = alpha;
+    spec.sets.push_back(set);
+  }
+  return GenerateNetwork(spec);
+}
+
+// Joints whose mean edge length is above D_j / n.
+int Coarse(const JointNetwork& net, const MeshResult& m, double n) {
+  std::map<int, double> diameter;
+  for (const Joint& j : net.joints) {
+    double d = 0;
+    for (const Vec3& a : j.vertices)
+      for (const Vec3& b : j.vertices) d = std::max(d, (a - b).norm());
+    diameter[j.id] = d;
+  }
+  std::map<int, std::pair<double, int>> sum;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3& a = m.nodes[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>(c)])];
+      const Vec3& b =
+          m.nodes[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>((c + 1) % 3)])];
+      sum[m.triangleJointId[t]].first += (a - b).norm();
+      ++sum[m.triangleJointId[t]].second;
+    }
+  int coarse = static_cast<int>(net.joints.size() - sum.size());  // no triangle at all
+  for (const auto& [id, s] : sum)
+    if (s.first / s.second > diameter[id] / n) ++coarse;
+  return coarse;
+}
+
+void Run(const char* label, const JointNetwork& net, const MeshOptions& o, double n) {
+  const MeshResult m = MeshNetwork(net, o);
+  const RunReport& r = m.report;
+  std::printf(
+      "%-28s nodes %8zu  s %7.2f  q mean %.4f p01 %.4f min %.3f  <20deg %6zu  sizes %.4g..%.4g  "
+      "joints under %g across %d  meshed %zu\n",
+      label, m.nodes.size(), r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
+      r.quality.anglesUnder20, r.smallestSize, r.largestSize, n, Coarse(net, m, n), r.meshedJointIds.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int joints = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const double n = argc > 2 ? std::atof(argv[2]) : 10;
+  const double k = argc > 3 ? std::atof(argv[3]) : 2;
+  const int threads = argc > 4 ? std::atoi(argv[4]) : 0;
+  const double alpha = argc > 5 ? std::atof(argv[5]) : 1.5;
+  const double side = argc > 6 ? std::atof(argv[6]) : 30;
+  const JointNetwork net = PowerLaw(joints, alpha, side);
+  double area = 0, dMin = 1e300;
+  for (const Joint& j : net.joints) {
+    Vec3 s = Vec3::Zero();
+    double d = 0;
+    for (std::size_t i = 0; i < j.vertices.size(); ++i) {
+      s += j.vertices[i].cross(j.vertices[(i + 1) % j.vertices.size()]);
+      for (const Vec3& b : j.vertices) d = std::max(d, (j.vertices[i] - b).norm());
+    }
+    area += 0.5 * s.norm();
+    dMin = std::min(dMin, d);
+  }
+  std::printf(
+      "power-law network: %zu joints, area %.1f, smallest joint %.3g across; uniform at its spacing "
+      "D / %g: about %.3g nodes (area / h^2)\n",
+      net.joints.size(), area, dMin, n, area / ((dMin / n) * (dMin / n)));
+  MeshOptions uniform;
+  uniform.numberOfThreads = threads;
+  Run("uniform (automatic r)", net, uniform, n);
+  MeshOptions graded = uniform;
+  graded.sizeField.mode = SizeFieldMode::ByJointSize;
+  graded.sizeField.elementsAcross = n;
+  Run("by joint size", net, graded, n);
+  graded.sizeField.intersectionRefinement = k;
+  Run("by joint size + k", net, graded, n);
+  return 0;
+}
