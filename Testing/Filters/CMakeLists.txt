@@ -23,6 +23,7 @@ jointmesh_filter_test(TestFilterConforming)
 jointmesh_filter_test(TestFilterConnectivity)
 jointmesh_filter_test(TestGmshWriter)
 jointmesh_filter_test(TestFilterProperties)
+jointmesh_filter_test(TestFilterSizeField)
 jointmesh_filter_test(TestMeshToUnstructuredGrid)
 
 # The embedding example: install this build to a scratch prefix, build Examples/EmbedVTK against
