@@ -5,7 +5,8 @@
 // refinement k). Prints nodes, seconds, quality, and how many joints get fewer than N elements
 // across their diameter (mean edge length above D_j / N).
 //
-// usage: BenchSizeField [joints=1000] [N=10] [k=2] [threads=0] [alpha=1.5] [side=30]
+// usage: BenchSizeField [joints=1000] [N=10] [k=2] [threads=0] [alpha=1.5] [side=30] [fine=0]
+// fine = 1 also runs the uniform mesh at the smallest joint's spacing D_min / N (slow).
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/StochasticNetwork.h"
 
@@ -109,5 +110,10 @@ int main(int argc, char** argv) {
   Run("by joint size", net, graded, n);
   graded.sizeField.intersectionRefinement = k;
   Run("by joint size + k", net, graded, n);
+  if (argc > 7 && std::atoi(argv[7]) == 1) {
+    MeshOptions fine = uniform;
+    fine.particleRadius = 0.5 * dMin / n;
+    Run("uniform at D_min / N", net, fine, n);
+  }
   return 0;
 }

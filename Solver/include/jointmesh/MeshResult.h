@@ -40,7 +40,8 @@ struct RunReport {
   double secondsTotal = 0;  ///< wall seconds of the whole MeshNetwork call
   QualityStats quality;
   /// The smallest and largest local size (about 2r) at a node of the mesh: MeshResult::nodeSize's
-  /// range (2r both for the uniform field and the Paper method).
+  /// range (2r both for the Paper method; with the uniform field the conforming refinement's
+  /// shared split nodes have half their piece).
   double smallestSize = 0, largestSize = 0;
   std::vector<RemovedFace> removedFaces;
   std::vector<Diagnostic> diagnostics;
@@ -73,7 +74,8 @@ struct MeshResult {
   std::vector<int> triangleSetId;
   std::vector<double> triangleQuality;  ///< radius ratio
   /// The local size (spacing, about 2r) at every node: the size field's value for the conforming
-  /// method (issue 12), 2r everywhere for the Paper method.
+  /// method (issue 12; a shared split node of the refinement: half its piece), 2r everywhere for
+  /// the Paper method.
   std::vector<double> nodeSize;
   /// Conforming method: 1 for a node on an intersection (empty for the Paper method).
   std::vector<char> nodeOnIntersection;
