@@ -4,16 +4,43 @@
 // hexagons:N is bench/RandomHexagons.h's network of N hexagons (circumradius 0.75-1.25, each
 // meeting about 4 others): at the automatic radius (E1: 0.04) its faces are as wide in units of r
 // as dfn128's, so N scales the particle count the way a bigger network does (N = 1900: about
-// 1,000,000 particles), unlike a smaller radius, which makes every face wider.
+// 1,000,000 particles), unlike a smaller radius, which makes every face wider. dense:N is issue 18's
+// dense network (RandomHexagons.h's DenseHexagons: circumradius 1-2.5 in a 20 m box; N = 1000).
+// Memory: the peak resident set of each run (VmHWM, reset before the run through
+// /proc/self/clear_refs) minus the resident set before it, per output node.
 #include "RandomHexagons.h"
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/NetworkCsv.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
+
+namespace {
+
+// A field of /proc/self/status in bytes (VmRSS, VmHWM); 0 where there is none.
+double StatusBytes(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  double kb = 0;
+  while (in >> key) {
+    if (key == std::string(field) + ":") {
+      in >> kb;
+      return 1024.0 * kb;
+    }
+    in.ignore(1 << 16, '\n');
+  }
+  return 0;
+}
+
+// Resets the peak resident set (VmHWM) to the current one (Linux >= 4.0).
+void ResetPeak() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   jointmesh::Method method = jointmesh::MeshOptions{}.method;
@@ -34,11 +61,13 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string source = argv[1];
-    const std::string prefix = "hexagons:";
+    const std::string prefix = "hexagons:", dense = "dense:";
     jointmesh::JointNetwork network;
     if (source.rfind(prefix, 0) == 0) {
       const int n = std::atoi(source.c_str() + prefix.size());
       network = jointmesh::bench::RandomHexagons(n, jointmesh::bench::DefaultSide(n), 7);
+    } else if (source.rfind(dense, 0) == 0) {
+      network = jointmesh::bench::DenseHexagons(std::atoi(source.c_str() + dense.size()));
     } else {
       network = jointmesh::ReadNetworkCsv(source);
     }
@@ -54,6 +83,8 @@ int main(int argc, char** argv) {
       options.randomSeed = seed;
       options.particleRadius = radius;
       options.numberOfThreads = t;
+      ResetPeak();
+      const double baseline = StatusBytes("VmRSS");
       const jointmesh::MeshResult m = jointmesh::MeshNetwork(network, options);
       const jointmesh::RunReport& r = m.report;
       // Sleeping faces: the share of the particle-steps integrated, and their rate.
@@ -80,6 +111,12 @@ int main(int argc, char** argv) {
           r.secondsTriangulate, r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
           r.quality.anglesUnder20, r.quality.anglesUnder10, r.quality.spacingMean / r.radius,
           r.quality.spacingCV);
+      const double peak = StatusBytes("VmHWM") - baseline;
+      std::printf(
+          "  nodes %zu, intersection lines %zu; seed + relax + triangulate %.3f thread-s; peak RSS %.1f MB "
+          "above the baseline (%.1f MB), %.0f bytes per node\n",
+          m.nodes.size(), m.intersections.size(), r.secondsSeed + r.secondsRelax + r.secondsTriangulate,
+          1e-6 * peak, 1e-6 * baseline, peak / std::max<double>(1.0, double(m.nodes.size())));
       // FNV-1a over the node coordinates' bits and the triangles: equal checksums, identical mesh.
       std::uint64_t h = 1469598103934665603ull;
       auto mix = [&](const void* p, std::size_t n) {

@@ -6,7 +6,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 namespace jointmesh {
 namespace {
@@ -158,6 +163,38 @@ void Tally(const ValidJoint& joint, const JointMesh& m, const MeshOptions& optio
   report.secondsTriangulate += m.secondsTriangulate;
 }
 
+// The result's arrays at their final sizes for this rank (an upper bound for the 1D nodes), so
+// they never grow by doubling (a copy of each array at once at the peak).
+void Reserve(const std::vector<JointMesh>& meshes, std::size_t n1, const std::vector<int>& owner, int rank,
+             MeshResult& result) {
+  std::size_t nodes = n1, tris = 0;
+  for (std::size_t k = 0; k < meshes.size(); ++k)
+    if (owner[k] == rank) {
+      nodes += meshes[k].interior.size();
+      tris += meshes[k].triangles.size();
+    }
+  result.nodes.reserve(nodes);
+  result.nodeFace.reserve(nodes);
+  result.nodeJointId.reserve(nodes);
+  result.nodeBoundary.reserve(nodes);
+  result.nodeOnIntersection.reserve(nodes);
+  result.nodeGlobalId.reserve(nodes);
+  result.nodeOwnerRank.reserve(nodes);
+  result.triangles.reserve(tris);
+  result.triangleFace.reserve(tris);
+  result.triangleJointId.reserve(tris);
+  result.triangleSetId.reserve(tris);
+  result.triangleGlobalId.reserve(tris);
+}
+
+// Hands the heap's free pages back to the system (glibc keeps freed small blocks mapped; the
+// joints' meshes are many small blocks). Elsewhere a no-op.
+void ReleaseFreePages() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
+
 std::string SummaryLine(const Totals& t, std::size_t n1, std::size_t sharedSplits, std::size_t nJoints) {
   return "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(t.seeded) + " of " +
          std::to_string(t.requested) + " interior particles seeded (" + std::to_string(t.onLattice) +
@@ -174,12 +211,13 @@ std::string SummaryLine(const Totals& t, std::size_t n1, std::size_t sharedSplit
 }  // namespace
 
 void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D& d,
-                        const std::vector<JointMesh>& meshes, const MeshOptions& options,
-                        std::size_t sharedSplits, MeshResult& result) {
+                        std::vector<JointMesh>& meshes, const MeshOptions& options, std::size_t sharedSplits,
+                        MeshResult& result) {
   RunReport& report = result.report;
   const int rank = options.distributed.rank;
   const std::vector<int>& owner = result.jointOwnerRank;
   const std::vector<Offsets> first = GlobalOffsets(meshes, options, d.nodes.size(), owner, result);
+  Reserve(meshes, d.nodes.size(), owner, rank, result);
   const std::vector<int> local1D = AddOneDNodes(geometry, d, rank, result);
   report.converged = true;
   Totals totals;
@@ -187,7 +225,12 @@ void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D&
     if (owner[k] != rank) continue;
     AddJoint(k, geometry.joints[k], meshes[k], d.joints[k], local1D, first[k], result);
     Tally(geometry.joints[k], meshes[k], options, totals, report);
+    // The joint's working data goes as soon as it is in the result (issue 18: the peak was the
+    // result plus every joint's mesh); its pages go back to the system every few joints.
+    meshes[k] = JointMesh();
+    if (k % 64 == 63) ReleaseFreePages();
   }
+  ReleaseFreePages();
   // Each intersection line once over the ranks: in the piece of its first joint's owner.
   for (const IntersectionPolyline& pl : d.polylines) {
     if (owner[static_cast<std::size_t>(pl.jointA)] != rank) continue;

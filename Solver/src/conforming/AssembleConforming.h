@@ -18,9 +18,11 @@ namespace jointmesh {
 /// polylines, the triangles' radius ratios and the quality figures. The report gets the
 /// per-joint relaxation outcomes (an Info diagnostic for every joint whose relaxation did not
 /// converge, and `converged` false), each joint's diagnostics, the summed thread-seconds and one
-/// summary line; `sharedSplits` is the number of shared pieces split between passes.
+/// summary line; `sharedSplits` is the number of shared pieces split between passes. Every
+/// joint's JointMesh is released (left empty) once it is in the result, to keep the peak memory
+/// low.
 void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D& d,
-                        const std::vector<JointMesh>& meshes, const MeshOptions& options,
-                        std::size_t sharedSplits, MeshResult& result);
+                        std::vector<JointMesh>& meshes, const MeshOptions& options, std::size_t sharedSplits,
+                        MeshResult& result);
 
 }  // namespace jointmesh

@@ -91,19 +91,17 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
   };
   auto keyOf = [&](const std::array<std::int64_t, 3>& c) { return (c[0] * dims[1] + c[1]) * dims[2] + c[2]; };
 
-  // Nodes sorted by cell key (ties by index: deterministic), cells found by binary search.
+  // Nodes sorted by cell key (ties by index: deterministic), cells found by binary search on
+  // the keys in `order` (no separate key array: 8 bytes a node less at the peak of a run).
   std::vector<std::pair<std::int64_t, int>> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = {keyOf(cellOf(nodes[i])), static_cast<int>(i)};
   std::sort(order.begin(), order.end());
-  std::vector<std::int64_t> keys(n);
-  for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
   const std::int64_t maxShell = std::max({dims[0], dims[1], dims[2]});
   // Growing shells cost more than scanning every node once they have looked up more cells than
   // there are occupied ones (a grid much finer than the spacing, or an isolated group member).
-  const std::int64_t occupied =
-      static_cast<std::int64_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
-  keys.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) keys[i] = order[i].first;
+  std::int64_t occupied = 0;
+  for (std::size_t i = 0; i < n; ++i) occupied += i == 0 || order[i].first != order[i - 1].first;
+  const auto keyBelow = [](const std::pair<std::int64_t, int>& e, std::int64_t key) { return e.first < key; };
 
   detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 256)
@@ -120,9 +118,9 @@ std::vector<double> NearestNeighbourDistances(const std::vector<Vec3>& nodes,
         z1 = std::min<std::int64_t>(z1, dims[2] - 1);
         if (z0 > z1) return;
         const std::int64_t base = (x * dims[1] + y) * dims[2];
-        for (auto it = std::lower_bound(keys.begin(), keys.end(), base + z0);
-             it != keys.end() && *it <= base + z1; ++it) {
-          const int j = order[it - keys.begin()].second;
+        for (auto it = std::lower_bound(order.begin(), order.end(), base + z0, keyBelow);
+             it != order.end() && it->first <= base + z1; ++it) {
+          const int j = it->second;
           if (j == i || (grouped && nodeGroup[j] != nodeGroup[i])) continue;
           best2 = std::min(best2, (nodes[j] - p).squaredNorm());
         }
@@ -163,36 +161,51 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<st
   s.triangles = triangles.size();
   double edgeSum = 0.0;
   if (!triangles.empty()) {
-    std::vector<double> q(triangles.size()), angle(triangles.size()), edges(triangles.size());
-    // Per triangle in parallel, summed in triangle order below: the same sums for any thread count.
-    const std::int64_t nt = static_cast<std::int64_t>(triangles.size());
-    detail::ParallelErrors errors;
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < nt; ++k)
-      errors.Run([&] {
-        const std::size_t t = static_cast<std::size_t>(k);
-        const Vec3& a = nodes[triangles[t][0]];
-        const Vec3& b = nodes[triangles[t][1]];
-        const Vec3& c = nodes[triangles[t][2]];
-        q[t] = RadiusRatio(a, b, c);
-        angle[t] = MinimumAngleDeg(a, b, c);
-        edges[t] = (a - b).norm() + (b - c).norm() + (c - a).norm();
-      });
-    errors.Rethrow();
+    // Per triangle in parallel, a block at a time, summed in triangle order: the same sums for any
+    // thread count, and no per-triangle arrays (they were 24 bytes a triangle, about 48 a node, at
+    // the conforming method's peak). The 1st percentile is the top of a max-heap of the smallest
+    // ratios (1% of the triangles), which is the value std::nth_element picks.
+    const std::size_t nTri = triangles.size(), block = std::size_t{1} << 15;
+    const std::size_t rank = static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(nTri))) - 1;
+    std::vector<double> q(std::min(nTri, block)), angle(q.size()), edges(q.size()), smallest;
+    smallest.reserve(rank + 1);
     double qSum = 0.0;
     s.minAngleDeg = 180.0;
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      qSum += q[t];
-      s.minAngleDeg = std::min(s.minAngleDeg, angle[t]);
-      if (angle[t] < 20.0) ++s.anglesUnder20;
-      if (angle[t] < 10.0) ++s.anglesUnder10;
-      edgeSum += edges[t];
+    s.minQ = std::numeric_limits<double>::infinity();
+    for (std::size_t first = 0; first < nTri; first += block) {
+      const std::int64_t nb = static_cast<std::int64_t>(std::min(block, nTri - first));
+      detail::ParallelErrors errors;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t k = 0; k < nb; ++k)
+        errors.Run([&] {
+          const std::size_t t = first + static_cast<std::size_t>(k), i = static_cast<std::size_t>(k);
+          const Vec3& a = nodes[triangles[t][0]];
+          const Vec3& b = nodes[triangles[t][1]];
+          const Vec3& c = nodes[triangles[t][2]];
+          q[i] = RadiusRatio(a, b, c);
+          angle[i] = MinimumAngleDeg(a, b, c);
+          edges[i] = (a - b).norm() + (b - c).norm() + (c - a).norm();
+        });
+      errors.Rethrow();
+      for (std::size_t i = 0; i < static_cast<std::size_t>(nb); ++i) {
+        qSum += q[i];
+        s.minQ = std::min(s.minQ, q[i]);
+        if (smallest.size() <= rank) {
+          smallest.push_back(q[i]);
+          std::push_heap(smallest.begin(), smallest.end());
+        } else if (q[i] < smallest.front()) {
+          std::pop_heap(smallest.begin(), smallest.end());
+          smallest.back() = q[i];
+          std::push_heap(smallest.begin(), smallest.end());
+        }
+        s.minAngleDeg = std::min(s.minAngleDeg, angle[i]);
+        if (angle[i] < 20.0) ++s.anglesUnder20;
+        if (angle[i] < 10.0) ++s.anglesUnder10;
+        edgeSum += edges[i];
+      }
     }
-    s.meanQ = qSum / static_cast<double>(q.size());
-    const std::size_t rank = static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(q.size()))) - 1;
-    std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank), q.end());
-    s.p01Q = q[rank];
-    s.minQ = *std::min_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(rank) + 1);
+    s.meanQ = qSum / static_cast<double>(nTri);
+    s.p01Q = smallest.front();
   }
 
   // Cells 1.5 mean edges wide: the nearest neighbour is almost always in the 3 x 3 x 3 block.
