@@ -11,6 +11,7 @@
 #include "conforming/SmoothInterior.h"
 #include "core/Stopwatch.h"
 #include "geometry/Grid2.h"
+#include "mesh/RetriangulateConstrained.h"
 #include "mesh/TriangulateConstrained.h"
 
 #include <algorithm>
@@ -54,7 +55,8 @@ void FinishJoint(const JointContext& ctx, JointMesh& out) {
   const std::size_t n1 = jn.nodes.size();
   std::vector<Vec2> pts(jn.nodes2d.begin(), jn.nodes2d.end());
   pts.insert(pts.end(), out.smoothed.begin(), out.smoothed.end());
-  TriangulateConstrained(pts, jn.boundaryEdges, jn.innerEdges, out.triangles);
+  // From the smoothing's last triangles by flips where they still fit (issue 18).
+  RetriangulateConstrained(pts, jn.boundaryEdges, jn.innerEdges, out.triangles);
   out.interiorOnBoundary.assign(out.smoothed.size(), 0);
   out.requests.clear();
   if (conf.refineRounds > 0) RefineLocally(ctx, pts, out);

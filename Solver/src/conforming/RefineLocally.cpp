@@ -3,7 +3,7 @@
 
 #include "core/Constants.h"
 #include "geometry/Grid2.h"
-#include "mesh/TriangulateConstrained.h"
+#include "mesh/RetriangulateConstrained.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,7 +85,9 @@ class LocalRefiner {
       std::vector<std::array<int, 2>> boundary;
       for (const Piece& p : pieces_)
         if (p.alive && p.boundary) boundary.push_back({p.a, p.b});
-      TriangulateConstrained(pts_, boundary, ctx_.jn.innerEdges, out_.triangles);
+      // The new nodes inserted into the last triangles and flipped (issue 18), from scratch only
+      // where that cannot be done.
+      RetriangulateConstrained(pts_, boundary, ctx_.jn.innerEdges, out_.triangles);
     }
   }
 

@@ -2,7 +2,7 @@
 #include "conforming/SmoothInterior.h"
 
 #include "core/Stopwatch.h"
-#include "mesh/TriangulateConstrained.h"
+#include "mesh/RetriangulateConstrained.h"
 
 #include <algorithm>
 #include <cmath>
@@ -71,7 +71,9 @@ class Smoother {
       // triangulation is made in FinishJoint from the smoothed nodes anyway.
       const bool finish = conf.refineRounds > 0 || conf.starSweeps > 0;  // FinishJoint triangulates
       if (last ? !finish && drift > 0 : drift > conf.smoothingRetriangulate * r) {
-        TriangulateConstrained(kept_, ctx_.jn.boundaryEdges, ctx_.jn.innerEdges, out_.triangles);
+        // The last triangulation moved by flips (issue 18), from scratch only where a node
+        // crossed an edge.
+        RetriangulateConstrained(kept_, ctx_.jn.boundaryEdges, ctx_.jn.innerEdges, out_.triangles);
         atTriangulation_ = kept_;
         ++out_.triangulations;
         edgesStale_ = true;
