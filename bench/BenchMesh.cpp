@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end figures of MeshNetwork: time per phase, steps, particle-steps per second, quality.
-// Usage: BenchMesh [--paper] [--seed N] network.csv|hexagons:N [radius=0 (automatic)] [threads...]
+// Usage: BenchMesh [--paper] [--seed N] network.csv|hexagons:N|dense:N [radius=0 (automatic)] [threads...]
+//        BenchMesh --write hexagons:N|dense:N out.csv (the network as a CSV, for bench/dense_vs_gmsh.py)
 // hexagons:N is bench/RandomHexagons.h's network of N hexagons (circumradius 0.75-1.25, each
 // meeting about 4 others): at the automatic radius (E1: 0.04) its faces are as wide in units of r
 // as dfn128's, so N scales the particle count the way a bigger network does (N = 1900: about
@@ -37,12 +38,34 @@ double StatusBytes(const char* field) {
   return 0;
 }
 
+// The network of a BenchMesh source: a CSV file, hexagons:N or dense:N.
+jointmesh::JointNetwork Source(const std::string& source) {
+  const std::string prefix = "hexagons:", dense = "dense:";
+  if (source.rfind(prefix, 0) == 0) {
+    const int n = std::atoi(source.c_str() + prefix.size());
+    return jointmesh::bench::RandomHexagons(n, jointmesh::bench::DefaultSide(n), 7);
+  }
+  if (source.rfind(dense, 0) == 0)
+    return jointmesh::bench::DenseHexagons(std::atoi(source.c_str() + dense.size()));
+  return jointmesh::ReadNetworkCsv(source);
+}
+
 // Resets the peak resident set (VmHWM) to the current one (Linux >= 4.0).
 void ResetPeak() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--write") {  // the source's network as a CSV file
+    try {
+      std::ofstream out(argv[3]);
+      jointmesh::WriteNetworkCsv(Source(argv[2]), out);
+      return out ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
   jointmesh::Method method = jointmesh::MeshOptions{}.method;
   if (argc > 1 && std::string(argv[1]) == "--paper") {
     method = jointmesh::Method::Paper;
@@ -61,16 +84,7 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string source = argv[1];
-    const std::string prefix = "hexagons:", dense = "dense:";
-    jointmesh::JointNetwork network;
-    if (source.rfind(prefix, 0) == 0) {
-      const int n = std::atoi(source.c_str() + prefix.size());
-      network = jointmesh::bench::RandomHexagons(n, jointmesh::bench::DefaultSide(n), 7);
-    } else if (source.rfind(dense, 0) == 0) {
-      network = jointmesh::bench::DenseHexagons(std::atoi(source.c_str() + dense.size()));
-    } else {
-      network = jointmesh::ReadNetworkCsv(source);
-    }
+    const jointmesh::JointNetwork network = Source(source);
     const double radius = argc > 2 ? std::atof(argv[2]) : 0.0;
     std::vector<int> threads;
     for (int i = 3; i < argc; ++i) threads.push_back(std::atoi(argv[i]));
