@@ -7,6 +7,7 @@
 //
 // usage: BenchSizeField [joints=1000] [N=10] [k=2] [threads=0] [alpha=1.5] [side=30] [fine=0]
 // fine = 1 also runs the uniform mesh at the smallest joint's spacing D_min / N (slow).
+#include "TestSupport.h"
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/StochasticNetwork.h"
 
@@ -20,27 +21,6 @@
 using namespace jointmesh;
 
 namespace {
-
-JointNetwork PowerLaw(int joints, double alpha, double side) {
-  NetworkSpec spec;
-  spec.domain = Box{Vec3::Zero(), Vec3::Constant(side)};
-  spec.seed = 12;
-  const double dips[3][2] = {{0, 80}, {120, 60}, {240, 30}};
-  for (int s = 0; s < 3; ++s) {
-    JointSetSpec set;
-    set.count = joints / 3 + (s < joints % 3 ? 1 : 0);
-    set.meanDipDirection = dips[s][0];
-    set.meanDip = dips[s][1];
-    set.orientation = OrientationDistribution::Fisher;
-    set.kappa = 10;
-    set.size.distribution = SizeDistribution::TruncatedPowerLaw;
-    set.size.min = 0.25;
-    set.size.max = 12.5;
-    set.size.alpha = alpha;
-    spec.sets.push_back(set);
-  }
-  return GenerateNetwork(spec);
-}
 
 // Joints whose mean edge length is above D_j / n.
 int Coarse(const JointNetwork& net, const MeshResult& m, double n) {
@@ -85,7 +65,7 @@ int main(int argc, char** argv) {
   const int threads = argc > 4 ? std::atoi(argv[4]) : 0;
   const double alpha = argc > 5 ? std::atof(argv[5]) : 1.5;
   const double side = argc > 6 ? std::atof(argv[6]) : 30;
-  const JointNetwork net = PowerLaw(joints, alpha, side);
+  const JointNetwork net = test::PowerLawNetwork(joints, alpha, side);
   double area = 0, dMin = 1e300;
   for (const Joint& j : net.joints) {
     Vec3 s = Vec3::Zero();

@@ -113,11 +113,7 @@ for method in ("Conforming", "Paper"):
             writer = ExodusIIWriter(FileName=exo, Input=grid)
             writer.UpdatePipeline()
             Delete(writer)
-        r = vtkExodusIIReader()
-        r.SetFileName(exo)
-        r.UpdateInformation()
-        r.SetAllArrayStatus(vtkExodusIIReader.ELEM_BLOCK, 1)
-        r.Update()
+        r = jt.read_exodus(exo)
         c.check(r.GetNumberOfNodesInFile() == mesh.GetNumberOfPoints(),
                 "%s .exo by %s: %d nodes, the Mesh's points once" % (method, by, r.GetNumberOfNodesInFile()))
         blocks = r.GetOutput().GetBlock(0)

@@ -46,11 +46,7 @@ if os.path.exists(exo):
 writer = ExodusIIWriter(FileName=exo, Input=OutputPort(volume, 2))
 writer.UpdatePipeline()
 Delete(writer)
-r = vtkExodusIIReader()
-r.SetFileName(exo)
-r.UpdateInformation()
-r.SetAllArrayStatus(vtkExodusIIReader.ELEM_BLOCK, 1)
-r.Update()
+r = jt.read_exodus(exo)
 c.check(r.GetNumberOfNodesInFile() == n_pts, ".exo: %d nodes, the volume's %d" % (r.GetNumberOfNodesInFile(), n_pts))
 blocks = r.GetOutput().GetBlock(0)
 found = {}

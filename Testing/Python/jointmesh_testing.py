@@ -50,6 +50,17 @@ def field_string(pd, name):
     return None if a is None or not a.IsA("vtkStringArray") or a.GetNumberOfValues() == 0 else a.GetValue(0)
 
 
+def read_exodus(path):
+    """VTK's own Exodus II reader on `path`, every element block loaded and read."""
+    from vtkmodules.vtkIOExodus import vtkExodusIIReader
+    r = vtkExodusIIReader()
+    r.SetFileName(path)
+    r.UpdateInformation()
+    r.SetAllArrayStatus(vtkExodusIIReader.ELEM_BLOCK, 1)
+    r.Update()
+    return r
+
+
 def newell_plane(points):
     """Unit normal (Newell) and centroid of a polygon given as a list of 3-tuples."""
     n = [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@
 #include "TestSupport.h"
 #include "jointmesh/geometry/Validation.h"
 #include "jointmesh/inputs/NetworkCsv.h"
+#include "jointmesh/inputs/StochasticNetwork.h"
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,27 @@ std::vector<PlanarPolygon> SplitTwoJoints() {
   return {ValidFace(MakeJoint(1, {0, -3, 0, 0, 3, 0, 0, 3, 3, 0, -3, 3})),
           ValidFace(MakeJoint(2, {0, -3, -3, 0, 3, -3, 0, 3, 0, 0, -3, 0})),
           ValidFace(MakeJoint(3, {2, 0, 0, -2, 0, 0, -2, 4, 0, 2, 4, 0}))};
+}
+
+JointNetwork PowerLawNetwork(int joints, double alpha, double side) {
+  NetworkSpec spec;
+  spec.domain = Box{Vec3::Zero(), Vec3::Constant(side)};
+  spec.seed = 12;
+  const double dips[3][2] = {{0, 80}, {120, 60}, {240, 30}};
+  for (int s = 0; s < 3; ++s) {
+    JointSetSpec set;
+    set.count = joints / 3 + (s < joints % 3 ? 1 : 0);
+    set.meanDipDirection = dips[s][0];
+    set.meanDip = dips[s][1];
+    set.orientation = OrientationDistribution::Fisher;
+    set.kappa = 10;
+    set.size.distribution = SizeDistribution::TruncatedPowerLaw;
+    set.size.min = 0.25;
+    set.size.max = 12.5;
+    set.size.alpha = alpha;
+    spec.sets.push_back(set);
+  }
+  return GenerateNetwork(spec);
 }
 
 }  // namespace jointmesh::test

@@ -3,6 +3,7 @@
 // stochastic source, By Joint Size with N = 10. Every joint kept and at least 10 elements across
 // its diameter, the mesh conforming on every intersection line, mean radius ratio >= 0.97, and
 // far fewer nodes than the uniform mesh at the smallest joint's spacing.
+#include "TestSupport.h"
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/StochasticNetwork.h"
 
@@ -24,26 +25,7 @@ namespace {
 // joint's spacing by 8: about 2.8 here (docs/CONFORMING.md, "Size field").
 constexpr int kJoints = 1000;
 
-JointNetwork PowerLawNetwork() {
-  NetworkSpec spec;
-  spec.domain = Box{Vec3::Zero(), Vec3::Constant(30.0)};
-  spec.seed = 12;
-  const double dips[3][2] = {{0, 80}, {120, 60}, {240, 30}};
-  for (int s = 0; s < 3; ++s) {
-    JointSetSpec set;
-    set.count = kJoints / 3 + (s < kJoints % 3 ? 1 : 0);
-    set.meanDipDirection = dips[s][0];
-    set.meanDip = dips[s][1];
-    set.orientation = OrientationDistribution::Fisher;
-    set.kappa = 10;
-    set.size.distribution = SizeDistribution::TruncatedPowerLaw;
-    set.size.min = 0.25;
-    set.size.max = 12.5;
-    set.size.alpha = 1.5;
-    spec.sets.push_back(set);
-  }
-  return GenerateNetwork(spec);
-}
+JointNetwork PowerLawNetwork() { return test::PowerLawNetwork(kJoints, 1.5, 30.0); }
 
 double Diameter(const Joint& j) {
   double d = 0;
