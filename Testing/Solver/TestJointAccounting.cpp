@@ -81,8 +81,9 @@ TEST(JointAccounting, TinyJointCrossingOrNextToAHugeOneIsListed) {
       const MeshResult m = MeshNetwork(net, Options(method, 0.5));
       const auto fate = CheckAccounting(net, m.report);
       EXPECT_EQ(fate.at(1), "meshed");
-      if (fate.at(2) != "meshed")
+      if (fate.at(2) != "meshed") {
         EXPECT_EQ(fate.at(2).rfind("removed: too small for ParticleRadius", 0), 0u) << fate.at(2);
+      }
     }
   }
 }
