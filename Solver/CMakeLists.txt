@@ -94,6 +94,7 @@ if(JOINTMESH_WITH_VOLUME)
   target_sources(JointMeshSolver PRIVATE
     src/volume/SizeGrid.cpp
     src/volume/BoxFaces.cpp
+    src/volume/RefineBoxFace.cpp
     src/volume/FindCrossings.cpp
     src/volume/TetGenCall.cpp
     src/volume/TetQuality.cpp

@@ -202,6 +202,41 @@ int main(int argc, char** argv) {
       "bad tetrahedra with nodes of two joints, by the angle between the joints: < 15 deg %zu, 15-30 %zu, "
       "30-60 %zu, >= 60 %zu; with three nodes on the box faces %zu\n",
       byAngle[0], byAngle[1], byAngle[2], byAngle[3], onBoxFaces);
+  // The box faces' triangles (tetrahedron faces with three nodes in one box plane): how many are
+  // badly shaped (radius-edge > 1.5), and on which kind the bad tetrahedra with a box face sit.
+  {
+    const auto inPlane = [&](int n, int f) {
+      return std::abs(v.nodes[static_cast<std::size_t>(n)][f / 2] -
+                      (f % 2 ? domain.hi[f / 2] : domain.lo[f / 2])) <= 1e-9 * (domain.hi - domain.lo).norm();
+    };
+    std::set<std::array<int, 3>> faceTris;
+    std::size_t badFaceTris = 0, badOnGood = 0, badOnBad = 0;
+    for (std::size_t t = 0; t < v.tets.size(); ++t) {
+      const bool bad = v.tetMinDihedralDeg[t] < 5.0 || v.tetRadiusEdge[t] > 2.0;
+      for (std::size_t skip = 0; skip < 4; ++skip) {
+        std::array<int, 3> key{};
+        std::size_t c = 0;
+        for (std::size_t j = 0; j < 4; ++j)
+          if (j != skip) key[c++] = v.tets[t][j];
+        bool onFace = false;
+        for (int f = 0; f < 6 && !onFace; ++f)
+          onFace = inPlane(key[0], f) && inPlane(key[1], f) && inPlane(key[2], f);
+        if (!onFace) continue;
+        const Vec3 &a = v.nodes[static_cast<std::size_t>(key[0])],
+                   &b = v.nodes[static_cast<std::size_t>(key[1])],
+                   &cc = v.nodes[static_cast<std::size_t>(key[2])];
+        const double la = (b - cc).norm(), lb = (a - cc).norm(), lc = (a - b).norm();
+        const double ratio = la * lb * lc / (2.0 * (b - a).cross(cc - a).norm()) / std::min({la, lb, lc});
+        std::sort(key.begin(), key.end());
+        if (faceTris.insert(key).second && ratio > 1.5) ++badFaceTris;
+        if (bad) ++(ratio > 1.5 ? badOnBad : badOnGood);
+      }
+    }
+    std::printf(
+        "box-face triangles: %zu, %zu with radius-edge > 1.5; bad tetrahedra on a box-face triangle: %zu on "
+        "a good one, %zu on a bad one\n",
+        faceTris.size(), badFaceTris, badOnGood, badOnBad);
+  }
   std::sort(gaps.begin(), gaps.end());
   if (!gaps.empty())
     std::printf(

@@ -3,6 +3,7 @@
 
 #include "jointmesh/core/Diagnostics.h"
 #include "mesh/TriangulateConstrained.h"
+#include "volume/RefineBoxFace.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,8 @@ namespace jointmesh {
 namespace {
 
 using Edge = std::array<int, 2>;
+constexpr double kFaceRadiusEdge = 1.1;  // the box faces' triangles' target (a smallest angle of 27 degrees)
+constexpr int kFaceRounds = 12;
 
 Edge Key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 double Bound(const Box& box, int face) { return (face % 2) ? box.hi[face / 2] : box.lo[face / 2]; }
@@ -189,9 +192,21 @@ void TriangulateFace(Builder& b, int face, const std::vector<std::vector<int>>& 
     for (const Edge& e : edges) l.push_back({local.at(e[0]), local.at(e[1])});
     return l;
   };
-  std::vector<std::array<int, 3>> tris;
-  TriangulateConstrained(xy, toLocal(boundary), toLocal(traces), tris);
-  for (const auto& t : tris)
+  FaceMesh2 mesh{xy, toLocal(boundary), toLocal(traces), {}};
+  TriangulateConstrained(mesh.xy, mesh.boundary, mesh.traces, mesh.triangles);
+  // TetGen may not split a box-face triangle (-Y), and a tetrahedron on one is no better than it
+  // (its circumradius is at least the triangle's, its shortest edge at most the triangle's): the
+  // fill's badly shaped triangles made most of the bad tetrahedra at the box faces.
+  const Vec2 lo(b.box.lo[u], b.box.lo[v]), hi(b.box.hi[u], b.box.hi[v]);
+  RefineBoxFace(mesh, lo, hi, kFaceRadiusEdge, kFaceRounds);
+  for (std::size_t i = xy.size(); i < mesh.xy.size(); ++i) {
+    Vec3 p;
+    p[a] = Bound(b.box, face);
+    p[u] = mesh.xy[i][0];
+    p[v] = mesh.xy[i][1];
+    points.push_back(b.Add(p));
+  }
+  for (const auto& t : mesh.triangles)
     b.out.triangles.push_back({points[static_cast<std::size_t>(t[0])], points[static_cast<std::size_t>(t[1])],
                                points[static_cast<std::size_t>(t[2])]});
 }
