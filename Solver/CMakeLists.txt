@@ -58,7 +58,6 @@ add_library(JointMeshSolver SHARED
   src/conforming/SmallFeatures.cpp
   src/conforming/DiscretizeGraphs.cpp
   src/conforming/SizeField.cpp
-  src/conforming/SizeFieldProximity.cpp
   src/conforming/CornerNodes.cpp
   src/conforming/SeedInterior.cpp
   src/conforming/RelaxInterior.cpp

@@ -42,10 +42,6 @@ void CheckOptions(const MeshOptions& o) {
   if (!(f.intersectionRefinement >= 1) || !std::isfinite(f.intersectionRefinement))
     bad("IntersectionRefinement must be >= 1");
   if (!(f.gradation > 0) || !std::isfinite(f.gradation)) bad("SizeGradation must be > 0");
-  if (f.proximity && !(f.proximityAngleDeg > 0 && f.proximityAngleDeg <= 90))
-    bad("ProximityAngle must be in (0, 90] degrees");
-  if (f.proximity && !(f.proximityMinimum > 0 && f.proximityMinimum <= 1))
-    bad("ProximityMinimum must be in (0, 1]");
   if (o.geometry.clipToDomain && o.geometry.domain && !o.geometry.domain->IsValid())
     bad("DomainBounds must have min <= max");
 }

@@ -176,15 +176,8 @@ struct SizeFieldOptions {
   /// g > 0: the size grows by g per unit length away from a smaller size (an intersection line,
   /// a smaller joint's nodes on a shared piece), h(x) = min(h_j, h_i + g |x - x_i|).
   double gradation = 0.5;
-  /// Proximity (issue 14, for the volume mesh): where another joint less than proximityAngleDeg
-  /// from a joint's plane comes closer than the joint's spacing h, the size there drops to that
-  /// distance, at least proximityMinimum * h, graded by `gradation`. Nearly parallel joints a
-  /// quarter of the spacing apart otherwise leave flat tetrahedra between them. Off by default.
-  bool proximity = false;
-  double proximityAngleDeg = 15.0;  ///< in (0, 90]
-  double proximityMinimum = 0.25;   ///< in (0, 1]
   /// False for the defaults: the pipeline is then exactly the uniform one.
-  bool Active() const { return mode != SizeFieldMode::Uniform || intersectionRefinement > 1.0 || proximity; }
+  bool Active() const { return mode != SizeFieldMode::Uniform || intersectionRefinement > 1.0; }
 };
 
 /// Every option with its default. The filter's C++ initialisers and the ParaView XML use the

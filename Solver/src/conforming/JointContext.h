@@ -4,7 +4,6 @@
 /// @brief What one joint's interior steps read (JointContext) and what they make (JointMesh).
 
 #include "conforming/DiscretizeGraphs.h"
-#include "conforming/SizeFieldProximity.h"
 #include "geometry/PolygonLocator.h"
 #include "jointmesh/MeshOptions.h"
 #include "jointmesh/core/Diagnostics.h"
@@ -38,8 +37,6 @@ struct JointContext {
   double dMax;                              ///< the network's largest joint diameter
   const MeshOptions& options;
   const ConformingOptions& conf;  ///< options.conforming
-  /// The size field's proximity sources of this joint (SizeFieldOptions::proximity), or none.
-  const std::vector<SizeSource>* proximity = nullptr;
 };
 
 /// A joint's 2D nodes between steps: its 1D nodes [0, n1) then the interior nodes, and which

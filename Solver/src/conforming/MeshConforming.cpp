@@ -72,24 +72,13 @@ struct Network {
         acute(AcuteWedges(g, d.features, radii)),
         order(LargestFirst(g)),
         owner(JointOwners(g, o.distributed, radii)),
-        threads(o.numberOfThreads > 0 ? o.numberOfThreads : omp_get_max_threads()),
-        proximity(ProximitySources(g, radii, o.sizeField)) {}
+        threads(o.numberOfThreads > 0 ? o.numberOfThreads : omp_get_max_threads()) {}
 
   bool Owned(std::size_t k) const { return owner[k] == options.distributed.rank; }
 
   JointContext Joint(std::size_t k) const {
-    return {geometry.joints[k],
-            locators[k],
-            k,
-            d,
-            d.joints[k],
-            boundaryShared[k],
-            acute[k],
-            radii[k],
-            dMax,
-            options,
-            options.conforming,
-            proximity[k].empty() ? nullptr : &proximity[k]};
+    return {geometry.joints[k], locators[k], k,    d,       d.joints[k],       boundaryShared[k],
+            acute[k],           radii[k],    dMax, options, options.conforming};
   }
 
   const NetworkGeometry& geometry;
@@ -103,8 +92,6 @@ struct Network {
   const std::vector<int> order;  // joint indices, largest first (load balance)
   const std::vector<int> owner;  // per joint: the rank that meshes it (BalanceJoints)
   const int threads;             // OpenMP threads over joints
-  // per joint: the size field's proximity sources (empty unless SizeFieldOptions::proximity)
-  const std::vector<std::vector<SizeSource>> proximity;
 };
 
 // body() for joint k; under MPI an exception from it is given the joint's id (the other ranks

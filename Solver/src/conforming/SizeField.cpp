@@ -16,8 +16,6 @@ SizeField::SizeField(const JointContext& ctx)
     const double h = ctx.d.nodeSize[static_cast<std::size_t>(ctx.jn.nodes[i])];
     if (h < 0.99 * h0_) sources_.push_back({h, ctx.jn.nodes2d[i]});
   }
-  if (ctx.proximity)
-    for (const SizeSource& s : *ctx.proximity) sources_.push_back({s.size, s.at});
   // Beyond h0 / g from a source its h_i + g d exceeds h0: only the cells within that reach count.
   constexpr std::size_t kGridFrom = 32;
   if (sources_.size() >= kGridFrom && grading_ > 0) {
