@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 int main(int argc, char** argv) {
@@ -160,6 +161,22 @@ int main(int argc, char** argv) {
       if (!joints.nodeOnIntersection[static_cast<std::size_t>(n)])
         jointOfNode[static_cast<std::size_t>(n)] = j;
   }
+  // Joint pairs that share a node (they touch or cross: an intersection line between them).
+  std::set<std::pair<int, int>> touching;
+  {
+    std::vector<std::vector<int>> jointsAt(joints.nodes.size());
+    for (std::size_t t = 0; t < joints.triangles.size(); ++t)
+      for (int n : joints.triangles[t]) {
+        auto& list = jointsAt[static_cast<std::size_t>(n)];
+        if (std::find(list.begin(), list.end(), joints.triangleJointId[t]) == list.end())
+          list.push_back(joints.triangleJointId[t]);
+      }
+    for (const auto& list : jointsAt)
+      for (int x : list)
+        for (int y : list)
+          if (x != y) touching.emplace(x, y);
+  }
+  std::size_t nearlyParallelTouching = 0;
   std::size_t byAngle[4] = {0, 0, 0, 0}, onBoxFaces = 0;
   std::vector<double> gaps;  // the < 15 degrees ones: shortest edge from one joint to the other  // < 15,
                              // 15-30, 30-60, >= 60 degrees
@@ -185,6 +202,10 @@ int main(int argc, char** argv) {
         }
     ++byAngle[smallest < 15 ? 0 : smallest < 30 ? 1 : smallest < 60 ? 2 : 3];
     if (smallest >= 15) continue;
+    bool touch = false;
+    for (int x : js)
+      for (int y : js) touch = touch || touching.count({x, y}) > 0;
+    nearlyParallelTouching += touch;
     // How far apart the two joints are there: the shortest edge between nodes of different joints.
     double gap = 1e300;
     for (int x : v.tets[t])
@@ -237,6 +258,8 @@ int main(int argc, char** argv) {
         "a good one, %zu on a bad one\n",
         faceTris.size(), badFaceTris, badOnGood, badOnBad);
   }
+  std::printf("  of those < 15 deg: %zu between joints that touch or cross (an intersection line)\n",
+              nearlyParallelTouching);
   std::sort(gaps.begin(), gaps.end());
   if (!gaps.empty())
     std::printf(
