@@ -98,6 +98,7 @@ target_include_directories(TestDistributedConforming PRIVATE "${PROJECT_SOURCE_D
 if(JOINTMESH_WITH_VOLUME)
   jointmesh_solver_test(volume/TestMeshVolume.cpp)
   jointmesh_solver_test(volume/TestVolumeGradation.cpp)
+  jointmesh_solver_test(volume/TestRefineBoxFace.cpp)
   # The volume .msh read back by the real gmsh (python3-gmsh), label "outputs".
   add_executable(VolumeToGmsh volume/VolumeToGmsh.cpp)
   target_link_libraries(VolumeToGmsh PRIVATE JointMesh::Solver)

@@ -21,7 +21,9 @@ struct BoxSurface {
 /// Triangulates the six faces of `box`: every joint node on a face (within `tolerance`) is a node
 /// of the face's mesh and every joint-mesh edge on a face is a mesh edge (a constraint); the box
 /// edges are split at the joint nodes on them and at the size; the faces are filled with points
-/// at least 0.8 h apart (h from `size`), then triangulated by constrained Delaunay.
+/// at least 0.8 h apart (h from `size`), triangulated by constrained Delaunay and refined
+/// (RefineBoxFace: circumcentres of triangles above radius-edge 1.1 that split no constraint),
+/// since TetGen may split no box-face triangle and no tetrahedron on one is better than it.
 /// Throws JointMeshError when a node is outside the box or a joint triangle lies in a box face.
 BoxSurface TriangulateBoxFaces(const std::vector<Vec3>& nodes,
                                const std::vector<std::array<int, 3>>& triangles, const Box& box,

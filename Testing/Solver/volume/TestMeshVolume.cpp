@@ -137,14 +137,16 @@ TEST(MeshVolume, Dfn128InItsBox) {
   const MeshResult joints = MeshJoints(test::LoadCase("dfn128"), box);
   const VolumeMesh v = MeshVolume(joints, box, VolumeOptions{});
   ExpectValidVolume(joints, v, box);
-  // Measured 0.99687 (797,430 tetrahedra, 2,500 bad): the 0.999 is not reached. Where the
-  // bad ones are (bench/BenchVolume): 1,002 span two joints less than 15 degrees apart (nearly
-  // parallel joints 0.03 apart in the median, a quarter of the spacing), 436 two joints >= 60 degrees apart
-  // at the short edges next to intersection lines, 84 lie on one of the 42 joint triangles whose own
-  // radius-edge exceeds 2, 614 have three nodes on the box faces. TetGen's -O10, -o/150, a finer
-  // -q1.3/12 or a size field inside (gradeInside: 1.3-1.9 M tetrahedra) leave about 2,500 of them:
-  // with -Y no facet may be split, and the joint mesh is kept as it is.
-  EXPECT_GE(v.report.fractionGood, 0.9965);
+  // Measured 0.99761 (808,096 tetrahedra, 1,929 bad, worst dihedral 0.58 deg): the 0.999
+  // is not reached. Where the bad ones are (bench/BenchVolume): 1,007 span two joints less than 15
+  // degrees apart, 809 of them joints that cross (the thin wedge at their intersection line, flat
+  // whatever the size), the rest at joint boundaries 0.03 from a nearly parallel joint; 436 two
+  // joints >= 60 degrees apart at the short edges next to intersection lines; 84 lie on one of the
+  // 42 joint triangles whose own radius-edge exceeds 2; 92 have three nodes on the box faces (614
+  // before the box faces' triangles were refined, RefineBoxFace). TetGen's -O10, -o/150, a finer
+  // -q1.3/12 or a size field inside leave about as many: with -Y no facet may be split, and the
+  // joint mesh is kept as it is.
+  EXPECT_GE(v.report.fractionGood, 0.9973);
   EXPECT_GT(v.report.worstDihedralDeg, 0.0);
 }
 
