@@ -7,8 +7,11 @@
 //
 // usage: BenchSizeField [joints=1000] [N=10] [k=2] [threads=0] [alpha=1.5] [side=30] [fine=0]
 // fine = 1 also runs the uniform mesh at the smallest joint's spacing D_min / N (slow).
+//        BenchSizeField --write out.csv [joints=1000] [alpha=1.5] [side=30]: the network as a CSV
+//        (for bench/sizefield_vs_gmsh.py), nothing meshed.
 #include "TestSupport.h"
 #include "jointmesh/MeshNetwork.h"
+#include "jointmesh/inputs/NetworkCsv.h"
 #include "jointmesh/inputs/StochasticNetwork.h"
 
 #include <Eigen/Geometry>
@@ -16,7 +19,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
+#include <string>
 
 using namespace jointmesh;
 
@@ -59,6 +64,14 @@ void Run(const char* label, const JointNetwork& net, const MeshOptions& o, doubl
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[1]) == "--write") {
+    std::ofstream out(argv[2]);
+    WriteNetworkCsv(
+        test::PowerLawNetwork(argc > 3 ? std::atoi(argv[3]) : 1000, argc > 4 ? std::atof(argv[4]) : 1.5,
+                              argc > 5 ? std::atof(argv[5]) : 30),
+        out);
+    return out ? 0 : 1;
+  }
   const int joints = argc > 1 ? std::atoi(argv[1]) : 1000;
   const double n = argc > 2 ? std::atof(argv[2]) : 10;
   const double k = argc > 3 ? std::atof(argv[3]) : 2;

@@ -250,9 +250,18 @@ class Discretizer {
         const Vec2 a = g.vertices2d[static_cast<std::size_t>(va)],
                    b = g.vertices2d[static_cast<std::size_t>(vb)];
         const double pieces = static_cast<double>(c.size() - 1);
+        // Graded nodes are not at equal steps: the 2D node is at the 3D node's parameter along
+        // the edge (i / pieces would put the 2D nodes where the 3D ones are not).
+        const bool graded = grading_ > 0 || sizes_;
+        const Vec3 &p0 = out_.nodes[static_cast<std::size_t>(c.front())],
+                   &p1 = out_.nodes[static_cast<std::size_t>(c.back())];
+        const double len2 = (p1 - p0).squaredNorm();
         int prev = local(c.front(), a);
         for (std::size_t i = 1; i < c.size(); ++i) {
-          const Vec2 q = i + 1 == c.size() ? b : Vec2(a + (static_cast<double>(i) / pieces) * (b - a));
+          const double t = graded && len2 > 0
+                               ? (out_.nodes[static_cast<std::size_t>(c[i])] - p0).dot(p1 - p0) / len2
+                               : static_cast<double>(i) / pieces;
+          const Vec2 q = i + 1 == c.size() ? b : Vec2(a + t * (b - a));
           const int cur = local(c[i], q);
           (g.edgeSegment[e] == -1 ? jn.boundaryEdges : jn.innerEdges).push_back({prev, cur});
           prev = cur;

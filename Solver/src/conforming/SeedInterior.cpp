@@ -110,6 +110,52 @@ class Seeder {
     return take;
   }
 
+  // The graded band next to each intersection line of the joint whose pieces are finer than the
+  // joint's size (issue 12): rows of particles parallel to the line on both sides, in blocks of
+  // rows at one spacing (a block of rows of spacing s, the triangles between two of its rows
+  // equilateral), each block 3/2 times the spacing of the one before, the first that of the line.
+  // A block ends after kRowsPerBlock rows and once the size field at the next row allows the next
+  // spacing, so the rows are never coarser than h(d); the rows end where the next spacing would
+  // reach the joint's size, and the lattice takes over. A block transition costs quality (the
+  // Delaunay triangles between rows of spacings s and 1.5 s average about 0.91, equal rows 1.0),
+  // hence blocks rather than a new spacing every row (which follows h(d) closer, at 0.89-0.90).
+  // Each point passes the random seeding's tests (inside, clearance, 0.75 (h_q + h_j) / 2 from
+  // the nodes so far, crossing lines' rows included) and is pinned (the relaxation and smoothing
+  // would spread it to the field's larger size) unless it is near another constraint (the
+  // joint's boundary at the line's ends, a crossing line), where the rows do not fit.
+  void Layers(double grading) {
+    const double h0 = size_.Full();
+    const int index = static_cast<int>(ctx_.index);
+    const PlanarPolygon& poly = ctx_.joint.polygon;
+    for (const IntersectionPolyline& line : ctx_.d.polylines) {
+      if ((line.jointA != index && line.jointB != index) || line.nodes.size() < 3) continue;
+      const Vec2 p0 = poly.plane.Project(ctx_.d.nodes[static_cast<std::size_t>(line.nodes.front())]);
+      const Vec2 p1 = poly.plane.Project(ctx_.d.nodes[static_cast<std::size_t>(line.nodes.back())]);
+      const double length = (p1 - p0).norm(), hLine = length / static_cast<double>(line.nodes.size() - 1);
+      if (!(hLine < 0.99 * h0)) continue;  // not graded
+      const Vec2 ex = (p1 - p0) / length, ey(-ex.y(), ex.x());
+      double d = 0, spacing = hLine;
+      int inBlock = 0;
+      for (int row = 1;; ++row) {
+        const double up = kBlockGrowth * spacing;
+        const bool grow =
+            inBlock >= kRowsPerBlock && hLine + grading * (d + kTransitionHeight * spacing) >= up;
+        if (grow && up >= 0.99 * h0) break;
+        d += grow ? kTransitionHeight * spacing : kRowHeight * spacing;
+        if (grow) spacing = up, inBlock = 0;
+        ++inBlock;
+        const int n = std::max(1, static_cast<int>(std::lround(length / spacing)));
+        const double shift = (row % 2) * 0.5;
+        for (int m = 0; m <= n; ++m) {
+          const double t = (m + shift) * length / n;
+          if (t <= 0 || t >= length) continue;
+          TryLayerPoint(p0 + t * ex + d * ey, d, spacing);
+          TryLayerPoint(p0 + t * ex - d * ey, d, spacing);
+        }
+      }
+    }
+  }
+
   // Uniform points in the joint's box until `requested` particles (corner nodes excluded) are
   // placed or the distance factor would go under 0.25.
   void Random(std::size_t requested, std::size_t nCorner, detail::Random& rng) {
@@ -148,6 +194,28 @@ class Seeder {
   }
 
  private:
+  static constexpr double kRowHeight = 0.8660254037844386;  // sqrt(3) / 2: equal rows
+  static constexpr double kTransitionHeight = 1.1;          // from rows s to 1.5 s, in s (best mean)
+  static constexpr double kBlockGrowth = 1.5;
+  static constexpr int kRowsPerBlock = 2;
+
+  // A row point at distance `d` from its line, of the row's spacing h: kept as Random would keep
+  // a point of size h (factor 0.75), pinned when no constraint but its own line is within 2 h.
+  void TryLayerPoint(const Vec2& q, double d, double h) {
+    constexpr double factor = 0.75;
+    if (!ctx_.locator.Contains2d(q)) return;
+    const double clearance = std::max(0.5 * factor * h, ctx_.conf.edgeClearance * 0.5 * h);
+    const double toEdges = edges_.Distance(q, 2 * h);
+    if (toEdges < clearance) return;
+    bool ok = true;
+    seeds_.grid.Visit(q, factor * 0.5 * (h + size_.Full()), [&](int i) {
+      ok = ok && (seeds_.pts[static_cast<std::size_t>(i)] - q).norm() >=
+                     factor * 0.5 * (h + seeds_.sizes[static_cast<std::size_t>(i)]);
+    });
+    // The own line is at d; another constraint closer than min(d, 2 h) leaves the point free.
+    if (ok) seeds_.Add(q, h, toEdges >= std::min(d, 2 * h) * (1 - 1e-9) ? 1 : 0);
+  }
+
   // The lattice points at a given spacing that the random seeding would accept (inside, 1.3 r
   // from the nodes so far, 0.65 r from the constraints, where the size is the full 2r).
   std::vector<Vec2> LatticePoints(const LatticeFrame& f, double shiftFraction, double spacing) const {
@@ -200,6 +268,8 @@ void SeedInterior(const JointContext& ctx, const ConstraintGrid& edges, const Si
   if (ctx.options.sizeField.Active() && !size.Uniform())
     onLattice = std::min(onLattice, InteriorCountOf(ctx.conf.count, ctx.joint.polygon.Area(), ctx.r,
                                                     nBoundary, n1 - nBoundary));
+  // The graded band's rows first: the lattice then keeps 1.3 r from them.
+  if (ctx.options.sizeField.Active() && !size.Uniform()) seeder.Layers(ctx.options.sizeField.gradation);
   if (ctx.conf.seeding == ConformingSeeding::Lattice && onLattice > 0)
     out.onLattice = seeder.Lattice(onLattice, nBoundary, rng);
   seeder.Random(out.requested, nCorner, rng);

@@ -46,7 +46,10 @@ std::size_t InteriorCountOf(InteriorCount rule, double area, double r, std::size
 std::size_t RequestedCount(const JointContext& ctx, const SizeField& size, const Box2& box,
                            std::size_t nBoundary);
 
-/// Seeds out.requested interior particles (less the corner nodes already in `seeds`), first on
+/// Seeds out.requested interior particles (less the corner nodes already in `seeds`): with the
+/// size field active and graded 1D nodes, first rows parallel to every graded intersection line
+/// (blocks of two rows at one spacing, each block 1.5 times the one before, from the line's
+/// spacing up to the joint's; pinned; docs/CONFORMING.md), then on
 /// the lattice (ConformingSeeding::Lattice), then uniform points in the joint's box from the
 /// joint's own generator (seed, joint index), each kept inside the joint, 0.65 (h_q + h_j) from
 /// every node j so far and the clearance from the constraint pieces; after 2000 misses the

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -117,7 +118,46 @@ TEST(SizeField, IntersectionRefinementGivesAQuarterOnTheLineAndHFarFromIt) {
   // Node sizes: h / k on the line, h far from it.
   EXPECT_NEAR(m.report.smallestSize, h / k, 1e-12);
   EXPECT_NEAR(m.report.largestSize, h, 1e-12);
-  EXPECT_GE(m.report.quality.meanQ, 0.93);  // 0.939 measured: the graded band is seeded at random
+  EXPECT_GE(m.report.quality.meanQ, 0.965);  // 0.969 measured (0.939 with a random band)
+}
+
+// Radius ratio 2 r_in / R of a triangle of the mesh (1 equilateral, 0 degenerate).
+double RadiusRatio(const MeshResult& m, const std::array<int, 3>& t) {
+  const Vec3 &p = m.nodes[static_cast<std::size_t>(t[0])], &q = m.nodes[static_cast<std::size_t>(t[1])],
+             &s = m.nodes[static_cast<std::size_t>(t[2])];
+  const double a = (q - s).norm(), b = (s - p).norm(), c = (p - q).norm();
+  return (b + c - a) * (c + a - b) * (a + b - c) / (a * b * c);
+}
+
+// The graded band next to the line (k = 4, g = 0.5, triangles whose centroid is within 0.5 of
+// it, both joints): rows parallel to the line (SeedInterior's Layers) and 2D boundary nodes where
+// the graded 3D ones are (DiscretizeGraphs) make it nearly as good as the rest.
+TEST(SizeField, TheGradedBandNextToTheLineIsWellShaped) {
+  const MeshResult m = MeshNetwork(CrossingSquares(), Refined(4, 0.5));
+  std::vector<double> band, all;
+  for (const auto& t : m.triangles) {
+    const Vec3 c = (m.nodes[static_cast<std::size_t>(t[0])] + m.nodes[static_cast<std::size_t>(t[1])] +
+                    m.nodes[static_cast<std::size_t>(t[2])]) /
+                   3.0;
+    const double q = RadiusRatio(m, t);
+    all.push_back(q);
+    if (std::hypot(c.x(), c.z()) < 0.5) band.push_back(q);
+  }
+  ASSERT_GT(band.size(), 500u);
+  const auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  std::sort(band.begin(), band.end());
+  const double p01 = band[band.size() / 100];
+  std::printf("band: %zu triangles, mean %.4f, p01 %.4f, min %.4f; all: %zu, mean %.4f\n", band.size(),
+              mean(band), p01, band.front(), all.size(), mean(all));
+  // Measured 0.972, 0.819, 0.969 (random band and uniform 2D boundary nodes: 0.892, 0.368, 0.939).
+  EXPECT_GE(mean(band), 0.97);
+  EXPECT_GE(p01, 0.80);
+  EXPECT_GE(band.front(), 0.6);  // 0.731
+  EXPECT_GE(mean(all), 0.965);
 }
 
 // By joint size: a 2 x 2 joint crossing the middle of a 20 x 20 one gets nodes at its own
