@@ -31,3 +31,10 @@ if(JOINTMESH_WITH_VOLUME)
   target_link_libraries(BenchVolume PRIVATE JointMeshTestSupport)
   jointmesh_warnings(BenchVolume)
 endif()
+
+# CGAL's 2D mesher (Delaunay_mesher_2 + Lloyd) against the conforming path on one joint
+# (issue 12); CGAL is allowed here (scripts/check-style.sh), the solver keeps it in mesh/.
+find_package(CGAL REQUIRED)
+add_executable(BenchCgalMesher BenchCgalMesher.cpp)
+target_link_libraries(BenchCgalMesher PRIVATE JointMeshTestSupport CGAL::CGAL)
+jointmesh_warnings(BenchCgalMesher)

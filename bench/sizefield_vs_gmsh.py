@@ -7,23 +7,30 @@ intersection curve min(h_j of its fractures) / k, growing by g per unit length a
 
 gmsh gets the polygons as OpenCASCADE plane surfaces, fragmented together (the intersection
 curves are shared, as JointMesh's are). An intersection curve is a curve of the fragments that
-bounds (or is embedded in) pieces of two or more input fractures. The size is given in one of two ways (--sizes):
+bounds (or is embedded in) pieces of two or more input fractures. The size is given in one of three ways (--sizes; both = points
+and callback):
   fields:   a Constant field per fracture (VIn = h_j on its surfaces and their boundaries), a
             Distance + Threshold field per intersection curve (h_c at the curve, growing linearly
             with slope g up to the largest h_j of its fractures), all combined by a Min field as
             the background mesh. A Threshold reaches every surface near the curve in 3D, also
             another fracture passing close by (JointMesh grades inside the joint only).
+  points:   Mesh.MeshSizeFromPoints: every geometry point of the fragments gets the smallest
+            h_j of the fractures at it, extended from the boundary into the surfaces
+            (MeshSizeExtendFromBoundary), and the Distance + Threshold fields above on the
+            intersection curves (no Constant fields: 1,000 of them make every size query loop
+            over 1,000 fields; that run was stopped after 15 minutes).
   callback: the same sizes from gmsh.model.mesh.setSizeCallback, per entity: h(x) = min over the
             fractures f of the entity of min(h_f, h_c + g dist(x, c)) over the intersection curves
             c on f (JointMesh's rule: the grading stays inside each joint).
-Mesh.MeshSizeFromPoints, FromCurvature and ExtendFromBoundary are off, one thread, gmsh's
+Mesh.MeshSizeFromPoints and ExtendFromBoundary are off but with `points`, FromCurvature off,
+one thread, gmsh's
 default 2D algorithm. gmsh's time is the fragment plus the 2D mesh; JointMesh's the
 MeshNetwork total of BenchSizeField's "by joint size + k" run (same N, k, g = 0.5).
 Prints for each: nodes, seconds, radius ratio (mean, 1st percentile), triangles with an angle
 under 20 degrees, fractures kept (with at least one triangle); --repeat N gives min and max times.
 
 Usage: bench/sizefield_vs_gmsh.py --bench build/bench/BenchSizeField [--n 10] [--k 2]
-       [--sizes fields|callback|both] [--repeat 1] [--threads 2] [--gmsh-timeout 3600]
+       [--sizes fields|points|callback|both] [--repeat 1] [--threads 2] [--gmsh-timeout 3600]
 Needs numpy and the gmsh module from PyPI (`python3 -m pip install gmsh numpy`) for the python3
 that runs this script."""
 import argparse
@@ -88,13 +95,20 @@ for c, fs in curve_fr.items():
     a = np.array(gmsh.model.getValue(0, abs(b[0][1]), []))
     e = np.array(gmsh.model.getValue(0, abs(b[1][1]), []))
     inter[c] = (a, e, min(hj[f] for f in fs) / k, max(hj[f] for f in fs))
-gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
+gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 1 if mode == "points" else 0)
 gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 0)
-gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 0)
-if mode == "fields":
+gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 1 if mode == "points" else 0)
+if mode in ("fields", "points"):
     fld = gmsh.model.mesh.field
     ids = []
-    for f, ss in fr_surfaces.items():
+    if mode == "points":  # every geometry point: the smallest h_j of the fractures at it
+        point_h = {}
+        for c, fs in curve_fr.items():
+            for _, p in gmsh.model.getBoundary([(1, c)], oriented=False):
+                point_h[abs(p)] = min([point_h.get(abs(p), 1e22)] + [hj[f] for f in fs])
+        for p, h in point_h.items():
+            gmsh.model.mesh.setSize([(0, p)], h)
+    for f, ss in (fr_surfaces.items() if mode == "fields" else ()):
         i = fld.add("Constant")
         fld.setNumber(i, "VIn", hj[f])
         fld.setNumbers(i, "SurfacesList", ss)
@@ -113,9 +127,10 @@ if mode == "fields":
         fld.setNumber(t, "DistMax", max((hmax - hc) / g, 1e-9))
         fld.setNumber(t, "StopAtDistMax", 1)
         ids.append(t)
-    m = fld.add("Min")
-    fld.setNumbers(m, "FieldsList", ids)
-    fld.setAsBackgroundMesh(m)
+    if ids:
+        m = fld.add("Min")
+        fld.setNumbers(m, "FieldsList", ids)
+        fld.setAsBackgroundMesh(m)
 else:
     segs = {}  # fracture -> arrays of its intersection curves: a, b - a, h_c
     for c, (a, e, hc, _) in inter.items():
@@ -207,12 +222,12 @@ def main():
     ap.add_argument("--bench", default=os.path.join(ROOT, "build/bench/BenchSizeField"))
     ap.add_argument("--n", type=float, default=10)
     ap.add_argument("--k", type=float, default=2)
-    ap.add_argument("--sizes", choices=["fields", "callback", "both"], default="both")
+    ap.add_argument("--sizes", choices=["fields", "points", "callback", "both"], default="both")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--gmsh-timeout", type=float, default=3600)
     args = ap.parse_args()
-    modes = ["fields", "callback"] if args.sizes == "both" else [args.sizes]
+    modes = ["points", "callback"] if args.sizes == "both" else [args.sizes]
     with tempfile.TemporaryDirectory() as tmp:
         csv = os.path.join(tmp, "powerlaw.csv")
         subprocess.run([args.bench, "--write", csv], check=True)
@@ -222,7 +237,11 @@ def main():
             walls.setdefault("JointMesh", []).append(j["wall"])
             print(line(f"JointMesh ({args.threads} thr)", j), flush=True)
             for mode in modes:
-                g = run_gmsh(csv, args.n, args.k, mode, args.gmsh_timeout)
+                try:
+                    g = run_gmsh(csv, args.n, args.k, mode, args.gmsh_timeout)
+                except subprocess.TimeoutExpired:
+                    print(f"gmsh {mode}: no mesh within {args.gmsh_timeout:g} s", flush=True)
+                    continue
                 walls.setdefault(f"gmsh {mode}", []).append(g["wall"])
                 print(line(f"gmsh {mode} (1 thr)", g) + f"  (fragment {g['fragment']:.2f} s, "
                       f"{g['intersection_curves']} intersection curves)", flush=True)

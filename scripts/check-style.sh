@@ -25,6 +25,7 @@ set -euo pipefail
 CGAL_ALLOWED=(
   'Solver/src/geometry/ExactPredicates.cpp'
   'Solver/src/mesh/*'
+  'bench/BenchCgalMesher.cpp'
 )
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
