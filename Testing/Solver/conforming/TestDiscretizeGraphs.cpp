@@ -209,5 +209,40 @@ TEST(Conforming1D, SmallFeaturesAreReported) {
   EXPECT_TRUE(named);
 }
 
+// Graded edges (the size field's h / k on an intersection, growing by g along the boundary from
+// the line's ends) have unequal pieces in 3D; each joint's 2D nodes must be where the 3D nodes
+// are (they were at equal steps, which distorted the joint's triangles in 3D).
+TEST(DiscretizeGraphs, GradedNodesAreAtTheSamePlaceIn2DAndIn3D) {
+  JointNetwork net;
+  net.joints.push_back(MakeJoint(1, {-5, -5, 0, 5, -5, 0, 5, 5, 0, -5, 5, 0}));
+  net.joints.push_back(MakeJoint(2, {0, -5, -5, 0, 5, -5, 0, 5, 5, 0, -5, 5}));
+  Case c;
+  c.geometry = PrepareNetwork(net, GeometryOptions{});
+  c.graphs = BuildJointGraphs(c.geometry);
+  GradedSizes sizes;
+  sizes.jointSpacing = {0.5, 0.5};
+  sizes.intersectionRefinement = 4;
+  sizes.gradation = 0.5;
+  c.d = DiscretizeGraphs(c.geometry, c.graphs, 0.5, 0.5, 20.0, 0.0, &sizes);
+  ASSERT_EQ(c.d.joints.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const JointNodes1D& jn = c.d.joints[k];
+    const PlanarPolygon& poly = c.geometry.joints[k].polygon;
+    double shortest = INFINITY, longest = 0;
+    for (const auto& e : jn.boundaryEdges) {
+      const double l =
+          (jn.nodes2d[static_cast<std::size_t>(e[0])] - jn.nodes2d[static_cast<std::size_t>(e[1])]).norm();
+      shortest = std::min(shortest, l);
+      longest = std::max(longest, l);
+    }
+    EXPECT_LT(shortest, 0.2);  // graded from the line's ends (0.167; 0.5 without grading)
+    EXPECT_GT(longest, 0.45);
+    for (std::size_t i = 0; i < jn.nodes.size(); ++i)
+      EXPECT_LT((poly.plane.Lift(jn.nodes2d[i]) - c.d.nodes[static_cast<std::size_t>(jn.nodes[i])]).norm(),
+                1e-9)
+          << "joint " << k << " node " << i;
+  }
+}
+
 }  // namespace
 }  // namespace jointmesh
