@@ -53,6 +53,11 @@ struct JointMesh {
   std::vector<Vec2> smoothed;                 ///< interior nodes after relaxation and smoothing
   std::vector<std::array<int, 2>> requests;   ///< shared 1D pieces (global ids) refinement would split
   std::vector<std::array<int, 3>> triangles;  ///< local: [0, n1D) the joint's 1D nodes, then interior
+  /// FinishJoint's constrained Delaunay triangles of the 1D and smoothed nodes (before the
+  /// refinement), numbered as `triangles`: the start of the joint's finish again after a shared
+  /// split (by flips, not from scratch). Empty when there are no split passes; MeshConforming
+  /// frees it before the assembly.
+  std::vector<std::array<int, 3>> smoothTriangles;
   std::size_t requested = 0, seeded = 0, removed = 0, onLattice = 0;
   RelaxReport relax;
   bool stalled = false;                ///< the relaxation stopped on ConformingOptions' stall criterion

@@ -191,6 +191,20 @@ std::vector<std::array<int, 2>> AllRequests(const RankExchange& ex, std::vector<
   return requests;
 }
 
+// Issue 18: a joint finished again after shared splits started from scratch (its numbering had
+// changed). Its new 1D nodes come after its old ones (SplitSharedPieces), so the triangles of
+// its smoothed nodes are renumbered (interior ids shift by the new 1D nodes) and given to
+// FinishJoint, whose flips put the new nodes in (RetriangulateConstrained): the same
+// constrained Delaunay triangles, without the triangulation from scratch.
+void StartFromSmoothTriangles(std::size_t n1Before, std::size_t n1Now, JointMesh& m) {
+  const int from = static_cast<int>(n1Before), shift = static_cast<int>(n1Now - n1Before);
+  m.triangles.swap(m.smoothTriangles);
+  m.smoothTriangles.clear();
+  for (auto& t : m.triangles)
+    for (int& v : t)
+      if (v >= from) v += shift;
+}
+
 // Shared pieces the local refinement of some joint wanted split: split in every joint that has
 // them, then the joints that changed are finished again from their smoothed interior nodes, in
 // parallel. Repeated while requests come, at most conf.splitPasses times. Returns the splits.
@@ -210,6 +224,8 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
         AllRequests(net.options.distributed, CollectRequests(meshes));
     if (requests.empty()) break;
     std::vector<char> changed(nJoints, 0);
+    std::vector<std::size_t> n1Before(nJoints);
+    for (std::size_t k = 0; k < nJoints; ++k) n1Before[k] = net.d.joints[k].nodes.size();
     splits += SplitSharedPieces(requests, net.d, changed);
     net.boundaryShared = SharedBoundaryPieces(net.d);
     for (JointMesh& m : meshes) m.requests.clear();
@@ -221,6 +237,7 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
       errors.Run([&] {
         const detail::Stopwatch watch;
         OnJoint(net, k, [&] {
+          StartFromSmoothTriangles(n1Before[k], net.d.joints[k].nodes.size(), meshes[k]);
           FinishJoint(net.Joint(k), meshes[k]);
           return 0;
         });
@@ -299,6 +316,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   const RankExchange& ex = options.distributed;
   if (ex.ranks > 1) report.aborted = ex.sumAll({report.aborted ? 1.0 : 0.0})[0] > 0;
   const std::size_t splits = report.aborted ? 0 : SplitPasses(net, meshes, progress);
+  for (JointMesh& m : meshes) std::vector<std::array<int, 3>>().swap(m.smoothTriangles);
   if (!report.aborted) phaseDone(detail::ProgressShares::kSplitPassesEnd);
   result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);

@@ -57,6 +57,7 @@ void FinishJoint(const JointContext& ctx, JointMesh& out) {
   pts.insert(pts.end(), out.smoothed.begin(), out.smoothed.end());
   // From the smoothing's last triangles by flips where they still fit (issue 18).
   RetriangulateConstrained(pts, jn.boundaryEdges, jn.innerEdges, out.triangles);
+  if (conf.splitPasses > 0) out.smoothTriangles = out.triangles;
   out.interiorOnBoundary.assign(out.smoothed.size(), 0);
   out.requests.clear();
   if (conf.refineRounds > 0) RefineLocally(ctx, pts, out);

@@ -20,7 +20,10 @@ JointMesh MeshJointInterior(const JointContext& ctx, const std::function<bool()>
 /// One joint's final triangulation from its smoothed interior nodes (out.smoothed) and its
 /// current 1D nodes (ctx.jn, which the shared splits may have changed): constrained Delaunay,
 /// local refinement, quality smoothing. Fills out.interior, out.interiorOnBoundary,
-/// out.triangles and out.requests (sorted, unique).
+/// out.triangles and out.requests (sorted, unique), and out.smoothTriangles (with split
+/// passes). The constrained Delaunay triangulation starts from out.triangles by flips where they
+/// still fit (RetriangulateConstrained): the smoothing's last triangles, or after a shared split
+/// the earlier out.smoothTriangles renumbered (MeshConforming's SplitPasses).
 void FinishJoint(const JointContext& ctx, JointMesh& out);
 
 }  // namespace jointmesh

@@ -30,7 +30,10 @@ class FlipMesh {
   // splits it in three; between the ends a, b of a triangle's edge when the boundary edges have
   // (a, p) and (p, b) (a boundary piece split at p), it splits it in two. False when a point is
   // neither (outside the domain, on an inner edge, a duplicate): the caller starts afresh.
-  bool InsertUnused(const std::vector<std::array<int, 2>>& boundaryEdges) {
+  // A split inner piece (the inner edges have (a, p) and (p, b), a shared split of an intersection
+  // line) splits both triangles on a-b in two.
+  bool InsertUnused(const std::vector<std::array<int, 2>>& boundaryEdges,
+                    const std::vector<std::array<int, 2>>& innerEdges) {
     std::vector<char> used(pts_.size(), 0);
     for (const auto& t : tris_)
       for (int v : t)
@@ -38,20 +41,38 @@ class FlipMesh {
     for (const auto& t : tris_)
       for (int v : t)
         if (v < 0 || Idx(v) >= pts_.size()) return false;
-    // The unused points' neighbours along the boundary edges (a split piece: two of them).
-    std::vector<std::array<int, 2>> partner(pts_.size(), {-1, -1});
-    for (const auto& e : boundaryEdges)
-      for (int s = 0; s < 2; ++s) {
-        const int v = e[Idx(s)], w = e[Idx(1 - s)];
-        if (v < 0 || Idx(v) >= pts_.size() || used[Idx(v)]) continue;
-        auto& pp = partner[Idx(v)];
-        (pp[0] < 0 ? pp[0] : pp[1]) = w;
-      }
+    // The unused points' neighbours along the boundary edges and along the inner edges (a split
+    // piece: two of them); a third neighbour marks the point as neither (-2).
+    std::vector<std::array<int, 2>> partner(pts_.size(), {-1, -1}), innerPartner(pts_.size(), {-1, -1});
+    const auto collect = [&](const std::vector<std::array<int, 2>>& edges,
+                             std::vector<std::array<int, 2>>& to) {
+      for (const auto& e : edges)
+        for (int s = 0; s < 2; ++s) {
+          const int v = e[Idx(s)], w = e[Idx(1 - s)];
+          if (v < 0 || Idx(v) >= pts_.size() || used[Idx(v)]) continue;
+          auto& pp = to[Idx(v)];
+          if (pp[0] == -1)
+            pp[0] = w;
+          else if (pp[1] == -1)
+            pp[1] = w;
+          else
+            pp = {-2, -2};
+        }
+    };
+    collect(boundaryEdges, partner);
+    collect(innerEdges, innerPartner);
     for (std::size_t i = 0; i < pts_.size(); ++i) {
       if (used[i]) continue;
       const int p = static_cast<int>(i), a = partner[i][0], b = partner[i][1];
-      if (a >= 0 && b >= 0 ? SplitEdge(p, a, b) || SplitEdge(p, b, a) : SplitTriangle(p)) continue;
-      return false;
+      const int c = innerPartner[i][0], d = innerPartner[i][1];
+      bool done = false;
+      if (a >= 0 && b >= 0 && c == -1)
+        done = SplitEdge(p, a, b) || SplitEdge(p, b, a);
+      else if (c >= 0 && d >= 0 && a == -1)
+        done = SplitEdge(p, c, d) && SplitEdge(p, d, c);
+      else if (a == -1 && c == -1)
+        done = SplitTriangle(p);
+      if (!done) return false;
     }
     return true;
   }
@@ -220,7 +241,8 @@ bool RetriangulateConstrained(const std::vector<Vec2>& points,
     for (const Vec2& p : points) finite = finite && p.allFinite();
     std::vector<std::array<int, 3>> work = triangles;
     FlipMesh mesh(points, work);
-    if (finite && mesh.InsertUnused(boundaryEdges) && mesh.Build(boundaryEdges, innerEdges) && mesh.Flip()) {
+    if (finite && mesh.InsertUnused(boundaryEdges, innerEdges) && mesh.Build(boundaryEdges, innerEdges) &&
+        mesh.Flip()) {
       SortCanonical(work);
       triangles.swap(work);
       return true;

@@ -27,6 +27,11 @@ namespace jointmesh {
 /// move, such a set of triangles covers the domain exactly once (its winding number is 1 inside
 /// and every triangle counts +1). Otherwise, or when `triangles` is empty, it calls
 /// TriangulateConstrained.
+///
+/// Points that no earlier triangle uses are put in first: one strictly inside a triangle splits
+/// it in three; one that splits a boundary edge a-b into (a, p), (p, b) splits the triangle on
+/// a-b in two; one that splits an inner edge that way splits both triangles on a-b (the
+/// conforming method's shared splits); any other unused point makes it start from scratch.
 /// @param points #P by 2, the new positions (boundary and inner edge end points where they were)
 /// @param boundaryEdges, innerEdges as for TriangulateConstrained, the same as in the earlier call
 /// @param triangles in: #T by 3, the earlier triangles; out: the constrained Delaunay triangles

@@ -32,16 +32,17 @@ ConstrainedReport TriangulateConstrained(const std::vector<Vec2>& points,
   auto insertAll = [&](const std::vector<std::array<int, 2>>& edges, const char* kind) {
     for (std::size_t e = 0; e < edges.size(); ++e) {
       const int a = edges[e][0], b = edges[e][1];
-      const std::string name = std::string(kind) + " edge " + std::to_string(e) + " (points " +
-                               std::to_string(a) + ", " + std::to_string(b) + ")";
-      if (a < 0 || b < 0 || a >= np || b >= np)
-        throw JointMeshError("TriangulateConstrained: " + name + " refers to a point out of range");
-      if (handles[a] == handles[b])
-        throw JointMeshError("TriangulateConstrained: " + name + " has zero length");
+      // The edge's name only when it is needed (built for every edge, it was ~1% of a dense run).
+      const auto fail = [&](const char* why) {
+        throw JointMeshError("TriangulateConstrained: " + std::string(kind) + " edge " + std::to_string(e) +
+                             " (points " + std::to_string(a) + ", " + std::to_string(b) + ")" + why);
+      };
+      if (a < 0 || b < 0 || a >= np || b >= np) fail(" refers to a point out of range");
+      if (handles[a] == handles[b]) fail(" has zero length");
       try {
         cdt.insert_constraint(handles[a], handles[b]);
       } catch (const CDT::Intersection_of_constraints_exception&) {
-        throw JointMeshError("TriangulateConstrained: " + name + " crosses an earlier constraint edge");
+        fail(" crosses an earlier constraint edge");
       }
     }
   };
