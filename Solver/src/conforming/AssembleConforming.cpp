@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <omp.h>
+
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -240,7 +242,17 @@ void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D&
                                     geometry.joints[static_cast<std::size_t>(pl.jointB)].id, nodes});
   }
   report.particles = result.globalNodes;
-  result.triangleQuality = RadiusRatios(result.nodes, result.triangles);
+  // Per triangle in parallel (RadiusRatios' values; it was a serial pass at the end of the run).
+  const std::int64_t nTri = static_cast<std::int64_t>(result.triangles.size());
+  result.triangleQuality.resize(result.triangles.size());
+#pragma omp parallel for schedule(static) \
+    num_threads(options.numberOfThreads > 0 ? options.numberOfThreads : omp_get_max_threads())
+  for (std::int64_t t = 0; t < nTri; ++t) {
+    const auto& tri = result.triangles[static_cast<std::size_t>(t)];
+    result.triangleQuality[static_cast<std::size_t>(t)] = RadiusRatio(
+        result.nodes[static_cast<std::size_t>(tri[0])], result.nodes[static_cast<std::size_t>(tri[1])],
+        result.nodes[static_cast<std::size_t>(tri[2])]);
+  }
   report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
   Diagnostic summary;
   summary.message = SummaryLine(totals, d.nodes.size(), sharedSplits, geometry.joints.size());

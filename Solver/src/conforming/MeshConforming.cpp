@@ -263,13 +263,20 @@ void NodeSizes(const Network& net, MeshResult& result) {
     else
       byJoint[static_cast<std::size_t>(result.nodeFace[i])].push_back(i);
   }
-  for (std::size_t k = 0; k < byJoint.size(); ++k) {
+  // Joints in parallel, largest first (each writes only its own nodes' sizes).
+  detail::ParallelErrors errors;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
+  for (int o = 0; o < static_cast<int>(byJoint.size()); ++o) {
+    const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
     if (byJoint[k].empty()) continue;
-    const JointContext ctx = net.Joint(k);
-    const SizeField size(ctx);
-    for (std::size_t i : byJoint[k])
-      result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
+    errors.Run([&] {
+      const JointContext ctx = net.Joint(k);
+      const SizeField size(ctx);
+      for (std::size_t i : byJoint[k])
+        result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
+    });
   }
+  errors.Rethrow();
   if (n == 0) return;
   const auto [lo, hi] = std::minmax_element(result.nodeSize.begin(), result.nodeSize.end());
   result.report.smallestSize = *lo;

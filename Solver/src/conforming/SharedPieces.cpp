@@ -2,24 +2,33 @@
 #include "conforming/SharedPieces.h"
 
 #include <algorithm>
-#include <map>
+#include <cstdint>
 #include <utility>
 
 namespace jointmesh {
 
 std::vector<std::vector<char>> SharedBoundaryPieces(const Discretization1D& d) {
-  std::map<std::pair<int, int>, int> users;
+  // Every joint's pieces as sorted keys (a std::map of pairs before: ~1% of a dense network's
+  // run, serial, once per split pass); a boundary piece is shared when its key is there twice.
   auto key = [&](const JointNodes1D& jn, const std::array<int, 2>& e) {
-    const int a = jn.nodes[static_cast<std::size_t>(e[0])], b = jn.nodes[static_cast<std::size_t>(e[1])];
-    return std::make_pair(std::min(a, b), std::max(a, b));
+    const auto a = static_cast<std::uint32_t>(jn.nodes[static_cast<std::size_t>(e[0])]);
+    const auto b = static_cast<std::uint32_t>(jn.nodes[static_cast<std::size_t>(e[1])]);
+    return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
   };
+  std::vector<std::uint64_t> keys;
   for (const JointNodes1D& jn : d.joints) {
-    for (const auto& e : jn.boundaryEdges) ++users[key(jn, e)];
-    for (const auto& e : jn.innerEdges) ++users[key(jn, e)];
+    for (const auto& e : jn.boundaryEdges) keys.push_back(key(jn, e));
+    for (const auto& e : jn.innerEdges) keys.push_back(key(jn, e));
   }
+  std::sort(keys.begin(), keys.end());
   std::vector<std::vector<char>> shared(d.joints.size());
-  for (std::size_t k = 0; k < d.joints.size(); ++k)
-    for (const auto& e : d.joints[k].boundaryEdges) shared[k].push_back(users[key(d.joints[k], e)] > 1);
+  for (std::size_t k = 0; k < d.joints.size(); ++k) {
+    shared[k].reserve(d.joints[k].boundaryEdges.size());
+    for (const auto& e : d.joints[k].boundaryEdges) {
+      const auto range = std::equal_range(keys.begin(), keys.end(), key(d.joints[k], e));
+      shared[k].push_back(range.second - range.first > 1);
+    }
+  }
   return shared;
 }
 

@@ -129,20 +129,33 @@ class FlipMesh {
     }
     // out[start[v] ..] = the half-edges leaving v (each corner of a triangle has one), with the
     // point each one goes to.
-    std::vector<int> out(nh), to(nh), fill(start.begin(), start.end() - 1);
-    for (std::size_t h = 0; h < nh; ++h) {
-      const auto k = Idx(fill[Idx(From(h))]++);
-      out[k] = static_cast<int>(h);
-      to[k] = To(h);
-    }
+    // Half-edge 3t + i runs from corner kFrom[i] to corner kTo[i] (no division by 3: this loop
+    // and the next were most of the call on a dense network); the point and the half-edge side
+    // by side, one cache line per vertex.
+    static constexpr int kFrom[3] = {1, 2, 0}, kTo[3] = {2, 0, 1};
+    struct Out {
+      int to, half;
+    };
+    std::vector<Out> outs(nh);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < tris_.size(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        const std::array<int, 3>& tr = tris_[t];
+        outs[Idx(fill[Idx(tr[Idx(kFrom[i])])]++)] = {tr[Idx(kTo[i])], static_cast<int>(3 * t) + i};
+      }
     const auto find = [&](int from, int target) {
-      for (int k = start[Idx(from)]; k < start[Idx(from) + 1]; ++k)
-        if (to[Idx(k)] == target) return out[Idx(k)];
+      const Out* const end = outs.data() + start[Idx(from) + 1];
+      for (const Out* o = outs.data() + start[Idx(from)]; o != end; ++o)
+        if (o->to == target) return o->half;
       return -1;
     };
     twin_.assign(nh, -1);
     constrained_.assign(nh, 0);
-    for (std::size_t h = 0; h < nh; ++h) twin_[h] = find(To(h), From(h));
+    for (std::size_t t = 0; t < tris_.size(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        const std::array<int, 3>& tr = tris_[t];
+        twin_[3 * t + Idx(i)] = find(tr[Idx(kTo[i])], tr[Idx(kFrom[i])]);
+      }
     // An edge twice in one direction: the twin of one of them is not mutual (or, with no
     // reverse, one of them stays an unmarked open edge, below).
     for (std::size_t h = 0; h < nh; ++h)
@@ -193,8 +206,6 @@ class FlipMesh {
   int Corner(int h, int k) const {
     return tris_[static_cast<std::size_t>(h / 3)][static_cast<std::size_t>((h % 3 + k) % 3)];
   }
-  int From(std::size_t h) const { return Corner(static_cast<int>(h), 1); }
-  int To(std::size_t h) const { return Corner(static_cast<int>(h), 2); }
   static int Half(int t, int k) { return 3 * t + k; }
   static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
 
