@@ -127,6 +127,41 @@ TEST(RetriangulateConstrained, NewPointsAndSplitBoundaryPiecesAreInserted) {
   EXPECT_EQ(tris, fresh);
 }
 
+// A shared split of an intersection line: its piece (0.8, 0.5)-(0.9, 0.5) of the inner constraint
+// split at its middle, a new point numbered after the others (as MeshConforming's split passes
+// give it); both triangles on the piece are split, then flipped: the triangles from scratch.
+TEST(RetriangulateConstrained, SplitInnerPiecesAreInserted) {
+  for (unsigned seed : {11u, 12u, 13u}) {
+    Domain d = Rectangle(seed);
+    Tris tris;
+    TriangulateConstrained(d.pts, d.boundary, d.inner, tris);
+    const int nb = static_cast<int>(d.boundary.size()), a = nb + 3, b = nb + 4;
+    ASSERT_EQ(d.pts[static_cast<std::size_t>(a)], Vec2(0.8, 0.5));
+    const int m = static_cast<int>(d.pts.size());
+    d.pts.push_back(0.5 * (d.pts[static_cast<std::size_t>(a)] + d.pts[static_cast<std::size_t>(b)]));
+    Edges inner;
+    for (const auto& e : d.inner)
+      if (e[0] == a && e[1] == b) {
+        inner.push_back({a, m});
+        inner.push_back({m, b});
+      } else {
+        inner.push_back(e);
+      }
+    Tris fresh;
+    TriangulateConstrained(d.pts, d.boundary, inner, fresh);
+    Tris start = tris;
+    EXPECT_TRUE(RetriangulateConstrained(d.pts, d.boundary, inner, start)) << "seed " << seed;
+    EXPECT_EQ(start, fresh) << "seed " << seed;
+    // The same split with the new point far off the piece (0.4 above it) turns a triangle over:
+    // from scratch.
+    d.pts.back() = Vec2(0.85, 0.9);
+    TriangulateConstrained(d.pts, d.boundary, inner, fresh);
+    start = tris;
+    EXPECT_FALSE(RetriangulateConstrained(d.pts, d.boundary, inner, start)) << "seed " << seed;
+    EXPECT_EQ(start, fresh) << "seed " << seed;
+  }
+}
+
 TEST(RetriangulateConstrained, EmptyOrForeignTrianglesStartAfresh) {
   const Domain d = Rectangle(3);
   Tris fresh, tris;
