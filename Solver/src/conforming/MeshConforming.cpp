@@ -32,12 +32,18 @@ std::vector<detail::PolygonLocator> Locators(const NetworkGeometry& geometry) {
   return out;
 }
 
-std::vector<int> LargestFirst(const NetworkGeometry& geometry) {
+// The joints by their expected node count area / r_k^2, largest first (longest processing time
+// first: the dynamic schedule then ends on small joints). With one radius that is the order by
+// area; with the size field a small joint meshed finely comes before a big coarse one.
+std::vector<int> LargestFirst(const NetworkGeometry& geometry, const std::vector<double>& radii) {
   std::vector<int> order(geometry.joints.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::vector<double> work(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    order[k] = static_cast<int>(k);
+    work[k] = geometry.joints[k].polygon.Area() / (radii[k] * radii[k]);
+  }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return geometry.joints[static_cast<std::size_t>(a)].polygon.Area() >
-           geometry.joints[static_cast<std::size_t>(b)].polygon.Area();
+    return work[static_cast<std::size_t>(a)] > work[static_cast<std::size_t>(b)];
   });
   return order;
 }
@@ -70,7 +76,7 @@ struct Network {
         locators(Locators(g)),
         boundaryShared(SharedBoundaryPieces(d)),
         acute(AcuteWedges(g, d.features, radii)),
-        order(LargestFirst(g)),
+        order(LargestFirst(g, radii)),
         owner(JointOwners(g, o.distributed, radii)),
         threads(o.numberOfThreads > 0 ? o.numberOfThreads : omp_get_max_threads()) {}
 
