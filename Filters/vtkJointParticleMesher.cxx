@@ -488,14 +488,10 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 0;
   }
 
-  // Conforming (issue 15): every rank gets every joint and meshes its share; Paper: rank 0
-  // meshes the whole network.
-  const bool distributed = this->Method == CONFORMING;
-  bool isRoot = true;
-  int ranks = 0;
-  vtkSmartPointer<vtkPolyData> input = distributed ? jointmesh_vtk::GatherToAll(localInput)
-                                                   : jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
-  if (!isRoot || input->GetNumberOfCells() == 0) {
+  // Issue 15: every rank gets every joint and meshes its share (Conforming: joints balanced by
+  // weight; Paper: a spatial partition, relaxed with a halo of the neighbouring ranks' particles).
+  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToAll(localInput);
+  if (input->GetNumberOfCells() == 0) {
     return 1;  // empty outputs
   }
 
@@ -521,7 +517,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
       return 0;
     }
   }
-  if (distributed) options.distributed = jointmesh_vtk::ControllerExchange();
+  options.distributed = jointmesh_vtk::ControllerExchange();
   this->WarnAboutIgnoredProperties(joints.network, options);
   jointmesh::MeshResult result;
   if (!this->RunSolver(joints.network, options, result)) return 0;

@@ -41,6 +41,7 @@ add_library(JointMeshSolver SHARED
   src/relax/PlaneFit.cpp
   src/relax/SleepingFaces.cpp
   src/relax/RelaxStep.cpp
+  src/relax/RelaxHalo.cpp
   src/relax/RelaxParticles.cpp
 
   src/mesh/TriangulateFaces.cpp
@@ -52,6 +53,7 @@ add_library(JointMeshSolver SHARED
   src/paper/Seeding.cpp
   src/paper/PaperRecipes.cpp
   src/paper/MeshPaper.cpp
+  src/paper/PaperOwnership.cpp
 
   src/conforming/BuildJointGraphs.cpp
   src/conforming/MatchVertices.cpp

@@ -148,6 +148,12 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
       --fail-joint 64)
   set_tests_properties(Python.MPIConforming.dfn128 Python.MPIConforming.hexagons
     Python.MPIConforming.FailureOnOneRank PROPERTIES LABELS python TIMEOUT 1800)
+  # Issue 15: the Paper method on 1, 2 (twice, and with spatial input) and 3 ranks with a halo,
+  # the union of the .pvtp pieces by GlobalNodeIds against the one-rank mesh, bit for bit.
+  add_test(NAME Python.MPIPaper.dfn128
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIPaper.py"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case dfn128)
+  set_tests_properties(Python.MPIPaper.dfn128 PROPERTIES LABELS python TIMEOUT 1800)
   # Issue 15: pvserver on 2 ranks on a free localhost port, a pvpython client meshes and fetches.
   find_program(JOINTMESH_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
   if(JOINTMESH_PVSERVER AND JOINTMESH_PVPYTHON)

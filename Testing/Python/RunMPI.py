@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Runs TestMPI.py under pvbatch with 1 and with 2 MPI ranks and compares: the same node and
-triangle counts and bounds, and the Paper method meshed on one rank (NumberOfRanks 1)."""
+triangle counts and bounds, and the Paper method meshed on both ranks (NumberOfRanks 2)."""
 import argparse
 import json
 import os
@@ -31,8 +31,8 @@ one, two = results[1], results[2]
 failures = []
 if two["ranks"] != 2:
     failures.append("pvbatch did not run on 2 ranks: %s" % two["ranks"])
-if two["meshed_on_ranks"] != 1:
-    failures.append("Paper with 2 ranks: NumberOfRanks %s, not 1 (rank 0 meshes)" % two["meshed_on_ranks"])
+if two["meshed_on_ranks"] != 2:
+    failures.append("Paper with 2 ranks: NumberOfRanks %s, not 2 (every rank meshes its share)" % two["meshed_on_ranks"])
 for key in ("input_cells", "mesh_points", "mesh_triangles", "nodes_vertices"):
     if one[key] != two[key] or one[key] <= 0:
         failures.append("%s: 1 rank %s, 2 ranks %s" % (key, one[key], two[key]))

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """pvbatch (any number of MPI ranks): each rank reads every joint but keeps only its share
-(cell i on rank i % ranks); the Paper method gathers them to rank 0 and meshes there (the
-Conforming method's distributed run is TestMPIConforming.py). Writes the
+(cell i on rank i % ranks); the Paper method gathers them to every rank, and each rank meshes
+its spatial share (the distributed runs are checked in TestMPIPaper.py and TestMPIConforming.py). Writes the
 global counts and bounds as JSON (--json) for RunMPI.py to compare between 1 and 2 ranks."""
 import json
 import os

@@ -6,6 +6,7 @@
 #include "core/Stopwatch.h"
 #include "jointmesh/paper/SplitPaper.h"
 #include "mesh/TriangulateFaces.h"
+#include "paper/PaperDistributed.h"
 #include "paper/PaperProgress.h"
 #include "paper/PaperRecipes.h"
 #include "paper/Seeding.h"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -78,7 +80,8 @@ RelaxOptions FaceRelaxOptions(const MeshOptions& options, const SplitResult& spl
 }
 
 void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxDiameter,
-                const ProgressCallback& progress, Particles& particles, RunReport& report) {
+                const ProgressCallback& progress, const detail::RelaxExchange* exchange, Particles& particles,
+                RunReport& report) {
   const RelaxOptions relaxOptions = FaceRelaxOptions(options, faces.split, maxDiameter);
   // The stall criterion rides on the progress call (one max overlap per check). Not on the
   // faithful path: the paper's damped dynamics plateau for thousands of steps and then converge
@@ -89,18 +92,30 @@ void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxD
   // The fraction reported follows the max overlap's approach to the criterion (steps / maxSteps
   // alone jumped from 1% to done on a run converging after 200 of 20,000 steps).
   detail::PaperProgress fractionDone(relaxOptions.run.convergenceOverlap);
-  const RelaxReport relax =
-      RelaxParticles(faces.polygons, particles, relaxOptions, [&](double fraction, double overlap) {
+  const RelaxReport relax = RelaxParticles(
+      faces.polygons, particles, relaxOptions,
+      [&](double fraction, double overlap) {
         if (progress && !progress(fractionDone.AtCheck(fraction, overlap), overlap)) return false;
         stalled = stallSteps > 0 && stall.Stalled(overlap);
         return !stalled;
-      });
+      },
+      exchange);
   report.steps = relax.steps;
   report.converged = relax.converged;
   report.aborted = relax.aborted && !stalled;
   report.stalled = stalled;
   report.maxOverlap = relax.maxOverlap;
   report.awakeParticleSteps = relax.awakeParticleSteps;
+  if (exchange) {
+    char line[240];
+    std::snprintf(
+        line, sizeof line,
+        "halo on rank %d of %d: %.0f halo particles sent a step on average over %d steps, %.0f bytes "
+        "sent in all (halo and %d neighbour-list builds)",
+        exchange->rank, exchange->ranks, relax.haloParticleSteps / std::max(1, relax.steps), relax.steps,
+        relax.bytesSent, relax.neighbourBuilds);
+    report.diagnostics.push_back({Severity::Info, -1, -1, line});
+  }
   if (relax.tractionReliefs > 0) {
     char line[200];
     std::snprintf(line, sizeof line,
@@ -163,8 +178,10 @@ void ReportIsolatedNodes(const NetworkGeometry& geometry, const SplitResult& spl
            " r: thrown out of the node cloud by the relaxation): " + list});
 }
 
+// `owner` (several ranks): the faces of other ranks, which have no particles here, are not
+// reported as getting no triangle.
 void TriangulateNodes(const NetworkGeometry& geometry, const PaperFaces& faces, const Particles& particles,
-                      int threads, MeshResult& result) {
+                      int threads, const detail::RelaxExchange* owner, MeshResult& result) {
   RunReport& report = result.report;
   TriangleMesh mesh;
   TriangulationOptions triangulationOptions;
@@ -172,6 +189,7 @@ void TriangulateNodes(const NetworkGeometry& geometry, const PaperFaces& faces, 
   const TriangulationReport triangulation =
       TriangulateFaces(faces.polygons, particles, triangulationOptions, mesh);
   for (int f : triangulation.degenerateFaces) {
+    if (owner && owner->faceOwner[static_cast<std::size_t>(f)] != owner->rank) continue;
     report.diagnostics.push_back({Severity::Warning, geometry.joints[faces.split.faces[f].joint].id, -1,
                                   "face " + std::to_string(f) + " got no triangle (too few nodes)"});
   }
@@ -213,15 +231,39 @@ MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options
   report.secondsSeed = watch.Lap();
   if (progress) progress(detail::ProgressShares::kPaperSeedEnd, 0.0);
 
-  RelaxFaces(faces, options, maxDiameter, progress, particles, report);
+  // Several ranks: every rank split and seeded every face alike; the joints are shared out.
+  const bool distributed = detail::PaperDistributed(options.distributed);
+  detail::PaperOwnership own;
+  if (distributed) {
+    own = detail::OwnPaperJoints(options.distributed, geometry, faces.split, particles);
+    result.jointOwnerRank = own.jointOwner;
+  }
+  const detail::RelaxExchange* exchange = distributed ? &own.relax : nullptr;
+  RelaxFaces(faces, options, maxDiameter, progress, exchange, particles, report);
   report.secondsRelax = watch.Lap();
 
   // After the relaxation the run is past stopping (an abort stops the relaxation only): the
   // callback's answer is not asked for; an aborted run reports nothing more.
   const bool reportProgress = progress && !report.aborted;
   if (reportProgress) progress(detail::PaperProgress::RelaxationDone(), report.maxOverlap);
+  const std::size_t allParticles = particles.Size();
+  if (distributed) particles = detail::OwnedParticles(particles, own.relax, result.nodeGlobalId);
   StoreNodes(geometry, faces.split, particles, result);
-  if (!report.aborted) TriangulateNodes(geometry, faces, particles, options.numberOfThreads, result);
+  if (distributed) {
+    // A failure on one rank only (the triangulation is the rank's own) reaches every rank
+    // before the numbering's collective.
+    std::string failure;
+    try {
+      if (!report.aborted)
+        TriangulateNodes(geometry, faces, particles, options.numberOfThreads, exchange, result);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    AgreeOnFailure(options.distributed, failure);
+  } else if (!report.aborted) {
+    TriangulateNodes(geometry, faces, particles, options.numberOfThreads, exchange, result);
+  }
+  if (distributed) detail::NumberPaperPiece(options.distributed, own.relax, allParticles, result);
   report.secondsTriangulate = watch.Lap();
   if (reportProgress) progress(1.0, report.maxOverlap);
   return result;

@@ -6,6 +6,7 @@
 #include "relax/Fire.h"
 #include "relax/NeighbourList.h"
 #include "relax/PlaneFit.h"
+#include "relax/RelaxHalo.h"
 #include "relax/RelaxState.h"
 #include "relax/RelaxStep.h"
 #include "relax/SleepingFaces.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace jointmesh {
@@ -81,13 +83,16 @@ Setup MakeSetup(const RelaxOptions& o, double r, double dMax, int threads) {
 }
 
 // The neighbour list from the current positions (only awake particles listed once sleeping has
-// started); the build positions and the groups' displacements since the build start again.
+// started); the build positions and the groups' displacements since the build start again. On
+// several ranks: every particle's position first, the halo after.
 void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, NeighbourList& list,
-               StepBuffers& buf, RelaxReport& report) {
+               StepBuffers& buf, RelaxReport& report, RelaxHalo* halo) {
   const detail::Stopwatch watch;
+  if (halo) halo->ExchangeAll(st);
   const char* listed = sleeping.Listed(st);
   std::fill(buf.groupDisp2.begin(), buf.groupDisp2.end(), 0.0);
   list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed);
+  if (halo) halo->Select(list, listed, st);
   st.xb = st.x;
   st.yb = st.y;
   st.zb = st.z;
@@ -143,10 +148,41 @@ bool StopAtCheck(const RelaxOptions& o, double r, int step, double maxDelta, con
   return false;
 }
 
+// The faces a pass works on: the awake ones, of this rank when there are several.
+const std::vector<char>& Working(RelaxHalo* halo, const SleepingFaces& sleeping) {
+  return halo ? halo->Active(sleeping.Awake()) : sleeping.Awake();
+}
+
+// Several ranks: the progress answer is every rank's (any false stops them all).
+Progress AgreedProgress(RelaxHalo* halo, const Progress& progress) {
+  if (!halo) return progress;
+  return [halo, progress](double fraction, double overlap) {
+    const bool goOn = !progress || progress(fraction, overlap);
+    return !halo->Any(!goOn);
+  };
+}
+
+// Several ranks: the counters summed and the largest normal turn over ranks, so the report is
+// the whole run's; this rank's halo figures.
+void ReduceReport(RelaxHalo* halo, RelaxReport& report) {
+  if (!halo) return;
+  const std::vector<double> sums =
+      halo->Sum({report.awakeParticleSteps, static_cast<double>(report.normalClamps),
+                 static_cast<double>(report.inPlaneClamps), static_cast<double>(report.planeCorrections)});
+  report.awakeParticleSteps = sums[0];
+  report.normalClamps = static_cast<std::size_t>(sums[1]);
+  report.inPlaneClamps = static_cast<std::size_t>(sums[2]);
+  report.planeCorrections = static_cast<std::size_t>(sums[3]);
+  report.maxNormalTurn = halo->Max(report.maxNormalTurn);
+  report.haloParticleSteps = halo->Figures().haloParticles;
+  report.bytesSent = halo->Figures().bytesSent;
+}
+
 }  // namespace
 
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
-                           const RelaxOptions& o, const Progress& progress) {
+                           const RelaxOptions& o, const Progress& userProgress,
+                           const RelaxExchange* exchange) {
   RelaxReport report;
   const double r = particles.radius;
   if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("RelaxParticles: radius must be positive");
@@ -169,19 +205,31 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   StepBuffers buf(P, layout, n);
   FireController fireControl(setup.fire, setup.dt, nFaces);
   SleepingFaces sleeping(nFaces);
+  // Several ranks (zero cost with one: no halo, the one-rank calls).
+  std::unique_ptr<RelaxHalo> haloOwner;
+  if (exchange && exchange->ranks > 1) {
+    if (exchange->faceOwner.size() != faces.size())
+      throw std::invalid_argument("RelaxParticles: faceOwner needs one rank per face");
+    haloOwner = std::make_unique<RelaxHalo>(*exchange, st, P.contact.damping());
+    sleeping.SetOwned(haloOwner->OwnedFaces());
+  }
+  RelaxHalo* halo = haloOwner.get();
+  const Progress progress = AgreedProgress(halo, userProgress);
   NeighbourList list;
-  BuildList(setup, st, sleeping, list, buf, report);
+  BuildList(setup, st, sleeping, list, buf, report, halo);
   double maxDisp2 = 0.0, dtNow = setup.dt;
 
   int step = 0;
   for (;; ++step) {
     const bool woken = sleeping.Started() && sleeping.WakeUp(layout);
-    if (maxDisp2 > setup.rebuild2 || woken) {
-      BuildList(setup, st, sleeping, list, buf, report);
+    bool rebuild = maxDisp2 > setup.rebuild2 || woken;
+    if (halo) rebuild = halo->Any(rebuild);
+    if (rebuild) {
+      BuildList(setup, st, sleeping, list, buf, report, halo);
       maxDisp2 = 0.0;
     }
-    const GatherResult gathered = GatherPass(P, layout, list, sleeping.Awake(), st, buf);
-    const double maxDelta = gathered.maxDelta;
+    const GatherResult gathered = GatherPass(P, layout, list, Working(halo, sleeping), st, buf);
+    const double maxDelta = halo ? halo->ReduceChunks(layout, buf, fire) : gathered.maxDelta;
     if (step == 0) report.initialMaxOverlap = maxDelta / r;
     if (step % checkInterval == 0 || step == o.run.maxSteps) {
       if (StopAtCheck(o, r, step, maxDelta, progress, report)) break;
@@ -189,20 +237,26 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
         ++report.tractionReliefs;
         if (report.firstReliefStep < 0) report.firstReliefStep = step;
       }
-      if (o.speed.sleepingFaces && (sleeping.Started() || maxDelta < 2.0 * o.run.convergenceOverlap * r))
-        sleeping.Update(layout, buf.chunkMax, list, o.run.convergenceOverlap * r, P.contact.diam2, st);
+      if (o.speed.sleepingFaces && (sleeping.Started() || maxDelta < 2.0 * o.run.convergenceOverlap * r)) {
+        std::vector<char> hot =
+            sleeping.HotFaces(layout, buf.chunkMax, list, o.run.convergenceOverlap * r, P.contact.diam2, st);
+        if (halo) hot = halo->AnyPerFace(hot);
+        sleeping.Apply(layout, hot, st);
+      }
     }
     if (fire) {
       report.fireRestarts += fireControl.Update(buf.power, layout);
       dtNow = fireControl.TimeStep();
     }
-    const GroupResult moved = GroupPass(P, sleeping.Awake(), fireControl, st, layout, buf);
+    const GroupResult moved = GroupPass(P, Working(halo, sleeping), fireControl, st, layout, buf);
     report.awakeParticleSteps += moved.awakeParticles;
     report.planeCorrections += moved.planeCorrections;
     report.normalClamps += gathered.clamps.normal + moved.clamps.normal;
     report.inPlaneClamps += gathered.clamps.inPlane + moved.clamps.inPlane;
     maxDisp2 = moved.maxDisp2;
     st.Swap();
+    // The awake faces' halo (all of it when the law reads velocities: sleeping zeroes them).
+    if (halo) halo->ExchangeHalo(P.contact.damping() ? std::vector<char>(nFaces, 1) : sleeping.Awake(), st);
   }
   report.steps = step;
   report.finalTractionStiffness = P.kg;
@@ -210,6 +264,7 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   // Every exit is at a check, which measured the returned state with a valid list: maxOverlap
   // is exact.
   report.maxNormalTurn = MaxNormalTurnDegrees(layout.faces);
+  ReduceReport(halo, report);
   WriteBack(st, particles);
   return report;
 }

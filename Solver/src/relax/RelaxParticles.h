@@ -50,15 +50,29 @@ struct RelaxReport {
   /// without sleepingFaces.
   double awakeParticleSteps = 0.0;
   double finalTimeStep = 0.0;  ///< the time step of the last step, in units of sqrt(m / k_n)
+  /// On several ranks (RelaxHalo, this rank's figures): the halo particles sent after the steps
+  /// (summed over the steps), and the bytes sent to the other ranks (halo and list builds).
+  double haloParticleSteps = 0.0;
+  double bytesSent = 0.0;
 };
+
+namespace detail {
+struct RelaxExchange;
+}
 
 /// Relaxes `particles` (#P entries, any order; particle i lives on faces[particles.face[i]] and
 /// its input position is its x_0) in place. Particles with fixed = 1 never move. `progress`, when
 /// set, is called every checkInterval steps with (steps / maxSteps, current max overlap / r);
 /// returning false stops the run within that check interval (report.aborted). Throws
 /// std::invalid_argument for a radius <= 0 or a face index out of range.
+///
+/// With `exchange` (several ranks, RelaxHalo.h; every rank passes the same particles and
+/// options): this rank relaxes the faces it owns, the others' particles are read-only and
+/// exchanged, and its owned particles come out as the one-rank run's, bit for bit (the others
+/// are left stale). The report is the whole run's on every rank, but for the halo figures.
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
                            const RelaxOptions& options,
-                           const std::function<bool(double fraction, double maxOverlap)>& progress = {});
+                           const std::function<bool(double fraction, double maxOverlap)>& progress = {},
+                           const detail::RelaxExchange* exchange = nullptr);
 
 }  // namespace jointmesh

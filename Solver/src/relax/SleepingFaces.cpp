@@ -4,21 +4,24 @@
 namespace jointmesh::detail {
 
 const char* SleepingFaces::Listed(const RelaxState& st) {
-  if (!started_) return nullptr;
+  if (!started_ && owned_.empty()) return nullptr;
   listed_.resize(st.n);
-  for (std::size_t i = 0; i < st.n; ++i) listed_[i] = awake_[static_cast<std::size_t>(st.face[i])];
+  for (std::size_t i = 0; i < st.n; ++i) {
+    const std::size_t f = static_cast<std::size_t>(st.face[i]);
+    listed_[i] = awake_[f] && Owned(f);
+  }
   return listed_.data();
 }
 
-void SleepingFaces::Update(const FaceLayout& layout, const std::vector<double>& chunkMax,
-                           const NeighbourList& list, double limit, double diam2, RelaxState& st) {
-  started_ = true;
-  const std::size_t nFaces = layout.faces.size();
+std::vector<char> SleepingFaces::HotFaces(const FaceLayout& layout, const std::vector<double>& chunkMax,
+                                          const NeighbourList& list, double limit, double diam2,
+                                          const RelaxState& st) const {
   // Hot faces and the faces their hot chunks touch.
-  std::vector<char> keep(nFaces, 0);
+  std::vector<char> keep(layout.faces.size(), 0);
   for (int c = 0; c < layout.ChunkCount(); ++c) {
     if (chunkMax[static_cast<std::size_t>(c)] < limit) continue;
     const Chunk ch = layout.chunks[static_cast<std::size_t>(c)];
+    if (!Owned(static_cast<std::size_t>(ch.face))) continue;  // its owner looks at it
     keep[static_cast<std::size_t>(ch.face)] = 1;
     for (int i = ch.begin; i < ch.end; ++i) {
       const std::size_t ui = static_cast<std::size_t>(i);
@@ -29,6 +32,12 @@ void SleepingFaces::Update(const FaceLayout& layout, const std::vector<double>& 
       }
     }
   }
+  return keep;
+}
+
+void SleepingFaces::Apply(const FaceLayout& layout, const std::vector<char>& keep, RelaxState& st) {
+  started_ = true;
+  const std::size_t nFaces = layout.faces.size();
   std::vector<char> groupKeep(layout.groups.size(), 0);
   for (std::size_t f = 0; f < nFaces; ++f)
     if (keep[f]) groupKeep[static_cast<std::size_t>(layout.groupOf[f])] = 1;
@@ -58,7 +67,8 @@ bool SleepingFaces::WakeUp(const FaceLayout& layout) {
     awake_[f] = 1;
     waking_[f] = 0;
     const FaceState& F = layout.faces[f];
-    if (F.firstChunk < F.endChunk && !listed_.empty() && !listed_[static_cast<std::size_t>(layout.Begin(F))])
+    if (Owned(f) && F.firstChunk < F.endChunk && !listed_.empty() &&
+        !listed_[static_cast<std::size_t>(layout.Begin(F))])
       rebuild = true;
   }
   return rebuild;

@@ -27,17 +27,33 @@ class SleepingFaces {
   // null before sleeping starts (every particle listed); refreshed from the faces' state.
   const char* Listed(const RelaxState& st);
 
+  // On several ranks (RelaxHalo): the faces this rank relaxes. Only their particles are listed,
+  // only their hot chunks are looked at, and only they ask for a rebuild when they wake.
+  void SetOwned(const std::vector<char>& owned) { owned_ = owned; }
+
   // At a check: which groups sleep from now. `chunkMax` is each chunk's largest overlap (kept
   // while it sleeps), `limit` the criterion (absolute), `diam2` the squared contact distance;
   // the faces that fall asleep get next = current and zero velocities in `st`.
   void Update(const FaceLayout& layout, const std::vector<double>& chunkMax, const NeighbourList& list,
-              double limit, double diam2, RelaxState& st);
+              double limit, double diam2, RelaxState& st) {
+    Apply(layout, HotFaces(layout, chunkMax, list, limit, diam2, st), st);
+  }
+  // Update in two parts (on several ranks, the hot faces of every rank are or-ed in between):
+  // per face, whether it is hot or touches a hot chunk (of an owned face) ...
+  std::vector<char> HotFaces(const FaceLayout& layout, const std::vector<double>& chunkMax,
+                             const NeighbourList& list, double limit, double diam2,
+                             const RelaxState& st) const;
+  // ... and the groups of those faces stay awake, the others sleep.
+  void Apply(const FaceLayout& layout, const std::vector<char>& keep, RelaxState& st);
   // Start of a step: the waking groups join; returns whether one of their particles has no list
   // (built while it slept), so the list must be rebuilt.
   bool WakeUp(const FaceLayout& layout);
 
  private:
+  bool Owned(std::size_t face) const { return owned_.empty() || owned_[face]; }
+
   std::vector<char> awake_, waking_;
+  std::vector<char> owned_;   // empty: every face
   std::vector<char> listed_;  // empty: every particle listed
   bool started_ = false;
 };
