@@ -205,7 +205,17 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   CheckOptions(options);
   const detail::Stopwatch watch;
   MeshResult result = MeshNetworkPhases(network, options, progress);
-  if (!result.report.aborted) AccountForJoints(network, result.report, result.triangleJointId);
+  if (!result.report.aborted) {
+    // On several ranks a joint's triangles are in its owner's piece only: the joints with
+    // triangles are gathered, or every rank would report the others' joints as too small.
+    std::vector<int> meshed = result.triangleJointId;
+    if (options.distributed.ranks > 1 && options.distributed.allGather) {
+      std::sort(meshed.begin(), meshed.end());
+      meshed.erase(std::unique(meshed.begin(), meshed.end()), meshed.end());
+      meshed = options.distributed.allGather(meshed);
+    }
+    AccountForJoints(network, result.report, meshed);
+  }
   result.report.secondsTotal = watch.Seconds();
   return result;
 }

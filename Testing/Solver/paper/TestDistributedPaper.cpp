@@ -59,6 +59,9 @@ void ExpectUnionIsOneRank(const MeshResult& one, const std::vector<MeshResult>& 
     EXPECT_EQ(p.report.maxOverlap, one.report.maxOverlap);
     EXPECT_EQ(p.report.awakeParticleSteps, one.report.awakeParticleSteps);
     EXPECT_EQ(p.report.particles, one.nodes.size());
+    // The other ranks' joints are meshed there, not removed as too small here.
+    EXPECT_EQ(p.report.meshedJointIds, one.report.meshedJointIds);
+    EXPECT_EQ(p.report.removedJoints.size(), one.report.removedJoints.size());
     EXPECT_EQ(p.globalNodes, one.nodes.size());
     EXPECT_EQ(p.globalTriangles, one.triangles.size());
     // The halo's figures, one Info line of this rank.
