@@ -113,7 +113,8 @@ void ReduceFigures(const jointmesh::MeshResult& r, vtkMultiProcessController* c,
   for (const char* name : kSumFigures) sums.push_back(FieldValue(fd, name));
   // The intersection nodes this rank owns (the piece's figure counts the ghost copies too).
   double ownedOnIntersection = 0.0;
-  for (std::size_t i = 0; i < r.nodes.size(); ++i)
+  // (The Paper method marks no intersection node: nodeOnIntersection is empty.)
+  for (std::size_t i = 0; i < r.nodeOnIntersection.size() && i < r.nodes.size(); ++i)
     if (r.nodeOnIntersection[i] == 1 &&
         (r.nodeOwnerRank.size() != r.nodes.size() || r.nodeOwnerRank[i] == c->GetLocalProcessId()))
       ownedOnIntersection += 1.0;

@@ -172,7 +172,11 @@ void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& op
   AddFieldValue(fd, names::NumberOfSteps, rep.steps);
   vtkNew<vtkStringArray> relaxation;
   relaxation->SetName(names::Relaxation);
-  relaxation->InsertNextValue(vtkJointParticleMesher::DescribeRelaxation(rep, options));
+  // The Paper method on several ranks: this rank's halo figures follow (an Info line of the run).
+  std::string relaxed = vtkJointParticleMesher::DescribeRelaxation(rep, options);
+  for (const jointmesh::Diagnostic& d : rep.diagnostics)
+    if (d.message.rfind("halo on rank ", 0) == 0) relaxed += "; " + d.message;
+  relaxation->InsertNextValue(relaxed);
   fd->AddArray(relaxation);
   // Converged is the Paper method's criterion; the Conforming relaxation has none (it runs its
   // fixed steps), so it gets no Converged at all rather than a 0 that reads like a failure.

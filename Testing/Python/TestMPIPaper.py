@@ -7,6 +7,7 @@ global node id once (the Paper method shares no node: no ghost point), ids 0..n-
 converged. It writes the union merged by GlobalNodeIds in a canonical text form (--dump: points
 as exact hex floats with their face by id, triangles as id triples by global cell id) for
 RunMPIPaper.py to compare between runs and rank counts, and every rank's run report (--json)."""
+import builtins  # paraview.simple's star import brings numpy-style sum, max, abs
 import json
 import os
 import re
@@ -87,7 +88,8 @@ for rank, src in enumerate(sources):
             pid = ids.GetId(k)
             face_of[pid] = int(fid.GetTuple1(c))
             p = pd.GetPoint(pid)
-            worst_e14 = max(worst_e14, abs(sum((p[a] - centre[a]) * n[a] for a in range(3))) / radius)
+            offset = (p[0] - centre[0]) * n[0] + (p[1] - centre[1]) * n[1] + (p[2] - centre[2]) * n[2]
+            worst_e14 = builtins.max(worst_e14, builtins.abs(offset) / radius)
     for i in range(pd.GetNumberOfPoints()):
         g = int(gids.GetTuple1(i))
         checks.check(g not in position, "node %d on two ranks" % g)
