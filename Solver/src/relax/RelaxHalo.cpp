@@ -97,18 +97,57 @@ void RelaxHalo::Select(const NeighbourList& list, const char* listed, const Rela
   }
 }
 
-void RelaxHalo::ExchangeHalo(const std::vector<char>& awake, RelaxState& st) {
-  std::vector<double> mine;
-  Pack(sendBy_[static_cast<std::size_t>(ex_.rank)], &awake, st, mine);
-  figures_.haloParticles += static_cast<double>(mine.size() / (velocities_ ? 6 : 3));
-  figures_.bytesSent += 8.0 * static_cast<double>(mine.size()) * (ex_.ranks - 1);
-  Unpack(ex_.allGather(mine), sendBy_, &awake, ex_.rank, velocities_, st);
+bool RelaxHalo::ExchangeHalo(const std::vector<char>& awake, bool rebuild, RelaxState& st) {
+  // One sum over ranks: every halo particle's slot holds its owner's values, -0.0 from the
+  // others (x + -0.0 is x for every x, signed zeros too, so the sum is exact in any order),
+  // then a rebuild flag a rank.
+  const std::size_t width = velocities_ ? 6 : 3;
+  std::vector<double> v;
+  std::size_t mine = 0;
+  for (std::size_t r = 0; r < sendBy_.size(); ++r)
+    for (int i : sendBy_[r]) {
+      const std::size_t ui = static_cast<std::size_t>(i);
+      if (!awake[static_cast<std::size_t>(st.face[ui])]) continue;
+      if (static_cast<int>(r) != ex_.rank) {
+        v.insert(v.end(), width, -0.0);
+        continue;
+      }
+      ++mine;
+      v.insert(v.end(), {st.x[ui], st.y[ui], st.z[ui]});
+      if (velocities_) v.insert(v.end(), {st.vx[ui], st.vy[ui], st.vz[ui]});
+    }
+  const std::size_t flags = v.size();
+  v.resize(flags + static_cast<std::size_t>(ex_.ranks), -0.0);
+  v[flags + static_cast<std::size_t>(ex_.rank)] = rebuild ? 1.0 : 0.0;
+  figures_.haloParticles += static_cast<double>(mine);
+  figures_.bytesSent += 8.0 * static_cast<double>(v.size());
+  v = ex_.sumAll(v);
+  std::size_t k = 0;
+  for (std::size_t r = 0; r < sendBy_.size(); ++r)
+    for (int i : sendBy_[r]) {
+      const std::size_t ui = static_cast<std::size_t>(i);
+      if (!awake[static_cast<std::size_t>(st.face[ui])]) continue;
+      if (static_cast<int>(r) != ex_.rank) {
+        st.x[ui] = v[k];
+        st.y[ui] = v[k + 1];
+        st.z[ui] = v[k + 2];
+        if (velocities_) {
+          st.vx[ui] = v[k + 3];
+          st.vy[ui] = v[k + 4];
+          st.vz[ui] = v[k + 5];
+        }
+      }
+      k += width;
+    }
+  bool any = false;
+  for (std::size_t r = 0; r < static_cast<std::size_t>(ex_.ranks); ++r) any = any || v[flags + r] > 0.0;
+  return any;
 }
 
 double RelaxHalo::ReduceChunks(const FaceLayout& layout, StepBuffers& buf, bool fire) {
-  // Each chunk's figures come from its owner, zeros from the others: the sums are exact.
+  // Each chunk's figures come from its owner, -0.0 from the others: the sums are exact.
   const std::size_t chunks = static_cast<std::size_t>(layout.ChunkCount());
-  std::vector<double> v((fire ? 4 : 1) * chunks, 0.0);
+  std::vector<double> v((fire ? 4 : 1) * chunks, -0.0);  // -0.0: see ExchangeHalo
   for (std::size_t c = 0; c < chunks; ++c) {
     if (!owned_[static_cast<std::size_t>(layout.chunks[c].face)]) continue;
     v[c] = buf.chunkMax[c];

@@ -48,8 +48,9 @@ class RelaxHalo {
   void ExchangeAll(RelaxState& st);
   // Collective: the halo from the new list (`listed`: the particles with a list, null = all).
   void Select(const NeighbourList& list, const char* listed, const RelaxState& st);
-  // Collective, after a step: the halo particles of the awake faces from their owners.
-  void ExchangeHalo(const std::vector<char>& awake, RelaxState& st);
+  // Collective, after a step: the halo particles of the awake faces from their owners, and
+  // whether any rank needs the neighbour list rebuilt before the next step (one all-reduce).
+  bool ExchangeHalo(const std::vector<char>& awake, bool rebuild, RelaxState& st);
   // Collective: the chunks' largest overlap and FIRE power from their owners; returns the
   // largest overlap.
   double ReduceChunks(const FaceLayout& layout, StepBuffers& buf, bool fire);

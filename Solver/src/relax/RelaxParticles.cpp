@@ -218,13 +218,12 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   NeighbourList list;
   BuildList(setup, st, sleeping, list, buf, report, halo);
   double maxDisp2 = 0.0, dtNow = setup.dt;
+  bool rebuildAgreed = false;  // several ranks: any rank's rebuild flag, from the last halo exchange
 
   int step = 0;
   for (;; ++step) {
     const bool woken = sleeping.Started() && sleeping.WakeUp(layout);
-    bool rebuild = maxDisp2 > setup.rebuild2 || woken;
-    if (halo) rebuild = halo->Any(rebuild);
-    if (rebuild) {
+    if (halo ? rebuildAgreed : maxDisp2 > setup.rebuild2 || woken) {
       BuildList(setup, st, sleeping, list, buf, report, halo);
       maxDisp2 = 0.0;
     }
@@ -256,7 +255,12 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
     maxDisp2 = moved.maxDisp2;
     st.Swap();
     // The awake faces' halo (all of it when the law reads velocities: sleeping zeroes them).
-    if (halo) halo->ExchangeHalo(P.contact.damping() ? std::vector<char>(nFaces, 1) : sleeping.Awake(), st);
+    if (halo) {
+      const bool rebuild =
+          maxDisp2 > setup.rebuild2 || (sleeping.Started() && sleeping.WakeUpNeedsRebuild(layout));
+      rebuildAgreed = halo->ExchangeHalo(
+          P.contact.damping() ? std::vector<char>(nFaces, 1) : sleeping.Awake(), rebuild, st);
+    }
   }
   report.steps = step;
   report.finalTractionStiffness = P.kg;

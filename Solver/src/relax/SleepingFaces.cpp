@@ -60,6 +60,16 @@ void SleepingFaces::Apply(const FaceLayout& layout, const std::vector<char>& kee
   }
 }
 
+bool SleepingFaces::WakeUpNeedsRebuild(const FaceLayout& layout) const {
+  for (std::size_t f = 0; f < awake_.size(); ++f) {
+    const FaceState& F = layout.faces[f];
+    if (waking_[f] && Owned(f) && F.firstChunk < F.endChunk && !listed_.empty() &&
+        !listed_[static_cast<std::size_t>(layout.Begin(F))])
+      return true;
+  }
+  return false;
+}
+
 bool SleepingFaces::WakeUp(const FaceLayout& layout) {
   bool rebuild = false;
   for (std::size_t f = 0; f < awake_.size(); ++f) {

@@ -48,6 +48,9 @@ class SleepingFaces {
   // Start of a step: the waking groups join; returns whether one of their particles has no list
   // (built while it slept), so the list must be rebuilt.
   bool WakeUp(const FaceLayout& layout);
+  // What the next WakeUp will return (several ranks: known at the end of a step, so the ranks'
+  // rebuild flags travel with the halo).
+  bool WakeUpNeedsRebuild(const FaceLayout& layout) const;
 
  private:
   bool Owned(std::size_t face) const { return owned_.empty() || owned_[face]; }
