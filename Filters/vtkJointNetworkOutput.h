@@ -32,7 +32,7 @@ std::vector<std::string> NetworkToPolyData(const jointmesh::JointNetwork& networ
 
 /// True when the piece requested in `outInfo` is not piece 0. A reader or a source without
 /// input gives the whole network as piece 0 and empty pieces elsewhere, so that under MPI the
-/// ranks together hold each joint once (the mesher gathers them to rank 0).
+/// ranks together hold each joint once (the mesher gathers them to every rank).
 bool IsOtherPiece(vtkInformation* outInfo);
 
 }  // namespace jointmesh_vtk

@@ -53,7 +53,10 @@
  * rank's piece), `RankSecondsTotal` (every rank's SecondsTotal, one value per rank).
  * CONFORMING under MPI: every rank receives every joint, meshes the joints it owns and outputs
  * its piece; NumberOfParticles is the whole network's, the quality, intersection and
- * diagnostic figures are the piece's. PAPER: rank 0 meshes the whole network (NumberOfRanks 1).
+ * diagnostic figures are the piece's. PAPER under MPI: every rank receives every joint, relaxes
+ * the joints of its spatial share with a halo of the other ranks' particles and outputs their
+ * faces; the pieces merged by GlobalNodeIds are the one-rank mesh bit for bit (no shared node,
+ * no ghost point), and the Relaxation text ends with this rank's halo figures.
  * Points carry `GlobalNodeIds` (the point data's global ids, the same for every rank count) and
  * `vtkGhostType` (DUPLICATEPOINT on a node shared with a rank owning a lower joint), the
  * triangles `GlobalCellIds`. The accounting of every input joint (jointmesh::RunReport): `MeshedJointIds`,
@@ -83,9 +86,8 @@
  * The joints are meshed in the order of their ids, so the mesh depends on the joints and the
  * options only, not on the order of the cells.
  *
- * @warning Under MPI the input of every rank is gathered to rank 0, which meshes the whole
- * network (splitting needs every joint), giving the mesh of one rank; the other ranks output
- * empty meshes. Every rank must execute the filter together.
+ * @warning Under MPI every rank must execute the filter together (both methods exchange data
+ * between the ranks while meshing).
  *
  * @warning Input the solver cannot mesh (a non-planar or degenerate polygon, a cell that is not a
  * polygon, a point id with no point) is an error naming the joint, and RequestData fails, unless

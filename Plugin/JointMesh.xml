@@ -22,7 +22,7 @@
         "Nodes": one vertex per node with point arrays JointId, FaceId, Boundary and
         OnIntersection. Output "Intersections" (Conforming; empty for Paper): one polyline of mesh
         nodes per intersection segment, with cell arrays JointA and JointB (the two joint ids).
-        Under MPI the joints are gathered to rank 0, which meshes the whole network.
+        Under MPI every rank meshes a share of the joints and outputs its piece, with GlobalNodeIds.
       </Documentation>
       <OutputPort name="Mesh" index="0" id="port0" />
       <OutputPort name="Nodes" index="1" id="port1" />
