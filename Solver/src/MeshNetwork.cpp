@@ -108,11 +108,12 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
 
   const double dMax = LargestDiameter(geometry);
   const double r = options.particleRadius > 0.0 ? options.particleRadius : AutomaticRadius(dMax);
-  if (options.method == Method::Conforming && options.sizeField.Active())
-    CheckResources(geometry, JointBaseSizes(geometry, options.sizeField, r), options.maximumNumberOfNodes);
-  else
-    CheckResources(geometry, std::vector<double>(geometry.joints.size(), 2 * r),
-                   options.maximumNumberOfNodes);
+  // The size field's h_j per joint: the Conforming method's base sizes, the Paper method's
+  // radius per face (h_j / 2 for every face of joint j; the uniform mode keeps the one radius).
+  const std::vector<double> sizes = options.sizeField.Active()
+                                        ? JointBaseSizes(geometry, options.sizeField, r)
+                                        : std::vector<double>(geometry.joints.size(), 2 * r);
+  CheckResources(geometry, sizes, options.maximumNumberOfNodes);
   const std::optional<Diagnostic> precision = CheckPrecision(geometry, r);
   if (dMax / r > 1e5) {
     throw JointMeshError("ParticleRadius " + std::to_string(r) + " is absurdly small for joints up to " +
@@ -130,16 +131,16 @@ MeshResult MeshNetworkPhases(const JointNetwork& network, const MeshOptions& opt
     if (precision) result.report.diagnostics.push_back(*precision);
     return result;
   }
-  MeshResult result = MeshPaper(geometry, options, r, dMax, progress);
+  std::vector<double> jointRadius;
+  if (options.sizeField.mode != SizeFieldMode::Uniform)
+    for (double h : sizes) jointRadius.push_back(0.5 * h);
+  MeshResult result = MeshPaper(geometry, options, r, dMax, jointRadius, progress);
   result.report.secondsGeometry += secondsPrepare;
-  // The Paper method has one radius (its per-face radius of issue 12 is not done).
-  result.nodeSize.assign(result.nodes.size(), 2 * r);
-  result.report.smallestSize = result.report.largestSize = 2 * r;
-  if (options.sizeField.Active())
+  if (options.sizeField.intersectionRefinement > 1.0)
     result.report.diagnostics.push_back(
         {Severity::Warning, -1, -1,
-         "SizeFieldMode / IntersectionRefinement: the Paper method ignores the size "
-         "field (one radius for every face); use the Conforming method"});
+         "IntersectionRefinement: the Paper method has one size per joint (every face of a joint "
+         "at h_j / 2); the refinement near intersections is the Conforming method's"});
   if (precision) result.report.diagnostics.push_back(*precision);
   return result;
 }

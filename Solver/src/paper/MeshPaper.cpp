@@ -23,22 +23,30 @@ namespace {
 struct PaperFaces {
   SplitResult split;
   std::vector<PlanarPolygon> polygons;
+  std::vector<double> radius;  // a radius per face (the size field), empty: one radius
 };
 
-PaperFaces SplitIntoFaces(const NetworkGeometry& geometry, const PaperOptions& paper, double r) {
+PaperFaces SplitIntoFaces(const NetworkGeometry& geometry, const PaperOptions& paper, double r,
+                          const std::vector<double>& jointRadius) {
   SplitOptions splitOptions;
   splitOptions.smallFaceEdge = paper.removeSmallFaces ? 4.0 * r : 0.0;
-  PaperFaces faces{SplitPaper(geometry, splitOptions), {}};
+  if (paper.removeSmallFaces)
+    for (double rj : jointRadius) splitOptions.jointSmallFaceEdge.push_back(4.0 * rj);
+  PaperFaces faces{SplitPaper(geometry, splitOptions), {}, {}};
   faces.polygons.reserve(faces.split.faces.size());
   for (const Face& f : faces.split.faces) faces.polygons.push_back(f.polygon);
+  if (!jointRadius.empty())
+    for (const Face& f : faces.split.faces)
+      faces.radius.push_back(jointRadius[static_cast<std::size_t>(f.joint)]);
   return faces;
 }
 
-Particles SeedFaces(const std::vector<PlanarPolygon>& faces, const MeshOptions& options, double r,
-                    RunReport& report) {
-  const SeedOptions seedOptions =
-      options.paper.faithfulPaper ? FaithfulPaperSeedOptions(r, options.randomSeed, options.numberOfThreads)
-                                  : PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
+Particles SeedFaces(const PaperFaces& paperFaces, const MeshOptions& options, double r, RunReport& report) {
+  const std::vector<PlanarPolygon>& faces = paperFaces.polygons;
+  SeedOptions seedOptions = options.paper.faithfulPaper
+                                ? FaithfulPaperSeedOptions(r, options.randomSeed, options.numberOfThreads)
+                                : PaperMethodSeedOptions(r, options.randomSeed, options.numberOfThreads);
+  seedOptions.faceRadius = paperFaces.radius;
   SeedReport seedReport;
   Particles particles = SeedParticles(faces, seedOptions, seedReport);
   report.particles = particles.Size();
@@ -61,9 +69,11 @@ Particles SeedFaces(const std::vector<PlanarPolygon>& faces, const MeshOptions& 
   return particles;
 }
 
-RelaxOptions FaceRelaxOptions(const MeshOptions& options, const SplitResult& split, double maxDiameter) {
+RelaxOptions FaceRelaxOptions(const MeshOptions& options, const PaperFaces& faces, double maxDiameter) {
+  const SplitResult& split = faces.split;
   RelaxOptions relaxOptions =
       options.paper.faithfulPaper ? FaithfulPaperRelaxOptions() : PaperMethodRelaxOptions();
+  relaxOptions.contact.faceRadius = faces.radius;
   relaxOptions.run.maxSteps = options.maximumNumberOfSteps;
   relaxOptions.run.convergenceOverlap = options.convergenceOverlap;
   relaxOptions.run.threads = options.numberOfThreads;
@@ -79,7 +89,7 @@ RelaxOptions FaceRelaxOptions(const MeshOptions& options, const SplitResult& spl
 
 void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxDiameter,
                 const ProgressCallback& progress, Particles& particles, RunReport& report) {
-  const RelaxOptions relaxOptions = FaceRelaxOptions(options, faces.split, maxDiameter);
+  const RelaxOptions relaxOptions = FaceRelaxOptions(options, faces, maxDiameter);
   // The stall criterion rides on the progress call (one max overlap per check). Not on the
   // faithful path: the paper's damped dynamics plateau for thousands of steps and then converge
   // (dfn128 stalled at 4000 steps, 0.216 r).
@@ -125,9 +135,16 @@ void RelaxFaces(const PaperFaces& faces, const MeshOptions& options, double maxD
   }
 }
 
-void StoreNodes(const NetworkGeometry& geometry, const SplitResult& split, const Particles& particles,
+void StoreNodes(const NetworkGeometry& geometry, const PaperFaces& faces, const Particles& particles,
                 MeshResult& result) {
+  const SplitResult& split = faces.split;
   const std::size_t n = particles.Size();
+  // The size field's point array Size: each node's 2 r_f.
+  result.nodeSize.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    result.nodeSize[i] =
+        2.0 * (faces.radius.empty() ? result.report.radius
+                                    : faces.radius[static_cast<std::size_t>(particles.face[i])]);
   result.nodes.resize(n);
   result.nodeFace.assign(particles.face.begin(), particles.face.end());
   result.nodeBoundary.assign(particles.boundary.begin(), particles.boundary.end());
@@ -194,14 +211,20 @@ void TriangulateNodes(const NetworkGeometry& geometry, const PaperFaces& faces, 
 }  // namespace
 
 MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
-                     double maxDiameter, const ProgressCallback& progress) {
+                     double maxDiameter, const std::vector<double>& jointRadius,
+                     const ProgressCallback& progress) {
   MeshResult result;
   RunReport& report = result.report;
   report.radius = radius;
   report.diagnostics = geometry.diagnostics;
 
   detail::Stopwatch watch;
-  const PaperFaces faces = SplitIntoFaces(geometry, options.paper, radius);
+  const PaperFaces faces = SplitIntoFaces(geometry, options.paper, radius, jointRadius);
+  report.smallestSize = report.largestSize = 2.0 * radius;
+  if (!faces.radius.empty()) {
+    report.smallestSize = 2.0 * *std::min_element(faces.radius.begin(), faces.radius.end());
+    report.largestSize = 2.0 * *std::max_element(faces.radius.begin(), faces.radius.end());
+  }
   report.removedFaces = faces.split.removed;
   report.faces = faces.split.faces.size();
   report.secondsGeometry = watch.Lap();
@@ -209,7 +232,7 @@ MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options
   // their answer is not asked, the relaxation's first check honours an abort.
   if (progress) progress(detail::ProgressShares::kPaperSplitEnd, 0.0);
 
-  Particles particles = SeedFaces(faces.polygons, options, radius, report);
+  Particles particles = SeedFaces(faces, options, radius, report);
   report.secondsSeed = watch.Lap();
   if (progress) progress(detail::ProgressShares::kPaperSeedEnd, 0.0);
 
@@ -220,7 +243,7 @@ MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options
   // callback's answer is not asked for; an aborted run reports nothing more.
   const bool reportProgress = progress && !report.aborted;
   if (reportProgress) progress(detail::PaperProgress::RelaxationDone(), report.maxOverlap);
-  StoreNodes(geometry, faces.split, particles, result);
+  StoreNodes(geometry, faces, particles, result);
   if (!report.aborted) TriangulateNodes(geometry, faces, particles, options.numberOfThreads, result);
   report.secondsTriangulate = watch.Lap();
   if (reportProgress) progress(1.0, report.maxOverlap);

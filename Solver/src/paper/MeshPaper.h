@@ -19,7 +19,10 @@ namespace jointmesh {
 /// `progress` is called at every relaxation check with detail::PaperProgress's fraction (the max
 /// overlap's approach to the criterion within the phases' shares), then, unless aborted, at the
 /// end of the relaxation and with 1 when done (those two answers are not heeded).
+/// `jointRadius` (issue 12, the size field): one radius per prepared joint, given to each of its
+/// faces (E1-E4, E13-E15 per face, contacts at r_i + r_j); empty = `radius` everywhere.
 MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
-                     double maxDiameter, const ProgressCallback& progress = {});
+                     double maxDiameter, const std::vector<double>& jointRadius = {},
+                     const ProgressCallback& progress = {});
 
 }  // namespace jointmesh

@@ -29,6 +29,11 @@ std::size_t TolerantCeil(double x) {
   return c <= 0.0 ? 0 : static_cast<std::size_t>(c);
 }
 
+// The radius of face f: SeedOptions::faceRadius[f], or SeedOptions::radius.
+double FaceRadius(const SeedOptions& o, std::size_t f) {
+  return o.faceRadius.empty() ? o.radius : o.faceRadius[f];
+}
+
 struct FaceSeed {
   std::vector<Vec3> points;
   std::size_t boundary = 0;
@@ -157,7 +162,7 @@ void CollectNearbyBoundary(const std::vector<PlanarPolygon>& faces,
 
 // Moves the boundary particles that lie on an edge shared with another coplanar face (the chord
 // of a split joint) `offset` into their own face, along the edge's inward normal.
-void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset, int threads,
+void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, const SeedOptions& o, int threads,
                          std::vector<BoundarySeed>& seeds) {
   const std::size_t nf = faces.size();
   std::vector<Vec3> lo(nf), hi(nf);
@@ -174,6 +179,7 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
   for (int fi = 0; fi < n; ++fi)
     errors.Run([&] {
       const std::size_t f = static_cast<std::size_t>(fi);
+      const double offset = o.sharedEdgeOffset * FaceRadius(o, f);
       const PlanarPolygon& A = faces[f];
       const double tol = 1e-9 * std::max(1.0, A.Diameter());
       const std::size_t na = A.Size();
@@ -232,7 +238,7 @@ void SeparateSharedEdges(const std::vector<PlanarPolygon>& faces, double offset,
 FaceSeed SeedFace(const PlanarPolygon& face, int faceIndex, const SeedOptions& o,
                   const BoundarySeed& boundary, const SeedGrid* cross) {
   FaceSeed out;
-  const double r = o.radius;
+  const double r = FaceRadius(o, static_cast<std::size_t>(faceIndex));
   const std::size_t nEdge = boundary.points.size();
   const std::size_t n = ParticleCount(face, r);
   out.requested = n;
@@ -380,6 +386,14 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
                         SeedReport& report) {
   if (!(options.radius > 0.0) || !std::isfinite(options.radius))
     throw std::invalid_argument("SeedParticles: radius must be positive");
+  if (!options.faceRadius.empty() && options.faceRadius.size() != faces.size())
+    throw std::invalid_argument("SeedParticles: faceRadius needs one radius per face");
+  double largest = options.radius;
+  for (double x : options.faceRadius) {
+    if (!(x > 0.0) || !std::isfinite(x))
+      throw std::invalid_argument("SeedParticles: radius must be positive");
+    largest = std::max(largest, x);
+  }
   if (!(options.fallbackFactor > 0.0 && options.fallbackFactor < 1.0))
     throw std::invalid_argument("SeedParticles: fallbackFactor must be in (0, 1)");
   std::vector<FaceSeed> seeds(faces.size());
@@ -391,16 +405,15 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
   for (int f = 0; f < nFaces; ++f)
     errors.Run([&] {
       boundary[static_cast<std::size_t>(f)] =
-          SeedBoundary(faces[static_cast<std::size_t>(f)], options.radius);
+          SeedBoundary(faces[static_cast<std::size_t>(f)], FaceRadius(options, static_cast<std::size_t>(f)));
     });
   errors.Rethrow();
-  if (options.sharedEdgeOffset > 0.0)
-    SeparateSharedEdges(faces, options.sharedEdgeOffset * options.radius, threads, boundary);
+  if (options.sharedEdgeOffset > 0.0) SeparateSharedEdges(faces, options, threads, boundary);
   // Cross-face distance: each face gets the boundary particles of the other faces near it.
   std::vector<std::vector<Vec3>> points3(faces.size());
   std::vector<std::pair<Vec3, Vec3>> boxes(faces.size());
-  const double crossDistance = options.crossFaceDistance * options.radius;
-  if (crossDistance > 0.0) {
+  const bool crossFaces = options.crossFaceDistance > 0.0;
+  if (crossFaces) {
     for (std::size_t f = 0; f < faces.size(); ++f) {
       for (const Vec2& q : boundary[f].points) points3[f].push_back(faces[f].plane.Lift(q));
       Vec3 lo = faces[f].vertices.front(), hi = lo;
@@ -421,7 +434,8 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
       const std::size_t uf = static_cast<std::size_t>(f);
       const PlanarPolygon& face = faces[uf];
       std::unique_ptr<SeedGrid> cross;
-      if (crossDistance > 0.0) {
+      const double crossDistance = options.crossFaceDistance * FaceRadius(options, uf);
+      if (crossFaces) {
         const auto [lo2, hi2] = Bounds2d(face);
         cross = std::make_unique<SeedGrid>(lo2, hi2, crossDistance, 0);
         CollectNearbyBoundary(faces, points3, boxes, uf, crossDistance, *cross);
@@ -434,7 +448,7 @@ Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptio
   report = SeedReport{};
   report.minDistanceUsed = options.minDistanceFactor;
   Particles p;
-  p.radius = options.radius;
+  p.radius = options.faceRadius.empty() ? options.radius : largest;
   std::size_t total = 0;
   for (const FaceSeed& s : seeds) total += s.points.size();
   p.x.reserve(total);

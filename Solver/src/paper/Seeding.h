@@ -23,6 +23,11 @@ std::size_t ParticleCount(const PlanarPolygon& face, double r);
 struct SeedOptions {
   /// Particle radius `r` (> 0), in the faces' length unit.
   double radius = 0.0;
+  /// A radius per face (issue 12; #faces entries, each > 0), or empty (default) = `radius` for
+  /// every face. Every rule in r below (E2-E4, the offsets and distances) then uses the face's
+  /// own radius; the cross-face distance of face f is crossFaceDistance r_f. Particles::radius is
+  /// then the largest one.
+  std::vector<double> faceRadius;
   /// Fixes every random choice; each face uses its own generator derived from (seed, face index),
   /// so the result does not depend on the number of threads.
   std::uint32_t seed = 1;
@@ -86,7 +91,8 @@ struct SeedReport {
 /// The project additions of SeedOptions (lattice interior, shared-edge offset, cross-face
 /// distance) are off by default.
 /// Output: particles ordered face by face (#P entries), `face` = index into `faces`,
-/// `fixed` = 0, `radius` = options.radius. Throws std::invalid_argument for radius <= 0.
+/// `fixed` = 0, `radius` = options.radius (the largest face radius with faceRadius). Throws
+/// std::invalid_argument for radius <= 0 or a faceRadius of the wrong size or with a radius <= 0.
 Particles SeedParticles(const std::vector<PlanarPolygon>& faces, const SeedOptions& options,
                         SeedReport& report);
 

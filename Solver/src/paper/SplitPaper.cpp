@@ -171,9 +171,11 @@ SplitResult SplitPaper(const NetworkGeometry& geometry, const SplitOptions& opti
       face.polygon.vertices = t.points;
       for (const Vec3& p : t.points) face.polygon.vertices2d.push_back(plane.Project(p));
       const double shortest = face.polygon.ShortestEdge();
-      if (options.smallFaceEdge > 0.0 && shortest < options.smallFaceEdge) {
+      const double limit =
+          options.jointSmallFaceEdge.empty() ? options.smallFaceEdge : options.jointSmallFaceEdge[k];
+      if (limit > 0.0 && shortest < limit) {
         std::ostringstream why;
-        why << "small face: edge of length " << shortest << " is shorter than " << options.smallFaceEdge;
+        why << "small face: edge of length " << shortest << " is shorter than " << limit;
         result.removed.push_back({geometry.joints[k].id, face.polygon.Area(), why.str()});
         continue;
       }

@@ -2,7 +2,9 @@
 #pragma once
 // Internal to the relaxer: the contact law (E6-E8), a linear spring and a viscous damper along
 // the line of centres, summed over one particle's neighbour list (gather: each particle sums its
-// own contacts, so no atomics are needed and the sum order is the list's).
+// own contacts, so no atomics are needed and the sum order is the list's). With a radius per
+// particle (StateView::rad, the Paper method's size field) the law is the same with the contact
+// at r_i + r_j; the uniform law is the template's other instance, unchanged.
 
 #include "relax/NeighbourList.h"
 #include "relax/RelaxState.h"
@@ -20,6 +22,7 @@ struct ContactLaw {
   double diam = 0.0;  // 2 r: the contact distance
   double diam2 = 0.0;
   double tiny = 0.0;  // centres closer than this get the fallback direction (1e-9 r)
+  double rRef = 0.0;  // a radius per particle: overlaps are returned as delta / r_mean * rRef
   // Without contact damping (the Paper method) the damping term is an exact zero: skipped.
   bool damping() const { return cn != 0.0; }
 };
@@ -28,9 +31,9 @@ struct ContactLaw {
 // force terms of the undamped law's vector loop.
 struct ContactScratch {
   std::vector<int> j;
-  std::vector<double> dx, dy, dz, d2, tx, ty, tz;
+  std::vector<double> dx, dy, dz, d2, tx, ty, tz, sr;  // sr: r_i + r_j (a radius per particle)
   void Resize(std::size_t longest) {
-    for (auto* v : {&dx, &dy, &dz, &d2, &tx, &ty, &tz}) v->resize(longest);
+    for (auto* v : {&dx, &dy, &dz, &d2, &tx, &ty, &tz, &sr}) v->resize(longest);
     j.resize(longest);
   }
 };
@@ -60,6 +63,7 @@ inline Xyz ContactDirection(const ContactLaw& law, const StateView& s, const Fac
 
 // The damped law (c_n != 0, the conforming method's default) on the m filtered contacts, one
 // contact at a time; also the undamped law's path when a pair is closer than `tiny`.
+template <bool Graded>
 inline ContactSum DampedContacts(const ContactLaw& law, const StateView& s, const FaceState* faces, int i,
                                  int m, const ContactScratch& c) {
   const std::size_t ui = static_cast<std::size_t>(i);
@@ -70,7 +74,7 @@ inline ContactSum DampedContacts(const ContactLaw& law, const StateView& s, cons
     const int j = c.j[q];
     const std::size_t uj = static_cast<std::size_t>(j);
     const double d = std::sqrt(c.d2[q]);
-    const double delta = law.diam - d;
+    const double delta = (Graded ? c.sr[q] : law.diam) - d;
     const Xyz nrm = ContactDirection(law, s, faces, i, j, Xyz{c.dx[q], c.dy[q], c.dz[q]}, d);
     double f = -law.kn * delta;  // along n, on i
     if (contactDamping) {
@@ -90,8 +94,10 @@ inline ContactSum DampedContacts(const ContactLaw& law, const StateView& s, cons
 // lanes add in another order); this keeps the forces bit-identical to the one-contact-at-a-time
 // loop. None of the m contacts may be closer than `tiny` (the scalar path handles the fallback
 // direction).
+template <bool Graded>
 inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch& c) {
   const double diam = law.diam, kn = law.kn;
+  const double* __restrict sr = c.sr.data();
   const double* __restrict dx = c.dx.data(), * __restrict dy = c.dy.data(), * __restrict dz = c.dz.data();
   const double* __restrict d2 = c.d2.data();
   double* __restrict tx = c.tx.data(), * __restrict ty = c.ty.data(), * __restrict tz = c.tz.data();
@@ -101,7 +107,7 @@ inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch&
   for (int q = 0; q < m; ++q) {
     const double d = std::sqrt(d2[q]);
     const double inv = 1.0 / d;
-    const double f = -kn * (diam - d);
+    const double f = -kn * ((Graded ? sr[q] : diam) - d);
     tx[q] = f * (dx[q] * inv);
     ty[q] = f * (dy[q] * inv);
     tz[q] = f * (dz[q] * inv);
@@ -121,9 +127,12 @@ inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch&
 // the sums and the max are locals returned by value, so they stay in registers (through
 // references they went to memory). The largest overlap is 2r - sqrt(smallest d^2) over the pairs
 // that count: sqrt and the subtraction are monotonic and correctly rounded, so it is bit for bit
-// the max over the pairs' overlaps, found from the contacts' d^2 without a sqrt each.
-inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const FaceState* faces,
-                               const NeighbourList& list, int i, ContactScratch& c) {
+// the max over the pairs' overlaps, found from the contacts' d^2 without a sqrt each. Graded (a
+// radius per particle): the contacts closer than r_i + r_j, and the largest overlap relative to
+// the pair's mean radius, 2 rRef (1 - d / (r_i + r_j)) = rRef delta / ((r_i + r_j) / 2).
+template <bool Graded>
+inline ContactSum ContactForceOf(const ContactLaw& law, const StateView& s, const FaceState* faces,
+                                 const NeighbourList& list, int i, ContactScratch& c) {
   const std::size_t ui = static_cast<std::size_t>(i);
   const int* nb = list.Index().data();
   const double *X = s.x, *Y = s.y, *Z = s.z;
@@ -131,6 +140,8 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
   const double limit2 = law.diam2;
   const bool fixedI = s.fixed[ui] != 0;
   const char* fixed = s.fixed;
+  const double* rad = s.rad;
+  const double ri = Graded ? rad[ui] : 0.0;
   int m = 0;
   for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
     const int j = nb[k];
@@ -143,7 +154,13 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
     c.dy[um] = dy;
     c.dz[um] = dz;
     c.d2[um] = d2;
-    m += d2 < limit2;
+    if constexpr (Graded) {
+      const double sum = ri + rad[uj];
+      c.sr[um] = sum;
+      m += d2 < sum * sum;
+    } else {
+      m += d2 < limit2;
+    }
   }
   // The closest contact, and the closest of those that count for the overlap (all of them unless
   // i is fixed).
@@ -158,9 +175,26 @@ inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const 
   }
   // sqrt is monotonic: no contact is closer than tiny when the closest is not.
   const bool scalar = law.damping() || std::sqrt(closest2) <= law.tiny;
-  ContactSum sum = scalar ? DampedContacts(law, s, faces, i, m, c) : UndampedContacts(law, m, c);
-  sum.maxDelta = minD2 < limit2 ? std::max(0.0, law.diam - std::sqrt(minD2)) : 0.0;
+  ContactSum sum =
+      scalar ? DampedContacts<Graded>(law, s, faces, i, m, c) : UndampedContacts<Graded>(law, m, c);
+  if constexpr (Graded) {
+    double worst = 0.0;  // max of 1 - d / (r_i + r_j) over the pairs that count
+    for (int q = 0; q < m; ++q) {
+      const std::size_t uq = static_cast<std::size_t>(q);
+      if (!fixedI || !fixed[c.j[uq]]) worst = std::max(worst, 1.0 - std::sqrt(c.d2[uq]) / c.sr[uq]);
+    }
+    sum.maxDelta = 2.0 * law.rRef * worst;
+  } else {
+    sum.maxDelta = minD2 < limit2 ? std::max(0.0, law.diam - std::sqrt(minD2)) : 0.0;
+  }
   return sum;
+}
+
+// ContactForceOf for the state's radii: one radius, or one per particle (StateView::rad).
+inline ContactSum ContactForce(const ContactLaw& law, const StateView& s, const FaceState* faces,
+                               const NeighbourList& list, int i, ContactScratch& c) {
+  return s.rad != nullptr ? ContactForceOf<true>(law, s, faces, list, i, c)
+                          : ContactForceOf<false>(law, s, faces, list, i, c);
 }
 
 }  // namespace jointmesh::detail

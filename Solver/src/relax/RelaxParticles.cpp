@@ -53,7 +53,7 @@ Setup MakeSetup(const RelaxOptions& o, double r, double dMax, int threads) {
   s.dt = o.integrator.timeStep * s.tUnit;
   const double diam = 2.0 * r;
   StepParams& P = s.step;
-  P.contact = ContactLaw{kn, o.contact.normalDamping * std::sqrt(mass * kn), diam, diam * diam, 1e-9 * r};
+  P.contact = ContactLaw{kn, o.contact.normalDamping * std::sqrt(mass * kn), diam, diam * diam, 1e-9 * r, r};
   P.kg = o.traction.factor * kn * r / dMax;
   P.cg = o.contact.globalDamping * std::sqrt(kn / mass) * mass;
   const bool capped = o.integrator.maxStepDisplacement > 0.0;
@@ -143,12 +143,28 @@ bool StopAtCheck(const RelaxOptions& o, double r, int step, double maxDelta, con
   return false;
 }
 
+// r of the run: Particles::radius, or with a radius per face the largest one (the neighbour
+// list's cells and skin, and the unit of the overlaps, which count relative to each pair's mean).
+double ReferenceRadius(const RelaxOptions& o, const Particles& particles, std::size_t nFaces) {
+  const std::vector<double>& fr = o.contact.faceRadius;
+  if (fr.empty()) return particles.radius;
+  if (fr.size() != nFaces)
+    throw std::invalid_argument("RelaxParticles: faceRadius needs one radius per face");
+  double r = 0.0;
+  for (double x : fr) {
+    if (!(x > 0.0) || !std::isfinite(x))
+      throw std::invalid_argument("RelaxParticles: radius must be positive");
+    r = std::max(r, x);
+  }
+  return r;
+}
+
 }  // namespace
 
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
                            const RelaxOptions& o, const Progress& progress) {
   RelaxReport report;
-  const double r = particles.radius;
+  const double r = ReferenceRadius(o, particles, faces.size());
   if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("RelaxParticles: radius must be positive");
   const std::size_t n = particles.Size();
   const int nFaces = static_cast<int>(faces.size());
@@ -159,13 +175,14 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const int checkInterval = std::max(1, o.run.checkInterval);
   const bool fire = o.integrator.kind == Integrator::Fire;
 
-  RelaxState st = MakeRelaxState(particles, fire);
+  RelaxState st = MakeRelaxState(particles, fire, r);
   const double dMax = MaxDiameter(o, faces);
   Setup setup = MakeSetup(o, r, dMax, ThreadCount(o, n));
   const StepParams& P = setup.step;  // k_g changes with a traction relief
   report.tractionStiffness = P.kg;
   TractionRelief relief(o, r, dMax, checkInterval);
   FaceLayout layout = MakeFaceLayout(faces, st, o.plane.group);
+  if (!o.contact.faceRadius.empty()) AssignFaceRadii(o.contact.faceRadius, r, st, layout);
   StepBuffers buf(P, layout, n);
   FireController fireControl(setup.fire, setup.dt, nFaces);
   SleepingFaces sleeping(nFaces);

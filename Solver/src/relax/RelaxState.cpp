@@ -13,7 +13,7 @@ namespace jointmesh::detail {
 namespace {
 
 // Working index -> input index: by face, then by a coarse 3D cell of 8 r, then by input index.
-std::vector<std::size_t> WorkingOrder(const Particles& particles) {
+std::vector<std::size_t> WorkingOrder(const Particles& particles, double r) {
   const std::size_t n = particles.Size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -22,7 +22,7 @@ std::vector<std::size_t> WorkingOrder(const Particles& particles) {
     lo = lo.cwiseMin(particles.Position(i));
     hi = hi.cwiseMax(particles.Position(i));
   }
-  const double h = 8.0 * particles.radius;
+  const double h = 8.0 * r;
   const Vec3 ext = (hi - lo) / h;
   const long long nx = static_cast<long long>(ext.x()) + 1, ny = static_cast<long long>(ext.y()) + 1;
   std::vector<long long> key(n);
@@ -60,12 +60,12 @@ std::vector<std::vector<int>> PlaneGroups(int nFaces, const std::vector<int>& pl
 
 }  // namespace
 
-RelaxState MakeRelaxState(const Particles& particles, bool inPlace) {
+RelaxState MakeRelaxState(const Particles& particles, bool inPlace, double r) {
   const std::size_t n = particles.Size();
   RelaxState st;
   st.n = n;
   st.inPlace = inPlace;
-  st.original = WorkingOrder(particles);
+  st.original = WorkingOrder(particles, r);
   const std::vector<std::size_t>& order = st.original;
   auto gather = [&](const std::vector<double>& src, std::vector<double>& dst) {
     dst.resize(n);
@@ -142,6 +142,14 @@ FaceLayout MakeFaceLayout(const std::vector<PlanarPolygon>& faces, const RelaxSt
   for (int g = 0; g < L.GroupCount(); ++g)
     for (int f : L.groups[static_cast<std::size_t>(g)]) L.groupOf[static_cast<std::size_t>(f)] = g;
   return L;
+}
+
+void AssignFaceRadii(const std::vector<double>& faceRadius, double rRef, RelaxState& state,
+                     FaceLayout& layout) {
+  state.rad.resize(state.n);
+  for (std::size_t k = 0; k < state.n; ++k)
+    state.rad[k] = faceRadius[static_cast<std::size_t>(state.face[k])];
+  for (std::size_t f = 0; f < layout.faces.size(); ++f) layout.faces[f].scale = faceRadius[f] / rRef;
 }
 
 void WriteBack(const RelaxState& state, Particles& particles) {

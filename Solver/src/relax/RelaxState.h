@@ -26,11 +26,12 @@ struct Chunk {
 };
 
 struct FaceState {
-  double centre[3];  // x_c of E9: the polygon centroid
-  double n0[3];      // initial normal (E14/E15)
-  double u[3];       // in-plane axis, for the coincident-pair fallback direction
-  double point[3];   // current plane: mean point
-  double normal[3];  // current plane: unit normal
+  double centre[3];    // x_c of E9: the polygon centroid
+  double n0[3];        // initial normal (E14/E15)
+  double u[3];         // in-plane axis, for the coincident-pair fallback direction
+  double point[3];     // current plane: mean point
+  double normal[3];    // current plane: unit normal
+  double scale = 1.0;  // r_f / r_ref with a radius per face (k_g, E14, E15), 1 otherwise
   int firstChunk = 0, endChunk = 0;
 };
 
@@ -43,6 +44,7 @@ struct StateView {
   double *nx, *ny, *nz, *nvx, *nvy, *nvz;
   const char* fixed;
   const int* face;
+  const double* rad;  // per particle radius (a radius per face), nullptr: all of radius r_ref
 };
 
 struct RelaxState {
@@ -53,6 +55,7 @@ struct RelaxState {
   std::vector<double> xb, yb, zb;                 // positions at the last neighbour-list build
   std::vector<int> face;
   std::vector<char> fixed;
+  std::vector<double> rad;            // a radius per face: each particle's; empty: one radius
   std::vector<std::size_t> original;  // working index -> input index
   // FIRE updates in place (after its gather, no pass reads another particle's state), which
   // saves six arrays of memory traffic; the damped integrator integrates inside its gather,
@@ -61,10 +64,13 @@ struct RelaxState {
   bool inPlace = false;
 
   StateView View() {
-    return StateView{x.data(),      y.data(),      z.data(),      vx.data(),    vy.data(),
-                     vz.data(),     x0.data(),     y0.data(),     z0.data(),    xb.data(),
-                     yb.data(),     zb.data(),     Next(x, xn),   Next(y, yn),  Next(z, zn),
-                     Next(vx, vxn), Next(vy, vyn), Next(vz, vzn), fixed.data(), face.data()};
+    return StateView{x.data(),      y.data(),      z.data(),
+                     vx.data(),     vy.data(),     vz.data(),
+                     x0.data(),     y0.data(),     z0.data(),
+                     xb.data(),     yb.data(),     zb.data(),
+                     Next(x, xn),   Next(y, yn),   Next(z, zn),
+                     Next(vx, vxn), Next(vy, vyn), Next(vz, vzn),
+                     fixed.data(),  face.data(),   rad.empty() ? nullptr : rad.data()};
   }
   // Damped: the next state becomes the current one.
   void Swap() {
@@ -104,7 +110,12 @@ struct FaceLayout {
 
 // `particles` (#P, faces valid) in the working order: by face, then by a coarse 3D cell of 8 r
 // (cache locality of the gather); velocities zero, x_0 and the build positions the input ones.
-RelaxState MakeRelaxState(const Particles& particles, bool inPlace);
+RelaxState MakeRelaxState(const Particles& particles, bool inPlace, double r);
+
+// A radius per face (RelaxOptions::Contact::faceRadius, not empty): every particle's radius in
+// `state` and every face's scale r_f / rRef in `layout`.
+void AssignFaceRadii(const std::vector<double>& faceRadius, double rRef, RelaxState& state,
+                     FaceLayout& layout);
 
 // The faces' initial planes and the chunks of `state`. `planeGroup` (#faces entries, or empty =
 // one group a face) groups faces sharing one plane: they start on their first face's plane.

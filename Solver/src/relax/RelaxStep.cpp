@@ -19,12 +19,18 @@ struct PassContext {
   StepSize damped;  // the damped integrator's step (fixed)
 };
 
+// A particle's face as the range limits see it: its initial normal, its E14/E15 limits.
+struct LimitFrame {
+  const double* n0;
+  RangeLimits lim;
+};
+
 // A free particle's Euler step from force f and velocity q, E14/E15, and its next state.
-inline void Advance(const PassContext& ctx, std::size_t ui, const FaceState& F, const Xyz& f, const Xyz& q,
-                    const StepSize& hs, ClampCounts& counts) {
+inline void Advance(const PassContext& ctx, std::size_t ui, const LimitFrame& frame, const Xyz& f,
+                    const Xyz& q, const StepSize& hs, ClampCounts& counts) {
   const StateView& s = ctx.s;
   Motion m = EulerStep(Xyz{s.x[ui], s.y[ui], s.z[ui]}, f, q, hs);
-  ApplyRangeLimits(ctx.P.limits, F.n0, Xyz{s.x0[ui], s.y0[ui], s.z0[ui]}, m, counts);
+  ApplyRangeLimits(frame.lim, frame.n0, Xyz{s.x0[ui], s.y0[ui], s.z0[ui]}, m, counts);
   s.nx[ui] = m.px;
   s.ny[ui] = m.py;
   s.nz[ui] = m.pz;
@@ -52,7 +58,9 @@ void GatherChunk(const PassContext& ctx, const NeighbourList& list, int c, StepB
   const FaceState* faces = ctx.layout.faces.data();
   const FaceState& F = faces[ch.face];
   ContactScratch& scratch = buf.contacts[static_cast<std::size_t>(omp_get_thread_num())];
-  const double kg = P.kg, cg = P.cg;
+  const bool graded = s.rad != nullptr;
+  const double kg = graded ? P.kg * F.scale : P.kg, cg = P.cg;  // E13 with the face's r
+  const LimitFrame frame{F.n0, FaceLimits(P, s, F)};
   const bool fire = P.fire;
   PlaneSums ps;
   PowerSums pw;
@@ -62,7 +70,8 @@ void GatherChunk(const PassContext& ctx, const NeighbourList& list, int c, StepB
     const double xi = s.x[ui], yi = s.y[ui], zi = s.z[ui];
     const double vxi = s.vx[ui], vyi = s.vy[ui], vzi = s.vz[ui];
     const bool fixedI = s.fixed[ui] != 0;
-    const ContactSum contact = ContactForce(P.contact, s, faces, list, i, scratch);
+    const ContactSum contact = graded ? ContactForceOf<true>(P.contact, s, faces, list, i, scratch)
+                                      : ContactForceOf<false>(P.contact, s, faces, list, i, scratch);
     double fx = contact.fx, fy = contact.fy, fz = contact.fz;
     chunkDelta = std::max(chunkDelta, contact.maxDelta);  // max: exact in any order
     if (fixedI) {
@@ -83,7 +92,7 @@ void GatherChunk(const PassContext& ctx, const NeighbourList& list, int c, StepB
       pw.Add(Xyz{fx, fy, fz}, Xyz{vxi, vyi, vzi});
       continue;
     }
-    Advance(ctx, ui, F, Xyz{fx, fy, fz}, Xyz{vxi, vyi, vzi}, ctx.damped, counts);
+    Advance(ctx, ui, frame, Xyz{fx, fy, fz}, Xyz{vxi, vyi, vzi}, ctx.damped, counts);
     AddToPlane(ps, F, s.nx[ui], s.ny[ui], s.nz[ui]);
   }
   if (fire)
@@ -101,6 +110,7 @@ void FireChunk(const PassContext& ctx, const FireController& fire, int c, StepBu
   const FaceState& F = ctx.layout.faces[static_cast<std::size_t>(ch.face)];
   const FireState S = fire.Of(ch.face);  // a copy: the stores below cannot alias it
   const StepSize hs = ctx.P.euler.At(S.dt, false);
+  const LimitFrame frame{F.n0, FaceLimits(ctx.P, s, F)};
   PlaneSums ps;
   for (int i = ch.begin; i < ch.end; ++i) {
     const std::size_t ui = static_cast<std::size_t>(i);
@@ -108,7 +118,7 @@ void FireChunk(const PassContext& ctx, const FireController& fire, int c, StepBu
       Hold(s, ui);
     } else {
       const Xyz f{buf.fx[ui], buf.fy[ui], buf.fz[ui]};
-      Advance(ctx, ui, F, f, MixedVelocity(S, Xyz{s.vx[ui], s.vy[ui], s.vz[ui]}, f), hs, counts);
+      Advance(ctx, ui, frame, f, MixedVelocity(S, Xyz{s.vx[ui], s.vy[ui], s.vz[ui]}, f), hs, counts);
     }
     AddToPlane(ps, F, s.nx[ui], s.ny[ui], s.nz[ui]);
   }
@@ -238,7 +248,9 @@ GroupResult GroupPass(const StepParams& P, const std::vector<char>& awake, const
       }
       FitPlane(GroupSums(group, layout, buf.sums), P.turn,
                layout.faces[static_cast<std::size_t>(group.front())]);
-      if (P.keepPlaneWithinNormalLimit && KeepPlaneWithinNormalLimit(group, P.limits.normal, ctx.s, layout))
+      const FaceState& lead = layout.faces[static_cast<std::size_t>(group.front())];
+      if (P.keepPlaneWithinNormalLimit &&
+          KeepPlaneWithinNormalLimit(group, FaceLimits(P, ctx.s, lead).normal, ctx.s, layout))
         ++corrections;
       ShareLeadPlane(group, layout);
       double groupDisp = 0.0;

@@ -32,6 +32,12 @@ struct StepParams {
   int threads = 1;
 };
 
+// A face's E14/E15 limits: the run's, scaled by r_f / r_ref with a radius per face.
+inline RangeLimits FaceLimits(const StepParams& P, const StateView& s, const FaceState& F) {
+  if (s.rad == nullptr) return P.limits;
+  return RangeLimits{P.limits.normal * F.scale, P.limits.inPlane * F.scale, P.limits.slide};
+}
+
 // What the passes hand on: per chunk its plane sums, FIRE power and largest overlap, per group
 // its largest displacement since the last list build (kept while it sleeps), FIRE's forces, one
 // contact scratch per thread.

@@ -16,10 +16,13 @@ struct Face {
   PlanarPolygon polygon;
 };
 
-/// Maps from MeshOptions: smallFaceEdge = removeSmallFaces ? 4 r : 0.
+/// Maps from MeshOptions: smallFaceEdge = removeSmallFaces ? 4 r : 0 (4 r_j per joint with the
+/// size field).
 struct SplitOptions {
   /// Paper rule: remove faces that have an edge shorter than this (4r); 0 keeps every face.
   double smallFaceEdge = 0.0;
+  /// The same rule per joint (index into NetworkGeometry::joints; empty = smallFaceEdge for all).
+  std::vector<double> jointSmallFaceEdge;
 };
 
 struct SplitResult {
