@@ -37,8 +37,8 @@
  * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
  * cell scalar; point array `OnIntersection` (1 for a node on an intersection line; all 0 for
  * PAPER, whose nodes are never shared) and `Size` (the local mesh size at the node, about 2r: the
- * size field's value for CONFORMING, 2r for PAPER). Its field data hold the run report: `Method`,
- * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Relaxation`
+ * size field's value for CONFORMING, 2 r_f of the node's face for PAPER). Its field data hold the run report:
+ * `Method`, `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Relaxation`
  * (what the relaxation did, in words: DescribeRelaxation), `Converged` (PAPER only: 1 when the
  * overlap criterion was met; absent for CONFORMING, whose relaxation runs fixed steps), `Aborted`,
  * `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`, `SecondsRelax`, `SecondsTriangulate`
@@ -254,7 +254,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
-  /// The size field (CONFORMING only, issue 12; jointmesh::SizeFieldOptions): UNIFORM (0, the
+  /// The size field (issue 12; jointmesh::SizeFieldOptions; PAPER: one radius h_j / 2 per joint,
+  /// no intersection refinement): UNIFORM (0, the
   /// default: the spacing 2r everywhere), BY_JOINT_SIZE (1: each joint at its diameter over
   /// ElementsAcross) or FROM_ARRAY (2: each joint at the value of the input cell array
   /// SizeArrayName), the last two clamped to [MinimumSize, MaximumSize] (0: no limit). Another

@@ -223,8 +223,8 @@
           <Entry value="2" text="From Array" />
         </EnumerationDomain>
         <Documentation>
-          Method Conforming only (the Paper method keeps one radius and warns): where each
-          joint's mesh size h_j comes from. Uniform: the spacing 2r of Particle Radius for every
+          Both methods (the Paper method gives every face of a joint particles of radius h_j / 2):
+          where each joint's mesh size h_j comes from. Uniform: the spacing 2r of Particle Radius for every
           joint (today's mesh). By Joint Size: the joint's diameter over Elements Across. From
           Array: the input cell array Size Array Name. The last two are clamped to [Minimum Size,
           Maximum Size]. The Mesh's point array Size and the run report's SmallestSize and

@@ -121,7 +121,7 @@ void NeighbourList::SortByCell(const double* x, const double* y, const double* z
   errors.Rethrow();
 }
 
-void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
+void NeighbourList::Scan(double cutoff, int threads, const char* listed, const double* radius, double skin) {
   const long long nx = dim_[0], ny = dim_[1], nz = dim_[2];
   const std::size_t nCells = static_cast<std::size_t>(nx * ny * nz);
   // Cell by cell (the particles of a cell share their candidates, which stay in L1), in chunks
@@ -167,8 +167,10 @@ void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
             ++runs;
             candidates += e - b;
           }
+        // Room for every candidate of the cell's particles (with radii: of the next particle, the
+        // lists being far shorter than the candidates when the radii differ a lot).
         const std::size_t need =
-            used + static_cast<std::size_t>(k1 - k0) * static_cast<std::size_t>(candidates);
+            used + static_cast<std::size_t>(radius ? 1 : k1 - k0) * static_cast<std::size_t>(candidates);
         if (buf.size() < need) buf.resize(std::max(2 * buf.size(), need));
         int* out = buf.data();
         for (int ki = k0; ki < k1; ++ki) {
@@ -176,12 +178,26 @@ void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
             count[sorted[ki]] = 0;
             continue;
           }
+          if (radius != nullptr && buf.size() < used + static_cast<std::size_t>(candidates)) {
+            buf.resize(std::max(2 * buf.size(), used + static_cast<std::size_t>(candidates)));
+            out = buf.data();
+          }
           const double xi = xs[ki], yi = ys[ki], zi = zs[ki];
           const std::size_t before = used;
           // Branch-free append (the test is unpredictable): every candidate is stored, and kept
           // only when it qualifies. The run holding ki itself is scanned in two parts around it,
           // so the loop needs no k != ki test (the same candidates in the same order).
+          const double reach = radius ? radius[sorted[ki]] + skin : 0.0;
           auto scan = [&](int b, int e) {
+            if (radius != nullptr) {
+              for (int k = b; k < e; ++k) {
+                const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
+                const double contact = reach + radius[sorted[k]];
+                out[used] = sorted[k];
+                used += dx * dx + dy * dy + dz * dz < contact * contact;
+              }
+              return;
+            }
             for (int k = b; k < e; ++k) {
               const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
               out[used] = sorted[k];
@@ -228,7 +244,7 @@ void NeighbourList::Gather(int threads) {
 }
 
 void NeighbourList::Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
-                          int threads, const char* listed) {
+                          int threads, const char* listed, const double* radius, double skin) {
   start_.assign(n + 1, 0);
   if (n == 0) {
     index_.clear();
@@ -236,7 +252,7 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
     return;
   }
   SortByCell(x, y, z, n, cutoff, threads);
-  Scan(cutoff, threads, listed);
+  Scan(cutoff, threads, listed, radius, skin);
   PrefixSum(start_.data() + 1, n, threads);
   Gather(threads);
 }

@@ -18,8 +18,10 @@ class NeighbourList {
   /// 4 N + 4096 of them, so memory stays linear in N for sparse (planar) clouds. With `listed`
   /// (#N flags), only the particles flagged get a list (the others an empty one), but every
   /// particle can appear in a list.
+  /// With `radius` (#N, a radius per particle: the Paper method's size field), a pair is listed
+  /// when closer than r_i + r_j + `skin` (`cutoff` >= 2 r_max + skin sizes the cells).
   void Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff, int threads,
-             const char* listed = nullptr);
+             const char* listed = nullptr, const double* radius = nullptr, double skin = 0.0);
 
   const std::vector<int>& Start() const { return start_; }
   const std::vector<int>& Index() const { return index_; }
@@ -32,7 +34,7 @@ class NeighbourList {
   void SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
                   int threads);
   // Every (listed) particle's neighbour count (in start_[i + 1]) and list (in its chunk's buffer).
-  void Scan(double cutoff, int threads, const char* listed);
+  void Scan(double cutoff, int threads, const char* listed, const double* radius, double skin);
   // The buffers' lists to their particles' places in index_ (start_ already summed).
   void Gather(int threads);
 

@@ -28,6 +28,7 @@ struct Setup {
   FireSettings fire;
   double tUnit = 1.0, dt = 0.0;
   double cutoff = 0.0, rebuild2 = 0.0;  // neighbour list: cutoff, squared move that rebuilds it
+  double skin = 0.0;
 };
 
 // 0 = all cores, but at most one thread per 8192 particles: below that the per-step barriers
@@ -76,6 +77,7 @@ Setup MakeSetup(const RelaxOptions& o, double r, double dMax, int threads) {
                         f.perFace};
   const double skin = std::max(0.05, o.speed.skin) * r;
   s.cutoff = diam + skin;
+  s.skin = skin;
   s.rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   return s;
 }
@@ -87,7 +89,9 @@ void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, Neig
   const detail::Stopwatch watch;
   const char* listed = sleeping.Listed(st);
   std::fill(buf.groupDisp2.begin(), buf.groupDisp2.end(), 0.0);
-  list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed);
+  // With a radius per face, pairs within r_i + r_j + skin (cells from the largest radius).
+  list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed,
+             st.rad.empty() ? nullptr : st.rad.data(), setup.skin);
   st.xb = st.x;
   st.yb = st.y;
   st.zb = st.z;
