@@ -121,7 +121,9 @@ void NeighbourList::SortByCell(const double* x, const double* y, const double* z
   errors.Rethrow();
 }
 
-void NeighbourList::Scan(double cutoff, int threads, const char* listed, const double* radius, double skin) {
+void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
+  const double* radius = radius_;
+  const double skin = skin_;
   const long long nx = dim_[0], ny = dim_[1], nz = dim_[2];
   const std::size_t nCells = static_cast<std::size_t>(nx * ny * nz);
   // Cell by cell (the particles of a cell share their candidates, which stay in L1), in chunks
@@ -244,7 +246,7 @@ void NeighbourList::Gather(int threads) {
 }
 
 void NeighbourList::Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
-                          int threads, const char* listed, const double* radius, double skin) {
+                          int threads, const char* listed) {
   start_.assign(n + 1, 0);
   if (n == 0) {
     index_.clear();
@@ -252,7 +254,7 @@ void NeighbourList::Build(const double* x, const double* y, const double* z, std
     return;
   }
   SortByCell(x, y, z, n, cutoff, threads);
-  Scan(cutoff, threads, listed, radius, skin);
+  Scan(cutoff, threads, listed);
   PrefixSum(start_.data() + 1, n, threads);
   Gather(threads);
 }

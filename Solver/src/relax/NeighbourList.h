@@ -18,10 +18,15 @@ class NeighbourList {
   /// 4 N + 4096 of them, so memory stays linear in N for sparse (planar) clouds. With `listed`
   /// (#N flags), only the particles flagged get a list (the others an empty one), but every
   /// particle can appear in a list.
-  /// With `radius` (#N, a radius per particle: the Paper method's size field), a pair is listed
-  /// when closer than r_i + r_j + `skin` (`cutoff` >= 2 r_max + skin sizes the cells).
   void Build(const double* x, const double* y, const double* z, std::size_t n, double cutoff, int threads,
-             const char* listed = nullptr, const double* radius = nullptr, double skin = 0.0);
+             const char* listed = nullptr);
+  /// For the next builds: with `radius` (#N, a radius per particle: the Paper method's size
+  /// field; nullptr = off, the default) a pair is listed when closer than r_i + r_j + `skin`
+  /// (Build's `cutoff` >= 2 r_max + skin sizes the cells).
+  void SetRadii(const double* radius, double skin) {
+    radius_ = radius;
+    skin_ = skin;
+  }
 
   const std::vector<int>& Start() const { return start_; }
   const std::vector<int>& Index() const { return index_; }
@@ -34,7 +39,7 @@ class NeighbourList {
   void SortByCell(const double* x, const double* y, const double* z, std::size_t n, double cutoff,
                   int threads);
   // Every (listed) particle's neighbour count (in start_[i + 1]) and list (in its chunk's buffer).
-  void Scan(double cutoff, int threads, const char* listed, const double* radius, double skin);
+  void Scan(double cutoff, int threads, const char* listed);
   // The buffers' lists to their particles' places in index_ (start_ already summed).
   void Gather(int threads);
 
@@ -42,6 +47,8 @@ class NeighbourList {
   long long dim_[3] = {1, 1, 1};
   double cell_ = 0.0;
   std::size_t longest_ = 0;
+  const double* radius_ = nullptr;
+  double skin_ = 0.0;
   std::vector<int> cellOf_, rank_, cellStart_, sorted_;
   std::vector<double> xs_, ys_, zs_;  // coordinates in sorted order
   std::vector<int> chunkCell_;        // first cell of each scan chunk, and the end

@@ -90,8 +90,8 @@ void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, Neig
   const char* listed = sleeping.Listed(st);
   std::fill(buf.groupDisp2.begin(), buf.groupDisp2.end(), 0.0);
   // With a radius per face, pairs within r_i + r_j + skin (cells from the largest radius).
-  list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed,
-             st.rad.empty() ? nullptr : st.rad.data(), setup.skin);
+  list.SetRadii(st.rad.empty() ? nullptr : st.rad.data(), setup.skin);
+  list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed);
   st.xb = st.x;
   st.yb = st.y;
   st.zb = st.z;
