@@ -30,6 +30,7 @@ struct Setup {
   FireSettings fire;
   double tUnit = 1.0, dt = 0.0;
   double cutoff = 0.0, rebuild2 = 0.0;  // neighbour list: cutoff, squared move that rebuilds it
+  double skin = 0.0;
 };
 
 // 0 = all cores, but at most one thread per 8192 particles: below that the per-step barriers
@@ -55,7 +56,7 @@ Setup MakeSetup(const RelaxOptions& o, double r, double dMax, int threads) {
   s.dt = o.integrator.timeStep * s.tUnit;
   const double diam = 2.0 * r;
   StepParams& P = s.step;
-  P.contact = ContactLaw{kn, o.contact.normalDamping * std::sqrt(mass * kn), diam, diam * diam, 1e-9 * r};
+  P.contact = ContactLaw{kn, o.contact.normalDamping * std::sqrt(mass * kn), diam, diam * diam, 1e-9 * r, r};
   P.kg = o.traction.factor * kn * r / dMax;
   P.cg = o.contact.globalDamping * std::sqrt(kn / mass) * mass;
   const bool capped = o.integrator.maxStepDisplacement > 0.0;
@@ -78,6 +79,7 @@ Setup MakeSetup(const RelaxOptions& o, double r, double dMax, int threads) {
                         f.perFace};
   const double skin = std::max(0.05, o.speed.skin) * r;
   s.cutoff = diam + skin;
+  s.skin = skin;
   s.rebuild2 = 0.25 * skin * skin;  // (skin / 2)^2
   return s;
 }
@@ -91,6 +93,8 @@ void BuildList(const Setup& setup, RelaxState& st, SleepingFaces& sleeping, Neig
   if (halo) halo->ExchangeAll(st);
   const char* listed = sleeping.Listed(st);
   std::fill(buf.groupDisp2.begin(), buf.groupDisp2.end(), 0.0);
+  // With a radius per face, pairs within r_i + r_j + skin (cells from the largest radius).
+  list.SetRadii(st.rad.empty() ? nullptr : st.rad.data(), setup.skin);
   list.Build(st.x.data(), st.y.data(), st.z.data(), st.n, setup.cutoff, setup.step.threads, listed);
   if (halo) halo->Select(list, listed, st);
   st.xb = st.x;
@@ -178,13 +182,29 @@ void ReduceReport(RelaxHalo* halo, RelaxReport& report) {
   report.bytesSent = halo->Figures().bytesSent;
 }
 
+// r of the run: Particles::radius, or with a radius per face the largest one (the neighbour
+// list's cells and skin, and the unit of the overlaps, which count relative to each pair's mean).
+double ReferenceRadius(const RelaxOptions& o, const Particles& particles, std::size_t nFaces) {
+  const std::vector<double>& fr = o.contact.faceRadius;
+  if (fr.empty()) return particles.radius;
+  if (fr.size() != nFaces)
+    throw std::invalid_argument("RelaxParticles: faceRadius needs one radius per face");
+  double r = 0.0;
+  for (double x : fr) {
+    if (!(x > 0.0) || !std::isfinite(x))
+      throw std::invalid_argument("RelaxParticles: radius must be positive");
+    r = std::max(r, x);
+  }
+  return r;
+}
+
 }  // namespace
 
 RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& particles,
                            const RelaxOptions& o, const Progress& userProgress,
                            const RelaxExchange* exchange) {
   RelaxReport report;
-  const double r = particles.radius;
+  const double r = ReferenceRadius(o, particles, faces.size());
   if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("RelaxParticles: radius must be positive");
   const std::size_t n = particles.Size();
   const int nFaces = static_cast<int>(faces.size());
@@ -195,13 +215,14 @@ RelaxReport RelaxParticles(const std::vector<PlanarPolygon>& faces, Particles& p
   const int checkInterval = std::max(1, o.run.checkInterval);
   const bool fire = o.integrator.kind == Integrator::Fire;
 
-  RelaxState st = MakeRelaxState(particles, fire);
+  RelaxState st = MakeRelaxState(particles, fire, r);
   const double dMax = MaxDiameter(o, faces);
   Setup setup = MakeSetup(o, r, dMax, ThreadCount(o, n));
   const StepParams& P = setup.step;  // k_g changes with a traction relief
   report.tractionStiffness = P.kg;
   TractionRelief relief(o, r, dMax, checkInterval);
   FaceLayout layout = MakeFaceLayout(faces, st, o.plane.group);
+  if (!o.contact.faceRadius.empty()) AssignFaceRadii(o.contact.faceRadius, r, st, layout);
   StepBuffers buf(P, layout, n);
   FireController fireControl(setup.fire, setup.dt, nFaces);
   SleepingFaces sleeping(nFaces);
