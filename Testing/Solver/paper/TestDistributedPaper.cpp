@@ -28,13 +28,14 @@ MeshOptions PaperOptions() {
   return o;
 }
 
-std::vector<MeshResult> MeshOnRanks(const JointNetwork& net, int ranks) {
+std::vector<MeshResult> MeshOnRanks(const JointNetwork& net, int ranks,
+                                    const MeshOptions& options = PaperOptions()) {
   test::Hub hub(ranks);
   std::vector<MeshResult> pieces(static_cast<std::size_t>(ranks));
   std::vector<std::thread> threads;
   for (int k = 0; k < ranks; ++k)
     threads.emplace_back([&, k] {
-      MeshOptions o = PaperOptions();
+      MeshOptions o = options;
       o.distributed = hub.Exchange(k);
       pieces[static_cast<std::size_t>(k)] = MeshNetwork(net, o);
     });
@@ -108,6 +109,20 @@ TEST(DistributedPaper, Dfn128OnTwoAndThreeRanksIsTheOneRankMeshBitForBit) {
     SCOPED_TRACE(std::to_string(ranks) + " ranks");
     ExpectUnionIsOneRank(one, MeshOnRanks(net, ranks));
   }
+}
+
+// A radius per face (issue 12's size field) through the halo: the pieces still merge into the
+// one-rank mesh, whose particles have several radii.
+TEST(DistributedPaper, GradedDfn128OnTwoRanksIsTheOneRankMeshBitForBit) {
+  const JointNetwork net = test::LoadCase("dfn128");
+  MeshOptions o = PaperOptions();
+  o.sizeField.mode = SizeFieldMode::ByJointSize;
+  o.sizeField.elementsAcross = 15.0;
+  o.sizeField.minimumSize = 0.1;
+  const MeshResult one = MeshNetwork(net, o);
+  ASSERT_TRUE(one.report.converged);
+  ASSERT_LT(one.report.smallestSize, one.report.largestSize);
+  ExpectUnionIsOneRank(one, MeshOnRanks(net, 2, o));
 }
 
 TEST(DistributedPaper, SpatialPartitionCutsTheLongestSideAtTheWeightShare) {
