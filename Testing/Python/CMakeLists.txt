@@ -45,13 +45,10 @@ else()
   set_tests_properties(Python.Conforming.two_joints Python.Conforming.three_orthogonal
     Python.Conforming.dfn128 Python.Conforming.porepy
     PROPERTIES LABELS python TIMEOUT 600)
-  # The size field (issue 12) through the proxy: By Joint Size and k = 2 on dfn128, Uniform at r = 0.2.
+  # The size field (issue 12) through the proxy, both methods: By Joint Size on dfn128 (k = 2 for
+  # Conforming, a radius per face for Paper), Uniform at r = 0.2.
   add_test(NAME Python.SizeField COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSizeField.py" ${common})
   set_tests_properties(Python.SizeField PROPERTIES LABELS python TIMEOUT 600)
-  # The Paper method's radius per face (issue 12): By Joint Size on dfn128, Uniform at r = 0.2.
-  add_test(NAME Python.PaperSizeField
-    COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPaperSizeField.py" ${common})
-  set_tests_properties(Python.PaperSizeField PROPERTIES LABELS python TIMEOUT 600)
   # The resource guard through the plugin: dfn128 at r = 0.0005 refused at once with the estimate.
   add_test(NAME Python.ResourceGuard
     COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestResourceGuard.py" ${common})

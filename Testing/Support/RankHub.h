@@ -3,9 +3,11 @@
 // Issue 15's solver tests: several ranks simulated in one process, one thread per rank, the
 // RankExchange collectives through a barrier.
 #include "jointmesh/Distributed.h"
+#include "jointmesh/MeshNetwork.h"
 
 #include <condition_variable>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 namespace jointmesh::test {
@@ -61,5 +63,21 @@ class Hub {
   int arrived_ = 0;
   long generation_ = 0;
 };
+
+// MeshNetwork of `net` on `ranks` simulated ranks (a thread each) with `options`, every
+// rank's piece.
+inline std::vector<MeshResult> MeshOnRanks(const JointNetwork& net, int ranks, const MeshOptions& options) {
+  Hub hub(ranks);
+  std::vector<MeshResult> pieces(static_cast<std::size_t>(ranks));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < ranks; ++k)
+    threads.emplace_back([&, k] {
+      MeshOptions o = options;
+      o.distributed = hub.Exchange(k);
+      pieces[static_cast<std::size_t>(k)] = MeshNetwork(net, o);
+    });
+  for (std::thread& t : threads) t.join();
+  return pieces;
+}
 
 }  // namespace jointmesh::test

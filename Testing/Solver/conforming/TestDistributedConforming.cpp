@@ -34,20 +34,6 @@ MeshOptions Options(double r) {
   return o;
 }
 
-std::vector<MeshResult> MeshOnRanks(const JointNetwork& net, double r, int ranks) {
-  Hub hub(ranks);
-  std::vector<MeshResult> pieces(static_cast<std::size_t>(ranks));
-  std::vector<std::thread> threads;
-  for (int k = 0; k < ranks; ++k)
-    threads.emplace_back([&, k] {
-      MeshOptions o = Options(r);
-      o.distributed = hub.Exchange(k);
-      pieces[static_cast<std::size_t>(k)] = MeshNetwork(net, o);
-    });
-  for (std::thread& t : threads) t.join();
-  return pieces;
-}
-
 bool SameBits(const Vec3& a, const Vec3& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
 }
@@ -109,7 +95,7 @@ void CheckNetwork(const JointNetwork& net, double r) {
     ASSERT_EQ(one.triangleGlobalId[t], static_cast<std::int64_t>(t));
   for (int ranks : {2, 3}) {
     SCOPED_TRACE(std::to_string(ranks) + " ranks");
-    ExpectUnionIsOneRank(one, MeshOnRanks(net, r, ranks));
+    ExpectUnionIsOneRank(one, test::MeshOnRanks(net, ranks, Options(r)));
   }
 }
 

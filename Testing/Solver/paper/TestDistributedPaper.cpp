@@ -28,21 +28,6 @@ MeshOptions PaperOptions() {
   return o;
 }
 
-std::vector<MeshResult> MeshOnRanks(const JointNetwork& net, int ranks,
-                                    const MeshOptions& options = PaperOptions()) {
-  test::Hub hub(ranks);
-  std::vector<MeshResult> pieces(static_cast<std::size_t>(ranks));
-  std::vector<std::thread> threads;
-  for (int k = 0; k < ranks; ++k)
-    threads.emplace_back([&, k] {
-      MeshOptions o = options;
-      o.distributed = hub.Exchange(k);
-      pieces[static_cast<std::size_t>(k)] = MeshNetwork(net, o);
-    });
-  for (std::thread& t : threads) t.join();
-  return pieces;
-}
-
 bool SameBits(const Vec3& a, const Vec3& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
 }
@@ -107,7 +92,7 @@ TEST(DistributedPaper, Dfn128OnTwoAndThreeRanksIsTheOneRankMeshBitForBit) {
   ASSERT_GT(one.nodes.size(), 10000u);
   for (int ranks : {2, 3}) {
     SCOPED_TRACE(std::to_string(ranks) + " ranks");
-    ExpectUnionIsOneRank(one, MeshOnRanks(net, ranks));
+    ExpectUnionIsOneRank(one, test::MeshOnRanks(net, ranks, PaperOptions()));
   }
 }
 
@@ -122,7 +107,7 @@ TEST(DistributedPaper, GradedDfn128OnTwoRanksIsTheOneRankMeshBitForBit) {
   const MeshResult one = MeshNetwork(net, o);
   ASSERT_TRUE(one.report.converged);
   ASSERT_LT(one.report.smallestSize, one.report.largestSize);
-  ExpectUnionIsOneRank(one, MeshOnRanks(net, 2, o));
+  ExpectUnionIsOneRank(one, test::MeshOnRanks(net, 2, o));
 }
 
 TEST(DistributedPaper, SpatialPartitionCutsTheLongestSideAtTheWeightShare) {
