@@ -2,7 +2,8 @@
 // MeshVolume on a network in its box: prints the joint mesh's and the volume's figures (seconds,
 // tetrahedra, nodes, worst dihedral angle and radius-edge ratio, fraction of good tetrahedra).
 // Usage: BenchVolume network.csv [xmin ymin zmin xmax ymax zmax] [--gradation g] [--max h]
-//        [--ratio q] [--dihedral d] [--radius r] [--grade-inside]
+//        [--ratio q] [--dihedral d] [--radius r] [--grade-inside] [--k k] [--g g]
+// (--k, --g: the joint mesh's intersection refinement and gradation, SizeFieldOptions)
 // Without a box the file's domain is used. bench/volume_vs_gmsh.py runs it beside gmsh's route.
 #include "jointmesh/MeshNetwork.h"
 #include "jointmesh/inputs/NetworkReaders.h"
@@ -10,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <map>
 
 #include <array>
 #include <chrono>
@@ -20,6 +22,89 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace {
+using namespace jointmesh;
+
+// The thin wedges where two joints cross at a small angle theta: a joint triangle of
+// circumradius rho whose centroid lies at distance d from the intersection line has at most
+// about d tan(theta) of free height on the wedge's side, and a tetrahedron on a triangle with its
+// apex at height t has circumradius / shortest edge at least about sqrt(rho^2 + t^2) / (2 t), so
+// over 2 when d tan(theta) < rho / sqrt(15). Prints how many joint triangles lie in that zone and
+// how many of the tetrahedra on their wedge side are bad: if the joint mesh forces them, no
+// interior point can mend them (TetGen's -Y keeps the joint triangles).
+void PrintWedgeZone(const MeshResult& joints, const VolumeMesh& v, double maxAngleDeg) {
+  std::map<int, std::vector<int>> trianglesOf, nodesOf;
+  std::map<int, Vec3> normalOf;
+  for (std::size_t t = 0; t < joints.triangles.size(); ++t) {
+    const int j = joints.triangleJointId[t];
+    trianglesOf[j].push_back(static_cast<int>(t));
+    const auto& tri = joints.triangles[t];
+    if (!normalOf.count(j))
+      normalOf[j] =
+          (joints.nodes[static_cast<std::size_t>(tri[1])] - joints.nodes[static_cast<std::size_t>(tri[0])])
+              .cross(joints.nodes[static_cast<std::size_t>(tri[2])] -
+                     joints.nodes[static_cast<std::size_t>(tri[0])])
+              .normalized();
+  }
+  for (std::size_t n = 0; n < joints.nodes.size(); ++n)
+    nodesOf[joints.nodeJointId[n]].push_back(static_cast<int>(n));
+  std::set<std::pair<int, int>> pairs;
+  std::set<int> zoneTets, badZoneTets;
+  std::size_t zoneTriangles = 0, lines = 0;
+  for (const IntersectionLine& line : joints.intersections) {
+    const int a = std::min(line.jointIdA, line.jointIdB), b = std::max(line.jointIdA, line.jointIdB);
+    if (line.nodes.empty() || !pairs.insert({a, b}).second) continue;
+    const double theta = std::acos(std::min(1.0, std::abs(normalOf[a].dot(normalOf[b]))));
+    if (theta * 180.0 / M_PI >= maxAngleDeg) continue;
+    ++lines;
+    const Vec3 p = joints.nodes[static_cast<std::size_t>(line.nodes.front())];
+    const Vec3 u = normalOf[a].cross(normalOf[b]).normalized();
+    for (const auto& [self, other] : {std::pair<int, int>{a, b}, std::pair<int, int>{b, a}}) {
+      const Vec3 nSelf = normalOf[self], nOther = normalOf[other];
+      for (int t : trianglesOf[self]) {
+        const auto& tri = joints.triangles[static_cast<std::size_t>(t)];
+        const Vec3 &x = joints.nodes[static_cast<std::size_t>(tri[0])],
+                   &y = joints.nodes[static_cast<std::size_t>(tri[1])],
+                   &z = joints.nodes[static_cast<std::size_t>(tri[2])];
+        const Vec3 c = (x + y + z) / 3.0, w = c - p;
+        const double d = (w - w.dot(u) * u).norm();
+        const double la = (y - z).norm(), lb = (x - z).norm(), lc = (x - y).norm();
+        const double rho = la * lb * lc / (2.0 * (y - x).cross(z - x).norm());
+        if (d * std::tan(theta) >= rho / std::sqrt(15.0)) continue;
+        // The other joint must be there: the foot of the centroid on its plane near one of its nodes.
+        const Vec3 q = c - (c - p).dot(nOther) * nOther;
+        const double reach = 2.0 * std::max({la, lb, lc});
+        bool covered = false;
+        for (int n : nodesOf[other])
+          if ((joints.nodes[static_cast<std::size_t>(n)] - q).squaredNorm() < reach * reach) {
+            covered = true;
+            break;
+          }
+        if (!covered) continue;
+        ++zoneTriangles;
+        const double side = nSelf.dot(q - c);
+        for (int tet : v.jointFaceTets[static_cast<std::size_t>(t)]) {
+          if (tet < 0) continue;
+          for (int n : v.tets[static_cast<std::size_t>(tet)]) {
+            if (n == tri[0] || n == tri[1] || n == tri[2]) continue;
+            if (nSelf.dot(v.nodes[static_cast<std::size_t>(n)] - c) * side <= 0.0) continue;
+            zoneTets.insert(tet);
+            if (v.tetMinDihedralDeg[static_cast<std::size_t>(tet)] < 5.0 ||
+                v.tetRadiusEdge[static_cast<std::size_t>(tet)] > 2.0)
+              badZoneTets.insert(tet);
+          }
+        }
+      }
+    }
+  }
+  std::printf(
+      "wedges: %zu crossing joint pairs under %.0f deg; %zu joint triangles with less free height than "
+      "rho / sqrt(15) on the wedge side; the %zu tetrahedra there: %zu bad\n",
+      lines, maxAngleDeg, zoneTriangles, zoneTets.size(), badZoneTets.size());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace jointmesh;
@@ -45,6 +130,10 @@ int main(int argc, char** argv) {
       vo.radiusEdgeRatio = next, ++i;
     else if (a == "--dihedral")
       vo.minimumDihedralDeg = next, ++i;
+    else if (a == "--k")
+      mo.sizeField.intersectionRefinement = next, ++i;
+    else if (a == "--g")
+      mo.sizeField.gradation = next, ++i;
     else if (a == "--radius")
       mo.particleRadius = next, ++i;
     else
@@ -267,5 +356,6 @@ int main(int argc, char** argv) {
         "%.4f "
         "(joint spacing 2r = %.4g)\n",
         gaps[gaps.size() / 2], gaps[gaps.size() * 9 / 10], 2 * joints.report.radius);
+  PrintWedgeZone(joints, v, 15.0);
   return 0;
 }
