@@ -26,29 +26,23 @@ import sys
 import tempfile
 import time
 
+import gmsh_network
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DFN128 = os.path.join(ROOT, "Examples/Data/dfn128.csv")
 
 GMSH_RUN = r"""
 import json, sys, time
 import gmsh
-polys = []
-with open(sys.argv[1]) as f:
-    next(f)
-    for line in f:
-        v = [float(x) for x in line.split(",")[2:]]
-        polys.append([v[i:i + 3] for i in range(0, len(v), 3)])
+from gmsh_network import plane_surfaces, read_polygons
+polys, _ = read_polygons(sys.argv[1])
 h = float(sys.argv[2])
 gmsh.initialize()
 gmsh.option.setNumber("General.Terminal", 0)
 gmsh.option.setNumber("General.NumThreads", 1)
 t0 = time.perf_counter()
 occ = gmsh.model.occ
-surfaces = []
-for poly in polys:
-    pts = [occ.addPoint(*p) for p in poly]
-    lines = [occ.addLine(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
-    surfaces.append((2, occ.addPlaneSurface([occ.addCurveLoop(lines)])))
+surfaces = [(2, s) for s in plane_surfaces(occ, polys)]
 occ.fragment(surfaces, [])
 occ.synchronize()
 t1 = time.perf_counter()
@@ -85,7 +79,7 @@ def run_jointmesh(bench, source, threads):
 
 def run_gmsh(csv, h, timeout):
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
-        f.write(GMSH_RUN)
+        f.write(gmsh_network.script_preamble() + GMSH_RUN)
         script = f.name
     try:
         cpu0 = child_cpu()

@@ -41,6 +41,8 @@ import subprocess
 import sys
 import tempfile
 
+import gmsh_network
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GRADATION = 0.5  # SizeFieldOptions::gradation's default, what BenchSizeField uses
 
@@ -49,23 +51,15 @@ import json, sys, time
 import numpy as np
 import gmsh
 csv, n, k, g, mode = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
-polys = []
-with open(csv) as f:
-    next(f)
-    for line in f:
-        v = [float(x) for x in line.split(",")[2:]]
-        polys.append(np.array(v).reshape(-1, 3))
+from gmsh_network import plane_surfaces, read_polygons
+polys = [np.array(p) for p in read_polygons(csv)[0]]
 hj = [max(np.linalg.norm(p[:, None, :] - p[None, :, :], axis=2).max(), 1e-12) / n for p in polys]
 gmsh.initialize()
 gmsh.option.setNumber("General.Terminal", 0)
 gmsh.option.setNumber("General.NumThreads", 1)
 t0 = time.perf_counter()
 occ = gmsh.model.occ
-surfaces = []
-for poly in polys:
-    pts = [occ.addPoint(*p) for p in poly]
-    lines = [occ.addLine(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
-    surfaces.append((2, occ.addPlaneSurface([occ.addCurveLoop(lines)])))
+surfaces = [(2, s) for s in plane_surfaces(occ, [p.tolist() for p in polys])]
 _, children = occ.fragment(surfaces, [])
 occ.synchronize()
 t1 = time.perf_counter()
@@ -200,7 +194,7 @@ def run_jointmesh(bench, n, k, threads):
 
 def run_gmsh(csv, n, k, mode, timeout):
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
-        f.write(GMSH_RUN)
+        f.write(gmsh_network.script_preamble() + GMSH_RUN)
         script = f.name
     try:
         out = subprocess.run([sys.executable, script, csv, repr(n), repr(k), repr(GRADATION), mode],

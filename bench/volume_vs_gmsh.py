@@ -25,28 +25,13 @@ import time
 
 import numpy as np
 
+from gmsh_network import plane_surfaces, read_polygons
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASES = {
     "dfn128": (os.path.join(ROOT, "Examples/Data/dfn128.csv"), [0, 0, 0, 10, 10, 10]),
     "porepy": (os.path.join(ROOT, "Testing/Data/porepy_benchmark_3d_case_3.csv"), None),
 }
-
-
-def read_polygons(path):
-    """Polygons (lists of xyz) and the domain line of a PorePy CSV if there is one."""
-    polys, domain = [], None
-    with open(path) as f:
-        lines = [l.strip() for l in f if l.strip()]
-    if lines[0].startswith("joint_id"):
-        for l in lines[1:]:
-            v = [float(x) for x in l.split(",")[2:]]
-            polys.append([v[i:i + 3] for i in range(0, len(v), 3)])
-    else:
-        domain = [float(x) for x in lines[0].split(",")]
-        for l in lines[1:]:
-            v = [float(x) for x in l.split(",")]
-            polys.append([v[i:i + 3] for i in range(0, len(v), 3)])
-    return polys, domain
 
 
 def tet_quality(p):
@@ -80,11 +65,7 @@ def gmsh_fragment(polys, box):
     import gmsh
     occ = gmsh.model.occ
     vol = occ.addBox(box[0], box[1], box[2], box[3] - box[0], box[4] - box[1], box[5] - box[2])
-    surfaces = []
-    for poly in polys:
-        pts = [occ.addPoint(*p) for p in poly]
-        lines = [occ.addLine(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
-        surfaces.append(occ.addPlaneSurface([occ.addCurveLoop(lines)]))
+    surfaces = plane_surfaces(occ, polys)
     _, parts = occ.fragment([(3, vol)], [(2, s) for s in surfaces])
     occ.synchronize()
     # A fracture is kept when a surface of it is left inside the box (a volume's boundary or
