@@ -2,29 +2,21 @@
 """Issue 15's client-server test: starts `mpiexec -np 2 pvserver` on a free localhost port,
 runs TestClientServer.py in pvpython against it, stops the server, and checks the report: 2
 ranks (Rank 0 and 1), the whole network's counts on both, the fetched triangles all of them."""
-import argparse
 import json
 import os
 import socket
 import subprocess
-import sys
 import time
 
-p = argparse.ArgumentParser()
-p.add_argument("--mpiexec", required=True)
-p.add_argument("--pvserver", required=True)
-p.add_argument("--pvpython", required=True)
-p.add_argument("--plugin", required=True)
-p.add_argument("--data", required=True)
-p.add_argument("--out", required=True)
-a = p.parse_args()
+import mpi_runs
+
+a = mpi_runs.parser("--pvserver", "--pvpython").parse_args()
 os.makedirs(a.out, exist_ok=True)
 with socket.socket() as s:
     s.bind(("localhost", 0))
     port = s.getsockname()[1]
-server = subprocess.Popen([a.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "2", a.pvserver,
-                           "--server-port=%d" % port], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+server = subprocess.Popen(mpi_runs.mpiexec(a, 2, a.pvserver, "--server-port=%d" % port), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, env=mpi_runs.environment())
 failures = []
 try:
     deadline = time.time() + 120
@@ -32,9 +24,7 @@ try:
         print("server:", line.rstrip(), flush=True)
         if "Accepting connection" in line or time.time() > deadline:
             break
-    js = os.path.join(a.out, "client_server.json")
-    if os.path.exists(js):
-        os.remove(js)
+    (js,) = mpi_runs.fresh_files(a.out, "client_server.json")
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "TestClientServer.py")
     rc = subprocess.run([a.pvpython, "--force-offscreen-rendering", script, "--plugin", a.plugin, "--data",
                          a.data, "--port", str(port), "--json", js], timeout=600).returncode
@@ -56,6 +46,4 @@ finally:
         server.wait(timeout=30)
     except subprocess.TimeoutExpired:
         server.kill()
-for f in failures:
-    print("FAIL:", f)
-sys.exit(1 if failures else 0)
+mpi_runs.finish(failures)

@@ -1,31 +1,24 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Runs TestMPI.py under pvbatch with 1 and with 2 MPI ranks and compares: the same node and
 triangle counts and bounds, and the Paper method meshed on both ranks (NumberOfRanks 2)."""
-import argparse
 import json
 import os
 import subprocess
-import sys
 
-p = argparse.ArgumentParser()
-p.add_argument("--mpiexec", required=True)
-p.add_argument("--pvbatch", required=True)
-p.add_argument("--plugin", required=True)
-p.add_argument("--data", required=True)
-p.add_argument("--out", required=True)
+import mpi_runs
+
+p = mpi_runs.parser("--pvbatch")
 p.add_argument("--case", default="three_orthogonal")
 a = p.parse_args()
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "TestMPI.py")
 os.makedirs(a.out, exist_ok=True)
 results = {}
 for ranks in (1, 2):
-    out = os.path.join(a.out, "mpi_%s_np%d.json" % (a.case, ranks))
-    if os.path.exists(out):
-        os.remove(out)
-    cmd = [a.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), a.pvbatch, script,
-           "--plugin", a.plugin, "--data", a.data, "--case", a.case, "--json", out]
+    (out,) = mpi_runs.fresh_files(a.out, "mpi_%s_np%d.json" % (a.case, ranks))
+    cmd = mpi_runs.mpiexec(a, ranks, a.pvbatch, script, "--plugin", a.plugin, "--data", a.data, "--case", a.case,
+                           "--json", out)
     print(" ".join(cmd), flush=True)
-    subprocess.run(cmd, check=True, timeout=600, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    subprocess.run(cmd, check=True, timeout=600, env=mpi_runs.environment())
     results[ranks] = json.load(open(out))
 one, two = results[1], results[2]
 failures = []
@@ -38,7 +31,5 @@ for key in ("input_cells", "mesh_points", "mesh_triangles", "nodes_vertices"):
         failures.append("%s: 1 rank %s, 2 ranks %s" % (key, one[key], two[key]))
 if any(abs(x - y) > 1e-9 for x, y in zip(one["bounds"], two["bounds"])):
     failures.append("bounds: %s vs %s" % (one["bounds"], two["bounds"]))
-for f in failures:
-    print("FAIL:", f)
 print("1 rank:", one, "\n2 ranks:", two)
-sys.exit(1 if failures else 0)
+mpi_runs.finish(failures)

@@ -9,19 +9,12 @@ as global-id triples by global cell id). Every rank's run report must hold the o
 With --fail-joint ID it runs 2 and 3 ranks with that joint made to fail on its owner rank
 (JOINTMESH_FAIL_JOINT_FOR_TESTING): every rank must end, output nothing and print the error
 naming the failing rank and the joint."""
-import argparse
-import filecmp
 import json
 import os
-import subprocess
-import sys
 
-p = argparse.ArgumentParser()
-p.add_argument("--mpiexec", required=True)
-p.add_argument("--pvbatch", required=True)
-p.add_argument("--plugin", required=True)
-p.add_argument("--data", required=True)
-p.add_argument("--out", required=True)
+import mpi_runs
+
+p = mpi_runs.parser("--pvbatch")
 p.add_argument("--case", required=True)
 p.add_argument("--radius", required=True)
 p.add_argument("--fail-joint", type=int, help="make this joint fail on its owner rank (the failure test)")
@@ -42,22 +35,10 @@ EXACT = ("NumberOfParticles", "NumberOfTriangles", "NumberOfSteps", "MaximumOver
 def check_reports(ranks, distribution, reports, reference):
     """The reduced figures of every rank against the one-rank report; the Rank* figures combine to
     them. Returns the failures."""
-    bad = []
     what = "%d ranks, %s" % (ranks, distribution)
+    bad = mpi_runs.check_reports(what, ranks, reports, reference, EXACT, "RankSecondsTotal")
     if len(reports) != ranks:
-        return ["%s: %d reports" % (what, len(reports))]
-    for k, rep in enumerate(reports):
-        for n in EXACT:
-            if rep[n] != reference[n]:
-                bad.append("%s, rank %d: %s %r, one rank %r" % (what, k, n, rep[n], reference[n]))
-        if abs(rep["QualityMean"] - reference["QualityMean"]) > 1e-12 * reference["QualityMean"]:
-            bad.append("%s, rank %d: QualityMean %r, one rank %r" % (what, k, rep["QualityMean"],
-                                                                  reference["QualityMean"]))
-        if rep["NumberOfRanks"] != ranks or rep["Rank"] != k:
-            bad.append("%s, rank %d: NumberOfRanks %r Rank %r" % (what, k, rep["NumberOfRanks"], rep["Rank"]))
-        seconds = rep["RankSecondsTotal"] or []
-        if len(seconds) != ranks or max(seconds) != rep["SecondsTotal"]:
-            bad.append("%s, rank %d: RankSecondsTotal %r, SecondsTotal %r" % (what, k, seconds, rep["SecondsTotal"]))
+        return bad
     if ranks > 1:
         own = lambda n: [rep["Rank" + n] for rep in reports]  # noqa: E731
         combined = {"NumberOfTriangles": sum(own("NumberOfTriangles")), "QualityMinimum": min(own("QualityMinimum")),
@@ -86,27 +67,18 @@ reference_report = None
 for ranks, distribution in runs:
     out = os.path.join(a.out, "mpi_conforming_%s_np%d_%s%s" % (tag, ranks, distribution,
                                                               "_fail" if a.fail_joint is not None else ""))
-    os.makedirs(out, exist_ok=True)
-    dump, js = os.path.join(out, "union.txt"), os.path.join(out, "result.json")
-    for f in (dump, js):
-        if os.path.exists(f):
-            os.remove(f)
-    cmd = [a.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), a.pvbatch, script,
-           "--plugin", a.plugin, "--data", a.data, "--out", out, "--case", a.case, "--radius", a.radius,
-           "--distribution", distribution, "--json", js, "--dump", dump]
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    dump, js = mpi_runs.fresh_files(out, "union.txt", "result.json")
+    cmd = mpi_runs.mpiexec(a, ranks, a.pvbatch, script, "--plugin", a.plugin, "--data", a.data, "--out", out,
+                           "--case", a.case, "--radius", a.radius, "--distribution", distribution, "--json", js,
+                           "--dump", dump)
+    env = mpi_runs.environment()
     if a.fail_joint is not None:
         cmd += ["--expect-failure"]
         env["JOINTMESH_FAIL_JOINT_FOR_TESTING"] = str(a.fail_joint)
-    print(" ".join(cmd), flush=True)
-    # A rank left waiting at a collective would hang: the timeout turns that into a failure.
-    try:
-        run = subprocess.run(cmd, timeout=600, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                             text=True, errors="replace")
-    except subprocess.TimeoutExpired:
+    run = mpi_runs.run(cmd, 600, env)
+    if run is None:
         failures.append("%d ranks, %s: pvbatch did not end in 600 s" % (ranks, distribution))
         continue
-    print(run.stdout, flush=True)
     if run.returncode != 0 or not os.path.exists(js):
         failures.append("%d ranks, %s: pvbatch failed (%d)" % (ranks, distribution, run.returncode))
         continue
@@ -122,11 +94,6 @@ for ranks, distribution in runs:
     elif reference_report:
         failures += check_reports(ranks, distribution, result["reports"], reference_report)
     dumps[(ranks, distribution)] = dump
-reference = dumps.get((1, "root"))
-for key, dump in dumps.items():
-    if reference and key != (1, "root") and not filecmp.cmp(reference, dump, shallow=False):
-        failures.append("%d ranks, %s: the union differs from the one-rank mesh (%s vs %s)"
-                        % (key[0], key[1], dump, reference))
-for f in failures:
-    print("FAIL:", f)
-sys.exit(1 if failures else 0)
+if a.fail_joint is None:
+    failures += mpi_runs.compare_dumps(dumps, (1, "root"), lambda key: "%d ranks, %s" % key)
+mpi_runs.finish(failures)
