@@ -35,6 +35,18 @@ class ConstraintGrid {
     });
     return best;
   }
+  /// True when no piece is closer than d to p: Distance(p, d) >= d, stopping at the first piece
+  /// closer (the seeding's clearance tests, issue 18).
+  bool Clear(const Vec2& p, double d) const {
+    bool clear = true;
+    grid_.VisitWhile(p, d, [&](int e) {
+      const auto& c = edges_[static_cast<std::size_t>(e)];
+      clear = DistanceToSegment2(p, nodes2d_[static_cast<std::size_t>(c[0])],
+                                 nodes2d_[static_cast<std::size_t>(c[1])]) >= d;
+      return clear;
+    });
+    return clear;
+  }
   /// The pieces as local 1D node pairs: jn.boundaryEdges then jn.innerEdges.
   const std::vector<std::array<int, 2>>& Edges() const { return edges_; }
 

@@ -53,7 +53,7 @@ JointNodes2D KeepInside(const JointContext& ctx, const ConstraintGrid& edges, co
   JointNodes2D kept{{pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(n1)}, std::vector<char>(n1, 1)};
   for (std::size_t i = n1; i < pts.size(); ++i) {
     const double c = ctx.conf.edgeClearance * 0.5 * size.At(pts[i]);
-    if (seeds.pinned[i] || (ctx.locator.Contains2d(pts[i]) && edges.Distance(pts[i], c) >= c)) {
+    if (seeds.pinned[i] || (ctx.locator.Contains2d(pts[i]) && edges.Clear(pts[i], c))) {
       kept.pts.push_back(pts[i]);
       kept.pinned.push_back(seeds.pinned[i]);
     } else {

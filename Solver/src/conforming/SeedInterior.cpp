@@ -74,6 +74,65 @@ LatticeFrame LatticeFrameOf(const PlanarPolygon& poly, double r) {
   return {poly.vertices2d[longest], ex, ey};
 }
 
+// The seeding's nodes so far in cells of side `cell` over the joint's box (clamped as Grid2), each
+// node's position and size kept in its cell's chain (no vector per cell), for the test "no node
+// j closer than factor (h_q + h_j) / 2": q's own cell first, stopping at the first node too
+// close. The answer is Grid2's, which visits every node of the same cells (issue 18: the random
+// seeding makes ~250 tries a node kept, nearly all rejected by a lattice node next to them).
+class PointCells {
+ public:
+  PointCells(const Box2& box, double cell, const Seeds& seeds) : lo_(box.lo), cell_(cell) {
+    nx_ = std::max(1, static_cast<int>(std::ceil((box.hi.x() - box.lo.x()) / cell)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::ceil((box.hi.y() - box.lo.y()) / cell)) + 1);
+    head_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), -1);
+    for (std::size_t i = 0; i < seeds.pts.size(); ++i) Add(seeds.pts[i], seeds.sizes[i]);
+  }
+  void Add(const Vec2& q, double h) {
+    const std::size_t c = Index(Cx(q.x()), Cy(q.y()));
+    nodes_.push_back({q, h, head_[c]});
+    head_[c] = static_cast<int>(nodes_.size() - 1);
+  }
+  // True when every node j within `reach` of q (all that can be too close) has
+  // |x_j - q| >= factor * 0.5 * (hq + h_j); hq < 0: the fixed distance -hq instead.
+  bool Clear(const Vec2& q, double hq, double factor, double reach) const {
+    const int cx = Cx(q.x()), cy = Cy(q.y());
+    if (!ChainClear(head_[Index(cx, cy)], q, hq, factor)) return false;
+    for (int i = Cx(q.x() - reach); i <= Cx(q.x() + reach); ++i)
+      for (int j = Cy(q.y() - reach); j <= Cy(q.y() + reach); ++j)
+        if ((i != cx || j != cy) && !ChainClear(head_[Index(i, j)], q, hq, factor)) return false;
+    return true;
+  }
+
+ private:
+  struct Node {
+    Vec2 at;
+    double size;
+    int next;
+  };
+  bool ChainClear(int k, const Vec2& q, double hq, double factor) const {
+    for (; k >= 0; k = nodes_[static_cast<std::size_t>(k)].next) {
+      const Node& n = nodes_[static_cast<std::size_t>(k)];
+      if (hq < 0 ? !((n.at - q).norm() >= -hq) : !((n.at - q).norm() >= factor * 0.5 * (hq + n.size)))
+        return false;
+    }
+    return true;
+  }
+  int Cx(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
+  }
+  int Cy(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
+  }
+  std::size_t Index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
+  Vec2 lo_;
+  double cell_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<int> head_;
+  std::vector<Node> nodes_;
+};
+
 // Places particles in `seeds`, testing them against the nodes there and the constraint pieces.
 class Seeder {
  public:
@@ -162,24 +221,24 @@ class Seeder {
     const std::size_t n1 = ctx_.jn.nodes.size();
     const Vec2 &lo = seeds_.box.lo, &hi = seeds_.box.hi;
     const double h0 = size_.Full();
-    std::vector<Vec2>& pts = seeds_.pts;
+    const std::vector<Vec2>& pts = seeds_.pts;
     const std::vector<double>& ptSize = seeds_.sizes;
     double factor = 0.65;
     int misses = 0;
     // The farthest node that can reject a point q: factor (h_q + h_i) / 2 with h_q <= h0.
     const double largestSize =
         ptSize.empty() ? h0 : std::max(h0, *std::max_element(ptSize.begin(), ptSize.end()));
+    // Both tests below only decide between a miss and a kept point, so the node test (which
+    // rejects nearly every try) runs first; a point outside is no miss.
+    PointCells cells(seeds_.box, ctx_.r, seeds_);
     while (pts.size() - n1 - nCorner < requested) {
       const Vec2 q(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
       if (!ctx_.locator.Contains2d(q)) continue;
       const double hq = size_.At(q);
       const double clearance = std::max(0.5 * factor * hq, ctx_.conf.edgeClearance * 0.5 * hq);
-      bool ok = edges_.Distance(q, clearance) >= clearance;  // every edge closer is in the cells visited
-      if (ok)
-        seeds_.grid.Visit(q, factor * 0.5 * (hq + largestSize), [&](int i) {
-          ok = ok && (pts[static_cast<std::size_t>(i)] - q).norm() >=
-                         factor * 0.5 * (hq + ptSize[static_cast<std::size_t>(i)]);
-        });
+      // every node or edge that can be too close is in the cells visited
+      const bool ok =
+          cells.Clear(q, hq, factor, factor * 0.5 * (hq + largestSize)) && edges_.Clear(q, clearance);
       if (!ok) {
         if (++misses > 2000) {
           factor *= 0.9;
@@ -190,6 +249,7 @@ class Seeder {
       }
       misses = 0;
       seeds_.Add(q, hq, 0);
+      cells.Add(q, hq);
     }
   }
 
@@ -222,6 +282,7 @@ class Seeder {
     const double r = ctx_.r, h0 = size_.Full();
     const PlanarPolygon& poly = ctx_.joint.polygon;
     std::vector<Vec2> q;
+    const PointCells cells(seeds_.box, r, seeds_);
     const double rowH = 0.5 * std::sqrt(3.0) * spacing;
     const Vec2 origin = f.corner + rowH * f.ey + shiftFraction * spacing * f.ex;
     double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
@@ -236,13 +297,9 @@ class Seeder {
       for (int col = static_cast<int>(std::floor((u0 - shift) / spacing)); col * spacing + shift <= u1;
            ++col) {
         const Vec2 c = origin + (col * spacing + shift) * f.ex + (row * rowH) * f.ey;
-        if (!ctx_.locator.Contains2d(c) || size_.At(c) < 0.99 * h0 || edges_.Distance(c, 0.65 * r) < 0.65 * r)
-          continue;
-        bool ok = true;
-        seeds_.grid.Visit(c, 2 * r, [&](int i) {
-          ok = ok && (seeds_.pts[static_cast<std::size_t>(i)] - c).norm() >= 1.3 * r;
-        });
-        if (ok) q.push_back(c);
+        if (ctx_.locator.Contains2d(c) && size_.At(c) >= 0.99 * h0 && edges_.Clear(c, 0.65 * r) &&
+            cells.Clear(c, -1.3 * r, 0, 1.3 * r))
+          q.push_back(c);
       }
     }
     return q;

@@ -42,6 +42,15 @@ class Grid2 {
       for (int j = Cy(p.y() - radius); j <= Cy(p.y() + radius); ++j)
         for (int item : cells_[Index(i, j)]) f(item);
   }
+  /// Visit's cells and items while f(item) returns true; false when f stopped it.
+  template <class F>
+  bool VisitWhile(const Vec2& p, double radius, F&& f) const {
+    for (int i = Cx(p.x() - radius); i <= Cx(p.x() + radius); ++i)
+      for (int j = Cy(p.y() - radius); j <= Cy(p.y() + radius); ++j)
+        for (int item : cells_[Index(i, j)])
+          if (!f(item)) return false;
+    return true;
+  }
 
  private:
   std::size_t Index(int i, int j) const {
