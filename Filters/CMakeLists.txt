@@ -20,6 +20,7 @@ vtk_module_add_module(JointMesh::Filters
     vtkJointNetworkOutput
     vtkJointNetworkConversion
     vtkJointDistributed
+    vtkJointMeshOutput
     vtkJointProperties
     vtkJointParticleMesherSizeField
   # Installed with the module (the public headers include it); not wrapped (no class).

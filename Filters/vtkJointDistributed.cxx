@@ -208,21 +208,31 @@ jointmesh::RankExchange ControllerExchange() {
   return ex;
 }
 
-void AddGlobalIds(const jointmesh::MeshResult& r, int rank, vtkPolyData* mesh, vtkPolyData* nodes) {
+GlobalIdArrays TakeGlobalIds(jointmesh::MeshResult& r, int rank) {
   const std::size_t n = r.nodes.size();
-  vtkSmartPointer<vtkIdTypeArray> nodeIds = Ids(names::GlobalNodeIds, r.nodeGlobalId, n);
-  vtkNew<vtkUnsignedCharArray> ghosts;
-  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  ghosts->SetNumberOfValues(static_cast<vtkIdType>(n));
+  GlobalIdArrays ids;
+  // Each solver array released once converted: at most one of them twice in memory.
+  ids.nodeIds = Ids(names::GlobalNodeIds, r.nodeGlobalId, n);
+  std::vector<std::int64_t>().swap(r.nodeGlobalId);
+  ids.ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  ids.ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ids.ghosts->SetNumberOfValues(static_cast<vtkIdType>(n));
   const bool owned = r.nodeOwnerRank.size() == n;
   for (std::size_t i = 0; i < n; ++i)
-    ghosts->SetValue(static_cast<vtkIdType>(i),
-                     owned && r.nodeOwnerRank[i] != rank ? vtkDataSetAttributes::DUPLICATEPOINT : 0);
+    ids.ghosts->SetValue(static_cast<vtkIdType>(i),
+                         owned && r.nodeOwnerRank[i] != rank ? vtkDataSetAttributes::DUPLICATEPOINT : 0);
+  std::vector<int>().swap(r.nodeOwnerRank);
+  ids.cellIds = Ids(names::GlobalCellIds, r.triangleGlobalId, r.triangles.size());
+  std::vector<std::int64_t>().swap(r.triangleGlobalId);
+  return ids;
+}
+
+void AttachGlobalIds(const GlobalIdArrays& ids, vtkPolyData* mesh, vtkPolyData* nodes) {
   for (vtkPolyData* pd : {mesh, nodes}) {
-    pd->GetPointData()->SetGlobalIds(nodeIds);
-    pd->GetPointData()->AddArray(ghosts);
+    pd->GetPointData()->SetGlobalIds(ids.nodeIds);
+    pd->GetPointData()->AddArray(ids.ghosts);
   }
-  mesh->GetCellData()->SetGlobalIds(Ids(names::GlobalCellIds, r.triangleGlobalId, r.triangles.size()));
+  mesh->GetCellData()->SetGlobalIds(ids.cellIds);
 }
 
 void AddRankReport(const jointmesh::MeshResult& r, const jointmesh::RankExchange& ex, vtkFieldData* fd) {

@@ -11,7 +11,9 @@
 #include "jointmesh/Distributed.h"
 #include "jointmesh/MeshResult.h"
 
+#include <vtkIdTypeArray.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 
 class vtkFieldData;
 class vtkPolyData;
@@ -26,11 +28,20 @@ vtkSmartPointer<vtkPolyData> GatherToAll(vtkPolyData* input);
 /// and no collectives without one).
 jointmesh::RankExchange ControllerExchange();
 
+/// The global ids and ghost marks of a rank's piece: GlobalNodeIds and vtkGhostType
+/// (DUPLICATEPOINT on the nodes another rank owns) for the points, GlobalCellIds for the
+/// triangles. A result without a global numbering (the Paper method) gets the identity (it is
+/// meshed on one rank). TakeGlobalIds releases the result's nodeGlobalId, nodeOwnerRank and
+/// triangleGlobalId as it converts them (the outputs' memory, issue 15).
+struct GlobalIdArrays {
+  vtkSmartPointer<vtkIdTypeArray> nodeIds, cellIds;
+  vtkSmartPointer<vtkUnsignedCharArray> ghosts;
+};
+GlobalIdArrays TakeGlobalIds(jointmesh::MeshResult& r, int rank);
+
 /// On the mesh and nodes outputs (which share their points): GlobalNodeIds as the point data's
-/// global ids and vtkGhostType with DUPLICATEPOINT on the nodes another rank owns; GlobalCellIds
-/// as the mesh's global cell ids. A result without a global numbering (the Paper method) gets
-/// the identity (it is meshed on one rank).
-void AddGlobalIds(const jointmesh::MeshResult& r, int rank, vtkPolyData* mesh, vtkPolyData* nodes);
+/// global ids and the ghost marks; GlobalCellIds as the mesh's global cell ids.
+void AttachGlobalIds(const GlobalIdArrays& ids, vtkPolyData* mesh, vtkPolyData* nodes);
 
 /// The run report's rank figures: NumberOfRanks, Rank, NumberOfTriangles (whole network),
 /// RankNumberOfParticles and RankNumberOfTriangles (this piece), RankSeconds{Geometry, Seed, Relax,

@@ -2,6 +2,7 @@
 #include "vtkJointParticleMesher.h"
 
 #include "vtkJointDistributed.h"
+#include "vtkJointMeshOutput.h"
 #include "vtkJointNetworkConversion.h"
 #include "vtkJointOptionChecks.h"
 #include "vtkJointParticleMesherSizeField.h"
@@ -35,87 +36,6 @@ vtkStandardNewMacro(vtkJointParticleMesher);
 namespace {
 
 namespace names = vtkJointMeshArrayNames;
-
-vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values) {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
-  return a;
-}
-
-/// OnIntersection: 1 for a node on an intersection line (all 0 when the solver gives none).
-vtkSmartPointer<vtkUnsignedCharArray> OnIntersectionArray(const jointmesh::MeshResult& r) {
-  auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  a->SetName(names::OnIntersection);
-  const auto n = static_cast<vtkIdType>(r.nodes.size());
-  a->SetNumberOfValues(n);
-  const bool known = r.nodeOnIntersection.size() == r.nodes.size();
-  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, known && r.nodeOnIntersection[i] ? 1 : 0);
-  return a;
-}
-
-/// Mesh: triangles with their cell arrays and the run report as field data.
-void FillMesh(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* mesh) {
-  mesh->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(static_cast<vtkIdType>(r.triangles.size()), 3 * r.triangles.size());
-  for (const auto& t : r.triangles) {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    polys->InsertNextCell(3, ids);
-  }
-  mesh->SetPolys(polys);
-  vtkCellData* cd = mesh->GetCellData();
-  cd->AddArray(IntArray(names::JointId, r.triangleJointId));
-  // SetId is the active scalars: ParaView colours a new display by them (5.11 has no XML hint
-  // for the colour array), one colour per joint set.
-  cd->SetScalars(IntArray(names::SetId, r.triangleSetId));
-  cd->AddArray(IntArray(names::FaceId, r.triangleFace));
-  vtkNew<vtkDoubleArray> quality;
-  quality->SetName(names::Quality);
-  quality->SetNumberOfValues(static_cast<vtkIdType>(r.triangleQuality.size()));
-  std::copy(r.triangleQuality.begin(), r.triangleQuality.end(), quality->GetPointer(0));
-  cd->AddArray(quality);
-  mesh->GetPointData()->AddArray(OnIntersectionArray(r));
-  mesh->GetPointData()->AddArray(jointmesh_vtk::NodeSizeArray(r));
-}
-
-/// Intersections: one polyline per intersection line, through the mesh's points.
-void FillIntersections(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* out) {
-  out->SetPoints(points);
-  vtkNew<vtkCellArray> lines;
-  std::vector<int> jointA, jointB;
-  std::vector<vtkIdType> ids;
-  for (const jointmesh::IntersectionLine& line : r.intersections) {
-    if (line.nodes.size() < 2) continue;
-    ids.assign(line.nodes.begin(), line.nodes.end());
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    jointA.push_back(line.jointIdA);
-    jointB.push_back(line.jointIdB);
-  }
-  out->SetLines(lines);
-  out->GetCellData()->AddArray(IntArray(names::JointA, jointA));
-  out->GetCellData()->AddArray(IntArray(names::JointB, jointB));
-}
-
-/// Nodes: one vertex cell per node with the node arrays.
-void FillNodes(const jointmesh::MeshResult& r, vtkPoints* points, vtkPolyData* nodes) {
-  nodes->SetPoints(points);
-  const auto n = static_cast<vtkIdType>(r.nodes.size());
-  vtkNew<vtkCellArray> verts;
-  verts->AllocateExact(n, n);
-  for (vtkIdType i = 0; i < n; ++i) verts->InsertNextCell(1, &i);
-  nodes->SetVerts(verts);
-  vtkPointData* pd = nodes->GetPointData();
-  pd->AddArray(IntArray(names::JointId, r.nodeJointId));
-  pd->AddArray(IntArray(names::FaceId, r.nodeFace));
-  vtkNew<vtkUnsignedCharArray> boundary;
-  boundary->SetName(names::Boundary);
-  boundary->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i < n; ++i) boundary->SetValue(i, r.nodeBoundary[i] ? 1 : 0);
-  pd->AddArray(boundary);
-  pd->AddArray(OnIntersectionArray(r));
-}
 
 }  // namespace
 
@@ -243,12 +163,7 @@ std::vector<int> SkippedJointIds(const std::vector<int>& badJointIds, const join
   return skipped;
 }
 
-/// The three output ports.
-struct Outputs {
-  vtkPolyData* mesh;
-  vtkPolyData* nodes;
-  vtkPolyData* intersections;
-};
+using Outputs = jointmesh_vtk::MeshOutputs;
 
 Outputs GetOutputs(vtkInformationVector* outputVector) {
   return {vtkPolyData::GetData(outputVector, 0), vtkPolyData::GetData(outputVector, 1),
@@ -256,25 +171,25 @@ Outputs GetOutputs(vtkInformationVector* outputVector) {
 }
 
 /// Every output on the solver's nodes (one vtkPoints shared by the three), the run report as
-/// field data of the mesh.
-void WriteOutputs(const jointmesh::MeshResult& result, const jointmesh::MeshOptions& options,
+/// field data of the mesh. The report first (it reads the result's quality and node arrays, and
+/// is collective with several ranks), then the mesh, whose arrays the outputs take from
+/// `result` (MoveResultToOutputs: no second copy of the mesh at the peak).
+void WriteOutputs(jointmesh::MeshResult& result, const jointmesh::MeshOptions& options,
                   const std::vector<int>& skipped, const Outputs& out) {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(result.nodes.size()));
-  for (std::size_t i = 0; i < result.nodes.size(); ++i) {
-    const auto& p = result.nodes[i];
-    points->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
-  }
-  FillMesh(result, points, out.mesh);
-  FillNodes(result, points, out.nodes);
-  FillIntersections(result, points, out.intersections);
   FillReport(result, options, skipped, out.mesh->GetFieldData());
-  jointmesh_vtk::AddGlobalIds(result, options.distributed.rank, out.mesh, out.nodes);
   jointmesh_vtk::AddRankReport(result, options.distributed, out.mesh->GetFieldData());
+  const jointmesh_vtk::GlobalIdArrays ids = jointmesh_vtk::TakeGlobalIds(result, options.distributed.rank);
+  jointmesh_vtk::MoveResultToOutputs(result, ids, out);
   out.mesh->Squeeze();
   out.nodes->Squeeze();
   out.intersections->Squeeze();
+}
+
+/// The joint ids of a JointId array (the outputs' own, written by MoveResultToOutputs).
+std::vector<int> JointIds(vtkDataSetAttributes* attributes) {
+  auto* a = vtkIntArray::SafeDownCast(attributes->GetArray(names::JointId));
+  if (!a) return {};
+  return std::vector<int>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
 }
 
 /// The input's per-joint cell arrays on every output: the triangles and nodes by their JointId
@@ -285,8 +200,11 @@ std::vector<std::string> CarryJointProperties(const jointmesh::MeshResult& r,
                                               const Outputs& out) {
   std::vector<std::string> clashes;
   if (properties.arrays.empty()) return clashes;
-  jointmesh_vtk::AddJointProperties(properties, r.triangleJointId, "", out.mesh->GetCellData(), clashes);
-  jointmesh_vtk::AddJointProperties(properties, r.nodeJointId, "", out.nodes->GetPointData(), clashes);
+  // The result's JointId arrays are the outputs' now (WriteOutputs).
+  jointmesh_vtk::AddJointProperties(properties, JointIds(out.mesh->GetCellData()), "",
+                                    out.mesh->GetCellData(), clashes);
+  jointmesh_vtk::AddJointProperties(properties, JointIds(out.nodes->GetPointData()), "",
+                                    out.nodes->GetPointData(), clashes);
   std::vector<int> jointA, jointB;
   for (const jointmesh::IntersectionLine& line : r.intersections) {
     if (line.nodes.size() < 2) continue;  // as FillIntersections

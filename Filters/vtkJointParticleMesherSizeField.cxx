@@ -39,15 +39,4 @@ bool JointSizesFromArray(vtkPolyData* input, const std::string& name,
   return true;
 }
 
-vtkSmartPointer<vtkDoubleArray> NodeSizeArray(const jointmesh::MeshResult& result) {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(vtkJointMeshArrayNames::NodeSize);
-  const auto n = static_cast<vtkIdType>(result.nodes.size());
-  a->SetNumberOfValues(n);
-  const bool known = result.nodeSize.size() == result.nodes.size();
-  for (vtkIdType i = 0; i < n; ++i)
-    a->SetValue(i, known ? result.nodeSize[static_cast<std::size_t>(i)] : 0.0);
-  return a;
-}
-
 }  // namespace jointmesh_vtk

@@ -32,9 +32,6 @@ bool JointSizesFromArray(vtkPolyData* input, const std::string& name,
                          const std::map<int, vtkIdType>& cellOfJoint, const jointmesh::JointNetwork& network,
                          std::vector<double>& sizes, std::string& error);
 
-/// The point array `Size`: MeshResult::nodeSize (the local mesh size at every node).
-vtkSmartPointer<vtkDoubleArray> NodeSizeArray(const jointmesh::MeshResult& result);
-
 }  // namespace jointmesh_vtk
 
 #endif

@@ -38,3 +38,21 @@ find_package(CGAL REQUIRED)
 add_executable(BenchCgalMesher BenchCgalMesher.cpp)
 target_link_libraries(BenchCgalMesher PRIVATE JointMeshTestSupport CGAL::CGAL)
 jointmesh_warnings(BenchCgalMesher)
+
+# Issue 15's distributed Conforming benchmark as a plain VTK application (no ParaView):
+# vtkMPIController as the global controller, vtkJointParticleMesher on every rank. Built only
+# when the VTK module and VTK's ParallelMPI module are there (ParaView's VTK has it).
+if(JOINTMESH_HAVE_PARAVIEW)
+  if(NOT TARGET VTK::ParallelMPI)
+    find_package(VTK QUIET COMPONENTS ParallelMPI IOXML)
+  endif()
+  if(TARGET VTK::ParallelMPI)
+    add_executable(BenchMPIConforming BenchMPIConforming.cpp)
+    target_link_libraries(BenchMPIConforming PRIVATE JointMeshTestSupport JointMesh::Filters
+      VTK::CommonCore VTK::CommonDataModel VTK::ParallelCore VTK::ParallelMPI VTK::IOXML)
+    # -Wall -Wextra as the filter tests (VTK's headers do not pass -Wpedantic).
+    target_compile_options(BenchMPIConforming PRIVATE -Wall -Wextra)
+  else()
+    message(STATUS "JointMesh: VTK::ParallelMPI not found: BenchMPIConforming is not built")
+  endif()
+endif()

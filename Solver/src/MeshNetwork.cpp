@@ -4,6 +4,7 @@
 #include "conforming/MeshConforming.h"
 #include "conforming/SizeField.h"
 #include "core/Constants.h"
+#include "core/FreePages.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
 #include "paper/MeshPaper.h"
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
@@ -209,14 +211,19 @@ MeshResult MeshNetwork(const JointNetwork& network, const MeshOptions& options,
   if (!result.report.aborted) {
     // On several ranks a joint's triangles are in its owner's piece only: the joints with
     // triangles are gathered, or every rank would report the others' joints as too small.
-    std::vector<int> meshed = result.triangleJointId;
-    if (options.distributed.ranks > 1 && options.distributed.allGather) {
-      std::sort(meshed.begin(), meshed.end());
-      meshed.erase(std::unique(meshed.begin(), meshed.end()), meshed.end());
+    // A joint's triangles are consecutive: the ids once a run, not a copy of the whole array
+    // (4 bytes a triangle at the peak).
+    std::vector<int> meshed;
+    std::unique_copy(result.triangleJointId.begin(), result.triangleJointId.end(),
+                     std::back_inserter(meshed));
+    std::sort(meshed.begin(), meshed.end());
+    meshed.erase(std::unique(meshed.begin(), meshed.end()), meshed.end());
+    if (options.distributed.ranks > 1 && options.distributed.allGather)
       meshed = options.distributed.allGather(meshed);
-    }
     AccountForJoints(network, result.report, meshed);
   }
+  // The run's working data is gone: its pages too, before the caller converts the result.
+  detail::ReleaseFreePages();
   result.report.secondsTotal = watch.Seconds();
   return result;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "conforming/AssembleConforming.h"
 
+#include "core/FreePages.h"
 #include "jointmesh/mesh/Quality.h"
 
 #include <algorithm>
@@ -10,10 +11,6 @@
 #include <string>
 
 #include <omp.h>
-
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 namespace jointmesh {
 namespace {
@@ -189,14 +186,6 @@ void Reserve(const std::vector<JointMesh>& meshes, std::size_t n1, const std::ve
   result.triangleGlobalId.reserve(tris);
 }
 
-// Hands the heap's free pages back to the system (glibc keeps freed small blocks mapped; the
-// joints' meshes are many small blocks). Elsewhere a no-op.
-void ReleaseFreePages() {
-#ifdef __GLIBC__
-  malloc_trim(0);
-#endif
-}
-
 std::string SummaryLine(const Totals& t, std::size_t n1, std::size_t sharedSplits, std::size_t nJoints) {
   return "conforming: " + std::to_string(n1) + " 1D nodes, " + std::to_string(t.seeded) + " of " +
          std::to_string(t.requested) + " interior particles seeded (" + std::to_string(t.onLattice) +
@@ -230,9 +219,9 @@ void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D&
     // The joint's working data goes as soon as it is in the result (issue 18: the peak was the
     // result plus every joint's mesh); its pages go back to the system every few joints.
     meshes[k] = JointMesh();
-    if (k % 64 == 63) ReleaseFreePages();
+    if (k % 64 == 63) detail::ReleaseFreePages();
   }
-  ReleaseFreePages();
+  detail::ReleaseFreePages();
   // Each intersection line once over the ranks: in the piece of its first joint's owner.
   for (const IntersectionPolyline& pl : d.polylines) {
     if (owner[static_cast<std::size_t>(pl.jointA)] != rank) continue;
@@ -242,6 +231,15 @@ void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D&
                                     geometry.joints[static_cast<std::size_t>(pl.jointB)].id, nodes});
   }
   report.particles = result.globalNodes;
+  Diagnostic summary;
+  summary.message = SummaryLine(totals, d.nodes.size(), sharedSplits, geometry.joints.size());
+  report.diagnostics.push_back(std::move(summary));
+}
+
+void AddQuality(const MeshOptions& options, MeshResult& result) {
+  // The figures first: ComputeQuality's working lists (24 bytes a node) are freed before the
+  // radius ratios (8 bytes a triangle) are kept.
+  result.report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
   // Per triangle in parallel (RadiusRatios' values; it was a serial pass at the end of the run).
   const std::int64_t nTri = static_cast<std::int64_t>(result.triangles.size());
   result.triangleQuality.resize(result.triangles.size());
@@ -253,10 +251,6 @@ void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D&
         result.nodes[static_cast<std::size_t>(tri[0])], result.nodes[static_cast<std::size_t>(tri[1])],
         result.nodes[static_cast<std::size_t>(tri[2])]);
   }
-  report.quality = ComputeQuality(result.nodes, result.triangles, result.nodeFace);
-  Diagnostic summary;
-  summary.message = SummaryLine(totals, d.nodes.size(), sharedSplits, geometry.joints.size());
-  report.diagnostics.push_back(std::move(summary));
 }
 
 }  // namespace jointmesh

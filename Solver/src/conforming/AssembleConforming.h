@@ -15,7 +15,7 @@ namespace jointmesh {
 
 /// Global numbering: the 1D nodes once each (nodeFace the lowest joint having the node), then
 /// per joint its interior nodes; every joint's triangles in global ids, the intersection
-/// polylines, the triangles' radius ratios and the quality figures. The report gets the
+/// polylines. The report gets the
 /// per-joint relaxation outcomes (an Info diagnostic for every joint whose relaxation did not
 /// converge, and `converged` false), each joint's diagnostics, the summed thread-seconds and one
 /// summary line; `sharedSplits` is the number of shared pieces split between passes. Every
@@ -24,5 +24,10 @@ namespace jointmesh {
 void AssembleConforming(const NetworkGeometry& geometry, const Discretization1D& d,
                         std::vector<JointMesh>& meshes, const MeshOptions& options, std::size_t sharedSplits,
                         MeshResult& result);
+
+/// The triangles' radius ratios (MeshResult::triangleQuality) and the report's quality figures,
+/// once the nodes and triangles are assembled. Separate from AssembleConforming so that it can
+/// run after the 1D discretisation's memory is released (its working lists are the run's peak).
+void AddQuality(const MeshOptions& options, MeshResult& result);
 
 }  // namespace jointmesh

@@ -9,6 +9,7 @@
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
 #include "conforming/SizeField.h"
+#include "core/FreePages.h"
 #include "core/ParallelErrors.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
@@ -257,17 +258,27 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
 }
 
 // MeshResult::nodeSize: a 1D node's DiscretizeGraphs size, an interior node its joint's
-// SizeField there; and the report's smallest and largest of them.
+// SizeField there; and the report's smallest and largest of them. AssembleConforming puts every
+// joint's interior nodes one after the other, so they are found as runs of one nodeFace (a few
+// per joint at most), not as a list of node indices (8 bytes a node at the peak).
 void NodeSizes(const Network& net, MeshResult& result) {
   const std::size_t n = result.nodes.size(), n1 = net.d.nodes.size();
   result.nodeSize.assign(n, 0.0);
-  std::vector<std::vector<std::size_t>> byJoint(net.geometry.joints.size());
+  struct Run {
+    std::size_t first, end;
+  };
+  std::vector<std::vector<Run>> byJoint(net.geometry.joints.size());
   for (std::size_t i = 0; i < n; ++i) {
     const auto g = static_cast<std::size_t>(result.nodeGlobalId[i]);
-    if (g < n1)
+    if (g < n1) {
       result.nodeSize[i] = net.d.nodeSize[g];
+      continue;
+    }
+    std::vector<Run>& runs = byJoint[static_cast<std::size_t>(result.nodeFace[i])];
+    if (!runs.empty() && runs.back().end == i)
+      ++runs.back().end;
     else
-      byJoint[static_cast<std::size_t>(result.nodeFace[i])].push_back(i);
+      runs.push_back({i, i + 1});
   }
   // Joints in parallel, largest first (each writes only its own nodes' sizes).
   detail::ParallelErrors errors;
@@ -278,8 +289,9 @@ void NodeSizes(const Network& net, MeshResult& result) {
     errors.Run([&] {
       const JointContext ctx = net.Joint(k);
       const SizeField size(ctx);
-      for (std::size_t i : byJoint[k])
-        result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
+      for (const Run& run : byJoint[k])
+        for (std::size_t i = run.first; i < run.end; ++i)
+          result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
     });
   }
   errors.Rethrow();
@@ -304,7 +316,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   const auto phaseDone = [&](double fraction) {
     if (progress) progress(fraction, 0.0);
   };
-  const std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
+  std::vector<JointGraph> graphs = BuildJointGraphs(geometry);
   phaseDone(detail::ProgressShares::kGraphsEnd);
   // The size field (issue 12): each joint meshed at its own radius h_j / 2, the 1D nodes graded.
   GradedSizes sizes;
@@ -318,6 +330,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   }
   Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, options.conforming.grading,
                                         field ? &sizes : nullptr);
+  std::vector<JointGraph>().swap(graphs);  // in `d` now
   phaseDone(detail::ProgressShares::kDiscretizationEnd);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + watch.Seconds();
@@ -334,6 +347,13 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);
   NodeSizes(net, result);
+  // The 1D discretisation and the joints' locators are not read again: released before the
+  // quality figures, whose working lists are the run's memory peak.
+  net.d = Discretization1D();
+  std::vector<detail::PolygonLocator>().swap(net.locators);
+  std::vector<std::vector<char>>().swap(net.boundaryShared);
+  detail::ReleaseFreePages();
+  AddQuality(options, result);
   return result;
 }
 
