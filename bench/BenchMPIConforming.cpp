@@ -9,7 +9,8 @@
 // million nodes). Prints one line a rank (wall and CPU seconds of the update, the nodes of its
 // piece, the resident set before the update, the peak resident set) and one summary line (the
 // whole network's nodes, the slowest rank, the largest peak; at one rank the whole process's
-// bytes per output node). Peak: getrusage's ru_maxrss, the whole process's high-water mark.
+// bytes per output node). Peak: getrusage's ru_maxrss, the whole process's high-water mark;
+// above the baseline: the peak minus the resident set before the update (MB here are MiB).
 #include "RandomHexagons.h"
 
 #include <vtkJointParticleMesher.h>
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
     std::vector<double> all(static_cast<std::size_t>(kFigures * ranks));
     controller->Gather(mine, all.data(), kFigures, 0);
     if (rank == 0) {
-      double slowest = 0, cpuMax = 0, peakMax = 0, pieceNodes = 0;
+      double slowest = 0, cpuMax = 0, peakMax = 0, aboveMax = 0, pieceNodes = 0;
       for (int r = 0; r < ranks; ++r) {
         const double* f = &all[static_cast<std::size_t>(kFigures * r)];
         std::printf(
@@ -149,13 +150,14 @@ int main(int argc, char** argv) {
         slowest = std::max(slowest, f[0]);
         cpuMax = std::max(cpuMax, f[1]);
         peakMax = std::max(peakMax, f[4]);
+        aboveMax = std::max(aboveMax, f[4] - f[3]);
         pieceNodes += f[2];
       }
       std::printf(
           "summary: %s r=%g ranks=%d threads=1 nodes=%.0f piece-nodes=%.0f slowest-update-s=%.2f "
-          "max-cpu-s=%.2f max-peak-rss-MB=%.1f baseline-rss-MB(rank0)=%.1f",
+          "max-cpu-s=%.2f max-peak-rss-MB=%.1f max-above-baseline-MB=%.1f baseline-rss-MB(rank0)=%.1f",
           source.c_str(), radius, ranks, nodes, pieceNodes, slowest, cpuMax, peakMax / 1024.0,
-          all[3] / 1024.0);
+          aboveMax / 1024.0, all[3] / 1024.0);
       if (ranks == 1 && nodes > 0) std::printf(" bytes/node(whole process)=%.0f", peakMax * 1024.0 / nodes);
       std::printf("\n");
       std::fflush(stdout);

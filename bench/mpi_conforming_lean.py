@@ -3,7 +3,8 @@
 """Issue 15's memory and speed-up figures in a plain VTK application (prints numbers, no
 pass/fail): bench/BenchMPIConforming under mpiexec on 1 and 2 ranks x 1 OpenMP thread, each run
 `--repeat` times. Prints every run's summary line, then one line with the min-max of the
-one-rank bytes per node (whole process), of the per-rank peak at 2 ranks over the one-rank peak,
+one-rank bytes per node (whole process), of the per-rank peak at 2 ranks over the one-rank peak
+(whole process, and above the resident set before the update),
 and of the speed-up (slowest rank's update wall time) and the CPU seconds a rank.
 
   python3 bench/mpi_conforming_lean.py --bench build/bench/BenchMPIConforming \\
@@ -44,8 +45,9 @@ one, two = runs[1], runs[2]
 if one and two:
     bytes_node = [r["bytes/node(whole process)"] for r in one]
     ratio = [t["max-peak-rss-MB"] / o["max-peak-rss-MB"] for o in one for t in two]
+    above = [t["max-above-baseline-MB"] / o["max-above-baseline-MB"] for o in one for t in two]
     speedup = [o["slowest-update-s"] / t["slowest-update-s"] for o in one for t in two]
-    print("lean %s r=%s: 1 rank %s bytes/node (whole process), 2 ranks peak/1-rank peak %s, speed-up %s, "
-          "CPU s a rank %s (1 rank) %s (2 ranks, the larger)" % (
-              a.case, a.radius, span(bytes_node, "%.0f"), span(ratio), span(speedup),
+    print("lean %s r=%s: 1 rank %s bytes/node (whole process), 2 ranks peak/1-rank peak %s (whole process), %s "
+          "(above the baseline), speed-up %s, CPU s a rank %s (1 rank) %s (2 ranks, the larger)" % (
+              a.case, a.radius, span(bytes_node, "%.0f"), span(ratio), span(above), span(speedup),
               span([r["max-cpu-s"] for r in one]), span([r["max-cpu-s"] for r in two])), flush=True)

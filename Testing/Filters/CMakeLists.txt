@@ -25,6 +25,7 @@ jointmesh_filter_test(TestGmshWriter)
 jointmesh_filter_test(TestFilterProperties)
 jointmesh_filter_test(TestFilterSizeField)
 jointmesh_filter_test(TestMeshToUnstructuredGrid)
+jointmesh_filter_test(TestMeshOutput)
 
 # The embedding example: install this build to a scratch prefix, build Examples/EmbedVTK against
 # the installed package only (find_package(JointMesh), CGAL, Boost, GMP, MPFR and OpenMP
