@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
           "max-cpu-s=%.2f max-peak-rss-MB=%.1f max-above-baseline-MB=%.1f baseline-rss-MB(rank0)=%.1f",
           source.c_str(), radius, ranks, nodes, pieceNodes, slowest, cpuMax, peakMax / 1024.0,
           aboveMax / 1024.0, all[3] / 1024.0);
-      if (ranks == 1 && nodes > 0) std::printf(" bytes/node(whole process)=%.0f", peakMax * 1024.0 / nodes);
+      if (ranks == 1 && nodes > 0) std::printf(" bytes/node(whole-process)=%.0f", peakMax * 1024.0 / nodes);
       std::printf("\n");
       std::fflush(stdout);
     }

@@ -43,7 +43,7 @@ def span(values, fmt="%.2f"):
 
 one, two = runs[1], runs[2]
 if one and two:
-    bytes_node = [r["bytes/node(whole process)"] for r in one]
+    bytes_node = [r["bytes/node(whole-process)"] for r in one]
     ratio = [t["max-peak-rss-MB"] / o["max-peak-rss-MB"] for o in one for t in two]
     above = [t["max-above-baseline-MB"] / o["max-above-baseline-MB"] for o in one for t in two]
     speedup = [o["slowest-update-s"] / t["slowest-update-s"] for o in one for t in two]
