@@ -58,8 +58,11 @@ const std::pair<const char*, const char*> kTimes[] = {
 // own under Rank<name>.
 const char* const kMinimumFigures[] = {names::QualityMinimum, names::MinimumAngle};
 const char* const kMaximumFigures[] = {names::NumberOfSteps, names::MaximumOverlap};
-const char* const kSumFigures[] = {names::TrianglesUnder20Degrees, names::TrianglesUnder10Degrees,
-                                   names::NumberOfIntersectionLines, names::NumberOfIntersectionNodes};
+// NumberOfIntersectionNodes stays last: ReduceFigures replaces it by the owned nodes.
+const char* const kSumFigures[] = {names::TrianglesUnder20Degrees,     names::TrianglesUnder10Degrees,
+                                   names::TrianglesUnder25Degrees,     names::TrianglesUnder25Explained,
+                                   names::TrianglesUnder25Unexplained, names::NumberOfIntersectionLines,
+                                   names::NumberOfIntersectionNodes};
 
 double FieldValue(vtkFieldData* fd, const char* name) {
   vtkDataArray* a = fd->GetArray(name);

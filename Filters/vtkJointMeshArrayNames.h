@@ -101,6 +101,14 @@ inline constexpr const char* TrianglesUnder10Degrees = "TrianglesUnder10Degrees"
 inline constexpr const char* NumberOfIntersectionLines = "NumberOfIntersectionLines";
 inline constexpr const char* NumberOfIntersectionNodes = "NumberOfIntersectionNodes";
 inline constexpr const char* NumberOfSmallFeatures = "NumberOfSmallFeatures";
+/// Issue 12, CONFORMING: the small features by kind, the triangles under 25 degrees and how many of
+/// them have a vertex at a small feature, the node spacing's variation (median over the joints).
+inline constexpr const char* SmallAngleFeatures = "SmallAngleFeatures";
+inline constexpr const char* SmallSizeFeatures = "SmallSizeFeatures";
+inline constexpr const char* TrianglesUnder25Degrees = "TrianglesUnder25Degrees";
+inline constexpr const char* TrianglesUnder25Explained = "TrianglesUnder25Explained";
+inline constexpr const char* TrianglesUnder25Unexplained = "TrianglesUnder25Unexplained";
+inline constexpr const char* SpacingVariation = "SpacingVariation";
 inline constexpr const char* SkippedJointIds = "SkippedJointIds";
 inline constexpr const char* SkippedJointReasons = "SkippedJointReasons";
 inline constexpr const char* MeshedJointIds = "MeshedJointIds";

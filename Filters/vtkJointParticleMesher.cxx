@@ -192,6 +192,15 @@ void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& op
   AddFieldValue(fd, names::MinimumAngle, rep.quality.minAngleDeg);
   AddFieldValue(fd, names::TrianglesUnder20Degrees, static_cast<int>(rep.quality.anglesUnder20));
   AddFieldValue(fd, names::TrianglesUnder10Degrees, static_cast<int>(rep.quality.anglesUnder10));
+  if (options.method == jointmesh::Method::Conforming) {
+    const jointmesh::SmallFeatureCounts& sf = rep.smallFeatures;
+    AddFieldValue(fd, names::SmallAngleFeatures, static_cast<int>(sf.smallAngle));
+    AddFieldValue(fd, names::SmallSizeFeatures, static_cast<int>(sf.smallSize));
+    AddFieldValue(fd, names::TrianglesUnder25Degrees, static_cast<int>(sf.trianglesUnder25));
+    AddFieldValue(fd, names::TrianglesUnder25Explained, static_cast<int>(sf.explained));
+    AddFieldValue(fd, names::TrianglesUnder25Unexplained, static_cast<int>(sf.unexplained));
+    AddFieldValue(fd, names::SpacingVariation, rep.quality.spacingCVJointMedian);
+  }
   int lines = 0;
   for (const auto& line : r.intersections) lines += line.nodes.size() >= 2 ? 1 : 0;
   AddFieldValue(fd, names::NumberOfIntersectionLines, lines);

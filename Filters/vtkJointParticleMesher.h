@@ -46,6 +46,12 @@
  * whole run), `QualityMinimum`, `QualityP01` (1st percentile), `QualityMean`, `MinimumAngle` (degrees),
  * `TrianglesUnder20Degrees`, `TrianglesUnder10Degrees` (triangles with an angle below 20 / 10 degrees),
  * `SmallestSize`, `LargestSize` (the range of the point array `Size`),
+ * CONFORMING only (issue 12): `SmallAngleFeatures`, `SmallSizeFeatures` (graph angles under 25 degrees;
+ * short edges and close vertex-edge pairs under the spacing), `TrianglesUnder25Degrees` and of them
+ * `TrianglesUnder25Explained` (a vertex within 3 spacings of a small feature, or within an acute angle's
+ * wedge where it is narrower than the spacing) and `TrianglesUnder25Unexplained`, `SpacingVariation`
+ * (per joint the coefficient of variation of the nodes' nearest-neighbour distance over the local size;
+ * the median over the joints),
  * `NumberOfIntersectionLines`, `NumberOfIntersectionNodes`, `NumberOfSmallFeatures` (short edges, close
  * vertices, acute angles and collapsed edges found by the conforming discretisation; 0 for PAPER),
  * `SkippedJointIds`, `RemovedFaceJointIds`; and per rank (issue 15) `NumberOfRanks`, `Rank`,

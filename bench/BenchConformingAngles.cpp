@@ -127,16 +127,39 @@ int main(int argc, char** argv) {
       "vertex %zu, centre within 4 r of a feature %zu\n",
       under20, under10, all1D, apexAtVertex, near4);
   for (const auto& [k, n] : nearestKind) std::printf("  nearest feature %s: %zu\n", k.c_str(), n);
-  // Triangles under q = 0.85 by the number of their vertices on 1D nodes.
-  std::array<std::size_t, 4> lowQ{};
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    if (m.triangleQuality[t] >= 0.85) continue;
-    int n1d = 0;
-    for (int i : m.triangles[t]) n1d += static_cast<std::size_t>(i) < n1;
-    ++lowQ[static_cast<std::size_t>(n1d)];
+  // Triangles under q = 0.85 and 0.9 by the number of their vertices on 1D nodes, by whether a
+  // vertex has a size under 0.95 x 2r (a refinement node or a shared split: a graded
+  // transition), and by whether the centre is within 4 r of a reported small feature.
+  for (const double below : {0.85, 0.9}) {
+    std::array<std::size_t, 4> lowQ{};
+    std::size_t graded = 0, nearFeature = 0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      if (m.triangleQuality[t] >= below) continue;
+      int n1d = 0;
+      bool small = false;
+      Vec3 centre = Vec3::Zero();
+      for (int i : m.triangles[t]) {
+        n1d += static_cast<std::size_t>(i) < n1;
+        small = small || m.nodeSize[static_cast<std::size_t>(i)] < 0.95 * 2 * r;
+        centre += m.nodes[static_cast<std::size_t>(i)] / 3.0;
+      }
+      ++lowQ[static_cast<std::size_t>(n1d)];
+      graded += small;
+      bool near = false;
+      for (const SmallFeature& f : d.features) near = near || (f.where - centre).norm() <= 4 * r;
+      nearFeature += near;
+    }
+    std::printf(
+        "triangles under q %.2f with 0/1/2/3 vertices on 1D nodes: %zu %zu %zu %zu (1%% of all: %zu); at a "
+        "node finer than the spacing %zu, within 4 r of a feature %zu\n",
+        below, lowQ[0], lowQ[1], lowQ[2], lowQ[3], m.triangles.size() / 100, graded, nearFeature);
   }
-  std::printf("triangles under q 0.85 with 0/1/2/3 vertices on 1D nodes: %zu %zu %zu %zu (1%% of all: %zu)\n",
-              lowQ[0], lowQ[1], lowQ[2], lowQ[3], m.triangles.size() / 100);
+  const SmallFeatureCounts& sf = m.report.smallFeatures;
+  std::printf(
+      "report: %zu angles < 25 deg, %zu sizes < spacing; under 25 deg %zu, explained %zu, unexplained %zu "
+      "(farthest %.2f spacings), spacing cv per joint %.4f\n",
+      sf.smallAngle, sf.smallSize, sf.trianglesUnder25, sf.explained, sf.unexplained, sf.farthest,
+      m.report.quality.spacingCVJointMedian);
   const QualityStats& q = m.report.quality;
   std::printf(
       "quality: %zu triangles, mean q %.4f, p01 q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",

@@ -125,6 +125,16 @@ int main(int argc, char** argv) {
           r.secondsTriangulate, r.secondsTotal, r.quality.meanQ, r.quality.p01Q, r.quality.minQ,
           r.quality.anglesUnder20, r.quality.anglesUnder10, r.quality.spacingMean / r.radius,
           r.quality.spacingCV);
+      if (method == jointmesh::Method::Conforming) {
+        const jointmesh::SmallFeatureCounts& f = r.smallFeatures;
+        std::printf(
+            "  small features: %zu angles < 25 deg, %zu sizes < the spacing; triangles < 25 deg %zu "
+            "(explained "
+            "%zu, unexplained %zu, farthest %.2f spacings from a feature); spacing cv per joint (median) "
+            "%.4f\n",
+            f.smallAngle, f.smallSize, f.trianglesUnder25, f.explained, f.unexplained, f.farthest,
+            r.quality.spacingCVJointMedian);
+      }
       const double peak = StatusBytes("VmHWM") - baseline;
       std::printf(
           "  nodes %zu, intersection lines %zu; seed + relax + triangulate %.3f thread-s; peak RSS %.1f MB "

@@ -36,7 +36,9 @@ if a.fail_joint is not None:
 # percentile (a selection); the mean (a sum in another order) to 1e-12.
 EXACT = ("NumberOfParticles", "NumberOfTriangles", "NumberOfSteps", "MaximumOverlap", "QualityMinimum",
          "QualityP01", "MinimumAngle", "TrianglesUnder20Degrees", "TrianglesUnder10Degrees",
-         "NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures")
+         "NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures",
+         "SmallAngleFeatures", "SmallSizeFeatures", "TrianglesUnder25Degrees", "TrianglesUnder25Explained",
+         "TrianglesUnder25Unexplained")
 
 
 def check_reports(ranks, distribution, reports, reference):

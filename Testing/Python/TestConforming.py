@@ -45,8 +45,12 @@ c.check(relaxation == "20 steps per joint, fixed for the Conforming method (smoo
         "Relaxation in words: %r" % relaxation)
 c.check(mesh.GetFieldData().GetAbstractArray("Converged") is None, "no Converged for Conforming")
 for name in ("NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures",
-             "QualityP01", "MinimumAngle", "TrianglesUnder20Degrees", "TrianglesUnder10Degrees"):
+             "QualityP01", "MinimumAngle", "TrianglesUnder20Degrees", "TrianglesUnder10Degrees",
+             "SmallAngleFeatures", "SmallSizeFeatures", "TrianglesUnder25Degrees", "TrianglesUnder25Explained",
+             "TrianglesUnder25Unexplained", "SpacingVariation"):
     c.check(jt.field(mesh, name) is not None, "report field " + name)
+c.check(jt.field(mesh, "TrianglesUnder25Explained") + jt.field(mesh, "TrianglesUnder25Unexplained") ==
+        jt.field(mesh, "TrianglesUnder25Degrees"), "triangles under 25 degrees: explained + unexplained")
 print("report:", {a: jt.field(mesh, a) for a in ("ParticleRadius", "NumberOfParticles", "NumberOfFaces",
       "NumberOfIntersectionLines", "NumberOfIntersectionNodes", "NumberOfSmallFeatures", "QualityMinimum",
       "QualityP01", "QualityMean")}, flush=True)

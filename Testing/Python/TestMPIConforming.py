@@ -73,7 +73,8 @@ if args.distribution in ("roundrobin", "spatial", "redistribute"):
 FIGURES = ("NumberOfParticles", "NumberOfTriangles", "NumberOfRanks", "Rank", "NumberOfSteps", "MaximumOverlap",
            "QualityMinimum", "QualityMean", "QualityP01", "MinimumAngle", "TrianglesUnder20Degrees",
            "TrianglesUnder10Degrees", "NumberOfIntersectionLines", "NumberOfIntersectionNodes",
-           "NumberOfSmallFeatures", "SecondsTotal")
+           "NumberOfSmallFeatures", "SecondsTotal", "SmallAngleFeatures", "SmallSizeFeatures",
+           "TrianglesUnder25Degrees", "TrianglesUnder25Explained", "TrianglesUnder25Unexplained")
 reports = []
 for pd in read_pieces(pvtp):
     rep = {n: jt.field(pd, n) for n in FIGURES}

@@ -43,6 +43,9 @@ struct RunReport {
   /// range (2r both for the Paper method; with the uniform field the conforming refinement's
   /// shared split nodes have half their piece).
   double smallestSize = 0, largestSize = 0;
+  /// Conforming method: the small features by kind and the triangles under 25 degrees they
+  /// explain (issue 12).
+  SmallFeatureCounts smallFeatures;
   std::vector<RemovedFace> removedFaces;
   std::vector<Diagnostic> diagnostics;
   /// Accounting: every input joint, in input order, is in exactly one of these three lists.

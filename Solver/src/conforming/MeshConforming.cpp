@@ -9,6 +9,7 @@
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
 #include "conforming/SizeField.h"
+#include "conforming/SmallFeatures.h"
 #include "core/ParallelErrors.h"
 #include "core/ProgressShares.h"
 #include "core/Stopwatch.h"
@@ -286,8 +287,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     sizes.gradation = options.sizeField.gradation;
     for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * sizes.jointSpacing[k];
   }
-  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, options.conforming.grading,
-                                        field ? &sizes : nullptr);
+  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, kSmallSizeFactor, kSmallAngleDeg,
+                                        options.conforming.grading, field ? &sizes : nullptr);
   phaseDone(detail::ProgressShares::kDiscretizationEnd);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
   report.secondsGeometry = geometry.secondsPairSearch + geometry.secondsIntersection + watch.Seconds();
@@ -303,6 +304,13 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);
   NodeSizes(net, result);
+  // Issue 12: the small features and the triangles under 25 degrees they explain, and the node
+  // spacing's variation per joint.
+  std::vector<double> spacing(net.radii.size());
+  for (std::size_t k = 0; k < spacing.size(); ++k) spacing[k] = 2 * net.radii[k];
+  report.smallFeatures = CountSmallFeatures(net.d.features, result, spacing);
+  report.quality.spacingCVJointMedian =
+      JointSpacingVariation(result.nodes, result.triangles, result.triangleFace, result.nodeSize);
   return result;
 }
 

@@ -23,8 +23,11 @@ std::vector<std::vector<AcuteWedge>> AcuteWedges(const NetworkGeometry& geometry
                                                  const std::vector<SmallFeature>& features,
                                                  const std::vector<double>& radii) {
   std::vector<std::vector<AcuteWedge>> acute(geometry.joints.size());
+  // The wedges under 20 degrees (the acute angles reported before issue 12 raised the report's
+  // threshold to 25): the refinement's rule is unchanged.
+  constexpr double kWedgeAngleDeg = 20.0;
   for (const SmallFeature& f : features)
-    if (f.kind == SmallFeature::Kind::AcuteAngle) {
+    if (f.kind == SmallFeature::Kind::AcuteAngle && f.size < kWedgeAngleDeg) {
       const double theta = std::max(f.size, 0.5) * detail::kPi / 180.0;
       acute[static_cast<std::size_t>(f.joint)].push_back(
           {geometry.joints[static_cast<std::size_t>(f.joint)].polygon.plane.Project(f.where),

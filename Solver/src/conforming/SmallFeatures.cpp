@@ -4,6 +4,7 @@
 #include "core/Constants.h"
 #include "geometry/PolygonLocator.h"
 #include "geometry/Segment.h"
+#include "jointmesh/mesh/Quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -206,6 +207,48 @@ class FeatureFinder {
 std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
                                            const FeatureThresholds& limits, FeatureLog& log) {
   return FeatureFinder(g, poly, joint, limits, log).Run();
+}
+
+SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features, const MeshResult& mesh,
+                                      const std::vector<double>& jointSpacing) {
+  SmallFeatureCounts c;
+  for (const SmallFeature& f : features) {
+    if (f.kind == SmallFeature::Kind::AcuteAngle)
+      ++c.smallAngle;
+    else
+      ++c.smallSize;
+  }
+  // The radius ratio of a triangle with an angle theta is at most the isosceles one's,
+  // 4 sin(theta / 2) (1 - sin(theta / 2)): 0.678 at 25 degrees, so q >= 0.75 skips the angles.
+  constexpr double kSkipAbove = 0.75;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (t < mesh.triangleQuality.size() && mesh.triangleQuality[t] >= kSkipAbove) continue;
+    const auto& tri = mesh.triangles[t];
+    const Vec3 &a = mesh.nodes[static_cast<std::size_t>(tri[0])],
+               &b = mesh.nodes[static_cast<std::size_t>(tri[1])],
+               &e = mesh.nodes[static_cast<std::size_t>(tri[2])];
+    if (!(MinimumAngleDeg(a, b, e) < kSmallAngleDeg)) continue;
+    ++c.trianglesUnder25;
+    double nearest = INFINITY;
+    const double h = jointSpacing[static_cast<std::size_t>(mesh.triangleFace[t])];
+    for (const SmallFeature& f : features) {
+      // An acute angle's feature is the part of its wedge narrower than the spacing, within
+      // h / tan(theta) of the apex: distances count from that reach on.
+      const double wedge = f.kind == SmallFeature::Kind::AcuteAngle
+                               ? h / std::tan(std::max(f.size, 0.5) * detail::kPi / 180.0) - kFeatureReach * h
+                               : 0.0;
+      for (int v : tri)
+        nearest = std::min(nearest, std::max(0.0, (mesh.nodes[static_cast<std::size_t>(v)] - f.where).norm() -
+                                                      std::max(0.0, wedge)));
+    }
+    nearest /= h;
+    if (std::isfinite(nearest)) c.farthest = std::max(c.farthest, nearest);
+    if (nearest <= kFeatureReach)
+      ++c.explained;
+    else
+      ++c.unexplained;
+  }
+  return c;
 }
 
 }  // namespace jointmesh

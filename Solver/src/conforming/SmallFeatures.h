@@ -5,6 +5,7 @@
 /// ones found inside a joint's graph (a vertex close to an edge it is not on, acute angles).
 
 #include "conforming/BuildJointGraphs.h"
+#include "jointmesh/MeshResult.h"
 #include "jointmesh/core/Diagnostics.h"
 #include "jointmesh/geometry/PrepareNetwork.h"
 
@@ -24,6 +25,26 @@ struct SmallFeature {
 };
 
 const char* ToString(SmallFeature::Kind kind);
+
+/// What the conforming method reports as a small feature (issue 12): a graph angle opening into
+/// the joint under kSmallAngleDeg, and an edge or a vertex-edge distance under kSmallSizeFactor
+/// times the joint's spacing (DiscretizeGraphs' smallFeatureFactor).
+inline constexpr double kSmallAngleDeg = 25.0;
+inline constexpr double kSmallSizeFactor = 1.0;
+/// A triangle is "at" a small feature when one of its vertices is within this many local
+/// spacings of the feature's position (SmallFeature::where: the vertex, the apex, the short
+/// edge's midpoint), or for an acute angle of theta within that of the part of its wedge
+/// narrower than the spacing (h / tan(theta) from the apex). Three spacings: the 1D nodes and the
+/// local refinement grade the mesh over about that distance (dfn128: a segment 0.2 r from a
+/// boundary edge over 10 r, reported at its two ends, has its thin triangles up to 3.0 spacings
+/// from either end).
+inline constexpr double kFeatureReach = 3.0;
+
+/// The report's SmallFeatureCounts of a conforming mesh: the features by kind, and every
+/// triangle with an angle under kSmallAngleDeg classed as explained (a vertex within
+/// kFeatureReach spacings of a feature, spacing = jointSpacing[triangleFace]) or not.
+SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features, const MeshResult& mesh,
+                                      const std::vector<double>& jointSpacing);
 
 /// "(x, y, z)" with 6 significant digits, as the diagnostics write positions.
 std::string FormatPoint(const Vec3& p);

@@ -227,4 +227,47 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<st
   return s;
 }
 
+double JointSpacingVariation(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
+                             const std::vector<int>& triangleGroup, const std::vector<double>& nodeSize) {
+  if (triangles.empty()) return 0.0;
+  // Each group's nodes, once each: (group, node) pairs sorted.
+  std::vector<std::pair<int, int>> members;
+  members.reserve(3 * triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int v : triangles[t]) members.push_back({triangleGroup[t], v});
+  std::sort(members.begin(), members.end());
+  members.erase(std::unique(members.begin(), members.end()), members.end());
+  std::vector<double> cv;
+  std::vector<Vec3> pts;
+  std::vector<double> sizes;
+  for (std::size_t b = 0; b < members.size();) {
+    std::size_t e = b;
+    pts.clear();
+    sizes.clear();
+    for (; e < members.size() && members[e].first == members[b].first; ++e) {
+      pts.push_back(nodes[static_cast<std::size_t>(members[e].second)]);
+      sizes.push_back(nodeSize[static_cast<std::size_t>(members[e].second)]);
+    }
+    b = e;
+    const std::vector<double> nearest = NearestNeighbourDistances(pts, {}, 0.0);
+    double sum = 0.0, sum2 = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (nearest[i] < 0.0 || !(sizes[i] > 0.0)) continue;
+      const double x = nearest[i] / sizes[i];
+      sum += x;
+      sum2 += x * x;
+      ++n;
+    }
+    if (n < 2) continue;
+    const double mean = sum / static_cast<double>(n);
+    const double var = std::max(0.0, sum2 / static_cast<double>(n) - mean * mean);
+    if (mean > 0.0) cv.push_back(std::sqrt(var) / mean);
+  }
+  if (cv.empty()) return 0.0;
+  const std::size_t mid = (cv.size() - 1) / 2;
+  std::nth_element(cv.begin(), cv.begin() + static_cast<std::ptrdiff_t>(mid), cv.end());
+  return cv[mid];
+}
+
 }  // namespace jointmesh

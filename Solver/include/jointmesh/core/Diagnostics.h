@@ -3,6 +3,7 @@
 /// @file Diagnostics.h
 /// @brief Messages about the input and the run: every problem names the joint(s) concerned.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +32,21 @@ struct RemovedFace {
   int jointId = 0;  ///< the user's joint id
   double area = 0.0;
   std::string reason;
+};
+
+/// The conforming method's small features by kind and the triangles with an angle under 25
+/// degrees they explain (issue 12, docs/CONFORMING.md "Small features and bad triangles"): a
+/// triangle is explained when one of its vertices lies within kFeatureReach local spacings of a
+/// reported small feature. All 0 for the Paper method.
+struct SmallFeatureCounts {
+  std::size_t smallAngle = 0;  ///< graph angles under 25 degrees opening into a joint (AcuteAngle)
+  std::size_t smallSize = 0;   ///< short edges, close vertex-edge pairs, collapsed edges under the spacing
+  std::size_t trianglesUnder25 = 0;  ///< triangles with an angle under 25 degrees
+  std::size_t explained = 0;         ///< ... with a vertex at a small feature
+  std::size_t unexplained = 0;       ///< ... without (trianglesUnder25 - explained)
+  /// The largest distance, in local spacings, from a triangle under 25 degrees to the nearest
+  /// small feature (the smallest over its vertices); 0 when there is no such triangle.
+  double farthest = 0;
 };
 
 /// Thrown by the solver's entry points for input it cannot mesh; the text names the joint(s).

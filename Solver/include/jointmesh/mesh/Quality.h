@@ -20,6 +20,10 @@ struct QualityStats {
   std::size_t anglesUnder20 = 0, anglesUnder10 = 0;  ///< triangles with an angle below 20 / 10 degrees
   std::size_t spacingNodes = 0;           ///< nodes that have a nearest neighbour (spacing sample size)
   double spacingMean = 0, spacingCV = 0;  ///< node nearest-neighbour distance: mean, std / mean
+  /// Conforming method (issue 12): per joint, the coefficient of variation of its nodes'
+  /// nearest-neighbour distance (among the joint's own nodes) over the local size there; the
+  /// median over the joints (JointSpacingVariation). 0 for the Paper method.
+  double spacingCVJointMedian = 0;
 };
 
 /// Radius ratio q = 2 r_in / r_circ of the triangle (a, b, c), in [0, 1]: 1 for an equilateral
@@ -52,6 +56,16 @@ std::vector<double> RadiusRatios(const std::vector<Vec3>& nodes,
 /// @param nodeGroup empty, or #N group ids
 QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
                             const std::vector<int>& nodeGroup = {});
+
+/// Node spacing per group (issue 12): for every group of triangles (e.g. the joint index), the
+/// nodes of its triangles, each one's distance to its nearest other node of the group divided by
+/// `nodeSize` there (the local size), and the coefficient of variation (std / mean) of those
+/// ratios; returns the median over the groups with at least 2 nodes (the lower middle one for an
+/// even count), 0 when there is none. Deterministic.
+/// @param triangleGroup #T group ids >= 0
+/// @param nodeSize #N local sizes > 0
+double JointSpacingVariation(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
+                             const std::vector<int>& triangleGroup, const std::vector<double>& nodeSize);
 
 /// Distance from every node to its nearest other node (same group when `nodeGroup` is given),
 /// -1 for a node with no candidate. See ComputeQuality. `cellSize` <= 0 picks one from the
