@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unordered_map>
 #include <utility>
 
 namespace jointmesh {
@@ -209,15 +210,55 @@ std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPoly
   return FeatureFinder(g, poly, joint, limits, log).Run();
 }
 
+namespace {
+
+// The features' points in cells of side `cell` (3D), for the near ones of a point.
+class FeatureCells {
+ public:
+  FeatureCells(const std::vector<SmallFeature>& features, double cell) : cell_(cell) {
+    for (std::size_t i = 0; i < features.size(); ++i) cells_[Key(features[i].where, 0, 0, 0)].push_back(i);
+  }
+  // Calls f(index) for every feature in the 27 cells around p.
+  template <class F>
+  void Near(const Vec3& p, F&& f) const {
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(Key(p, dx, dy, dz));
+          if (it != cells_.end())
+            for (std::size_t i : it->second) f(i);
+        }
+  }
+
+ private:
+  long long Key(const Vec3& p, int dx, int dy, int dz) const {
+    const auto c = [&](double v, int d) { return static_cast<long long>(std::floor(v / cell_)) + d; };
+    return (c(p.x(), dx) * 73856093LL) ^ (c(p.y(), dy) * 19349663LL) ^ (c(p.z(), dz) * 83492791LL);
+  }
+  double cell_;
+  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+};
+
+}  // namespace
+
 SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features, const MeshResult& mesh,
                                       const std::vector<double>& jointSpacing) {
   SmallFeatureCounts c;
+  std::vector<SmallFeature> acute, other;
   for (const SmallFeature& f : features) {
-    if (f.kind == SmallFeature::Kind::AcuteAngle)
+    if (f.kind == SmallFeature::Kind::AcuteAngle) {
       ++c.smallAngle;
-    else
+      acute.push_back(f);
+    } else {
       ++c.smallSize;
+      other.push_back(f);
+    }
   }
+  double hMax = 0;
+  for (double h : jointSpacing) hMax = std::max(hMax, h);
+  // Cells of the largest reach: the features within reach of a vertex are in its 27 cells (the
+  // acute angles, whose reach grows with 1 / tan(theta), are few and scanned whole).
+  const FeatureCells cells(other, hMax > 0 ? kFeatureReach * hMax : 1.0);
   // The radius ratio of a triangle with an angle theta is at most the isosceles one's,
   // 4 sin(theta / 2) (1 - sin(theta / 2)): 0.678 at 25 degrees, so q >= 0.75 skips the angles.
   constexpr double kSkipAbove = 0.75;
@@ -231,17 +272,21 @@ SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features,
     ++c.trianglesUnder25;
     double nearest = INFINITY;
     const double h = jointSpacing[static_cast<std::size_t>(mesh.triangleFace[t])];
-    for (const SmallFeature& f : features) {
+    for (const SmallFeature& f : acute) {
       // An acute angle's feature is the part of its wedge narrower than the spacing, within
       // h / tan(theta) of the apex: distances count from that reach on.
-      const double wedge = f.kind == SmallFeature::Kind::AcuteAngle
-                               ? h / std::tan(std::max(f.size, 0.5) * detail::kPi / 180.0) - kFeatureReach * h
-                               : 0.0;
+      const double wedge =
+          std::max(0.0, h / std::tan(std::max(f.size, 0.5) * detail::kPi / 180.0) - kFeatureReach * h);
       for (int v : tri)
-        nearest = std::min(nearest, std::max(0.0, (mesh.nodes[static_cast<std::size_t>(v)] - f.where).norm() -
-                                                      std::max(0.0, wedge)));
+        nearest = std::min(nearest,
+                           std::max(0.0, (mesh.nodes[static_cast<std::size_t>(v)] - f.where).norm() - wedge));
+    }
+    for (int v : tri) {
+      const Vec3& p = mesh.nodes[static_cast<std::size_t>(v)];
+      cells.Near(p, [&](std::size_t i) { nearest = std::min(nearest, (p - other[i].where).norm()); });
     }
     nearest /= h;
+    // Beyond the cells a feature is farther than the reach: `farthest` is then at least the reach.
     if (std::isfinite(nearest)) c.farthest = std::max(c.farthest, nearest);
     if (nearest <= kFeatureReach)
       ++c.explained;

@@ -45,7 +45,9 @@ struct SmallFeatureCounts {
   std::size_t explained = 0;         ///< ... with a vertex at a small feature
   std::size_t unexplained = 0;       ///< ... without (trianglesUnder25 - explained)
   /// The largest distance, in local spacings, from a triangle under 25 degrees to the nearest
-  /// small feature (the smallest over its vertices); 0 when there is no such triangle.
+  /// small feature (the smallest over its vertices), among the distances measured: features are
+  /// looked for within cells of 3 of the largest spacings (every acute angle whatever its
+  /// distance), so a triangle with none near does not count here. 0 when there is none.
   double farthest = 0;
 };
 
