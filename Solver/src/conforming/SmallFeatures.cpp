@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -215,8 +216,8 @@ namespace {
 // The features' points in cells of side `cell` (3D), for the near ones of a point.
 class FeatureCells {
  public:
-  FeatureCells(const std::vector<SmallFeature>& features, double cell) : cell_(cell) {
-    for (std::size_t i = 0; i < features.size(); ++i) cells_[Key(features[i].where, 0, 0, 0)].push_back(i);
+  FeatureCells(const std::vector<Vec3>& points, double cell) : cell_(cell) {
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[Key(points[i], 0, 0, 0)].push_back(i);
   }
   // Calls f(index) for every feature in the 27 cells around p.
   template <class F>
@@ -244,16 +245,24 @@ class FeatureCells {
 SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features, const MeshResult& mesh,
                                       const std::vector<double>& jointSpacing) {
   SmallFeatureCounts c;
-  std::vector<SmallFeature> acute, other;
+  std::vector<SmallFeature> acute;
+  std::vector<Vec3> other;
   for (const SmallFeature& f : features) {
     if (f.kind == SmallFeature::Kind::AcuteAngle) {
       ++c.smallAngle;
       acute.push_back(f);
     } else {
       ++c.smallSize;
-      other.push_back(f);
+      other.push_back(f.where);
     }
   }
+  // One point per position: a finely cut boundary reports a vertex once for every close edge
+  // (a 20,000-gon: millions of features at 20,000 points), and only the distance counts here.
+  const auto less = [](const Vec3& a, const Vec3& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+  };
+  std::sort(other.begin(), other.end(), less);
+  other.erase(std::unique(other.begin(), other.end()), other.end());
   double hMax = 0;
   for (double h : jointSpacing) hMax = std::max(hMax, h);
   // Cells of the largest reach: the features within reach of a vertex are in its 27 cells (the
@@ -283,7 +292,7 @@ SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features,
     }
     for (int v : tri) {
       const Vec3& p = mesh.nodes[static_cast<std::size_t>(v)];
-      cells.Near(p, [&](std::size_t i) { nearest = std::min(nearest, (p - other[i].where).norm()); });
+      cells.Near(p, [&](std::size_t i) { nearest = std::min(nearest, (p - other[i]).norm()); });
     }
     nearest /= h;
     // Beyond the cells a feature is farther than the reach: `farthest` is then at least the reach.
