@@ -172,7 +172,11 @@ void FillReport(const jointmesh::MeshResult& r, const jointmesh::MeshOptions& op
   AddFieldValue(fd, names::NumberOfSteps, rep.steps);
   vtkNew<vtkStringArray> relaxation;
   relaxation->SetName(names::Relaxation);
-  relaxation->InsertNextValue(vtkJointParticleMesher::DescribeRelaxation(rep, options));
+  // The Paper method on several ranks: this rank's halo figures follow (an Info line of the run).
+  std::string relaxed = vtkJointParticleMesher::DescribeRelaxation(rep, options);
+  for (const jointmesh::Diagnostic& d : rep.diagnostics)
+    if (d.message.rfind("halo on rank ", 0) == 0) relaxed += "; " + d.message;
+  relaxation->InsertNextValue(relaxed);
   fd->AddArray(relaxation);
   // Converged is the Paper method's criterion; the Conforming relaxation has none (it runs its
   // fixed steps), so it gets no Converged at all rather than a 0 that reads like a failure.
@@ -497,14 +501,10 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
     return 0;
   }
 
-  // Conforming (issue 15): every rank gets every joint and meshes its share; Paper: rank 0
-  // meshes the whole network.
-  const bool distributed = this->Method == CONFORMING;
-  bool isRoot = true;
-  int ranks = 0;
-  vtkSmartPointer<vtkPolyData> input = distributed ? jointmesh_vtk::GatherToAll(localInput)
-                                                   : jointmesh_vtk::GatherToRoot(localInput, isRoot, ranks);
-  if (!isRoot || input->GetNumberOfCells() == 0) {
+  // Issue 15: every rank gets every joint and meshes its share (Conforming: joints balanced by
+  // weight; Paper: a spatial partition, relaxed with a halo of the neighbouring ranks' particles).
+  vtkSmartPointer<vtkPolyData> input = jointmesh_vtk::GatherToAll(localInput);
+  if (input->GetNumberOfCells() == 0) {
     return 1;  // empty outputs
   }
 
@@ -530,7 +530,7 @@ int vtkJointParticleMesher::RequestData(vtkInformation*, vtkInformationVector** 
       return 0;
     }
   }
-  if (distributed) options.distributed = jointmesh_vtk::ControllerExchange();
+  options.distributed = jointmesh_vtk::ControllerExchange();
   this->WarnAboutIgnoredProperties(joints.network, options);
   jointmesh::MeshResult result;
   if (!this->RunSolver(joints.network, options, result)) return 0;

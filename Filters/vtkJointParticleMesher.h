@@ -37,8 +37,8 @@
  * `Quality` (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle); FaceId is the active
  * cell scalar; point array `OnIntersection` (1 for a node on an intersection line; all 0 for
  * PAPER, whose nodes are never shared) and `Size` (the local mesh size at the node, about 2r: the
- * size field's value for CONFORMING, 2r for PAPER). Its field data hold the run report: `Method`,
- * `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Relaxation`
+ * size field's value for CONFORMING, 2 r_f of the node's face for PAPER). Its field data hold the run report:
+ * `Method`, `ParticleRadius`, `NumberOfParticles` (nodes), `NumberOfFaces`, `NumberOfSteps`, `Relaxation`
  * (what the relaxation did, in words: DescribeRelaxation), `Converged` (PAPER only: 1 when the
  * overlap criterion was met; absent for CONFORMING, whose relaxation runs fixed steps), `Aborted`,
  * `MaximumOverlap` (max overlap / r), `SecondsGeometry`, `SecondsSeed`, `SecondsRelax`, `SecondsTriangulate`
@@ -59,7 +59,10 @@
  * rank's piece), `RankSecondsTotal` (every rank's SecondsTotal, one value per rank).
  * CONFORMING under MPI: every rank receives every joint, meshes the joints it owns and outputs
  * its piece; NumberOfParticles is the whole network's, the quality, intersection and
- * diagnostic figures are the piece's. PAPER: rank 0 meshes the whole network (NumberOfRanks 1).
+ * diagnostic figures are the piece's. PAPER under MPI: every rank receives every joint, relaxes
+ * the joints of its spatial share with a halo of the other ranks' particles and outputs their
+ * faces; the pieces merged by GlobalNodeIds are the one-rank mesh bit for bit (no shared node,
+ * no ghost point), and the Relaxation text ends with this rank's halo figures.
  * Points carry `GlobalNodeIds` (the point data's global ids, the same for every rank count) and
  * `vtkGhostType` (DUPLICATEPOINT on a node shared with a rank owning a lower joint), the
  * triangles `GlobalCellIds`. The accounting of every input joint (jointmesh::RunReport): `MeshedJointIds`,
@@ -89,9 +92,8 @@
  * The joints are meshed in the order of their ids, so the mesh depends on the joints and the
  * options only, not on the order of the cells.
  *
- * @warning Under MPI the input of every rank is gathered to rank 0, which meshes the whole
- * network (splitting needs every joint), giving the mesh of one rank; the other ranks output
- * empty meshes. Every rank must execute the filter together.
+ * @warning Under MPI every rank must execute the filter together (both methods exchange data
+ * between the ranks while meshing).
  *
  * @warning Input the solver cannot mesh (a non-planar or degenerate polygon, a cell that is not a
  * polygon, a point id with no point) is an error naming the joint, and RequestData fails, unless
@@ -260,7 +262,8 @@ class JOINTMESHFILTERS_EXPORT vtkJointParticleMesher : public vtkJointNetworkAlg
   ///@}
 
   ///@{
-  /// The size field (CONFORMING only, issue 12; jointmesh::SizeFieldOptions): UNIFORM (0, the
+  /// The size field (issue 12; jointmesh::SizeFieldOptions; PAPER: one radius h_j / 2 per joint,
+  /// no intersection refinement): UNIFORM (0, the
   /// default: the spacing 2r everywhere), BY_JOINT_SIZE (1: each joint at its diameter over
   /// ElementsAcross) or FROM_ARRAY (2: each joint at the value of the input cell array
   /// SizeArrayName), the last two clamped to [MinimumSize, MaximumSize] (0: no limit). Another

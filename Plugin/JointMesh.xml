@@ -22,7 +22,7 @@
         "Nodes": one vertex per node with point arrays JointId, FaceId, Boundary and
         OnIntersection. Output "Intersections" (Conforming; empty for Paper): one polyline of mesh
         nodes per intersection segment, with cell arrays JointA and JointB (the two joint ids).
-        Under MPI the joints are gathered to rank 0, which meshes the whole network.
+        Under MPI every rank meshes a share of the joints and outputs its piece, with GlobalNodeIds.
       </Documentation>
       <OutputPort name="Mesh" index="0" id="port0" />
       <OutputPort name="Nodes" index="1" id="port1" />
@@ -223,8 +223,8 @@
           <Entry value="2" text="From Array" />
         </EnumerationDomain>
         <Documentation>
-          Method Conforming only (the Paper method keeps one radius and warns): where each
-          joint's mesh size h_j comes from. Uniform: the spacing 2r of Particle Radius for every
+          Both methods (the Paper method gives every face of a joint particles of radius h_j / 2):
+          where each joint's mesh size h_j comes from. Uniform: the spacing 2r of Particle Radius for every
           joint (today's mesh). By Joint Size: the joint's diameter over Elements Across. From
           Array: the input cell array Size Array Name. The last two are clamped to [Minimum Size,
           Maximum Size]. The Mesh's point array Size and the run report's SmallestSize and

@@ -45,7 +45,8 @@ else()
   set_tests_properties(Python.Conforming.two_joints Python.Conforming.three_orthogonal
     Python.Conforming.dfn128 Python.Conforming.porepy
     PROPERTIES LABELS python TIMEOUT 600)
-  # The size field (issue 12) through the proxy: By Joint Size and k = 2 on dfn128, Uniform at r = 0.2.
+  # The size field (issue 12) through the proxy, both methods: By Joint Size on dfn128 (k = 2 for
+  # Conforming, a radius per face for Paper), Uniform at r = 0.2.
   add_test(NAME Python.SizeField COMMAND "${JOINTMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSizeField.py" ${common})
   set_tests_properties(Python.SizeField PROPERTIES LABELS python TIMEOUT 600)
   # The resource guard through the plugin: dfn128 at r = 0.0005 refused at once with the estimate.
@@ -148,6 +149,12 @@ if(JOINTMESH_PVBATCH AND MPIEXEC_EXECUTABLE AND JOINTMESH_SYSTEM_PYTHON)
       --fail-joint 64)
   set_tests_properties(Python.MPIConforming.dfn128 Python.MPIConforming.hexagons
     Python.MPIConforming.FailureOnOneRank PROPERTIES LABELS python TIMEOUT 1800)
+  # Issue 15: the Paper method on 1, 2 (twice, and with spatial input) and 3 ranks with a halo,
+  # the union of the .pvtp pieces by GlobalNodeIds against the one-rank mesh, bit for bit.
+  add_test(NAME Python.MPIPaper.dfn128
+    COMMAND "${JOINTMESH_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIPaper.py"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --pvbatch "${JOINTMESH_PVBATCH}" ${common} --case dfn128)
+  set_tests_properties(Python.MPIPaper.dfn128 PROPERTIES LABELS python TIMEOUT 1800)
   # Issue 15: pvserver on 2 ranks on a free localhost port, a pvpython client meshes and fetches.
   find_program(JOINTMESH_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
   if(JOINTMESH_PVSERVER AND JOINTMESH_PVPYTHON)

@@ -33,12 +33,18 @@ std::vector<detail::PolygonLocator> Locators(const NetworkGeometry& geometry) {
   return out;
 }
 
-std::vector<int> LargestFirst(const NetworkGeometry& geometry) {
+// The joints by their expected node count area / r_k^2, largest first (longest processing time
+// first: the dynamic schedule then ends on small joints). With one radius that is the order by
+// area; with the size field a small joint meshed finely comes before a big coarse one.
+std::vector<int> LargestFirst(const NetworkGeometry& geometry, const std::vector<double>& radii) {
   std::vector<int> order(geometry.joints.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::vector<double> work(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    order[k] = static_cast<int>(k);
+    work[k] = geometry.joints[k].polygon.Area() / (radii[k] * radii[k]);
+  }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return geometry.joints[static_cast<std::size_t>(a)].polygon.Area() >
-           geometry.joints[static_cast<std::size_t>(b)].polygon.Area();
+    return work[static_cast<std::size_t>(a)] > work[static_cast<std::size_t>(b)];
   });
   return order;
 }
@@ -71,7 +77,7 @@ struct Network {
         locators(Locators(g)),
         boundaryShared(SharedBoundaryPieces(d)),
         acute(AcuteWedges(g, d.features, radii)),
-        order(LargestFirst(g)),
+        order(LargestFirst(g, radii)),
         owner(JointOwners(g, o.distributed, radii)),
         threads(o.numberOfThreads > 0 ? o.numberOfThreads : omp_get_max_threads()) {}
 
@@ -192,6 +198,20 @@ std::vector<std::array<int, 2>> AllRequests(const RankExchange& ex, std::vector<
   return requests;
 }
 
+// Issue 18: a joint finished again after shared splits started from scratch (its numbering had
+// changed). Its new 1D nodes come after its old ones (SplitSharedPieces), so the triangles of
+// its smoothed nodes are renumbered (interior ids shift by the new 1D nodes) and given to
+// FinishJoint, whose flips put the new nodes in (RetriangulateConstrained): the same
+// constrained Delaunay triangles, without the triangulation from scratch.
+void StartFromSmoothTriangles(std::size_t n1Before, std::size_t n1Now, JointMesh& m) {
+  const int from = static_cast<int>(n1Before), shift = static_cast<int>(n1Now - n1Before);
+  m.triangles.swap(m.smoothTriangles);
+  m.smoothTriangles.clear();
+  for (auto& t : m.triangles)
+    for (int& v : t)
+      if (v >= from) v += shift;
+}
+
 // Shared pieces the local refinement of some joint wanted split: split in every joint that has
 // them, then the joints that changed are finished again from their smoothed interior nodes, in
 // parallel. Repeated while requests come, at most conf.splitPasses times. Returns the splits.
@@ -211,6 +231,8 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
         AllRequests(net.options.distributed, CollectRequests(meshes));
     if (requests.empty()) break;
     std::vector<char> changed(nJoints, 0);
+    std::vector<std::size_t> n1Before(nJoints);
+    for (std::size_t k = 0; k < nJoints; ++k) n1Before[k] = net.d.joints[k].nodes.size();
     splits += SplitSharedPieces(requests, net.d, changed);
     net.boundaryShared = SharedBoundaryPieces(net.d);
     for (JointMesh& m : meshes) m.requests.clear();
@@ -222,6 +244,7 @@ std::size_t SplitPasses(Network& net, std::vector<JointMesh>& meshes, const Prog
       errors.Run([&] {
         const detail::Stopwatch watch;
         OnJoint(net, k, [&] {
+          StartFromSmoothTriangles(n1Before[k], net.d.joints[k].nodes.size(), meshes[k]);
           FinishJoint(net.Joint(k), meshes[k]);
           return 0;
         });
@@ -247,13 +270,20 @@ void NodeSizes(const Network& net, MeshResult& result) {
     else
       byJoint[static_cast<std::size_t>(result.nodeFace[i])].push_back(i);
   }
-  for (std::size_t k = 0; k < byJoint.size(); ++k) {
+  // Joints in parallel, largest first (each writes only its own nodes' sizes).
+  detail::ParallelErrors errors;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(net.threads)
+  for (int o = 0; o < static_cast<int>(byJoint.size()); ++o) {
+    const std::size_t k = static_cast<std::size_t>(net.order[static_cast<std::size_t>(o)]);
     if (byJoint[k].empty()) continue;
-    const JointContext ctx = net.Joint(k);
-    const SizeField size(ctx);
-    for (std::size_t i : byJoint[k])
-      result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
+    errors.Run([&] {
+      const JointContext ctx = net.Joint(k);
+      const SizeField size(ctx);
+      for (std::size_t i : byJoint[k])
+        result.nodeSize[i] = size.At(ctx.joint.polygon.plane.Project(result.nodes[i]));
+    });
   }
+  errors.Rethrow();
   if (n == 0) return;
   const auto [lo, hi] = std::minmax_element(result.nodeSize.begin(), result.nodeSize.end());
   result.report.smallestSize = *lo;
@@ -300,6 +330,7 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   const RankExchange& ex = options.distributed;
   if (ex.ranks > 1) report.aborted = ex.sumAll({report.aborted ? 1.0 : 0.0})[0] > 0;
   const std::size_t splits = report.aborted ? 0 : SplitPasses(net, meshes, progress);
+  for (JointMesh& m : meshes) std::vector<std::array<int, 3>>().swap(m.smoothTriangles);
   if (!report.aborted) phaseDone(detail::ProgressShares::kSplitPassesEnd);
   result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);

@@ -30,7 +30,10 @@ class FlipMesh {
   // splits it in three; between the ends a, b of a triangle's edge when the boundary edges have
   // (a, p) and (p, b) (a boundary piece split at p), it splits it in two. False when a point is
   // neither (outside the domain, on an inner edge, a duplicate): the caller starts afresh.
-  bool InsertUnused(const std::vector<std::array<int, 2>>& boundaryEdges) {
+  // A split inner piece (the inner edges have (a, p) and (p, b), a shared split of an intersection
+  // line) splits both triangles on a-b in two.
+  bool InsertUnused(const std::vector<std::array<int, 2>>& boundaryEdges,
+                    const std::vector<std::array<int, 2>>& innerEdges) {
     std::vector<char> used(pts_.size(), 0);
     for (const auto& t : tris_)
       for (int v : t)
@@ -38,20 +41,38 @@ class FlipMesh {
     for (const auto& t : tris_)
       for (int v : t)
         if (v < 0 || Idx(v) >= pts_.size()) return false;
-    // The unused points' neighbours along the boundary edges (a split piece: two of them).
-    std::vector<std::array<int, 2>> partner(pts_.size(), {-1, -1});
-    for (const auto& e : boundaryEdges)
-      for (int s = 0; s < 2; ++s) {
-        const int v = e[Idx(s)], w = e[Idx(1 - s)];
-        if (v < 0 || Idx(v) >= pts_.size() || used[Idx(v)]) continue;
-        auto& pp = partner[Idx(v)];
-        (pp[0] < 0 ? pp[0] : pp[1]) = w;
-      }
+    // The unused points' neighbours along the boundary edges and along the inner edges (a split
+    // piece: two of them); a third neighbour marks the point as neither (-2).
+    std::vector<std::array<int, 2>> partner(pts_.size(), {-1, -1}), innerPartner(pts_.size(), {-1, -1});
+    const auto collect = [&](const std::vector<std::array<int, 2>>& edges,
+                             std::vector<std::array<int, 2>>& to) {
+      for (const auto& e : edges)
+        for (int s = 0; s < 2; ++s) {
+          const int v = e[Idx(s)], w = e[Idx(1 - s)];
+          if (v < 0 || Idx(v) >= pts_.size() || used[Idx(v)]) continue;
+          auto& pp = to[Idx(v)];
+          if (pp[0] == -1)
+            pp[0] = w;
+          else if (pp[1] == -1)
+            pp[1] = w;
+          else
+            pp = {-2, -2};
+        }
+    };
+    collect(boundaryEdges, partner);
+    collect(innerEdges, innerPartner);
     for (std::size_t i = 0; i < pts_.size(); ++i) {
       if (used[i]) continue;
       const int p = static_cast<int>(i), a = partner[i][0], b = partner[i][1];
-      if (a >= 0 && b >= 0 ? SplitEdge(p, a, b) || SplitEdge(p, b, a) : SplitTriangle(p)) continue;
-      return false;
+      const int c = innerPartner[i][0], d = innerPartner[i][1];
+      bool done = false;
+      if (a >= 0 && b >= 0 && c == -1)
+        done = SplitEdge(p, a, b) || SplitEdge(p, b, a);
+      else if (c >= 0 && d >= 0 && a == -1)
+        done = SplitEdge(p, c, d) && SplitEdge(p, d, c);
+      else if (a == -1 && c == -1)
+        done = SplitTriangle(p);
+      if (!done) return false;
     }
     return true;
   }
@@ -108,20 +129,33 @@ class FlipMesh {
     }
     // out[start[v] ..] = the half-edges leaving v (each corner of a triangle has one), with the
     // point each one goes to.
-    std::vector<int> out(nh), to(nh), fill(start.begin(), start.end() - 1);
-    for (std::size_t h = 0; h < nh; ++h) {
-      const auto k = Idx(fill[Idx(From(h))]++);
-      out[k] = static_cast<int>(h);
-      to[k] = To(h);
-    }
+    // Half-edge 3t + i runs from corner kFrom[i] to corner kTo[i] (no division by 3: this loop
+    // and the next were most of the call on a dense network); the point and the half-edge side
+    // by side, one cache line per vertex.
+    static constexpr int kFrom[3] = {1, 2, 0}, kTo[3] = {2, 0, 1};
+    struct Out {
+      int to, half;
+    };
+    std::vector<Out> outs(nh);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < tris_.size(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        const std::array<int, 3>& tr = tris_[t];
+        outs[Idx(fill[Idx(tr[Idx(kFrom[i])])]++)] = {tr[Idx(kTo[i])], static_cast<int>(3 * t) + i};
+      }
     const auto find = [&](int from, int target) {
-      for (int k = start[Idx(from)]; k < start[Idx(from) + 1]; ++k)
-        if (to[Idx(k)] == target) return out[Idx(k)];
+      const Out* const end = outs.data() + start[Idx(from) + 1];
+      for (const Out* o = outs.data() + start[Idx(from)]; o != end; ++o)
+        if (o->to == target) return o->half;
       return -1;
     };
     twin_.assign(nh, -1);
     constrained_.assign(nh, 0);
-    for (std::size_t h = 0; h < nh; ++h) twin_[h] = find(To(h), From(h));
+    for (std::size_t t = 0; t < tris_.size(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        const std::array<int, 3>& tr = tris_[t];
+        twin_[3 * t + Idx(i)] = find(tr[Idx(kTo[i])], tr[Idx(kFrom[i])]);
+      }
     // An edge twice in one direction: the twin of one of them is not mutual (or, with no
     // reverse, one of them stays an unmarked open edge, below).
     for (std::size_t h = 0; h < nh; ++h)
@@ -172,8 +206,6 @@ class FlipMesh {
   int Corner(int h, int k) const {
     return tris_[static_cast<std::size_t>(h / 3)][static_cast<std::size_t>((h % 3 + k) % 3)];
   }
-  int From(std::size_t h) const { return Corner(static_cast<int>(h), 1); }
-  int To(std::size_t h) const { return Corner(static_cast<int>(h), 2); }
   static int Half(int t, int k) { return 3 * t + k; }
   static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
 
@@ -220,7 +252,8 @@ bool RetriangulateConstrained(const std::vector<Vec2>& points,
     for (const Vec2& p : points) finite = finite && p.allFinite();
     std::vector<std::array<int, 3>> work = triangles;
     FlipMesh mesh(points, work);
-    if (finite && mesh.InsertUnused(boundaryEdges) && mesh.Build(boundaryEdges, innerEdges) && mesh.Flip()) {
+    if (finite && mesh.InsertUnused(boundaryEdges, innerEdges) && mesh.Build(boundaryEdges, innerEdges) &&
+        mesh.Flip()) {
       SortCanonical(work);
       triangles.swap(work);
       return true;
