@@ -7,10 +7,11 @@
 // summary by class. Not a test: it only prints figures.
 //
 // Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps]
-// [starBelow] [splitPasses] [unused] [refineAngleDeg] [seed]
+// [starBelow] [splitPasses] [maxRelaxSteps] [refineAngleDeg] [seed]
 #include "conforming/BuildJointGraphs.h"
 #include "conforming/DiscretizeGraphs.h"
 #include "conforming/MeshConforming.h"
+#include "conforming/SmallFeatures.h"
 #include "jointmesh/inputs/NetworkReaders.h"
 #include "jointmesh/mesh/Quality.h"
 
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <string>
 
@@ -57,11 +59,14 @@ int main(int argc, char** argv) {
   if (argc > 6) co.starSweeps = std::atoi(argv[6]);
   if (argc > 7) co.starBelow = std::atof(argv[7]);
   if (argc > 8) co.splitPasses = std::atoi(argv[8]);
+  if (argc > 9) co.maxRelaxSteps = std::atoi(argv[9]);
   if (argc > 10) co.refineAngleDeg = std::atof(argv[10]);
   if (argc > 11) mo.randomSeed = static_cast<std::uint64_t>(std::atoll(argv[11]));
   MeshOptions withConforming = mo;
   withConforming.conforming = co;
+  const std::clock_t meshStart = std::clock();
   const MeshResult m = MeshConforming(g, withConforming, r);
+  const double meshCpu = static_cast<double>(std::clock() - meshStart) / CLOCKS_PER_SEC;
   const Discretization1D d = DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r);
   const std::size_t n1 = d.nodes.size();
 
@@ -160,6 +165,30 @@ int main(int argc, char** argv) {
       "(farthest %.2f spacings), spacing cv per joint %.4f\n",
       sf.smallAngle, sf.smallSize, sf.trianglesUnder25, sf.explained, sf.unexplained, sf.farthest,
       m.report.quality.spacingCVJointMedian);
+  // The CPU of the rule's counting and of the spacing variation (both serial, at the end of
+  // MeshConforming), repeated 5 times, against the CPU of the whole MeshConforming call.
+  const Discretization1D d25 =
+      DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r, kSmallSizeFactor, kSmallAngleDeg);
+  const std::vector<double> spacing(g.joints.size(), 2 * r);
+  std::clock_t start = std::clock();
+  for (int rep = 0; rep < 5; ++rep) (void)CountSmallFeatures(d25.features, m, spacing);
+  const double countCpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 5;
+  start = std::clock();
+  for (int rep = 0; rep < 5; ++rep)
+    (void)JointSpacingVariation(m.nodes, m.triangles, m.triangleFace, m.nodeSize);
+  const double cvCpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 5;
+  std::printf(
+      "CPU: MeshConforming %.3f s; CountSmallFeatures %.4f s (%.2f%%), JointSpacingVariation %.4f s "
+      "(%.2f%%)\n",
+      meshCpu, countCpu, 100 * countCpu / meshCpu, cvCpu, 100 * cvCpu / meshCpu);
+  // What the spacing variation is made of: the per-joint median counted over the interior nodes
+  // only, and over the 1D nodes only (a size of 0 leaves a node out of the statistic).
+  std::vector<double> interiorOnly = m.nodeSize, onlyOneD = m.nodeSize;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) (i < n1 ? interiorOnly : onlyOneD)[i] = 0.0;
+  std::printf("spacing cv per joint (median): all nodes %.4f, interior nodes %.4f, 1D nodes %.4f\n",
+              m.report.quality.spacingCVJointMedian,
+              JointSpacingVariation(m.nodes, m.triangles, m.triangleFace, interiorOnly),
+              JointSpacingVariation(m.nodes, m.triangles, m.triangleFace, onlyOneD));
   const QualityStats& q = m.report.quality;
   std::printf(
       "quality: %zu triangles, mean q %.4f, p01 q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <tuple>
-#include <unordered_map>
 #include <utility>
 
 namespace jointmesh {
@@ -129,40 +128,46 @@ class FeatureFinder {
     return std::clamp(static_cast<int>(std::floor((v - lo) / gridCell_)), 0, gridSide_ - 1);
   }
 
-  // Vertex v closer than limits.near to edges it is not on (reported below limits.length).
+  // Vertex v closer than limits.near to edges it is not on, reported once below limits.length
+  // with its smallest distance (a finely cut boundary has each vertex within the spacing of
+  // hundreds of edges: a 20,000-gon logged millions of features at 20,000 points).
   void CloseEdges(std::size_t v, std::vector<CloseVertex>& close) {
+    const std::size_t first = close.size();
     if (grid_.empty()) {
       for (std::size_t e = 0; e < g_.edges.size(); ++e) CloseEdge(v, e, close);
-      return;
+    } else {
+      const Vec2& p = g_.vertices2d[v];
+      for (int e :
+           grid_[static_cast<std::size_t>(Cell(p.y(), gridLo_.y()) * gridSide_ + Cell(p.x(), gridLo_.x()))])
+        CloseEdge(v, static_cast<std::size_t>(e), close);
     }
-    const Vec2& p = g_.vertices2d[v];
-    for (int e :
-         grid_[static_cast<std::size_t>(Cell(p.y(), gridLo_.y()) * gridSide_ + Cell(p.x(), gridLo_.x()))])
-      CloseEdge(v, static_cast<std::size_t>(e), close);
+    std::size_t best = close.size();
+    for (std::size_t i = first; i < close.size(); ++i)
+      if (close[i].distance < limits_.length &&
+          (best == close.size() || close[i].distance < close[best].distance))
+        best = i;
+    if (best == close.size()) return;
+    int other = log_.OtherJoint(joint_, g_.edgeSegment[static_cast<std::size_t>(close[best].edge)]);
+    for (int f : incident_[v])
+      if (other < 0) other = log_.OtherJoint(joint_, g_.edgeSegment[static_cast<std::size_t>(f)]);
+    log_.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint_), other, g_.vertices[v],
+             close[best].distance);
   }
 
-  void CloseEdge(std::size_t v, std::size_t e, std::vector<CloseVertex>& close) {
+  void CloseEdge(std::size_t v, std::size_t e, std::vector<CloseVertex>& close) const {
     const JointGraph& g = g_;
-    {
-      const int a = g.edges[e][0], b = g.edges[e][1];
-      if (a == static_cast<int>(v) || b == static_cast<int>(v)) return;
-      const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
-                                          g.vertices2d[static_cast<std::size_t>(b)]);
-      if (d >= limits_.near) return;
-      // Skip when v and the edge are joined through a short edge (already reported as such).
-      bool adjacent = false;
-      for (int f : incident_[v]) {
-        const int w = OtherEnd(f, v);
-        adjacent = adjacent || w == a || w == b;
-      }
-      if (adjacent) return;
-      close.push_back({static_cast<int>(v), static_cast<int>(e), d});
-      if (d >= limits_.length) return;
-      int other = log_.OtherJoint(joint_, g.edgeSegment[e]);
-      for (int f : incident_[v])
-        if (other < 0) other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(f)]);
-      log_.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint_), other, g.vertices[v], d);
+    const int a = g.edges[e][0], b = g.edges[e][1];
+    if (a == static_cast<int>(v) || b == static_cast<int>(v)) return;
+    const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
+                                        g.vertices2d[static_cast<std::size_t>(b)]);
+    if (d >= limits_.near) return;
+    // Skip when v and the edge are joined through a short edge (already reported as such).
+    bool adjacent = false;
+    for (int f : incident_[v]) {
+      const int w = OtherEnd(f, v);
+      adjacent = adjacent || w == a || w == b;
     }
+    if (!adjacent) close.push_back({static_cast<int>(v), static_cast<int>(e), d});
   }
 
   // Angles under limits.acuteAngleDeg between consecutive edges at vertex v that open into the
@@ -213,31 +218,68 @@ std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPoly
 
 namespace {
 
-// The features' points in cells of side `cell` (3D), for the near ones of a point.
-class FeatureCells {
+// The features' points in a k-d tree (median splits, leaves of up to 8 points), for the exact
+// distance from a point to the nearest one. Written here (a few lines) rather than taken from
+// CGAL, which Solver/ allows only in its geometry predicates and mesh files. Cells of the reach
+// (the previous version) held thousands of points along a finely cut boundary, each one measured
+// for every vertex of every bad triangle there.
+class FeatureTree {
  public:
-  FeatureCells(const std::vector<Vec3>& points, double cell) : cell_(cell) {
-    for (std::size_t i = 0; i < points.size(); ++i) cells_[Key(points[i], 0, 0, 0)].push_back(i);
+  explicit FeatureTree(const std::vector<Vec3>& points) : points_(points), order_(points.size()) {
+    for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+    if (!order_.empty()) Build(0, order_.size());
   }
-  // Calls f(index) for every feature in the 27 cells around p.
-  template <class F>
-  void Near(const Vec3& p, F&& f) const {
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(Key(p, dx, dy, dz));
-          if (it != cells_.end())
-            for (std::size_t i : it->second) f(i);
-        }
+  // The distance from p to the nearest point, or infinity when none is nearer than `bound`.
+  double Nearest(const Vec3& p, double bound) const {
+    double best = bound;
+    if (!nodes_.empty()) Search(0, p, best);
+    return best < bound ? best : INFINITY;
   }
 
  private:
-  long long Key(const Vec3& p, int dx, int dy, int dz) const {
-    const auto c = [&](double v, int d) { return static_cast<long long>(std::floor(v / cell_)) + d; };
-    return (c(p.x(), dx) * 73856093LL) ^ (c(p.y(), dy) * 19349663LL) ^ (c(p.z(), dz) * 83492791LL);
+  struct Node {
+    std::size_t begin, end;  // order_[begin, end): the points under this node
+    int axis = -1;           // -1: a leaf
+    double split = 0;
+    int left = -1, right = -1;
+  };
+  int Build(std::size_t begin, std::size_t end) {
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back({begin, end});
+    if (end - begin <= 8) return id;
+    Vec3 lo = points_[order_[begin]], hi = lo;
+    for (std::size_t i = begin; i < end; ++i)
+      lo = lo.cwiseMin(points_[order_[i]]), hi = hi.cwiseMax(points_[order_[i]]);
+    int axis = 0;
+    (hi - lo).maxCoeff(&axis);
+    const std::size_t mid = (begin + end) / 2;
+    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(begin),
+                     order_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     order_.begin() + static_cast<std::ptrdiff_t>(end),
+                     [&](std::size_t x, std::size_t y) { return points_[x][axis] < points_[y][axis]; });
+    const double split = points_[order_[mid]][axis];
+    const int left = Build(begin, mid), right = Build(mid, end);
+    nodes_[static_cast<std::size_t>(id)].axis = axis;
+    nodes_[static_cast<std::size_t>(id)].split = split;
+    nodes_[static_cast<std::size_t>(id)].left = left;
+    nodes_[static_cast<std::size_t>(id)].right = right;
+    return id;
   }
-  double cell_;
-  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+  void Search(int id, const Vec3& p, double& best) const {
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    if (n.axis < 0) {
+      for (std::size_t i = n.begin; i < n.end; ++i) best = std::min(best, (p - points_[order_[i]]).norm());
+      return;
+    }
+    // Left holds coordinates <= split, right >= split: the near side first, the far one only
+    // when the splitting plane is nearer than the best so far.
+    const double off = p[n.axis] - n.split;
+    Search(off < 0 ? n.left : n.right, p, best);
+    if (std::abs(off) < best) Search(off < 0 ? n.right : n.left, p, best);
+  }
+  const std::vector<Vec3>& points_;
+  std::vector<std::size_t> order_;
+  std::vector<Node> nodes_;
 };
 
 }  // namespace
@@ -256,8 +298,8 @@ SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features,
       other.push_back(f.where);
     }
   }
-  // One point per position: a finely cut boundary reports a vertex once for every close edge
-  // (a 20,000-gon: millions of features at 20,000 points), and only the distance counts here.
+  // One point per position (only the distance counts here): a vertex may be reported by several
+  // joints that share it.
   const auto less = [](const Vec3& a, const Vec3& b) {
     return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
   };
@@ -265,9 +307,10 @@ SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features,
   other.erase(std::unique(other.begin(), other.end()), other.end());
   double hMax = 0;
   for (double h : jointSpacing) hMax = std::max(hMax, h);
-  // Cells of the largest reach: the features within reach of a vertex are in its 27 cells (the
-  // acute angles, whose reach grows with 1 / tan(theta), are few and scanned whole).
-  const FeatureCells cells(other, hMax > 0 ? kFeatureReach * hMax : 1.0);
+  // Size features are looked for up to twice the largest reach (farther ones count as none),
+  // the acute angles whatever their distance.
+  const FeatureTree tree(other);
+  const double bound = hMax > 0 ? 2 * kFeatureReach * hMax : INFINITY;
   // The radius ratio of a triangle with an angle theta is at most the isosceles one's,
   // 4 sin(theta / 2) (1 - sin(theta / 2)): 0.678 at 25 degrees, so q >= 0.75 skips the angles.
   constexpr double kSkipAbove = 0.75;
@@ -290,13 +333,12 @@ SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features,
         nearest = std::min(nearest,
                            std::max(0.0, (mesh.nodes[static_cast<std::size_t>(v)] - f.where).norm() - wedge));
     }
-    for (int v : tri) {
-      const Vec3& p = mesh.nodes[static_cast<std::size_t>(v)];
-      cells.Near(p, [&](std::size_t i) { nearest = std::min(nearest, (p - other[i]).norm()); });
-    }
+    for (int v : tri)
+      nearest =
+          std::min(nearest, tree.Nearest(mesh.nodes[static_cast<std::size_t>(v)], std::min(nearest, bound)));
+    // A triangle with no acute angle and no size feature within the bound: not in `farthest`.
+    if (std::isfinite(nearest)) c.farthest = std::max(c.farthest, nearest / h);
     nearest /= h;
-    // Beyond the cells a feature is farther than the reach: `farthest` is then at least the reach.
-    if (std::isfinite(nearest)) c.farthest = std::max(c.farthest, nearest);
     if (nearest <= kFeatureReach)
       ++c.explained;
     else

@@ -230,26 +230,37 @@ QualityStats ComputeQuality(const std::vector<Vec3>& nodes, const std::vector<st
 double JointSpacingVariation(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 3>>& triangles,
                              const std::vector<int>& triangleGroup, const std::vector<double>& nodeSize) {
   if (triangles.empty()) return 0.0;
-  // Each group's nodes, once each: (group, node) pairs sorted.
-  std::vector<std::pair<int, int>> members;
-  members.reserve(3 * triangles.size());
+  // Each group's triangles by a counting sort on the group (no sort of every (group, node) pair:
+  // a third of the function's time), then the group's nodes once each in order of first use.
+  int groups = 0;
+  for (int g : triangleGroup) groups = std::max(groups, g + 1);
+  std::vector<std::size_t> first(static_cast<std::size_t>(groups) + 1, 0);
+  for (std::size_t t = 0; t < triangles.size(); ++t) ++first[static_cast<std::size_t>(triangleGroup[t]) + 1];
+  for (std::size_t g = 0; g < static_cast<std::size_t>(groups); ++g) first[g + 1] += first[g];
+  std::vector<std::size_t> byGroup(triangles.size()), fill(first.begin(), first.end() - 1);
   for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int v : triangles[t]) members.push_back({triangleGroup[t], v});
-  std::sort(members.begin(), members.end());
-  members.erase(std::unique(members.begin(), members.end()), members.end());
+    byGroup[fill[static_cast<std::size_t>(triangleGroup[t])]++] = t;
+  std::vector<int> seen(nodes.size(), -1);
   std::vector<double> cv;
   std::vector<Vec3> pts;
   std::vector<double> sizes;
-  for (std::size_t b = 0; b < members.size();) {
-    std::size_t e = b;
+  for (int g = 0; g < groups; ++g) {
     pts.clear();
     sizes.clear();
-    for (; e < members.size() && members[e].first == members[b].first; ++e) {
-      pts.push_back(nodes[static_cast<std::size_t>(members[e].second)]);
-      sizes.push_back(nodeSize[static_cast<std::size_t>(members[e].second)]);
-    }
-    b = e;
-    const std::vector<double> nearest = NearestNeighbourDistances(pts, {}, 0.0);
+    for (std::size_t i = first[static_cast<std::size_t>(g)]; i < first[static_cast<std::size_t>(g) + 1]; ++i)
+      for (int v : triangles[byGroup[i]]) {
+        if (seen[static_cast<std::size_t>(v)] == g) continue;
+        seen[static_cast<std::size_t>(v)] = g;
+        pts.push_back(nodes[static_cast<std::size_t>(v)]);
+        sizes.push_back(nodeSize[static_cast<std::size_t>(v)]);
+      }
+    if (pts.size() < 2) continue;
+    // Cells 1.5 mean local sizes wide (the nearest neighbour is then almost always in the
+    // 3 x 3 x 3 block; the automatic cell from the bounding box cost half as much again on dfn128).
+    double sizeSum = 0.0;
+    for (double h : sizes) sizeSum += h;
+    const std::vector<double> nearest =
+        NearestNeighbourDistances(pts, {}, 1.5 * sizeSum / static_cast<double>(sizes.size()));
     double sum = 0.0, sum2 = 0.0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {

@@ -83,6 +83,52 @@ TEST(FeatureRule, ExampleCases) {
     for (double r : {0.1, 0.05}) ExpectReportMatches(name, r, 0);
 }
 
+// One joint at r = 0.1 (spacing 0.2): the triangle A = (0, 0), B = (2, 0), C with angles 20
+// degrees at A, 40 at B and 120 at C, C's corner cut by a piece C1 C2 of 0.3 r = 0.03 (C1, C2 at
+// 0.03 / (2 sin 60) from C along CB and CA). The rule reports the 20-degree wedge at A and the
+// piece (at its midpoint, size 0.03), nothing else: not the 40-degree corner at B, no vertex
+// closer than the spacing to an edge (C1 and C2 are joined through the piece; every other vertex
+// is at least 0.5 from the edges it is not on). Meshed, every triangle under 25 degrees is at one
+// of the two.
+TEST(FeatureRule, HandMadeWedgePieceAndCorner) {
+  const double deg = M_PI / 180.0, r = 0.1;
+  const Vec3 a(0, 0, 0), b(2, 0, 0);
+  const double ac = 2 * std::sin(40 * deg) / std::sin(120 * deg);
+  const Vec3 c(ac * std::cos(20 * deg), ac * std::sin(20 * deg), 0);
+  const double t = 0.3 * r / (2 * std::sin(60 * deg));
+  const Vec3 c1 = c + t * (b - c).normalized(), c2 = c + t * (a - c).normalized();
+  ASSERT_NEAR((c1 - c2).norm(), 0.03, 1e-12);
+  JointNetwork net;
+  net.joints.push_back({7, 0, {a, b, c1, c2}});
+  const NetworkGeometry g = PrepareNetwork(net, {});
+  const Discretization1D d =
+      DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r, kSmallSizeFactor, kSmallAngleDeg);
+  ASSERT_EQ(d.features.size(), 2u);
+  std::size_t angles = 0, pieces = 0;
+  for (const SmallFeature& f : d.features) {
+    EXPECT_EQ(f.joint, 0);
+    if (f.kind == SmallFeature::Kind::AcuteAngle) {
+      ++angles;
+      EXPECT_NEAR(f.size, 20.0, 1e-9);
+      EXPECT_NEAR((f.where - a).norm(), 0.0, 1e-12);
+    } else {
+      ++pieces;
+      EXPECT_EQ(f.kind, SmallFeature::Kind::ShortEdge);
+      EXPECT_NEAR(f.size, 0.03, 1e-12);
+      EXPECT_NEAR((f.where - 0.5 * (c1 + c2)).norm(), 0.0, 1e-12);
+    }
+  }
+  EXPECT_EQ(angles, 1u);
+  EXPECT_EQ(pieces, 1u);
+  const MeshResult m = MeshCase(g, r);
+  const SmallFeatureCounts& s = m.report.smallFeatures;
+  EXPECT_EQ(s.smallAngle, 1u);
+  EXPECT_EQ(s.smallSize, 1u);
+  EXPECT_GT(s.trianglesUnder25, 0u);  // the wedge at A forces one
+  EXPECT_EQ(s.unexplained, 0u);
+  EXPECT_EQ(s.explained, s.trianglesUnder25);
+}
+
 // One group, triangle (0,0), (1,0), (0,3): nearest distances 1, 1, 3 (the third node's nearest
 // is (0,0)); mean 5/3, std sqrt(11/3 - 25/9) = sqrt(8)/3, CV = sqrt(8)/5.
 TEST(FeatureRule, SpacingVariationHandComputed) {

@@ -46,8 +46,8 @@ struct SmallFeatureCounts {
   std::size_t unexplained = 0;       ///< ... without (trianglesUnder25 - explained)
   /// The largest distance, in local spacings, from a triangle under 25 degrees to the nearest
   /// small feature (the smallest over its vertices), among the distances measured: features are
-  /// looked for within cells of 3 of the largest spacings (every acute angle whatever its
-  /// distance), so a triangle with none near does not count here. 0 when there is none.
+  /// looked for within 6 of the largest spacings (every acute angle whatever its distance), so a
+  /// triangle with none near does not count here. 0 when there is none.
   double farthest = 0;
 };
 
