@@ -7,10 +7,11 @@
 // summary by class. Not a test: it only prints figures.
 //
 // Usage: BenchConformingAngles file.csv [radius=0.06] [verbose=1] [refineRounds] [grading] [starSweeps]
-// [starBelow] [splitPasses] [unused] [refineAngleDeg] [seed]
+// [starBelow] [splitPasses] [maxRelaxSteps] [refineAngleDeg] [seed]
 #include "conforming/BuildJointGraphs.h"
 #include "conforming/DiscretizeGraphs.h"
 #include "conforming/MeshConforming.h"
+#include "conforming/SmallFeatures.h"
 #include "jointmesh/inputs/NetworkReaders.h"
 #include "jointmesh/mesh/Quality.h"
 
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <string>
 
@@ -57,11 +59,14 @@ int main(int argc, char** argv) {
   if (argc > 6) co.starSweeps = std::atoi(argv[6]);
   if (argc > 7) co.starBelow = std::atof(argv[7]);
   if (argc > 8) co.splitPasses = std::atoi(argv[8]);
+  if (argc > 9) co.maxRelaxSteps = std::atoi(argv[9]);
   if (argc > 10) co.refineAngleDeg = std::atof(argv[10]);
   if (argc > 11) mo.randomSeed = static_cast<std::uint64_t>(std::atoll(argv[11]));
   MeshOptions withConforming = mo;
   withConforming.conforming = co;
+  const std::clock_t meshStart = std::clock();
   const MeshResult m = MeshConforming(g, withConforming, r);
+  const double meshCpu = static_cast<double>(std::clock() - meshStart) / CLOCKS_PER_SEC;
   const Discretization1D d = DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r);
   const std::size_t n1 = d.nodes.size();
 
@@ -127,16 +132,63 @@ int main(int argc, char** argv) {
       "vertex %zu, centre within 4 r of a feature %zu\n",
       under20, under10, all1D, apexAtVertex, near4);
   for (const auto& [k, n] : nearestKind) std::printf("  nearest feature %s: %zu\n", k.c_str(), n);
-  // Triangles under q = 0.85 by the number of their vertices on 1D nodes.
-  std::array<std::size_t, 4> lowQ{};
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    if (m.triangleQuality[t] >= 0.85) continue;
-    int n1d = 0;
-    for (int i : m.triangles[t]) n1d += static_cast<std::size_t>(i) < n1;
-    ++lowQ[static_cast<std::size_t>(n1d)];
+  // Triangles under q = 0.85 and 0.9 by the number of their vertices on 1D nodes, by whether a
+  // vertex has a size under 0.95 x 2r (a refinement node or a shared split: a graded
+  // transition), and by whether the centre is within 4 r of a reported small feature.
+  for (const double below : {0.85, 0.9}) {
+    std::array<std::size_t, 4> lowQ{};
+    std::size_t graded = 0, nearFeature = 0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      if (m.triangleQuality[t] >= below) continue;
+      int n1d = 0;
+      bool small = false;
+      Vec3 centre = Vec3::Zero();
+      for (int i : m.triangles[t]) {
+        n1d += static_cast<std::size_t>(i) < n1;
+        small = small || m.nodeSize[static_cast<std::size_t>(i)] < 0.95 * 2 * r;
+        centre += m.nodes[static_cast<std::size_t>(i)] / 3.0;
+      }
+      ++lowQ[static_cast<std::size_t>(n1d)];
+      graded += small;
+      bool near = false;
+      for (const SmallFeature& f : d.features) near = near || (f.where - centre).norm() <= 4 * r;
+      nearFeature += near;
+    }
+    std::printf(
+        "triangles under q %.2f with 0/1/2/3 vertices on 1D nodes: %zu %zu %zu %zu (1%% of all: %zu); at a "
+        "node finer than the spacing %zu, within 4 r of a feature %zu\n",
+        below, lowQ[0], lowQ[1], lowQ[2], lowQ[3], m.triangles.size() / 100, graded, nearFeature);
   }
-  std::printf("triangles under q 0.85 with 0/1/2/3 vertices on 1D nodes: %zu %zu %zu %zu (1%% of all: %zu)\n",
-              lowQ[0], lowQ[1], lowQ[2], lowQ[3], m.triangles.size() / 100);
+  const SmallFeatureCounts& sf = m.report.smallFeatures;
+  std::printf(
+      "report: %zu angles < 25 deg, %zu sizes < spacing; under 25 deg %zu, explained %zu, unexplained %zu "
+      "(farthest %.2f spacings), spacing cv per joint %.4f\n",
+      sf.smallAngle, sf.smallSize, sf.trianglesUnder25, sf.explained, sf.unexplained, sf.farthest,
+      m.report.quality.spacingCVJointMedian);
+  // The CPU of the rule's counting and of the spacing variation (both serial, at the end of
+  // MeshConforming), repeated 5 times, against the CPU of the whole MeshConforming call.
+  const Discretization1D d25 =
+      DiscretizeGraphs(g, BuildJointGraphs(g), 2 * r, kSmallSizeFactor, kSmallAngleDeg);
+  const std::vector<double> spacing(g.joints.size(), 2 * r);
+  std::clock_t start = std::clock();
+  for (int rep = 0; rep < 5; ++rep) (void)CountSmallFeatures(d25.features, m, spacing);
+  const double countCpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 5;
+  start = std::clock();
+  for (int rep = 0; rep < 5; ++rep)
+    (void)JointSpacingVariation(m.nodes, m.triangles, m.triangleFace, m.nodeSize);
+  const double cvCpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 5;
+  std::printf(
+      "CPU: MeshConforming %.3f s; CountSmallFeatures %.4f s (%.2f%%), JointSpacingVariation %.4f s "
+      "(%.2f%%)\n",
+      meshCpu, countCpu, 100 * countCpu / meshCpu, cvCpu, 100 * cvCpu / meshCpu);
+  // What the spacing variation is made of: the per-joint median counted over the interior nodes
+  // only, and over the 1D nodes only (a size of 0 leaves a node out of the statistic).
+  std::vector<double> interiorOnly = m.nodeSize, onlyOneD = m.nodeSize;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) (i < n1 ? interiorOnly : onlyOneD)[i] = 0.0;
+  std::printf("spacing cv per joint (median): all nodes %.4f, interior nodes %.4f, 1D nodes %.4f\n",
+              m.report.quality.spacingCVJointMedian,
+              JointSpacingVariation(m.nodes, m.triangles, m.triangleFace, interiorOnly),
+              JointSpacingVariation(m.nodes, m.triangles, m.triangleFace, onlyOneD));
   const QualityStats& q = m.report.quality;
   std::printf(
       "quality: %zu triangles, mean q %.4f, p01 q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",

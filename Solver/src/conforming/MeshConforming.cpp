@@ -9,6 +9,7 @@
 #include "conforming/RefineLocally.h"
 #include "conforming/SharedPieces.h"
 #include "conforming/SizeField.h"
+#include "conforming/SmallFeatures.h"
 #include "core/FreePages.h"
 #include "core/ParallelErrors.h"
 #include "core/ProgressShares.h"
@@ -328,8 +329,8 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
     sizes.gradation = options.sizeField.gradation;
     for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * sizes.jointSpacing[k];
   }
-  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, 0.5, 20.0, options.conforming.grading,
-                                        field ? &sizes : nullptr);
+  Discretization1D d = DiscretizeGraphs(geometry, graphs, 2 * radius, kSmallSizeFactor, kSmallAngleDeg,
+                                        options.conforming.grading, field ? &sizes : nullptr);
   std::vector<JointGraph>().swap(graphs);  // in `d` now
   phaseDone(detail::ProgressShares::kDiscretizationEnd);
   report.diagnostics.insert(report.diagnostics.end(), d.diagnostics.begin(), d.diagnostics.end());
@@ -347,6 +348,11 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   result.jointOwnerRank = net.owner;
   AssembleConforming(geometry, net.d, meshes, options, splits, result);
   NodeSizes(net, result);
+  // Issue 12: the small features and the triangles under 25 degrees they explain (before the
+  // 1D discretisation, which holds the features, is released).
+  std::vector<double> spacing(net.radii.size());
+  for (std::size_t k = 0; k < spacing.size(); ++k) spacing[k] = 2 * net.radii[k];
+  report.smallFeatures = CountSmallFeatures(net.d.features, result, spacing);
   // The 1D discretisation and the joints' locators are not read again: released before the
   // quality figures, whose working lists are the run's memory peak.
   net.d = Discretization1D();
@@ -354,6 +360,9 @@ MeshResult MeshConforming(const NetworkGeometry& geometry, const MeshOptions& op
   std::vector<std::vector<char>>().swap(net.boundaryShared);
   detail::ReleaseFreePages();
   AddQuality(options, result);
+  // The node spacing's variation per joint (after AddQuality, which sets the quality figures).
+  report.quality.spacingCVJointMedian =
+      JointSpacingVariation(result.nodes, result.triangles, result.triangleFace, result.nodeSize);
   return result;
 }
 

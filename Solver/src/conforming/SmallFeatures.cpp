@@ -4,10 +4,12 @@
 #include "core/Constants.h"
 #include "geometry/PolygonLocator.h"
 #include "geometry/Segment.h"
+#include "jointmesh/mesh/Quality.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 #include <utility>
 
 namespace jointmesh {
@@ -126,40 +128,46 @@ class FeatureFinder {
     return std::clamp(static_cast<int>(std::floor((v - lo) / gridCell_)), 0, gridSide_ - 1);
   }
 
-  // Vertex v closer than limits.near to edges it is not on (reported below limits.length).
+  // Vertex v closer than limits.near to edges it is not on, reported once below limits.length
+  // with its smallest distance (a finely cut boundary has each vertex within the spacing of
+  // hundreds of edges: a 20,000-gon logged millions of features at 20,000 points).
   void CloseEdges(std::size_t v, std::vector<CloseVertex>& close) {
+    const std::size_t first = close.size();
     if (grid_.empty()) {
       for (std::size_t e = 0; e < g_.edges.size(); ++e) CloseEdge(v, e, close);
-      return;
+    } else {
+      const Vec2& p = g_.vertices2d[v];
+      for (int e :
+           grid_[static_cast<std::size_t>(Cell(p.y(), gridLo_.y()) * gridSide_ + Cell(p.x(), gridLo_.x()))])
+        CloseEdge(v, static_cast<std::size_t>(e), close);
     }
-    const Vec2& p = g_.vertices2d[v];
-    for (int e :
-         grid_[static_cast<std::size_t>(Cell(p.y(), gridLo_.y()) * gridSide_ + Cell(p.x(), gridLo_.x()))])
-      CloseEdge(v, static_cast<std::size_t>(e), close);
+    std::size_t best = close.size();
+    for (std::size_t i = first; i < close.size(); ++i)
+      if (close[i].distance < limits_.length &&
+          (best == close.size() || close[i].distance < close[best].distance))
+        best = i;
+    if (best == close.size()) return;
+    int other = log_.OtherJoint(joint_, g_.edgeSegment[static_cast<std::size_t>(close[best].edge)]);
+    for (int f : incident_[v])
+      if (other < 0) other = log_.OtherJoint(joint_, g_.edgeSegment[static_cast<std::size_t>(f)]);
+    log_.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint_), other, g_.vertices[v],
+             close[best].distance);
   }
 
-  void CloseEdge(std::size_t v, std::size_t e, std::vector<CloseVertex>& close) {
+  void CloseEdge(std::size_t v, std::size_t e, std::vector<CloseVertex>& close) const {
     const JointGraph& g = g_;
-    {
-      const int a = g.edges[e][0], b = g.edges[e][1];
-      if (a == static_cast<int>(v) || b == static_cast<int>(v)) return;
-      const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
-                                          g.vertices2d[static_cast<std::size_t>(b)]);
-      if (d >= limits_.near) return;
-      // Skip when v and the edge are joined through a short edge (already reported as such).
-      bool adjacent = false;
-      for (int f : incident_[v]) {
-        const int w = OtherEnd(f, v);
-        adjacent = adjacent || w == a || w == b;
-      }
-      if (adjacent) return;
-      close.push_back({static_cast<int>(v), static_cast<int>(e), d});
-      if (d >= limits_.length) return;
-      int other = log_.OtherJoint(joint_, g.edgeSegment[e]);
-      for (int f : incident_[v])
-        if (other < 0) other = log_.OtherJoint(joint_, g.edgeSegment[static_cast<std::size_t>(f)]);
-      log_.Add(SmallFeature::Kind::CloseVertices, static_cast<int>(joint_), other, g.vertices[v], d);
+    const int a = g.edges[e][0], b = g.edges[e][1];
+    if (a == static_cast<int>(v) || b == static_cast<int>(v)) return;
+    const double d = DistanceToSegment2(g.vertices2d[v], g.vertices2d[static_cast<std::size_t>(a)],
+                                        g.vertices2d[static_cast<std::size_t>(b)]);
+    if (d >= limits_.near) return;
+    // Skip when v and the edge are joined through a short edge (already reported as such).
+    bool adjacent = false;
+    for (int f : incident_[v]) {
+      const int w = OtherEnd(f, v);
+      adjacent = adjacent || w == a || w == b;
     }
+    if (!adjacent) close.push_back({static_cast<int>(v), static_cast<int>(e), d});
   }
 
   // Angles under limits.acuteAngleDeg between consecutive edges at vertex v that open into the
@@ -206,6 +214,137 @@ class FeatureFinder {
 std::vector<CloseVertex> FindJointFeatures(const JointGraph& g, const PlanarPolygon& poly, std::size_t joint,
                                            const FeatureThresholds& limits, FeatureLog& log) {
   return FeatureFinder(g, poly, joint, limits, log).Run();
+}
+
+namespace {
+
+// The features' points in a k-d tree (median splits, leaves of up to 8 points), for the exact
+// distance from a point to the nearest one. Written here (a few lines) rather than taken from
+// CGAL, which Solver/ allows only in its geometry predicates and mesh files. Cells of the reach
+// (the previous version) held thousands of points along a finely cut boundary, each one measured
+// for every vertex of every bad triangle there.
+class FeatureTree {
+ public:
+  explicit FeatureTree(const std::vector<Vec3>& points) : points_(points), order_(points.size()) {
+    for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+    if (!order_.empty()) Build(0, order_.size());
+  }
+  // The distance from p to the nearest point, or infinity when none is nearer than `bound`.
+  double Nearest(const Vec3& p, double bound) const {
+    double best = bound;
+    if (!nodes_.empty()) Search(0, p, best);
+    return best < bound ? best : INFINITY;
+  }
+
+ private:
+  struct Node {
+    std::size_t begin, end;  // order_[begin, end): the points under this node
+    int axis = -1;           // -1: a leaf
+    double split = 0;
+    int left = -1, right = -1;
+  };
+  int Build(std::size_t begin, std::size_t end) {
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back({begin, end});
+    if (end - begin <= 8) return id;
+    Vec3 lo = points_[order_[begin]], hi = lo;
+    for (std::size_t i = begin; i < end; ++i)
+      lo = lo.cwiseMin(points_[order_[i]]), hi = hi.cwiseMax(points_[order_[i]]);
+    int axis = 0;
+    (hi - lo).maxCoeff(&axis);
+    const std::size_t mid = (begin + end) / 2;
+    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(begin),
+                     order_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     order_.begin() + static_cast<std::ptrdiff_t>(end),
+                     [&](std::size_t x, std::size_t y) { return points_[x][axis] < points_[y][axis]; });
+    const double split = points_[order_[mid]][axis];
+    const int left = Build(begin, mid), right = Build(mid, end);
+    nodes_[static_cast<std::size_t>(id)].axis = axis;
+    nodes_[static_cast<std::size_t>(id)].split = split;
+    nodes_[static_cast<std::size_t>(id)].left = left;
+    nodes_[static_cast<std::size_t>(id)].right = right;
+    return id;
+  }
+  void Search(int id, const Vec3& p, double& best) const {
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    if (n.axis < 0) {
+      for (std::size_t i = n.begin; i < n.end; ++i) best = std::min(best, (p - points_[order_[i]]).norm());
+      return;
+    }
+    // Left holds coordinates <= split, right >= split: the near side first, the far one only
+    // when the splitting plane is nearer than the best so far.
+    const double off = p[n.axis] - n.split;
+    Search(off < 0 ? n.left : n.right, p, best);
+    if (std::abs(off) < best) Search(off < 0 ? n.right : n.left, p, best);
+  }
+  const std::vector<Vec3>& points_;
+  std::vector<std::size_t> order_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace
+
+SmallFeatureCounts CountSmallFeatures(const std::vector<SmallFeature>& features, const MeshResult& mesh,
+                                      const std::vector<double>& jointSpacing) {
+  SmallFeatureCounts c;
+  std::vector<SmallFeature> acute;
+  std::vector<Vec3> other;
+  for (const SmallFeature& f : features) {
+    if (f.kind == SmallFeature::Kind::AcuteAngle) {
+      ++c.smallAngle;
+      acute.push_back(f);
+    } else {
+      ++c.smallSize;
+      other.push_back(f.where);
+    }
+  }
+  // One point per position (only the distance counts here): a vertex may be reported by several
+  // joints that share it.
+  const auto less = [](const Vec3& a, const Vec3& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+  };
+  std::sort(other.begin(), other.end(), less);
+  other.erase(std::unique(other.begin(), other.end()), other.end());
+  double hMax = 0;
+  for (double h : jointSpacing) hMax = std::max(hMax, h);
+  // Size features are looked for up to twice the largest reach (farther ones count as none),
+  // the acute angles whatever their distance.
+  const FeatureTree tree(other);
+  const double bound = hMax > 0 ? 2 * kFeatureReach * hMax : INFINITY;
+  // The radius ratio of a triangle with an angle theta is at most the isosceles one's,
+  // 4 sin(theta / 2) (1 - sin(theta / 2)): 0.678 at 25 degrees, so q >= 0.75 skips the angles.
+  constexpr double kSkipAbove = 0.75;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (t < mesh.triangleQuality.size() && mesh.triangleQuality[t] >= kSkipAbove) continue;
+    const auto& tri = mesh.triangles[t];
+    const Vec3 &a = mesh.nodes[static_cast<std::size_t>(tri[0])],
+               &b = mesh.nodes[static_cast<std::size_t>(tri[1])],
+               &e = mesh.nodes[static_cast<std::size_t>(tri[2])];
+    if (!(MinimumAngleDeg(a, b, e) < kSmallAngleDeg)) continue;
+    ++c.trianglesUnder25;
+    double nearest = INFINITY;
+    const double h = jointSpacing[static_cast<std::size_t>(mesh.triangleFace[t])];
+    for (const SmallFeature& f : acute) {
+      // An acute angle's feature is the part of its wedge narrower than the spacing, within
+      // h / tan(theta) of the apex: distances count from that reach on.
+      const double wedge =
+          std::max(0.0, h / std::tan(std::max(f.size, 0.5) * detail::kPi / 180.0) - kFeatureReach * h);
+      for (int v : tri)
+        nearest = std::min(nearest,
+                           std::max(0.0, (mesh.nodes[static_cast<std::size_t>(v)] - f.where).norm() - wedge));
+    }
+    for (int v : tri)
+      nearest =
+          std::min(nearest, tree.Nearest(mesh.nodes[static_cast<std::size_t>(v)], std::min(nearest, bound)));
+    // A triangle with no acute angle and no size feature within the bound: not in `farthest`.
+    if (std::isfinite(nearest)) c.farthest = std::max(c.farthest, nearest / h);
+    nearest /= h;
+    if (nearest <= kFeatureReach)
+      ++c.explained;
+    else
+      ++c.unexplained;
+  }
+  return c;
 }
 
 }  // namespace jointmesh
