@@ -14,6 +14,10 @@
 #include <cstddef>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace jointmesh::detail {
 
 struct ContactLaw {
@@ -121,6 +125,71 @@ inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch&
   return ContactSum{fx, fy, fz, 0.0};
 }
 
+// The undamped law (one radius) on a free particle straight from its list, two candidates at a
+// time in SSE2 (part of every x86-64, so the same instructions on any such machine; no FMA). Every
+// candidate's term is computed, -k_n (2r - d) (dx / d), and masked to +0.0 when it is no contact;
+// the terms are added in the list's order, so the sum is the filtered loop's bit for bit (adding
+// +0.0 changes no sum that starts at +0.0). No scratch stores, no filter pass: on dfn128 the list
+// holds 10.8 candidates for 4.6 contacts, and the masked pair costs less than filtering. Returns
+// false (nothing to use) when a contact is closer than `tiny` (the fallback direction), or
+// without SSE2.
+inline bool UndampedFromList(const ContactLaw& law, const StateView& s, const NeighbourList& list, int i,
+                             ContactSum& out) {
+#if defined(__SSE2__)
+  const std::size_t ui = static_cast<std::size_t>(i);
+  const int* nb = list.Index().data();
+  const double *X = s.x, *Y = s.y, *Z = s.z;
+  const double xs = X[ui], ys = Y[ui], zs = Z[ui];
+  const double limit2 = law.diam2, diam = law.diam, negKn = -law.kn;
+  const __m128d xi = _mm_set1_pd(xs), yi = _mm_set1_pd(ys), zi = _mm_set1_pd(zs);
+  const __m128d vLimit2 = _mm_set1_pd(limit2), vDiam = _mm_set1_pd(diam), vNegKn = _mm_set1_pd(negKn);
+  const __m128d one = _mm_set1_pd(1.0);
+  __m128d closest = vLimit2, fxy = _mm_setzero_pd();
+  double fz = 0.0;
+  int k = list.Start()[ui];
+  const int end = list.Start()[ui + 1];
+  for (; k + 1 < end; k += 2) {
+    const std::size_t j0 = static_cast<std::size_t>(nb[k]), j1 = static_cast<std::size_t>(nb[k + 1]);
+    const __m128d dx = _mm_sub_pd(_mm_set_pd(X[j1], X[j0]), xi);
+    const __m128d dy = _mm_sub_pd(_mm_set_pd(Y[j1], Y[j0]), yi);
+    const __m128d dz = _mm_sub_pd(_mm_set_pd(Z[j1], Z[j0]), zi);
+    const __m128d d2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+    const __m128d in = _mm_cmplt_pd(d2, vLimit2);
+    closest = _mm_min_pd(closest, d2);  // no contact is closer than limit2: the contacts' min
+    const __m128d d = _mm_sqrt_pd(d2);
+    const __m128d inv = _mm_div_pd(one, d);
+    const __m128d f = _mm_mul_pd(vNegKn, _mm_sub_pd(vDiam, d));
+    const __m128d tx = _mm_and_pd(in, _mm_mul_pd(f, _mm_mul_pd(dx, inv)));
+    const __m128d ty = _mm_and_pd(in, _mm_mul_pd(f, _mm_mul_pd(dy, inv)));
+    const __m128d tz = _mm_and_pd(in, _mm_mul_pd(f, _mm_mul_pd(dz, inv)));
+    fxy = _mm_add_pd(fxy, _mm_unpacklo_pd(tx, ty));  // candidate k, then k + 1
+    fxy = _mm_add_pd(fxy, _mm_unpackhi_pd(tx, ty));
+    fz += _mm_cvtsd_f64(tz);
+    fz += _mm_cvtsd_f64(_mm_unpackhi_pd(tz, tz));
+  }
+  double closest2 = std::min(_mm_cvtsd_f64(closest), _mm_cvtsd_f64(_mm_unpackhi_pd(closest, closest)));
+  double fx = _mm_cvtsd_f64(fxy), fy = _mm_cvtsd_f64(_mm_unpackhi_pd(fxy, fxy));
+  if (k < end) {  // the odd one, the same operations in scalar form
+    const std::size_t j = static_cast<std::size_t>(nb[k]);
+    const double dx = X[j] - xs, dy = Y[j] - ys, dz = Z[j] - zs;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    closest2 = std::min(closest2, d2);
+    if (d2 < limit2) {
+      const double d = std::sqrt(d2), inv = 1.0 / d, f = negKn * (diam - d);
+      fx += f * (dx * inv);
+      fy += f * (dy * inv);
+      fz += f * (dz * inv);
+    }
+  }
+  if (std::sqrt(closest2) <= law.tiny) return false;
+  out = ContactSum{fx, fy, fz, closest2 < limit2 ? std::max(0.0, diam - std::sqrt(closest2)) : 0.0};
+  return true;
+#else
+  (void)law, (void)s, (void)list, (void)i, (void)out;
+  return false;
+#endif
+}
+
 // Contact force on particle i, -k_n delta n + c_n ((v_j - v_i) . n) n summed in its list's order,
 // and its largest overlap delta (pairs of two fixed particles left out). The list is filtered
 // first, branch-free, so the loops with the sqrt and the division have no unpredictable branch;
@@ -142,6 +211,10 @@ inline ContactSum ContactForceOf(const ContactLaw& law, const StateView& s, cons
   const char* fixed = s.fixed;
   const double* rad = s.rad;
   const double ri = Graded ? rad[ui] : 0.0;
+  if constexpr (!Graded) {
+    ContactSum direct;
+    if (!fixedI && !law.damping() && UndampedFromList(law, s, list, i, direct)) return direct;
+  }
   int m = 0;
   for (int k = list.Start()[ui], end = list.Start()[ui + 1]; k < end; ++k) {
     const int j = nb[k];

@@ -8,6 +8,10 @@
 
 #include <omp.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace jointmesh::detail {
 
 namespace {
@@ -200,7 +204,26 @@ void NeighbourList::Scan(double cutoff, int threads, const char* listed) {
               }
               return;
             }
-            for (int k = b; k < e; ++k) {
+            int k = b;
+#if defined(__SSE2__)
+            // Two candidates at a time (SSE2, every x86-64): the same products and sums as the
+            // scalar test in each lane, so the same list.
+            const __m128d vx = _mm_set1_pd(xi), vy = _mm_set1_pd(yi), vz = _mm_set1_pd(zi);
+            const __m128d vCut2 = _mm_set1_pd(cut2);
+            for (; k + 1 < e; k += 2) {
+              const __m128d dx = _mm_sub_pd(_mm_loadu_pd(xs + k), vx);
+              const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ys + k), vy);
+              const __m128d dz = _mm_sub_pd(_mm_loadu_pd(zs + k), vz);
+              const __m128d d2 =
+                  _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+              const unsigned in = static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(d2, vCut2)));
+              out[used] = sorted[k];
+              used += in & 1u;
+              out[used] = sorted[k + 1];
+              used += in >> 1;
+            }
+#endif
+            for (; k < e; ++k) {
               const double dx = xs[k] - xi, dy = ys[k] - yi, dz = zs[k] - zi;
               out[used] = sorted[k];
               used += dx * dx + dy * dy + dz * dz < cut2;

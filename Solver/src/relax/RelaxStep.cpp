@@ -62,6 +62,9 @@ void GatherChunk(const PassContext& ctx, const NeighbourList& list, int c, StepB
   const double kg = graded ? P.kg * F.scale : P.kg, cg = P.cg;  // E13 with the face's r
   const LimitFrame frame{F.n0, FaceLimits(P, s, F)};
   const bool fire = P.fire;
+  // The undamped law of one radius straight from the list, here rather than inside ContactForceOf
+  // so that it is inlined into this loop.
+  const bool direct = !graded && !P.contact.damping();
   PlaneSums ps;
   PowerSums pw;
   double chunkDelta = 0.0;
@@ -70,8 +73,10 @@ void GatherChunk(const PassContext& ctx, const NeighbourList& list, int c, StepB
     const double xi = s.x[ui], yi = s.y[ui], zi = s.z[ui];
     const double vxi = s.vx[ui], vyi = s.vy[ui], vzi = s.vz[ui];
     const bool fixedI = s.fixed[ui] != 0;
-    const ContactSum contact = graded ? ContactForceOf<true>(P.contact, s, faces, list, i, scratch)
-                                      : ContactForceOf<false>(P.contact, s, faces, list, i, scratch);
+    ContactSum contact;
+    if (!direct || fixedI || !UndampedFromList(P.contact, s, list, i, contact))
+      contact = graded ? ContactForceOf<true>(P.contact, s, faces, list, i, scratch)
+                       : ContactForceOf<false>(P.contact, s, faces, list, i, scratch);
     double fx = contact.fx, fy = contact.fy, fz = contact.fz;
     chunkDelta = std::max(chunkDelta, contact.maxDelta);  // max: exact in any order
     if (fixedI) {
