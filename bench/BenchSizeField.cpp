@@ -7,6 +7,9 @@
 //
 // usage: BenchSizeField [joints=1000] [N=10] [k=2] [threads=0] [alpha=1.5] [side=30] [fine=0]
 // fine = 1 also runs the uniform mesh at the smallest joint's spacing D_min / N (slow).
+//        BenchSizeField --paper [joints=1000] [N=10] [threads=0] [side=30]: the Paper method with
+//        By Joint Size N only: steps, seconds, max overlap, mean q, the fewest and median mean
+//        edges across a joint (D_j / mean edge), joints under N across.
 //        BenchSizeField --write out.csv [joints=1000] [alpha=1.5] [side=30]: the network as a CSV
 //        (for bench/sizefield_vs_gmsh.py), nothing meshed.
 #include "TestSupport.h"
@@ -22,6 +25,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 using namespace jointmesh;
 
@@ -51,6 +55,56 @@ int Coarse(const JointNetwork& net, const MeshResult& m, double n) {
   return coarse;
 }
 
+// D_j / (mean edge length) of every meshed joint, sorted.
+std::vector<double> EdgesAcross(const JointNetwork& net, const MeshResult& m) {
+  std::map<int, double> diameter;
+  for (const Joint& j : net.joints) {
+    double d = 0;
+    for (const Vec3& a : j.vertices)
+      for (const Vec3& b : j.vertices) d = std::max(d, (a - b).norm());
+    diameter[j.id] = d;
+  }
+  std::map<int, std::pair<double, int>> sum;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3& a = m.nodes[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>(c)])];
+      const Vec3& b =
+          m.nodes[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>((c + 1) % 3)])];
+      sum[m.triangleJointId[t]].first += (a - b).norm();
+      ++sum[m.triangleJointId[t]].second;
+    }
+  std::vector<double> across;
+  for (const auto& [id, s] : sum) across.push_back(diameter[id] / (s.first / s.second));
+  std::sort(across.begin(), across.end());
+  return across;
+}
+
+int RunPaper(int argc, char** argv) {
+  const int joints = argc > 2 ? std::atoi(argv[2]) : 1000;
+  const double n = argc > 3 ? std::atof(argv[3]) : 10;
+  const double side = argc > 5 ? std::atof(argv[5]) : 30;
+  const JointNetwork net = test::PowerLawNetwork(joints, 1.5, side);
+  MeshOptions o;
+  o.method = Method::Paper;
+  o.numberOfThreads = argc > 4 ? std::atoi(argv[4]) : 0;
+  o.sizeField.mode = SizeFieldMode::ByJointSize;
+  o.sizeField.elementsAcross = n;
+  const MeshResult m = MeshNetwork(net, o);
+  const RunReport& r = m.report;
+  const std::vector<double> across = EdgesAcross(net, m);
+  int under = 0;
+  for (double a : across) under += a < n;
+  std::printf(
+      "paper by joint size N=%g: %zu joints, %zu faces, %zu nodes, %d steps, %s, max overlap %.3f, "
+      "relax s %.2f, total s %.2f, q mean %.4f, meshed %zu, edges across fewest %.2f median %.2f, "
+      "joints under %g across %d\n",
+      n, net.joints.size(), r.faces, m.nodes.size(), r.steps,
+      r.converged ? "converged" : (r.stalled ? "stalled" : "not converged"), r.maxOverlap, r.secondsRelax,
+      r.secondsTotal, r.quality.meanQ, r.meshedJointIds.size(), across.empty() ? 0.0 : across.front(),
+      across.empty() ? 0.0 : across[across.size() / 2], n, under);
+  return 0;
+}
+
 void Run(const char* label, const JointNetwork& net, const MeshOptions& o, double n) {
   const MeshResult m = MeshNetwork(net, o);
   const RunReport& r = m.report;
@@ -64,6 +118,7 @@ void Run(const char* label, const JointNetwork& net, const MeshOptions& o, doubl
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--paper") return RunPaper(argc, argv);
   if (argc >= 3 && std::string(argv[1]) == "--write") {
     std::ofstream out(argv[2]);
     WriteNetworkCsv(

@@ -236,13 +236,19 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
       byFace[fill[static_cast<std::size_t>(particles.face[i])]++] = static_cast<int>(i);
   }
 
-  TrimRule rule;
-  rule.maxEdge = options.cloudEdgeFactor * particles.radius;
-  rule.maxBoundaryEdge = options.maxBoundaryEdgeFactor * particles.radius;
-  rule.maxOutside =
-      options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * particles.radius;
-  rule.minOppositeCos =
-      options.maxBoundaryAngleDeg >= 180.0 ? -1.0 : std::cos(options.maxBoundaryAngleDeg * kPi / 180.0);
+  if (!options.faceRadius.empty() && options.faceRadius.size() != faces.size())
+    throw JointMeshError("TriangulateFaces: faceRadius needs one radius per face");
+  const auto ruleOf = [&options, &particles](int f) {
+    const double r =
+        options.faceRadius.empty() ? particles.radius : options.faceRadius[static_cast<std::size_t>(f)];
+    TrimRule rule;
+    rule.maxEdge = options.cloudEdgeFactor * r;
+    rule.maxBoundaryEdge = options.maxBoundaryEdgeFactor * r;
+    rule.maxOutside = options.maxCentroidOutsideFactor < 0.0 ? -1.0 : options.maxCentroidOutsideFactor * r;
+    rule.minOppositeCos =
+        options.maxBoundaryAngleDeg >= 180.0 ? -1.0 : std::cos(options.maxBoundaryAngleDeg * kPi / 180.0);
+    return rule;
+  };
   std::vector<FaceResult> results(faces.size());
   detail::ParallelErrors errors;
   int threads = options.numberOfThreads;
@@ -256,7 +262,7 @@ TriangulationReport TriangulateFaces(const std::vector<PlanarPolygon>& faces, co
     errors.Run([&] {
       const std::vector<int> ids(byFace.begin() + static_cast<std::ptrdiff_t>(start[f]),
                                  byFace.begin() + static_cast<std::ptrdiff_t>(start[f + 1]));
-      results[f] = TriangulateOneFace(faces[f], particles, ids, rule);
+      results[f] = TriangulateOneFace(faces[f], particles, ids, ruleOf(f));
     });
   }
   errors.Rethrow();

@@ -68,6 +68,10 @@ struct TriangulationOptions {
   /// triangle whose removal would pinch the mesh (its opposite vertex already on the boundary) is
   /// kept, and ears are never removed by this rule, so no node leaves the mesh. 180 disables it.
   double maxBoundaryAngleDeg = 120.0;
+  /// A radius per face (the Paper method's size field; #faces entries): the rules' r of face f
+  /// is `faceRadius[f]`, so a small face of a graded run is trimmed at its own 3 r_f and not
+  /// bridged by triangles up to 3 r_max long. Empty (the default): `particles.radius` for all.
+  std::vector<double> faceRadius;
   int numberOfThreads = 0;  ///< OpenMP threads over faces; 0: the OpenMP default (all cores)
 };
 
@@ -98,9 +102,9 @@ struct TriangulationReport {
 /// The nodes of face f are the particles with `particles.face[i] == f`. They are projected onto
 /// `faces[f].plane` (its u, v frame), triangulated by 2D Delaunay (CGAL, exact predicates), the
 /// triangles oriented counter-clockwise around `faces[f].plane.normal`, then trimmed by the rules
-/// of TriangulationOptions with r = `particles.radius`. Paper-mode boundary particles drift off
-/// the polygon edges, and the mesh follows the nodes: the polygon only serves for its plane and
-/// the (opt-in) polygon rule. Faces of different joints meet without sharing nodes (the paper's
+/// of TriangulationOptions with r = `particles.radius` (or the face's `faceRadius`). Paper-mode boundary
+/// particles drift off the polygon edges, and the mesh follows the nodes: the polygon only serves for its
+/// plane and the (opt-in) polygon rule. Faces of different joints meet without sharing nodes (the paper's
 /// gap) and lie in different planes; faces of one joint are coplanar and are triangulated each on
 /// its own, so where the relaxation lets their clouds overlap their triangles overlap too (the
 /// triangulation does not look across faces; docs/RELAXATION.md, "Known limits"). Faces are

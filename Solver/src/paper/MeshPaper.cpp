@@ -203,6 +203,7 @@ void TriangulateNodes(const NetworkGeometry& geometry, const PaperFaces& faces, 
   TriangleMesh mesh;
   TriangulationOptions triangulationOptions;
   triangulationOptions.numberOfThreads = threads;
+  triangulationOptions.faceRadius = faces.radius;  // the cloud rule at each face's r_f (size field)
   const TriangulationReport triangulation =
       TriangulateFaces(faces.polygons, particles, triangulationOptions, mesh);
   for (int f : triangulation.degenerateFaces) {

@@ -4,8 +4,9 @@
 // the line of centres, summed over one particle's neighbour list (gather: each particle sums its
 // own contacts, so no atomics are needed and the sum order is the list's). With a radius per
 // particle (StateView::rad, the Paper method's size field) the law is the same with the contact
-// at r_i + r_j; the uniform law is the template's other instance, unchanged.
+// at ContactDistance(r_i, r_j); the uniform law is the template's other instance, unchanged.
 
+#include "relax/GradedContact.h"
 #include "relax/NeighbourList.h"
 #include "relax/RelaxState.h"
 
@@ -31,7 +32,7 @@ struct ContactLaw {
 // force terms of the undamped law's vector loop.
 struct ContactScratch {
   std::vector<int> j;
-  std::vector<double> dx, dy, dz, d2, tx, ty, tz, sr;  // sr: r_i + r_j (a radius per particle)
+  std::vector<double> dx, dy, dz, d2, tx, ty, tz, sr;  // sr: the contact distance (a radius per particle)
   void Resize(std::size_t longest) {
     for (auto* v : {&dx, &dy, &dz, &d2, &tx, &ty, &tz, &sr}) v->resize(longest);
     j.resize(longest);
@@ -128,8 +129,8 @@ inline ContactSum UndampedContacts(const ContactLaw& law, int m, ContactScratch&
 // references they went to memory). The largest overlap is 2r - sqrt(smallest d^2) over the pairs
 // that count: sqrt and the subtraction are monotonic and correctly rounded, so it is bit for bit
 // the max over the pairs' overlaps, found from the contacts' d^2 without a sqrt each. Graded (a
-// radius per particle): the contacts closer than r_i + r_j, and the largest overlap relative to
-// the pair's mean radius, 2 rRef (1 - d / (r_i + r_j)) = rRef delta / ((r_i + r_j) / 2).
+// radius per particle): the contacts closer than s = ContactDistance(r_i, r_j), and the largest
+// overlap relative to half of it, 2 rRef (1 - d / s) = rRef delta / (s / 2).
 template <bool Graded>
 inline ContactSum ContactForceOf(const ContactLaw& law, const StateView& s, const FaceState* faces,
                                  const NeighbourList& list, int i, ContactScratch& c) {
@@ -155,7 +156,7 @@ inline ContactSum ContactForceOf(const ContactLaw& law, const StateView& s, cons
     c.dz[um] = dz;
     c.d2[um] = d2;
     if constexpr (Graded) {
-      const double sum = ri + rad[uj];
+      const double sum = ContactDistance(ri, rad[uj]);
       c.sr[um] = sum;
       m += d2 < sum * sum;
     } else {
@@ -178,7 +179,7 @@ inline ContactSum ContactForceOf(const ContactLaw& law, const StateView& s, cons
   ContactSum sum =
       scalar ? DampedContacts<Graded>(law, s, faces, i, m, c) : UndampedContacts<Graded>(law, m, c);
   if constexpr (Graded) {
-    double worst = 0.0;  // max of 1 - d / (r_i + r_j) over the pairs that count
+    double worst = 0.0;  // max of 1 - d / s over the pairs that count
     for (int q = 0; q < m; ++q) {
       const std::size_t uq = static_cast<std::size_t>(q);
       if (!fixedI || !fixed[c.j[uq]]) worst = std::max(worst, 1.0 - std::sqrt(c.d2[uq]) / c.sr[uq]);

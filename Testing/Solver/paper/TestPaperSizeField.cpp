@@ -2,8 +2,8 @@
 // The Paper method's size field (issue 12): a radius per face, r_f = h_j / 2 for every face of
 // joint j. Two crossing squares at two sizes (From Array): E1-E4 per face by hand, convergence,
 // no pair of particles (of equal or different radii) overlapping beyond the criterion relative to
-// the pair's mean radius, every joint's nodes on one plane within E14 of its input plane; equal
-// sizes From Array reproduce the uniform mesh bit for bit; the power-law network By Joint Size
+// half their contact distance 2 min(r_i, r_j), every joint's nodes on one plane within E14 of its input
+// plane; equal sizes From Array reproduce the uniform mesh bit for bit; the power-law network By Joint Size
 // N = 10 with every joint about 10 elements across.
 #include "TestSupport.h"
 #include "jointmesh/MeshNetwork.h"
@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace jointmesh {
@@ -79,15 +80,16 @@ TEST(PaperSizeField, TwoJointsTwoSizesCountsConvergenceOverlapPlanes) {
   for (std::size_t i = 0; i < m.nodes.size(); ++i)
     EXPECT_EQ(m.nodeSize[i], m.nodeJointId[i] == 1 ? 0.2 : 0.4);
 
-  // No pair closer than (r_i + r_j) (1 - 0.2 / 2): overlap below 0.2 of the pair's mean radius;
-  // pairs of different radii exist (the chord lies on B).
+  // No pair closer than s (1 - 0.2 / 2), s = 2 min(r_i, r_j) the contact distance: overlap
+  // below 0.2 of s / 2; pairs of different radii in contact exist (the chord lies on B).
   std::size_t mixedContacts = 0;
   double worst = 0.0;
   for (std::size_t i = 0; i < m.nodes.size(); ++i)
     for (std::size_t j = i + 1; j < m.nodes.size(); ++j) {
       const double ri = 0.5 * m.nodeSize[i], rj = 0.5 * m.nodeSize[j];
       const double d = (m.nodes[i] - m.nodes[j]).norm();
-      const double overlap = (ri + rj - d) / (0.5 * (ri + rj));
+      const double s = 2 * std::min(ri, rj);
+      const double overlap = (s - d) / (0.5 * s);
       worst = std::max(worst, overlap);
       if (ri != rj && overlap > 0.0) ++mixedContacts;
     }
@@ -128,6 +130,52 @@ TEST(PaperSizeField, EqualSizesFromArrayAreTheUniformMesh) {
   for (std::size_t i = 0; i < u.nodes.size(); ++i) differ += u.nodes[i] != g.nodes[i];
   EXPECT_EQ(differ, 0u);
   EXPECT_EQ(u.triangles, g.triangles);
+}
+
+// A small joint crossing a large one 20 times coarser (the cause of the power-law network's
+// stall, docs/METHOD.md "Size field: a radius per face"): A the 10 x 10 square z = 0 at h = 1
+// (r = 0.5), B the 0.5 x 0.5 square x = 0 at h = 0.05 (r = 0.025) through A's interior. With contacts at r_i
+// + r_j, A's particles on the line reach 0.525 into B, which has 0.25 on each side and may move 10 r_B = 0.25
+// (E15): B loses a ball around every particle of A that comes near (in the full network, where the coarse
+// joints' particles cannot yield, that crushed the small joints: overlaps about 1 r_B between their own
+// particles, and the stall). At 2 min(r_i, r_j) B keeps its own spacing 2 r_B from A's nodes.
+TEST(PaperSizeField, SmallJointCrossingACoarseOneKeepsItsSpacing) {
+  JointNetwork net;
+  net.joints.push_back(MakeJoint(1, {-5, -5, 0, 5, -5, 0, 5, 5, 0, -5, 5, 0}));
+  net.joints.push_back(MakeJoint(2, {0, -0.25, -0.25, 0, 0.25, -0.25, 0, 0.25, 0.25, 0, -0.25, 0.25}));
+  MeshOptions o = PaperFromArray(1.0, 0.05);
+  o.maximumNumberOfSteps = 3000;
+  const MeshResult m = MeshNetwork(net, o);
+  const RunReport& rep = m.report;
+  EXPECT_TRUE(rep.converged) << rep.maxOverlap << " after " << rep.steps << " steps";
+  EXPECT_LT(rep.maxOverlap, 0.2);
+  EXPECT_EQ(rep.meshedJointIds.size(), 2u);
+  // No pair of B's particles closer than 2 r_B (1 - 0.2 / 2) = 0.045, none of B's closer than
+  // that to one of A's, and A's particles no longer clear a ball of r_A + r_B = 0.525 in B (at
+  // r_i + r_j the closest was 0.53; at 2 min(r_i, r_j) it is 0.27: B's nodes sit between A's).
+  std::vector<Vec3> a, b;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) (m.nodeJointId[i] == 1 ? a : b).push_back(m.nodes[i]);
+  ASSERT_GT(b.size(), 100u);
+  double closestB = 1e300, closestAB = 1e300;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    for (std::size_t j = i + 1; j < b.size(); ++j) closestB = std::min(closestB, (b[i] - b[j]).norm());
+    for (const Vec3& p : a) closestAB = std::min(closestAB, (b[i] - p).norm());
+  }
+  EXPECT_GT(closestB, 0.045);
+  EXPECT_GT(closestAB, 0.045);
+  EXPECT_LT(closestAB, 0.8 * 0.525);
+  // B's nodes reach within 3 r_B of its edges z = +-0.25 and within 2 r_B of the line z = 0.
+  double top = -1, bottom = 1, nearLine = 1;
+  for (const Vec3& p : b) {
+    top = std::max(top, p.z());
+    bottom = std::min(bottom, p.z());
+    nearLine = std::min(nearLine, std::abs(p.z()));
+  }
+  EXPECT_GT(top, 0.25 - 3 * 0.025);
+  EXPECT_LT(bottom, -0.25 + 3 * 0.025);
+  EXPECT_LT(nearLine, 2 * 0.025);
+  std::printf("small joint crossing a coarse one: %d steps, max overlap %.3f, closest B-B %.4f, A-B %.4f\n",
+              rep.steps, rep.maxOverlap, closestB, closestAB);
 }
 
 TEST(PaperSizeField, RefusesABadArray) {

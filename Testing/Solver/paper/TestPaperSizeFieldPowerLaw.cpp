@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Paper method's size field on the issue's power-law network (issue 12): joints 0.5 to 25
 // across from the stochastic source (a quarter of its joints), By Joint Size with N = 10, so every face of
-// joint j has r_j = D_j / 20 (radii over a factor 50). The relaxation converges, every joint is meshed, and
-// every joint is about 10 elements across its diameter: its mean edge at most 1.25 D_j / 10 (the
-// relaxed packing's spacing is 1.9 r_j to 2.2 r_j, longer on the boundary rows of the smallest
-// faces), and at most D_j / 9.5 on the median joint (measured 9.6 across: the mean Delaunay edge
-// of the packing is about 1.04 h_j).
+// joint j has r_j = D_j / 20 (radii over a factor 50). The relaxation converges, every joint is meshed, the
+// mean radius ratio is at least 0.97 (measured 0.977), and every joint is about 10 elements across its
+// diameter: its mean edge at most D_j / 8.5 (measured: the fewest 8.9 across; the relaxed packing's
+// spacing is 1.9 r_j to 2.2 r_j, longer on the boundary rows of the smallest faces), and at most
+// D_j / 9.5 on the median joint (measured 9.7 across: the mean Delaunay edge of the packing is about
+// 1.04 h_j, so 10 across on every joint is out of reach at N = 10).
 #include "TestSupport.h"
 #include "jointmesh/MeshNetwork.h"
 
@@ -44,6 +45,7 @@ TEST(PaperSizeFieldPowerLaw, ByJointSizeTenAcrossEveryJoint) {
   EXPECT_TRUE(rep.converged) << rep.maxOverlap;
   EXPECT_LT(rep.maxOverlap, 0.2);
   EXPECT_EQ(rep.meshedJointIds.size(), net.joints.size());
+  EXPECT_GE(rep.quality.meanQ, 0.97);
 
   std::map<int, double> diameter;
   double smallest = 1e300, largest = 0;
@@ -77,9 +79,9 @@ TEST(PaperSizeFieldPowerLaw, ByJointSizeTenAcrossEveryJoint) {
     const double across = diameter[id] / (s.first / s.second);
     acrossAll.push_back(across);
     worst = std::max(worst, 10.0 / across);
-    if (across < 8.0) ++coarse;
+    if (across < 8.5) ++coarse;
   }
-  EXPECT_EQ(coarse, 0) << "joints with fewer than 8 mean edges across; worst D_j / edge = " << 10.0 / worst;
+  EXPECT_EQ(coarse, 0) << "joints with fewer than 8.5 mean edges across; worst D_j / edge = " << 10.0 / worst;
   std::sort(acrossAll.begin(), acrossAll.end());
   const double median = acrossAll[acrossAll.size() / 2];
   EXPECT_GE(median, 9.5);
