@@ -20,7 +20,7 @@ namespace jointmesh {
 /// overlap's approach to the criterion within the phases' shares), then, unless aborted, at the
 /// end of the relaxation and with 1 when done (those two answers are not heeded).
 /// `jointRadius` (issue 12, the size field): one radius per prepared joint, given to each of its
-/// faces (E1-E4, E13-E15 per face, contacts at r_i + r_j); empty = `radius` everywhere.
+/// faces (E1-E4, E13-E15 per face, contacts at 2 min(r_i, r_j)); empty = `radius` everywhere.
 MeshResult MeshPaper(const NetworkGeometry& geometry, const MeshOptions& options, double radius,
                      double maxDiameter, const std::vector<double>& jointRadius = {},
                      const ProgressCallback& progress = {});

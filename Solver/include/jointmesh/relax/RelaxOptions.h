@@ -60,11 +60,12 @@ struct RelaxOptions {
     double globalDamping = 0.05;
     /// A radius per face (issue 12, the size field of the Paper method): #faces entries, each
     /// finite and > 0, or empty (default) = every particle of radius Particles::radius. With it a
-    /// contact is at r_i + r_j, the overlap of a pair counts relative to the pair's mean radius
-    /// (r_i + r_j) / 2 (the convergence criterion, RelaxReport's overlaps and the sleeping
-    /// faces' test), E13's k_g, E14 and E15 use the face's own radius, and the neighbour list's
-    /// cells and skin the largest radius (docs/METHOD.md, "Size field"). Particles::radius is then
-    /// ignored. Contact::mass stays one mass for every particle.
+    /// contact is at 2 min(r_i, r_j) (r_i + r_j for equal radii; particles of different sizes
+    /// touch at the finer one's spacing), the overlap of a pair counts relative to min(r_i, r_j)
+    /// (the convergence criterion, RelaxReport's overlaps and the sleeping faces' test), E13's k_g, E14 and
+    /// E15 use the face's own radius, and the neighbour list's cells and skin the largest radius
+    /// (docs/METHOD.md, "Size field"). Particles::radius is then ignored. Contact::mass stays one mass for
+    /// every particle.
     std::vector<double> faceRadius;
   };
 
