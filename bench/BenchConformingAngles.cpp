@@ -137,6 +137,21 @@ int main(int argc, char** argv) {
   }
   std::printf("triangles under q 0.85 with 0/1/2/3 vertices on 1D nodes: %zu %zu %zu %zu (1%% of all: %zu)\n",
               lowQ[0], lowQ[1], lowQ[2], lowQ[3], m.triangles.size() / 100);
+  // Triangles under q 0.9 by where their 1D vertices are: on an intersection (shared, fixed),
+  // only on a boundary (nodeBoundary), or none.
+  std::array<std::size_t, 3> lowWhere{};
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    if (m.triangleQuality[t] >= 0.9) continue;
+    bool inter = false, boundary = false;
+    for (int i : m.triangles[t]) {
+      inter = inter || m.nodeOnIntersection[static_cast<std::size_t>(i)];
+      boundary = boundary || m.nodeBoundary[static_cast<std::size_t>(i)];
+    }
+    ++lowWhere[inter ? 0 : boundary ? 1 : 2];
+  }
+  std::printf(
+      "triangles under q 0.9: %zu with an intersection node, %zu with boundary nodes only, %zu neither\n",
+      lowWhere[0], lowWhere[1], lowWhere[2]);
   const QualityStats& q = m.report.quality;
   std::printf(
       "quality: %zu triangles, mean q %.4f, p01 q %.4f, min angle %.2f deg, <20 deg %zu, <10 deg %zu\n",

@@ -74,6 +74,11 @@ void AddJoint(std::size_t k, const ValidJoint& joint, const JointMesh& m, const 
     result.nodeGlobalId.push_back(first.node + static_cast<std::int64_t>(i));
     result.nodeOwnerRank.push_back(result.jointOwnerRank[k]);
   }
+  // The joint's own boundary 1D nodes the star smoothing slid (no other joint has them).
+  for (const auto& [i, q] : m.moved1D)
+    result.nodes[static_cast<std::size_t>(
+        local1D[static_cast<std::size_t>(jn.nodes[static_cast<std::size_t>(i)])])] =
+        joint.polygon.plane.Lift(q);
   const int nLocal1D = static_cast<int>(jn.nodes.size());
   for (const auto& t : m.triangles) {
     std::array<int, 3> g{};

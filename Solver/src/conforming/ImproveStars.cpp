@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 
 namespace jointmesh {
@@ -53,8 +54,9 @@ class StarSmoother {
   Stars::Star StarOf(std::size_t i) const { return stars_.Of(i); }
 
   // When the smallest ratio of node i's star is under `below`, moves i to the best candidate
-  // if that raises it; true when it moved.
-  bool Improve(std::size_t i, double below) {
+  // if that raises it; true when it moved. With `line` (a sliding node's two boundary
+  // neighbours) the candidates are projected on the segment between them.
+  bool Improve(std::size_t i, double below, const std::array<int, 2>* line = nullptr) {
     double current = INFINITY;
     for (int t : StarOf(i)) current = std::min(current, triQ_[static_cast<std::size_t>(t)]);
     if (current >= below) return false;
@@ -74,7 +76,23 @@ class StarSmoother {
     if (area > 0) centroid /= area;
     double best = current;
     Vec2 bestQ = pts_[i];
-    for (const Vec2& q : {mean, centroid, Vec2(0.5 * (mean + pts_[i])), Vec2(0.5 * (centroid + pts_[i]))}) {
+    std::array<Vec2, 5> candidates{mean, centroid, Vec2(0.5 * (mean + pts_[i])),
+                                   Vec2(0.5 * (centroid + pts_[i])), pts_[i]};
+    std::size_t count = 4;
+    if (line) {
+      const Vec2& a = pts_[static_cast<std::size_t>((*line)[0])];
+      const Vec2 d = pts_[static_cast<std::size_t>((*line)[1])] - a;
+      const double d2 = d.squaredNorm();
+      const Vec2 p = pts_[i] - a;
+      // Not on one line with its neighbours (a corner): it stays.
+      if (!(d2 > 0) || std::abs(d.x() * p.y() - d.y() * p.x()) > 1e-9 * d2) return false;
+      candidates[4] = a + 0.5 * d;
+      count = 5;
+      for (std::size_t c = 0; c < 4; ++c)
+        candidates[c] = a + std::clamp((candidates[c] - a).dot(d) / d2, 0.15, 0.85) * d;
+    }
+    for (std::size_t c = 0; c < count; ++c) {
+      const Vec2& q = candidates[c];
       const double m = StarMin(i, q);
       if (m > best + 1e-12) {
         best = m;
@@ -109,16 +127,63 @@ class StarSmoother {
   std::vector<double> triQ_;
 };
 
+// The two boundary neighbours (previous, next along the counter-clockwise boundary) of every
+// node marked kStarSlide, from the edges that only one triangle has; {-1, -1} where there are
+// not exactly one of each.
+std::vector<std::array<int, 2>> BoundaryNeighbours(const std::vector<char>& move,
+                                                   const std::vector<std::array<int, 3>>& tris) {
+  std::vector<std::array<int, 2>> line(move.size(), {-1, -1});
+  std::vector<std::uint64_t> directed;
+  directed.reserve(3 * tris.size());
+  const auto key = [](int a, int b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  };
+  for (const auto& t : tris)
+    for (std::size_t c = 0; c < 3; ++c) directed.push_back(key(t[c], t[(c + 1) % 3]));
+  std::sort(directed.begin(), directed.end());
+  std::vector<char> seen(move.size(), 0);  // bit 1: a previous neighbour, bit 2: a next one; 4: more
+  for (std::uint64_t e : directed) {
+    const int a = static_cast<int>(e >> 32), b = static_cast<int>(e & 0xffffffffu);
+    if (std::binary_search(directed.begin(), directed.end(), key(b, a))) continue;  // inner edge
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    if (move[ua] == kStarSlide) {
+      seen[ua] = static_cast<char>(seen[ua] | ((seen[ua] & 2) ? 4 : 2));
+      line[ua][1] = b;
+    }
+    if (move[ub] == kStarSlide) {
+      seen[ub] = static_cast<char>(seen[ub] | ((seen[ub] & 1) ? 4 : 1));
+      line[ub][0] = a;
+    }
+  }
+  for (std::size_t i = 0; i < move.size(); ++i)
+    if (seen[i] != 3) line[i] = {-1, -1};
+  return line;
+}
+
 }  // namespace
 
 void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char>& fixed,
                   const std::vector<std::array<int, 3>>& tris, int sweeps, double below) {
+  std::vector<char> move(pts.size(), kStarFixed);
+  for (std::size_t i = n1; i < pts.size(); ++i) move[i] = fixed[i - n1] ? kStarFixed : kStarFree;
+  ImproveStars(pts, move, tris, sweeps, below);
+}
+
+void ImproveStars(std::vector<Vec2>& pts, const std::vector<char>& move,
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below) {
   StarSmoother smoother(pts, tris);
+  const bool sliding = std::find(move.begin(), move.end(), kStarSlide) != move.end();
+  const std::vector<std::array<int, 2>> line =
+      sliding ? BoundaryNeighbours(move, tris) : std::vector<std::array<int, 2>>();
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     bool moved = false;
-    for (std::size_t i = n1; i < pts.size(); ++i) {
-      if (fixed[i - n1] || smoother.StarOf(i).empty()) continue;
-      if (smoother.Improve(i, below)) moved = true;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (move[i] == kStarFixed || smoother.StarOf(i).empty()) continue;
+      if (move[i] == kStarSlide) {
+        if (line[i][0] >= 0 && smoother.Improve(i, below, &line[i])) moved = true;
+      } else if (smoother.Improve(i, below)) {
+        moved = true;
+      }
     }
     if (!moved) break;
   }

@@ -26,4 +26,23 @@ double SignedQuality(const Vec2& a, const Vec2& b, const Vec2& c);
 void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char>& fixed,
                   const std::vector<std::array<int, 3>>& tris, int sweeps, double below);
 
+/// How a node may move in ImproveStars.
+enum StarMove : char {
+  kStarFixed = 0,
+  kStarFree = 1,
+  /// a node on the domain's boundary between two boundary neighbours on one straight line (a
+  /// boundary 1D node that no other joint has, not a graph vertex; a boundary split node): it
+  /// moves along that line only, between 15% and 85% of the way from one neighbour to the other,
+  /// so the boundary and the joint's area stay as they are (to rounding)
+  kStarSlide = 2,
+};
+
+/// The same with every node's freedom given (move: #P, a StarMove each). A sliding node's
+/// candidates are the free node's ones projected on its line, and the midpoint of its two
+/// boundary neighbours (found from tris: the edges of one triangle); a sliding node without
+/// exactly two boundary neighbours on a line (relative deviation over 1e-9) stays. Nodes in
+/// index order, `sweeps` passes at most.
+void ImproveStars(std::vector<Vec2>& pts, const std::vector<char>& move,
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below);
+
 }  // namespace jointmesh

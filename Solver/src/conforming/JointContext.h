@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace jointmesh {
@@ -48,10 +49,13 @@ struct JointNodes2D {
 
 /// What one joint's interior meshing produced.
 struct JointMesh {
-  std::vector<Vec2> interior;                 ///< interior node positions (2D)
-  std::vector<char> interiorOnBoundary;       ///< per interior node: 1 for a boundary split node
-  std::vector<Vec2> smoothed;                 ///< interior nodes after relaxation and smoothing
-  std::vector<std::array<int, 2>> requests;   ///< shared 1D pieces (global ids) refinement would split
+  std::vector<Vec2> interior;                ///< interior node positions (2D)
+  std::vector<char> interiorOnBoundary;      ///< per interior node: 1 for a boundary split node
+  std::vector<Vec2> smoothed;                ///< interior nodes after relaxation and smoothing
+  std::vector<std::array<int, 2>> requests;  ///< shared 1D pieces (global ids) refinement would split
+  /// the joint's own boundary 1D nodes that the star smoothing slid along their boundary edge
+  /// (local 1D index, new 2D position); AssembleConforming lifts them into the result
+  std::vector<std::pair<int, Vec2>> moved1D;
   std::vector<std::array<int, 3>> triangles;  ///< local: [0, n1D) the joint's 1D nodes, then interior
   /// FinishJoint's constrained Delaunay triangles of the 1D and smoothed nodes (before the
   /// refinement), numbered as `triangles`: the start of the joint's finish again after a shared

@@ -49,6 +49,32 @@ JointMesh MeshJointInterior(const JointContext& ctx, const std::function<bool()>
   return out;
 }
 
+// The star smoothing before the refinement treats the stars under this radius ratio (the one
+// after it, ConformingOptions::starBelow): 0.99 gave dfn128 p01 0.884, 0.9 0.879 (a constant
+// rather than an option so that the public MeshOptions stay as they are; docs/CONFORMING.md).
+constexpr double kStarBelowBeforeRefinement = 0.99;
+
+// What ImproveStars may do with each of the joint's nodes (its 1D nodes, then the interior ones
+// with their boundary split flags): interior nodes are free, boundary split nodes and the
+// boundary 1D nodes no other joint has (not a graph vertex, not on an intersection, both
+// boundary pieces of this joint alone) slide along their boundary edge, the rest stays.
+static std::vector<char> StarMoves(const JointContext& ctx, const std::vector<char>& onBoundary) {
+  const JointNodes1D& jn = ctx.jn;
+  const std::size_t n1 = jn.nodes.size();
+  std::vector<char> move(n1 + onBoundary.size(), kStarFixed);
+  for (std::size_t i = 0; i < onBoundary.size(); ++i) move[n1 + i] = onBoundary[i] ? kStarSlide : kStarFree;
+  std::vector<char> shared(n1, 0);
+  for (std::size_t e = 0; e < jn.boundaryEdges.size(); ++e)
+    if (ctx.boundaryShared[e])
+      for (int v : jn.boundaryEdges[e]) shared[static_cast<std::size_t>(v)] = 1;
+  for (std::size_t i = 0; i < n1; ++i) {
+    const auto g = static_cast<std::size_t>(jn.nodes[i]);
+    if (ctx.d.onBoundary[g] && !ctx.d.isVertex[g] && !ctx.d.onIntersection[g] && !shared[i])
+      move[i] = kStarSlide;
+  }
+  return move;
+}
+
 void FinishJoint(const JointContext& ctx, JointMesh& out) {
   const JointNodes1D& jn = ctx.jn;
   const ConformingOptions& conf = ctx.conf;
@@ -60,9 +86,20 @@ void FinishJoint(const JointContext& ctx, JointMesh& out) {
   if (conf.splitPasses > 0) out.smoothTriangles = out.triangles;
   out.interiorOnBoundary.assign(out.smoothed.size(), 0);
   out.requests.clear();
-  if (conf.refineRounds > 0) RefineLocally(ctx, pts, out);
+  // Star smoothing before the refinement too (issue 12), of every star under
+  // kStarBelowBeforeRefinement: the refinement then sees only the thin triangles that moving a
+  // node cannot mend, and makes fewer graded transitions (dfn128: p01 0.869 -> 0.884, 90 -> 81
+  // triangles under 20 degrees; docs/CONFORMING.md).
   if (conf.starSweeps > 0)
-    ImproveStars(pts, n1, out.interiorOnBoundary, out.triangles, conf.starSweeps, conf.starBelow);
+    ImproveStars(pts, StarMoves(ctx, out.interiorOnBoundary), out.triangles, conf.starSweeps,
+                 std::max(conf.starBelow, kStarBelowBeforeRefinement));
+  if (conf.refineRounds > 0) RefineLocally(ctx, pts, out);
+  out.moved1D.clear();
+  if (conf.starSweeps > 0) {
+    ImproveStars(pts, StarMoves(ctx, out.interiorOnBoundary), out.triangles, conf.starSweeps, conf.starBelow);
+    for (std::size_t i = 0; i < n1; ++i)
+      if (pts[i] != jn.nodes2d[i]) out.moved1D.push_back({static_cast<int>(i), pts[i]});
+  }
   out.interior.assign(pts.begin() + static_cast<std::ptrdiff_t>(n1), pts.end());
   std::sort(out.requests.begin(), out.requests.end());
   out.requests.erase(std::unique(out.requests.begin(), out.requests.end()), out.requests.end());

@@ -42,5 +42,35 @@ TEST(ImproveStars, FixedOrGoodEnoughNodesStay) {
   EXPECT_EQ(s.pts[4], Vec2(0.7, 0.6));
 }
 
+// The unit square with a boundary node at (0.2, 0) on its bottom edge and a fixed node at the
+// centre: sliding, the boundary node goes to the middle of its edge (the mirror image of its
+// star there), exactly on the edge; the corners, fixed, stay.
+struct BoundaryStar {
+  std::vector<Vec2> pts{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0.2, 0), Vec2(0.5, 0.5)};
+  std::vector<std::array<int, 3>> tris{{0, 4, 5}, {4, 1, 5}, {1, 2, 5}, {2, 3, 5}, {3, 0, 5}};
+};
+
+TEST(ImproveStars, BoundaryNodeSlidesAlongItsEdgeOnly) {
+  BoundaryStar s;
+  ImproveStars(s.pts, {kStarFixed, kStarFixed, kStarFixed, kStarFixed, kStarSlide, kStarFixed}, s.tris, 10,
+               0.9);
+  EXPECT_EQ(s.pts[4], Vec2(0.5, 0.0));
+  EXPECT_EQ(s.pts[5], Vec2(0.5, 0.5));
+  for (int c = 0; c < 4; ++c)
+    EXPECT_EQ(s.pts[static_cast<std::size_t>(c)], BoundaryStar().pts[static_cast<std::size_t>(c)]);
+}
+
+TEST(ImproveStars, CornerMarkedToSlideStays) {
+  // Corner 0 has two boundary neighbours (3 and 4) that are not on one line with it.
+  BoundaryStar s;
+  ImproveStars(s.pts, {kStarSlide, kStarFixed, kStarFixed, kStarFixed, kStarFixed, kStarFixed}, s.tris, 10,
+               0.99);
+  EXPECT_EQ(s.pts[0], Vec2(0, 0));
+  // Free, the same node would move inside: the sliding rule is what holds it.
+  ImproveStars(s.pts, {kStarFree, kStarFixed, kStarFixed, kStarFixed, kStarFixed, kStarFixed}, s.tris, 10,
+               0.99);
+  EXPECT_NE(s.pts[0], Vec2(0, 0));
+}
+
 }  // namespace
 }  // namespace jointmesh
