@@ -10,6 +10,7 @@
 #include "jointmesh/mesh/Quality.h"
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -226,9 +227,47 @@ TEST(Conforming, Dfn128) {
       "%zu\n",
       run.mesh.nodes.size(), run.mesh.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20,
       q.anglesUnder10);
-  EXPECT_GE(q.meanQ, 0.97);
-  EXPECT_GE(q.p01Q, 0.85);
+  // Issue 12: mean 0.9858, p01 0.8840, 80 under 20 degrees (main before it: 0.9826, 0.8651, 97).
+  EXPECT_GE(q.meanQ, 0.985);
+  EXPECT_GE(q.p01Q, 0.88);
+  EXPECT_LE(q.anglesUnder20, 85u);
   EXPECT_EQ(SharpAwayFromFeatures(run, r), 0u);
+}
+
+// Issue 12: the star smoothing slides a joint's own boundary nodes along its edges. They must
+// stay on the polygon (every boundary node within 1e-9 D of one of its joint's edges) and the
+// joint's triangles must still cover exactly its area.
+TEST(Conforming, SlidBoundaryNodesStayOnTheBoundary) {
+  const Meshed run = MeshIt(test::LoadCase("dfn128"), 0.06);
+  const MeshResult& m = run.mesh;
+  const std::size_t nJ = run.geometry.joints.size();
+  std::vector<double> area(nJ, 0.0);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& tr = m.triangles[t];
+    const Vec3& a = m.nodes[static_cast<std::size_t>(tr[0])];
+    area[static_cast<std::size_t>(m.triangleFace[t])] +=
+        0.5 * (m.nodes[static_cast<std::size_t>(tr[1])] - a)
+                  .cross(m.nodes[static_cast<std::size_t>(tr[2])] - a)
+                  .norm();
+  }
+  for (std::size_t k = 0; k < nJ; ++k)
+    EXPECT_NEAR(area[k], run.geometry.joints[k].polygon.Area(), 1e-9 * run.geometry.joints[k].polygon.Area())
+        << "joint " << k;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    if (!m.nodeBoundary[i] || m.nodeOnIntersection[i]) continue;
+    const PlanarPolygon& poly = run.geometry.joints[static_cast<std::size_t>(m.nodeFace[i])].polygon;
+    double best = INFINITY;
+    for (std::size_t v = 0; v < poly.Size(); ++v) {
+      const Vec3& p = poly.vertices[v];
+      const Vec3 e = poly.vertices[(v + 1) % poly.Size()] - p;
+      const double s = std::clamp((m.nodes[i] - p).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (m.nodes[i] - (p + s * e)).norm());
+    }
+    EXPECT_LT(best, 1e-9 * poly.Diameter()) << "node " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000u);
 }
 
 // The issue's last quality target: fewer triangles under 20 degrees than gmsh's 125 at the same
