@@ -71,11 +71,12 @@ void ExpectReportMatches(const std::string& name, double r, std::size_t maxUnexp
   EXPECT_LE(s.unexplained, maxUnexplained) << name;
 }
 
-// dfn128 at r = 0.06: 235 triangles under 25 degrees, 229 at a feature. The 6 others (22-24.2
-// degrees, all three vertices 1D nodes) are corner triangles where the local refinement split a
-// boundary piece next to an intersection meeting the boundary at 25-40 degrees, 4-7 spacings from
-// any feature: the rule's target (0) is not met there (docs/CONFORMING.md).
-TEST(FeatureRule, Dfn128) { ExpectReportMatches("dfn128", 0.06, 6); }
+// dfn128 at r = 0.06: 189 triangles under 25 degrees, 188 at a feature. The other one (all three
+// vertices 1D nodes) is a corner triangle where the local refinement split a boundary piece next
+// to an intersection meeting the boundary at 25-40 degrees, away from any feature: the rule's
+// target (0) is not met there (docs/CONFORMING.md). Before the star smoothing ran ahead of the
+// refinement and slid boundary nodes (issue 12's p01 work) there were 6 of 235.
+TEST(FeatureRule, Dfn128) { ExpectReportMatches("dfn128", 0.06, 1); }
 
 // Every other case of Examples/Data, at its E1 radius order and finer: the rule holds.
 TEST(FeatureRule, ExampleCases) {
@@ -158,8 +159,11 @@ TEST(FeatureRule, SpacingVariationHandComputed) {
               1e-12);
 }
 
-// dfn128: the report's figure is the recomputed one; measured 0.0710 (issue 12's target 0.05 is
-// not reached, docs/CONFORMING.md), bounded here so that it does not grow.
+// dfn128: the report's figure is the recomputed one; measured 0.0732 (issue 12's target 0.05 is
+// not reached, docs/CONFORMING.md), bounded here so that it does not grow. It was 0.0710 before
+// the boundary nodes slid in the star smoothing: the smoothing makes the triangles rounder (p01
+// 0.865 -> 0.884) at the price of a slightly less even spacing (1D nodes 0.1038 -> 0.1050,
+// interior 0.0591 -> 0.0617).
 TEST(FeatureRule, Dfn128SpacingVariation) {
   const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
   const MeshResult m = MeshCase(g, 0.06);
@@ -167,7 +171,7 @@ TEST(FeatureRule, Dfn128SpacingVariation) {
   std::printf("dfn128 spacing CV per joint, median: %.4f\n", cv);
   EXPECT_EQ(m.report.quality.spacingCVJointMedian, cv);
   EXPECT_GT(cv, 0.0);
-  EXPECT_LE(cv, 0.072);
+  EXPECT_LE(cv, 0.075);
 }
 
 }  // namespace
