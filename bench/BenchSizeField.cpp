@@ -31,30 +31,6 @@ using namespace jointmesh;
 
 namespace {
 
-// Joints whose mean edge length is above D_j / n.
-int Coarse(const JointNetwork& net, const MeshResult& m, double n) {
-  std::map<int, double> diameter;
-  for (const Joint& j : net.joints) {
-    double d = 0;
-    for (const Vec3& a : j.vertices)
-      for (const Vec3& b : j.vertices) d = std::max(d, (a - b).norm());
-    diameter[j.id] = d;
-  }
-  std::map<int, std::pair<double, int>> sum;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const Vec3& a = m.nodes[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>(c)])];
-      const Vec3& b =
-          m.nodes[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>((c + 1) % 3)])];
-      sum[m.triangleJointId[t]].first += (a - b).norm();
-      ++sum[m.triangleJointId[t]].second;
-    }
-  int coarse = static_cast<int>(net.joints.size() - sum.size());  // no triangle at all
-  for (const auto& [id, s] : sum)
-    if (s.first / s.second > diameter[id] / n) ++coarse;
-  return coarse;
-}
-
 // D_j / (mean edge length) of every meshed joint, sorted.
 std::vector<double> EdgesAcross(const JointNetwork& net, const MeshResult& m) {
   std::map<int, double> diameter;
@@ -77,6 +53,13 @@ std::vector<double> EdgesAcross(const JointNetwork& net, const MeshResult& m) {
   for (const auto& [id, s] : sum) across.push_back(diameter[id] / (s.first / s.second));
   std::sort(across.begin(), across.end());
   return across;
+}
+
+// Joints whose mean edge length is above D_j / n (fewer than n edges across), or with no triangle.
+int Coarse(const JointNetwork& net, const MeshResult& m, double n) {
+  const std::vector<double> across = EdgesAcross(net, m);
+  return static_cast<int>(net.joints.size() - across.size()) +
+         static_cast<int>(std::count_if(across.begin(), across.end(), [n](double k) { return k < n; }));
 }
 
 int RunPaper(int argc, char** argv) {
