@@ -47,6 +47,7 @@ add_library(JointMeshSolver SHARED
   src/mesh/TriangulateFaces.cpp
   src/mesh/TriangulateConstrained.cpp
   src/mesh/RetriangulateConstrained.cpp
+  src/mesh/NearestNeighbours.cpp
   src/mesh/Quality.cpp
 
   src/paper/SplitPaper.cpp
