@@ -93,7 +93,7 @@ class StarSmoother {
     }
     for (std::size_t c = 0; c < count; ++c) {
       const Vec2& q = candidates[c];
-      const double m = StarMin(i, q);
+      const double m = StarMin(i, q, best + 1e-12);
       if (m > best + 1e-12) {
         best = m;
         bestQ = q;
@@ -111,12 +111,16 @@ class StarSmoother {
     return SignedQuality(pts_[static_cast<std::size_t>(tr[0])], pts_[static_cast<std::size_t>(tr[1])],
                          pts_[static_cast<std::size_t>(tr[2])]);
   }
-  // The smallest ratio of node i's star with i at q.
-  double StarMin(std::size_t i, const Vec2& q) {
+  // The smallest ratio of node i's star with i at q, or a ratio <= `stop` once one is there
+  // (the caller rejects q then: the same moves, fewer ratios computed; issue 18).
+  double StarMin(std::size_t i, const Vec2& q, double stop) {
     const Vec2 keep = pts_[i];
     pts_[i] = q;
     double m = INFINITY;
-    for (int t : StarOf(i)) m = std::min(m, TriangleQ(t));
+    for (int t : StarOf(i)) {
+      m = std::min(m, TriangleQ(t));
+      if (m <= stop) break;
+    }
     pts_[i] = keep;
     return m;
   }
@@ -129,33 +133,40 @@ class StarSmoother {
 
 // The two boundary neighbours (previous, next along the counter-clockwise boundary) of every
 // node marked kStarSlide, from the edges that only one triangle has; {-1, -1} where there are
-// not exactly one of each.
+// not exactly one of each. The directed edges are grouped by their first node (a counting sort;
+// a sort of all of them and a binary search per edge were 5-7% of the conforming method): an
+// edge is a boundary edge when its second node has no edge back.
 std::vector<std::array<int, 2>> BoundaryNeighbours(const std::vector<char>& move,
                                                    const std::vector<std::array<int, 3>>& tris) {
-  std::vector<std::array<int, 2>> line(move.size(), {-1, -1});
-  std::vector<std::uint64_t> directed;
-  directed.reserve(3 * tris.size());
-  const auto key = [](int a, int b) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-  };
+  const std::size_t n = move.size();
+  std::vector<std::array<int, 2>> line(n, {-1, -1});
+  std::vector<int> start(n + 1, 0), to(3 * tris.size());
   for (const auto& t : tris)
-    for (std::size_t c = 0; c < 3; ++c) directed.push_back(key(t[c], t[(c + 1) % 3]));
-  std::sort(directed.begin(), directed.end());
-  std::vector<char> seen(move.size(), 0);  // bit 1: a previous neighbour, bit 2: a next one; 4: more
-  for (std::uint64_t e : directed) {
-    const int a = static_cast<int>(e >> 32), b = static_cast<int>(e & 0xffffffffu);
-    if (std::binary_search(directed.begin(), directed.end(), key(b, a))) continue;  // inner edge
-    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    if (move[ua] == kStarSlide) {
-      seen[ua] = static_cast<char>(seen[ua] | ((seen[ua] & 2) ? 4 : 2));
-      line[ua][1] = b;
-    }
-    if (move[ub] == kStarSlide) {
-      seen[ub] = static_cast<char>(seen[ub] | ((seen[ub] & 1) ? 4 : 1));
-      line[ub][0] = a;
-    }
+    for (int c : t) ++start[static_cast<std::size_t>(c) + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& t : tris)
+      for (std::size_t c = 0; c < 3; ++c)
+        to[static_cast<std::size_t>(fill[static_cast<std::size_t>(t[c])]++)] = t[(c + 1) % 3];
   }
-  for (std::size_t i = 0; i < move.size(); ++i)
+  std::vector<char> seen(n, 0);  // bit 1: a previous neighbour, bit 2: a next one; 4: more
+  for (std::size_t ua = 0; ua < n; ++ua)
+    for (int k = start[ua]; k < start[ua + 1]; ++k) {
+      const int a = static_cast<int>(ua), b = to[static_cast<std::size_t>(k)];
+      const auto ub = static_cast<std::size_t>(b);
+      const int *back = to.data() + start[ub], *backEnd = to.data() + start[ub + 1];
+      if (std::find(back, backEnd, a) != backEnd) continue;  // inner edge
+      if (move[ua] == kStarSlide) {
+        seen[ua] = static_cast<char>(seen[ua] | ((seen[ua] & 2) ? 4 : 2));
+        line[ua][1] = b;
+      }
+      if (move[ub] == kStarSlide) {
+        seen[ub] = static_cast<char>(seen[ub] | ((seen[ub] & 1) ? 4 : 1));
+        line[ub][0] = a;
+      }
+    }
+  for (std::size_t i = 0; i < n; ++i)
     if (seen[i] != 3) line[i] = {-1, -1};
   return line;
 }
