@@ -18,12 +18,12 @@ namespace jointmesh {
 class ConstraintGrid {
  public:
   ConstraintGrid(const JointNodes1D& jn, const Box2& box, double r)
-      : nodes2d_(jn.nodes2d), edges_(jn.boundaryEdges), grid_(box.lo, box.hi, 2 * r) {
-    edges_.insert(edges_.end(), jn.innerEdges.begin(), jn.innerEdges.end());
-    for (std::size_t e = 0; e < edges_.size(); ++e)
-      grid_.Add(nodes2d_[static_cast<std::size_t>(edges_[e][0])],
-                nodes2d_[static_cast<std::size_t>(edges_[e][1])], static_cast<int>(e));
-  }
+      : nodes2d_(jn.nodes2d),
+        edges_(Pieces(jn)),
+        grid_(box.lo, box.hi, 2 * r, edges_.size(), [&](std::size_t e) {
+          return std::array<Vec2, 2>{nodes2d_[static_cast<std::size_t>(edges_[e][0])],
+                                     nodes2d_[static_cast<std::size_t>(edges_[e][1])]};
+        }) {}
   /// Distance from p to the nearest piece in the cells within `within` of p (every piece closer
   /// than `within` is among them); INFINITY when there is none.
   double Distance(const Vec2& p, double within) const {
@@ -51,9 +51,14 @@ class ConstraintGrid {
   const std::vector<std::array<int, 2>>& Edges() const { return edges_; }
 
  private:
+  static std::vector<std::array<int, 2>> Pieces(const JointNodes1D& jn) {
+    std::vector<std::array<int, 2>> edges(jn.boundaryEdges);
+    edges.insert(edges.end(), jn.innerEdges.begin(), jn.innerEdges.end());
+    return edges;
+  }
   const std::vector<Vec2>& nodes2d_;
   std::vector<std::array<int, 2>> edges_;
-  Grid2 grid_;
+  SegmentGrid2 grid_;  // the pieces' cells (Grid2's order, one array)
 };
 
 }  // namespace jointmesh

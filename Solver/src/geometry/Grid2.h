@@ -62,6 +62,67 @@ class Grid2 {
   std::vector<std::vector<int>> cells_;
 };
 
+/// Grid2's cells, clamping and visiting order for a fixed set of segments given at once, in one
+/// array per grid (cells as offsets, CSR) instead of one vector per cell: no allocation per cell
+/// or item, a cell's items side by side (issue 18). `count` segments, seg(e) their end points;
+/// Visit and VisitWhile give the items of Grid2 built by Add(seg(e)) for e = 0, 1, ... in order.
+class SegmentGrid2 {
+ public:
+  template <class Seg>
+  SegmentGrid2(const Vec2& lo, const Vec2& hi, double cell, std::size_t count, Seg&& seg)
+      : lo_(lo), cell_(cell) {
+    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
+    start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+    const auto cells = [&](std::size_t e, auto&& f) {
+      const auto [a, b] = seg(e);
+      for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
+        for (int j = Cy(std::min(a.y(), b.y())); j <= Cy(std::max(a.y(), b.y())); ++j) f(Index(i, j));
+    };
+    for (std::size_t e = 0; e < count; ++e) cells(e, [&](std::size_t c) { ++start_[c + 1]; });
+    for (std::size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
+    items_.resize(start_.back());
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t e = 0; e < count; ++e)
+      cells(e, [&](std::size_t c) { items_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(e); });
+  }
+  int Cx(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
+  }
+  int Cy(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
+  }
+  /// Grid2::Visit.
+  template <class F>
+  void Visit(const Vec2& p, double radius, F&& f) const {
+    VisitWhile(p, radius, [&](int item) {
+      f(item);
+      return true;
+    });
+  }
+  /// Grid2::VisitWhile.
+  template <class F>
+  bool VisitWhile(const Vec2& p, double radius, F&& f) const {
+    const int j0 = Cy(p.y() - radius), j1 = Cy(p.y() + radius);
+    for (int i = Cx(p.x() - radius); i <= Cx(p.x() + radius); ++i)
+      for (int j = j0; j <= j1; ++j) {
+        const std::size_t c = Index(i, j);
+        for (int k = start_[c]; k < start_[c + 1]; ++k)
+          if (!f(items_[static_cast<std::size_t>(k)])) return false;
+      }
+    return true;
+  }
+
+ private:
+  std::size_t Index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
+  Vec2 lo_;
+  double cell_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<int> start_, items_;
+};
+
 /// An axis-aligned box.
 struct Box2 {
   Vec2 lo, hi;
