@@ -13,7 +13,8 @@ foreach(bench
     BenchConformingAngles
     BenchPaperRelax
     BenchBigPolygon
-    BenchSizeField)
+    BenchSizeField
+    BenchSpacing)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE JointMeshTestSupport)
   jointmesh_warnings(${bench})
