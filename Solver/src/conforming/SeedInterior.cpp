@@ -215,6 +215,33 @@ class Seeder {
     }
   }
 
+  // One row along every 1D piece of the joint (boundary and intersection pieces) of 0.75-1.25
+  // times the joint's size h0: at sqrt(3) / 2 h0 from the piece's midpoint, on each side that is
+  // inside (the apex of the equilateral triangle on a piece of h0; the height from h0, not from
+  // the piece, measured better: dfn128 CV 0.0703 / 0.0701 at seeds 1 / 10 against 0.0722 / 0.0706),
+  // kept as Layers keeps its points (factor 0.75 from the nodes so far, clear of the other
+  // constraints) and free (pinned: 0.0793 / 0.0759; a second row: 0.0731 / 0.0733). The
+  // relaxation starts the first row at contact with the fixed 1D nodes instead of wherever the
+  // lattice's rows cut the constraints (issue 12: the band next to the 1D nodes held most of the
+  // spacing variation; docs/CONFORMING.md).
+  void EdgeRows() {
+    const double h0 = size_.Full();
+    const std::vector<Vec2>& p = ctx_.jn.nodes2d;
+    auto rows = [&](const std::vector<std::array<int, 2>>& pieces) {
+      for (const auto& e : pieces) {
+        const Vec2 a = p[static_cast<std::size_t>(e[0])], b = p[static_cast<std::size_t>(e[1])];
+        const Vec2 t = b - a;
+        const double s = t.norm();
+        if (!(s >= 0.75 * h0 && s <= 1.25 * h0)) continue;  // graded or short pieces: no row
+        const Vec2 m = 0.5 * (a + b), n = Vec2(-t.y(), t.x()) * (kRowHeight * h0 / s);
+        for (const Vec2& q : {Vec2(m + n), Vec2(m - n)})
+          if (size_.At(q) >= 0.99 * h0) TryRowPoint(q, h0);
+      }
+    };
+    rows(ctx_.jn.boundaryEdges);
+    rows(ctx_.jn.innerEdges);
+  }
+
   // Uniform points in the joint's box until `requested` particles (corner nodes excluded) are
   // placed or the distance factor would go under 0.25.
   void Random(std::size_t requested, std::size_t nCorner, detail::Random& rng) {
@@ -276,6 +303,21 @@ class Seeder {
     if (ok) seeds_.Add(q, h, toEdges >= std::min(d, 2 * h) * (1 - 1e-9) ? 1 : 0);
   }
 
+  // A row point along a 1D piece: inside, clear of the constraints by the random seeding's
+  // clearance, factor 0.75 (h + h_j) / 2 from the nodes so far; free.
+  void TryRowPoint(const Vec2& q, double h) {
+    constexpr double factor = 0.75;
+    if (!ctx_.locator.Contains2d(q)) return;
+    const double clearance = std::max(0.5 * factor * h, ctx_.conf.edgeClearance * 0.5 * h);
+    if (!edges_.Clear(q, clearance)) return;
+    bool ok = true;
+    seeds_.grid.Visit(q, factor * 0.5 * (h + size_.Full()), [&](int i) {
+      ok = ok && (seeds_.pts[static_cast<std::size_t>(i)] - q).norm() >=
+                     factor * 0.5 * (h + seeds_.sizes[static_cast<std::size_t>(i)]);
+    });
+    if (ok) seeds_.Add(q, h, 0);
+  }
+
   // The lattice points at a given spacing that the random seeding would accept (inside, 1.3 r
   // from the nodes so far, 0.65 r from the constraints, where the size is the full 2r).
   std::vector<Vec2> LatticePoints(const LatticeFrame& f, double shiftFraction, double spacing) const {
@@ -327,6 +369,10 @@ void SeedInterior(const JointContext& ctx, const ConstraintGrid& edges, const Si
                                                     nBoundary, n1 - nBoundary));
   // The graded band's rows first: the lattice then keeps 1.3 r from them.
   if (ctx.options.sizeField.Active() && !size.Uniform()) seeder.Layers(ctx.options.sizeField.gradation);
+  // Then a row along the 1D pieces: the lattice and the random fill keep their distance from it.
+  // Not with a graded size field (its band's rows are Layers'; the rows there cost the band's
+  // mean radius ratio, SizeField.TheGradedBandNextToTheLineIsWellShaped).
+  if (!(ctx.options.sizeField.Active() && !size.Uniform())) seeder.EdgeRows();
   if (ctx.conf.seeding == ConformingSeeding::Lattice && onLattice > 0)
     out.onLattice = seeder.Lattice(onLattice, nBoundary, rng);
   seeder.Random(out.requested, nCorner, rng);

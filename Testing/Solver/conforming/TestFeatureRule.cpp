@@ -159,11 +159,11 @@ TEST(FeatureRule, SpacingVariationHandComputed) {
               1e-12);
 }
 
-// dfn128: the report's figure is the recomputed one; measured 0.0732 (issue 12's target 0.05 is
+// dfn128: the report's figure is the recomputed one; measured 0.0703 (issue 12's target 0.05 is
 // not reached, docs/CONFORMING.md), bounded here so that it does not grow. It was 0.0710 before
-// the boundary nodes slid in the star smoothing: the smoothing makes the triangles rounder (p01
-// 0.865 -> 0.884) at the price of a slightly less even spacing (1D nodes 0.1038 -> 0.1050,
-// interior 0.0591 -> 0.0617).
+// the boundary nodes slid in the star smoothing (the smoothing makes the triangles rounder, p01
+// 0.865 -> 0.884, at the price of a slightly less even spacing), 0.0732 after it, and 0.0703
+// since the seeding starts a row of interior particles along every 1D piece (p01 0.890).
 TEST(FeatureRule, Dfn128SpacingVariation) {
   const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
   const MeshResult m = MeshCase(g, 0.06);
@@ -171,7 +171,7 @@ TEST(FeatureRule, Dfn128SpacingVariation) {
   std::printf("dfn128 spacing CV per joint, median: %.4f\n", cv);
   EXPECT_EQ(m.report.quality.spacingCVJointMedian, cv);
   EXPECT_GT(cv, 0.0);
-  EXPECT_LE(cv, 0.075);
+  EXPECT_LE(cv, 0.0715);
 }
 
 }  // namespace

@@ -462,7 +462,10 @@ TEST(ConformingRelaxation, StallIsReportedNotConverged) {
 // edges), E3 count ceil(4.8 / (pi 0.01) + 22) - 44 = 131, lattice spacing
 // a = sqrt(2 * 4.8 / (sqrt(3) (131 + 22))). Lattice nodes have their nearest neighbour at exactly
 // a, and their rows are parallel to a longest edge (y = 0 or y = 2), at multiples of the row
-// height sqrt(3) a / 2 from it (the first row one row height inside).
+// height sqrt(3) a / 2 from it (the first row one row height inside). Before the lattice, the
+// row along the 1D pieces (at sqrt(3) / 2 * 0.2 from every side, the apexes of the equilateral
+// triangles on the pieces): the lattice keeps 1.3 r from it, so the lattice has the band's
+// nodes fewer (61 of the 131 here).
 TEST(ConformingSeeding, LatticeRowsAtTheCountsDensity) {
   JointNetwork net;
   net.joints.push_back(test::MakeJoint(1, {0, 0, 0, 2.4, 0, 0, 2.4, 2, 0, 0, 2, 0}));
@@ -484,8 +487,12 @@ TEST(ConformingSeeding, LatticeRowsAtTheCountsDensity) {
   EXPECT_EQ(CountContaining(m, "relaxation off"), 1u);
   const double a = std::sqrt(2.0 * 4.8 / (std::sqrt(3.0) * (131.0 + 22.0)));
   const double rowH = 0.5 * std::sqrt(3.0) * a;
-  std::size_t onLattice = 0, fromBottom = 0, fromTop = 0;
+  std::size_t onLattice = 0, fromBottom = 0, fromTop = 0, onRow = 0;
+  const double rowAt = 0.5 * std::sqrt(3.0) * 0.2;
   for (std::size_t i = n1; i < m.nodes.size(); ++i) {
+    const Vec3& p = m.nodes[i];
+    const double toSide = std::min({p.x(), 2.4 - p.x(), p.y(), 2.0 - p.y()});
+    onRow += std::abs(toSide - rowAt) < 1e-9;
     double nearest = INFINITY;
     for (std::size_t j = n1; j < m.nodes.size(); ++j)
       if (j != i) nearest = std::min(nearest, (m.nodes[i] - m.nodes[j]).norm());
@@ -495,7 +502,11 @@ TEST(ConformingSeeding, LatticeRowsAtTheCountsDensity) {
     fromBottom += std::abs(up - std::round(up)) < 1e-9 && std::round(up) >= 1.0;
     fromTop += std::abs(down - std::round(down)) < 1e-9 && std::round(down) >= 1.0;
   }
-  EXPECT_GE(onLattice, 100u);  // the random top-up fills the rest near the boundary
+  EXPECT_GE(onLattice, 55u);  // the random top-up fills the rest near the boundary
+  // The row: the 44 pieces less the corner ones (their apex is 0.52 * 0.2 from the next side's
+  // first node) and a few where two sides' rows meet.
+  EXPECT_GE(onRow, 30u);
+  EXPECT_LE(onRow, 36u);
   EXPECT_EQ(std::max(fromBottom, fromTop), onLattice);
 }
 
