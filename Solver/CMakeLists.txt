@@ -66,6 +66,7 @@ add_library(JointMeshSolver SHARED
   src/conforming/SmoothInterior.cpp
   src/conforming/RefineLocally.cpp
   src/conforming/ImproveStars.cpp
+  src/conforming/InsertInBadTriangles.cpp
   src/conforming/MeshJointInterior.cpp
   src/conforming/SharedPieces.cpp
   src/conforming/AssembleConforming.cpp

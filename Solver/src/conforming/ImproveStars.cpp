@@ -91,6 +91,13 @@ class StarSmoother {
       for (std::size_t c = 0; c < 4; ++c)
         candidates[c] = a + std::clamp((candidates[c] - a).dot(d) / d2, 0.15, 0.85) * d;
     }
+    if (search_) {
+      Search(i, line, candidates, count, best, bestQ);
+      if (!(bestQ != pts_[i])) return false;
+      pts_[i] = bestQ;
+      for (int t : StarOf(i)) triQ_[static_cast<std::size_t>(t)] = TriangleQ(t);
+      return true;
+    }
     for (std::size_t c = 0; c < count; ++c) {
       const Vec2& q = candidates[c];
       const double m = StarMin(i, q);
@@ -105,12 +112,111 @@ class StarSmoother {
     return true;
   }
 
+  // Also search the max-min position of each treated node (ApexOfWorst, Search).
+  void SetSearch(bool on) { search_ = on; }
+
  private:
+  // The apex over the opposite edge of the star's worst triangle that makes it equilateral (the
+  // frontal meshers' ideal point: the edge is often a fixed 1D piece).
+  Vec2 ApexOfWorst(std::size_t i) const {
+    int worst = -1;
+    for (int t : StarOf(i))
+      if (worst < 0 || triQ_[static_cast<std::size_t>(t)] < triQ_[static_cast<std::size_t>(worst)]) worst = t;
+    const auto& tr = tris_[static_cast<std::size_t>(worst)];
+    std::size_t k = 0;
+    while (static_cast<std::size_t>(tr[k]) != i) ++k;
+    const Vec2& a = pts_[static_cast<std::size_t>(tr[(k + 1) % 3])];
+    const Vec2 d = pts_[static_cast<std::size_t>(tr[(k + 2) % 3])] - a;
+    return a + 0.5 * d + 0.8660254037844386 * Vec2(-d.y(), d.x());
+  }
+  // Compass search of the smallest ratio of node i's star from (best, bestQ): the ideal apex of
+  // the worst triangle and halfway to it first, then steps in 8 directions (along the line for
+  // a sliding node, kept within 15%-85% of it), halved when none improves.
+  void Search(std::size_t i, const std::array<int, 2>* line, const std::array<Vec2, 5>& candidates,
+              std::size_t count, double& best, Vec2& bestQ) {
+    const Vec2 apex = ApexOfWorst(i);
+    double h = 0;
+    std::size_t nv = 0;
+    for (int t : StarOf(i))
+      for (int v : tris_[static_cast<std::size_t>(t)])
+        if (static_cast<std::size_t>(v) != i) {
+          h += (pts_[static_cast<std::size_t>(v)] - pts_[i]).norm();
+          ++nv;
+        }
+    if (nv == 0) return;
+    h /= static_cast<double>(nv);
+    Vec2 a = Vec2::Zero(), d = Vec2::Zero();
+    double d2 = 0;
+    if (line) {
+      a = pts_[static_cast<std::size_t>((*line)[0])];
+      d = pts_[static_cast<std::size_t>((*line)[1])] - a;
+      d2 = d.squaredNorm();
+    }
+    const auto place = [&](const Vec2& q) {
+      return line ? Vec2(a + std::clamp((q - a).dot(d) / d2, 0.15, 0.85) * d) : q;
+    };
+    const double floor = std::min(best, kTarget);
+    double bestDeficit = StarDeficit(i, bestQ, nullptr);
+    const auto tryAt = [&](const Vec2& q) {
+      const Vec2 p = place(q);
+      double m = 0;
+      const double deficit = StarDeficit(i, p, &m);
+      if (!(m > 0) || m < floor || !(deficit < bestDeficit - 1e-12)) return false;
+      best = m;
+      bestQ = p;
+      bestDeficit = deficit;
+      return true;
+    };
+    for (std::size_t c = 0; c < count; ++c) tryAt(candidates[c]);
+    tryAt(apex);
+    tryAt(0.5 * (apex + pts_[i]));
+    static const std::array<Vec2, 8> dirs{Vec2(1, 0),  Vec2(0.7071067811865476, 0.7071067811865476),
+                                          Vec2(0, 1),  Vec2(-0.7071067811865476, 0.7071067811865476),
+                                          Vec2(-1, 0), Vec2(-0.7071067811865476, -0.7071067811865476),
+                                          Vec2(0, -1), Vec2(0.7071067811865476, -0.7071067811865476)};
+    const Vec2 u = line ? Vec2(d / std::sqrt(d2)) : Vec2(1, 0);
+    double step = 0.1 * h;
+    for (int round = 0; round < kSearchRounds && step > 1e-3 * h; ++round) {
+      const Vec2 from = bestQ;
+      bool improved = false;
+      if (line) {
+        for (double sgn : {1.0, -1.0}) improved = tryAt(from + sgn * step * u) || improved;
+      } else {
+        for (const Vec2& dir : dirs) improved = tryAt(from + step * dir) || improved;
+      }
+      if (!improved) step *= 0.5;
+    }
+  }
+  static constexpr int kSearchRounds = 40;
+
   double TriangleQ(int t) const {
     const auto& tr = tris_[static_cast<std::size_t>(t)];
     return SignedQuality(pts_[static_cast<std::size_t>(tr[0])], pts_[static_cast<std::size_t>(tr[1])],
                          pts_[static_cast<std::size_t>(tr[2])]);
   }
+  // Sum of the squared shortfalls under kTarget of node i's star with i at q (infinite when a
+  // triangle falls under both its current ratio and kKeep); its smallest ratio in *min.
+  double StarDeficit(std::size_t i, const Vec2& q, double* min) {
+    const Vec2 keep = pts_[i];
+    pts_[i] = q;
+    double m = INFINITY, deficit = 0;
+    bool dropped = false;
+    for (int t : StarOf(i)) {
+      const double r = TriangleQ(t);
+      m = std::min(m, r);
+      if (r < kTarget) deficit += (kTarget - r) * (kTarget - r);
+      dropped = dropped || r < std::min(triQ_[static_cast<std::size_t>(t)], kKeep);
+    }
+    if (dropped) deficit = INFINITY;
+    pts_[i] = keep;
+    if (min) *min = m;
+    return deficit;
+  }
+  // dfn128 p01 (with InsertInBadTriangles): target 0.92 0.8990, 0.95 0.8981, 1.0 0.8994 and the
+  // mean 0.9858 kept (0.9853 with 0.92); no triangle dropped under 0.7 0.8998, under 0.8 0.9000
+  // (and 81 / 85 under 20 degrees against 91 without).
+  static constexpr double kTarget = 1.0;
+  static constexpr double kKeep = 0.8;
   // The smallest ratio of node i's star with i at q.
   double StarMin(std::size_t i, const Vec2& q) {
     const Vec2 keep = pts_[i];
@@ -125,6 +231,7 @@ class StarSmoother {
   const std::vector<std::array<int, 3>>& tris_;
   const Stars stars_;
   std::vector<double> triQ_;
+  bool search_ = false;
 };
 
 // The two boundary neighbours (previous, next along the counter-clockwise boundary) of every
@@ -170,8 +277,9 @@ void ImproveStars(std::vector<Vec2>& pts, std::size_t n1, const std::vector<char
 }
 
 void ImproveStars(std::vector<Vec2>& pts, const std::vector<char>& move,
-                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below) {
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below, bool search) {
   StarSmoother smoother(pts, tris);
+  smoother.SetSearch(search);
   const bool sliding = std::find(move.begin(), move.end(), kStarSlide) != move.end();
   const std::vector<std::array<int, 2>> line =
       sliding ? BoundaryNeighbours(move, tris) : std::vector<std::array<int, 2>>();

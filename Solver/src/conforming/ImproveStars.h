@@ -42,7 +42,10 @@ enum StarMove : char {
 /// boundary neighbours (found from tris: the edges of one triangle); a sliding node without
 /// exactly two boundary neighbours on a line (relative deviation over 1e-9) stays. Nodes in
 /// index order, `sweeps` passes at most.
+/// With `search`, each treated node also tries the apex that makes its star's worst triangle
+/// equilateral over its opposite edge, halfway to it, and a compass search of its star's smallest
+/// ratio from the best position (steps from 0.1 of its mean edge, halved down to 0.001).
 void ImproveStars(std::vector<Vec2>& pts, const std::vector<char>& move,
-                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below);
+                  const std::vector<std::array<int, 3>>& tris, int sweeps, double below, bool search = false);
 
 }  // namespace jointmesh

@@ -4,6 +4,7 @@
 #include "conforming/ConstraintGrid.h"
 #include "conforming/CornerNodes.h"
 #include "conforming/ImproveStars.h"
+#include "conforming/InsertInBadTriangles.h"
 #include "conforming/RefineLocally.h"
 #include "conforming/RelaxInterior.h"
 #include "conforming/SeedInterior.h"
@@ -53,6 +54,11 @@ JointMesh MeshJointInterior(const JointContext& ctx, const std::function<bool()>
 // after it, ConformingOptions::starBelow): 0.99 gave dfn128 p01 0.884, 0.9 0.879 (a constant
 // rather than an option so that the public MeshOptions stay as they are; docs/CONFORMING.md).
 constexpr double kStarBelowBeforeRefinement = 0.99;
+// The last star smoothing (with the search) treats the stars under at least this ratio: dfn128
+// p01 0.9005 against 0.9000 with starBelow's 0.9. InsertInBadTriangles then tries the
+// triangles under kInsertBelow (p01 is the share of the triangles under 0.9).
+constexpr double kStarBelowAfterRefinement = 0.92;
+constexpr double kInsertBelow = 0.9;
 
 // What ImproveStars may do with each of the joint's nodes (its 1D nodes, then the interior ones
 // with their boundary split flags): interior nodes are free, boundary split nodes and the
@@ -96,7 +102,14 @@ void FinishJoint(const JointContext& ctx, JointMesh& out) {
   if (conf.refineRounds > 0) RefineLocally(ctx, pts, out);
   out.moved1D.clear();
   if (conf.starSweeps > 0) {
-    ImproveStars(pts, StarMoves(ctx, out.interiorOnBoundary), out.triangles, conf.starSweeps, conf.starBelow);
+    // Last, with the max-min search, of the stars under kStarBelowAfterRefinement (at least),
+    // then the bad triangles that node moves cannot mend get a node inside (issue 12).
+    std::vector<char> move = StarMoves(ctx, out.interiorOnBoundary);
+    ImproveStars(pts, move, out.triangles, conf.starSweeps,
+                 std::max(conf.starBelow, kStarBelowAfterRefinement), true);
+    const std::size_t added =
+        InsertInBadTriangles(pts, move, out.triangles, jn.innerEdges, conf.starSweeps, kInsertBelow);
+    out.interiorOnBoundary.resize(out.interiorOnBoundary.size() + added, 0);
     for (std::size_t i = 0; i < n1; ++i)
       if (pts[i] != jn.nodes2d[i]) out.moved1D.push_back({static_cast<int>(i), pts[i]});
   }

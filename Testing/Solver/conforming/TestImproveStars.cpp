@@ -72,5 +72,53 @@ TEST(ImproveStars, CornerMarkedToSlideStays) {
   EXPECT_NE(s.pts[0], Vec2(0, 0));
 }
 
+// Issue 12: with the search, a free node over a fixed segment goes to the apex that makes its
+// triangle equilateral (the ideal point over a fixed 1D piece), which the four plain candidates
+// do not reach (the mean of its neighbours is on the segment).
+TEST(ImproveStars, SearchPutsTheNodeAtTheEquilateralApex) {
+  std::vector<Vec2> pts{Vec2(0, 0), Vec2(1, 0), Vec2(0.3, 0.4)};
+  const std::vector<std::array<int, 3>> tris{{0, 1, 2}};
+  std::vector<Vec2> plain = pts;
+  ImproveStars(plain, {kStarFixed, kStarFixed, kStarFree}, tris, 10, 0.99);
+  EXPECT_LT(SignedQuality(plain[0], plain[1], plain[2]), 0.99);
+  ImproveStars(pts, {kStarFixed, kStarFixed, kStarFree}, tris, 10, 0.99, true);
+  EXPECT_NEAR(pts[2].x(), 0.5, 1e-12);
+  EXPECT_NEAR(pts[2].y(), std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_EQ(pts[0], Vec2(0, 0));
+  EXPECT_EQ(pts[1], Vec2(1, 0));
+}
+
+// With the search, the off-centre node of the square still ends at the centre (the four right
+// isosceles triangles: the smallest sum of squared shortfalls by symmetry), within the search's
+// last step.
+TEST(ImproveStars, SearchKeepsTheSymmetricOptimum) {
+  Star s;
+  ImproveStars(s.pts, {kStarFixed, kStarFixed, kStarFixed, kStarFixed, kStarFree}, s.tris, 10, 0.9, true);
+  EXPECT_NEAR(s.pts[4].x(), 0.5, 1e-3);
+  EXPECT_NEAR(s.pts[4].y(), 0.5, 1e-3);
+  for (const auto& t : s.tris)
+    EXPECT_NEAR(SignedQuality(s.pts[static_cast<std::size_t>(t[0])], s.pts[static_cast<std::size_t>(t[1])],
+                              s.pts[static_cast<std::size_t>(t[2])]),
+                2 * std::sqrt(2.0) - 2, 1e-4);
+}
+
+// With the search a node moves only where no triangle of its star falls under both its ratio
+// and 0.8: node 4 of a fan whose triangle (0, 1, 4) is thin (q 0.107) and whose triangle
+// (2, 3, 4) is isosceles over a long edge (q 0.635, the best for its height): lifting node 4 out
+// of the thin one lowers that one, so node 4 stays; without the search (max-min) it moves.
+TEST(ImproveStars, SearchDropsNoTriangleUnderTheKeepRatio) {
+  const double h = std::sqrt(3.0) / 2;
+  std::vector<Vec2> pts{Vec2(0, 0), Vec2(1, 0), Vec2(1.5, h), Vec2(-0.5, h), Vec2(0.5, 0.12)};
+  const std::vector<std::array<int, 3>> tris{{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  ASSERT_LT(SignedQuality(pts[0], pts[1], pts[4]), 0.2);
+  ASSERT_LT(SignedQuality(pts[2], pts[3], pts[4]), 0.8);
+  const std::vector<char> move{kStarFixed, kStarFixed, kStarFixed, kStarFixed, kStarFree};
+  std::vector<Vec2> plain = pts;
+  ImproveStars(plain, move, tris, 10, 0.9);
+  EXPECT_NE(plain[4], pts[4]);
+  ImproveStars(pts, move, tris, 10, 0.9, true);
+  EXPECT_EQ(pts[4], Vec2(0.5, 0.12));
+}
+
 }  // namespace
 }  // namespace jointmesh

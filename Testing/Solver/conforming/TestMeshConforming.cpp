@@ -227,9 +227,11 @@ TEST(Conforming, Dfn128) {
       "%zu\n",
       run.mesh.nodes.size(), run.mesh.triangles.size(), q.meanQ, q.p01Q, q.minQ, q.anglesUnder20,
       q.anglesUnder10);
-  // Issue 12: mean 0.9858, p01 0.8840, 80 under 20 degrees (main before it: 0.9826, 0.8651, 97).
-  EXPECT_GE(q.meanQ, 0.985);
-  EXPECT_GE(q.p01Q, 0.88);
+  // Issue 12: mean 0.9858, p01 0.9005, 85 under 20 degrees with the search of the last star
+  // smoothing and InsertInBadTriangles (before them 0.9858, 0.8840, 80; main before issue 12's
+  // smoothing: 0.9826, 0.8651, 97).
+  EXPECT_GE(q.meanQ, 0.9855);
+  EXPECT_GE(q.p01Q, 0.90);
   EXPECT_LE(q.anglesUnder20, 85u);
   EXPECT_EQ(SharpAwayFromFeatures(run, r), 0u);
 }
