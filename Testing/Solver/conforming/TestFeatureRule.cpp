@@ -163,7 +163,8 @@ TEST(FeatureRule, SpacingVariationHandComputed) {
 // not reached, docs/CONFORMING.md), bounded here so that it does not grow. It was 0.0710 before
 // the boundary nodes slid in the star smoothing (the smoothing makes the triangles rounder, p01
 // 0.865 -> 0.884, at the price of a slightly less even spacing), 0.0732 after it, and 0.0703
-// since the seeding starts a row of interior particles along every 1D piece (p01 0.890).
+// since the seeding starts a row of interior particles along every 1D piece (p01 0.890); 0.0720
+// with the search of the last star smoothing and InsertInBadTriangles on top (p01 0.906).
 TEST(FeatureRule, Dfn128SpacingVariation) {
   const NetworkGeometry g = PrepareNetwork(test::LoadCase("dfn128"), {});
   const MeshResult m = MeshCase(g, 0.06);
@@ -171,7 +172,7 @@ TEST(FeatureRule, Dfn128SpacingVariation) {
   std::printf("dfn128 spacing CV per joint, median: %.4f\n", cv);
   EXPECT_EQ(m.report.quality.spacingCVJointMedian, cv);
   EXPECT_GT(cv, 0.0);
-  EXPECT_LE(cv, 0.0715);
+  EXPECT_LE(cv, 0.0725);
 }
 
 }  // namespace
