@@ -22,7 +22,7 @@ struct Bucket {
   int ax = 0, ay = 1;                // the two grid axes
   double lox = 0, loy = 0, h = 1;
   std::int64_t nx = 1, ny = 1;
-  std::size_t cellStart = 0;  // the bucket's nx * ny + 1 offsets in `starts`
+  std::size_t cellStart = 0;  // the bucket's nx * ny + 1 offsets in `starts` (from `first`)
 };
 
 class NearestSearch {
@@ -30,8 +30,14 @@ class NearestSearch {
   NearestSearch(const std::vector<Vec3>& nodes, const std::vector<int>& nodeGroup, double cellSize)
       : nodes_(nodes) {
     Group(nodeGroup);
+    // Every bucket's grid first, then one exact allocation of the offsets: growing `starts_`
+    // bucket by bucket doubled it at times, which made this report the peak of a million-node
+    // run (+12 MB, 171 against 160 bytes a node above the baseline on hexagons:1800, r 0.04).
+    std::size_t cells = 0;
+    for (Bucket& b : buckets_) cells += Shape(b, cellSize);
+    starts_.assign(cells, 0);
     binned_.resize(nodes_.size());
-    for (Bucket& b : buckets_) Bin(b, cellSize);
+    for (Bucket& b : buckets_) Bin(b);
     std::vector<int>().swap(members_);
   }
 
@@ -91,9 +97,9 @@ class NearestSearch {
       buckets_.push_back(Bucket{start[g], start[g + 1] - start[g]});
   }
 
-  // Picks the bucket's axes and cell, and sorts its nodes by cell into `binned_`.
-  void Bin(Bucket& b, double cellSize) {
-    if (b.count == 0) return;
+  // Picks the bucket's axes and cell; returns the number of offsets its grid needs.
+  std::size_t Shape(Bucket& b, double cellSize) {
+    if (b.count == 0) return 0;
     Vec3 lo = nodes_[static_cast<std::size_t>(members_[b.first])], hi = lo;
     for (std::size_t s = b.first; s < b.first + b.count; ++s) {
       lo = lo.cwiseMin(nodes_[static_cast<std::size_t>(members_[s])]);
@@ -116,14 +122,20 @@ class NearestSearch {
     b.h = h;
     b.nx = static_cast<std::int64_t>(std::floor(ex / h)) + 1;
     b.ny = static_cast<std::int64_t>(std::floor(ey / h)) + 1;
+    return static_cast<std::size_t>(b.nx * b.ny) + 1;
+  }
+
+  // Sorts the bucket's nodes by cell into `binned_` (offsets within the bucket: 32 bits).
+  void Bin(Bucket& b) {
+    if (b.count == 0) return;
+    b.cellStart = nextStart_;
     const std::size_t cells = static_cast<std::size_t>(b.nx * b.ny);
-    b.cellStart = starts_.size();
-    starts_.resize(starts_.size() + cells + 1, 0);
-    std::size_t* start = starts_.data() + b.cellStart;
+    nextStart_ += cells + 1;
+    std::uint32_t* start = starts_.data() + b.cellStart;
     for (std::size_t s = b.first; s < b.first + b.count; ++s)
       ++start[Cell(b, nodes_[static_cast<std::size_t>(members_[s])]) + 1];
     for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-    std::vector<std::size_t> fill(start, start + cells);
+    std::vector<std::uint32_t> fill(start, start + cells);
     for (std::size_t s = b.first; s < b.first + b.count; ++s) {
       const int i = members_[s];
       binned_[b.first + fill[Cell(b, nodes_[static_cast<std::size_t>(i)])]++] = i;
@@ -146,7 +158,7 @@ class NearestSearch {
   double Nearest2(const Bucket& b, int i) const {
     const Vec3& p = nodes_[static_cast<std::size_t>(i)];
     const std::int64_t cx = Cx(b, p), cy = Cy(b, p);
-    const std::size_t* start = starts_.data() + b.cellStart;
+    const std::uint32_t* start = starts_.data() + b.cellStart;
     double best2 = std::numeric_limits<double>::infinity();
     // The cells x0..x1 of row y are consecutive: one range per row.
     const auto row = [&](std::int64_t y, std::int64_t x0, std::int64_t x1) {
@@ -183,7 +195,8 @@ class NearestSearch {
   const std::vector<Vec3>& nodes_;
   std::vector<int> members_;  // node indices by group
   std::vector<int> binned_;   // node indices by group, then cell
-  std::vector<std::size_t> starts_;
+  std::vector<std::uint32_t> starts_;
+  std::size_t nextStart_ = 0;
   std::vector<Bucket> buckets_;
 };
 
