@@ -135,6 +135,12 @@ std::size_t InsertInBadTriangles(std::vector<Vec2>& pts, std::vector<char>& move
   // One pass over the input triangles (a second one gave dfn128 p01 0.9002 against 0.9000 for 20%
   // more CPU).
   const std::size_t n = tris.size();
+  // Each trial copies and rescans the whole piece (O(bad x n)): a 20,000-vertex disc took 195 s
+  // instead of 4. Until the trials are local, pieces above kMaxTriangles skip the pass (the
+  // largest of dfn128, hexagons:1800 and dense:1000 has 1,843 triangles, so their meshes are
+  // unchanged by the limit).
+  constexpr std::size_t kMaxTriangles = 20000;
+  if (n > kMaxTriangles) return 0;
   for (std::size_t t = 0; t < n; ++t) inserted += inserter.Try(t);
   return inserted;
 }
