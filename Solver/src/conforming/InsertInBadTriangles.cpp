@@ -139,7 +139,7 @@ std::size_t InsertInBadTriangles(std::vector<Vec2>& pts, std::vector<char>& move
   // instead of 4. Until the trials are local, pieces above kMaxTriangles skip the pass (the
   // largest of dfn128, hexagons:1800 and dense:1000 has 1,843 triangles, so their meshes are
   // unchanged by the limit).
-  constexpr std::size_t kMaxTriangles = 20000;
+  constexpr std::size_t kMaxTriangles = 5000;
   if (n > kMaxTriangles) return 0;
   for (std::size_t t = 0; t < n; ++t) inserted += inserter.Try(t);
   return inserted;
