@@ -16,12 +16,13 @@ namespace jointmesh {
 /// Cells of side `cell` over [lo, hi] (one more in each direction, positions outside clamp to
 /// the border cells). Items are visited cell by cell, rows of x within y, each cell in insertion
 /// order, so a query's candidates come in a fixed order (the results depend on it).
-class Grid2 {
+/// The cell arithmetic Grid2 and SegmentGrid2 share: cells of side `cell` over [lo, hi], one
+/// more in each direction, positions outside clamped to the border cells.
+class GridShape2 {
  public:
-  Grid2(const Vec2& lo, const Vec2& hi, double cell) : lo_(lo), cell_(cell) {
+  GridShape2(const Vec2& lo, const Vec2& hi, double cell) : lo_(lo), cell_(cell) {
     nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1);
     ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
-    cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
   }
   int Cx(double x) const {
     return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
@@ -29,6 +30,22 @@ class Grid2 {
   int Cy(double y) const {
     return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
   }
+
+ protected:
+  std::size_t Cells() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }
+  std::size_t Index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
+
+ private:
+  Vec2 lo_;
+  double cell_;
+  int nx_ = 1, ny_ = 1;
+};
+
+class Grid2 : public GridShape2 {
+ public:
+  Grid2(const Vec2& lo, const Vec2& hi, double cell) : GridShape2(lo, hi, cell) { cells_.resize(Cells()); }
   /// Adds `item` to every cell the box of the segment (a, b) touches (a == b: a point).
   void Add(const Vec2& a, const Vec2& b, int item) {
     for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
@@ -53,12 +70,6 @@ class Grid2 {
   }
 
  private:
-  std::size_t Index(int i, int j) const {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
-  }
-  Vec2 lo_;
-  double cell_;
-  int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> cells_;
 };
 
@@ -66,14 +77,12 @@ class Grid2 {
 /// array per grid (cells as offsets, CSR) instead of one vector per cell: no allocation per cell
 /// or item, a cell's items side by side (issue 18). `count` segments, seg(e) their end points;
 /// Visit and VisitWhile give the items of Grid2 built by Add(seg(e)) for e = 0, 1, ... in order.
-class SegmentGrid2 {
+class SegmentGrid2 : public GridShape2 {
  public:
   template <class Seg>
   SegmentGrid2(const Vec2& lo, const Vec2& hi, double cell, std::size_t count, Seg&& seg)
-      : lo_(lo), cell_(cell) {
-    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1);
-    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1);
-    start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+      : GridShape2(lo, hi, cell) {
+    start_.assign(Cells() + 1, 0);
     const auto cells = [&](std::size_t e, auto&& f) {
       const auto [a, b] = seg(e);
       for (int i = Cx(std::min(a.x(), b.x())); i <= Cx(std::max(a.x(), b.x())); ++i)
@@ -85,12 +94,6 @@ class SegmentGrid2 {
     std::vector<int> fill(start_.begin(), start_.end() - 1);
     for (std::size_t e = 0; e < count; ++e)
       cells(e, [&](std::size_t c) { items_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(e); });
-  }
-  int Cx(double x) const {
-    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
-  }
-  int Cy(double y) const {
-    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
   }
   /// Grid2::Visit.
   template <class F>
@@ -114,12 +117,6 @@ class SegmentGrid2 {
   }
 
  private:
-  std::size_t Index(int i, int j) const {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
-  }
-  Vec2 lo_;
-  double cell_;
-  int nx_ = 1, ny_ = 1;
   std::vector<int> start_, items_;
 };
 

@@ -111,7 +111,9 @@ TEST(SeedInterior, RowOfParticlesAlongThePieces) {
     double toCorner = INFINITY;
     for (const Vec2& c : joint.polygon.vertices2d) toCorner = std::min(toCorner, (m - c).norm());
     // A corner piece's apex is 0.518 h from the other side's first 1D node: not seeded.
-    if (toCorner < h) EXPECT_FALSE(seeded(apex(e))) << m.transpose();
+    if (toCorner < h) {
+      EXPECT_FALSE(seeded(apex(e))) << m.transpose();
+    }
     if (toCorner < 2 * h) continue;
     ++away;
     EXPECT_TRUE(seeded(apex(e))) << m.transpose();
